@@ -1,0 +1,154 @@
+"""Genome -> MjSpec -> MjModel, and MJCF export.
+
+The creature's 12 parts are bodies in a tree rooted at the torso (free joint
+``root``).  Every other part hangs on its parent by three limited hinges about the
+part's x, y, z axes (world-aligned at rest), the MuJoCo counterpart of Unity's
+CharacterJoint.  Mass and inertia come from the capsule geoms at fixed density.
+
+Actuation, 33 controls in [-1, 1] either way, in ``parts.ACTUATED_PARTS`` x (x, y, z) order:
+
+- ``joint_motor`` (default): a motor on each hinge, equal and opposite torques on the
+  part and its parent;
+- ``limb_torque``: the seed's external torque on each part about its own axes
+  (a site-transmission motor: the reaction goes to the world, so the body can spin).
+
+Peak torque of a part (N m) = T * A / ``ref_area``, with A its cross-section (m^2):
+T is the torque multiplier of the seed and ``ref_area`` (0.05 m^2 by default) makes
+T the peak torque of a part of that cross-section.  The default leg (r = 8 cm,
+A = 0.020 m^2) gets 0.40 T: 50, 100 and 200 N m at the seed's T = 125, 250, 500.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+
+import mujoco
+import numpy as np
+
+from ..world.arena import FLOOR, ArenaConfig, make_arena
+from . import geometry as G
+from . import parts as P
+from .genome import Genome, validate
+
+ACTUATIONS = ("joint_motor", "limb_torque")
+PARENT = {"neck": "torso", "head": "neck", "tail": "torso"}
+for _leg, _, _, _ in P.LEGS:
+    PARENT[f"{_leg}_upper_leg"] = "torso"
+    PARENT[f"{_leg}_lower_leg"] = f"{_leg}_upper_leg"
+
+ROOT_JOINT = "root"
+TRACK_CAMERA = "track"
+SIDE_CAMERA = "side"
+PART_COLOR = {
+    "torso": [0.85, 0.45, 0.25, 1], "neck": [0.9, 0.6, 0.3, 1], "head": [0.95, 0.7, 0.35, 1],
+    "tail": [0.7, 0.4, 0.3, 1], "upper_leg": [0.35, 0.55, 0.8, 1], "lower_leg": [0.25, 0.4, 0.65, 1],
+}
+
+
+@dataclass(frozen=True)
+class BodyConfig:
+    """How a genome becomes a MuJoCo model (everything but the genome itself)."""
+
+    actuation: str = "joint_motor"  #: 'joint_motor' or 'limb_torque'
+    torque_multiplier: float = 250.0  #: the seed's T (N m per ref_area of cross-section)
+    ref_area: float = 0.05  #: m^2; a part of this cross-section gets peak torque T
+    density: float = P.DENSITY  #: kg/m^3
+    armature: float = 0.1  #: kg m^2 on every hinge; 0.02 blew up at dt 0.01, 0.1 held
+    damping: float = 1.0  #: N m s/rad on every hinge
+    arena: ArenaConfig = ArenaConfig()
+
+    def __post_init__(self) -> None:
+        if self.actuation not in ACTUATIONS:
+            raise ValueError(f"actuation must be one of {ACTUATIONS}, got {self.actuation!r}")
+        for name in ("torque_multiplier", "ref_area", "density"):
+            if not float(getattr(self, name)) > 0:
+                raise ValueError(f"{name} must be > 0, got {getattr(self, name)!r}")
+
+
+def geom_name(part: str) -> str:
+    return f"{part}_geom"
+
+
+def peak_torques(genome: Genome, cfg: BodyConfig) -> dict[str, float]:
+    """Peak torque (N m) of every actuated part: T * A / ref_area."""
+    caps = G.capsules(genome.scales)
+    return {p: cfg.torque_multiplier * caps[P.PART_SECTION[p]].area / cfg.ref_area for p in P.ACTUATED_PARTS}
+
+
+def build_spec(genome: Genome, cfg: BodyConfig = BodyConfig()) -> mujoco.MjSpec:
+    """The whole scene (arena + creature) as an MjSpec.  Raises GenomeError if invalid."""
+    validate(genome)
+    spec = make_arena(cfg.arena)
+    pl = G.placement(genome.scales)
+    bodies: dict[str, mujoco.MjsBody] = {}
+
+    for part in P.PARTS:
+        parent = PARENT.get(part)
+        origin = pl.origin[part]
+        if parent is None:
+            body = spec.worldbody.add_body(name=part, pos=origin)
+            body.add_freejoint(name=ROOT_JOINT)
+            body.add_camera(name=TRACK_CAMERA, mode=mujoco.mjtCamLight.mjCAMLIGHT_TRACKCOM,
+                            pos=[-1.5, -5.0, 1.8], xyaxes=[1, -0.3, 0, 0.1, 0.3, 1])
+            body.add_camera(name=SIDE_CAMERA, mode=mujoco.mjtCamLight.mjCAMLIGHT_TRACKCOM,
+                            pos=[0.3, -4.2, 0.4], xyaxes=[1, 0, 0, 0, 0.1, 1])
+        else:
+            body = bodies[parent].add_body(name=part, pos=origin - pl.origin[parent])
+            kind = P.joint_kind(part)
+            for axis, jname, rng in zip(np.eye(3), P.joint_names(part), P.JOINT_RANGE_DEG[kind]):
+                body.add_joint(name=jname, type=mujoco.mjtJoint.mjJNT_HINGE, axis=axis,
+                               range=np.radians(rng), limited=mujoco.mjtLimited.mjLIMITED_TRUE,
+                               armature=cfg.armature, damping=cfg.damping)
+        a, b = (np.asarray(x) - origin for x in pl.fromto[part])
+        color = PART_COLOR.get(P.joint_kind(part), PART_COLOR["torso"])
+        body.add_geom(name=geom_name(part), type=mujoco.mjtGeom.mjGEOM_CAPSULE, fromto=np.concatenate([a, b]),
+                      size=[pl.radius[part], 0, 0], density=cfg.density, rgba=color, condim=3)
+        body.add_site(name=f"{part}_site", pos=(a + b) / 2)
+        bodies[part] = body
+
+    torques = peak_torques(genome, cfg)
+    for part in P.ACTUATED_PARTS:
+        for k, jname in enumerate(P.joint_names(part)):
+            act = spec.add_actuator(name=f"{jname}_act", ctrlrange=[-1, 1], ctrllimited=mujoco.mjtLimited.mjLIMITED_TRUE)
+            if cfg.actuation == "joint_motor":
+                act.trntype = mujoco.mjtTrn.mjTRN_JOINT
+                act.target = jname
+                act.gear = [torques[part], 0, 0, 0, 0, 0]
+            else:
+                act.trntype = mujoco.mjtTrn.mjTRN_SITE
+                act.target = f"{part}_site"
+                g = np.zeros(6)
+                g[3 + k] = torques[part]
+                act.gear = g
+
+    def contact_sensor(name: str, part: str) -> None:
+        spec.add_sensor(name=name, type=mujoco.mjtSensor.mjSENS_CONTACT, objtype=mujoco.mjtObj.mjOBJ_GEOM,
+                        objname=FLOOR, reftype=mujoco.mjtObj.mjOBJ_GEOM, refname=geom_name(part),
+                        intprm=[1, 0, 1])  # data="found", no reduction, 1 slot: 1.0 if touching
+
+    for foot in P.FEET:
+        contact_sensor(f"{foot}_floor", foot)
+    for part in ("torso", "head"):
+        contact_sensor(f"{part}_floor", part)
+    return spec
+
+
+def build_model(genome: Genome, cfg: BodyConfig = BodyConfig()) -> mujoco.MjModel:
+    """Compile the scene for a genome."""
+    return build_spec(genome, cfg).compile()
+
+
+def export_mjcf(genome: Genome, path: str | Path, cfg: BodyConfig = BodyConfig()) -> str:
+    """Write the scene as MJCF that ``mujoco.MjModel.from_xml_path`` loads; returns the XML."""
+    spec = build_spec(genome, cfg)
+    spec.compile()
+    xml = spec.to_xml()
+    Path(path).write_text(xml)
+    return xml
+
+
+def total_mass(model: mujoco.MjModel) -> float:
+    """Mass (kg) of the creature: all bodies but the world and the goal marker."""
+    ids = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, p) for p in P.PARTS]
+    return float(model.body_mass[ids].sum())

@@ -1,0 +1,99 @@
+"""``gaitforge`` command line: thin subcommands over run, report and body.
+
+Every user error (bad genome, config, flag, file, run directory) prints one line
+``gaitforge: error: ...`` and exits 2; nothing already saved is touched.
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+
+class UserError(Exception):
+    """A problem with the user's input, reported as one line and exit code 2."""
+
+
+def _body(args: argparse.Namespace) -> int:
+    import numpy as np
+
+    from .body.builder import BodyConfig, export_mjcf
+    from .body.genome import Genome, GenomeError, repair, sample_mutated_default, violations
+
+    try:
+        cfg = BodyConfig(actuation=args.actuation, torque_multiplier=args.torque)
+    except ValueError as e:
+        raise UserError(str(e)) from None
+    if (args.genome is None) == (args.random is None):
+        raise UserError("give exactly one of --genome G.json or --random N")
+    out = Path(args.out)
+    if args.genome is not None:
+        try:
+            g = Genome.load(args.genome)
+        except GenomeError as e:
+            raise UserError(str(e)) from None
+        if args.repair:
+            g = repair(g)
+        bad = violations(g)
+        if bad:
+            raise UserError(f"{args.genome}: invalid genome, violates: {', '.join(bad)} (use --repair)")
+        if out.suffix.lower() != ".xml":
+            raise UserError(f"--out must name an .xml file, got {out}")
+        out.parent.mkdir(parents=True, exist_ok=True)
+        export_mjcf(g, out, cfg)
+        if args.repair:
+            g.save(out.with_suffix(".json"))
+        print(f"wrote {out}")
+        return 0
+    if args.random < 1:
+        raise UserError(f"--random must be >= 1, got {args.random}")
+    if out.exists() and not out.is_dir():
+        raise UserError(f"--out {out} exists and is not a directory")
+    out.mkdir(parents=True, exist_ok=True)
+    rng = np.random.default_rng(args.seed)
+    for i in range(args.random):
+        g = sample_mutated_default(rng)
+        g.save(out / f"body_{i:03d}.json")
+        export_mjcf(g, out / f"body_{i:03d}.xml", cfg)
+    print(f"wrote {args.random} genomes and their MJCF to {out}")
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="gaitforge", description=__doc__.splitlines()[0])
+    sub = p.add_subparsers(dest="cmd", required=True)
+
+    b = sub.add_parser("body", help="export a genome as MJCF, or sample random valid bodies",
+                       description="Export a genome (JSON) as an MJCF scene that mujoco.MjModel.from_xml_path "
+                                   "loads, or write N random valid genomes and their MJCF.")
+    b.add_argument("--genome", help="genome JSON file")
+    b.add_argument("--repair", action="store_true", help="repair the genome first (also writes the repaired JSON)")
+    b.add_argument("--random", type=int, metavar="N", help="sample N mutated default bodies")
+    b.add_argument("--seed", type=int, default=0, help="seed for --random (default 0)")
+    b.add_argument("--out", required=True, help="output .xml (with --genome) or directory (with --random)")
+    b.add_argument("--actuation", default="joint_motor", choices=["joint_motor", "limb_torque"])
+    b.add_argument("--torque", type=float, default=250.0, help="torque multiplier T (default 250)")
+    b.set_defaults(func=_body)
+
+    from .commands import add_commands  # train, report, play, bench
+
+    add_commands(sub)
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return int(args.func(args) or 0)
+    except UserError as e:
+        print(f"gaitforge: error: {e}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("gaitforge: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

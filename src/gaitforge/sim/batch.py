@@ -1,0 +1,195 @@
+"""N bodies (same topology, any proportions) stepped as one batch, with the task around them.
+
+``GoalReachBatch`` is the one runtime behind both the single Gymnasium env (N = 1,
+stepped in the calling thread) and the population's SB3 VecEnv (N = P, stepped by a
+persistent ``mujoco.rollout`` thread pool, MuJoCo's native threading, on all cores).
+One ``step`` call advances every body ``frame_skip`` physics steps.
+
+Why rollout: it steps many models from C++ threads without the GIL, and at N = 1 with
+no threads it costs about what a Python ``mj_step`` loop does.  Observations come from
+the returned physics state (exact, end of the control step) and from contact sensors,
+which MuJoCo evaluates at the start of the last physics step, 10 ms earlier.
+
+A future distributed backend (e.g. Ray actors, each holding one GoalReachBatch) only
+has to offer the same ``reset_env`` / ``step`` / ``set_bodies`` methods.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import mujoco
+import numpy as np
+from mujoco import rollout
+
+from ..body import parts as P
+from ..body.builder import BodyConfig, build_model
+from ..body.genome import Genome
+from ..task import goal_reach as T
+from ..world.arena import GOAL_BODY, GOAL_DISC
+
+_FULL = mujoco.mjtState.mjSTATE_FULLPHYSICS
+_MAX_QVEL = 1e3  # rad/s or m/s: beyond this the simulation has blown up
+
+
+@dataclass
+class StepResult:
+    """Outcome of one batched step; every array has leading axis N."""
+
+    obs: np.ndarray  # (N, OBS_SIZE) float32
+    reward: np.ndarray  # (N,)
+    terminated: np.ndarray  # (N,) bool: goal reached or fell
+    truncated: np.ndarray  # (N,) bool: time limit or unstable simulation
+    terms: dict[str, np.ndarray]  # reward terms, each (N,)
+    reached: np.ndarray  # (N,) bool
+    fell: np.ndarray  # (N,) bool
+    unstable: np.ndarray  # (N,) bool
+
+
+class GoalReachBatch:
+    """N goal-reaching episodes, one body each, stepped together.
+
+    Args:
+        genomes: N valid genomes (built into N models).
+        body: how genomes become models (actuation, T).
+        task: the lesson, reward weights and limits (shared by all N).
+        nthread: rollout threads; 0 steps in the calling thread.
+        seed: base seed; env i draws its resets from its own generator (seed, i).
+    """
+
+    def __init__(self, genomes: list[Genome], body: BodyConfig = BodyConfig(), task: T.TaskConfig = T.TaskConfig(),
+                 nthread: int = 0, seed: int | None = None):
+        self.body = body
+        self.task = task
+        self.nthread = int(nthread)
+        self._pool = rollout.Rollout(nthread=self.nthread)
+        self.seed(seed)
+        self.set_bodies(genomes)
+
+    # ------------------------------------------------------------------ set-up
+    def seed(self, seed: int | None) -> None:
+        self._seed = seed
+        self._rngs: list[np.random.Generator] = []
+
+    def _rng(self, i: int) -> np.random.Generator:
+        while len(self._rngs) <= i:
+            k = len(self._rngs)
+            ss = np.random.SeedSequence(self._seed, spawn_key=(k,)) if self._seed is not None else None
+            self._rngs.append(np.random.default_rng(ss))
+        return self._rngs[i]
+
+    def set_bodies(self, genomes: list[Genome], models: list[mujoco.MjModel] | None = None) -> None:
+        """Swap in new bodies (N may change); every episode must be reset afterwards.
+
+        Models for genomes that did not change are kept, not rebuilt.
+        """
+        old = dict(zip(getattr(self, "genomes", []), getattr(self, "models", [])))
+        self.genomes = list(genomes)
+        if models is None:
+            models = [old[g] if g in old else build_model(g, self.body) for g in self.genomes]
+        self.models = models
+        self.n = len(models)
+        m0 = models[0]
+        for m in models:
+            if (m.nq, m.nv, m.nu, m.nsensordata) != (m0.nq, m0.nv, m0.nu, m0.nsensordata):
+                raise ValueError("all bodies in a batch must share one topology")
+        self.nq, self.nv, self.nu = m0.nq, m0.nv, m0.nu
+        self.nstate = mujoco.mj_stateSize(m0, _FULL)
+        self._iq = 1  # state layout: time, qpos, qvel, act, ...
+        self._iv = 1 + self.nq
+        self._datas = [mujoco.MjData(m) for m in models]  # per-env scratch for resets and rendering
+        self._thread_datas = [mujoco.MjData(m0) for _ in range(max(1, self.nthread))]
+        fs = self.task.frame_skip
+        self.state = np.zeros((self.n, self.nstate))
+        self._state_out = np.zeros((self.n, fs, self.nstate))
+        self._sens_out = np.zeros((self.n, fs, m0.nsensordata))
+        self._ctrl = np.zeros((self.n, fs, self.nu))
+        self.goal = np.zeros((self.n, 2))
+        self.dist = np.zeros(self.n)
+        self.feet = np.zeros((self.n, len(P.FEET)))
+        self.steps = np.zeros(self.n, dtype=np.int64)
+        sid = [mujoco.mj_name2id(m0, mujoco.mjtObj.mjOBJ_SENSOR, f"{f}_floor") for f in P.FEET]
+        self._feet_adr = np.array([m0.sensor_adr[i] for i in sid])
+        self._fall_adr = np.array([m0.sensor_adr[mujoco.mj_name2id(m0, mujoco.mjtObj.mjOBJ_SENSOR, f"{p}_floor")]
+                                   for p in ("torso", "head")])
+
+    def set_task(self, task: T.TaskConfig) -> None:
+        """Change the lesson; takes effect at each env's next reset (frame_skip must not change)."""
+        if task.frame_skip != self.task.frame_skip:
+            raise ValueError("frame_skip cannot change on a live batch")
+        self.task = task
+
+    # ------------------------------------------------------------------ episodes
+    def reset_env(self, i: int) -> np.ndarray:
+        """Start a new episode for env i; returns its observation (OBS_SIZE,)."""
+        m, d, rng = self.models[i], self._datas[i], self._rng(i)
+        mujoco.mj_resetData(m, d)
+        noise = self.task.reset_noise
+        nj = self.nq - 7
+        d.qpos[7:] += rng.uniform(-noise, noise, nj)
+        d.qvel[6:] += rng.uniform(-noise, noise, nj)
+        d.qpos[7:] = np.clip(d.qpos[7:], m.jnt_range[1:, 0], m.jnt_range[1:, 1])
+        mujoco.mj_forward(m, d)
+        mujoco.mj_getState(m, d, self.state[i], _FULL)
+        self.goal[i] = T.sample_goal(self.task, d.qpos[0:2].copy(), rng)
+        self.dist[i] = float(np.linalg.norm(self.goal[i] - d.qpos[0:2]))
+        self.feet[i] = d.sensordata[self._feet_adr] > 0
+        self.steps[i] = 0
+        return self.observe()[i]
+
+    def observe(self) -> np.ndarray:
+        """Observations of all N envs (N, OBS_SIZE)."""
+        return T.observe(self.state[:, self._iq:self._iv], self.state[:, self._iv:self._iv + self.nv],
+                         self.feet, self.goal)
+
+    def step(self, action: np.ndarray) -> StepResult:
+        """Advance all N envs one control step with actions (N, 33), clipped to [-1, 1].
+
+        Envs that end here are not reset: call ``reset_env`` for them.
+        """
+        a = np.clip(np.asarray(action, dtype=np.float64).reshape(self.n, self.nu), -1.0, 1.0)
+        a = np.nan_to_num(a, nan=0.0)
+        self._ctrl[:] = a[:, None, :]
+        t0 = self.state[:, 0].copy()
+        self._pool.rollout(self.models, self._thread_datas, self.state, self._ctrl, nstep=self.task.frame_skip,
+                           state=self._state_out, sensordata=self._sens_out, skip_checks=True)
+        new = self._state_out[:, -1]
+        sens = self._sens_out[:, -1]
+        fs, dt = self.task.frame_skip, self.models[0].opt.timestep
+        # MuJoCo resets a diverged simulation itself (time goes back to 0); catch that and NaNs.
+        unstable = (~np.all(np.isfinite(new), axis=1)
+                    | (new[:, 0] < t0 + 0.5 * fs * dt)
+                    | (np.abs(new[:, self._iv:self._iv + self.nv]).max(axis=1) > _MAX_QVEL))
+        if unstable.any():
+            new = new.copy()
+            new[unstable] = self.state[unstable]  # hold the last good state for the final obs
+            sens = sens.copy()
+            sens[unstable] = 0.0
+        self.state[:] = new
+        self.feet[:] = sens[:, self._feet_adr] > 0
+        fell = np.any(sens[:, self._fall_adr] > 0, axis=1) & ~unstable
+        prev = self.dist.copy()
+        self.dist[:] = T.goal_distance(self.state[:, self._iq:self._iv], self.goal)
+        terms, reached, fell = T.reward_terms(self.task, prev, self.dist, a, fell)
+        for k in terms:
+            terms[k] = np.where(unstable, 0.0, terms[k])
+        reached &= ~unstable
+        reward = sum(terms[k] for k in T.REWARD_TERMS)
+        self.steps += 1
+        terminated = reached | fell
+        truncated = ((self.steps >= self.task.max_episode_steps) | unstable) & ~terminated
+        return StepResult(self.observe(), reward, terminated, truncated, terms, reached, fell, unstable)
+
+    # ------------------------------------------------------------------ views
+    def data(self, i: int) -> mujoco.MjData:
+        """MjData of env i at its current state (forward kinematics done, goal marker placed), for rendering."""
+        m, d = self.models[i], self._datas[i]
+        mujoco.mj_setState(m, d, self.state[i], _FULL)
+        mujoco.mj_forward(m, d)
+        mid = m.body_mocapid[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, GOAL_BODY)]
+        d.mocap_pos[mid, 0:2] = self.goal[i]
+        m.geom_size[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, GOAL_DISC), 0] = self.task.goal_radius
+        return d
+
+    def close(self) -> None:
+        self._pool.close()

@@ -1,0 +1,129 @@
+"""The population as one SB3 ``VecEnv``: env i is individual i's body; auto-resets; episode stats.
+
+Per individual it keeps, for the current round, the returns of completed episodes and
+the return of the episode in progress, so the trainer can score fitness (the last
+completed episode's return) without reading SB3 internals.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+from stable_baselines3.common.vec_env import VecEnv
+
+from ..body.builder import BodyConfig
+from ..body.genome import Genome
+from ..task import goal_reach as T
+from .batch import GoalReachBatch
+
+
+@dataclass
+class EpisodeRecord:
+    """One completed episode of one individual."""
+
+    ret: float
+    length: int
+    reached: bool
+    fell: bool
+    unstable: bool
+
+
+@dataclass
+class RoundStats:
+    """What each individual did in the current round (since the last ``set_bodies``)."""
+
+    completed: list[list[EpisodeRecord]] = field(default_factory=list)
+    partial_return: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    partial_length: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.int64))
+
+    def fitness(self) -> np.ndarray:
+        """Per individual: return of its last completed episode, or of the one in progress if none completed."""
+        return np.array([eps[-1].ret if eps else float(self.partial_return[i]) for i, eps in enumerate(self.completed)])
+
+    def episodes(self) -> list[EpisodeRecord]:
+        return [e for eps in self.completed for e in eps]
+
+
+class PopulationVecEnv(VecEnv):
+    """P bodies, one SB3 env each, stepped as one batch over ``nthread`` rollout threads."""
+
+    def __init__(self, genomes: list[Genome], body: BodyConfig = BodyConfig(), task: T.TaskConfig = T.TaskConfig(),
+                 nthread: int = 2, seed: int | None = None):
+        self.batch = GoalReachBatch(genomes, body, task, nthread=nthread, seed=seed)
+        self.render_mode = None
+        obs_space = gym.spaces.Box(-np.inf, np.inf, (T.OBS_SIZE,), np.float32)
+        act_space = gym.spaces.Box(-1.0, 1.0, (T.ACTION_SIZE,), np.float32)
+        super().__init__(len(genomes), obs_space, act_space)
+        self._actions: np.ndarray | None = None
+        self._new_round()
+
+    # ------------------------------------------------------------------ population
+    def set_bodies(self, genomes: list[Genome]) -> np.ndarray:
+        """Swap in the next generation's bodies and reset every env; returns the observations."""
+        if len(genomes) != self.num_envs:
+            raise ValueError(f"expected {self.num_envs} genomes, got {len(genomes)}")
+        self.batch.set_bodies(genomes)
+        return self.reset()
+
+    def set_task(self, task: T.TaskConfig) -> None:
+        self.batch.set_task(task)
+
+    def _new_round(self) -> None:
+        self.stats = RoundStats([[] for _ in range(self.num_envs)], np.zeros(self.num_envs),
+                                np.zeros(self.num_envs, dtype=np.int64))
+
+    # ------------------------------------------------------------------ VecEnv API
+    def reset(self) -> np.ndarray:
+        if any(s is not None for s in self._seeds):
+            self.batch.seed(self._seeds[0])
+            self._seeds = [None] * self.num_envs
+        obs = np.stack([self.batch.reset_env(i) for i in range(self.num_envs)])
+        self._new_round()
+        self.reset_infos = [{} for _ in range(self.num_envs)]
+        return obs
+
+    def step_async(self, actions: np.ndarray) -> None:
+        self._actions = actions
+
+    def step_wait(self):
+        r = self.batch.step(self._actions)
+        st = self.stats
+        st.partial_return += r.reward
+        st.partial_length += 1
+        done = r.terminated | r.truncated
+        obs = r.obs
+        infos: list[dict[str, Any]] = [{} for _ in range(self.num_envs)]
+        for i in np.flatnonzero(done):
+            rec = EpisodeRecord(float(st.partial_return[i]), int(st.partial_length[i]), bool(r.reached[i]),
+                                bool(r.fell[i]), bool(r.unstable[i]))
+            st.completed[i].append(rec)
+            infos[i] = {
+                "terminal_observation": obs[i].copy(),
+                "TimeLimit.truncated": bool(r.truncated[i]),
+                "episode": {"r": rec.ret, "l": rec.length},
+                "reached_goal": rec.reached, "fell": rec.fell, "unstable": rec.unstable,
+            }
+            obs[i] = self.batch.reset_env(i)
+            st.partial_return[i] = 0.0
+            st.partial_length[i] = 0
+        return obs, r.reward.astype(np.float32), done, infos
+
+    def close(self) -> None:
+        self.batch.close()
+
+    def get_attr(self, attr_name: str, indices=None) -> list[Any]:
+        if attr_name == "render_mode":
+            return [None] * self.num_envs
+        raise AttributeError(attr_name)
+
+    def set_attr(self, attr_name: str, value: Any, indices=None) -> None:
+        raise AttributeError(attr_name)
+
+    def env_method(self, method_name: str, *args, indices=None, **kwargs) -> list[Any]:
+        raise AttributeError(method_name)
+
+    def env_is_wrapped(self, wrapper_class, indices=None) -> list[bool]:
+        return [False] * self.num_envs

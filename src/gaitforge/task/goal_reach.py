@@ -1,0 +1,142 @@
+"""The goal-reaching task as pure, batched numpy functions (N environments at once).
+
+Nothing here steps physics: the simulator hands over joint positions and velocities
+and the floor-contact flags; these functions turn them into observations, reward
+terms and episode ends.  Shapes carry a leading batch axis N.
+
+Observation layout (92 floats, world frame x forward / y left / z up unless said):
+
+| index  | meaning                                            | unit     |
+|--------|----------------------------------------------------|----------|
+| 0-2    | torso position                                     | m        |
+| 3-5    | torso linear velocity                              | m/s      |
+| 6-8    | torso angular velocity, in the torso's own frame   | rad/s    |
+| 9-11   | goal position (z = 0)                              | m        |
+| 12-14  | forward vector (torso x axis)                      | unit     |
+| 15-17  | up vector (torso z axis)                           | unit     |
+| 18-20  | horizontal direction from torso to goal            | unit     |
+| 21     | horizontal distance to goal                        | m        |
+| 22-54  | hinge angles, 11 parts x (x, y, z), parts.ACTUATED_PARTS order | rad |
+| 55-87  | hinge velocities, same order                       | rad/s    |
+| 88-91  | lower leg touches floor: FL, FR, BL, BR            | 0 or 1   |
+
+Reward per step = sum of the terms in ``info["reward_terms"]``:
+
+- ``progress`` = progress_scale * (previous distance - distance)   (25 per m by default)
+- ``goal``     = goal_bonus on the step the torso is within goal_radius (ends the episode)
+- ``torque``   = -torque_cost * mean(action^2), on the unscaled action in [-1, 1]
+- ``fall``     = -fall_penalty on the step head or torso touches the floor (ends the episode;
+  a fall on the same step as arrival counts as a fall, without the bonus)
+
+Scores on the seed's scale (default weights, goal 15 m away, 6 m radius, 20 s limit):
+standing still earns about -0.01 * 500 * mean(a^2), between 0 and -5; falling at once
+earns about -50; walking straight to the goal earns 25 * 9 + 100 = 325.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from ..body import parts as P
+
+N_JOINTS = 3 * len(P.ACTUATED_PARTS)
+OBS_SIZE = 22 + 2 * N_JOINTS + len(P.FEET)
+ACTION_SIZE = N_JOINTS
+REWARD_TERMS = ("progress", "goal", "torque", "fall")
+
+#: name -> slice of the observation vector (the Gymnasium ``observation_structure`` idea)
+OBSERVATION_STRUCTURE: dict[str, slice] = {
+    "torso_pos": slice(0, 3),
+    "torso_vel": slice(3, 6),
+    "torso_angvel": slice(6, 9),
+    "goal_pos": slice(9, 12),
+    "forward": slice(12, 15),
+    "up": slice(15, 18),
+    "goal_dir": slice(18, 21),
+    "goal_dist": slice(21, 22),
+    "joint_pos": slice(22, 22 + N_JOINTS),
+    "joint_vel": slice(22 + N_JOINTS, 22 + 2 * N_JOINTS),
+    "foot_contact": slice(22 + 2 * N_JOINTS, OBS_SIZE),
+}
+
+
+@dataclass(frozen=True)
+class TaskConfig:
+    """One lesson of the goal-reaching task plus the reward weights and episode limits."""
+
+    goal_distance: float = 15.0  #: m from the start to the goal
+    max_goal_angle: float = 0.0  #: deg; the goal is drawn uniformly within +-this of the forward axis
+    goal_radius: float = 6.0  #: m; arriving within it ends the episode with the bonus
+    max_episode_steps: int = 500  #: control steps before truncation (20 s at 25 Hz)
+    frame_skip: int = 4  #: physics steps per control step
+    progress_scale: float = 25.0  #: reward per m of approach
+    goal_bonus: float = 100.0
+    fall_penalty: float = 50.0
+    torque_cost: float = 0.01
+    reset_noise: float = 0.02  #: uniform noise (rad, rad/s) on hinge angles and velocities at reset
+
+    def __post_init__(self) -> None:
+        checks = {
+            "goal_distance": self.goal_distance > 0, "goal_radius": self.goal_radius > 0,
+            "max_goal_angle": 0 <= self.max_goal_angle <= 180, "max_episode_steps": self.max_episode_steps >= 1,
+            "frame_skip": self.frame_skip >= 1, "torque_cost": self.torque_cost >= 0,
+            "goal_bonus": self.goal_bonus >= 0, "fall_penalty": self.fall_penalty >= 0,
+            "reset_noise": self.reset_noise >= 0,
+        }
+        for k, ok in checks.items():
+            if not ok:
+                raise ValueError(f"task.{k} out of range: {getattr(self, k)!r}")
+
+    def with_lesson(self, distance: float, angle: float, radius: float) -> "TaskConfig":
+        from dataclasses import replace
+        return replace(self, goal_distance=float(distance), max_goal_angle=float(angle), goal_radius=float(radius))
+
+
+def quat_axes(quat: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Forward (x) and up (z) axes in world frame of (N, 4) unit quaternions (w, x, y, z)."""
+    w, x, y, z = quat[:, 0], quat[:, 1], quat[:, 2], quat[:, 3]
+    fwd = np.stack([1 - 2 * (y * y + z * z), 2 * (x * y + w * z), 2 * (x * z - w * y)], axis=1)
+    up = np.stack([2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y)], axis=1)
+    return fwd, up
+
+
+def goal_distance(qpos: np.ndarray, goal: np.ndarray) -> np.ndarray:
+    """Horizontal torso-to-goal distance (N,) from qpos (N, nq) and goal (N, 2)."""
+    return np.linalg.norm(goal - qpos[:, 0:2], axis=1)
+
+
+def observe(qpos: np.ndarray, qvel: np.ndarray, feet: np.ndarray, goal: np.ndarray) -> np.ndarray:
+    """Observations (N, OBS_SIZE) float32; see the module table.  qpos (N, 7+33), qvel (N, 6+33)."""
+    n = qpos.shape[0]
+    fwd, up = quat_axes(qpos[:, 3:7])
+    delta = goal - qpos[:, 0:2]
+    dist = np.linalg.norm(delta, axis=1, keepdims=True)
+    direction = np.zeros((n, 3))
+    direction[:, 0:2] = delta / np.maximum(dist, 1e-9)
+    obs = np.concatenate([
+        qpos[:, 0:3], qvel[:, 0:3], qvel[:, 3:6],
+        np.concatenate([goal, np.zeros((n, 1))], axis=1),
+        fwd, up, direction, dist, qpos[:, 7:], qvel[:, 6:], feet,
+    ], axis=1)
+    return obs.astype(np.float32)
+
+
+def reward_terms(cfg: TaskConfig, prev_dist: np.ndarray, dist: np.ndarray, action: np.ndarray,
+                 fell: np.ndarray) -> tuple[dict[str, np.ndarray], np.ndarray, np.ndarray]:
+    """Reward terms (each (N,)), and the (reached, fell) flags that end an episode."""
+    reached = (dist <= cfg.goal_radius) & ~fell
+    terms = {
+        "progress": cfg.progress_scale * (prev_dist - dist),
+        "goal": np.where(reached, cfg.goal_bonus, 0.0),
+        "torque": -cfg.torque_cost * np.mean(np.square(action), axis=1),
+        "fall": np.where(fell, -cfg.fall_penalty, 0.0),
+    }
+    return terms, reached, fell
+
+
+def sample_goal(cfg: TaskConfig, start_xy: np.ndarray, rng: np.random.Generator) -> np.ndarray:
+    """A goal (2,) at goal_distance from start_xy, within +-max_goal_angle of the +x axis."""
+    ang = np.radians(rng.uniform(-cfg.max_goal_angle, cfg.max_goal_angle)) if cfg.max_goal_angle > 0 else 0.0
+    return start_xy + cfg.goal_distance * np.array([np.cos(ang), np.sin(ang)])
