@@ -5,3 +5,11 @@ from __future__ import annotations
 
 def add_commands(sub) -> None:
     """Add every room's subcommands to the ``gaitforge`` parser."""
+    from .run.cli import add_train_commands
+
+    add_train_commands(sub)
+    try:
+        from .report.cli import add_report_commands
+    except ImportError:  # the report room may be absent in a partial install
+        return
+    add_report_commands(sub)

@@ -61,12 +61,11 @@ class PopulationVecEnv(VecEnv):
         self._new_round()
 
     # ------------------------------------------------------------------ population
-    def set_bodies(self, genomes: list[Genome]) -> np.ndarray:
-        """Swap in the next generation's bodies and reset every env; returns the observations."""
+    def set_bodies(self, genomes: list[Genome]) -> None:
+        """Swap in the next generation's bodies (unchanged genomes keep their models); call ``reset`` next."""
         if len(genomes) != self.num_envs:
             raise ValueError(f"expected {self.num_envs} genomes, got {len(genomes)}")
         self.batch.set_bodies(genomes)
-        return self.reset()
 
     def set_task(self, task: T.TaskConfig) -> None:
         self.batch.set_task(task)

@@ -1,0 +1,89 @@
+"""``gaitforge train``: start a run from a preset / YAML / --set, or resume one."""
+
+from __future__ import annotations
+
+import argparse
+import time
+from pathlib import Path
+
+from .config import PRESET_HELP, PRESETS, ConfigError, RunConfig, resolve
+from .store import RunDir, RunDirError
+
+
+def _train(args: argparse.Namespace) -> int:
+    from ..cli import UserError
+    from .trainer import Trainer
+
+    try:
+        if args.resume:
+            if args.preset or args.config or args.set or args.seed is not None or args.out:
+                raise UserError("--resume continues a run with its saved config; drop --preset/--config/--set/--seed/--out")
+            run = RunDir.open(args.resume)
+            cfg = RunConfig.from_dict(run.config())
+            if args.steps is not None:
+                if args.steps < cfg.total_steps:
+                    raise UserError(f"--steps {args.steps} is below the run's total_steps {cfg.total_steps}")
+                cfg.total_steps = args.steps
+                cfg.validate()
+            done = run.latest_checkpoint()
+            steps_done = int(run.metrics()[-1]["steps"]) if (done and run.metrics()) else 0
+            if run.meta().get("status") == "finished" and steps_done >= cfg.total_steps:
+                print(f"{run.path}: run already finished ({steps_done:,} of {cfg.total_steps:,} steps); nothing to do")
+                return 0
+            if args.steps is not None:
+                import yaml
+                (run.path / "config.yaml").write_text(yaml.safe_dump(cfg.to_dict(), sort_keys=False))
+        else:
+            over: dict = {}
+            if args.steps is not None:
+                over["total_steps"] = args.steps
+            if args.seed is not None:
+                over["seed"] = args.seed
+            cfg = resolve(args.preset, args.config, args.set, over)
+            out = Path(args.out) if args.out else Path("runs") / f"{args.preset or 'default'}-{time.strftime('%Y%m%d-%H%M%S')}"
+            run = RunDir.create(out, cfg.to_dict(), args.preset or "default")
+    except (ConfigError, RunDirError) as e:
+        raise UserError(str(e)) from None
+
+    trainer = Trainer(cfg, run)
+    try:
+        gen = trainer.restore()
+        if gen >= 0:
+            print(f"resuming {run.path} after generation {gen} ({trainer.steps:,} steps)")
+        else:
+            print(f"training into {run.path}: {cfg.total_steps:,} steps, population {cfg.population}, "
+                  f"T = {cfg.body.torque_multiplier:g}, {cfg.body.actuation}")
+        try:
+            s = trainer.train(progress=not args.no_progress)
+        except KeyboardInterrupt:
+            print(f"\ninterrupted; continue with: gaitforge train --resume {run.path}")
+            return 130
+    except RunDirError as e:
+        raise UserError(str(e)) from None
+    finally:
+        trainer.close()
+    rows = run.metrics()
+    last = rows[-1] if rows else {}
+    print(f"done: {s['steps']:,} steps, {s['generations']} generations, lesson {s['lesson']}, "
+          f"last best fitness {last.get('fitness_max', float('nan')):.1f}, "
+          f"{s['steps'] / max(s['wall_time'], 1e-9):.0f} steps/s; results in {run.path}")
+    for les in run.lessons():
+        print(f"  lesson {les['lesson']} entered at step {les['step']:,}")
+    return 0
+
+
+def add_train_commands(sub) -> None:
+    presets = "; ".join(f"{k}: {v}" for k, v in PRESET_HELP.items())
+    t = sub.add_parser("train", help="co-evolve bodies and one shared PPO policy",
+                       description="Train a population of bodies with one PPO policy and a GA between rounds. "
+                                   f"Presets: {presets}.")
+    t.add_argument("--preset", choices=list(PRESETS), help="start from a preset (default: 'default')")
+    t.add_argument("--config", help="YAML config file (keys as in a run's config.yaml)")
+    t.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                   help="override a config key, e.g. --set body.actuation=limb_torque (repeatable)")
+    t.add_argument("--steps", type=int, help="total env steps (with --resume: extend the run to this many)")
+    t.add_argument("--seed", type=int, help="random seed (default 0)")
+    t.add_argument("--out", help="run directory to create (default runs/<preset>-<time>)")
+    t.add_argument("--resume", metavar="RUN_DIR", help="continue a run from its last checkpoint")
+    t.add_argument("--no-progress", action="store_true", help="no progress bar")
+    t.set_defaults(func=_train)

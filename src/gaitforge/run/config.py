@@ -1,0 +1,331 @@
+"""Typed run configuration: defaults, presets, YAML files, ``--set key=value``, validation.
+
+A config is a nested dict of plain values (saved as config.yaml with every run) that
+``RunConfig.from_dict`` turns into typed, validated dataclasses.  Unknown keys,
+values of the wrong type and values out of range raise ConfigError naming the key.
+"""
+
+from __future__ import annotations
+
+import copy
+import dataclasses
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from ..body.builder import ACTUATIONS, BodyConfig
+from ..task.curriculum import Lesson, SEED_LESSONS
+from ..task.goal_reach import TaskConfig
+from ..world.arena import ArenaConfig
+
+
+class ConfigError(ValueError):
+    """A bad config: the message names the key and the value."""
+
+
+@dataclass
+class BodySection:
+    actuation: str = "joint_motor"  #: 'joint_motor' (motors on joints) or 'limb_torque' (seed: external torques)
+    torque_multiplier: float = 250.0  #: the seed's T; peak torque of a part = T * area / ref_area (N m)
+    ref_area: float = 0.05  #: m^2
+    armature: float = 0.1  #: kg m^2 per hinge
+    damping: float = 1.0  #: N m s / rad per hinge
+
+
+@dataclass
+class TaskSection:
+    max_episode_steps: int = 500  #: control steps (25 Hz) before an episode is truncated
+    frame_skip: int = 4  #: physics steps (0.01 s) per control step
+    progress_scale: float = 25.0  #: reward per metre of approach
+    goal_bonus: float = 100.0  #: reward on arrival
+    fall_penalty: float = 50.0  #: penalty when head or torso touches the floor
+    torque_cost: float = 0.01  #: penalty weight on mean(action^2)
+    reset_noise: float = 0.02  #: uniform noise on hinge angles (rad) and velocities (rad/s) at reset
+
+
+@dataclass
+class CurriculumSection:
+    lessons: list[dict[str, float]] = field(default_factory=lambda: [dataclasses.asdict(x) for x in SEED_LESSONS])
+    start_lesson: int = 1  #: index into lessons; the seed starts at lesson 1 ('default' is index 0)
+    min_lesson_length: int = 50  #: completed episodes in a lesson before it may advance
+    window: int = 50  #: the pass mark is the mean return of this many most recent episodes in the lesson
+
+
+@dataclass
+class GASection:
+    tournament_size: int = 3
+    crossover_p: float = 0.5  #: per attribute: take parent B's value with this probability
+    mutation_rate: float = 0.1  #: per attribute mutation probability
+    mutation_sigma: float = 0.35  #: log-normal step: value * exp(sigma * N(0, 1))
+    init_mutation_rate: float = 1.0  #: per attribute, for the first generation's mutations of the default body
+    mutate: bool = True  #: False: no mutation at all and every body the default (seed model 4)
+    elitism: bool = True  #: the fittest of each generation goes on unchanged and is scored again
+
+
+@dataclass
+class PPOSection:
+    learning_rate: float = 3e-4
+    n_epochs: int = 5
+    minibatches: int = 4  #: per round's rollout (batch size = round_steps / minibatches)
+    gamma: float = 0.99
+    gae_lambda: float = 0.95
+    clip_range: float = 0.2
+    ent_coef: float = 0.0
+    vf_coef: float = 0.5
+    max_grad_norm: float = 0.5
+    net_arch: list[int] = field(default_factory=lambda: [256, 256])
+    log_std_init: float = -1.0  #: less exploration noise learned sooner (NOTES)
+    normalize_obs: bool = True  #: VecNormalize observation statistics, part of the policy's state
+    normalize_reward: bool = True
+    torch_threads: int = 1  #: 1 is as fast as 2 for these MLPs and leaves a core to the physics
+
+
+@dataclass
+class RunConfig:
+    seed: int = 0
+    total_steps: int = 1_000_000  #: env steps summed over the population
+    population: int = 10
+    round_steps: int = 5000  #: env steps per generation, summed over the population
+    nthread: int = 2  #: physics threads (mujoco.rollout)
+    checkpoint_every: int = 1  #: generations between checkpoints
+    body: BodySection = field(default_factory=BodySection)
+    task: TaskSection = field(default_factory=TaskSection)
+    curriculum: CurriculumSection = field(default_factory=CurriculumSection)
+    ga: GASection = field(default_factory=GASection)
+    ppo: PPOSection = field(default_factory=PPOSection)
+
+    # ------------------------------------------------------------------ derived
+    @property
+    def steps_per_individual(self) -> int:
+        return self.round_steps // self.population
+
+    def body_config(self) -> BodyConfig:
+        b = self.body
+        return BodyConfig(actuation=b.actuation, torque_multiplier=b.torque_multiplier, ref_area=b.ref_area,
+                          armature=b.armature, damping=b.damping, arena=ArenaConfig())
+
+    def lesson_list(self) -> list[Lesson]:
+        return [Lesson(**x) for x in self.curriculum.lessons]
+
+    def task_config(self, lesson: int) -> TaskConfig:
+        t, les = self.task, self.lesson_list()[lesson]
+        return TaskConfig(goal_distance=les.distance, max_goal_angle=les.angle, goal_radius=les.radius,
+                          max_episode_steps=t.max_episode_steps, frame_skip=t.frame_skip,
+                          progress_scale=t.progress_scale, goal_bonus=t.goal_bonus, fall_penalty=t.fall_penalty,
+                          torque_cost=t.torque_cost, reset_noise=t.reset_noise)
+
+    def to_dict(self) -> dict[str, Any]:
+        return dataclasses.asdict(self)
+
+    # ------------------------------------------------------------------ parse
+    @classmethod
+    def from_dict(cls, d: dict[str, Any]) -> "RunConfig":
+        cfg = _build(cls, d, "")
+        cfg.validate()
+        return cfg
+
+    def validate(self) -> None:
+        def need(ok: bool, key: str, value: Any, why: str) -> None:
+            if not ok:
+                raise ConfigError(f"{key}={value!r}: {why}")
+
+        need(self.population >= 2, "population", self.population, "must be >= 2")
+        need(self.round_steps >= self.population, "round_steps", self.round_steps, "must be >= population")
+        need(self.round_steps % self.population == 0, "round_steps", self.round_steps,
+             f"must be a multiple of population ({self.population})")
+        need(self.total_steps >= self.round_steps, "total_steps", self.total_steps, "must be >= round_steps")
+        need(self.nthread >= 0, "nthread", self.nthread, "must be >= 0")
+        need(self.checkpoint_every >= 1, "checkpoint_every", self.checkpoint_every, "must be >= 1")
+        b = self.body
+        need(b.actuation in ACTUATIONS, "body.actuation", b.actuation, f"must be one of {list(ACTUATIONS)}")
+        for k in ("torque_multiplier", "ref_area"):
+            need(getattr(b, k) > 0, f"body.{k}", getattr(b, k), "must be > 0")
+        for k in ("armature", "damping"):
+            need(getattr(b, k) >= 0, f"body.{k}", getattr(b, k), "must be >= 0")
+        t = self.task
+        need(t.max_episode_steps >= 1, "task.max_episode_steps", t.max_episode_steps, "must be >= 1")
+        need(1 <= t.frame_skip <= 50, "task.frame_skip", t.frame_skip, "must be in [1, 50]")
+        for k in ("goal_bonus", "fall_penalty", "torque_cost", "reset_noise", "progress_scale"):
+            need(getattr(t, k) >= 0, f"task.{k}", getattr(t, k), "must be >= 0")
+        c = self.curriculum
+        need(isinstance(c.lessons, list) and len(c.lessons) >= 1, "curriculum.lessons", c.lessons,
+             "must be a non-empty list")
+        for i, les in enumerate(c.lessons):
+            if not isinstance(les, dict) or set(les) != {"distance", "angle", "radius", "threshold"}:
+                raise ConfigError(f"curriculum.lessons[{i}]={les!r}: needs exactly distance, angle, radius, threshold")
+            for k, v in les.items():
+                need(isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v),
+                     f"curriculum.lessons[{i}].{k}", v, "must be a finite number")
+            need(les["distance"] > 0, f"curriculum.lessons[{i}].distance", les["distance"], "must be > 0")
+            need(les["radius"] > 0, f"curriculum.lessons[{i}].radius", les["radius"], "must be > 0")
+            need(0 <= les["angle"] <= 180, f"curriculum.lessons[{i}].angle", les["angle"], "must be in [0, 180]")
+        need(0 <= c.start_lesson < len(c.lessons), "curriculum.start_lesson", c.start_lesson,
+             f"must index the {len(c.lessons)} lessons")
+        need(c.min_lesson_length >= 0, "curriculum.min_lesson_length", c.min_lesson_length, "must be >= 0")
+        need(c.window >= 1, "curriculum.window", c.window, "must be >= 1")
+        g = self.ga
+        need(1 <= g.tournament_size <= self.population, "ga.tournament_size", g.tournament_size,
+             f"must be in [1, population={self.population}]")
+        for k in ("crossover_p", "mutation_rate", "init_mutation_rate"):
+            need(0 <= getattr(g, k) <= 1, f"ga.{k}", getattr(g, k), "is a probability, must be in [0, 1]")
+        need(g.mutation_sigma >= 0, "ga.mutation_sigma", g.mutation_sigma, "must be >= 0")
+        p = self.ppo
+        need(p.learning_rate > 0, "ppo.learning_rate", p.learning_rate, "must be > 0")
+        need(p.n_epochs >= 1, "ppo.n_epochs", p.n_epochs, "must be >= 1")
+        need(p.minibatches >= 1 and self.round_steps % p.minibatches == 0, "ppo.minibatches", p.minibatches,
+             f"must be >= 1 and divide round_steps ({self.round_steps})")
+        need(self.round_steps // max(p.minibatches, 1) >= 2, "ppo.minibatches", p.minibatches,
+             "leaves minibatches of fewer than 2 samples")
+        for k in ("gamma", "gae_lambda"):
+            need(0 < getattr(p, k) <= 1, f"ppo.{k}", getattr(p, k), "must be in (0, 1]")
+        need(p.clip_range > 0, "ppo.clip_range", p.clip_range, "must be > 0")
+        need(p.ent_coef >= 0 and p.vf_coef >= 0, "ppo.ent_coef", p.ent_coef, "coefficients must be >= 0")
+        need(p.max_grad_norm > 0, "ppo.max_grad_norm", p.max_grad_norm, "must be > 0")
+        need(isinstance(p.net_arch, list) and len(p.net_arch) >= 1
+             and all(isinstance(x, int) and not isinstance(x, bool) and x >= 1 for x in p.net_arch),
+             "ppo.net_arch", p.net_arch, "must be a list of positive layer widths")
+        need(p.torch_threads >= 1, "ppo.torch_threads", p.torch_threads, "must be >= 1")
+
+
+def _build(cls, d: Any, prefix: str):
+    """Make dataclass `cls` from dict `d`, checking keys and types; error keys are dotted paths."""
+    if not isinstance(d, dict):
+        raise ConfigError(f"{prefix.rstrip('.') or 'config'}={d!r}: must be a mapping")
+    fields = {f.name: f for f in dataclasses.fields(cls)}
+    unknown = [k for k in d if k not in fields]
+    if unknown:
+        raise ConfigError(f"unknown config key '{prefix}{unknown[0]}' (known: {', '.join(fields)})")
+    kwargs = {}
+    defaults = cls()
+    for name, f in fields.items():
+        if name not in d:
+            continue
+        v, key = d[name], f"{prefix}{name}"
+        default = getattr(defaults, name)
+        if dataclasses.is_dataclass(default):
+            kwargs[name] = _build(type(default), v, key + ".")
+        else:
+            kwargs[name] = _coerce(v, default, key)
+    return cls(**kwargs)
+
+
+def _coerce(v: Any, default: Any, key: str) -> Any:
+    if isinstance(default, bool):
+        if not isinstance(v, bool):
+            raise ConfigError(f"{key}={v!r}: must be true or false")
+        return v
+    if isinstance(default, int):
+        if (isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v)
+                or float(v) != int(v)):
+            raise ConfigError(f"{key}={v!r}: must be a whole number")
+        return int(v)
+    if isinstance(default, float):
+        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
+            raise ConfigError(f"{key}={v!r}: must be a finite number")
+        return float(v)
+    if isinstance(default, str):
+        if not isinstance(v, str):
+            raise ConfigError(f"{key}={v!r}: must be a string")
+        return v
+    if isinstance(default, list):
+        if not isinstance(v, list):
+            raise ConfigError(f"{key}={v!r}: must be a list")
+        return copy.deepcopy(v)
+    return v
+
+
+# --------------------------------------------------------------------------- presets
+
+def _seed_preset(torque: float, mutate: bool) -> dict[str, Any]:
+    return {"total_steps": 3_000_000, "population": 10, "round_steps": 5000,
+            "body": {"torque_multiplier": torque}, "ga": {"mutate": mutate}}
+
+
+PRESETS: dict[str, dict[str, Any]] = {
+    "default": {},
+    "seed-model1": _seed_preset(125.0, True),
+    "seed-model2": _seed_preset(250.0, True),
+    "seed-model3": _seed_preset(500.0, True),
+    "seed-model4": _seed_preset(500.0, False),
+    # A few-second run for smoke tests and first looks.
+    "tiny": {"total_steps": 2000, "population": 4, "round_steps": 400,
+             "task": {"max_episode_steps": 100}, "curriculum": {"min_lesson_length": 4, "window": 4}},
+}
+PRESET_HELP = {
+    "default": "1 M steps, T = 250, joint motors, mutation on",
+    "seed-model1": "seed model 1: T = 125, mutation, 3 M steps",
+    "seed-model2": "seed model 2: T = 250, mutation, 3 M steps",
+    "seed-model3": "seed model 3: T = 500, mutation, 3 M steps",
+    "seed-model4": "seed model 4: T = 500, no mutation (default bodies), 3 M steps",
+    "tiny": "2,000 steps, 4 bodies: a smoke test",
+}
+
+
+def deep_merge(base: dict[str, Any], over: dict[str, Any]) -> dict[str, Any]:
+    out = copy.deepcopy(base)
+    for k, v in over.items():
+        if isinstance(v, dict) and isinstance(out.get(k), dict):
+            out[k] = deep_merge(out[k], v)
+        else:
+            out[k] = copy.deepcopy(v)
+    return out
+
+
+def parse_set(items: list[str]) -> dict[str, Any]:
+    """``["ga.mutation_rate=0.2", "body.actuation=limb_torque"]`` -> nested dict (values parsed as YAML)."""
+    out: dict[str, Any] = {}
+    for item in items:
+        if "=" not in item:
+            raise ConfigError(f"--set {item!r}: expected key=value")
+        key, raw = item.split("=", 1)
+        key = key.strip()
+        if not key or any(not part for part in key.split(".")):
+            raise ConfigError(f"--set {item!r}: empty key")
+        try:
+            value = yaml.safe_load(raw) if raw.strip() else raw
+        except yaml.YAMLError:
+            value = raw
+        node = out
+        parts = key.split(".")
+        for part in parts[:-1]:
+            node = node.setdefault(part, {})
+            if not isinstance(node, dict):
+                raise ConfigError(f"--set {item!r}: '{part}' is not a section")
+        node[parts[-1]] = value
+    return out
+
+
+def load_yaml(path: str | Path) -> dict[str, Any]:
+    p = Path(path)
+    try:
+        text = p.read_text()
+    except OSError as e:
+        raise ConfigError(f"cannot read config file {p}: {e.strerror}") from None
+    try:
+        d = yaml.safe_load(text)
+    except yaml.YAMLError as e:
+        raise ConfigError(f"config file {p} is not valid YAML: {str(e).splitlines()[0]}") from None
+    if d is None:
+        return {}
+    if not isinstance(d, dict):
+        raise ConfigError(f"config file {p} must hold a mapping, not {type(d).__name__}")
+    return d
+
+
+def resolve(preset: str | None = None, file: str | Path | None = None, sets: list[str] | None = None,
+            overrides: dict[str, Any] | None = None) -> RunConfig:
+    """Defaults <- preset <- YAML file <- --set items <- explicit overrides (later wins)."""
+    name = preset or "default"
+    if name not in PRESETS:
+        raise ConfigError(f"unknown preset '{name}' (known: {', '.join(PRESETS)})")
+    d = deep_merge(RunConfig().to_dict(), PRESETS[name])
+    if file is not None:
+        d = deep_merge(d, load_yaml(file))
+    if sets:
+        d = deep_merge(d, parse_set(sets))
+    if overrides:
+        d = deep_merge(d, overrides)
+    return RunConfig.from_dict(d)

@@ -1,0 +1,232 @@
+"""The run directory: the contract between training and everything after it.
+
+Layout (all paths relative to the run directory)::
+
+    run.json              {"format": "gaitforge.run", "version": 1, "status": "running"|"finished",
+                           "preset", "created", "finished_at"}
+    config.yaml           the resolved config (every key, after preset, file and --set)
+    metrics.csv           one row per generation, columns METRIC_COLUMNS
+    population.jsonl      one JSON record per individual per generation:
+                          {"generation", "id", "parents": [id, id] or [], "genome": {genome JSON},
+                           "fitness", "elite": bool, "episodes", "reached_goal": int}
+    lessons.json          {"lessons": [{"lesson", "step", "generation", "goal_rate"}, ...]}
+                          the step at which each lesson was entered (the start lesson at step 0)
+    best/genome.json      the fittest body of the last generation, and its MJCF (best/body.xml)
+    best/policy.zip       the SB3 PPO policy at the end of the last generation (best/vecnormalize.pkl:
+                          its observation-normalisation statistics)
+    best/history.jsonl    one record per generation: the generation's fittest {"generation", "id", "genome", "fitness"}
+    checkpoint.json       {"generation", "path"}: the newest complete checkpoint (replaced atomically)
+    checkpoints/gen_NNNNNN/  policy.zip (policy + optimizer), vecnormalize.pkl, state.pkl (GA, curriculum,
+                          counters, random states); only the newest two are kept
+    tb/                   TensorBoard scalars
+
+Appends to metrics.csv / population.jsonl happen before the checkpoint of the same
+generation; resuming first cuts both back to the checkpoint's generation, so a kill at
+any moment leaves no gap and no duplicate.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import os
+import shutil
+import time
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+FORMAT = "gaitforge.run"
+FORMAT_VERSION = 1
+METRIC_COLUMNS = (
+    "generation", "steps", "lesson", "goal_distance", "max_goal_angle",
+    "fitness_mean", "fitness_max", "fitness_min", "episodes", "goal_rate", "fall_rate",
+    "episode_length_mean", "episode_return_mean", "steps_per_s", "wall_time",
+)
+
+
+class RunDirError(Exception):
+    """A directory that is not a (readable) gaitforge run."""
+
+
+def _atomic_write(path: Path, text: str) -> None:
+    tmp = path.with_name(f".{path.name}.tmp")
+    with open(tmp, "w") as f:
+        f.write(text)
+        f.flush()
+        os.fsync(f.fileno())
+    os.replace(tmp, path)
+
+
+class RunDir:
+    """Reads and writes one run directory; see the module docstring for the layout."""
+
+    def __init__(self, path: str | Path):
+        self.path = Path(path)
+
+    # ------------------------------------------------------------------ create / open
+    @classmethod
+    def create(cls, path: str | Path, config: dict[str, Any], preset: str | None) -> "RunDir":
+        p = Path(path)
+        if p.exists() and any(p.iterdir()):
+            raise RunDirError(f"{p} already exists and is not empty (use --resume {p} to continue it)")
+        p.mkdir(parents=True, exist_ok=True)
+        rd = cls(p)
+        (p / "best").mkdir()
+        (p / "checkpoints").mkdir()
+        _atomic_write(p / "config.yaml", yaml.safe_dump(config, sort_keys=False))
+        with open(p / "metrics.csv", "w", newline="") as f:
+            csv.writer(f).writerow(METRIC_COLUMNS)
+        (p / "population.jsonl").touch()
+        (p / "best" / "history.jsonl").touch()
+        rd.write_meta({"format": FORMAT, "version": FORMAT_VERSION, "status": "running", "preset": preset,
+                       "created": time.strftime("%Y-%m-%dT%H:%M:%S")})
+        rd.write_lessons([])
+        return rd
+
+    @classmethod
+    def open(cls, path: str | Path) -> "RunDir":
+        """Open an existing run, or raise RunDirError saying why it is not one."""
+        p = Path(path)
+        if not p.is_dir():
+            raise RunDirError(f"{p} is not a directory")
+        meta_path = p / "run.json"
+        if not meta_path.is_file():
+            raise RunDirError(f"{p} is not a gaitforge run (no run.json)")
+        try:
+            meta = json.loads(meta_path.read_text())
+        except (OSError, json.JSONDecodeError) as e:
+            raise RunDirError(f"{meta_path} is unreadable: {e}") from None
+        if not isinstance(meta, dict) or meta.get("format") != FORMAT:
+            raise RunDirError(f"{p} is not a gaitforge run (run.json has another format)")
+        if meta.get("version") != FORMAT_VERSION:
+            raise RunDirError(f"{p}: run format version {meta.get('version')!r} is not supported")
+        for name in ("config.yaml", "metrics.csv", "population.jsonl"):
+            if not (p / name).is_file():
+                raise RunDirError(f"{p} is missing {name}")
+        return cls(p)
+
+    # ------------------------------------------------------------------ meta, config
+    def meta(self) -> dict[str, Any]:
+        return json.loads((self.path / "run.json").read_text())
+
+    def write_meta(self, meta: dict[str, Any]) -> None:
+        _atomic_write(self.path / "run.json", json.dumps(meta, indent=2) + "\n")
+
+    def config(self) -> dict[str, Any]:
+        try:
+            cfg = yaml.safe_load((self.path / "config.yaml").read_text())
+        except yaml.YAMLError as e:
+            raise RunDirError(f"{self.path}/config.yaml is not valid YAML: {e}") from None
+        if not isinstance(cfg, dict):
+            raise RunDirError(f"{self.path}/config.yaml is not a mapping")
+        return cfg
+
+    # ------------------------------------------------------------------ tables
+    def append_generation(self, metrics: dict[str, Any], individuals: list[dict[str, Any]],
+                          best: dict[str, Any]) -> None:
+        """Append one generation's metrics row, population records and best record (fsynced)."""
+        with open(self.path / "population.jsonl", "a") as f:
+            for rec in individuals:
+                f.write(json.dumps(rec) + "\n")
+            f.flush()
+            os.fsync(f.fileno())
+        with open(self.path / "best" / "history.jsonl", "a") as f:
+            f.write(json.dumps(best) + "\n")
+            f.flush()
+            os.fsync(f.fileno())
+        with open(self.path / "metrics.csv", "a", newline="") as f:
+            csv.writer(f).writerow([metrics[c] for c in METRIC_COLUMNS])
+            f.flush()
+            os.fsync(f.fileno())
+
+    def metrics(self) -> list[dict[str, float]]:
+        """Rows of metrics.csv as dicts of floats (generation, steps, lesson as ints)."""
+        with open(self.path / "metrics.csv", newline="") as f:
+            rows = list(csv.DictReader(f))
+        out = []
+        for r in rows:
+            try:
+                d = {k: float(v) for k, v in r.items()}
+            except (TypeError, ValueError):
+                raise RunDirError(f"{self.path}/metrics.csv has a malformed row: {r}") from None
+            for k in ("generation", "steps", "lesson", "episodes"):
+                d[k] = int(d[k])
+            out.append(d)
+        return out
+
+    def population(self) -> list[dict[str, Any]]:
+        return _read_jsonl(self.path / "population.jsonl")
+
+    def best_history(self) -> list[dict[str, Any]]:
+        p = self.path / "best" / "history.jsonl"
+        return _read_jsonl(p) if p.exists() else []
+
+    def lessons(self) -> list[dict[str, Any]]:
+        p = self.path / "lessons.json"
+        if not p.exists():
+            return []
+        return json.loads(p.read_text())["lessons"]
+
+    def write_lessons(self, lessons: list[dict[str, Any]]) -> None:
+        _atomic_write(self.path / "lessons.json", json.dumps({"lessons": lessons}, indent=2) + "\n")
+
+    def truncate_to(self, generation: int) -> None:
+        """Drop every record of generations after `generation` (-1 drops all), atomically per file."""
+        for name in ("population.jsonl", "best/history.jsonl"):
+            p = self.path / name
+            if p.exists():
+                keep = [line for line in p.read_text().splitlines()
+                        if line.strip() and json.loads(line)["generation"] <= generation]
+                _atomic_write(p, "".join(line + "\n" for line in keep))
+        with open(self.path / "metrics.csv", newline="") as f:
+            rows = list(csv.reader(f))
+        buf = io.StringIO()
+        w = csv.writer(buf)
+        w.writerow(rows[0])
+        for r in rows[1:]:
+            if r and int(float(r[0])) <= generation:
+                w.writerow(r)
+        _atomic_write(self.path / "metrics.csv", buf.getvalue())
+        self.write_lessons([x for x in self.lessons() if x["generation"] <= generation + 1])
+
+    # ------------------------------------------------------------------ checkpoints
+    def checkpoint_dir(self, generation: int) -> Path:
+        return self.path / "checkpoints" / f"gen_{generation:06d}"
+
+    def commit_checkpoint(self, generation: int, keep: int = 2) -> None:
+        """Point checkpoint.json at a fully written checkpoint dir; prune older ones."""
+        d = self.checkpoint_dir(generation)
+        _atomic_write(self.path / "checkpoint.json",
+                      json.dumps({"generation": generation, "path": str(d.relative_to(self.path))}) + "\n")
+        dirs = sorted(x for x in (self.path / "checkpoints").iterdir() if x.is_dir())
+        for old in dirs[:-keep]:
+            if old != d:
+                shutil.rmtree(old, ignore_errors=True)
+
+    def latest_checkpoint(self) -> tuple[int, Path] | None:
+        p = self.path / "checkpoint.json"
+        if not p.exists():
+            return None
+        try:
+            d = json.loads(p.read_text())
+            path = self.path / d["path"]
+            gen = int(d["generation"])
+        except (json.JSONDecodeError, KeyError, TypeError, ValueError):
+            raise RunDirError(f"{p} is corrupt") from None
+        if not path.is_dir():
+            raise RunDirError(f"{p} points at a missing checkpoint {path}")
+        return gen, path
+
+
+def _read_jsonl(path: Path) -> list[dict[str, Any]]:
+    out = []
+    for i, line in enumerate(path.read_text().splitlines()):
+        if line.strip():
+            try:
+                out.append(json.loads(line))
+            except json.JSONDecodeError:
+                raise RunDirError(f"{path} line {i + 1} is not JSON") from None
+    return out

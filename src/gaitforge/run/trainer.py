@@ -1,0 +1,203 @@
+"""The co-evolution loop: one shared PPO policy trains P bodies a round at a time; the GA breeds between rounds.
+
+Per generation g:
+1. the GA's population (P genomes) is built into the batched sim and every env resets;
+2. PPO collects ``round_steps / P`` steps in each env and updates once;
+3. each individual's fitness = return of its last completed episode in the round (of the
+   episode in progress if none completed; with the default 500-step time limit and
+   500 steps per individual every individual completes at least one);
+4. the curriculum sees every completed episode's return and may advance a lesson;
+5. the GA breeds generation g+1; metrics and population records are appended; then a
+   checkpoint is written and committed atomically (see ``run.store``).
+"""
+
+from __future__ import annotations
+
+import pickle
+import random
+import time
+from dataclasses import asdict
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+
+from ..body.builder import export_mjcf
+from ..evolve.ga import GA, GAParams
+from ..learn.ppo import Learner, make_vec_normalize
+from ..sim.vec_env import PopulationVecEnv
+from ..task.curriculum import Curriculum
+from .config import RunConfig
+from .store import RunDir, RunDirError
+
+STATE_VERSION = 1
+
+
+def ga_params(cfg: RunConfig) -> GAParams:
+    g = cfg.ga
+    return GAParams(population=cfg.population, tournament_size=g.tournament_size, crossover_p=g.crossover_p,
+                    mutation_rate=g.mutation_rate, mutation_sigma=g.mutation_sigma,
+                    init_mutation_rate=g.init_mutation_rate, mutate=g.mutate, elitism=g.elitism)
+
+
+class Trainer:
+    """Owns the loop; body, task, sim, GA and curriculum know nothing of each other or of it."""
+
+    def __init__(self, cfg: RunConfig, run: RunDir):
+        self.cfg = cfg
+        self.run = run
+        c = cfg.curriculum
+        self.curriculum = Curriculum(cfg.lesson_list(), c.start_lesson, c.min_lesson_length, c.window)
+        self.ga = GA.start(ga_params(cfg), cfg.seed)
+        self.steps = 0
+        self.wall_time = 0.0
+        genomes = [i.genome for i in self.ga.ask()]
+        self.venv = PopulationVecEnv(genomes, cfg.body_config(), cfg.task_config(self.curriculum.lesson),
+                                     nthread=cfg.nthread, seed=cfg.seed)
+        self.env = make_vec_normalize(self.venv, cfg.ppo, cfg.ppo.gamma)
+        self.learner = Learner(self.env, cfg.ppo, cfg.steps_per_individual, cfg.seed, tb_dir=run.path / "tb")
+        self.lessons = run.lessons()
+        if not self.lessons:
+            self.lessons = [{"lesson": self.curriculum.lesson, "step": 0, "generation": 0, "goal_rate": None}]
+            run.write_lessons(self.lessons)
+
+    # ------------------------------------------------------------------ resume
+    def restore(self) -> int:
+        """Load the newest checkpoint (if any); cut the tables back to it.  Returns its generation or -1."""
+        found = self.run.latest_checkpoint()
+        if found is None:
+            self.run.truncate_to(-1)
+            return -1
+        gen, path = found
+        try:
+            with open(path / "state.pkl", "rb") as f:
+                st = pickle.load(f)
+        except (OSError, pickle.UnpicklingError, EOFError) as e:
+            raise RunDirError(f"checkpoint {path} is unreadable: {e}") from None
+        if st.get("version") != STATE_VERSION:
+            raise RunDirError(f"checkpoint {path} has state version {st.get('version')!r}")
+        self.learner.load(path / "policy.zip", path / "vecnormalize.pkl")
+        self.ga = GA.from_state(ga_params(self.cfg), st["ga"])
+        self.curriculum.load_state(st["curriculum"])
+        self.steps, self.wall_time = int(st["steps"]), float(st["wall_time"])
+        random.setstate(st["random"]["python"])
+        np.random.set_state(st["random"]["numpy"])
+        torch.set_rng_state(st["random"]["torch"])
+        self.venv.batch.seed(self.cfg.seed)
+        self.venv.batch._rngs = []
+        for s in st["random"]["envs"]:
+            r = np.random.default_rng()
+            r.bit_generator.state = s
+            self.venv.batch._rngs.append(r)
+        self.run.truncate_to(gen)
+        self.lessons = self.run.lessons()
+        return gen
+
+    def _save_checkpoint(self, gen: int) -> None:
+        d = self.run.checkpoint_dir(gen)
+        d.mkdir(parents=True, exist_ok=True)
+        self.learner.save(d / "policy.zip", d / "vecnormalize.pkl")
+        st = {
+            "version": STATE_VERSION, "ga": self.ga.state(), "curriculum": self.curriculum.state(),
+            "steps": self.steps, "wall_time": self.wall_time,
+            "random": {"python": random.getstate(), "numpy": np.random.get_state(),
+                       "torch": torch.get_rng_state(),
+                       "envs": [r.bit_generator.state for r in self.venv.batch._rngs]},
+        }
+        tmp = d / "state.pkl.tmp"
+        with open(tmp, "wb") as f:
+            pickle.dump(st, f)
+        tmp.replace(d / "state.pkl")
+        self.run.commit_checkpoint(gen)
+
+    def _save_best(self, best_genome, cfg_body) -> None:
+        b = self.run.path / "best"
+        best_genome.save(b / "genome.json")
+        export_mjcf(best_genome, b / "body.xml", cfg_body)
+        self.learner.save(b / "policy.zip", b / "vecnormalize.pkl")
+
+    # ------------------------------------------------------------------ loop
+    def train(self, progress: bool = True) -> dict[str, Any]:
+        cfg = self.cfg
+        body_cfg = cfg.body_config()
+        bar = None
+        if progress:
+            from tqdm import tqdm
+            bar = tqdm(total=cfg.total_steps, initial=self.steps, unit="step", unit_scale=True,
+                       dynamic_ncols=True, desc="train", smoothing=0.3)
+        last_best = None
+        try:
+            while self.steps < cfg.total_steps:
+                gen = self.ga.generation
+                t0 = time.perf_counter()
+                pop = self.ga.ask()
+                self.venv.set_task(cfg.task_config(self.curriculum.lesson))
+                self.venv.set_bodies([i.genome for i in pop])
+                self.learner.restart_episodes(self.env.reset())
+                train_stats = self.learner.learn_round()
+                stats = self.venv.stats
+                fitness = stats.fitness()
+                episodes = stats.episodes()
+                lesson_run = self.curriculum.lesson
+                advanced = self.curriculum.update([e.ret for e in episodes])
+                n_ep = len(episodes)
+                goal_rate = sum(e.reached for e in episodes) / n_ep if n_ep else 0.0
+                fall_rate = sum(e.fell for e in episodes) / n_ep if n_ep else 0.0
+                ib = int(np.argmax(fitness))
+                best = pop[ib]
+                records = [{
+                    "generation": gen, "id": ind.id, "parents": list(ind.parents), "genome": ind.genome.to_dict(),
+                    "fitness": float(fitness[k]), "elite": ind.elite, "episodes": len(stats.completed[k]),
+                    "reached_goal": sum(e.reached for e in stats.completed[k]),
+                } for k, ind in enumerate(pop)]
+                self.ga.tell(fitness)
+                self.steps += cfg.round_steps
+                dt = time.perf_counter() - t0
+                self.wall_time += dt
+                les = self.curriculum.lessons[lesson_run]
+                row = {
+                    "generation": gen, "steps": self.steps, "lesson": lesson_run,
+                    "goal_distance": les.distance, "max_goal_angle": les.angle,
+                    "fitness_mean": float(fitness.mean()), "fitness_max": float(fitness.max()),
+                    "fitness_min": float(fitness.min()), "episodes": n_ep, "goal_rate": goal_rate,
+                    "fall_rate": fall_rate,
+                    "episode_length_mean": float(np.mean([e.length for e in episodes])) if n_ep else 0.0,
+                    "episode_return_mean": float(np.mean([e.ret for e in episodes])) if n_ep else 0.0,
+                    "steps_per_s": cfg.round_steps / dt, "wall_time": self.wall_time,
+                }
+                self.run.append_generation(row, records, {"generation": gen, "id": best.id,
+                                                          "genome": best.genome.to_dict(),
+                                                          "fitness": float(fitness[ib])})
+                if advanced:
+                    self.lessons.append({"lesson": self.curriculum.lesson, "step": self.steps,
+                                         "generation": gen + 1, "goal_rate": goal_rate})
+                    self.run.write_lessons(self.lessons)
+                    msg = (f"lesson {lesson_run} -> {self.curriculum.lesson} at step {self.steps:,} "
+                           f"(generation {gen}, goal-reach rate {goal_rate:.2f})")
+                    (bar.write(msg) if bar else print(msg))
+                lg = self.learner.logger
+                for k in ("fitness_mean", "fitness_max", "goal_rate", "fall_rate", "episode_length_mean",
+                          "steps_per_s", "lesson"):
+                    lg.record(f"gaitforge/{k}", row[k])
+                lg.dump(self.steps)
+                last_best = best.genome
+                done = self.steps >= cfg.total_steps
+                if done or (gen + 1) % cfg.checkpoint_every == 0:
+                    self._save_best(best.genome, body_cfg)
+                    self._save_checkpoint(gen)
+                if bar:
+                    bar.update(cfg.round_steps)
+                    bar.set_postfix_str(f"gen {gen} lesson {lesson_run} best {row['fitness_max']:.1f} "
+                                        f"goal {goal_rate:.2f} {row['steps_per_s']:.0f} steps/s")
+        finally:
+            if bar:
+                bar.close()
+        meta = self.run.meta()
+        meta.update(status="finished", finished_at=time.strftime("%Y-%m-%dT%H:%M:%S"), steps=self.steps)
+        self.run.write_meta(meta)
+        return {"steps": self.steps, "generations": self.ga.generation, "lesson": self.curriculum.lesson,
+                "wall_time": self.wall_time, "best": last_best}
+
+    def close(self) -> None:
+        self.env.close()
