@@ -11,8 +11,7 @@ import sys
 from pathlib import Path
 
 
-class UserError(Exception):
-    """A problem with the user's input, reported as one line and exit code 2."""
+from .errors import UserError  # noqa: F401  (re-exported: gaitforge.cli.UserError)
 
 
 def _body(args: argparse.Namespace) -> int:

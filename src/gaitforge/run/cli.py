@@ -11,7 +11,7 @@ from .store import RunDir, RunDirError
 
 
 def _train(args: argparse.Namespace) -> int:
-    from ..cli import UserError
+    from ..errors import UserError
     from .trainer import Trainer
 
     try:

@@ -84,12 +84,7 @@ class Trainer:
         random.setstate(st["random"]["python"])
         np.random.set_state(st["random"]["numpy"])
         torch.set_rng_state(st["random"]["torch"])
-        self.venv.batch.seed(self.cfg.seed)
-        self.venv.batch._rngs = []
-        for s in st["random"]["envs"]:
-            r = np.random.default_rng()
-            r.bit_generator.state = s
-            self.venv.batch._rngs.append(r)
+        self.venv.batch.set_rng_states(st["random"]["envs"])
         self.run.truncate_to(gen)
         self.lessons = self.run.lessons()
         return gen
@@ -103,7 +98,7 @@ class Trainer:
             "steps": self.steps, "wall_time": self.wall_time,
             "random": {"python": random.getstate(), "numpy": np.random.get_state(),
                        "torch": torch.get_rng_state(),
-                       "envs": [r.bit_generator.state for r in self.venv.batch._rngs]},
+                       "envs": self.venv.batch.rng_states()},
         }
         tmp = d / "state.pkl.tmp"
         with open(tmp, "wb") as f:

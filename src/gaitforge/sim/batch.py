@@ -23,10 +23,10 @@ import numpy as np
 from mujoco import rollout
 
 from ..body import parts as P
-from ..body.builder import BodyConfig, build_model
+from ..body.builder import BodyConfig, build_model, geom_name
 from ..body.genome import Genome
 from ..task import goal_reach as T
-from ..world.arena import GOAL_BODY, GOAL_DISC
+from ..world.arena import FLOOR, GOAL_BODY, GOAL_DISC
 
 _FULL = mujoco.mjtState.mjSTATE_FULLPHYSICS
 _MAX_QVEL = 1e3  # rad/s or m/s: beyond this the simulation has blown up
@@ -78,6 +78,17 @@ class GoalReachBatch:
             self._rngs.append(np.random.default_rng(ss))
         return self._rngs[i]
 
+    def rng_states(self) -> list[dict]:
+        """The reset generators' states (for checkpoints)."""
+        return [r.bit_generator.state for r in self._rngs]
+
+    def set_rng_states(self, states: list[dict]) -> None:
+        self._rngs = []
+        for s in states:
+            r = np.random.default_rng()
+            r.bit_generator.state = s
+            self._rngs.append(r)
+
     def set_bodies(self, genomes: list[Genome], models: list[mujoco.MjModel] | None = None) -> None:
         """Swap in new bodies (N may change); every episode must be reset afterwards.
 
@@ -112,6 +123,8 @@ class GoalReachBatch:
         self._feet_adr = np.array([m0.sensor_adr[i] for i in sid])
         self._fall_adr = np.array([m0.sensor_adr[mujoco.mj_name2id(m0, mujoco.mjtObj.mjOBJ_SENSOR, f"{p}_floor")]
                                    for p in ("torso", "head")])
+        self._foot_geoms = [mujoco.mj_name2id(m0, mujoco.mjtObj.mjOBJ_GEOM, geom_name(f)) for f in P.FEET]
+        self._floor_geom = mujoco.mj_name2id(m0, mujoco.mjtObj.mjOBJ_GEOM, FLOOR)
 
     def set_task(self, task: T.TaskConfig) -> None:
         """Change the lesson; takes effect at each env's next reset (frame_skip must not change)."""
@@ -133,7 +146,11 @@ class GoalReachBatch:
         mujoco.mj_getState(m, d, self.state[i], _FULL)
         self.goal[i] = T.sample_goal(self.task, d.qpos[0:2].copy(), rng)
         self.dist[i] = float(np.linalg.norm(self.goal[i] - d.qpos[0:2]))
-        self.feet[i] = d.sensordata[self._feet_adr] > 0
+        # The rest pose puts the feet exactly on the floor (distance 0, lifted or sunk a fraction of a
+        # mm by the reset noise), where MuJoCo makes no contact and the contact sensors read 0:
+        # a foot within 5 mm of the floor stands on it.
+        self.feet[i] = [mujoco.mj_geomDistance(m, d, g, self._floor_geom, 1e-2, None) <= 5e-3
+                        for g in self._foot_geoms]
         self.steps[i] = 0
         return self.observe()[i]
 

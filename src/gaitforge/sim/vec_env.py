@@ -75,10 +75,12 @@ class PopulationVecEnv(VecEnv):
                                 np.zeros(self.num_envs, dtype=np.int64))
 
     # ------------------------------------------------------------------ VecEnv API
+    def seed(self, seed: int | None = None) -> list[int | None]:
+        """Reseed every env's reset generator now (env i draws from (seed, i)), not at the next reset."""
+        self.batch.seed(seed)
+        return [seed] * self.num_envs
+
     def reset(self) -> np.ndarray:
-        if any(s is not None for s in self._seeds):
-            self.batch.seed(self._seeds[0])
-            self._seeds = [None] * self.num_envs
         obs = np.stack([self.batch.reset_env(i) for i in range(self.num_envs)])
         self._new_round()
         self.reset_infos = [{} for _ in range(self.num_envs)]

@@ -71,7 +71,7 @@ class TaskConfig:
     goal_radius: float = 6.0  #: m; arriving within it ends the episode with the bonus
     max_episode_steps: int = 500  #: control steps before truncation (20 s at 25 Hz)
     frame_skip: int = 4  #: physics steps per control step
-    progress_scale: float = 25.0  #: reward per m of approach
+    progress_scale: float = 5.0  #: reward per m of approach
     goal_bonus: float = 100.0
     fall_penalty: float = 50.0
     torque_cost: float = 0.01

@@ -1,0 +1,127 @@
+"""The GA's operators and its ask/tell loop (fitness is maximised)."""
+
+import numpy as np
+import pytest
+
+from gaitforge.body.genome import Genome, is_valid, mutate, sample_mutated_default
+from gaitforge.evolve.ga import GA, GAParams, tournament, uniform_crossover
+
+
+def test_tournament_prefers_the_fitter():
+    rng = np.random.default_rng(0)
+    fitness = np.arange(10.0)  # individual i has fitness i
+    wins = np.bincount([tournament(fitness, 3, rng) for _ in range(20000)], minlength=10)
+    # P(i wins) = C(i, 2) / C(10, 3): zero for the two least fit, rising with fitness.
+    assert wins[0] == 0 and wins[1] == 0
+    assert np.all(np.diff(wins[2:]) > 0)
+    assert abs(wins[9] / 20000 - 36 / 120) < 0.02
+
+
+def test_tournament_of_one_is_uniform_and_of_all_is_the_best():
+    rng = np.random.default_rng(1)
+    f = np.array([3.0, -1.0, 7.0, 2.0])
+    assert all(tournament(f, 4, rng) == 2 for _ in range(50))
+    counts = np.bincount([tournament(f, 1, rng) for _ in range(8000)], minlength=4)
+    assert np.all(np.abs(counts / 8000 - 0.25) < 0.03)
+
+
+def test_crossover_takes_every_attribute_from_one_parent_at_rate_p():
+    rng = np.random.default_rng(2)
+    a, b = np.full((8, 3), 1.0), np.full((8, 3), 2.0)
+    share = []
+    for _ in range(400):
+        c = uniform_crossover(a, b, 0.5, rng)
+        assert np.all((c == a) | (c == b))
+        share.append(np.mean(c == b))
+    assert abs(np.mean(share) - 0.5) < 0.02
+    assert np.all(uniform_crossover(a, b, 0.0, rng) == a)
+    assert np.all(uniform_crossover(a, b, 1.0, rng) == b)
+
+
+def _run(ga: GA, gens: int, score):
+    history = []
+    for _ in range(gens):
+        pop = ga.ask()
+        f = np.array([score(i.genome) for i in pop])
+        history.append((pop, f))
+        ga.tell(f)
+    return history
+
+
+def test_elite_is_never_lost_and_children_are_valid():
+    ga = GA.start(GAParams(population=10), seed=3)
+    score = lambda g: float(g.scales[2, 1])  # noqa: E731  favour long torsos
+    hist = _run(ga, 15, score)
+    for (pop, f), (nxt, _) in zip(hist, hist[1:]):
+        best = pop[int(np.argmax(f))]
+        elites = [i for i in nxt if i.elite]
+        assert len(elites) == 1 and elites[0].id == best.id and elites[0].genome == best.genome
+        assert all(is_valid(i.genome) for i in nxt)
+        children = [i for i in nxt if not i.elite]
+        ids = {i.id for i in pop}
+        assert all(len(c.parents) == 2 and set(c.parents) <= ids for c in children)
+    # Selection works: the favoured trait rose.
+    first = np.mean([i.genome.scales[2, 1] for i in hist[0][0]])
+    last = np.mean([i.genome.scales[2, 1] for i in hist[-1][0]])
+    assert last > first
+
+
+def test_mutation_operator_rate_and_bounds():
+    rng = np.random.default_rng(5)
+    draws = [mutate(np.ones((8, 3)), rng, 0.1, 0.3) for _ in range(3000)]
+    frac = np.mean([np.mean(d != 1.0) for d in draws])
+    assert abs(frac - 0.1) < 0.005
+    big = mutate(np.ones((8, 3)), rng, 1.0, 50.0)
+    assert big.min() >= 1 / 9 and big.max() <= 3.0
+
+
+def test_children_mutate_at_about_rate_with_identical_parents():
+    p = GAParams(population=10, mutation_rate=0.1, mutation_sigma=0.3, init_mutation_rate=0.0)
+    ga = GA.start(p, 6)
+    free, overall = [], []
+    lengths = [(0, 1), (1, 1), (3, 1)]  # head, neck, tail length: attributes repair never moves
+    for _ in range(150):
+        for ind in ga.population:
+            ind.genome = Genome.default()
+        for c in ga.tell(np.arange(10.0)):
+            if not c.elite:
+                d = np.abs(c.genome.scales - 1.0) > 1e-12
+                free.extend(d[i, j] for i, j in lengths)
+                overall.append(d.mean())
+    assert abs(np.mean(free) - 0.1) < 0.02, np.mean(free)
+    # Repair can only add changes (e.g. re-levelling both leg pairs after one is mutated).
+    assert np.mean(overall) >= 0.09
+
+
+def test_no_mutation_keeps_every_body_the_default():
+    ga = GA.start(GAParams(population=6, mutate=False), 7)
+    for _ in range(5):
+        assert all(i.genome == Genome.default() for i in ga.ask())
+        ga.tell(np.random.default_rng(0).normal(size=6))
+
+
+def test_same_seed_same_populations_and_state_roundtrip():
+    a, b = GA.start(GAParams(), 11), GA.start(GAParams(), 11)
+    score = lambda g: float(g.scales.sum())  # noqa: E731
+    ha, hb = _run(a, 5, score), _run(b, 5, score)
+    for (pa, _), (pb, _) in zip(ha, hb):
+        assert [i.genome for i in pa] == [i.genome for i in pb]
+    c = GA.from_state(GAParams(), a.state())
+    f = np.arange(10.0)
+    assert [i.genome for i in a.tell(f)] == [i.genome for i in c.tell(f)]
+
+
+def test_tell_rejects_bad_fitness():
+    ga = GA.start(GAParams(population=4), 0)
+    with pytest.raises(ValueError):
+        ga.tell(np.array([1.0, np.nan, 0.0, 0.0]))
+    with pytest.raises(ValueError):
+        ga.tell(np.zeros(3))
+
+
+def test_initial_population_is_mutated_defaults():
+    ga = GA.start(GAParams(population=10), 8)
+    gs = [i.genome for i in ga.ask()]
+    assert len({g for g in gs}) == 10
+    assert all(is_valid(g) and g != Genome.default() for g in gs)
+    assert sample_mutated_default(np.random.default_rng(0)) == sample_mutated_default(np.random.default_rng(0))

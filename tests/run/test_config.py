@@ -1,0 +1,63 @@
+"""Config: presets, YAML, --set, and bad input naming the key and value."""
+
+import pytest
+
+from gaitforge.run.config import PRESETS, ConfigError, RunConfig, parse_set, resolve
+
+
+def test_presets_match_the_seed_models():
+    t = {k: resolve(k) for k in ("seed-model1", "seed-model2", "seed-model3", "seed-model4")}
+    assert [c.body.torque_multiplier for c in t.values()] == [125, 250, 500, 500]
+    assert [c.ga.mutate for c in t.values()] == [True, True, True, False]
+    assert all(c.total_steps == 3_000_000 and c.population == 10 and c.round_steps == 5000 for c in t.values())
+    assert set(PRESETS) >= {"default", "tiny"}
+
+
+def test_layering_and_roundtrip(tmp_path):
+    f = tmp_path / "c.yaml"
+    f.write_text("population: 6\nround_steps: 600\nga:\n  tournament_size: 2\n")
+    c = resolve("seed-model2", f, ["ga.mutation_rate=0.25", "body.actuation=limb_torque"], {"seed": 9})
+    assert (c.population, c.round_steps, c.ga.tournament_size, c.ga.mutation_rate) == (6, 600, 2, 0.25)
+    assert c.body.actuation == "limb_torque" and c.body.torque_multiplier == 250 and c.seed == 9
+    assert RunConfig.from_dict(c.to_dict()) == c
+    assert parse_set(["a.b.c=3", "x=true"]) == {"a": {"b": {"c": 3}}, "x": True}
+
+
+@pytest.mark.parametrize("sets, needle", [
+    (["population=1"], "population=1"),
+    (["body.torque_multiplier=0"], "body.torque_multiplier=0"),
+    (["body.torque_multiplier=-5"], "body.torque_multiplier=-5"),
+    (["ga.mutation_rate=1.5"], "ga.mutation_rate=1.5"),
+    (["ga.crossover_p=-0.1"], "ga.crossover_p=-0.1"),
+    (["ga.tournament_size=99"], "ga.tournament_size=99"),
+    (["population=ten"], "population='ten'"),
+    (["body.actuation=wings"], "body.actuation='wings'"),
+    (["round_steps=5001"], "round_steps=5001"),
+    (["nosuchkey=1"], "nosuchkey"),
+    (["ga.nosuch=1"], "ga.nosuch"),
+    (["ppo.net_arch=[0]"], "ppo.net_arch"),
+    (["curriculum.start_lesson=9"], "curriculum.start_lesson=9"),
+    (["total_steps=nan"], "total_steps"),
+    (["ga.mutate=maybe"], "ga.mutate='maybe'"),
+    (["curriculum.lessons=[{distance: 10, angle: 0, radius: -1, threshold: 0}]"], "curriculum.lessons[0].radius=-1"),
+])
+def test_bad_values_name_key_and_value(sets, needle):
+    with pytest.raises(ConfigError) as e:
+        resolve(None, None, sets)
+    assert needle in str(e.value)
+    assert "\n" not in str(e.value)
+
+
+def test_bad_files(tmp_path):
+    with pytest.raises(ConfigError, match="cannot read"):
+        resolve(None, tmp_path / "missing.yaml")
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("a: [1, 2\n")
+    with pytest.raises(ConfigError, match="not valid YAML"):
+        resolve(None, bad)
+    lst = tmp_path / "list.yaml"
+    lst.write_text("- 1\n- 2\n")
+    with pytest.raises(ConfigError, match="mapping"):
+        resolve(None, lst)
+    with pytest.raises(ConfigError, match="unknown preset"):
+        resolve("seed-model9")

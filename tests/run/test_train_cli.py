@@ -1,0 +1,155 @@
+"""End-to-end runs through the real CLI: run directory, determinism, kill and resume, bad input."""
+
+import csv
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+
+import mujoco
+import pytest
+
+from gaitforge.body.genome import Genome, is_valid
+from gaitforge.run.store import METRIC_COLUMNS, RunDir
+
+
+def _gens(path):
+    return [json.loads(x)["generation"] for x in (path / "population.jsonl").read_text().splitlines() if x.strip()]
+
+
+def test_tiny_run_writes_a_complete_run_directory(tmp_path, cli):
+    out = tmp_path / "run"
+    p = cli("train", "--preset", "tiny", "--out", str(out), "--no-progress", check=True)
+    assert "done: 2,000 steps, 5 generations" in p.stdout
+    run = RunDir.open(out)
+    assert run.meta()["status"] == "finished" and run.meta()["preset"] == "tiny"
+    assert run.config()["population"] == 4
+    rows = run.metrics()
+    assert [r["generation"] for r in rows] == [0, 1, 2, 3, 4]
+    assert [r["steps"] for r in rows] == [400, 800, 1200, 1600, 2000]
+    with open(out / "metrics.csv") as f:
+        assert tuple(next(csv.reader(f))) == METRIC_COLUMNS
+    for r in rows:
+        assert r["fitness_min"] <= r["fitness_mean"] <= r["fitness_max"]
+        assert 0 <= r["goal_rate"] <= 1 and 0 <= r["fall_rate"] <= 1 and r["steps_per_s"] > 0
+        assert r["episodes"] >= 4  # every individual completes an episode in its 100 steps
+    pop = run.population()
+    assert len(pop) == 5 * 4
+    for g in range(5):
+        recs = [x for x in pop if x["generation"] == g]
+        assert len(recs) == 4 and len({x["id"] for x in recs}) == 4
+        assert all(is_valid(Genome.from_dict(x["genome"])) for x in recs)
+        assert sum(x["elite"] for x in recs) == (0 if g == 0 else 1)
+    # the elite of generation g+1 is the fittest of generation g
+    for g in range(4):
+        best = max((x for x in pop if x["generation"] == g), key=lambda x: x["fitness"])
+        elite = next(x for x in pop if x["generation"] == g + 1 and x["elite"])
+        assert elite["id"] == best["id"] and elite["genome"] == best["genome"]
+    assert run.lessons()[0] == {"lesson": 1, "step": 0, "generation": 0, "goal_rate": None}
+    assert len(run.best_history()) == 5
+    m = mujoco.MjModel.from_xml_path(str(out / "best" / "body.xml"))
+    assert m.nu == 33
+    assert Genome.load(out / "best" / "genome.json") == Genome.from_dict(run.best_history()[-1]["genome"])
+    for f in ("best/policy.zip", "best/vecnormalize.pkl", "checkpoint.json"):
+        assert (out / f).stat().st_size > 0
+    assert any((out / "tb").rglob("events.out.tfevents.*"))
+    # resuming a finished run says so and changes nothing
+    before = (out / "population.jsonl").read_text()
+    p = cli("train", "--resume", str(out))
+    assert p.returncode == 0 and "already finished" in p.stdout
+    assert (out / "population.jsonl").read_text() == before
+
+
+def test_same_seed_same_history(tmp_path, cli):
+    a, b, c = tmp_path / "a", tmp_path / "b", tmp_path / "c"
+    for d, seed in ((a, "3"), (b, "3"), (c, "4")):
+        cli("train", "--preset", "tiny", "--seed", seed, "--out", str(d), "--no-progress", check=True)
+    pa, pb, pc = (RunDir(d).population() for d in (a, b, c))
+    assert pa == pb
+    assert pa != pc
+
+
+def test_sigkill_then_resume_has_no_gap_and_no_duplicate(tmp_path, cli):
+    out = tmp_path / "run"
+    env = {**os.environ, "PYTHONUNBUFFERED": "1"}
+    args = [sys.executable, "-m", "gaitforge.cli", "train", "--preset", "tiny", "--steps", "6000",
+            "--out", str(out), "--no-progress"]
+    proc = subprocess.Popen(args, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.time() + 120
+    while time.time() < deadline:
+        if (out / "metrics.csv").exists() and len((out / "metrics.csv").read_text().splitlines()) >= 5:
+            break
+        time.sleep(0.05)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    killed_at = len(RunDir(out).metrics())
+    assert 0 < killed_at < 15
+    # Kill the resumed run too, at another moment, then let it finish.
+    proc = subprocess.Popen([sys.executable, "-m", "gaitforge.cli", "train", "--resume", str(out), "--no-progress"],
+                            env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    time.sleep(4.0)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    p = cli("train", "--resume", str(out), "--no-progress", check=True)
+    assert "resuming" in p.stdout
+    run = RunDir.open(out)
+    assert [r["generation"] for r in run.metrics()] == list(range(15))
+    assert [r["steps"] for r in run.metrics()] == [400 * (g + 1) for g in range(15)]
+    gens = _gens(out)
+    assert gens == sorted(gens) and all(gens.count(g) == 4 for g in range(15)) and len(gens) == 60
+    assert [x["generation"] for x in run.best_history()] == list(range(15))
+    # What survives is exactly what an uninterrupted run writes.
+    ref = tmp_path / "ref"
+    cli("train", "--preset", "tiny", "--steps", "6000", "--out", str(ref), "--no-progress", check=True)
+    assert RunDir(ref).population() == run.population()
+
+
+@pytest.mark.parametrize("args, needle", [
+    (["--set", "population=1"], "population=1"),
+    (["--set", "ga.mutation_rate=2"], "ga.mutation_rate=2"),
+    (["--set", "bogus.key=3"], "bogus"),
+    (["--preset", "nope"], "invalid choice"),
+    (["--config", "/nonexistent/c.yaml"], "cannot read config file"),
+    (["--steps", "abc"], "invalid int value"),
+])
+def test_bad_train_input_exits_2_with_one_line(tmp_path, cli, args, needle):
+    p = cli("train", *args, "--out", str(tmp_path / "r"), "--no-progress")
+    assert p.returncode == 2, p.stderr
+    assert needle in p.stderr
+    assert "Traceback" not in p.stderr
+    assert not (tmp_path / "r").exists()
+
+
+def test_resume_of_a_directory_that_is_not_a_run(tmp_path, cli):
+    p = cli("train", "--resume", str(tmp_path))
+    assert p.returncode == 2 and "not a gaitforge run" in p.stderr and "Traceback" not in p.stderr
+    (tmp_path / "run.json").write_text("{broken")
+    p = cli("train", "--resume", str(tmp_path))
+    assert p.returncode == 2 and "unreadable" in p.stderr
+    (tmp_path / "run.json").write_text(json.dumps({"format": "something.else"}))
+    p = cli("train", "--resume", str(tmp_path))
+    assert p.returncode == 2 and "not a gaitforge run" in p.stderr
+    p = cli("train", "--resume", str(tmp_path / "missing"))
+    assert p.returncode == 2 and "not a directory" in p.stderr
+
+
+def test_existing_run_is_never_overwritten(tmp_path, cli):
+    out = tmp_path / "run"
+    cli("train", "--preset", "tiny", "--steps", "400", "--out", str(out), "--no-progress", check=True)
+    before = (out / "population.jsonl").read_text()
+    p = cli("train", "--preset", "tiny", "--out", str(out), "--no-progress")
+    assert p.returncode == 2 and "already exists" in p.stderr
+    assert (out / "population.jsonl").read_text() == before
+
+
+def test_corrupt_checkpoint_pointer_is_a_clear_error(tmp_path, cli):
+    out = tmp_path / "run"
+    cli("train", "--preset", "tiny", "--steps", "800", "--out", str(out), "--no-progress", check=True)
+    (out / "run.json").write_text((out / "run.json").read_text().replace('"finished"', '"running"'))
+    (out / "checkpoint.json").write_text("garbage")
+    before = (out / "metrics.csv").read_text()
+    p = cli("train", "--resume", str(out), "--steps", "1200")
+    assert p.returncode == 2 and "corrupt" in p.stderr and "Traceback" not in p.stderr
+    assert (out / "metrics.csv").read_text() == before
