@@ -41,9 +41,14 @@ def _body(args: argparse.Namespace) -> int:
             raise UserError(f"--out must name an .xml file, got {out}")
         out.parent.mkdir(parents=True, exist_ok=True)
         export_mjcf(g, out, cfg)
+        msg = f"wrote {out}"
         if args.repair:
-            g.save(out.with_suffix(".json"))
-        print(f"wrote {out}")
+            dest = out.with_suffix(".json")
+            if dest.resolve() == Path(args.genome).resolve():
+                dest = out.with_suffix(".repaired.json")  # never overwrite the user's input
+            g.save(dest)
+            msg += f" and the repaired genome {dest}"
+        print(msg)
         return 0
     if args.random < 1:
         raise UserError(f"--random must be >= 1, got {args.random}")
@@ -67,7 +72,9 @@ def build_parser() -> argparse.ArgumentParser:
                        description="Export a genome (JSON) as an MJCF scene that mujoco.MjModel.from_xml_path "
                                    "loads, or write N random valid genomes and their MJCF.")
     b.add_argument("--genome", help="genome JSON file")
-    b.add_argument("--repair", action="store_true", help="repair the genome first (also writes the repaired JSON)")
+    b.add_argument("--repair", action="store_true",
+                   help="repair the genome first; the repaired genome goes beside --out as .json "
+                        "(.repaired.json if that would overwrite the input)")
     b.add_argument("--random", type=int, metavar="N", help="sample N mutated default bodies")
     b.add_argument("--seed", type=int, default=0, help="seed for --random (default 0)")
     b.add_argument("--out", required=True, help="output .xml (with --genome) or directory (with --random)")

@@ -82,7 +82,7 @@ def test_repair_is_deterministic_and_idempotent(a):
 
 @_settings
 @given(hnp.arrays(np.float64, (8, 3), elements=st.floats(LO, HI)))
-def test_repair_leaves_in_bounds_x_z_of_non_leg_non_torso_alone_when_narrow(a):
+def test_repair_leaves_narrow_head_neck_tail_alone(a):
     """Repair changes as little as it can: head/neck/tail already narrower than the torso keep their scales."""
     g = Genome(a)
     r = repair(g)
@@ -279,3 +279,18 @@ def test_non_finite_json_and_missing_file_raise_genome_error(tmp_path):
     with pytest.raises(GenomeError) as e:
         Genome.from_dict(d)
     assert "wings" in str(e.value)
+
+
+def test_unreadable_or_overflowing_files_raise_genome_error(tmp_path):
+    p = tmp_path / "binary.json"
+    p.write_bytes(b"\xff\xfe\x00\x80 not text")
+    with pytest.raises(GenomeError):
+        Genome.load(p)
+    with pytest.raises(GenomeError):
+        Genome.load(tmp_path)  # a directory
+    # an integer too large for a float: a GenomeError, not an OverflowError
+    text = Genome.default().to_json().replace("1.0", "1" + "0" * 400, 1)
+    with pytest.raises(GenomeError):
+        Genome.from_json(text)
+    with pytest.raises(GenomeError):  # 1e400 parses to inf: non-finite
+        Genome.from_json(Genome.default().to_json().replace("1.0", "1e400", 1))

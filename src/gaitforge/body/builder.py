@@ -56,6 +56,7 @@ class BodyConfig:
     density: float = P.DENSITY  #: kg/m^3
     armature: float = 0.1  #: kg m^2 on every hinge; 0.02 blew up at dt 0.01, 0.1 held
     damping: float = 1.0  #: N m s/rad on every hinge
+    stiffness: float = 0.0  #: passive spring to the rest pose, N m/rad per ref_area of cross-section
     arena: ArenaConfig = ArenaConfig()
 
     def __post_init__(self) -> None:
@@ -81,6 +82,7 @@ def build_spec(genome: Genome, cfg: BodyConfig = BodyConfig()) -> mujoco.MjSpec:
     validate(genome)
     spec = make_arena(cfg.arena)
     pl = G.placement(genome.scales)
+    caps = G.capsules(genome.scales)
     bodies: dict[str, mujoco.MjsBody] = {}
 
     for part in P.PARTS:
@@ -99,7 +101,8 @@ def build_spec(genome: Genome, cfg: BodyConfig = BodyConfig()) -> mujoco.MjSpec:
             for axis, jname, rng in zip(np.eye(3), P.joint_names(part), P.JOINT_RANGE_DEG[kind]):
                 body.add_joint(name=jname, type=mujoco.mjtJoint.mjJNT_HINGE, axis=axis,
                                range=np.radians(rng), limited=mujoco.mjtLimited.mjLIMITED_TRUE,
-                               armature=cfg.armature, damping=cfg.damping)
+                               armature=cfg.armature, damping=cfg.damping,
+                               stiffness=[cfg.stiffness * caps[P.PART_SECTION[part]].area / cfg.ref_area, 0, 0])
         a, b = (np.asarray(x) - origin for x in pl.fromto[part])
         color = PART_COLOR.get(P.joint_kind(part), PART_COLOR["torso"])
         body.add_geom(name=geom_name(part), type=mujoco.mjtGeom.mjGEOM_CAPSULE, fromto=np.concatenate([a, b]),

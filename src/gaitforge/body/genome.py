@@ -103,7 +103,10 @@ class Genome:
             if (not isinstance(v, list) or len(v) != 3
                     or not all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in v)):
                 raise GenomeError(f"section '{s}' must be a list of 3 numbers, got {v!r}")
-            rows.append([float(x) for x in v])
+            try:
+                rows.append([float(x) for x in v])
+            except OverflowError:
+                raise GenomeError(f"section '{s}' has a number too large for a float") from None
         return cls(np.array(rows))
 
     def to_json(self) -> str:
@@ -126,6 +129,8 @@ class Genome:
             text = Path(path).read_text()
         except OSError as e:
             raise GenomeError(f"cannot read genome file {path}: {e.strerror}") from None
+        except UnicodeDecodeError:
+            raise GenomeError(f"cannot read genome file {path}: not UTF-8 text") from None
         return cls.from_json(text)
 
 

@@ -39,9 +39,9 @@ class BodySection:
 class TaskSection:
     max_episode_steps: int = 500  #: control steps (25 Hz) before an episode is truncated
     frame_skip: int = 4  #: physics steps (0.01 s) per control step
-    progress_scale: float = 5.0  #: reward per metre of approach (5: a lunge-and-fall can never pass a 0 threshold)
+    progress_scale: float = 25.0  #: reward per metre of approach
     goal_bonus: float = 100.0  #: reward on arrival
-    fall_penalty: float = 50.0  #: penalty when head or torso touches the floor
+    fall_penalty: float = 100.0  #: penalty when head or torso touches the floor (4 m of progress)
     torque_cost: float = 0.01  #: penalty weight on mean(action^2)
     reset_noise: float = 0.02  #: uniform noise on hinge angles (rad) and velocities (rad/s) at reset
 

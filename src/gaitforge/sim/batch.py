@@ -30,6 +30,7 @@ from ..world.arena import FLOOR, GOAL_BODY, GOAL_DISC
 
 _FULL = mujoco.mjtState.mjSTATE_FULLPHYSICS
 _MAX_QVEL = 1e3  # rad/s or m/s: beyond this the simulation has blown up
+_CLOCK0 = 1.0  # s, physics time at the start of an episode
 
 
 @dataclass
@@ -106,6 +107,7 @@ class GoalReachBatch:
                 raise ValueError("all bodies in a batch must share one topology")
         self.nq, self.nv, self.nu = m0.nq, m0.nv, m0.nu
         self.nstate = mujoco.mj_stateSize(m0, _FULL)
+        self._dt = float(m0.opt.timestep)
         self._iq = 1  # state layout: time, qpos, qvel, act, ...
         self._iv = 1 + self.nq
         self._datas = [mujoco.MjData(m) for m in models]  # per-env scratch for resets and rendering
@@ -142,6 +144,9 @@ class GoalReachBatch:
         d.qpos[7:] += rng.uniform(-noise, noise, nj)
         d.qvel[6:] += rng.uniform(-noise, noise, nj)
         d.qpos[7:] = np.clip(d.qpos[7:], m.jnt_range[1:, 0], m.jnt_range[1:, 1])
+        # The physics clock starts at 1 s (nothing depends on time): MuJoCo's own divergence reset
+        # sets it to 0, so a reset inside a step always shows as time going back.
+        d.time = _CLOCK0
         mujoco.mj_forward(m, d)
         mujoco.mj_getState(m, d, self.state[i], _FULL)
         self.goal[i] = T.sample_goal(self.task, d.qpos[0:2].copy(), rng)
@@ -155,43 +160,61 @@ class GoalReachBatch:
         return self.observe()[i]
 
     def observe(self) -> np.ndarray:
-        """Observations of all N envs (N, OBS_SIZE)."""
+        """Observations of all N envs (N, OBS_SIZE), a fresh array."""
         return T.observe(self.state[:, self._iq:self._iv], self.state[:, self._iv:self._iv + self.nv],
-                         self.feet, self.goal)
+                         self.feet, self.goal, out=np.empty((self.n, T.OBS_SIZE), dtype=np.float32))
+
+    def _advance(self, ctrl: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Step every env frame_skip physics steps from self.state under ctrl (N, nu).
+
+        Returns the new states (N, nstate) and the sensor values of the last physics step
+        (N, nsensordata).  With threads: one ``mujoco.rollout`` call.  Without (the single
+        env): a plain ``mj_step`` loop on the env's own MjData, set up exactly as rollout
+        sets up its scratch data (state in, zero warm start), so both paths agree bit for bit.
+        """
+        fs = self.task.frame_skip
+        if self.nthread == 0:
+            for i in range(self.n):
+                m, d = self.models[i], self._datas[i]
+                mujoco.mj_setState(m, d, self.state[i], _FULL)
+                d.qacc_warmstart[:] = 0.0
+                d.ctrl[:] = ctrl[i]
+                for _ in range(fs):
+                    mujoco.mj_step(m, d)
+                mujoco.mj_getState(m, d, self._state_out[i, -1], _FULL)
+                self._sens_out[i, -1] = d.sensordata
+        else:
+            self._ctrl[:] = ctrl[:, None, :]
+            self._pool.rollout(self.models, self._thread_datas, self.state, self._ctrl, nstep=fs,
+                               state=self._state_out, sensordata=self._sens_out, skip_checks=True)
+        return self._state_out[:, -1], self._sens_out[:, -1]
 
     def step(self, action: np.ndarray) -> StepResult:
-        """Advance all N envs one control step with actions (N, 33), clipped to [-1, 1].
+        """Advance all N envs one control step with actions (N, 33), clipped to [-1, 1] (NaN -> 0).
 
         Envs that end here are not reset: call ``reset_env`` for them.
         """
-        a = np.clip(np.asarray(action, dtype=np.float64).reshape(self.n, self.nu), -1.0, 1.0)
-        a = np.nan_to_num(a, nan=0.0)
-        self._ctrl[:] = a[:, None, :]
-        t0 = self.state[:, 0].copy()
-        self._pool.rollout(self.models, self._thread_datas, self.state, self._ctrl, nstep=self.task.frame_skip,
-                           state=self._state_out, sensordata=self._sens_out, skip_checks=True)
-        new = self._state_out[:, -1]
-        sens = self._sens_out[:, -1]
-        fs, dt = self.task.frame_skip, self.models[0].opt.timestep
-        # MuJoCo resets a diverged simulation itself (time goes back to 0); catch that and NaNs.
-        unstable = (~np.all(np.isfinite(new), axis=1)
-                    | (new[:, 0] < t0 + 0.5 * fs * dt)
-                    | (np.abs(new[:, self._iv:self._iv + self.nv]).max(axis=1) > _MAX_QVEL))
+        a = np.asarray(action, dtype=np.float64).reshape(self.n, self.nu)
+        a = np.clip(a, -1.0, 1.0)  # +-inf -> +-1
+        if np.isnan(a).any():
+            a = np.where(np.isnan(a), 0.0, a)
+        t_min = self.state[:, 0] + 0.5 * self.task.frame_skip * self._dt
+        new, sens = self._advance(a)
+        # MuJoCo resets a diverged simulation itself (time goes back to 0); catch that, NaNs
+        # (NaN fails every comparison) and runaway speeds.
+        unstable = ~(np.abs(new[:, self._iv:self._iv + self.nv]).max(axis=1) < _MAX_QVEL) | ~(new[:, 0] >= t_min)
         if unstable.any():
-            new = new.copy()
-            new[unstable] = self.state[unstable]  # hold the last good state for the final obs
-            sens = sens.copy()
-            sens[unstable] = 0.0
+            new = np.where(unstable[:, None], self.state, new)  # hold the last good state for the final obs
+            sens = np.where(unstable[:, None], 0.0, sens)
+            unstable |= ~np.isfinite(new).all(axis=1)
+            new = np.nan_to_num(new)
         self.state[:] = new
         self.feet[:] = sens[:, self._feet_adr] > 0
-        fell = np.any(sens[:, self._fall_adr] > 0, axis=1) & ~unstable
+        fell = (sens[:, self._fall_adr] > 0).any(axis=1)
         prev = self.dist.copy()
-        self.dist[:] = T.goal_distance(self.state[:, self._iq:self._iv], self.goal)
-        terms, reached, fell = T.reward_terms(self.task, prev, self.dist, a, fell)
-        for k in terms:
-            terms[k] = np.where(unstable, 0.0, terms[k])
-        reached &= ~unstable
-        reward = sum(terms[k] for k in T.REWARD_TERMS)
+        self.dist[:] = T.goal_distance(new[:, self._iq:self._iv], self.goal)
+        terms, reached, fell = T.reward_terms(self.task, prev, self.dist, a, fell, unstable)
+        reward = terms["progress"] + terms["goal"] + terms["torque"] + terms["fall"]
         self.steps += 1
         terminated = reached | fell
         truncated = ((self.steps >= self.task.max_episode_steps) | unstable) & ~terminated

@@ -26,11 +26,14 @@ Reward per step = sum of the terms in ``info["reward_terms"]``:
 - ``goal``     = goal_bonus on the step the torso is within goal_radius (ends the episode)
 - ``torque``   = -torque_cost * mean(action^2), on the unscaled action in [-1, 1]
 - ``fall``     = -fall_penalty on the step head or torso touches the floor (ends the episode;
-  a fall on the same step as arrival counts as a fall, without the bonus)
+  a fall on the same step as arrival counts as a fall, without the bonus)   (100 by default)
 
 Scores on the seed's scale (default weights, goal 15 m away, 6 m radius, 20 s limit):
 standing still earns about -0.01 * 500 * mean(a^2), between 0 and -5; falling at once
-earns about -50; walking straight to the goal earns 25 * 9 + 100 = 325.
+earns about -100; lunging 2 m and falling about -50; walking straight to the goal earns
+25 * 9 + 100 = 325.  A mean return above 0 needs most episodes to end upright and ahead.
+With a 50 penalty a 2 m lunge-and-fall scored about 0 and passed lesson 1 at 100 % falls
+(measured); 100 also stopped the falls sooner (73 % falls at 145 k steps, against 99 % at 275 k with 50).
 """
 
 from __future__ import annotations
@@ -71,9 +74,9 @@ class TaskConfig:
     goal_radius: float = 6.0  #: m; arriving within it ends the episode with the bonus
     max_episode_steps: int = 500  #: control steps before truncation (20 s at 25 Hz)
     frame_skip: int = 4  #: physics steps per control step
-    progress_scale: float = 5.0  #: reward per m of approach
+    progress_scale: float = 25.0  #: reward per m of approach
     goal_bonus: float = 100.0
-    fall_penalty: float = 50.0
+    fall_penalty: float = 100.0  #: 4 m of progress: a lunge-and-fall cannot pass a 0 threshold
     torque_cost: float = 0.01
     reset_noise: float = 0.02  #: uniform noise (rad, rad/s) on hinge angles and velocities at reset
 
@@ -94,45 +97,70 @@ class TaskConfig:
         return replace(self, goal_distance=float(distance), max_goal_angle=float(angle), goal_radius=float(radius))
 
 
+# Forward (x) and up (z) axes of a unit quaternion q = (w, x, y, z) are linear in the outer
+# product q q^T (16 entries) plus a constant: fwd = (1 - 2(y^2 + z^2), 2(xy + wz), 2(xz - wy)),
+# up = (2(xz + wy), 2(yz - wx), 1 - 2(x^2 + y^2)).  One matmul does all N at once.
+_AXES_MAP = np.zeros((16, 6))
+_AXES_CONST = np.array([1.0, 0, 0, 0, 0, 1.0])
+for _col, _terms in enumerate((
+        [(2, 2, -2), (3, 3, -2)], [(1, 2, 2), (0, 3, 2)], [(1, 3, 2), (0, 2, -2)],
+        [(1, 3, 2), (0, 2, 2)], [(2, 3, 2), (0, 1, -2)], [(1, 1, -2), (2, 2, -2)])):
+    for _i, _j, _c in _terms:
+        _AXES_MAP[4 * _i + _j, _col] = _c
+
+
 def quat_axes(quat: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Forward (x) and up (z) axes in world frame of (N, 4) unit quaternions (w, x, y, z)."""
-    w, x, y, z = quat[:, 0], quat[:, 1], quat[:, 2], quat[:, 3]
-    fwd = np.stack([1 - 2 * (y * y + z * z), 2 * (x * y + w * z), 2 * (x * z - w * y)], axis=1)
-    up = np.stack([2 * (x * z + w * y), 2 * (y * z - w * x), 1 - 2 * (x * x + y * y)], axis=1)
-    return fwd, up
+    fu = (quat[:, :, None] * quat[:, None, :]).reshape(-1, 16) @ _AXES_MAP + _AXES_CONST
+    return fu[:, 0:3], fu[:, 3:6]
 
 
 def goal_distance(qpos: np.ndarray, goal: np.ndarray) -> np.ndarray:
     """Horizontal torso-to-goal distance (N,) from qpos (N, nq) and goal (N, 2)."""
-    return np.linalg.norm(goal - qpos[:, 0:2], axis=1)
+    d = goal - qpos[:, 0:2]
+    return np.sqrt(np.einsum("ij,ij->i", d, d))
 
 
-def observe(qpos: np.ndarray, qvel: np.ndarray, feet: np.ndarray, goal: np.ndarray) -> np.ndarray:
+def observe(qpos: np.ndarray, qvel: np.ndarray, feet: np.ndarray, goal: np.ndarray,
+            out: np.ndarray | None = None) -> np.ndarray:
     """Observations (N, OBS_SIZE) float32; see the module table.  qpos (N, 7+33), qvel (N, 6+33)."""
     n = qpos.shape[0]
-    fwd, up = quat_axes(qpos[:, 3:7])
+    o = np.empty((n, OBS_SIZE), dtype=np.float32) if out is None else out
+    o[:, 0:3] = qpos[:, 0:3]
+    o[:, 3:9] = qvel[:, 0:6]
+    o[:, 9:11] = goal
+    o[:, 11] = 0.0
+    o[:, 12:18] = (qpos[:, 3:7, None] * qpos[:, None, 3:7]).reshape(-1, 16) @ _AXES_MAP + _AXES_CONST
     delta = goal - qpos[:, 0:2]
-    dist = np.linalg.norm(delta, axis=1, keepdims=True)
-    direction = np.zeros((n, 3))
-    direction[:, 0:2] = delta / np.maximum(dist, 1e-9)
-    obs = np.concatenate([
-        qpos[:, 0:3], qvel[:, 0:3], qvel[:, 3:6],
-        np.concatenate([goal, np.zeros((n, 1))], axis=1),
-        fwd, up, direction, dist, qpos[:, 7:], qvel[:, 6:], feet,
-    ], axis=1)
-    return obs.astype(np.float32)
+    dist = np.sqrt(np.einsum("ij,ij->i", delta, delta))
+    o[:, 18:20] = delta / np.maximum(dist, 1e-9)[:, None]
+    o[:, 20] = 0.0
+    o[:, 21] = dist
+    o[:, 22:22 + N_JOINTS] = qpos[:, 7:]
+    o[:, 22 + N_JOINTS:22 + 2 * N_JOINTS] = qvel[:, 6:]
+    o[:, 22 + 2 * N_JOINTS:] = feet
+    return o
 
 
 def reward_terms(cfg: TaskConfig, prev_dist: np.ndarray, dist: np.ndarray, action: np.ndarray,
-                 fell: np.ndarray) -> tuple[dict[str, np.ndarray], np.ndarray, np.ndarray]:
-    """Reward terms (each (N,)), and the (reached, fell) flags that end an episode."""
-    reached = (dist <= cfg.goal_radius) & ~fell
-    terms = {
-        "progress": cfg.progress_scale * (prev_dist - dist),
-        "goal": np.where(reached, cfg.goal_bonus, 0.0),
-        "torque": -cfg.torque_cost * np.mean(np.square(action), axis=1),
-        "fall": np.where(fell, -cfg.fall_penalty, 0.0),
-    }
+                 fell: np.ndarray, unstable: np.ndarray | None = None
+                 ) -> tuple[dict[str, np.ndarray], np.ndarray, np.ndarray]:
+    """Reward terms (each (N,)), and the (reached, fell) flags that end an episode.
+
+    An unstable step (simulation diverged) earns nothing and neither reaches nor falls.
+    """
+    if unstable is not None and unstable.any():
+        ok = ~unstable
+        fell = fell & ok
+        progress = np.where(ok, cfg.progress_scale * (prev_dist - dist), 0.0)
+        torque = np.where(ok, -cfg.torque_cost * np.mean(np.square(action), axis=1), 0.0)
+        reached = (dist <= cfg.goal_radius) & ~fell & ok
+    else:
+        progress = cfg.progress_scale * (prev_dist - dist)
+        torque = (-cfg.torque_cost / action.shape[1]) * np.einsum("ij,ij->i", action, action)
+        reached = (dist <= cfg.goal_radius) & ~fell
+    terms = {"progress": progress, "goal": cfg.goal_bonus * reached, "torque": torque,
+             "fall": -cfg.fall_penalty * fell}
     return terms, reached, fell
 
 
