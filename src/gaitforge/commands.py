@@ -8,6 +8,9 @@ def add_commands(sub) -> None:
     from .run.cli import add_train_commands
 
     add_train_commands(sub)
+    from .bench import add_bench_commands
+
+    add_bench_commands(sub)
     try:
         from .report.cli import add_report_commands
     except ImportError:  # the report room may be absent in a partial install

@@ -1,0 +1,38 @@
+#!/usr/bin/env bash
+# Set up gaitforge on a fresh Debian machine: system GL libraries for headless
+# rendering (and Chromium for the report tests with --test), then .venv with the
+# pinned CPU build of torch and the package.  Safe to run again.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+want_test=0
+[ "${1:-}" = "--test" ] && want_test=1
+
+pkgs="libegl1 libgl1-mesa-dri libosmesa6"
+[ "$want_test" = 1 ] && pkgs="$pkgs chromium"
+missing=""
+for p in $pkgs; do
+  dpkg -s "$p" >/dev/null 2>&1 || missing="$missing $p"
+done
+if [ -n "$missing" ]; then
+  if [ "$(id -u)" = 0 ] && command -v apt-get >/dev/null; then
+    echo "setup: installing$missing" >&2
+    apt-get update -qq
+    DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $missing >/dev/null
+  else
+    echo "setup: please install$missing (Debian packages) for headless rendering" >&2
+  fi
+fi
+
+PY=${PYTHON:-python3.11}
+command -v "$PY" >/dev/null || PY=python3
+[ -x .venv/bin/python ] || "$PY" -m venv .venv
+.venv/bin/python -m pip install -q --upgrade pip
+# torch first and pinned: this picks the CPU build kept on disk, not a multi-GB CUDA one.
+.venv/bin/python -m pip install -q torch==2.13.0
+if [ "$want_test" = 1 ]; then
+  .venv/bin/python -m pip install -q -e '.[test]'
+else
+  .venv/bin/python -m pip install -q -e .
+fi
+echo "setup: ready (.venv)" >&2
