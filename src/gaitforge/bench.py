@@ -4,8 +4,8 @@ Each stage runs in its own subprocess (so each gets its own peak memory figure a
 stage warms another's caches), in this order, and the table prints ratios between them:
 
 - ``raw2``: the raw 2-thread MuJoCo limit on our bodies: ``mujoco.rollout`` over the P
-  models for many physics steps per call, zero control (control steps = physics steps /
-  frame skip);
+  models, 150 physics steps of random control per call from the rest pose (control steps =
+  physics steps / frame skip);
 - ``batched``: our PopulationVecEnv stepping random actions (collection without a policy);
 - ``train``: end-to-end co-evolution training (``Trainer``, PPO updates, GA, checkpoints);
 - ``sb3``: SB3's default PPO (n_steps 2048, batch 64, 10 epochs, 64x64) on a plain
@@ -52,10 +52,12 @@ def stage_raw2(p: int, steps: int, torque: float) -> dict:
         mujoco.mj_forward(m, d)
         mujoco.mj_getState(m, d, s0[i], full)
     fs = TaskConfig().frame_skip
-    nstep = 200
-    ctrl = np.zeros((p, nstep, models[0].nu))
+    # Random controls from the rest pose, restarted every 150 physics steps: what the env does
+    # under random actions (episodes end in falls after ~40 control steps), so the comparison is fair.
+    nstep = 150
+    ctrl = np.random.default_rng(0).uniform(-1, 1, (p, nstep, models[0].nu))
     with rollout.Rollout(nthread=2) as r:
-        r.rollout(models, datas, s0, ctrl, nstep=10)  # warm-up
+        r.rollout(models, datas, s0, ctrl, nstep=nstep)  # warm-up
         n = max(1, steps * fs // (p * nstep))
         t = time.perf_counter()
         for _ in range(n):

@@ -8,6 +8,7 @@ so the trainer can swap bodies between rounds; SB3's observation pointer
 
 from __future__ import annotations
 
+import math
 from collections import deque
 from pathlib import Path
 from typing import Callable
@@ -23,8 +24,8 @@ from ..run.config import PPOSection
 
 
 def make_vec_normalize(venv: VecEnv, cfg: PPOSection, gamma: float) -> VecNormalize:
-    return VecNormalize(venv, norm_obs=cfg.normalize_obs, norm_reward=cfg.normalize_reward, gamma=gamma,
-                        clip_obs=10.0)
+    return FastVecNormalize(venv, norm_obs=cfg.normalize_obs, norm_reward=cfg.normalize_reward, gamma=gamma,
+                            clip_obs=10.0)
 
 
 class Learner:
@@ -33,6 +34,8 @@ class Learner:
     def __init__(self, env: VecNormalize, cfg: PPOSection, steps_per_env: int, seed: int,
                  tb_dir: str | Path | None = None):
         torch.set_num_threads(cfg.torch_threads)
+        self.cfg = cfg
+        self.train_threads = max(cfg.torch_threads, cfg.train_threads)
         self.env = env
         n = env.num_envs * steps_per_env
         self.model = PPO(
@@ -61,11 +64,60 @@ class Learner:
         m = self.model
         if m._last_obs is None:
             self.restart_episodes(self.env.reset())
-        m.policy.set_training_mode(False)
-        m.collect_rollouts(self.env, self._callback, m.rollout_buffer, n_rollout_steps=m.n_steps)
+        self.collect()
         m._update_current_progress_remaining(m.num_timesteps, max(m.num_timesteps, 1))
-        m.train()
+        torch.set_num_threads(self.train_threads)  # the physics threads are idle during the update
+        try:
+            m.train()
+        finally:
+            torch.set_num_threads(self.cfg.torch_threads)
         return {k: float(v) for k, v in self.logger.name_to_value.items() if k.startswith("train/")}
+
+    def collect(self) -> None:
+        """SB3's ``collect_rollouts`` for our Gaussian MLP policy, with the forward pass in numpy.
+
+        Same buffer contents and the same time-limit bootstrapping (rewards of truncated
+        episodes get gamma * V(terminal obs)), but the policy, frozen during collection, runs
+        as a few float32 numpy matmuls on the batch of P observations (~30 us against ~500 us
+        for SB3's torch forward at this size): action = mean + std * N(0, 1) from numpy's global
+        generator (checkpointed with the run), log-prob summed over the 33 dimensions.
+        ``tests/learn/test_ppo.py`` checks log-probs and values against SB3's ``evaluate_actions``.
+        """
+        m, env, policy, buf = self.model, self.env, self.model.policy, self.model.rollout_buffer
+        policy.set_training_mode(False)
+        buf.reset()
+        net = _NumpyPolicy(policy)
+        obs, starts = m._last_obs, m._last_episode_starts
+        dones = starts
+        for _ in range(m.n_steps):
+            o = np.asarray(obs, dtype=np.float32)
+            mean, values = net(o)
+            noise = np.random.standard_normal(mean.shape).astype(np.float32)
+            a = mean + net.std * noise
+            log_prob = net.lp_const - 0.5 * np.einsum("ij,ij->i", noise, noise)
+            new_obs, rewards, dones, infos = env.step(np.clip(a, -1.0, 1.0))
+            m.num_timesteps += env.num_envs
+            if dones.any():
+                m._update_info_buffer(infos, dones)
+                idx = [i for i in np.flatnonzero(dones)
+                       if infos[i].get("TimeLimit.truncated", False) and infos[i].get("terminal_observation") is not None]
+                if idx:
+                    _, tv = net(np.stack([infos[i]["terminal_observation"] for i in idx]).astype(np.float32))
+                    rewards = np.array(rewards, dtype=np.float32)
+                    rewards[idx] += m.gamma * tv
+            k = buf.pos
+            buf.observations[k] = o
+            buf.actions[k] = a
+            buf.rewards[k] = rewards
+            buf.episode_starts[k] = starts
+            buf.values[k] = values
+            buf.log_probs[k] = log_prob
+            buf.pos += 1
+            buf.full = buf.pos == buf.buffer_size
+            obs, starts = new_obs, dones
+        _, last = net(np.asarray(obs, dtype=np.float32))
+        buf.compute_returns_and_advantage(last_values=torch.as_tensor(last), dones=dones)
+        m._last_obs, m._last_episode_starts = obs, starts
 
     @property
     def num_timesteps(self) -> int:
@@ -86,6 +138,81 @@ class Learner:
         self.model._n_updates = int(data.get("_n_updates", 0))
         loaded = VecNormalize.load(str(vecnorm_pkl), self.env.venv)
         self.env.obs_rms, self.env.ret_rms = loaded.obs_rms, loaded.ret_rms
+
+
+class _NumpyPolicy:
+    """A frozen float32 numpy copy of an SB3 MlpPolicy (tanh layers, separate pi and vf nets).
+
+    ``__call__(obs (N, d)) -> (action mean (N, 33), value (N,))``.
+    """
+
+    def __init__(self, policy) -> None:
+        def layers(seq):
+            out = []
+            for mod in seq:
+                if isinstance(mod, torch.nn.Linear):
+                    out.append((mod.weight.detach().numpy().T.copy(), mod.bias.detach().numpy().copy()))
+                elif not isinstance(mod, torch.nn.Tanh):
+                    raise TypeError(f"unsupported layer {mod!r} in the policy")
+            return out
+
+        ext = policy.mlp_extractor
+        self.pi = layers(ext.policy_net) + layers([policy.action_net])
+        self.vf = layers(ext.value_net) + layers([policy.value_net])
+        log_std = policy.log_std.detach().numpy().astype(np.float64)
+        self.std = np.exp(log_std).astype(np.float32)
+        self.lp_const = float(-(log_std.sum() + 0.5 * math.log(2 * math.pi) * log_std.size))
+
+    @staticmethod
+    def _mlp(x: np.ndarray, layers) -> np.ndarray:
+        for w, b in layers[:-1]:
+            x = np.tanh(x @ w + b)
+        w, b = layers[-1]
+        return x @ w + b
+
+    def __call__(self, obs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        return self._mlp(obs, self.pi), self._mlp(obs, self.vf)[:, 0]
+
+
+class FastVecNormalize(VecNormalize):
+    """SB3's VecNormalize with the same statistics and formulas, minus its per-step overheads.
+
+    SB3 deep-copies every observation before normalising it and uses ``np.var``; at P = 10
+    that was ~0.2 ms a step, as long as the policy's forward pass.  Pickles and loads like
+    VecNormalize (``load_policy`` reads its ``obs_rms``).
+    """
+
+    def step_wait(self):
+        obs, rewards, dones, infos = self.venv.step_wait()
+        self.old_obs, self.old_reward = obs, rewards
+        if self.training and self.norm_obs:
+            _update_rms(self.obs_rms, obs)
+        obs = self.normalize_obs(obs)
+        if self.training:
+            self.returns = self.returns * self.gamma + rewards
+            _update_rms(self.ret_rms, self.returns)
+        rewards = self.normalize_reward(rewards)
+        for i in np.flatnonzero(dones):
+            if "terminal_observation" in infos[i]:
+                infos[i]["terminal_observation"] = self.normalize_obs(infos[i]["terminal_observation"])
+        self.returns[dones] = 0
+        return obs, rewards, dones, infos
+
+    def normalize_obs(self, obs):
+        if not self.norm_obs or not isinstance(obs, np.ndarray):
+            return super().normalize_obs(obs)
+        r = self.obs_rms
+        return np.clip((obs - r.mean) / np.sqrt(r.var + self.epsilon), -self.clip_obs, self.clip_obs).astype(np.float32)
+
+
+def _update_rms(rms, arr: np.ndarray) -> None:
+    """RunningMeanStd.update with a cheaper variance (same moments, same parallel-merge formula)."""
+    arr = np.asarray(arr, dtype=np.float64)
+    n = arr.shape[0]
+    mean = arr.mean(axis=0)
+    d = arr - mean
+    var = (np.einsum("i...,i...->...", d, d) / n) if arr.ndim > 1 else np.dot(d, d) / n
+    rms.update_from_moments(mean, var, n)
 
 
 class _NoOp(BaseCallback):

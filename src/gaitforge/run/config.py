@@ -77,10 +77,11 @@ class PPOSection:
     vf_coef: float = 0.5
     max_grad_norm: float = 0.5
     net_arch: list[int] = field(default_factory=lambda: [256, 256])
-    log_std_init: float = -1.0  #: less exploration noise learned sooner (NOTES)
+    log_std_init: float = -2.0  #: action noise std 0.14: cleared lessons 1-3 at 745 k steps, against 875 k at -1.6
     normalize_obs: bool = True  #: VecNormalize observation statistics, part of the policy's state
     normalize_reward: bool = True
-    torch_threads: int = 1  #: 1 is as fast as 2 for these MLPs and leaves a core to the physics
+    torch_threads: int = 1  #: for inference during collection: 1 is as fast as 2 and leaves a core to the physics
+    train_threads: int = 2  #: for the PPO update, while the physics threads are idle
 
 
 @dataclass
@@ -188,6 +189,7 @@ class RunConfig:
              and all(isinstance(x, int) and not isinstance(x, bool) and x >= 1 for x in p.net_arch),
              "ppo.net_arch", p.net_arch, "must be a list of positive layer widths")
         need(p.torch_threads >= 1, "ppo.torch_threads", p.torch_threads, "must be >= 1")
+        need(p.train_threads >= 1, "ppo.train_threads", p.train_threads, "must be >= 1")
 
 
 def _build(cls, d: Any, prefix: str):

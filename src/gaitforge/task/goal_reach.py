@@ -121,25 +121,14 @@ def goal_distance(qpos: np.ndarray, goal: np.ndarray) -> np.ndarray:
     return np.sqrt(np.einsum("ij,ij->i", d, d))
 
 
-def observe(qpos: np.ndarray, qvel: np.ndarray, feet: np.ndarray, goal: np.ndarray,
-            out: np.ndarray | None = None) -> np.ndarray:
+def observe(qpos: np.ndarray, qvel: np.ndarray, feet: np.ndarray, goal: np.ndarray) -> np.ndarray:
     """Observations (N, OBS_SIZE) float32; see the module table.  qpos (N, 7+33), qvel (N, 6+33)."""
-    n = qpos.shape[0]
-    o = np.empty((n, OBS_SIZE), dtype=np.float32) if out is None else out
-    o[:, 0:3] = qpos[:, 0:3]
-    o[:, 3:9] = qvel[:, 0:6]
-    o[:, 9:11] = goal
-    o[:, 11] = 0.0
-    o[:, 12:18] = (qpos[:, 3:7, None] * qpos[:, None, 3:7]).reshape(-1, 16) @ _AXES_MAP + _AXES_CONST
     delta = goal - qpos[:, 0:2]
-    dist = np.sqrt(np.einsum("ij,ij->i", delta, delta))
-    o[:, 18:20] = delta / np.maximum(dist, 1e-9)[:, None]
-    o[:, 20] = 0.0
-    o[:, 21] = dist
-    o[:, 22:22 + N_JOINTS] = qpos[:, 7:]
-    o[:, 22 + N_JOINTS:22 + 2 * N_JOINTS] = qvel[:, 6:]
-    o[:, 22 + 2 * N_JOINTS:] = feet
-    return o
+    dist = np.sqrt(np.einsum("ij,ij->i", delta, delta))[:, None]
+    zero = np.zeros_like(dist)
+    axes = (qpos[:, 3:7, None] * qpos[:, None, 3:7]).reshape(-1, 16) @ _AXES_MAP + _AXES_CONST
+    return np.concatenate([qpos[:, 0:3], qvel[:, 0:6], goal, zero, axes, delta / np.maximum(dist, 1e-9), zero,
+                           dist, qpos[:, 7:], qvel[:, 6:], feet], axis=1, dtype=np.float32)
 
 
 def reward_terms(cfg: TaskConfig, prev_dist: np.ndarray, dist: np.ndarray, action: np.ndarray,

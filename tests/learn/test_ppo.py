@@ -1,0 +1,45 @@
+"""The fused collection path agrees with SB3's own policy maths, and a round fills the buffer."""
+
+import numpy as np
+import torch
+
+from gaitforge.body.genome import Genome
+from gaitforge.learn.ppo import Learner, make_vec_normalize
+from gaitforge.run.config import PPOSection
+from gaitforge.sim.vec_env import PopulationVecEnv
+from gaitforge.task.goal_reach import TaskConfig
+
+
+def _learner(n_steps=40):
+    venv = PopulationVecEnv([Genome.default()] * 3, task=TaskConfig(max_episode_steps=30), nthread=0, seed=0)
+    env = make_vec_normalize(venv, PPOSection(), 0.99)
+    return Learner(env, PPOSection(minibatches=2, n_epochs=2), n_steps, seed=0), venv
+
+
+def test_collect_matches_sb3_log_probs_values_and_bootstraps():
+    lr, venv = _learner()
+    lr.restart_episodes(lr.env.reset())
+    lr.collect()
+    buf, pol = lr.model.rollout_buffer, lr.model.policy
+    assert buf.full and lr.num_timesteps == 40 * 3
+    obs = torch.as_tensor(buf.observations.reshape(-1, buf.observations.shape[-1]))
+    act = torch.as_tensor(buf.actions.reshape(-1, 33))
+    with torch.no_grad():
+        values, log_prob, _ = pol.evaluate_actions(obs, act)
+    np.testing.assert_allclose(buf.log_probs.reshape(-1), log_prob.numpy(), rtol=1e-5, atol=1e-4)
+    np.testing.assert_allclose(buf.values.reshape(-1), values.numpy().ravel(), rtol=1e-5, atol=1e-5)
+    # episodes of 30 steps inside a 40-step rollout: each env restarted once (plus at step 0)
+    assert buf.episode_starts.sum() >= 3 * 2
+    assert np.all(np.isfinite(buf.returns)) and np.all(np.isfinite(buf.advantages))
+    venv.close()
+
+
+def test_a_round_updates_the_policy_and_keeps_thread_setting():
+    lr, venv = _learner()
+    before = [p.detach().clone() for p in lr.model.policy.parameters()]
+    stats = lr.learn_round()
+    after = list(lr.model.policy.parameters())
+    assert any(not torch.equal(a, b) for a, b in zip(after, before))
+    assert "train/loss" in stats and np.isfinite(stats["train/loss"])
+    assert torch.get_num_threads() == 1
+    venv.close()
