@@ -65,7 +65,15 @@ def _body(args: argparse.Namespace) -> int:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="gaitforge", description=__doc__.splitlines()[0])
+    from . import __version__
+
+    p = argparse.ArgumentParser(
+        prog="gaitforge",
+        description="Evolve a simulated quadruped's body and learn its gait together "
+                    "(MuJoCo physics, one shared PPO policy, a genetic algorithm between rounds).",
+        epilog="Start with: gaitforge train --preset tiny --out runs/first; "
+               "gaitforge report runs/first --out runs/first/report")
+    p.add_argument("--version", action="version", version=f"gaitforge {__version__}")
     sub = p.add_subparsers(dest="cmd", required=True)
 
     b = sub.add_parser("body", help="export a genome as MJCF, or sample random valid bodies",
