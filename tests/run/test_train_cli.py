@@ -153,3 +153,35 @@ def test_corrupt_checkpoint_pointer_is_a_clear_error(tmp_path, cli):
     p = cli("train", "--resume", str(out), "--steps", "1200")
     assert p.returncode == 2 and "corrupt" in p.stderr and "Traceback" not in p.stderr
     assert (out / "metrics.csv").read_text() == before
+
+
+def test_resume_after_a_write_cut_short_mid_line(tmp_path, cli):
+    """A kill inside an append leaves half a line; resume drops it and carries on."""
+    out = tmp_path / "run"
+    cli("train", "--preset", "tiny", "--steps", "1200", "--out", str(out), "--no-progress", check=True)
+    meta = json.loads((out / "run.json").read_text())
+    meta["status"] = "running"
+    (out / "run.json").write_text(json.dumps(meta))
+    with open(out / "population.jsonl", "a") as f:
+        f.write('{"generation": 3, "id": 12, "par')
+    with open(out / "metrics.csv", "a") as f:
+        f.write("3,1600,1,15.0")
+    run = RunDir.open(out)
+    assert len(run.metrics()) == 3 and len(run.population()) == 12  # readers skip the cut tails
+    p = cli("train", "--resume", str(out), "--steps", "2000", "--no-progress", check=True)
+    assert "resuming" in p.stdout
+    run = RunDir.open(out)
+    assert [r["generation"] for r in run.metrics()] == [0, 1, 2, 3, 4]
+    assert sorted(set(_gens(out))) == [0, 1, 2, 3, 4] and len(run.population()) == 20
+
+
+def test_resume_with_more_steps_extends_a_finished_run(tmp_path, cli):
+    out = tmp_path / "run"
+    cli("train", "--preset", "tiny", "--steps", "800", "--out", str(out), "--no-progress", check=True)
+    p = cli("train", "--resume", str(out), "--steps", "1600", "--no-progress", check=True)
+    assert "resuming" in p.stdout
+    run = RunDir.open(out)
+    assert [r["steps"] for r in run.metrics()] == [400, 800, 1200, 1600]
+    assert run.config()["total_steps"] == 1600 and run.meta()["status"] == "finished"
+    p = cli("train", "--resume", str(out), "--steps", "400")
+    assert p.returncode == 2 and "below" in p.stderr

@@ -146,6 +146,8 @@ class RunDir:
         """Rows of metrics.csv as dicts of floats (generation, steps, lesson as ints)."""
         with open(self.path / "metrics.csv", newline="") as f:
             rows = list(csv.DictReader(f))
+        if rows and None in rows[-1].values():
+            rows = rows[:-1]  # a last row cut short by a kill mid-write
         out = []
         for r in rows:
             try:
@@ -178,8 +180,7 @@ class RunDir:
         for name in ("population.jsonl", "best/history.jsonl"):
             p = self.path / name
             if p.exists():
-                keep = [line for line in p.read_text().splitlines()
-                        if line.strip() and json.loads(line)["generation"] <= generation]
+                keep = [json.dumps(rec) for rec in _read_jsonl(p) if rec["generation"] <= generation]
                 _atomic_write(p, "".join(line + "\n" for line in keep))
         with open(self.path / "metrics.csv", newline="") as f:
             rows = list(csv.reader(f))
@@ -187,7 +188,8 @@ class RunDir:
         w = csv.writer(buf)
         w.writerow(rows[0])
         for r in rows[1:]:
-            if r and int(float(r[0])) <= generation:
+            # a row cut short by a kill belongs to the generation in flight: drop it
+            if len(r) == len(rows[0]) and int(float(r[0])) <= generation:
                 w.writerow(r)
         _atomic_write(self.path / "metrics.csv", buf.getvalue())
         self.write_lessons([x for x in self.lessons() if x["generation"] <= generation + 1])
@@ -222,11 +224,17 @@ class RunDir:
 
 
 def _read_jsonl(path: Path) -> list[dict[str, Any]]:
+    """Records of a JSONL file.  A last line without its newline that does not parse is a write
+    cut short by a kill (the generation in flight) and is skipped; any other bad line is an error."""
+    text = path.read_text()
+    lines = text.splitlines()
     out = []
-    for i, line in enumerate(path.read_text().splitlines()):
+    for i, line in enumerate(lines):
         if line.strip():
             try:
                 out.append(json.loads(line))
             except json.JSONDecodeError:
+                if i == len(lines) - 1 and not text.endswith("\n"):
+                    break
                 raise RunDirError(f"{path} line {i + 1} is not JSON") from None
     return out
