@@ -31,8 +31,7 @@ def _train(args: argparse.Namespace) -> int:
                 print(f"{run.path}: run already finished ({steps_done:,} of {cfg.total_steps:,} steps); nothing to do")
                 return 0
             if args.steps is not None:
-                import yaml
-                (run.path / "config.yaml").write_text(yaml.safe_dump(cfg.to_dict(), sort_keys=False))
+                run.write_config(cfg.to_dict())
         else:
             over: dict = {}
             if args.steps is not None:

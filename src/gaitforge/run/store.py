@@ -76,7 +76,7 @@ class RunDir:
         rd = cls(p)
         (p / "best").mkdir()
         (p / "checkpoints").mkdir()
-        _atomic_write(p / "config.yaml", yaml.safe_dump(config, sort_keys=False))
+        rd.write_config(config)
         with open(p / "metrics.csv", "w", newline="") as f:
             csv.writer(f).writerow(METRIC_COLUMNS)
         (p / "population.jsonl").touch()
@@ -114,6 +114,9 @@ class RunDir:
 
     def write_meta(self, meta: dict[str, Any]) -> None:
         _atomic_write(self.path / "run.json", json.dumps(meta, indent=2) + "\n")
+
+    def write_config(self, config: dict[str, Any]) -> None:
+        _atomic_write(self.path / "config.yaml", yaml.safe_dump(config, sort_keys=False))
 
     def config(self) -> dict[str, Any]:
         try:

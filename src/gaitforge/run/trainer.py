@@ -16,8 +16,6 @@ from __future__ import annotations
 import pickle
 import random
 import time
-from dataclasses import asdict
-from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -130,7 +128,7 @@ class Trainer:
                 self.venv.set_task(cfg.task_config(self.curriculum.lesson))
                 self.venv.set_bodies([i.genome for i in pop])
                 self.learner.restart_episodes(self.env.reset())
-                train_stats = self.learner.learn_round()
+                self.learner.learn_round()  # SB3 records its train/ scalars in the shared logger
                 stats = self.venv.stats
                 fitness = stats.fitness()
                 episodes = stats.episodes()
