@@ -128,7 +128,9 @@ class GoalReachBatch:
         self._floor_geom = mujoco.mj_name2id(m0, mujoco.mjtObj.mjOBJ_GEOM, FLOOR)
 
     def set_task(self, task: T.TaskConfig) -> None:
-        """Change the lesson; takes effect at each env's next reset (frame_skip must not change)."""
+        """Change the lesson: goals move at each env's next reset; reward weights, radius and time
+        limit apply from the next step (the trainer changes it only between rounds, before resets).
+        frame_skip must not change."""
         if task.frame_skip != self.task.frame_skip:
             raise ValueError("frame_skip cannot change on a live batch")
         self.task = task
