@@ -147,10 +147,10 @@ class RunDir:
 
     def metrics(self) -> list[dict[str, float]]:
         """Rows of metrics.csv as dicts of floats (generation, steps, lesson as ints)."""
-        with open(self.path / "metrics.csv", newline="") as f:
-            rows = list(csv.DictReader(f))
-        if rows and None in rows[-1].values():
-            rows = rows[:-1]  # a last row cut short by a kill mid-write
+        text = (self.path / "metrics.csv").read_text()
+        rows = list(csv.DictReader(io.StringIO(text, newline="")))
+        if rows and not text.endswith("\n"):
+            rows = rows[:-1]  # a last row without its newline: cut short by a kill mid-write
         out = []
         for r in rows:
             try:

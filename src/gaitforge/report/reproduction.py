@@ -1,0 +1,843 @@
+"""``gaitforge results DIR``: the seed's experiments (SPEC 6) reproduced side by side, as a Markdown page.
+
+DIR holds one folder per run in the run-directory format, but only its small files
+(``scripts/collect_results.sh`` copies them: run.json, config.yaml, metrics.csv,
+lessons.json, population.jsonl, best/genome.json, best/body.xml, best/history.jsonl).
+The page (default ``docs/RESULTS.md``) and its figures (``docs/results/``, named after
+the page) are rebuilt from those files alone, every time, so every number on it is a
+measurement of those files; the seed's own numbers (its Table 2) are quoted beside them
+and labelled as the seed's.
+
+Runs are grouped into cells by model (the run's preset, ``seed-model1`` ... ``seed-model4``;
+any other preset gets its own group) and actuation mode (``body.actuation``); the seeds
+of a cell are averaged, with their spread (min–max).  Unfinished runs (run.json status
+other than ``finished``) are included and marked.  Gaits (spinning, slithering) need the
+policies, which DIR does not hold: that section is a placeholder for a person's verdict,
+kept as written when the page is rebuilt.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import warnings
+from collections.abc import Callable, Iterable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from ..body import geometry as G
+from ..body import parts as P
+from ..body.genome import Genome
+from ..errors import UserError
+
+if TYPE_CHECKING:  # run.config and report.runs import mujoco: imported where used, so `gaitforge` starts fast
+    from .runs import Body, RunData
+
+MODELS = ("seed-model1", "seed-model2", "seed-model3", "seed-model4")
+MODES = ("joint_motor", "limb_torque")
+#: Generations at the end of a run whose population the body and fitness summaries average over.
+LAST_GENERATIONS = 50
+#: Generations in the trailing mean that smooths each run's learning curve before seeds are averaged.
+SMOOTH = 10
+MODEL_COLORS = {"seed-model1": "#1f77b4", "seed-model2": "#ff7f0e", "seed-model3": "#2ca02c",
+                "seed-model4": "#d62728"}
+OTHER_COLORS = ("#9467bd", "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf")
+VERDICT_START = "<!-- human verdict: start (kept when gaitforge results rebuilds this page) -->"
+VERDICT_END = "<!-- human verdict: end -->"
+VERDICT_PLACEHOLDER = ("**Verdict: not given yet.** _Placeholder for a person who has watched the videos "
+                       "(`gaitforge play RUN --video FILE` on the full run directories); "
+                       "`gaitforge results` never writes one._")
+DASH = "–"
+
+
+# --------------------------------------------------------------------------- reading
+
+@dataclass
+class Run:
+    """One run directory's data with the facts the page groups and labels it by."""
+
+    data: RunData
+    model: str  #: preset
+    mode: str  #: body.actuation
+    seed: int
+    finished: bool
+    entered: dict[int, int] = field(default_factory=dict)  #: lesson -> step first entered
+
+    @property
+    def name(self) -> str:
+        return self.data.name
+
+    @property
+    def steps(self) -> int:
+        return self.data.steps
+
+    @property
+    def total_steps(self) -> int:
+        return int(self.data.cfg.total_steps)
+
+    @property
+    def torque(self) -> float:
+        return float(self.data.cfg.body.torque_multiplier)
+
+    @property
+    def mutate(self) -> bool:
+        return bool(self.data.cfg.ga.mutate)
+
+    def mark(self) -> str:
+        """' (unfinished)' for a run still training or stopped early."""
+        return "" if self.finished else " (unfinished)"
+
+    def final_body(self) -> Body | None:
+        """The last generation's fittest body, from best/history.jsonl."""
+        from .runs import Body
+
+        h = self.data.history
+        if not h:
+            return None
+        rec = max(h, key=lambda r: r["generation"])
+        return Body(rec["_genome"], f"{self.name}: fittest of generation {rec['generation']}", rec["generation"],
+                    rec["fitness"], rec.get("id"))
+
+    def last_generations(self) -> list[int]:
+        gens = sorted({r["generation"] for r in self.data.population})
+        return gens[-LAST_GENERATIONS:]
+
+    def last_fitness(self, column: str = "fitness_mean") -> float | None:
+        """Mean of a metrics column over the last LAST_GENERATIONS generations."""
+        m = self.data.metrics[-LAST_GENERATIONS:]
+        return float(np.mean([r[column] for r in m])) if m else None
+
+
+def load_runs(path: str | Path) -> list[Run]:
+    """Every run folder in `path`, read and checked; UserError (one line) if `path` is not such a folder."""
+    from .runs import RunData
+
+    p = Path(path)
+    if not p.exists():
+        raise UserError(f"{p} does not exist")
+    if not p.is_dir():
+        raise UserError(f"{p} is not a directory")
+    if (p / "run.json").is_file():
+        raise UserError(f"{p} is a single run; give the folder that holds the run folders "
+                        "(e.g. results/seed-reproduction)")
+    subs = sorted(d for d in p.iterdir() if d.is_dir() and not d.name.startswith("."))
+    if not subs:
+        raise UserError(f"{p} holds no run folders (collect them with: bash scripts/collect_results.sh)")
+    runs = []
+    for d in subs:
+        if not (d / "run.json").is_file():
+            raise UserError(f"{d} is not a gaitforge run (no run.json); {p} must hold only run folders")
+        data = RunData(d)  # raises UserError naming what is wrong
+        entered: dict[int, int] = {}
+        for x in data.lessons:
+            entered.setdefault(int(x["lesson"]), int(x["step"]))
+        runs.append(Run(data, data.preset, str(data.cfg.body.actuation), int(data.cfg.seed),
+                        data.status == "finished", entered))
+    return runs
+
+
+def _model_order(runs: list[Run]) -> list[str]:
+    others = sorted({r.model for r in runs} - set(MODELS))
+    return list(MODELS) + others
+
+
+def model_title(model: str) -> str:
+    from .runs import SEED_MODEL_TITLE
+
+    t = SEED_MODEL_TITLE.get(model)
+    return t[len("seed "):] if t else f"preset {model}"
+
+
+def model_torque(model: str, runs: list[Run]) -> float | None:
+    """T of a model: the preset's (seed models), else the runs' if they agree."""
+    from ..run.config import PRESETS
+
+    pre = PRESETS.get(model, {}).get("body", {}).get("torque_multiplier")
+    if pre is not None and model in MODELS:
+        return float(pre)
+    ts = {r.torque for r in runs if r.model == model}
+    return ts.pop() if len(ts) == 1 else None
+
+
+def seed_entered(model: str, start: int = 1) -> dict[int, int]:
+    """The step at which the seed's model entered each lesson it reached (running total of its Table 2).
+
+    Lesson start + j (j >= 1) was entered after the steps of the j lessons before it, whenever the
+    seed gives numbers for all of those (SPEC 6 reads Table 2 as steps spent in each lesson: model 3
+    entered lesson 5 after 35k + 80k + 40k + 380k = 535k).  By the same reading models 1 and 4,
+    with 725k and 760k steps in lesson 4, entered lesson 5 at 1.1 M and 1.055 M steps; their
+    'not reached' in the lesson-5 row says they never finished it.  This matches the learning-curve
+    overlay of ``gaitforge report``.
+    """
+    from .runs import SEED_TABLE2
+
+    col = SEED_TABLE2.get(model)
+    if col is None:
+        return {}
+    out = {start: 0}
+    for j in range(1, len(col)):
+        if any(v is None for v in col[:j]):
+            break
+        out[start + j] = sum(col[:j])
+    return out
+
+
+# --------------------------------------------------------------------------- number formatting
+
+def _int(x: float) -> str:
+    return f"{round(x):,}"
+
+
+def _f(x: float | None, nd: int = 2) -> str:
+    if x is None or not math.isfinite(x):
+        return DASH
+    return f"{x:,.{nd}f}"
+
+
+def spread(values: list[float], fmt: Callable[[float], str] = _int) -> str:
+    """'mean (min–max)' of the values, or the value alone for one; '–' for none."""
+    if not values:
+        return DASH
+    if len(values) == 1:
+        return fmt(values[0])
+    lo, hi = min(values), max(values)
+    if fmt(lo) == fmt(hi):
+        return f"{fmt(float(np.mean(values)))} (all {len(values)} equal)"
+    return f"{fmt(float(np.mean(values)))} ({fmt(lo)}–{fmt(hi)})"
+
+
+def stat_cell(runs: list[Run], value: Callable[[Run], float | None], fmt: Callable[[float], str] = _int,
+              what: str = "reached") -> str:
+    """A table cell over a cell's runs: mean (min–max) of the runs with a value, 'n/N reached' if not all.
+
+    '*' marks a count that an unfinished run may still change (it has no value yet).
+    """
+    if not runs:
+        return DASH
+    vals = [(r, value(r)) for r in runs]
+    have = [v for _, v in vals if v is not None]
+    pending = any(v is None and not r.finished for r, v in vals)
+    star = "*" if pending else ""
+    n, N = len(have), len(runs)
+    if n == 0:
+        return f"not {what} (0/{N}){star}"
+    s = spread(have, fmt)
+    return s + (f", {n}/{N} {what}{star}" if n < N else "")
+
+
+# --------------------------------------------------------------------------- body measurements
+
+@dataclass
+class BodyFacts:
+    """Proportions of one genome (m unless a ratio)."""
+
+    front_r: float
+    back_r: float
+    front_len: float  #: 2 (h_upper + h_lower): hip to foot, sphere centre to sphere centre
+    back_len: float
+    tail_r: float  #: relative to the default tail: sqrt(sx sz)
+    tail_len: float  #: relative to the default tail: sy
+    torso_height: float
+    mass: float
+
+    @property
+    def radius_ratio(self) -> float:
+        """Front leg radius / back leg radius."""
+        return self.front_r / self.back_r
+
+    @property
+    def length_ratio(self) -> float:
+        return self.front_len / self.back_len
+
+    @classmethod
+    def of(cls, g: Genome) -> BodyFacts:
+        caps = G.capsules(g.scales)
+        tail = g.section("tail")
+        mass = sum(caps[sec].volume for sec in P.PART_SECTION.values()) * P.DENSITY
+        return cls(caps["front_upper_leg"].r, caps["back_upper_leg"].r,
+                   2.0 * (caps["front_upper_leg"].h + caps["front_lower_leg"].h),
+                   2.0 * (caps["back_upper_leg"].h + caps["back_lower_leg"].h),
+                   math.sqrt(float(tail[0]) * float(tail[2])), float(tail[1]),
+                   G.placement(g.scales).torso_height, mass)
+
+    @classmethod
+    def mean(cls, facts: list[BodyFacts]) -> MeanFacts:
+        return MeanFacts(facts)
+
+
+class MeanFacts:
+    """Means of BodyFacts fields (and of the per-body ratios) over many bodies."""
+
+    def __init__(self, facts: list[BodyFacts]):
+        self.n = len(facts)
+
+        def m(f):
+            return float(np.mean([f(x) for x in facts])) if facts else float("nan")
+
+        self.front_r, self.back_r = m(lambda x: x.front_r), m(lambda x: x.back_r)
+        self.front_len, self.back_len = m(lambda x: x.front_len), m(lambda x: x.back_len)
+        self.tail_r, self.tail_len = m(lambda x: x.tail_r), m(lambda x: x.tail_len)
+        self.torso_height, self.mass = m(lambda x: x.torso_height), m(lambda x: x.mass)
+        self.radius_ratio, self.length_ratio = m(lambda x: x.radius_ratio), m(lambda x: x.length_ratio)
+
+
+def population_facts(run: Run) -> MeanFacts | None:
+    gens = set(run.last_generations())
+    facts = [BodyFacts.of(r["_genome"]) for r in run.data.population if r["generation"] in gens]
+    return MeanFacts(facts) if facts else None
+
+
+# --------------------------------------------------------------------------- figures
+
+def _curve_grid(runs: list[Run], column: str) -> tuple[np.ndarray, np.ndarray]:
+    """(steps grid, values (runs x grid)): each run's column smoothed (trailing SMOOTH generations),
+    interpolated onto the union of the runs' steps, NaN outside a run's range."""
+    xs = [np.array([r2["steps"] for r2 in r.data.metrics], float) for r in runs]
+    grid = np.unique(np.concatenate(xs)) if xs else np.zeros(0)
+    out = np.full((len(runs), len(grid)), np.nan)
+    for k, (r, x) in enumerate(zip(runs, xs)):
+        if len(x) == 0:
+            continue
+        y = np.array([r2[column] for r2 in r.data.metrics], float)
+        c = np.cumsum(np.insert(y, 0, 0.0))
+        idx = np.arange(1, len(y) + 1)
+        w = np.minimum(idx, SMOOTH)
+        ys = (c[idx] - c[idx - w]) / w  # trailing mean of up to SMOOTH generations
+        inside = (grid >= x[0]) & (grid <= x[-1])
+        out[k, inside] = np.interp(grid[inside], x, ys)
+    return grid, out
+
+
+def _lesson_grid(runs: list[Run], grid: np.ndarray) -> np.ndarray:
+    """Each run's lesson at each grid step (from lessons.json), NaN past the run's last step."""
+    out = np.full((len(runs), len(grid)), np.nan)
+    for k, r in enumerate(runs):
+        if not r.entered:
+            continue
+        steps = sorted((s, les) for les, s in r.entered.items())
+        vals = np.full(len(grid), float(steps[0][1]))
+        for s, les in steps:
+            vals[grid >= s] = les
+        vals[grid > r.steps] = np.nan
+        out[k] = vals
+    return out
+
+
+def learning_curves(runs: list[Run], mode: str, models: list[str], path: Path) -> bool:
+    """Fitness mean vs steps per model in one actuation mode (mean over seeds, band: min–max), and lessons.
+
+    Returns False (and writes nothing) when the mode has no run with a finished generation.
+    """
+    from matplotlib.ticker import FuncFormatter, MaxNLocator
+
+    from .plots import _plt, _steps_fmt
+
+    cells = [(m, [r for r in runs if r.model == m and r.mode == mode and r.data.metrics]) for m in models]
+    cells = [(m, rs) for m, rs in cells if rs]
+    if not cells:
+        return False
+    plt = _plt()
+    fig, (ax_f, ax_l) = plt.subplots(2, 1, figsize=(12, 7), sharex=True, gridspec_kw={"height_ratios": [3, 1.4]})
+    others = iter(OTHER_COLORS * 4)
+    x_max = 0.0
+    for m, rs in cells:
+        c = MODEL_COLORS.get(m) or next(others)
+        grid, vals = _curve_grid(rs, "fitness_mean")
+        x_max = max(x_max, float(grid[-1]))
+        with warnings.catch_warnings():  # all-NaN columns (no run covers a step) stay NaN
+            warnings.simplefilter("ignore", RuntimeWarning)
+            mean, lo, hi = np.nanmean(vals, 0), np.nanmin(vals, 0), np.nanmax(vals, 0)
+            les = np.nanmean(_lesson_grid(rs, grid), 0)
+        count = np.sum(~np.isnan(vals), 0)
+        unf = sum(not r.finished for r in rs)
+        label = f"{model_title(m)}: {len(rs)} seed{'s' if len(rs) != 1 else ''}"
+        label += f", {unf} unfinished" if unf else ""
+        ax_f.plot(grid, mean, color=c, lw=1.8, label=label)
+        band = count >= 2
+        if band.any():
+            ax_f.fill_between(grid, lo, hi, where=band, color=c, alpha=0.18, lw=0)
+        ax_l.plot(grid, les, color=c, lw=1.8, drawstyle="steps-post")
+        seed = seed_entered(m, rs[0].data.cfg.curriculum.start_lesson)
+        if seed:
+            pts = sorted((s, le) for le, s in seed.items())
+            sx = [s for s, _ in pts if s <= grid[-1]] + [grid[-1]]
+            sl = [le for s, le in pts if s <= grid[-1]]
+            sl.append(sl[-1])
+            ax_l.plot(sx, sl, color=c, lw=1.1, ls=":", drawstyle="steps-post")
+    ax_f.axhline(0, color="0.6", lw=0.8)
+    ax_f.set_ylabel("population mean fitness")
+    ax_f.set_title(f"{mode}: mean fitness per generation (trailing mean of {SMOOTH} generations), "
+                   "mean over seeds; band: min–max over seeds")
+    ax_f.legend(fontsize=9, loc="best")
+    ax_l.set_ylabel("lesson")
+    ax_l.set_title("lesson (mean over seeds; dotted: the seed's model, its Table 2)", fontsize=9)
+    ax_l.yaxis.set_major_locator(MaxNLocator(integer=True))
+    c0 = cells[0][1][0].data.cfg
+    ax_l.set_ylim(c0.curriculum.start_lesson - 0.3, len(c0.lesson_list()) - 0.7)
+    ax_l.set_xlabel("environment steps (summed over the population)")
+    ax_l.xaxis.set_major_formatter(FuncFormatter(_steps_fmt))
+    ax_l.set_xlim(0, max(x_max, 1.0))
+    for ax in (ax_f, ax_l):
+        ax.grid(alpha=0.3)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+    return True
+
+
+# --------------------------------------------------------------------------- markdown pieces
+
+def _table(head: list[str], rows: Iterable[list[str]]) -> str:
+    lines = ["| " + " | ".join(head) + " |", "|" + "|".join("---" for _ in head) + "|"]
+    lines += ["| " + " | ".join(r) + " |" for r in rows]
+    return "\n".join(lines)
+
+
+def _cell_runs(runs: list[Run], model: str, mode: str) -> list[Run]:
+    return sorted((r for r in runs if r.model == model and r.mode == mode), key=lambda r: (r.seed, r.name))
+
+
+def _count_range(ns: list[int]) -> str:
+    if not ns:
+        return "0"
+    return str(ns[0]) if min(ns) == max(ns) else f"{min(ns)}–{max(ns)}"
+
+
+def _lesson_fmt(x: float) -> str:
+    return f"{x:.1f}".rstrip("0").rstrip(".")
+
+
+def _seed_step(v: int | None) -> str:
+    return "not reached" if v is None else f"{v:,}"
+
+
+def runs_section(runs: list[Run], models: list[str], modes: list[str]) -> str:
+    head = ["model"] + modes
+    rows = []
+    for m in models:
+        cells = []
+        for mode in modes:
+            rs = _cell_runs(runs, m, mode)
+            if not rs:
+                cells.append(DASH)
+                continue
+            unf = [r for r in rs if not r.finished]
+            s = f"{len(rs)} run{'s' if len(rs) != 1 else ''} (seed{'s' if len(rs) != 1 else ''} " \
+                f"{', '.join(str(r.seed) for r in rs)})"
+            s += f", {len(unf)} unfinished" if unf else ", all finished"
+            cells.append(s)
+        rows.append([model_title(m)] + cells)
+    out = [_table(head, rows)]
+    unf = [r for r in runs if not r.finished]
+    if unf:
+        out.append("\nUnfinished runs (run.json status is not `finished`; included everywhere below, marked "
+                   "*unfinished*):\n")
+        out.append(_table(["run", "status", "steps done", "of", "generations"],
+                          [[f"`{r.name}`", r.data.status, f"{r.steps:,}", f"{r.total_steps:,}",
+                            f"{len(r.data.metrics):,}"] for r in unf]))
+    else:
+        out.append("\nEvery run found is finished (run.json status `finished`).")
+    return "\n".join(out)
+
+
+def table2_section(runs: list[Run], models: list[str], mode: str) -> str:
+    """Our Table 2 for one actuation mode, the seed's column beside each model's."""
+    from .runs import SEED_TABLE2
+
+    shown = [m for m in models if m in MODELS or _cell_runs(runs, m, mode)]
+    head = ["lesson"]
+    for m in shown:
+        if m in SEED_TABLE2:
+            head += [f"{model_title(m)}: seed", "ours"]
+        else:
+            head += [f"{model_title(m)}: ours"]
+    any_run = next((r for r in runs), None)
+    start = int(any_run.data.cfg.curriculum.start_lesson) if any_run else 1
+    nles = len(any_run.data.cfg.lesson_list()) if any_run else 6
+    last = nles - 1
+    rows = []
+    for i in range(start, nles):
+        row = [f"{i}"]
+        for m in shown:
+            rs = _cell_runs(runs, m, mode)
+            if i < last:
+                ours = stat_cell(rs, lambda r, i=i: (r.entered[i + 1] - r.entered[i])
+                                 if (i in r.entered and i + 1 in r.entered) else None, what="passed")
+            else:
+                ours = stat_cell(rs, lambda r, i=i: (r.steps - r.entered[i]) if i in r.entered else None)
+                if ours != DASH and not ours.startswith("not "):
+                    ours = "≥ " + ours + " (to the last step recorded)"
+            if m in SEED_TABLE2:
+                col = SEED_TABLE2[m]
+                row += [_seed_step(col[i - start]) if i - start < len(col) else DASH, ours]
+            else:
+                row.append(ours)
+        rows.append(row)
+    row = [f"**lesson {last} entered at step**"]
+    for m in shown:
+        rs = _cell_runs(runs, m, mode)
+        ours = stat_cell(rs, lambda r: r.entered.get(last))
+        if m in SEED_TABLE2:
+            row += [_seed_step(seed_entered(m, start).get(last)), ours]
+        else:
+            row.append(ours)
+    rows.append(row)
+    return _table(head, rows)
+
+
+def claim_a(runs: list[Run], models: list[str], modes: list[str]) -> str:
+    """Steps to reach each lesson (cumulative) vs T, the mutated models only (1-3)."""
+    mutated = [m for m in MODELS[:3]]
+    out = []
+    for mode in modes:
+        rs_all = [r for r in runs if r.mode == mode]
+        if not rs_all:
+            out.append(f"**{mode}**: no runs.\n")
+            continue
+        start = int(rs_all[0].data.cfg.curriculum.start_lesson)
+        nles = len(rs_all[0].data.cfg.lesson_list())
+        head = ["reached lesson"]
+        for m in mutated:
+            t = model_torque(m, runs)
+            head += [f"T = {t:g}: seed", "ours"]
+        head.append("ours, fastest first (mean over the runs that reached it)")
+        rows = []
+        for i in range(start + 1, nles):
+            row = [str(i)]
+            means = []
+            for m in mutated:
+                rs = _cell_runs(runs, m, mode)
+                row += [_seed_step(seed_entered(m, start).get(i)), stat_cell(rs, lambda r, i=i: r.entered.get(i))]
+                have = [r.entered[i] for r in rs if i in r.entered]
+                if have:
+                    means.append((float(np.mean(have)), f"T = {model_torque(m, runs):g}", len(have), len(rs)))
+            means.sort()
+            row.append(" < ".join(f"{name} ({n}/{N})" for _, name, n, N in means) or DASH)
+            rows.append(row)
+        fin = ["final lesson"]
+        fit = [f"mean fitness, last {LAST_GENERATIONS} generations"]
+        for m in mutated:
+            rs = _cell_runs(runs, m, mode)
+            fin += [str(max(seed_entered(m, start))),
+                    stat_cell(rs, lambda r: float(r.data.final_lesson), fmt=_lesson_fmt)]
+            fit += [DASH, stat_cell(rs, lambda r: r.last_fitness(), fmt=lambda x: f"{x:.1f}")]
+        rows += [fin + [""], fit + [""]]
+        out.append(f"**{mode}**\n\n" + _table(head, rows) + "\n")
+    return "\n".join(out)
+
+
+def claim_b(runs: list[Run], modes: list[str]) -> str:
+    """Model 3 (mutation) vs model 4 (no mutation) at T = 500, with model 1 beside (the seed: 4 ends near 1)."""
+    ms = ["seed-model3", "seed-model4", "seed-model1"]
+    out = []
+    for mode in modes:
+        rs_all = [r for r in runs if r.mode == mode]
+        if not rs_all:
+            out.append(f"**{mode}**: no runs.\n")
+            continue
+        start = int(rs_all[0].data.cfg.curriculum.start_lesson)
+        nles = len(rs_all[0].data.cfg.lesson_list())
+        head = ["measurement"] + [f"{model_title(m)}: {w}" for m in ms for w in ("seed", "ours")]
+        rows = []
+        for i in range(start + 1, nles):
+            row = [f"steps to reach lesson {i}"]
+            for m in ms:
+                row += [_seed_step(seed_entered(m, start).get(i)),
+                        stat_cell(_cell_runs(runs, m, mode), lambda r, i=i: r.entered.get(i))]
+            rows.append(row)
+        specs = [
+            ("final lesson", lambda r: float(r.data.final_lesson), _lesson_fmt),
+            (f"mean fitness, last {LAST_GENERATIONS} generations", lambda r: r.last_fitness(), lambda x: f"{x:.1f}"),
+            (f"best fitness (generation max), mean of last {LAST_GENERATIONS} generations",
+             lambda r: r.last_fitness("fitness_max"), lambda x: f"{x:.1f}"),
+            (f"goal-reach rate, mean of last {LAST_GENERATIONS} generations", lambda r: r.last_fitness("goal_rate"),
+             lambda x: f"{x:.0%}"),
+            (f"fall rate, mean of last {LAST_GENERATIONS} generations", lambda r: r.last_fitness("fall_rate"),
+             lambda x: f"{x:.0%}"),
+            ("steps trained", lambda r: float(r.steps), _int),
+        ]
+        for label, fn, fmt in specs:
+            row = [label]
+            for m in ms:
+                seed = str(max(seed_entered(m, start))) if label == "final lesson" else DASH
+                row += [seed, stat_cell(_cell_runs(runs, m, mode), fn, fmt=fmt, what="with data")]
+            rows.append(row)
+        out.append(f"**{mode}**\n\n" + _table(head, rows) + "\n")
+    return "\n".join(out)
+
+
+def _facts_row(f) -> list[str]:
+    larger = "front" if f.radius_ratio > 1 else ("back" if f.radius_ratio < 1 else "equal")
+    return [_f(f.front_r, 3), _f(f.back_r, 3), f"{_f(f.radius_ratio)} ({larger})", _f(f.front_len), _f(f.back_len),
+            _f(f.length_ratio), _f(f.tail_r), _f(f.tail_len), _f(f.torso_height), _f(f.mass, 0)]
+
+
+FACT_HEAD = ["front leg r (m)", "back leg r (m)", "front/back r (thicker)", "front leg length (m)",
+             "back leg length (m)", "front/back length", "tail r / default", "tail length / default",
+             "torso height (m)", "mass (kg)"]
+
+
+def claim_c(runs: list[Run], models: list[str], modes: list[str]) -> str:
+    order = [r for m in models for mode in modes for r in _cell_runs(runs, m, mode)]
+    default = BodyFacts.of(Genome.default())
+    rows = [["default body", DASH, DASH, DASH, DASH] + _facts_row(default)]
+    for r in order:
+        b = r.final_body()
+        if b is None:
+            rows.append([f"`{r.name}`{r.mark()}", f"{r.torque:g}", r.mode, str(r.seed), "no generation yet"]
+                        + [DASH] * len(FACT_HEAD))
+            continue
+        rows.append([f"`{r.name}`{r.mark()}", f"{r.torque:g}", r.mode, str(r.seed), str(b.generation)]
+                    + _facts_row(BodyFacts.of(b.genome)))
+    best = _table(["run", "T", "mode", "seed", "generation"] + FACT_HEAD, rows)
+    prow = []
+    for r in order:
+        pf = population_facts(r)
+        gens = r.last_generations()
+        span = f"{gens[0]}–{gens[-1]} ({pf.n} bodies)" if pf else "no generation yet"
+        prow.append([f"`{r.name}`{r.mark()}", f"{r.torque:g}", r.mode, str(r.seed), span]
+                    + (_facts_row(pf) if pf else [DASH] * len(FACT_HEAD)))
+    pop = _table(["run", "T", "mode", "seed", "generations"] + FACT_HEAD, prow)
+    # torso height vs T, mutated models, per mode: mean over seeds
+    trow = []
+    for mode in modes:
+        row = [mode]
+        for m in MODELS[:3]:
+            rs = [r for r in _cell_runs(runs, m, mode)]
+            row.append(stat_cell(rs, lambda r: (BodyFacts.of(r.final_body().genome).torso_height
+                                                if r.final_body() else None), fmt=lambda x: f"{x:.2f}",
+                                 what="with a body"))
+            row.append(stat_cell(rs, lambda r: (population_facts(r).torso_height if population_facts(r) else None),
+                                 fmt=lambda x: f"{x:.2f}", what="with a body"))
+        trow.append(row)
+    thead = ["mode"] + [f"T = {model_torque(m, runs):g} {w}" for m in MODELS[:3]
+                        for w in ("final best", f"population, last {LAST_GENERATIONS}")]
+    tt = _table(thead, trow)
+    return "\n".join([
+        "Final best body of each run (the fittest of the last generation, `best/history.jsonl`):\n", best,
+        (f"\nPopulation mean over the last {LAST_GENERATIONS} generations (every individual of "
+         "`population.jsonl` in them; ratios are means of each body's ratio):\n"), pop,
+        ("\nTorso height (m) vs T, mutated models, mean (min–max) over seeds (default body: "
+         f"{default.torso_height:.2f} m):\n"), tt,
+    ])
+
+
+def genome_table(bodies: list[tuple[str, Genome]]) -> str:
+    head = ["section (x / y / z)"] + [name for name, _ in bodies]
+    rows = []
+    for i, sec in enumerate(P.SECTIONS):
+        rows.append([sec.replace("_", " ")] + [" / ".join(f"{v:.2f}" for v in g.scales[i]) for _, g in bodies])
+    return _table(head, rows)
+
+
+# --------------------------------------------------------------------------- the page
+
+def _keep_verdict(out: Path) -> str:
+    if out.is_file():
+        text = out.read_text()
+        a, b = text.find(VERDICT_START), text.find(VERDICT_END)
+        if a >= 0 and b > a:
+            kept = text[a + len(VERDICT_START):b].strip("\n")
+            if kept.strip():
+                return kept
+    return VERDICT_PLACEHOLDER
+
+
+def _prepare(out: Path) -> Path:
+    if out.suffix.lower() != ".md":
+        raise UserError(f"--out must name a Markdown file (.md), got {out}")
+    if out.is_dir():
+        raise UserError(f"--out {out} is a directory")
+    figs = out.parent / out.stem.lower()
+    if figs == out:
+        figs = out.parent / (out.stem.lower() + "_files")
+    try:
+        figs.mkdir(parents=True, exist_ok=True)
+        probe = figs / ".gaitforge_write_test"
+        probe.write_text("")
+        probe.unlink()
+        if out.exists():
+            with open(out, "a"):
+                pass
+    except OSError as e:
+        raise UserError(f"cannot write {out} and its figures in {figs}: {e.strerror or e}") from None
+    for old in list(figs.glob("curves_*.png")) + list(figs.glob("body_*.png")):
+        old.unlink()
+    return figs
+
+
+def build_results(src: str | Path, out: str | Path = "docs/RESULTS.md", *, log=print) -> Path:
+    """Write the results page `out` and its figures from the run folders in `src`; returns `out`."""
+    from .build import render_stills
+    from .runs import Body
+
+    runs = load_runs(src)
+    out = Path(out)
+    figs = _prepare(out)
+    rel = figs.name
+    models = [m for m in _model_order(runs) if m in MODELS or any(r.model == m for r in runs)]
+    present_modes = sorted({r.mode for r in runs}, key=lambda x: (MODES.index(x) if x in MODES else 9, x))
+    modes = list(MODES) + [m for m in present_modes if m not in MODES]
+    unfinished = [r for r in runs if not r.finished]
+    verdict = _keep_verdict(out)
+
+    # ---------------- figures
+    curves = {}
+    for mode in modes:
+        f = figs / f"curves_{mode}.png"
+        if learning_curves(runs, mode, models, f):
+            curves[mode] = f
+    todo = [(Body(Genome.default(), "default body (every scale 1)"), "body_default.png")]
+    for r in runs:
+        b = r.final_body()
+        if b is not None:
+            todo.append((b, f"body_{r.data.slug}.png"))
+    log(f"rendering {len(todo)} bod{'y' if len(todo) == 1 else 'ies'} ...")
+    stills = render_stills(todo, runs[0].data.cfg.body_config(), figs, progress=False)
+
+    # ---------------- text
+    per_cell = {}
+    for m in models:
+        for mode in modes:
+            per_cell[(m, mode)] = len(_cell_runs(runs, m, mode))
+    filled = [n for n in per_cell.values() if n]
+    L: list[str] = []
+    L.append("# Reproducing the seed's experiments (SPEC 6): results\n")
+    L.append(f"_Generated by `gaitforge results {Path(src).as_posix()}` from the small files of each run "
+             "(run.json, config.yaml, metrics.csv, lessons.json, population.jsonl, best/history.jsonl; collected "
+             "by `scripts/collect_results.sh`). Every number below labelled *ours* is a measurement computed from "
+             "those files by that command; the numbers labelled *seed* are quoted from the seed's Table 2. "
+             "Do not edit by hand except the marked verdict block, which a rebuild keeps._\n")
+    L.append("## What was found\n")
+    L.append(f"**{len(runs)} run{'s' if len(runs) != 1 else ''}** in `{Path(src).as_posix()}`: "
+             f"{len(runs) - len(unfinished)} finished, **{len(unfinished)} unfinished**. "
+             f"Cells (model × actuation mode) with runs: {len(filled)} of {len(per_cell)} ({len(models)} models × "
+             f"{len(modes)} modes), with {_count_range(filled)} seed{'s' if max(filled, default=0) != 1 else ''} "
+             "each; "
+             "'–' marks a cell with no run.\n")
+    L.append(runs_section(runs, models, modes) + "\n")
+    L.append("How to read the cells: `mean (min–max)` over the seeds of a cell; one value when there is one seed. "
+             "`n/N reached` (a lesson entered) or `n/N passed` (a lesson left for the next): only n of the cell's N "
+             "runs got there, and the mean is over those n. `*`: an "
+             "unfinished run of that cell has not got there yet and still may. A missing model, mode or value "
+             "is '–'.\n")
+
+    L.append("## Table 2: steps spent in each lesson\n")
+    L.append("Steps from entering a lesson to entering the next (not a running total), as in the seed's "
+             "Table 2. The last lesson has no next one: *ours* there is the steps from entering it to the "
+             "last step the files record (a lower bound, `≥`); the seed's last row is quoted as printed, and "
+             "what it counts is not stated in the seed. The last row is the step at which lesson 5 was entered "
+             "(the seed's: the running total of its Table 2, e.g. model 3: 35,000 + 80,000 + 40,000 + "
+             "380,000 = 535,000).\n")
+    for mode in modes:
+        L.append(f"### {mode}\n")
+        if not any(r.mode == mode for r in runs):
+            L.append(f"No runs with `body.actuation={mode}` found: every *ours* cell is '–'.\n")
+        L.append(table2_section(runs, models, mode) + "\n")
+
+    L.append("## Learning curves (seed Figure 4)\n")
+    L.append(f"Population mean fitness per generation: each run's curve smoothed by a trailing mean of "
+             f"{SMOOTH} generations, then averaged over the seeds that have that step (the band: min–max over "
+             "seeds, where there are two or more). Below: the lesson, mean over seeds; dotted: the seed's "
+             "model (running totals of its Table 2). Fitness is measured in the lesson each generation trained "
+             "in, so a curve drops when its runs move to a harder lesson.\n")
+    for mode in modes:
+        if mode in curves:
+            L.append(f"![learning curves, {mode}]({rel}/{curves[mode].name})\n")
+        else:
+            L.append(f"**{mode}**: no run with a finished generation, no chart.\n")
+
+    L.append("## Best bodies (seed Figure 6)\n")
+    L.append("The fittest body of each run's last generation (`best/history.jsonl`), at rest; all stills "
+             "share one camera distance, so sizes compare (checker squares 0.5 m). Genome tables: the scales "
+             "(x lateral, y along the capsule, z) per section; 1 is the default body.\n")
+    d = stills["body_default.png"]
+    L.append(f'<img src="{rel}/body_default.png" width="240" alt="default body"><br>'
+             f"default body (every scale 1): {d.mass:.0f} kg, torso {d.height:.2f} m up\n")
+    for m in models:
+        rs = [r for mode in modes for r in _cell_runs(runs, m, mode)]
+        L.append(f"### {model_title(m)}\n")
+        if not rs:
+            L.append("No runs found: –\n")
+            continue
+        imgs, caps, bodies = [], [], []
+        for r in rs:
+            b = r.final_body()
+            col = f"{r.mode}, seed {r.seed}{r.mark()}"
+            if b is None:
+                imgs.append("no generation yet")
+                caps.append(col)
+                continue
+            s = stills[f"body_{r.data.slug}.png"]
+            imgs.append(f'<img src="{rel}/{s.file}" width="240" alt="{r.name}">')
+            caps.append(f"{col}: generation {b.generation}, fitness {b.fitness:.1f}, {s.mass:.0f} kg, "
+                        f"torso {s.height:.2f} m up")
+            bodies.append((f"{r.mode}, seed {r.seed}", b.genome))
+        L.append(_table([f"`{r.name}`" for r in rs], [imgs, caps]) + "\n")
+        if bodies:
+            L.append(genome_table(bodies) + "\n")
+
+    L.append("## The seed's claims, measured\n")
+    L.append("Each subsection quotes a finding of the seed (SPEC 6) and gives the numbers from these files "
+             "that bear on it. They are measurements, not verdicts; with few seeds per cell, and unfinished "
+             "runs, they can change.\n")
+    L.append("### (a) \"Higher T learns faster\"\n")
+    L.append("Measurement: the step at which each lesson was first entered (`lessons.json`), for the mutated "
+             "models (T = 125, 250, 500), beside the seed's (running totals of its Table 2); then the final "
+             f"lesson and the mean fitness over the last {LAST_GENERATIONS} generations. The last column orders "
+             "the models by mean step among the runs that reached the lesson (n/N of each).\n")
+    L.append(claim_a(runs, models, modes))
+    L.append("### (b) \"With mutation beats without at the same T\" (model 3 vs model 4, T = 500; "
+             "\"model 4 ends near model 1\")\n")
+    L.append("Measurement: steps to reach each lesson, the final lesson, and the fitness, goal-reach and fall "
+             f"rates averaged over the last {LAST_GENERATIONS} generations (`metrics.csv`). Fitness is the return "
+             "in the lesson the run was in, so it compares only between runs in the same lesson; 'steps "
+             "trained' says how far each run got.\n")
+    L.append(claim_b(runs, modes))
+    L.append("### (c) Evolved bodies: \"one large pair of legs\", vestigial tail, taller as T grows\n")
+    L.append("Measurement, from the genomes (capsule sizes as `gaitforge.body.geometry` builds them): leg "
+             "radius r and length (hip to foot, 2 × (upper + lower half-lengths)) of the front and back pair and "
+             "their ratios; the tail's radius and length relative to the default tail; the torso's height at rest "
+             "(`geometry.placement(scales).torso_height`); the mass at the density of water. The legs of a pair "
+             "share a cross-section (a genome constraint), and front and back legs hold the torso level, so "
+             "lengths differ only as much as the hip offsets allow. Model 4 has no mutation: its bodies are the "
+             "default.\n")
+    L.append(claim_c(runs, models, modes) + "\n")
+    L.append("### (d) Gaits: \"spin (yaw or roll) rather than step; the unmutated body slithers\"\n")
+    L.append("**Not measured here.** These files hold no policy and no trajectory (the policies are "
+             "`best/policy.zip` in the full run directories, which are not committed), so whether a gait spins, "
+             "steps or slithers cannot be computed from them and this page does not claim either way. A person "
+             "who has watched the runs (`gaitforge play RUN --video FILE`, or the videos of `gaitforge report`) "
+             "writes the verdict in the block below; rebuilding this page keeps it.\n")
+    L.append(VERDICT_START)
+    L.append(verdict)
+    L.append(VERDICT_END + "\n")
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text("\n".join(L))
+    return out
+
+
+# --------------------------------------------------------------------------- command
+
+def _results(args: argparse.Namespace) -> int:
+    out = build_results(args.dir, args.out)
+    print(f"wrote {out} and its figures in {out.parent / out.stem.lower()}/")
+    return 0
+
+
+def add_results_commands(sub) -> None:
+    """Add ``results`` to an argparse subparsers object."""
+    r = sub.add_parser(
+        "results", help="rebuild docs/RESULTS.md: the seed's experiments reproduced, side by side",
+        description="Read the run folders in DIR (the small files that scripts/collect_results.sh copies) and "
+                    "write a Markdown page with its PNG figures beside it: steps per lesson per model and "
+                    "actuation mode beside the seed's Table 2, learning curves (mean and spread over seeds), the "
+                    "best body of each run with its genome, and measurements for each of the seed's claims.")
+    r.add_argument("dir", metavar="DIR", help="folder of run folders (e.g. results/seed-reproduction)")
+    r.add_argument("--out", default="docs/RESULTS.md", metavar="FILE.md",
+                   help="the page to write (default docs/RESULTS.md); figures go to a folder beside it named "
+                        "after it in lower case (docs/results/)")
+    r.set_defaults(func=_results)

@@ -1,0 +1,267 @@
+"""``scripts/collect_results.sh`` and ``gaitforge results`` on a results folder made from one real tiny run.
+
+No training here beyond the session's shared tiny run (conftest): its directory is copied
+three times and turned into a small but real seed-reproduction folder (presets, seeds,
+actuation, lessons and status edited with the run store's own API), collected by the
+script, and rendered into a RESULTS.md that the tests read back.
+"""
+
+import json
+import re
+import shutil
+import subprocess
+from pathlib import Path
+
+import imageio.v3 as iio
+import numpy as np
+import pytest
+import yaml
+
+from gaitforge import commands
+from gaitforge.body.genome import Genome
+from gaitforge.body.geometry import placement
+from gaitforge.cli import main
+from gaitforge.report import reproduction
+from gaitforge.report.runs import SEED_TABLE2
+from gaitforge.run.store import RunDir
+
+ROOT = Path(__file__).resolve().parents[2]
+SMALL = {"run.json", "config.yaml", "metrics.csv", "lessons.json", "population.jsonl", "best/genome.json",
+         "best/body.xml", "best/history.jsonl"}
+#: run name -> (preset, config edits, status, lessons entered as (lesson, step), keep generations 0..G or None)
+RUNS = {
+    "seed-model2-joint_motor-s0": ("seed-model2", {}, "finished", [(1, 0), (2, 800), (3, 1600)], None),
+    "seed-model2-joint_motor-s1": ("seed-model2", {"seed": 1}, "finished", [(1, 0), (2, 1200)], None),
+    "seed-model4-limb_torque-s0": ("seed-model4", {"body": {"actuation": "limb_torque", "torque_multiplier": 500.0},
+                                                   "ga": {"mutate": False}}, "running", [(1, 0)], 2),
+}
+
+
+@pytest.fixture(scope="module", autouse=True)
+def results_command():
+    """Register ``results`` on the real ``gaitforge`` parser if commands.py does not yet."""
+    orig = commands.add_commands
+
+    def add(sub):
+        orig(sub)
+        if "results" not in sub.choices:
+            reproduction.add_results_commands(sub)
+
+    with pytest.MonkeyPatch.context() as mp:
+        mp.setattr(commands, "add_commands", add)
+        yield
+
+
+def _deep_update(d, over):
+    for k, v in over.items():
+        if isinstance(v, dict):
+            _deep_update(d[k], v)
+        else:
+            d[k] = v
+
+
+def _collect(src, dest):
+    return subprocess.run(["bash", str(ROOT / "scripts" / "collect_results.sh"), str(src), str(dest)],
+                          capture_output=True, text=True, timeout=60, cwd=ROOT, check=False)
+
+
+@pytest.fixture(scope="module")
+def collected(tiny_run, tmp_path_factory):
+    """(runs folder with full run dirs, collected results folder)."""
+    base = tmp_path_factory.mktemp("repro")
+    runs = base / "runs"
+    for name, (preset, edits, status, lessons, keep) in RUNS.items():
+        d = runs / name
+        shutil.copytree(tiny_run, d, ignore=shutil.ignore_patterns("play.mp4"))
+        rd = RunDir(d)
+        cfg = rd.config()
+        _deep_update(cfg, edits)
+        (d / "config.yaml").write_text(yaml.safe_dump(cfg, sort_keys=False))
+        if keep is not None:
+            rd.truncate_to(keep)
+        meta = rd.meta()
+        meta.update(preset=preset, status=status)
+        if status != "finished":
+            meta.pop("finished_at", None)
+        rd.write_meta(meta)
+        rd.write_lessons([{"lesson": les, "step": s, "generation": s // 400, "goal_rate": 0.0 if s else None}
+                          for les, s in lessons])
+    dest = base / "results"
+    p = _collect(runs, dest)
+    assert p.returncode == 0, p.stderr
+    return runs, dest
+
+
+@pytest.fixture(scope="module")
+def page(collected):
+    """(RESULTS.md path, its text) from ``gaitforge results`` on the collected folder."""
+    _, dest = collected
+    out = dest.parent / "docs" / "RESULTS.md"
+    assert main(["results", str(dest), "--out", str(out)]) == 0
+    return out, out.read_text()
+
+
+def _files(d: Path) -> set[str]:
+    return {str(p.relative_to(d)) for p in d.rglob("*") if p.is_file()}
+
+
+def test_collect_copies_only_the_small_files_and_is_idempotent(collected):
+    runs, dest = collected
+    assert sorted(x.name for x in dest.iterdir()) == sorted(RUNS)
+    for name in RUNS:
+        assert _files(dest / name) == SMALL, name
+        for f in SMALL:
+            assert (dest / name / f).read_bytes() == (runs / name / f).read_bytes(), (name, f)
+    assert any((runs / n / "best" / "policy.zip").is_file() for n in RUNS)  # was there, not copied
+    before = {n: _files(dest / n) for n in RUNS}
+    p = _collect(runs, dest)
+    assert p.returncode == 0, p.stderr
+    assert {n: _files(dest / n) for n in RUNS} == before
+    p = _collect(runs.parent / "no-such-folder", dest)
+    assert p.returncode == 2 and "is not a directory" in p.stderr
+
+
+def _section(text: str, heading: str) -> str:
+    start = text.index(heading + "\n")
+    nxt = re.search(r"^#{1,3} ", text[start + len(heading) + 1:], re.MULTILINE)
+    return text[start:start + len(heading) + 1 + (nxt.start() if nxt else len(text))]
+
+
+def _md_table(section: str) -> tuple[list[str], list[list[str]]]:
+    lines = [ln for ln in section.splitlines() if ln.startswith("|")]
+    cells = [[c.strip() for c in ln.strip().strip("|").split("|")] for ln in lines]
+    return cells[0], cells[2:]
+
+
+def _steps_in_lessons(dest: Path, name: str) -> dict[int, int]:
+    entered = {x["lesson"]: x["step"] for x in json.loads((dest / name / "lessons.json").read_text())["lessons"]}
+    return {i: entered[i + 1] - entered[i] for i in entered if i + 1 in entered}
+
+
+def test_table2_shows_the_seeds_numbers_beside_ours_from_lessons_json(collected, page):
+    _, dest = collected
+    _, text = page
+    head, rows = _md_table(_section(text, "### joint_motor"))
+    by_lesson = {r[0]: r for r in rows}
+    assert [r[0] for r in rows][:5] == ["1", "2", "3", "4", "5"]
+    for k, model in enumerate(reproduction.MODELS):
+        seed_col, ours_col = 1 + 2 * k, 2 + 2 * k
+        assert head[seed_col].endswith(": seed") and head[ours_col] == "ours"
+        for les, v in enumerate(SEED_TABLE2[model], start=1):
+            assert by_lesson[str(les)][seed_col] == ("not reached" if v is None else f"{v:,}")
+    # the step lesson 5 was entered (running totals of Table 2, SPEC 6's reading): model 1 at
+    # 1,100,000, model 2 at 745,000, model 3 at 535,000, model 4 at 1,055,000
+    last = rows[-1]
+    assert "lesson 5 entered" in last[0]
+    assert [last[1], last[3], last[5], last[7]] == ["1,100,000", "745,000", "535,000", "1,055,000"]
+
+    # ours, model 2 (two seeds), recomputed from the collected lessons.json files
+    s0 = _steps_in_lessons(dest, "seed-model2-joint_motor-s0")
+    s1 = _steps_in_lessons(dest, "seed-model2-joint_motor-s1")
+    a, b = s0[1], s1[1]
+    assert by_lesson["1"][4] == f"{(a + b) // 2:,} ({min(a, b):,}–{max(a, b):,})"
+    assert 2 in s0 and 2 not in s1
+    assert by_lesson["2"][4] == f"{s0[2]:,}, 1/2 passed"
+    assert by_lesson["3"][4] == "not passed (0/2)"
+    assert by_lesson["5"][4] == "not reached (0/2)" and last[4] == "not reached (0/2)"
+    for les in "12345":  # no runs of models 1, 3 or 4 with joint motors
+        assert by_lesson[les][2] == by_lesson[les][6] == by_lesson[les][8] == "–"
+
+    # limb_torque: only model 4, unfinished and still in lesson 1: marked as able to change
+    _, rows = _md_table(_section(text, "### limb_torque"))
+    assert rows[0][8] == "not passed (0/1)*" and rows[0][4] == "–"
+
+
+def test_header_counts_runs_and_marks_the_unfinished(page):
+    _, text = page
+    found = _section(text, "## What was found")
+    assert "**3 runs**" in found and "2 finished, **1 unfinished**" in found
+    assert "Cells (model × actuation mode) with runs: 2 of 8" in found and "with 1–2 seeds each" in found
+    head, rows = _md_table(found.split("Unfinished runs")[1])
+    assert head[:3] == ["run", "status", "steps done"]
+    assert rows == [["`seed-model4-limb_torque-s0`", "running", "1,200", "2,000", "3"]]
+    assert "`seed-model4-limb_torque-s0` (unfinished)" in text
+
+
+def test_body_measurements_come_from_the_genomes(collected, page):
+    _, dest = collected
+    _, text = page
+    c = _section(text, "### (c) Evolved bodies: \"one large pair of legs\", vestigial tail, taller as T grows")
+    for name in RUNS:
+        hist = [json.loads(x) for x in (dest / name / "best" / "history.jsonl").read_text().splitlines()]
+        last = max(hist, key=lambda r: r["generation"])
+        g = Genome.from_dict(last["genome"])
+        row = next(ln for ln in c.splitlines() if ln.startswith(f"| `{name}`"))
+        cells = [x.strip() for x in row.strip("|").split("|")]
+        assert cells[4] == str(last["generation"])
+        assert cells[13] == f"{placement(g.scales).torso_height:.2f}"
+    assert "torso height (m)" in c
+
+
+def test_every_referenced_image_exists_and_is_a_picture(page):
+    out, text = page
+    refs = re.findall(r"!\[[^\]]*\]\(([^)]+)\)", text) + re.findall(r'<img src="([^"]+)"', text)
+    assert len(refs) == 2 + 1 + len(RUNS)  # curves per mode, the default body, one body per run
+    assert {"results/curves_joint_motor.png", "results/curves_limb_torque.png"} <= set(refs)
+    for ref in refs:
+        p = out.parent / ref
+        assert p.is_file(), ref
+        img = iio.imread(p)
+        assert img.ndim == 3 and img.shape[0] >= 200 and img.shape[1] >= 200, (ref, img.shape)
+        assert float(np.asarray(img[..., :3], float).std()) > 10.0, ref  # not a blank frame
+
+
+def test_gaits_are_a_placeholder_and_a_human_verdict_survives_a_rebuild(collected, page):
+    _, dest = collected
+    out, text = page
+    d = _section(text, "### (d) Gaits: \"spin (yaw or roll) rather than step; the unmutated body slithers\"")
+    assert "**Not measured here.**" in d and reproduction.VERDICT_PLACEHOLDER in d
+    mine = "Watched 2 videos: model 2 steps, it does not spin."
+    edited = text.replace(reproduction.VERDICT_PLACEHOLDER, mine)
+    other = out.parent / "EDITED.md"
+    other.write_text(edited)
+    assert main(["results", str(dest), "--out", str(other)]) == 0
+    again = other.read_text()
+    assert mine in again and reproduction.VERDICT_PLACEHOLDER not in again
+    assert (out.parent / "edited" / "curves_joint_motor.png").is_file()
+
+
+def _one_line_error(capsys, argv):
+    rc = main([str(a) for a in argv])
+    err = capsys.readouterr().err
+    assert rc == 2, err
+    lines = err.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("gaitforge: error: "), err
+    return lines[0]
+
+
+@pytest.mark.parametrize("how", ["missing", "empty", "a single run", "a stray folder", "corrupt run.json",
+                                 "bad metrics", "not .md"])
+def test_bad_input_exits_2_with_one_line(collected, tmp_path, capsys, how):
+    _, dest = collected
+    src = tmp_path / "src"
+    out = tmp_path / "docs" / "RESULTS.md"
+    if how == "missing":
+        line = _one_line_error(capsys, ["results", src, "--out", out])
+        assert "does not exist" in line
+    elif how == "empty":
+        src.mkdir()
+        assert "holds no run folders" in _one_line_error(capsys, ["results", src, "--out", out])
+    elif how == "a single run":
+        assert "is a single run" in _one_line_error(capsys, ["results", dest / next(iter(RUNS)), "--out", out])
+    else:
+        shutil.copytree(dest, src)
+        run = src / next(iter(RUNS))
+        if how == "a stray folder":
+            (src / "notes").mkdir()
+            assert "is not a gaitforge run" in _one_line_error(capsys, ["results", src, "--out", out])
+        elif how == "corrupt run.json":
+            (run / "run.json").write_text("{not json")
+            assert "run.json is unreadable" in _one_line_error(capsys, ["results", src, "--out", out])
+        elif how == "bad metrics":
+            with open(run / "metrics.csv", "a") as f:
+                f.write(",".join(["9", "banana"] + ["1"] * 13) + "\n")  # a whole row, not a number
+            assert "metrics.csv" in _one_line_error(capsys, ["results", src, "--out", out])
+        else:
+            assert ".md" in _one_line_error(capsys, ["results", src, "--out", tmp_path / "RESULTS.html"])
+    assert not out.exists()
