@@ -1,9 +1,10 @@
 """PPO set-up (stable-baselines3) for one shared policy over the population, round by round.
 
-One round = one SB3 rollout of ``round_steps / population`` steps in each of the P envs,
-then one PPO update.  ``Learner`` drives SB3's own ``collect_rollouts`` and ``train``
-so the trainer can swap bodies between rounds; SB3's observation pointer
-(``_last_obs``) is the one private field it touches, in ``restart_episodes``.
+One round = one rollout of ``round_steps / population`` steps in each of the P envs, then
+one PPO update.  ``Learner`` fills SB3's own rollout buffer with a lean collection loop
+(``collect``) and runs SB3's ``train``, so the trainer can swap bodies between rounds.
+The SB3 internals it touches: ``_last_obs`` / ``_last_episode_starts`` (where the next
+rollout starts), the rollout buffer's arrays, and the counters restored on ``load``.
 """
 
 from __future__ import annotations
@@ -16,7 +17,6 @@ from typing import Callable
 import numpy as np
 import torch
 from stable_baselines3 import PPO
-from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.logger import Logger, configure
 from stable_baselines3.common.vec_env import VecEnv, VecNormalize
 
@@ -48,8 +48,6 @@ class Learner:
         )
         self.logger: Logger = configure(str(tb_dir), ["tensorboard"]) if tb_dir else configure(None, [])
         self.model.set_logger(self.logger)
-        self._callback = _NoOp()
-        self._callback.init_callback(self.model)
         # What SB3's learn() would set up before its first rollout.
         self.model.ep_info_buffer = deque(maxlen=100)
         self.model.ep_success_buffer = deque(maxlen=100)
@@ -213,11 +211,6 @@ def _update_rms(rms, arr: np.ndarray) -> None:
     d = arr - mean
     var = (np.einsum("i...,i...->...", d, d) / n) if arr.ndim > 1 else np.dot(d, d) / n
     rms.update_from_moments(mean, var, n)
-
-
-class _NoOp(BaseCallback):
-    def _on_step(self) -> bool:
-        return True
 
 
 def load_policy(policy_zip: str | Path, vecnorm_pkl: str | Path | None) -> Callable[[np.ndarray], np.ndarray]:
