@@ -488,17 +488,25 @@ def table2_section(runs: list[Run], models: list[str], mode: str) -> str:
     return _table(head, rows)
 
 
+def _mode_lessons(runs: list[Run], mode: str) -> tuple[int, int] | None:
+    """(start lesson, number of lessons) of the runs in one actuation mode, or None if it has none."""
+    rs = [r for r in runs if r.mode == mode]
+    if not rs:
+        return None
+    cfg = rs[0].data.cfg
+    return int(cfg.curriculum.start_lesson), len(cfg.lesson_list())
+
+
 def claim_a(runs: list[Run], models: list[str], modes: list[str]) -> str:
     """Steps to reach each lesson (cumulative) vs T, the mutated models only (1-3)."""
     mutated = [m for m in MODELS[:3]]
     out = []
     for mode in modes:
-        rs_all = [r for r in runs if r.mode == mode]
-        if not rs_all:
+        lessons = _mode_lessons(runs, mode)
+        if lessons is None:
             out.append(f"**{mode}**: no runs.\n")
             continue
-        start = int(rs_all[0].data.cfg.curriculum.start_lesson)
-        nles = len(rs_all[0].data.cfg.lesson_list())
+        start, nles = lessons
         head = ["reached lesson"]
         for m in mutated:
             t = model_torque(m, runs)
@@ -534,12 +542,11 @@ def claim_b(runs: list[Run], modes: list[str]) -> str:
     ms = ["seed-model3", "seed-model4", "seed-model1"]
     out = []
     for mode in modes:
-        rs_all = [r for r in runs if r.mode == mode]
-        if not rs_all:
+        lessons = _mode_lessons(runs, mode)
+        if lessons is None:
             out.append(f"**{mode}**: no runs.\n")
             continue
-        start = int(rs_all[0].data.cfg.curriculum.start_lesson)
-        nles = len(rs_all[0].data.cfg.lesson_list())
+        start, nles = lessons
         head = ["measurement"] + [f"{model_title(m)}: {w}" for m in ms for w in ("seed", "ours")]
         rows = []
         for i in range(start + 1, nles):
