@@ -13,9 +13,12 @@ Per generation g:
 
 from __future__ import annotations
 
+import os
 import pickle
 import random
+import shutil
 import time
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -50,6 +53,7 @@ class Trainer:
         self.ga = GA.start(ga_params(cfg), cfg.seed)
         self.steps = 0
         self.wall_time = 0.0
+        self._best_exported = None  # the genome whose MJCF best/body.xml holds
         genomes = [i.genome for i in self.ga.ask()]
         self.venv = PopulationVecEnv(genomes, cfg.body_config(), cfg.task_config(self.curriculum.lesson),
                                      nthread=cfg.nthread, seed=cfg.seed)
@@ -104,11 +108,22 @@ class Trainer:
         tmp.replace(d / "state.pkl")
         self.run.commit_checkpoint(gen)
 
-    def _save_best(self, best_genome, cfg_body) -> None:
+    def _save_best(self, best_genome, cfg_body, checkpoint: Path) -> None:
+        """best/: the genome, its MJCF (re-exported only when the genome changed: ~25 ms) and the
+        policy files of the checkpoint just written (hard links, else copies: no second serialisation)."""
         b = self.run.path / "best"
         best_genome.save(b / "genome.json")
-        export_mjcf(best_genome, b / "body.xml", cfg_body)
-        self.learner.save(b / "policy.zip", b / "vecnormalize.pkl")
+        if best_genome != self._best_exported or not (b / "body.xml").exists():
+            export_mjcf(best_genome, b / "body.xml", cfg_body)
+            self._best_exported = best_genome
+        for name in ("policy.zip", "vecnormalize.pkl"):
+            tmp = b / f"{name}.tmp"
+            tmp.unlink(missing_ok=True)
+            try:
+                os.link(checkpoint / name, tmp)
+            except OSError:
+                shutil.copyfile(checkpoint / name, tmp)
+            tmp.replace(b / name)
 
     # ------------------------------------------------------------------ loop
     def train(self, progress: bool = True) -> dict[str, Any]:
@@ -177,8 +192,8 @@ class Trainer:
                 last_best = best.genome
                 done = self.steps >= cfg.total_steps
                 if done or (gen + 1) % cfg.checkpoint_every == 0:
-                    self._save_best(best.genome, body_cfg)
                     self._save_checkpoint(gen)
+                    self._save_best(best.genome, body_cfg, self.run.checkpoint_dir(gen))
                 if bar:
                     bar.update(cfg.round_steps)
                     bar.set_postfix_str(f"gen {gen} lesson {lesson_run} best {row['fitness_max']:.1f} "

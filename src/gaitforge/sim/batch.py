@@ -5,9 +5,13 @@ stepped in the calling thread) and the population's SB3 VecEnv (N = P, split ove
 persistent pool of threads; MuJoCo's ``mj_step`` releases the GIL, so they use every core).
 One ``step`` call advances every body ``frame_skip`` physics steps.
 
-Why threads over persistent MjData rather than ``mujoco.rollout``: rollout resets its
-scratch data for every trajectory, so called once per control step it spent ~0.5 ms a
-call on set-up and cold solver starts (30 k physics steps/s against 42 k this way, measured).
+Why threads over persistent MjData rather than one ``mujoco.rollout`` call over the whole
+batch: rollout starts every trajectory from a cold solver and its pool's set-up, so called
+once per control step it ran 30 k physics steps/s against 42 k this way (measured).  Each
+thread does use rollout's C entry point on one env at a time (``nthread=0``, the env's own
+MjData and warm start passed in), so that the frame_skip physics steps of an env cost one
+release of the GIL instead of frame_skip + 3 Python calls: ~7% faster, and bit-identical
+to a plain ``mj_step`` loop (tested).
 Observations come from the physics state (exact, end of the control step) and from
 contact sensors, which MuJoCo evaluates at the start of the last physics step, 10 ms earlier.
 
@@ -17,11 +21,13 @@ has to offer the same ``reset_env`` / ``step`` / ``set_bodies`` methods.
 
 from __future__ import annotations
 
+import threading
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 import mujoco
 import numpy as np
+from mujoco import _rollout
 
 from ..body import parts as P
 from ..body.builder import BodyConfig, build_model, geom_name
@@ -30,6 +36,7 @@ from ..task import goal_reach as T
 from ..world.arena import FLOOR, GOAL_BODY, GOAL_DISC
 
 _FULL = mujoco.mjtState.mjSTATE_FULLPHYSICS
+_CTRL = int(mujoco.mjtState.mjSTATE_CTRL)
 _MAX_QVEL = 1e3  # rad/s or m/s: beyond this the simulation has blown up
 _CLOCK0 = 1.0  # s, physics time at the start of an episode
 
@@ -65,6 +72,7 @@ class GoalReachBatch:
         self.task = task
         self.nthread = int(nthread)
         self._workers = ThreadPoolExecutor(self.nthread - 1) if self.nthread > 1 else None  # + the caller
+        self._local = threading.local()  # each thread's own rollout runner
         self.seed(seed)
         self.set_bodies(genomes)
 
@@ -112,6 +120,15 @@ class GoalReachBatch:
         self._iq = 1  # state layout: time, qpos, qvel, act, ...
         self._iv = 1 + self.nq
         self._datas = [mujoco.MjData(m) for m in models]  # env i's own data: stepping, resets, rendering
+        # Per-env views and buffers for rollout's C entry point (shapes with a leading batch of 1).
+        fs = self.task.frame_skip
+        self._m1 = [[m] for m in models]
+        self._d1 = [[d] for d in self._datas]
+        self._warm_src = [d.qacc_warmstart for d in self._datas]  # views of each env's solver warm start
+        self._warm = np.zeros((self.n, self.nv))
+        self._ctrl = np.zeros((self.n, fs, m0.nu))
+        self._traj = np.zeros((self.n, fs, mujoco.mj_stateSize(m0, _FULL)))
+        self._trajsens = np.zeros((self.n, fs, m0.nsensordata))
         self._order = sorted(range(self.n), key=lambda i: -float(models[i].body_mass.sum()))
         self.state = np.zeros((self.n, self.nstate))
         self._new = np.zeros((self.n, self.nstate))
@@ -148,7 +165,7 @@ class GoalReachBatch:
         # The physics clock starts at 1 s (nothing depends on time): MuJoCo's own divergence reset
         # sets it to 0, so a reset inside a step always shows as time going back.
         d.time = _CLOCK0
-        mujoco.mj_forward(m, d)
+        mujoco.mj_kinematics(m, d)  # geom poses for the foot test below; the next step recomputes everything
         mujoco.mj_getState(m, d, self.state[i], _FULL)
         self.goal[i] = T.sample_goal(self.task, d.qpos[0:2].copy(), rng)
         self.dist[i] = float(np.linalg.norm(self.goal[i] - d.qpos[0:2]))
@@ -158,12 +175,12 @@ class GoalReachBatch:
         self.feet[i] = [mujoco.mj_geomDistance(m, d, g, self._floor_geom, 1e-2, None) <= 5e-3
                         for g in self._foot_geoms]
         self.steps[i] = 0
-        return self.observe()[i]
+        return self.observe(slice(i, i + 1))[0]
 
-    def observe(self) -> np.ndarray:
-        """Observations of all N envs (N, OBS_SIZE), a fresh array."""
-        return T.observe(self.state[:, self._iq:self._iv], self.state[:, self._iv:self._iv + self.nv],
-                         self.feet, self.goal)
+    def observe(self, envs: slice = slice(None)) -> np.ndarray:
+        """Observations (n, OBS_SIZE) of the envs in ``envs`` (default all N), a fresh array."""
+        st = self.state[envs]
+        return T.observe(st[:, self._iq:self._iv], st[:, self._iv:self._iv + self.nv], self.feet[envs], self.goal[envs])
 
     def _advance(self, ctrl: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Step every env frame_skip physics steps from self.state under ctrl (N, nu).
@@ -185,18 +202,24 @@ class GoalReachBatch:
             self._step_envs(shared, ctrl)
             for f in futures:
                 f.result()
+        self._new[:] = self._traj[:, -1]
+        self._sens[:] = self._trajsens[:, -1]
         return self._new, self._sens
 
     def _step_envs(self, envs, ctrl: np.ndarray) -> None:
-        fs = self.task.frame_skip
+        # Same arithmetic as mj_setState(state[i]); ctrl = ctrl[i]; frame_skip x mj_step; mj_getState,
+        # done by rollout in C on env i's own MjData, its warm start carried in.  On a divergence
+        # rollout stops and repeats MuJoCo's reset state, whose clock (0) marks the step unstable.
+        runner = getattr(self._local, "runner", None)
+        if runner is None:
+            runner = self._local.runner = _rollout.Rollout(nthread=0)
+        fs, state, c, warm = self.task.frame_skip, self.state, self._ctrl, self._warm
+        traj, sens = self._traj, self._trajsens
         for i in envs:
-            m, d = self.models[i], self._datas[i]
-            mujoco.mj_setState(m, d, self.state[i], _FULL)  # state is the truth; cheap (~2 us)
-            d.ctrl[:] = ctrl[i]
-            for _ in range(fs):
-                mujoco.mj_step(m, d)
-            mujoco.mj_getState(m, d, self._new[i], _FULL)
-            self._sens[i] = d.sensordata
+            j = slice(i, i + 1)
+            c[i] = ctrl[i]
+            warm[i] = self._warm_src[i]  # a copy: rollout writes the data's warm start while reading this
+            runner.rollout(self._m1[i], self._d1[i], fs, _CTRL, state[j], warm[j], c[j], traj[j], sens[j], None)
 
     def step(self, action: np.ndarray) -> StepResult:
         """Advance all N envs one control step with actions (N, 33), clipped to [-1, 1] (NaN -> 0).
