@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Copy the small files of every run directory under SRC into DEST/<run name>/, for committing:
 #   run.json config.yaml metrics.csv lessons.json population.jsonl best/genome.json best/body.xml
-#   best/history.jsonl
+#   best/history.jsonl, and for a finished run gait.json (`gaitforge gait`: its final policy replayed)
 # Never the checkpoints, policies or TensorBoard logs.  Idempotent: run it again at any time (also
 # while runs are still training) and DEST holds the newest copy; a file that vanished from a run
 # is removed from its copy.  `gaitforge results DEST` then rebuilds docs/RESULTS.md from DEST alone.
@@ -39,6 +39,13 @@ for run in "$src"/*/; do
     fi
   done
   rmdir "$out/best" 2>/dev/null || true  # only if empty (no generation finished yet)
+  # A finished run's gait (its final policy replayed on its best body): computed once, again only if
+  # the policy is newer than the gait file.  The policy itself (2.3 MB) is not copied.
+  if grep -q '"status": *"finished"' "$run/run.json" && [ -f "$run/best/policy.zip" ]; then
+    if [ ! -f "$out/gait.json" ] || [ "$run/best/policy.zip" -nt "$out/gait.json" ]; then
+      .venv/bin/gaitforge gait "$run" --out "$out/gait.json" > /dev/null || echo "collect_results: gait of $run failed" >&2
+    fi
+  fi
   n=$((n + 1))
 done
 echo "collected the small files of $n run(s) from $src into $dest ($(du -sh "$dest" | cut -f1))"

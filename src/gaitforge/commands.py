@@ -1,4 +1,4 @@
-"""Registers the subcommands that live beside their rooms (train, report, play, bench)."""
+"""Registers the subcommands that live beside their rooms (train, bench, report, play, gait, results)."""
 
 from __future__ import annotations
 

@@ -21,6 +21,7 @@ from gaitforge import commands
 from gaitforge.body.genome import Genome
 from gaitforge.body.geometry import placement
 from gaitforge.cli import main
+from gaitforge.errors import UserError
 from gaitforge.report import reproduction
 from gaitforge.report.runs import SEED_TABLE2
 from gaitforge.run.store import RunDir
@@ -108,15 +109,18 @@ def _files(d: Path) -> set[str]:
 def test_collect_copies_only_the_small_files_and_is_idempotent(collected):
     runs, dest = collected
     assert sorted(x.name for x in dest.iterdir()) == sorted(RUNS)
-    for name in RUNS:
-        assert _files(dest / name) == SMALL, name
+    for name, (_, _, status, _, _) in RUNS.items():
+        # a finished run also gets its gait (the final policy replayed by `gaitforge gait`)
+        assert _files(dest / name) == SMALL | ({"gait.json"} if status == "finished" else set()), name
         for f in SMALL:
             assert (dest / name / f).read_bytes() == (runs / name / f).read_bytes(), (name, f)
     assert any((runs / n / "best" / "policy.zip").is_file() for n in RUNS)  # was there, not copied
     before = {n: _files(dest / n) for n in RUNS}
+    gaits = {n: (dest / n / "gait.json").read_bytes() for n in RUNS if (dest / n / "gait.json").exists()}
     p = _collect(runs, dest)
     assert p.returncode == 0, p.stderr
     assert {n: _files(dest / n) for n in RUNS} == before
+    assert {n: (dest / n / "gait.json").read_bytes() for n in gaits} == gaits  # not recomputed, same bytes
     p = _collect(runs.parent / "no-such-folder", dest)
     assert p.returncode == 2 and "is not a directory" in p.stderr
 
@@ -211,11 +215,26 @@ def test_every_referenced_image_exists_and_is_a_picture(page):
         assert float(np.asarray(img[..., :3], float).std()) > 10.0, ref  # not a blank frame
 
 
-def test_gaits_are_a_placeholder_and_a_human_verdict_survives_a_rebuild(collected, page):
+def test_gaits_come_from_gait_json_and_human_notes_survive_a_rebuild(collected, page):
     _, dest = collected
     out, text = page
     d = _section(text, "### (d) Gaits: \"spin (yaw or roll) rather than step; the unmutated body slithers\"")
-    assert "**Not measured here.**" in d and reproduction.VERDICT_PLACEHOLDER in d
+    _, rows = _md_table(d)
+    by_run = {r[0].split("`")[1]: r for r in rows}
+    assert set(by_run) == set(RUNS)
+    for name, (_, _, status, _, _) in RUNS.items():
+        row = by_run[name]
+        if status != "finished":
+            assert row[1] == "no gait.json"
+            continue
+        g = json.loads((dest / name / "gait.json").read_text())
+        assert row[1].startswith(f"**{g['label']}**")
+        assert row[2] == f"{g['metrics']['speed_mps']:.2f}" and row[3] == f"{g['metrics']['yaw_rate_dps']:.0f}"
+        assert row[6] == f"{g['metrics']['duty_factor']:.2f}"
+    # no finished limb_torque or model-4 run has a gait here: those verdicts say so, they do not guess
+    assert "Limb-torque gaits spin rather than step\": **not measured yet**" in d
+    assert "The unmutated body slithers\": **not measured yet**" in d
+    assert reproduction.VERDICT_PLACEHOLDER in d
     mine = "Watched 2 videos: model 2 steps, it does not spin."
     edited = text.replace(reproduction.VERDICT_PLACEHOLDER, mine)
     other = out.parent / "EDITED.md"
@@ -224,6 +243,26 @@ def test_gaits_are_a_placeholder_and_a_human_verdict_survives_a_rebuild(collecte
     again = other.read_text()
     assert mine in again and reproduction.VERDICT_PLACEHOLDER not in again
     assert (out.parent / "edited" / "curves_joint_motor.png").is_file()
+
+
+def test_gait_verdicts_count_the_labels(collected, tmp_path):
+    """Edited gait.json files (a limb_torque run that spins, a model-4 run that slithers) turn into verdicts."""
+    _, dest = collected
+    src = tmp_path / "src"
+    shutil.copytree(dest, src)
+    g = json.loads((src / "seed-model2-joint_motor-s0" / "gait.json").read_text())
+    lt = src / "seed-model4-limb_torque-s0"  # model 4, limb_torque
+    g2 = dict(g, label="spins", labels={"spins": 2, "steps": 1}, metrics=dict(g["metrics"], yaw_rate_dps=120.0))
+    (lt / "gait.json").write_text(json.dumps(g2))
+    out = tmp_path / "R.md"
+    assert main(["results", str(src), "--out", str(out)]) == 0
+    d = _section(out.read_text(), "### (d) Gaits: \"spin (yaw or roll) rather than step; the unmutated body slithers\"")
+    assert "Limb-torque gaits spin rather than step\": holds** in our runs: of 1 limb_torque run, 1 spins" in d
+    assert "mean yaw rate 120 °/s" in d
+    assert "The unmutated body slithers\": does not hold** in our runs: of 1 model-4 run" in d
+    (lt / "gait.json").write_text("{broken")
+    with pytest.raises(UserError, match="gait.json is unreadable"):
+        reproduction.build_results(src, out)
 
 
 def _one_line_error(capsys, argv):

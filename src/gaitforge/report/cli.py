@@ -1,6 +1,6 @@
-"""``gaitforge report`` and ``gaitforge play``: results a person can look at.
+"""``gaitforge report``, ``gaitforge play`` and ``gaitforge gait``: results a person can look at.
 
-``add_report_commands(sub)`` adds both to the ``gaitforge`` parser's subcommands.
+``add_report_commands(sub)`` adds them to the ``gaitforge`` parser's subcommands.
 Heavy imports (mujoco, matplotlib, torch) wait until a command runs.
 """
 
@@ -97,6 +97,37 @@ def _play(args: argparse.Namespace) -> int:
     return 0
 
 
+def _gait(args: argparse.Namespace) -> int:
+    from .gait import describe, measure_run, write_json
+    from .runs import RunData
+
+    if args.episodes < 1:
+        raise _user_error(f"--episodes must be >= 1, got {args.episodes}")
+    if args.seed < 0:
+        raise _user_error(f"--seed must be >= 0, got {args.seed}")
+    run = RunData(args.run)
+    out = run.path / "gait.json" if args.out is None else Path(args.out)
+    if out.is_dir():
+        raise _user_error(f"--out {out} is a directory")
+    try:
+        out.parent.mkdir(parents=True, exist_ok=True)
+        existed = out.exists()
+        with open(out, "ab"):
+            pass
+        if not existed:
+            out.unlink()
+    except OSError as e:
+        raise _user_error(f"cannot write {out}: {e.strerror or e}") from None
+    doc = measure_run(run, episodes=args.episodes, seed=args.seed, lesson=args.lesson)
+    try:
+        write_json(doc, out)
+    except OSError as e:
+        raise _user_error(f"cannot write {out}: {e.strerror or e}") from None
+    print(describe(doc))
+    print(f"wrote {out}")
+    return 0
+
+
 def _no_window() -> str | None:
     """Why MuJoCo's viewer cannot open a window here (None if it can): GLFW must initialise on DISPLAY."""
     try:
@@ -114,7 +145,7 @@ def _no_window() -> str | None:
 
 
 def add_report_commands(sub) -> None:
-    """Add ``report`` and ``play`` to an argparse subparsers object."""
+    """Add ``report``, ``play`` and ``gait`` to an argparse subparsers object."""
     r = sub.add_parser(
         "report", help="an HTML report (charts, lesson table, body gallery, video) of one or more runs",
         description="Write DIR/index.html with its PNG charts, body stills and an MP4 of the best body walking: "
@@ -145,6 +176,22 @@ def add_report_commands(sub) -> None:
     p.add_argument("--seed", type=int, default=0, help="seed of the goal's direction and reset noise (default 0)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(func=_play)
+
+    g = sub.add_parser(
+        "gait", help="measure the gait of a run's final policy on its best body (speed, yaw rate, duty factor, "
+                     "touchdowns) and label it",
+        description="Replay N deterministic episodes of the run's best body with its final policy and measure "
+                    "the gait: speed, progress, yaw rate, turns per metre, torso height and tilt, and each foot's "
+                    "duty factor and touchdown rate; label each episode fell / spins / still / slithers / steps "
+                    "/ other (thresholds in gaitforge.report.gait). Prints a summary and writes JSON "
+                    "(RUN/gait.json unless --out).")
+    g.add_argument("run", metavar="RUN", help="run directory")
+    g.add_argument("--episodes", type=int, default=5, metavar="N", help="episodes to replay (default 5)")
+    g.add_argument("--seed", type=int, default=0, help="episode i's goal and reset noise come from (seed, i) "
+                                                       "(default 0)")
+    g.add_argument("--lesson", type=int, metavar="L", help="curriculum lesson (default: the run's last)")
+    g.add_argument("--out", metavar="FILE", help="JSON file to write (default RUN/gait.json)")
+    g.set_defaults(func=_gait)
 
 
 def main(argv: list[str] | None = None) -> int:

@@ -11,9 +11,10 @@ and labelled as the seed's.
 Runs are grouped into cells by model (the run's preset, ``seed-model1`` ... ``seed-model4``;
 any other preset gets its own group) and actuation mode (``body.actuation``); the seeds
 of a cell are averaged, with their spread (min–max).  Unfinished runs (run.json status
-other than ``finished``) are included and marked.  Gaits (spinning, slithering) need the
-policies, which DIR does not hold: that section is a placeholder for a person's verdict,
-kept as written when the page is rebuilt.
+other than ``finished``) are included and marked.  Gaits (stepping, spinning, slithering)
+come from each run's ``gait.json`` (``gaitforge gait RUN``: the final policy replayed on the
+best body, written by ``collect_results.sh`` for finished runs); a person's notes on the
+videos go in a marked block that a rebuild keeps.
 """
 
 from __future__ import annotations
@@ -47,9 +48,13 @@ MODEL_COLORS = {"seed-model1": "#1f77b4", "seed-model2": "#ff7f0e", "seed-model3
 OTHER_COLORS = ("#9467bd", "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf")
 VERDICT_START = "<!-- human verdict: start (kept when gaitforge results rebuilds this page) -->"
 VERDICT_END = "<!-- human verdict: end -->"
-VERDICT_PLACEHOLDER = ("**Verdict: not given yet.** _Placeholder for a person who has watched the videos "
+VERDICT_PLACEHOLDER = ("_No notes yet from a person who has watched the videos "
                        "(`gaitforge play RUN --video FILE` on the full run directories); "
-                       "`gaitforge results` never writes one._")
+                       "`gaitforge results` never writes this block._")
+GAIT_FILE = "gait.json"
+GAIT_LABELS = ("steps", "spins", "slithers", "still", "fell", "other")  # table order
+GAIT_METRICS = ("speed_mps", "yaw_rate_dps", "turns_per_metre", "torso_height_rel", "duty_factor", "touchdown_hz",
+                "fall_rate")
 DASH = "–"
 
 
@@ -100,6 +105,23 @@ class Run:
         rec = max(h, key=lambda r: r["generation"])
         return Body(rec["_genome"], f"{self.name}: fittest of generation {rec['generation']}", rec["generation"],
                     rec["fitness"], rec.get("id"))
+
+    def gait(self) -> dict | None:
+        """The run's gait.json (``gaitforge gait``), or None when it has none; UserError if it is unreadable."""
+        import json
+
+        p = self.data.path / GAIT_FILE
+        if not p.is_file():
+            return None
+        try:
+            g = json.loads(p.read_text())
+            ok = (g.get("version") == 1 and g.get("label") in GAIT_LABELS and isinstance(g.get("labels"), dict)
+                  and all(isinstance(g["metrics"].get(k), (int, float)) for k in GAIT_METRICS))
+        except (OSError, ValueError, AttributeError, TypeError) as e:
+            raise UserError(f"{p} is unreadable ({type(e).__name__}: {e})") from None
+        if not ok:
+            raise UserError(f"{p} is not a gait.json of version 1 with a label and the metrics {', '.join(GAIT_METRICS)}")
+        return g
 
     def last_generations(self) -> list[int]:
         gens = sorted({r["generation"] for r in self.data.population})
@@ -640,6 +662,67 @@ def genome_table(bodies: list[tuple[str, Genome]]) -> str:
     return _table(head, rows)
 
 
+def _label_counts(gaits: list[dict]) -> str:
+    c = {k: sum(1 for g in gaits if g["label"] == k) for k in GAIT_LABELS}
+    return ", ".join(f"{k} {n}" for k, n in c.items() if n) or DASH
+
+
+def gait_section(runs: list[Run], models: list[str], modes: list[str]) -> str:
+    """Claim (d): each run's gait label and descriptors, then what they say about spinning and slithering."""
+    have = [(r, r.gait()) for r in runs]
+    have = [(r, g) for r, g in have if g is not None]
+    if not have:
+        return ("**Not measured yet**: no run folder holds a `gait.json` (`scripts/collect_results.sh` writes one "
+                "for each finished run with `gaitforge gait`).\n")
+    head = ["run", "label (episodes)", "speed m/s", "yaw rate °/s", "turns per m", "torso height / rest",
+            "foot duty factor", "touchdowns per foot, Hz", "falls"]
+    rows = []
+    for m in models:
+        for mode in modes:
+            for r in _cell_runs(runs, m, mode):
+                g = next((g for x, g in have if x is r), None)
+                if g is None:
+                    rows.append([f"`{r.name}`{r.mark()}", "no gait.json"] + [DASH] * 7)
+                    continue
+                x = g["metrics"]
+                eps = ", ".join(f"{k} {n}" for k, n in g["labels"].items() if n)
+                rows.append([f"`{r.name}`{r.mark()}", f"**{g['label']}** ({eps})", f"{x['speed_mps']:.2f}",
+                             f"{x['yaw_rate_dps']:.0f}", f"{x['turns_per_metre']:.2f}", f"{x['torso_height_rel']:.2f}",
+                             f"{x['duty_factor']:.2f}", f"{x['touchdown_hz']:.2f}", f"{x['fall_rate']:.0%}"])
+    out = [_table(head, rows) + "\n"]
+    by_mode = {mode: [g for r, g in have if r.mode == mode] for mode in modes}
+    lines = []
+    lt, jm = by_mode.get("limb_torque", []), by_mode.get("joint_motor", [])
+    if lt:
+        spin = sum(g["label"] == "spins" for g in lt)
+        step = sum(g["label"] == "steps" for g in lt)
+        verdict = ("holds" if spin > len(lt) / 2 else "does not hold" if spin == 0 else "holds for some runs")
+        yaw = np.mean([g["metrics"]["yaw_rate_dps"] for g in lt])
+        jm_txt = (f"; joint_motor: {_label_counts(jm)} (mean yaw rate "
+                  f"{np.mean([g['metrics']['yaw_rate_dps'] for g in jm]):.0f} °/s)") if jm else ""
+        lines.append(f"- **\"Limb-torque gaits spin rather than step\": {verdict}** in our runs: of {len(lt)} "
+                     f"limb_torque run{'s' if len(lt) != 1 else ''}, {spin} spin{'s' if spin == 1 else ''} and {step} "
+                     f"step{'s' if step == 1 else ''} (labels: {_label_counts(lt)}; mean yaw rate {yaw:.0f} °/s)"
+                     f"{jm_txt}.")
+    else:
+        lines.append("- \"Limb-torque gaits spin rather than step\": **not measured yet** (no limb_torque run "
+                     "with a gait.json).")
+    m4 = [g for r, g in have if r.model == "seed-model4"]
+    if m4:
+        sl = sum(g["label"] == "slithers" for g in m4)
+        verdict = "holds" if sl > len(m4) / 2 else "does not hold" if sl == 0 else "holds for some runs"
+        lines.append(f"- **\"The unmutated body slithers\": {verdict}** in our runs: of {len(m4)} model-4 "
+                     f"run{'s' if len(m4) != 1 else ''} (the default body, no mutation), {sl} slither "
+                     f"(labels: {_label_counts(m4)}; torso height / rest "
+                     f"{np.mean([g['metrics']['torso_height_rel'] for g in m4]):.2f}, foot duty factor "
+                     f"{np.mean([g['metrics']['duty_factor'] for g in m4]):.2f}, touchdowns "
+                     f"{np.mean([g['metrics']['touchdown_hz'] for g in m4]):.2f} Hz per foot).")
+    else:
+        lines.append("- \"The unmutated body slithers\": **not measured yet** (no model-4 run with a gait.json).")
+    out.append("\n".join(lines) + "\n")
+    return "\n".join(out)
+
+
 # --------------------------------------------------------------------------- the page
 
 def _keep_verdict(out: Path) -> str:
@@ -714,7 +797,8 @@ def build_results(src: str | Path, out: str | Path = "docs/RESULTS.md", *, log=p
     L: list[str] = []
     L.append("# Reproducing the seed's experiments (SPEC 6): results\n")
     L.append(f"_Generated by `gaitforge results {Path(src).as_posix()}` from the small files of each run "
-             "(run.json, config.yaml, metrics.csv, lessons.json, population.jsonl, best/history.jsonl; collected "
+             "(run.json, config.yaml, metrics.csv, lessons.json, population.jsonl, best/history.jsonl, gait.json; "
+             "collected "
              "by `scripts/collect_results.sh`). Every number below labelled *ours* is a measurement computed from "
              "those files by that command; the numbers labelled *seed* are quoted from the seed's Table 2. "
              "Do not edit by hand except the marked verdict block, which a rebuild keeps._\n")
@@ -814,11 +898,18 @@ def build_results(src: str | Path, out: str | Path = "docs/RESULTS.md", *, log=p
              "default.\n")
     L.append(claim_c(runs, models, modes) + "\n")
     L.append("### (d) Gaits: \"spin (yaw or roll) rather than step; the unmutated body slithers\"\n")
-    L.append("**Not measured here.** These files hold no policy and no trajectory (the policies are "
-             "`best/policy.zip` in the full run directories, which are not committed), so whether a gait spins, "
-             "steps or slithers cannot be computed from them and this page does not claim either way. A person "
-             "who has watched the runs (`gaitforge play RUN --video FILE`, or the videos of `gaitforge report`) "
-             "writes the verdict in the block below; rebuilding this page keeps it.\n")
+    L.append("Measurement: each run's `gait.json`, written by `gaitforge gait RUN` when the run's files were "
+             "collected: its final policy (deterministic) replayed on its final best body for several episodes "
+             "in the lesson the run ended in, and the torso path, heading and foot contacts summarised. Labels, "
+             "per episode, first that applies: *fell* (a fall in the first quarter of the time limit), *spins* "
+             "(yaw rate ≥ 45 °/s and ≥ 0.25 turns per metre travelled), *still* (under 0.1 m/s), *slithers* "
+             "(feet down ≥ 80 % of the time with under 0.5 landings per second: it moves without lifting its "
+             "feet), *steps* (3 or more feet landing ≥ 0.5 times a second, each down 10–95 % of the time; a "
+             "landing needs 80 ms or more off the floor before it), else *other*; the run's label is its most "
+             "common one. The policies themselves are not committed (2.3 MB each): the replays need the "
+             "full run directories.\n")
+    L.append(gait_section(runs, models, modes))
+    L.append("Notes from watching the videos (a person's; kept when the page is rebuilt):\n")
     L.append(VERDICT_START)
     L.append(verdict)
     L.append(VERDICT_END + "\n")

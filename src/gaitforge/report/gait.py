@@ -1,0 +1,361 @@
+"""Gait measurement: what a run's final policy does with its best body, as numbers and one label.
+
+``gaitforge gait RUN`` replays E deterministic episodes of the run's best body
+(``best/genome.json``) under its final policy (``best/policy.zip`` + ``best/vecnormalize.pkl``),
+built with the run's body config (actuation, T) on the task at one lesson, on the same
+``GoalReachBatch`` (N = 1) the trainer and ``play`` use.  Episode i draws its goal and reset
+noise from the generator ``SeedSequence(seed, spawn_key=(i,))`` (episode 0 is therefore the
+episode ``play --seed S`` shows).  It writes RUN/gait.json (schema below) and prints a summary.
+
+Recording (one sample at reset, then one after every control step; S steps give S + 1 samples):
+torso position (qpos[0:3]), the torso's forward (x) and up (z) axes, the 4 foot contacts of the
+observation (``OBSERVATION_STRUCTURE["foot_contact"]``: FL, FR, BL, BR), the goal, and how the
+episode ended (``video.outcome_of``: 'reached goal', 'fell', 'time out', 'unstable simulation').
+The rest torso height is the torso z at reset.  dt is the control step,
+``frame_skip * model.opt.timestep`` (0.04 s by default).
+
+Metrics of one episode (``episode_metrics``; pure numpy over a ``Trajectory``):
+
+- ``episode_steps`` S, ``duration_s`` = S dt, ``outcome``
+- ``path_length_m``: sum of the horizontal torso displacement per step; ``net_displacement_m``:
+  start to end, horizontal; ``progress_m``: goal distance at reset minus at the end;
+  ``speed_mps`` = path_length / duration
+- heading yaw = atan2(fwd_y, fwd_x), unwrapped; ``yaw_rate_dps`` = sum |dyaw| / duration (deg/s);
+  ``net_turn_deg`` = yaw_end - yaw_start; ``turns_per_metre`` = (sum |dyaw| / 360) / max(path, 0.1 m)
+- ``torso_height_rel`` = mean torso z / rest z; ``tilt_deg`` = mean angle between the up axis and
+  world z (both means over the S samples after each step)
+- per foot: ``duty_factor`` = fraction of the S steps in contact, ``touchdown_hz`` = landings per
+  second, a landing being a 0 -> 1 contact transition after at least ``MIN_AIR_STEPS`` samples off the
+  floor (contact chatter of one 40 ms sample is not a step); ``duty_factor`` / ``touchdown_hz`` are the
+  means over the 4 feet, ``duty_factor_feet`` / ``touchdown_hz_feet`` the lists
+- ``fall_rate`` / ``reach_rate``: 1.0 if the episode ended in a fall / at the goal, else 0.0
+
+Labels (``classify``), first match wins, in ``LABELS`` order:
+
+- ``fell``: ended in a fall before ``EARLY_FALL_FRACTION`` of the time limit
+- ``spins``: yaw rate >= ``SPIN_YAW_RATE`` and turns per metre >= ``SPIN_TURNS_PER_METRE``
+  (before ``still``: a body turning on the spot spins, it is not still)
+- ``still``: speed < ``STILL_SPEED``
+- ``slithers``: mean duty >= ``SLITHER_DUTY`` and mean touchdown rate < ``STEP_TOUCHDOWN_HZ``: it
+  moves without lifting its feet.  (Not torso height: a torso on the floor ends the episode as a
+  fall, and a tall evolved body that crouches while stepping is not slithering; the height is
+  reported as ``torso_height_rel``.)
+- ``steps``: at least ``STEP_FEET`` feet with touchdown rate >= ``STEP_TOUCHDOWN_HZ`` and duty
+  within ``STEP_DUTY_RANGE``
+- ``other``: none of these
+
+The run's ``label`` is the most common episode label (ties: the one earlier in ``LABELS``).
+
+gait.json (``FORMAT_VERSION`` 1; written atomically; the same run, lesson, episodes and seed
+give byte-identical files)::
+
+    {"version": 1, "run": dir name, "lesson": int, "episodes": int, "seed": int,
+     "actuation": str, "torque_multiplier": float, "label": str, "labels": {label: count},
+     "metrics": {METRIC_KEYS: means over episodes},
+     "per_episode": [{"outcome", "label", METRIC_KEYS..., "duty_factor_feet", "touchdown_hz_feet"}]}
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import tempfile
+from collections import Counter
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Callable, Iterable
+
+import numpy as np
+
+FORMAT_VERSION = 1
+
+#: Labels in priority order (classification and tie-breaking).
+LABELS = ("fell", "spins", "still", "slithers", "steps", "other")
+
+#: An early fall is a gait that never got going; a late fall ends a gait worth describing.
+EARLY_FALL_FRACTION = 0.25
+#: m/s: below 0.1 m/s (2 m in a 20 s episode, under a body length) the body is not going anywhere.
+STILL_SPEED = 0.1
+#: deg/s: 45 deg/s is a full turn every 8 s, far beyond the steering a 30 deg goal needs.
+SPIN_YAW_RATE = 45.0
+#: A quarter turn of heading change per metre travelled: more rotation than travel.
+SPIN_TURNS_PER_METRE = 0.25
+#: Feet in contact 80 % of the time or more ...
+SLITHER_DUTY = 0.8
+#: ... with fewer than 0.5 touchdowns per second (one every 2 s): feet drag, they do not step.
+#: Also the least touchdown rate of a stepping foot.
+STEP_TOUCHDOWN_HZ = 0.5
+#: A walk needs at least 3 of the 4 feet stepping (a 3-legged limp still steps).
+STEP_FEET = 3
+#: A stepping foot is on the ground between 10 % (not a foot held up) and 95 % (not a dragged one) of the time.
+STEP_DUTY_RANGE = (0.1, 0.95)
+#: Samples (control steps) a foot must be off the floor before its next contact counts as a landing.
+MIN_AIR_STEPS = 2
+#: Horizontal path below which turns per metre uses this length instead (m): no division by ~0.
+MIN_PATH = 0.1
+
+#: The metrics of gait.json, per episode and (as means over episodes) for the run.
+METRIC_KEYS = ("speed_mps", "progress_m", "net_displacement_m", "path_length_m", "yaw_rate_dps",
+               "turns_per_metre", "torso_height_rel", "tilt_deg", "duty_factor", "touchdown_hz",
+               "fall_rate", "reach_rate", "episode_steps")
+#: Decimals kept in gait.json.
+DECIMALS = 6
+
+
+@dataclass
+class Trajectory:
+    """One recorded episode: S control steps, S + 1 samples (the reset first)."""
+
+    pos: np.ndarray  #: (S+1, 3) torso position, m
+    forward: np.ndarray  #: (S+1, 3) torso x axis in world frame
+    up: np.ndarray  #: (S+1, 3) torso z axis in world frame
+    contacts: np.ndarray  #: (S+1, 4) foot on the floor (0/1 or bool): FL, FR, BL, BR
+    goal: np.ndarray  #: (2,) goal position, m
+    outcome: str  #: 'reached goal', 'fell', 'time out' or 'unstable simulation'
+    dt: float  #: s per control step
+    max_steps: int  #: the episode's time limit in control steps
+
+
+# --------------------------------------------------------------------------- pure numpy: metrics and labels
+
+def episode_metrics(t: Trajectory) -> dict[str, Any]:
+    """The gait descriptors of one episode (see the module docstring), floats unless named otherwise."""
+    pos = np.asarray(t.pos, dtype=np.float64)
+    fwd = np.asarray(t.forward, dtype=np.float64)
+    up = np.asarray(t.up, dtype=np.float64)
+    feet = np.asarray(t.contacts) > 0.5
+    n = pos.shape[0] - 1
+    if n < 1:
+        raise ValueError("a trajectory needs at least one step (two samples)")
+    if not (fwd.shape == up.shape == pos.shape and feet.shape[0] == n + 1 and pos.shape[1] == 3):
+        raise ValueError("pos, forward, up (S+1, 3) and contacts (S+1, feet) must have S+1 rows")
+    if not t.dt > 0:
+        raise ValueError(f"dt must be > 0, got {t.dt}")
+    duration = n * float(t.dt)
+
+    xy = pos[:, 0:2]
+    path = float(np.linalg.norm(np.diff(xy, axis=0), axis=1).sum())
+    net = float(np.linalg.norm(xy[-1] - xy[0]))
+    goal = np.asarray(t.goal, dtype=np.float64)[0:2]
+    progress = float(np.linalg.norm(goal - xy[0]) - np.linalg.norm(goal - xy[-1]))
+
+    yaw = np.unwrap(np.arctan2(fwd[:, 1], fwd[:, 0]))
+    turned = float(np.degrees(np.abs(np.diff(yaw)).sum()))
+    net_turn = float(np.degrees(yaw[-1] - yaw[0]))
+
+    rest_z = float(pos[0, 2])
+    height_rel = float(pos[1:, 2].mean() / rest_z) if rest_z > 0 else float("nan")
+    upn = up[1:] / np.maximum(np.linalg.norm(up[1:], axis=1, keepdims=True), 1e-12)
+    tilt = float(np.degrees(np.arccos(np.clip(upn[:, 2], -1.0, 1.0))).mean())
+
+    duty = feet[1:].mean(axis=0).astype(np.float64)
+    touchdowns = np.array([_landings(feet[:, k]) for k in range(feet.shape[1])], dtype=np.float64)
+    touch_hz = touchdowns / duration
+
+    return {
+        "outcome": t.outcome,
+        "episode_steps": n,
+        "duration_s": duration,
+        "speed_mps": path / duration,
+        "progress_m": progress,
+        "net_displacement_m": net,
+        "path_length_m": path,
+        "yaw_rate_dps": turned / duration,
+        "net_turn_deg": net_turn,
+        "turns_per_metre": (turned / 360.0) / max(path, MIN_PATH),
+        "torso_height_rel": height_rel,
+        "tilt_deg": tilt,
+        "duty_factor": float(duty.mean()),
+        "touchdown_hz": float(touch_hz.mean()),
+        "duty_factor_feet": [float(x) for x in duty],
+        "touchdown_hz_feet": [float(x) for x in touch_hz],
+        "fall_rate": 1.0 if t.outcome == "fell" else 0.0,
+        "reach_rate": 1.0 if t.outcome == "reached goal" else 0.0,
+        "max_steps": int(t.max_steps),
+    }
+
+
+def _landings(down: np.ndarray) -> int:
+    """Landings in one foot's contact series (S+1,) bool: 0 -> 1 after >= MIN_AIR_STEPS samples off the floor."""
+    n, air = 0, 0
+    for d in down:
+        if d:
+            n += air >= MIN_AIR_STEPS
+            air = 0
+        else:
+            air += 1
+    return n
+
+
+def classify(m: dict[str, Any]) -> str:
+    """One label (``LABELS``) for an episode's metrics (``episode_metrics``), first match in priority order."""
+    if m["outcome"] == "fell" and m["episode_steps"] < EARLY_FALL_FRACTION * m["max_steps"]:
+        return "fell"
+    if m["yaw_rate_dps"] >= SPIN_YAW_RATE and m["turns_per_metre"] >= SPIN_TURNS_PER_METRE:
+        return "spins"
+    if m["speed_mps"] < STILL_SPEED:
+        return "still"
+    if m["duty_factor"] >= SLITHER_DUTY and m["touchdown_hz"] < STEP_TOUCHDOWN_HZ:
+        return "slithers"
+    lo, hi = STEP_DUTY_RANGE
+    stepping = sum(1 for d, hz in zip(m["duty_factor_feet"], m["touchdown_hz_feet"])
+                   if hz >= STEP_TOUCHDOWN_HZ and lo <= d <= hi)
+    if stepping >= STEP_FEET:
+        return "steps"
+    return "other"
+
+
+def run_label(labels: Iterable[str]) -> str:
+    """The most common label; ties go to the label earlier in ``LABELS``."""
+    counts = Counter(labels)
+    if not counts:
+        raise ValueError("no episodes")
+    return max(counts, key=lambda k: (counts[k], -LABELS.index(k)))
+
+
+def gait_document(per_episode: list[dict[str, Any]], *, run: str, lesson: int, seed: int, actuation: str,
+                  torque_multiplier: float) -> dict[str, Any]:
+    """The gait.json document from each episode's metrics (labels added here)."""
+    if not per_episode:
+        raise ValueError("no episodes")
+    labels = [classify(m) for m in per_episode]
+    counts = Counter(labels)
+    r = lambda x: round(float(x), DECIMALS)  # noqa: E731
+    episodes = []
+    for m, lab in zip(per_episode, labels):
+        e: dict[str, Any] = {"outcome": m["outcome"], "label": lab}
+        for k in METRIC_KEYS:
+            e[k] = int(m[k]) if k == "episode_steps" else r(m[k])
+        e["duty_factor_feet"] = [r(x) for x in m["duty_factor_feet"]]
+        e["touchdown_hz_feet"] = [r(x) for x in m["touchdown_hz_feet"]]
+        episodes.append(e)
+    return {
+        "version": FORMAT_VERSION,
+        "run": run,
+        "lesson": int(lesson),
+        "episodes": len(per_episode),
+        "seed": int(seed),
+        "actuation": actuation,
+        "torque_multiplier": float(torque_multiplier),
+        "label": run_label(labels),
+        "labels": {k: counts[k] for k in LABELS if counts[k]},
+        "metrics": {k: r(np.mean([float(m[k]) for m in per_episode])) for k in METRIC_KEYS},
+        "per_episode": episodes,
+    }
+
+
+def describe(doc: dict[str, Any]) -> str:
+    """A one-paragraph summary of a gait document."""
+    m = doc["metrics"]
+    n = doc["episodes"]
+    counts = ", ".join(f"{k} {v}" for k, v in doc["labels"].items())
+    secs = [e["episode_steps"] for e in doc["per_episode"]]
+    length = (f"{secs[0]} steps" if min(secs) == max(secs) else
+              f"{m['episode_steps']:.0f} steps on average, {min(secs)}-{max(secs)}")
+    return (f"{doc['run']} ({doc['actuation']}, T = {doc['torque_multiplier']:g}), lesson {doc['lesson']}, "
+            f"{n} episode{'s' if n != 1 else ''} from seed {doc['seed']}: the gait {doc['label']} "
+            f"({counts}). Speed {m['speed_mps']:.2f} m/s along the path ({m['path_length_m']:.1f} m walked, "
+            f"{m['net_displacement_m']:.1f} m net, {m['progress_m']:.1f} m towards the goal, "
+            f"episodes of {length}); yaw rate "
+            f"{m['yaw_rate_dps']:.1f} deg/s ({m['turns_per_metre']:.2f} turns per metre); duty factor "
+            f"{m['duty_factor']:.2f}, touchdown rate {m['touchdown_hz']:.2f} Hz per foot; torso at "
+            f"{m['torso_height_rel']:.2f} of its rest height, tilted {m['tilt_deg']:.0f} deg; "
+            f"{100 * m['fall_rate']:.0f} % falls, {100 * m['reach_rate']:.0f} % reached the goal.")
+
+
+def write_json(doc: dict[str, Any], path: str | Path) -> Path:
+    """Write `doc` to `path` atomically (a temporary file beside it, then a rename)."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    text = json.dumps(doc, indent=2, allow_nan=True) + "\n"
+    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
+    try:
+        with os.fdopen(fd, "w") as f:
+            f.write(text)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        try:
+            os.unlink(tmp)
+        except OSError:
+            pass
+        raise
+    return path
+
+
+# --------------------------------------------------------------------------- replay (physics and policy)
+
+def episode_rng_state(seed: int, episode: int) -> dict:
+    """The reset generator's state for episode `episode` of seed `seed`: ``SeedSequence(seed, spawn_key=(i,))``."""
+    return np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(episode,))).bit_generator.state
+
+
+def replay(genome, body_cfg, task_cfg, act: Callable[[np.ndarray], np.ndarray], episodes: int,
+           seed: int = 0) -> list[Trajectory]:
+    """Run `episodes` deterministic episodes of `genome` under policy `act` and record them.
+
+    Episode i is seeded from (seed, i) (``episode_rng_state``); every episode runs to its end
+    (goal, fall, time limit or unstable simulation).
+    """
+    from ..sim.batch import GoalReachBatch
+    from ..task import goal_reach as T
+    from .video import outcome_of
+
+    if episodes < 1:
+        raise ValueError(f"episodes must be >= 1, got {episodes}")
+    feet_slice = T.OBSERVATION_STRUCTURE["foot_contact"]
+    batch = GoalReachBatch([genome], body_cfg, task_cfg, nthread=0, seed=seed)
+    try:
+        dt = task_cfg.frame_skip * float(batch.models[0].opt.timestep)
+        nq = batch.nq
+        out = []
+        for i in range(episodes):
+            batch.set_rng_states([episode_rng_state(seed, i)])
+            obs = batch.reset_env(0)
+            goal = batch.goal[0].copy()
+            qpos = [batch.state[0, 1:1 + nq].copy()]  # mjSTATE_FULLPHYSICS: time, qpos, qvel, ...
+            feet = [np.asarray(obs[feet_slice], dtype=np.float64)]
+            outcome = None
+            while outcome is None:
+                r = batch.step(np.asarray(act(obs), dtype=np.float64)[None, :])
+                obs = r.obs[0]
+                qpos.append(batch.state[0, 1:1 + nq].copy())
+                feet.append(np.asarray(obs[feet_slice], dtype=np.float64))
+                outcome = outcome_of(bool(r.reached[0]), bool(r.fell[0]), bool(r.unstable[0]),
+                                     bool(r.truncated[0]))
+            q = np.asarray(qpos)
+            fwd, up = T.quat_axes(q[:, 3:7])
+            out.append(Trajectory(q[:, 0:3], fwd, up, np.asarray(feet), goal, outcome, dt,
+                                  int(task_cfg.max_episode_steps)))
+        return out
+    finally:
+        batch.close()
+
+
+def measure_run(run, *, episodes: int = 5, seed: int = 0, lesson: int | None = None) -> dict[str, Any]:
+    """The gait document of a run's final policy on its best body.
+
+    `run` is a run directory or a ``runs.RunData``; bad input (run, lesson, episodes, seed, a
+    missing or unloadable policy) raises ``UserError`` before any episode runs.
+    """
+    from ..cli import UserError
+    from .runs import RunData
+
+    if episodes < 1:
+        raise UserError(f"--episodes must be >= 1, got {episodes}")
+    if seed < 0:
+        raise UserError(f"--seed must be >= 0, got {seed}")
+    if not isinstance(run, RunData):
+        run = RunData(run)
+    body = run.best_genome()
+    if body is None:
+        raise UserError(f"{run.path} has no best body yet (no generation finished)")
+    nles = len(run.cfg.lesson_list())
+    lesson = run.final_lesson if lesson is None else int(lesson)
+    if not 0 <= lesson < nles:
+        raise UserError(f"--lesson {lesson} is out of range: this run has lessons 0..{nles - 1}")
+    act, _ = run.load_policy()
+    trajs = replay(body.genome, run.cfg.body_config(), run.cfg.task_config(lesson), act, episodes, seed)
+    return gait_document([episode_metrics(t) for t in trajs], run=run.name, lesson=lesson, seed=seed,
+                         actuation=run.cfg.body.actuation, torque_multiplier=run.cfg.body.torque_multiplier)

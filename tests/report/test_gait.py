@@ -1,0 +1,282 @@
+"""Gait measurement: metrics and labels on synthetic trajectories, and ``gaitforge gait`` on a real tiny run."""
+
+import json
+import math
+import shutil
+
+import numpy as np
+import pytest
+
+from gaitforge.cli import main
+from gaitforge.report import gait as G
+
+DT = 0.04
+REST_Z = 0.95
+
+
+@pytest.fixture(autouse=True)
+def _scratch_cwd(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)  # MuJoCo writes MUJOCO_LOG.TXT into the cwd on instability warnings
+
+
+def _traj(steps=500, *, xy=None, yaw=None, z=None, contacts=None, up=None, outcome="time out", max_steps=500,
+          goal=(55.0, 0.0)):
+    """A synthetic episode of `steps` control steps (steps + 1 samples); defaults: standing still, level."""
+    n = steps + 1
+    xy = np.zeros((n, 2)) if xy is None else np.asarray(xy, float)
+    yaw = np.zeros(n) if yaw is None else np.asarray(yaw, float)
+    z = np.full(n, REST_Z) if z is None else np.asarray(z, float)
+    pos = np.column_stack([xy, z])
+    fwd = np.column_stack([np.cos(yaw), np.sin(yaw), np.zeros(n)])
+    up = np.tile([0.0, 0.0, 1.0], (n, 1)) if up is None else np.asarray(up, float)
+    contacts = np.ones((n, 4)) if contacts is None else np.asarray(contacts, float)
+    return G.Trajectory(pos, fwd, up, contacts, np.asarray(goal, float), outcome, DT, max_steps)
+
+
+def _t(steps=500):
+    return np.arange(steps + 1) * DT
+
+
+def _trot(steps=500, hz=1.5, duty=0.5):
+    """Each foot on the ground for `duty` of a `hz` cycle; diagonal pairs in phase (FL+BR, FR+BL)."""
+    t = _t(steps)
+    phase = np.array([0.0, 0.5, 0.5, 0.0])
+    return (((t[:, None] * hz + phase[None, :]) % 1.0) < duty).astype(float)
+
+
+def _straight(speed, steps=500):
+    return np.column_stack([speed * _t(steps), np.zeros(steps + 1)])
+
+
+def _measure(traj):
+    m = G.episode_metrics(traj)
+    return m, G.classify(m)
+
+
+def test_turning_in_place_spins():
+    """Pivoting about the hind feet, torso centre 0.4 m ahead of them, at 90 deg/s for 20 s: five turns."""
+    yaw = np.radians(90.0 * _t())
+    xy = 0.4 * np.column_stack([np.cos(yaw), np.sin(yaw)])
+    m, label = _measure(_traj(xy=xy, yaw=yaw))
+    assert label == "spins"
+    assert m["episode_steps"] == 500 and m["duration_s"] == pytest.approx(20.0)
+    assert m["yaw_rate_dps"] == pytest.approx(90.0, rel=0.01)
+    assert m["net_turn_deg"] == pytest.approx(1800.0, rel=1e-9)  # unwrapped across +-180
+    assert m["path_length_m"] == pytest.approx(2 * math.pi * 0.4 * 5, rel=1e-3)
+    assert m["net_displacement_m"] == pytest.approx(0.0, abs=1e-9)
+    assert m["turns_per_metre"] == pytest.approx(5 / (4 * math.pi), rel=1e-3)
+    assert m["speed_mps"] == pytest.approx(0.4 * math.pi / 2, rel=1e-3)
+    # the same turn with the feet planted would also be a slither (duty 1, no touchdowns): spinning comes first
+    assert m["duty_factor"] == 1.0 and m["touchdown_hz"] == 0.0
+    # turning on the spot (torso centre fixed): spins, not still
+    m, label = _measure(_traj(yaw=yaw))
+    assert label == "spins" and m["speed_mps"] == 0.0 and m["yaw_rate_dps"] == pytest.approx(90.0, rel=0.01)
+
+
+def test_contact_chatter_is_not_a_landing():
+    """One-sample lifts (40 ms chatter) do not count; a lift of 2 samples or more does."""
+    c = np.ones((501, 4))
+    c[10::20, :] = 0.0  # a one-sample flicker every 0.8 s on every foot
+    m, label = _measure(_traj(xy=_straight(0.5), contacts=c))
+    assert m["touchdown_hz"] == 0.0 and label == "slithers"  # the feet never really leave the floor
+    c[11::20, :] = 0.0  # now 2 samples off: 25 landings in 20 s
+    m, label = _measure(_traj(xy=_straight(0.5), contacts=c))
+    assert m["touchdown_hz"] == pytest.approx(25 / 20.0)
+
+
+def test_straight_trot_at_1_mps_steps():
+    m, label = _measure(_traj(xy=_straight(1.0), contacts=_trot()))
+    assert label == "steps"
+    assert m["speed_mps"] == pytest.approx(1.0, rel=1e-9)
+    assert m["path_length_m"] == pytest.approx(20.0) and m["net_displacement_m"] == pytest.approx(20.0)
+    assert m["progress_m"] == pytest.approx(20.0)  # goal 55 m ahead: 55 -> 35 m
+    assert m["yaw_rate_dps"] == 0.0 and m["turns_per_metre"] == 0.0
+    assert m["torso_height_rel"] == pytest.approx(1.0) and m["tilt_deg"] == pytest.approx(0.0, abs=1e-6)
+    for d, hz in zip(m["duty_factor_feet"], m["touchdown_hz_feet"]):
+        assert d == pytest.approx(0.5, abs=0.03)
+        assert hz == pytest.approx(1.5, rel=0.1)
+    assert m["touchdown_hz"] == pytest.approx(1.5, rel=0.1)
+    assert m["fall_rate"] == 0.0 and m["reach_rate"] == 0.0
+
+
+def test_dragging_feet_slithers_and_a_crouched_trot_steps():
+    m, label = _measure(_traj(xy=_straight(0.5)))  # every foot on the floor throughout
+    assert label == "slithers"
+    assert m["speed_mps"] == pytest.approx(0.5)
+    assert m["duty_factor"] == 1.0 and m["touchdown_hz"] == 0.0
+    assert m["duty_factor_feet"] == [1.0] * 4
+
+    z = np.full(501, 0.4 * REST_Z)
+    z[0] = REST_Z  # rest height at reset, then on its belly
+    m, label = _measure(_traj(xy=_straight(0.5), z=z, contacts=_trot()))
+    assert label == "steps"  # crouched to 40 % of its rest height, but the feet lift and land
+    assert m["torso_height_rel"] == pytest.approx(0.4)
+
+
+def test_standing_is_still():
+    m, label = _measure(_traj(contacts=np.ones((501, 4))))
+    assert label == "still"
+    assert m["speed_mps"] == 0.0 and m["path_length_m"] == 0.0 and m["progress_m"] == 0.0
+    # slow creep, just under the threshold, is still too
+    m, label = _measure(_traj(xy=_straight(0.09), contacts=_trot()))
+    assert label == "still" and m["speed_mps"] == pytest.approx(0.09)
+
+
+def test_early_fall_is_fell_late_fall_is_the_gait():
+    m, label = _measure(_traj(50, xy=_straight(1.0, 50), contacts=_trot(50), outcome="fell"))
+    assert label == "fell"
+    assert m["episode_steps"] == 50 and m["duration_s"] == pytest.approx(2.0) and m["fall_rate"] == 1.0
+    # a fall after a quarter of the time limit does not hide a gait
+    m, label = _measure(_traj(200, xy=_straight(1.0, 200), contacts=_trot(200), outcome="fell"))
+    assert label == "steps" and m["fall_rate"] == 1.0
+    # a short time limit: 50 steps of 100 is past the quarter
+    m, label = _measure(_traj(50, xy=_straight(1.0, 50), contacts=_trot(50), outcome="fell", max_steps=100))
+    assert label == "steps"
+
+
+def test_two_feet_stepping_is_other_and_tilt_is_measured():
+    c = _trot()
+    c[:, 2:] = 0.0  # hind feet held up: only two feet step
+    tilt = math.radians(30.0)
+    up = np.tile([math.sin(tilt), 0.0, math.cos(tilt)], (501, 1))
+    m, label = _measure(_traj(xy=_straight(1.0), contacts=c, up=up))
+    assert label == "other"
+    assert m["duty_factor_feet"][2:] == [0.0, 0.0] and m["touchdown_hz_feet"][2:] == [0.0, 0.0]
+    assert m["tilt_deg"] == pytest.approx(30.0)
+
+
+def test_reached_goal_rate_and_run_label_ties():
+    m, _ = _measure(_traj(xy=_straight(1.0), contacts=_trot(), outcome="reached goal"))
+    assert m["reach_rate"] == 1.0 and m["fall_rate"] == 0.0
+    assert G.run_label(["steps", "spins"]) == "spins"  # tie: the earlier in priority
+    assert G.run_label(["steps", "steps", "spins"]) == "steps"
+    assert G.run_label(["other", "slithers", "other", "slithers", "still"]) == "slithers"
+    with pytest.raises(ValueError):
+        G.run_label([])
+
+
+def test_document_means_and_atomic_deterministic_json(tmp_path):
+    spin_yaw = np.radians(90.0 * _t())
+    eps = [G.episode_metrics(_traj(xy=_straight(1.0), contacts=_trot())),
+           G.episode_metrics(_traj(xy=0.4 * np.column_stack([np.cos(spin_yaw), np.sin(spin_yaw)]), yaw=spin_yaw)),
+           G.episode_metrics(_traj(50, xy=_straight(1.0, 50), contacts=_trot(50), outcome="fell"))]
+    doc = G.gait_document(eps, run="r", lesson=3, seed=7, actuation="limb_torque", torque_multiplier=500.0)
+    assert list(doc) == ["version", "run", "lesson", "episodes", "seed", "actuation", "torque_multiplier", "label",
+                         "labels", "metrics", "per_episode"]
+    assert doc["labels"] == {"fell": 1, "spins": 1, "steps": 1} and doc["label"] == "fell"
+    assert set(doc["metrics"]) == set(G.METRIC_KEYS)
+    assert doc["metrics"]["episode_steps"] == pytest.approx((500 + 500 + 50) / 3, abs=1e-6)
+    assert doc["metrics"]["fall_rate"] == pytest.approx(1 / 3, abs=1e-6)
+    assert doc["metrics"]["yaw_rate_dps"] == pytest.approx(30.0, rel=0.01)
+    for e in doc["per_episode"]:
+        assert set(e) == {"outcome", "label", *G.METRIC_KEYS, "duty_factor_feet", "touchdown_hz_feet"}
+    a, b = tmp_path / "a.json", tmp_path / "b.json"
+    G.write_json(doc, a)
+    G.write_json(doc, b)
+    assert a.read_bytes() == b.read_bytes() and json.loads(a.read_text()) == doc
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["a.json", "b.json"]  # no temporary files left
+
+
+def test_bad_trajectories_are_rejected():
+    with pytest.raises(ValueError):
+        G.episode_metrics(_traj(0))
+    t = _traj(10)
+    t.contacts = t.contacts[:5]
+    with pytest.raises(ValueError):
+        G.episode_metrics(t)
+
+
+# --------------------------------------------------------------------------- a real replay through the CLI
+
+def _one_line_error(capsys, argv):
+    rc = main([str(a) for a in argv])
+    err = capsys.readouterr().err
+    assert rc == 2, err
+    lines = err.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("gaitforge: error: "), err
+    assert "Traceback" not in err
+    return lines[0]
+
+
+@pytest.fixture(scope="module")
+def one_generation_run(run_cli, tmp_path_factory):
+    """A 'tiny' run cut to its first generation (400 steps, 4 bodies: a few seconds)."""
+    out = tmp_path_factory.mktemp("gait_run") / "tiny"
+    with pytest.MonkeyPatch.context() as mp:
+        mp.chdir(out.parent)  # the training subprocess's MUJOCO_LOG.TXT, if any, goes there too
+        run_cli("train", "--preset", "tiny", "--steps", 400, "--out", out, "--no-progress", check=True)
+    return out
+
+
+@pytest.fixture
+def run_copy(one_generation_run, tmp_path):
+    dst = tmp_path / "tiny"
+    shutil.copytree(one_generation_run, dst, ignore=shutil.ignore_patterns("tb", "checkpoints"))
+    return dst
+
+
+def test_gait_of_a_real_tiny_run(run_copy, tmp_path, capsys):
+    from gaitforge.report.runs import RunData
+
+    lesson = RunData(run_copy).final_lesson
+    assert main(["gait", str(run_copy), "--episodes", "2"]) == 0
+    stdout = capsys.readouterr().out
+    out = run_copy / "gait.json"
+    assert f"wrote {out}" in stdout
+    assert f"tiny (joint_motor, T = 250), lesson {lesson}, 2 episodes from seed 0: the gait " in stdout
+    doc = json.loads(out.read_text())
+    assert list(doc) == ["version", "run", "lesson", "episodes", "seed", "actuation", "torque_multiplier", "label",
+                         "labels", "metrics", "per_episode"]
+    assert doc["version"] == 1 and doc["run"] == "tiny" and doc["lesson"] == lesson and doc["episodes"] == 2
+    assert doc["seed"] == 0 and doc["actuation"] == "joint_motor" and doc["torque_multiplier"] == 250.0
+    assert doc["label"] in G.LABELS and set(doc["labels"]) <= set(G.LABELS) and sum(doc["labels"].values()) == 2
+    assert set(doc["metrics"]) == set(G.METRIC_KEYS) and len(doc["per_episode"]) == 2
+    for e in doc["per_episode"]:
+        assert set(e) == {"outcome", "label", *G.METRIC_KEYS, "duty_factor_feet", "touchdown_hz_feet"}
+        assert e["outcome"] in ("reached goal", "fell", "time out", "unstable simulation")
+        assert e["label"] in G.LABELS
+        assert 1 <= e["episode_steps"] <= 100  # the tiny preset's time limit
+        if e["outcome"] == "time out":
+            assert e["episode_steps"] == 100
+        assert e["fall_rate"] == (1.0 if e["outcome"] == "fell" else 0.0)
+        assert len(e["duty_factor_feet"]) == len(e["touchdown_hz_feet"]) == 4
+        assert all(0.0 <= d <= 1.0 for d in e["duty_factor_feet"] + [e["duty_factor"]])
+        assert all(hz >= 0.0 for hz in e["touchdown_hz_feet"] + [e["touchdown_hz"]])
+        # at most one touchdown per step on each foot
+        assert all(hz <= 1 / 0.04 for hz in e["touchdown_hz_feet"])
+        for k in ("speed_mps", "path_length_m", "net_displacement_m", "yaw_rate_dps", "turns_per_metre",
+                  "torso_height_rel", "tilt_deg"):
+            assert e[k] >= 0.0 and math.isfinite(e[k]), k
+        assert e["net_displacement_m"] <= e["path_length_m"] + 1e-6
+        assert abs(e["progress_m"]) <= e["net_displacement_m"] + 1e-6
+        assert e["speed_mps"] == pytest.approx(e["path_length_m"] / (0.04 * e["episode_steps"]), abs=2e-6)
+    assert doc["metrics"]["episode_steps"] == pytest.approx(np.mean([e["episode_steps"] for e in doc["per_episode"]]))
+
+    # the same seed writes the same bytes; another seed other numbers; --lesson and --out are obeyed
+    first = out.read_bytes()
+    other = tmp_path / "sub" / "g.json"
+    assert main(["gait", str(run_copy), "--episodes", "2", "--out", str(other)]) == 0
+    assert other.read_bytes() == first
+    assert main(["gait", str(run_copy), "--episodes", "1", "--seed", "1", "--lesson", "0", "--out", str(other)]) == 0
+    doc1 = json.loads(other.read_text())
+    assert doc1["seed"] == 1 and doc1["lesson"] == 0 and doc1["episodes"] == 1
+    assert doc1["per_episode"][0] != doc["per_episode"][0]
+    capsys.readouterr()
+
+
+def test_gait_bad_input_is_a_one_line_error(run_copy, tmp_path, capsys):
+    assert "is not a directory" in _one_line_error(capsys, ["gait", tmp_path / "no-such-run"])
+    empty = tmp_path / "empty"
+    empty.mkdir()
+    assert "not a gaitforge run" in _one_line_error(capsys, ["gait", empty])
+    assert "--episodes must be >= 1" in _one_line_error(capsys, ["gait", run_copy, "--episodes", 0])
+    assert "--lesson 9 is out of range" in _one_line_error(capsys, ["gait", run_copy, "--lesson", 9])
+    assert "--lesson -1 is out of range" in _one_line_error(capsys, ["gait", run_copy, "--lesson", -1])
+    assert "--seed must be >= 0" in _one_line_error(capsys, ["gait", run_copy, "--seed", -1])
+    assert "is a directory" in _one_line_error(capsys, ["gait", run_copy, "--out", tmp_path])
+    (run_copy / "best" / "policy.zip").unlink()
+    assert "no trained policy" in _one_line_error(capsys, ["gait", run_copy])
+    (run_copy / "best" / "policy.zip").write_text("not a zip")
+    assert "cannot load the policy" in _one_line_error(capsys, ["gait", run_copy])
+    assert not (run_copy / "gait.json").exists() and not (empty / "gait.json").exists()
+    assert not (tmp_path / "no-such-run").exists()
