@@ -75,27 +75,21 @@ def env_single(env, actions):
     return actions.shape[0] * env.task_cfg.frame_skip / (time.perf_counter() - t)
 
 
-class _TimedPool:
-    """Stands in for a batch's rollout pool and clocks the time spent inside mujoco.rollout."""
+def env_breakdown(env, actions):
+    """(us per env.step in all, us of it in the physics call ``GoalReachBatch._advance``), from one extra
+    run with that call clocked."""
+    batch = env.batch
+    real = batch._advance
+    clock = {"s": 0.0, "n": 0}
 
-    def __init__(self, pool):
-        self.pool, self.seconds, self.calls = pool, 0.0, 0
-
-    def rollout(self, *args, **kwargs):
+    def timed(ctrl):
         t = time.perf_counter()
-        out = self.pool.rollout(*args, **kwargs)
-        self.seconds += time.perf_counter() - t
-        self.calls += 1
+        out = real(ctrl)
+        clock["s"] += time.perf_counter() - t
+        clock["n"] += 1
         return out
 
-    def close(self):
-        self.pool.close()
-
-
-def env_breakdown(env, actions):
-    """(us per env.step in all, us of it inside mujoco.rollout), from one extra run with a clocked pool."""
-    real = env.batch._pool
-    timed = env.batch._pool = _TimedPool(real)
+    batch._advance = timed  # an instance attribute shadows the method for this run only
     try:
         env.reset(seed=0)
         t = time.perf_counter()
@@ -105,8 +99,8 @@ def env_breakdown(env, actions):
                 env.reset()
         total = time.perf_counter() - t
     finally:
-        env.batch._pool = real
-    return 1e6 * total / len(actions), 1e6 * timed.seconds / max(1, timed.calls)
+        del batch._advance
+    return 1e6 * total / len(actions), 1e6 * clock["s"] / max(1, clock["n"])
 
 
 def mean_episode_length(env, actions):
@@ -213,7 +207,7 @@ def main(argv=None) -> None:
     _row("(a) raw mj_step loop", raw, raws)
     _row(f"(b) GoalReachEnv.step x {fs}", envr, envs, f"   (= {envr / fs:,.0f} env steps/s)")
     _ratio("(c) env / raw", envr / raw, "              (target >= 0.80)")
-    print(f"  where an env step goes (one more run): {per_step:.0f} us = {in_rollout:.0f} us in mujoco.rollout "
+    print(f"  where an env step goes (one more run): {per_step:.0f} us = {in_rollout:.0f} us in the physics call "
           f"({fs} mj_steps; a raw mj_step takes {1e6 / raw:.0f} us) + {per_step - in_rollout:.0f} us of Python/numpy")
 
     # ---------------- population
