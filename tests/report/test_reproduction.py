@@ -304,3 +304,59 @@ def test_bad_input_exits_2_with_one_line(collected, tmp_path, capsys, how):
         else:
             assert ".md" in _one_line_error(capsys, ["results", src, "--out", tmp_path / "RESULTS.html"])
     assert not out.exists()
+
+
+def _recast(run: Path, preset: str, torque: float, last_entered: int | None, n_lessons: int):
+    """Make a collected run folder a run of `preset` at T = `torque` that entered the last lesson at a step."""
+    rd = RunDir(run)
+    meta = rd.meta()
+    meta["preset"] = preset
+    rd.write_meta(meta)
+    cfg = rd.config()
+    cfg["body"]["torque_multiplier"] = torque
+    (run / "config.yaml").write_text(yaml.safe_dump(cfg, sort_keys=False))
+    les = [{"lesson": 1, "step": 0, "generation": 0, "goal_rate": None}]
+    if last_entered is not None:
+        les.append({"lesson": n_lessons - 1, "step": last_entered, "generation": 1, "goal_rate": 0.0})
+    rd.write_lessons(les)
+
+
+def test_verdicts_on_learning_speed_follow_the_lesson_steps(collected, tmp_path):
+    """(a) and (b) say 'holds' / 'does not hold' from lessons.json, with the numbers they compared."""
+    _, dest = collected
+    src = tmp_path / "src"
+    shutil.copytree(dest, src)
+    n = len(reproduction.load_runs(src)[0].data.cfg.lesson_list())
+    s0, s1 = src / "seed-model2-joint_motor-s0", src / "seed-model2-joint_motor-s1"
+    _recast(s0, "seed-model2", 250.0, 3000, n)
+    _recast(s1, "seed-model3", 500.0, 1000, n)
+    a = reproduction.verdict_a(reproduction.load_runs(src), ["joint_motor"])
+    assert f"**joint_motor: holds**: lesson {n - 1} entered at T = 250: 3,000 (1/1), T = 500: 1,000 (1/1)" in a
+    assert "(only 2 of 3 models have runs)" in a
+    _recast(s0, "seed-model2", 250.0, 500, n)  # the lower T now gets there first
+    a = reproduction.verdict_a(reproduction.load_runs(src), ["joint_motor"])
+    assert "**joint_motor: does not hold**" in a
+    _recast(s0, "seed-model4", 500.0, None, n)  # no mutation, never entered
+    b = reproduction.verdict_b(reproduction.load_runs(src), ["joint_motor", "limb_torque"])
+    assert f"**joint_motor: holds**: model 3 entered lesson {n - 1} at 1,000 (1/1); model 4 never did (0/1)." in b
+    assert ("**limb_torque**: not measured yet (needs finished runs of both model 3 and model 4) "
+            "(1 unfinished run of this mode not counted)." in b)
+    _recast(s0, "seed-model4", 500.0, 4000, n)
+    b = reproduction.verdict_b(reproduction.load_runs(src), ["joint_motor"])
+    assert "against 4,000 without (1/1), 4.0× the steps (the seed: 535,000 against 1,055,000, 2.0×)" in b
+
+
+def test_body_verdicts_count_the_runs_from_their_populations(collected):
+    _, dest = collected
+    runs = reproduction.load_runs(dest)
+    c = reproduction.verdict_c(runs, ["joint_motor", "limb_torque"])
+    jm = [r for r in runs if r.mode == "joint_motor"]  # both model 2, mutated
+    facts = [reproduction.population_facts(r) for r in jm]
+    big = sum(max(f.radius_ratio, 1 / f.radius_ratio) >= reproduction.LARGE_PAIR_RATIO for f in facts)
+    short = sum(f.tail_len < reproduction.SHRUNK_TAIL for f in facts)
+    assert f"in {big} of 2 mutated runs one pair's radius is ≥ 1.5× the other's" in c
+    assert f"in {short} of 2 the tail is shorter than 0.8 of the default" in c
+    assert ", ".join(f"{f.tail_len:.2f}" for f in facts) in c
+    assert "**joint_motor, taller as T grows**: not measured yet (one T only)." in c
+    assert ("**limb_torque**: not measured yet (no finished mutated run) (1 unfinished run of this mode not "
+            "counted)." in c)  # model 4, unfinished, only there

@@ -55,6 +55,9 @@ GAIT_FILE = "gait.json"
 GAIT_LABELS = ("steps", "spins", "slithers", "still", "fell", "other")  # table order
 GAIT_METRICS = ("speed_mps", "yaw_rate_dps", "turns_per_metre", "torso_height_rel", "duty_factor", "touchdown_hz",
                 "fall_rate")
+DISCUSSION_START = "<!-- discussion: start (kept when gaitforge results rebuilds this page) -->"
+DISCUSSION_END = "<!-- discussion: end -->"
+DISCUSSION_PLACEHOLDER = "_No discussion written yet; `gaitforge results` never writes this block._"
 DASH = "–"
 
 
@@ -662,6 +665,124 @@ def genome_table(bodies: list[tuple[str, Genome]]) -> str:
     return _table(head, rows)
 
 
+# --------------------------------------------------------------------------- verdicts
+
+#: A pair of legs is "large" against the other when its radius is at least this many times the other's.
+LARGE_PAIR_RATIO = 1.5
+#: The tail "shrinks" when its length is below this fraction of the default tail's.
+SHRUNK_TAIL = 0.8
+
+
+def _finished(runs: list[Run]) -> list[Run]:
+    """Verdicts count finished runs only: an unfinished one is still moving."""
+    return [r for r in runs if r.finished]
+
+
+def _unfinished_note(runs: list[Run], mode: str) -> str:
+    n = sum(1 for r in runs if r.mode == mode and not r.finished)
+    return f" ({n} unfinished run{'s' if n != 1 else ''} of this mode not counted)" if n else ""
+
+
+def _verdict(n_yes: int, n: int) -> str:
+    return "holds" if n_yes > n / 2 else "does not hold" if n_yes == 0 else "holds for some runs"
+
+
+def _reach(runs: list[Run], lesson: int) -> tuple[float | None, int, int]:
+    """(mean step lesson was entered over the runs that entered it, how many did, how many runs)."""
+    have = [r.entered[lesson] for r in runs if lesson in r.entered]
+    return (float(np.mean(have)) if have else None), len(have), len(runs)
+
+
+def verdict_a(runs: list[Run], modes: list[str]) -> str:
+    """Claim (a) per mode: is lesson 5 entered sooner as T rises (125 < 250 < 500)?"""
+    out = []
+    for mode in modes:
+        lessons = _mode_lessons(runs, mode)
+        if lessons is None:
+            out.append(f"- **{mode}**: not measured yet (no runs).")
+            continue
+        last = lessons[1] - 1
+        cells = [(model_torque(m, runs), _reach(_finished(_cell_runs(runs, m, mode)), last)) for m in MODELS[:3]]
+        cells = [(t, c) for t, c in cells if c[2]]
+        note = _unfinished_note(runs, mode)
+        if len(cells) < 2:
+            out.append(f"- **{mode}**: not measured yet (finished runs of {len(cells)} of the 3 mutated models)"
+                       f"{note}.")
+            continue
+        # never entered counts as later than any step; order by T must give decreasing steps
+        key = [(c[0] if c[0] is not None else math.inf) for _, c in cells]
+        ok = all(a > b for a, b in zip(key, key[1:])) and not math.isinf(key[-1])
+        txt = ", ".join(f"T = {t:g}: {_int(c[0]) if c[0] is not None else 'not entered'} ({c[1]}/{c[2]})"
+                        for t, c in cells)
+        out.append(f"- **{mode}: {'holds' if ok else 'does not hold'}**: lesson {last} "
+                   f"entered at {txt}" + ("" if len(cells) == 3 else f" (only {len(cells)} of 3 models have runs)")
+                   + f"{note}.")
+    return "\n".join(out) + "\n"
+
+
+def verdict_b(runs: list[Run], modes: list[str]) -> str:
+    """Claim (b) per mode: does model 3 (mutation) enter lesson 5 sooner than model 4 (none), and by how much?"""
+    seed3, seed4 = seed_entered("seed-model3"), seed_entered("seed-model4")
+    last_seed = max(seed3)
+    out = []
+    for mode in modes:
+        lessons = _mode_lessons(runs, mode)
+        r3, r4 = _finished(_cell_runs(runs, "seed-model3", mode)), _finished(_cell_runs(runs, "seed-model4", mode))
+        if lessons is None or not r3 or not r4:
+            out.append(f"- **{mode}**: not measured yet (needs finished runs of both model 3 and model 4)"
+                       f"{_unfinished_note(runs, mode)}.")
+            continue
+        last = lessons[1] - 1
+        (a, na, NA), (b, nb, NB) = _reach(r3, last), _reach(r4, last)
+        if a is None:
+            out.append(f"- **{mode}: does not hold** so far: model 3 has not entered lesson {last} (0/{NA}).")
+            continue
+        if b is None:
+            out.append(f"- **{mode}: holds**: model 3 entered lesson {last} at {_int(a)} ({na}/{NA}); model 4 "
+                       f"never did (0/{NB}).")
+            continue
+        ratio = b / a
+        out.append(f"- **{mode}: {'holds' if a < b else 'does not hold'}**: lesson {last} entered at {_int(a)} "
+                   f"with mutation ({na}/{NA}) against {_int(b)} without ({nb}/{NB}), {ratio:.1f}× the steps "
+                   f"(the seed: {_int(seed3[last_seed])} against {_int(seed4[last_seed])}, "
+                   f"{seed4[last_seed] / seed3[last_seed]:.1f}×).")
+    return "\n".join(out) + "\n"
+
+
+def verdict_c(runs: list[Run], modes: list[str]) -> str:
+    """Claim (c) per mode, from the population means of the last generations of the mutated models."""
+    out = []
+    for mode in modes:
+        rs = [(r, population_facts(r)) for m in MODELS[:3] for r in _finished(_cell_runs(runs, m, mode))]
+        rs = [(r, f) for r, f in rs if f is not None]
+        if not rs:
+            out.append(f"- **{mode}**: not measured yet (no finished mutated run){_unfinished_note(runs, mode)}.")
+            continue
+        big = [r for r, f in rs if max(f.radius_ratio, 1 / f.radius_ratio) >= LARGE_PAIR_RATIO]
+        short = [r for r, f in rs if f.tail_len < SHRUNK_TAIL]
+        out.append(f"- **{mode}, one large pair of legs: {_verdict(len(big), len(rs))}**: in {len(big)} of "
+                   f"{len(rs)} mutated runs one pair's radius is ≥ {LARGE_PAIR_RATIO:g}× the other's "
+                   f"({', '.join(f'`{r.name}`' for r in big) or 'none'}).")
+        out.append(f"- **{mode}, the tail shrinks: {_verdict(len(short), len(rs))}**: in {len(short)} of {len(rs)} "
+                   f"the tail is shorter than {SHRUNK_TAIL:g} of the default "
+                   f"(lengths / default: {', '.join(f'{f.tail_len:.2f}' for _, f in rs)}).")
+        hs = []
+        for m in MODELS[:3]:
+            fs = [f.torso_height for r, f in rs if r.model == m]
+            if fs:
+                hs.append((model_torque(m, runs), float(np.mean(fs))))
+        if len(hs) < 2:
+            out.append(f"- **{mode}, taller as T grows**: not measured yet (one T only).")
+        else:
+            up = all(a[1] < b[1] for a, b in zip(hs, hs[1:]))
+            taller = all(h > BodyFacts.of(Genome.default()).torso_height for _, h in hs)
+            word = "holds" if up else ("partly: all taller than the default body, but not in order of T" if taller
+                                       else "does not hold")
+            out.append(f"- **{mode}, taller as T grows: {word}**: torso height {', '.join(f'T = {t:g}: {h:.2f} m' for t, h in hs)} "
+                       f"(default body {BodyFacts.of(Genome.default()).torso_height:.2f} m).")
+    return "\n".join(out) + "\n"
+
+
 def _label_counts(gaits: list[dict]) -> str:
     c = {k: sum(1 for g in gaits if g["label"] == k) for k in GAIT_LABELS}
     return ", ".join(f"{k} {n}" for k, n in c.items() if n) or DASH
@@ -675,7 +796,7 @@ def gait_section(runs: list[Run], models: list[str], modes: list[str]) -> str:
         return ("**Not measured yet**: no run folder holds a `gait.json` (`scripts/collect_results.sh` writes one "
                 "for each finished run with `gaitforge gait`).\n")
     head = ["run", "label (episodes)", "speed m/s", "yaw rate °/s", "turns per m", "torso height / rest",
-            "foot duty factor", "touchdowns per foot, Hz", "falls"]
+            "foot duty factor", "landings per foot, Hz", "falls"]
     rows = []
     for m in models:
         for mode in modes:
@@ -715,8 +836,8 @@ def gait_section(runs: list[Run], models: list[str], modes: list[str]) -> str:
                      f"run{'s' if len(m4) != 1 else ''} (the default body, no mutation), {sl} slither "
                      f"(labels: {_label_counts(m4)}; torso height / rest "
                      f"{np.mean([g['metrics']['torso_height_rel'] for g in m4]):.2f}, foot duty factor "
-                     f"{np.mean([g['metrics']['duty_factor'] for g in m4]):.2f}, touchdowns "
-                     f"{np.mean([g['metrics']['touchdown_hz'] for g in m4]):.2f} Hz per foot).")
+                     f"{np.mean([g['metrics']['duty_factor'] for g in m4]):.2f}, "
+                     f"{np.mean([g['metrics']['touchdown_hz'] for g in m4]):.2f} landings per second per foot).")
     else:
         lines.append("- \"The unmutated body slithers\": **not measured yet** (no model-4 run with a gait.json).")
     out.append("\n".join(lines) + "\n")
@@ -725,15 +846,17 @@ def gait_section(runs: list[Run], models: list[str], modes: list[str]) -> str:
 
 # --------------------------------------------------------------------------- the page
 
-def _keep_verdict(out: Path) -> str:
+def _keep_verdict(out: Path, start: str = VERDICT_START, end: str = VERDICT_END,
+                  placeholder: str = VERDICT_PLACEHOLDER) -> str:
+    """The text between the markers start and end in the page out as it is now, else the placeholder."""
     if out.is_file():
         text = out.read_text()
-        a, b = text.find(VERDICT_START), text.find(VERDICT_END)
+        a, b = text.find(start), text.find(end)
         if a >= 0 and b > a:
-            kept = text[a + len(VERDICT_START):b].strip("\n")
+            kept = text[a + len(start):b].strip("\n")
             if kept.strip():
                 return kept
-    return VERDICT_PLACEHOLDER
+    return placeholder
 
 
 def _prepare(out: Path) -> Path:
@@ -773,6 +896,7 @@ def build_results(src: str | Path, out: str | Path = "docs/RESULTS.md", *, log=p
     modes = list(MODES) + [m for m in present_modes if m not in MODES]
     unfinished = [r for r in runs if not r.finished]
     verdict = _keep_verdict(out)
+    discussion = _keep_verdict(out, DISCUSSION_START, DISCUSSION_END, DISCUSSION_PLACEHOLDER)
 
     # ---------------- figures
     curves = {}
@@ -881,6 +1005,9 @@ def build_results(src: str | Path, out: str | Path = "docs/RESULTS.md", *, log=p
              f"lesson and the mean fitness over the last {LAST_GENERATIONS} generations. The last column orders "
              "the models by mean step among the runs that reached the lesson (n/N of each).\n")
     L.append(claim_a(runs, models, modes))
+    L.append("Verdict (lesson-5 entry, mean over the runs that entered it; a run that never did counts as later "
+             "than any):\n")
+    L.append(verdict_a(runs, modes))
     L.append("### (b) \"With mutation beats without at the same T\" (model 3 vs model 4, T = 500; "
              "\"model 4 ends near model 1\")\n")
     L.append("Measurement: steps to reach each lesson, the final lesson, and the fitness, goal-reach and fall "
@@ -888,6 +1015,8 @@ def build_results(src: str | Path, out: str | Path = "docs/RESULTS.md", *, log=p
              "in the lesson the run was in, so it compares only between runs in the same lesson; 'steps "
              "trained' says how far each run got.\n")
     L.append(claim_b(runs, modes))
+    L.append("Verdict:\n")
+    L.append(verdict_b(runs, modes))
     L.append("### (c) Evolved bodies: \"one large pair of legs\", vestigial tail, taller as T grows\n")
     L.append("Measurement, from the genomes (capsule sizes as `gaitforge.body.geometry` builds them): leg "
              "radius r and length (hip to foot, 2 × (upper + lower half-lengths)) of the front and back pair and "
@@ -897,6 +1026,8 @@ def build_results(src: str | Path, out: str | Path = "docs/RESULTS.md", *, log=p
              "lengths differ only as much as the hip offsets allow. Model 4 has no mutation: its bodies are the "
              "default.\n")
     L.append(claim_c(runs, models, modes) + "\n")
+    L.append(f"Verdict (population means over each run's last {LAST_GENERATIONS} generations):\n")
+    L.append(verdict_c(runs, modes))
     L.append("### (d) Gaits: \"spin (yaw or roll) rather than step; the unmutated body slithers\"\n")
     L.append("Measurement: each run's `gait.json`, written by `gaitforge gait RUN` when the run's files were "
              "collected: its final policy (deterministic) replayed on its final best body for several episodes "
@@ -913,6 +1044,12 @@ def build_results(src: str | Path, out: str | Path = "docs/RESULTS.md", *, log=p
     L.append(VERDICT_START)
     L.append(verdict)
     L.append(VERDICT_END + "\n")
+    L.append("## Where ours differ, and why; what joint motors change\n")
+    L.append("A person's reading of the measurements above (kept when the page is rebuilt; the numbers it quotes "
+             "are the page's own).\n")
+    L.append(DISCUSSION_START)
+    L.append(discussion)
+    L.append(DISCUSSION_END + "\n")
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text("\n".join(L))
     return out

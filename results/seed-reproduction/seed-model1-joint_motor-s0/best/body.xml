@@ -25,126 +25,126 @@
       <geom name="goal_disc" size="6 0.005" pos="0 0 0.005" type="cylinder" contype="0" conaffinity="0" rgba="0.2 0.8 0.3 0.25"/>
       <geom name="goal_pole" size="0.08 1" pos="0 0 1" type="cylinder" contype="0" conaffinity="0" rgba="0.95 0.75 0.1 1"/>
     </body>
-    <body name="torso" pos="0 0 0.894808">
+    <body name="torso" pos="0 0 1.99571">
       <joint name="root" type="free"/>
-      <geom name="torso_geom" size="0.287762 0.533468" quat="0.707107 0 -0.707107 0" type="capsule" rgba="0.85 0.45 0.25 1"/>
+      <geom name="torso_geom" size="0.436783 1.17217" quat="0.707107 0 -0.707107 0" type="capsule" rgba="0.85 0.45 0.25 1"/>
       <site name="torso_site"/>
       <camera name="track" quat="0.798105 0.584758 -0.0858242 -0.117137" pos="-1.5 -5 1.8" mode="trackcom"/>
       <camera name="side" quat="0.741453 0.671005 0 0" pos="0.3 -4.2 0.4" mode="trackcom"/>
-      <body name="neck" pos="0.800775 0 0.267306">
+      <body name="neck" pos="1.48946 0 0.317286">
         <joint name="neck_jx" range="-0.349066 0.349066" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
         <joint name="neck_jy" range="-0.785398 0.785398" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
         <joint name="neck_jz" range="-0.785398 0.785398" armature="0.1" damping="1" limited="true"/>
-        <geom name="neck_geom" size="0.0902658 0.0781058" pos="0.0552291 0 0.0552291" quat="0.382683 0 -0.92388 0" type="capsule" rgba="0.9 0.6 0.3 1"/>
-        <site name="neck_site" pos="0.0552291 0 0.0552291"/>
-        <body name="head" pos="0.239519 0 0.239519">
+        <geom name="neck_geom" size="0.0119273 0.394264" pos="0.278787 0 0.278787" quat="0.382683 0 -0.92388 0" type="capsule" rgba="0.9 0.6 0.3 1"/>
+        <site name="neck_site" pos="0.278787 0 0.278787"/>
+        <body name="head" pos="0.603463 0 0.603463">
           <joint name="head_jx" range="-0.349066 0.349066" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
           <joint name="head_jy" range="-0.523599 0.523599" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
           <joint name="head_jz" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
-          <geom name="head_geom" size="0.0922539 0.0679662" pos="0.0679662 0 0" quat="0.707107 0 -0.707107 0" type="capsule" rgba="0.95 0.7 0.35 1"/>
-          <site name="head_site" pos="0.0679662 0 0"/>
+          <geom name="head_geom" size="0.0529707 0.0232182" pos="0.0232182 0 0" quat="0.707107 0 -0.707107 0" type="capsule" rgba="0.95 0.7 0.35 1"/>
+          <site name="head_site" pos="0.0232182 0 0"/>
         </body>
       </body>
-      <body name="tail" pos="-0.829634 0 0.107795">
+      <body name="tail" pos="-1.59979 0 0.15564">
         <joint name="tail_jx" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
         <joint name="tail_jy" range="-0.785398 0.785398" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
         <joint name="tail_jz" range="-0.785398 0.785398" armature="0.1" damping="1" limited="true"/>
-        <geom name="tail_geom" size="0.0274102 0.288591" pos="-0.271187 0 0.098704" quat="0.573576 0 0.819152 0" type="capsule" rgba="0.7 0.4 0.3 1"/>
-        <site name="tail_site" pos="-0.271187 0 0.098704"/>
+        <geom name="tail_geom" size="0.0182783 0.247905" pos="-0.232954 0 0.0847884" quat="0.573576 0 0.819152 0" type="capsule" rgba="0.7 0.4 0.3 1"/>
+        <site name="tail_site" pos="-0.232954 0 0.0847884"/>
       </body>
-      <body name="front_left_upper_leg" pos="0.533468 0.287762 -0.20097">
+      <body name="front_left_upper_leg" pos="1.17217 0.436783 -0.383715">
         <joint name="front_left_upper_leg_jx" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
         <joint name="front_left_upper_leg_jy" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
         <joint name="front_left_upper_leg_jz" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
-        <geom name="front_left_upper_leg_geom" size="0.0632306 0.190982" pos="0 0 -0.190982" type="capsule" rgba="0.35 0.55 0.8 1"/>
-        <site name="front_left_upper_leg_site" pos="0 0 -0.190982"/>
-        <body name="front_left_lower_leg" pos="0 0 -0.381964">
+        <geom name="front_left_upper_leg_geom" size="0.144609 0.525" pos="0 0 -0.525" type="capsule" rgba="0.35 0.55 0.8 1"/>
+        <site name="front_left_upper_leg_site" pos="0 0 -0.525"/>
+        <body name="front_left_lower_leg" pos="0 0 -1.05">
           <joint name="front_left_lower_leg_jx" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
           <joint name="front_left_lower_leg_jy" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
           <joint name="front_left_lower_leg_jz" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
-          <geom name="front_left_lower_leg_geom" size="0.0632306 0.124322" pos="0 0 -0.124322" type="capsule" rgba="0.25 0.4 0.65 1"/>
-          <site name="front_left_lower_leg_site" pos="0 0 -0.124322"/>
+          <geom name="front_left_lower_leg_geom" size="0.144609 0.208695" pos="0 0 -0.208695" type="capsule" rgba="0.25 0.4 0.65 1"/>
+          <site name="front_left_lower_leg_site" pos="0 0 -0.208695"/>
         </body>
       </body>
-      <body name="front_right_upper_leg" pos="0.533468 -0.287762 -0.20097">
+      <body name="front_right_upper_leg" pos="1.17217 -0.436783 -0.383715">
         <joint name="front_right_upper_leg_jx" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
         <joint name="front_right_upper_leg_jy" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
         <joint name="front_right_upper_leg_jz" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
-        <geom name="front_right_upper_leg_geom" size="0.0632306 0.190982" pos="0 0 -0.190982" type="capsule" rgba="0.35 0.55 0.8 1"/>
-        <site name="front_right_upper_leg_site" pos="0 0 -0.190982"/>
-        <body name="front_right_lower_leg" pos="0 0 -0.381964">
+        <geom name="front_right_upper_leg_geom" size="0.144609 0.525" pos="0 0 -0.525" type="capsule" rgba="0.35 0.55 0.8 1"/>
+        <site name="front_right_upper_leg_site" pos="0 0 -0.525"/>
+        <body name="front_right_lower_leg" pos="0 0 -1.05">
           <joint name="front_right_lower_leg_jx" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
           <joint name="front_right_lower_leg_jy" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
           <joint name="front_right_lower_leg_jz" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
-          <geom name="front_right_lower_leg_geom" size="0.0632306 0.124322" pos="0 0 -0.124322" type="capsule" rgba="0.25 0.4 0.65 1"/>
-          <site name="front_right_lower_leg_site" pos="0 0 -0.124322"/>
+          <geom name="front_right_lower_leg_geom" size="0.144609 0.208695" pos="0 0 -0.208695" type="capsule" rgba="0.25 0.4 0.65 1"/>
+          <site name="front_right_lower_leg_site" pos="0 0 -0.208695"/>
         </body>
       </body>
-      <body name="back_left_upper_leg" pos="-0.533468 0.287762 -0.203908">
+      <body name="back_left_upper_leg" pos="-1.17217 0.436783 -0.418366">
         <joint name="back_left_upper_leg_jx" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
         <joint name="back_left_upper_leg_jy" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
         <joint name="back_left_upper_leg_jz" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
-        <geom name="back_left_upper_leg_geom" size="0.064921 0.165894" pos="0 0 -0.165894" type="capsule" rgba="0.35 0.55 0.8 1"/>
-        <site name="back_left_upper_leg_site" pos="0 0 -0.165894"/>
-        <body name="back_left_lower_leg" pos="0 0 -0.331787">
+        <geom name="back_left_upper_leg_geom" size="0.168039 0.288053" pos="0 0 -0.288053" type="capsule" rgba="0.35 0.55 0.8 1"/>
+        <site name="back_left_upper_leg_site" pos="0 0 -0.288053"/>
+        <body name="back_left_lower_leg" pos="0 0 -0.576106">
           <joint name="back_left_lower_leg_jx" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
           <joint name="back_left_lower_leg_jy" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
           <joint name="back_left_lower_leg_jz" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
-          <geom name="back_left_lower_leg_geom" size="0.064921 0.147096" pos="0 0 -0.147096" type="capsule" rgba="0.25 0.4 0.65 1"/>
-          <site name="back_left_lower_leg_site" pos="0 0 -0.147096"/>
+          <geom name="back_left_lower_leg_geom" size="0.168039 0.416601" pos="0 0 -0.416601" type="capsule" rgba="0.25 0.4 0.65 1"/>
+          <site name="back_left_lower_leg_site" pos="0 0 -0.416601"/>
         </body>
       </body>
-      <body name="back_right_upper_leg" pos="-0.533468 -0.287762 -0.203908">
+      <body name="back_right_upper_leg" pos="-1.17217 -0.436783 -0.418366">
         <joint name="back_right_upper_leg_jx" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
         <joint name="back_right_upper_leg_jy" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
         <joint name="back_right_upper_leg_jz" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
-        <geom name="back_right_upper_leg_geom" size="0.064921 0.165894" pos="0 0 -0.165894" type="capsule" rgba="0.35 0.55 0.8 1"/>
-        <site name="back_right_upper_leg_site" pos="0 0 -0.165894"/>
-        <body name="back_right_lower_leg" pos="0 0 -0.331787">
+        <geom name="back_right_upper_leg_geom" size="0.168039 0.288053" pos="0 0 -0.288053" type="capsule" rgba="0.35 0.55 0.8 1"/>
+        <site name="back_right_upper_leg_site" pos="0 0 -0.288053"/>
+        <body name="back_right_lower_leg" pos="0 0 -0.576106">
           <joint name="back_right_lower_leg_jx" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
           <joint name="back_right_lower_leg_jy" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
           <joint name="back_right_lower_leg_jz" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
-          <geom name="back_right_lower_leg_geom" size="0.064921 0.147096" pos="0 0 -0.147096" type="capsule" rgba="0.25 0.4 0.65 1"/>
-          <site name="back_right_lower_leg_site" pos="0 0 -0.147096"/>
+          <geom name="back_right_lower_leg_geom" size="0.168039 0.416601" pos="0 0 -0.416601" type="capsule" rgba="0.25 0.4 0.65 1"/>
+          <site name="back_right_lower_leg_site" pos="0 0 -0.416601"/>
         </body>
       </body>
     </body>
   </worldbody>
 
   <actuator>
-    <general name="neck_jx_act" joint="neck_jx" ctrlrange="-1 1" ctrllimited="true" gear="63.9936"/>
-    <general name="neck_jy_act" joint="neck_jy" ctrlrange="-1 1" ctrllimited="true" gear="63.9936"/>
-    <general name="neck_jz_act" joint="neck_jz" ctrlrange="-1 1" ctrllimited="true" gear="63.9936"/>
-    <general name="head_jx_act" joint="head_jx" ctrlrange="-1 1" ctrllimited="true" gear="66.8435"/>
-    <general name="head_jy_act" joint="head_jy" ctrlrange="-1 1" ctrllimited="true" gear="66.8435"/>
-    <general name="head_jz_act" joint="head_jz" ctrlrange="-1 1" ctrllimited="true" gear="66.8435"/>
-    <general name="tail_jx_act" joint="tail_jx" ctrlrange="-1 1" ctrllimited="true" gear="5.90083"/>
-    <general name="tail_jy_act" joint="tail_jy" ctrlrange="-1 1" ctrllimited="true" gear="5.90083"/>
-    <general name="tail_jz_act" joint="tail_jz" ctrlrange="-1 1" ctrllimited="true" gear="5.90083"/>
-    <general name="front_left_upper_leg_jx_act" joint="front_left_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" gear="31.4011"/>
-    <general name="front_left_upper_leg_jy_act" joint="front_left_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" gear="31.4011"/>
-    <general name="front_left_upper_leg_jz_act" joint="front_left_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" gear="31.4011"/>
-    <general name="front_left_lower_leg_jx_act" joint="front_left_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" gear="31.4011"/>
-    <general name="front_left_lower_leg_jy_act" joint="front_left_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" gear="31.4011"/>
-    <general name="front_left_lower_leg_jz_act" joint="front_left_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" gear="31.4011"/>
-    <general name="front_right_upper_leg_jx_act" joint="front_right_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" gear="31.4011"/>
-    <general name="front_right_upper_leg_jy_act" joint="front_right_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" gear="31.4011"/>
-    <general name="front_right_upper_leg_jz_act" joint="front_right_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" gear="31.4011"/>
-    <general name="front_right_lower_leg_jx_act" joint="front_right_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" gear="31.4011"/>
-    <general name="front_right_lower_leg_jy_act" joint="front_right_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" gear="31.4011"/>
-    <general name="front_right_lower_leg_jz_act" joint="front_right_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" gear="31.4011"/>
-    <general name="back_left_upper_leg_jx_act" joint="back_left_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" gear="33.1024"/>
-    <general name="back_left_upper_leg_jy_act" joint="back_left_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" gear="33.1024"/>
-    <general name="back_left_upper_leg_jz_act" joint="back_left_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" gear="33.1024"/>
-    <general name="back_left_lower_leg_jx_act" joint="back_left_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" gear="33.1024"/>
-    <general name="back_left_lower_leg_jy_act" joint="back_left_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" gear="33.1024"/>
-    <general name="back_left_lower_leg_jz_act" joint="back_left_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" gear="33.1024"/>
-    <general name="back_right_upper_leg_jx_act" joint="back_right_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" gear="33.1024"/>
-    <general name="back_right_upper_leg_jy_act" joint="back_right_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" gear="33.1024"/>
-    <general name="back_right_upper_leg_jz_act" joint="back_right_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" gear="33.1024"/>
-    <general name="back_right_lower_leg_jx_act" joint="back_right_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" gear="33.1024"/>
-    <general name="back_right_lower_leg_jy_act" joint="back_right_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" gear="33.1024"/>
-    <general name="back_right_lower_leg_jz_act" joint="back_right_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" gear="33.1024"/>
+    <general name="neck_jx_act" joint="neck_jx" ctrlrange="-1 1" ctrllimited="true" gear="1.11731"/>
+    <general name="neck_jy_act" joint="neck_jy" ctrlrange="-1 1" ctrllimited="true" gear="1.11731"/>
+    <general name="neck_jz_act" joint="neck_jz" ctrlrange="-1 1" ctrllimited="true" gear="1.11731"/>
+    <general name="head_jx_act" joint="head_jx" ctrlrange="-1 1" ctrllimited="true" gear="22.0374"/>
+    <general name="head_jy_act" joint="head_jy" ctrlrange="-1 1" ctrllimited="true" gear="22.0374"/>
+    <general name="head_jz_act" joint="head_jz" ctrlrange="-1 1" ctrllimited="true" gear="22.0374"/>
+    <general name="tail_jx_act" joint="tail_jx" ctrlrange="-1 1" ctrllimited="true" gear="2.62399"/>
+    <general name="tail_jy_act" joint="tail_jy" ctrlrange="-1 1" ctrllimited="true" gear="2.62399"/>
+    <general name="tail_jz_act" joint="tail_jz" ctrlrange="-1 1" ctrllimited="true" gear="2.62399"/>
+    <general name="front_left_upper_leg_jx_act" joint="front_left_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" gear="164.24"/>
+    <general name="front_left_upper_leg_jy_act" joint="front_left_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" gear="164.24"/>
+    <general name="front_left_upper_leg_jz_act" joint="front_left_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" gear="164.24"/>
+    <general name="front_left_lower_leg_jx_act" joint="front_left_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" gear="164.24"/>
+    <general name="front_left_lower_leg_jy_act" joint="front_left_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" gear="164.24"/>
+    <general name="front_left_lower_leg_jz_act" joint="front_left_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" gear="164.24"/>
+    <general name="front_right_upper_leg_jx_act" joint="front_right_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" gear="164.24"/>
+    <general name="front_right_upper_leg_jy_act" joint="front_right_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" gear="164.24"/>
+    <general name="front_right_upper_leg_jz_act" joint="front_right_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" gear="164.24"/>
+    <general name="front_right_lower_leg_jx_act" joint="front_right_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" gear="164.24"/>
+    <general name="front_right_lower_leg_jy_act" joint="front_right_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" gear="164.24"/>
+    <general name="front_right_lower_leg_jz_act" joint="front_right_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" gear="164.24"/>
+    <general name="back_left_upper_leg_jx_act" joint="back_left_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" gear="221.774"/>
+    <general name="back_left_upper_leg_jy_act" joint="back_left_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" gear="221.774"/>
+    <general name="back_left_upper_leg_jz_act" joint="back_left_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" gear="221.774"/>
+    <general name="back_left_lower_leg_jx_act" joint="back_left_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" gear="221.774"/>
+    <general name="back_left_lower_leg_jy_act" joint="back_left_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" gear="221.774"/>
+    <general name="back_left_lower_leg_jz_act" joint="back_left_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" gear="221.774"/>
+    <general name="back_right_upper_leg_jx_act" joint="back_right_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" gear="221.774"/>
+    <general name="back_right_upper_leg_jy_act" joint="back_right_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" gear="221.774"/>
+    <general name="back_right_upper_leg_jz_act" joint="back_right_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" gear="221.774"/>
+    <general name="back_right_lower_leg_jx_act" joint="back_right_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" gear="221.774"/>
+    <general name="back_right_lower_leg_jy_act" joint="back_right_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" gear="221.774"/>
+    <general name="back_right_lower_leg_jz_act" joint="back_right_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" gear="221.774"/>
   </actuator>
 
   <sensor>
