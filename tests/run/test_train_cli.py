@@ -71,6 +71,19 @@ def test_same_seed_same_history(tmp_path, cli):
     assert pa != pc
 
 
+def test_thread_counts_do_not_change_results(tmp_path, cli):
+    """--threads 1 (one physics thread, one torch thread in the update) gives the history of the default 2."""
+    a, b = tmp_path / "a", tmp_path / "b"
+    cli("train", "--preset", "tiny", "--seed", "5", "--out", str(a), "--no-progress", check=True)
+    cli("train", "--preset", "tiny", "--seed", "5", "--threads", "1", "--out", str(b), "--no-progress", check=True)
+    assert RunDir(a).population() == RunDir(b).population()
+    keep = [k for k in RunDir(a).metrics()[0] if k not in ("steps_per_s", "wall_time")]
+    assert [{k: r[k] for k in keep} for r in RunDir(a).metrics()] == [{k: r[k] for k in keep} for r in RunDir(b).metrics()]
+    assert RunDir(a).config() == RunDir(b).config()  # runtime only: not saved
+    p = cli("train", "--preset", "tiny", "--threads", "0", "--out", str(tmp_path / "c"), "--no-progress")
+    assert p.returncode == 2 and "--threads 0: must be >= 1" in p.stderr and not (tmp_path / "c").exists()
+
+
 def test_sigkill_then_resume_has_no_gap_and_no_duplicate(tmp_path, cli):
     out = tmp_path / "run"
     env = {**os.environ, "PYTHONUNBUFFERED": "1"}
