@@ -188,15 +188,6 @@ def test_bad_trajectories_are_rejected():
 
 # --------------------------------------------------------------------------- a real replay through the CLI
 
-def _one_line_error(capsys, argv):
-    rc = main([str(a) for a in argv])
-    err = capsys.readouterr().err
-    assert rc == 2, err
-    lines = err.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith("gaitforge: error: "), err
-    assert "Traceback" not in err
-    return lines[0]
-
 
 @pytest.fixture(scope="module")
 def one_generation_run(run_cli, tmp_path_factory):
@@ -264,19 +255,19 @@ def test_gait_of_a_real_tiny_run(run_copy, tmp_path, capsys):
     capsys.readouterr()
 
 
-def test_gait_bad_input_is_a_one_line_error(run_copy, tmp_path, capsys):
-    assert "is not a directory" in _one_line_error(capsys, ["gait", tmp_path / "no-such-run"])
+def test_gait_bad_input_is_a_one_line_error(run_copy, tmp_path, capsys, one_line_error):
+    assert "is not a directory" in one_line_error(["gait", tmp_path / "no-such-run"])
     empty = tmp_path / "empty"
     empty.mkdir()
-    assert "not a gaitforge run" in _one_line_error(capsys, ["gait", empty])
-    assert "--episodes must be >= 1" in _one_line_error(capsys, ["gait", run_copy, "--episodes", 0])
-    assert "--lesson 9 is out of range" in _one_line_error(capsys, ["gait", run_copy, "--lesson", 9])
-    assert "--lesson -1 is out of range" in _one_line_error(capsys, ["gait", run_copy, "--lesson", -1])
-    assert "--seed must be >= 0" in _one_line_error(capsys, ["gait", run_copy, "--seed", -1])
-    assert "is a directory" in _one_line_error(capsys, ["gait", run_copy, "--out", tmp_path])
+    assert "not a gaitforge run" in one_line_error(["gait", empty])
+    assert "--episodes must be >= 1" in one_line_error(["gait", run_copy, "--episodes", 0])
+    assert "--lesson 9 is out of range" in one_line_error(["gait", run_copy, "--lesson", 9])
+    assert "--lesson -1 is out of range" in one_line_error(["gait", run_copy, "--lesson", -1])
+    assert "--seed must be >= 0" in one_line_error(["gait", run_copy, "--seed", -1])
+    assert "is a directory" in one_line_error(["gait", run_copy, "--out", tmp_path])
     (run_copy / "best" / "policy.zip").unlink()
-    assert "no trained policy" in _one_line_error(capsys, ["gait", run_copy])
+    assert "no trained policy" in one_line_error(["gait", run_copy])
     (run_copy / "best" / "policy.zip").write_text("not a zip")
-    assert "cannot load the policy" in _one_line_error(capsys, ["gait", run_copy])
+    assert "cannot load the policy" in one_line_error(["gait", run_copy])
     assert not (run_copy / "gait.json").exists() and not (empty / "gait.json").exists()
     assert not (tmp_path / "no-such-run").exists()

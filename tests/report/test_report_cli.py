@@ -14,16 +14,6 @@ from gaitforge.report import build, plots
 from gaitforge.report.runs import RunData
 
 
-def _one_line_error(capsys, argv):
-    rc = main([str(a) for a in argv])
-    err = capsys.readouterr().err
-    assert rc == 2, err
-    lines = err.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith("gaitforge: error: "), err
-    assert "Traceback" not in err
-    return lines[0]
-
-
 @pytest.fixture
 def run_copy(tiny_run, tmp_path):
     dst = tmp_path / "copy"
@@ -70,30 +60,30 @@ def _spoil(path, how):
 @pytest.mark.parametrize("how", ["empty dir", "foreign run.json", "run.json not JSON", "metrics.csv garbage",
                                  "population.jsonl cut", "population genome wrong", "config.yaml bad key",
                                  "lessons.json not JSON", "best genome not JSON"])
-def test_foreign_or_corrupt_run_dirs_are_one_line_errors(run_copy, tmp_path, capsys, how):
+def test_foreign_or_corrupt_run_dirs_are_one_line_errors(run_copy, tmp_path, capsys, how, one_line_error):
     _spoil(run_copy, how)
-    line = _one_line_error(capsys, ["report", run_copy, "--out", tmp_path / "out", "--no-video"])
+    line = one_line_error(["report", run_copy, "--out", tmp_path / "out", "--no-video"])
     assert str(run_copy) in line or "genome" in line
-    _one_line_error(capsys, ["play", run_copy, "--video", tmp_path / "x.mp4", "--steps", 2])
+    one_line_error(["play", run_copy, "--video", tmp_path / "x.mp4", "--steps", 2])
 
 
-def test_bad_flags_are_one_line_errors(tiny_run, tmp_path, capsys):
+def test_bad_flags_are_one_line_errors(tiny_run, tmp_path, capsys, one_line_error):
     a_file = tmp_path / "a_file"
     a_file.write_text("x")
-    assert "not a directory" in _one_line_error(capsys, ["report", tiny_run, "--out", a_file])
-    assert "cannot write" in _one_line_error(capsys, ["report", tiny_run, "--out", a_file / "sub"])
-    assert "--video-steps" in _one_line_error(capsys, ["report", tiny_run, "--out", tmp_path / "o",
+    assert "not a directory" in one_line_error(["report", tiny_run, "--out", a_file])
+    assert "cannot write" in one_line_error(["report", tiny_run, "--out", a_file / "sub"])
+    assert "--video-steps" in one_line_error(["report", tiny_run, "--out", tmp_path / "o",
                                                         "--video-steps", 0])
-    line = _one_line_error(capsys, ["play", tiny_run, "--generation", 99, "--video", tmp_path / "v.mp4"])
+    line = one_line_error(["play", tiny_run, "--generation", 99, "--video", tmp_path / "v.mp4"])
     assert "no generation 99 (generations: 0..4)" in line
-    assert "--lesson 9" in _one_line_error(capsys, ["play", tiny_run, "--lesson", 9, "--video", tmp_path / "v.mp4"])
-    assert "--steps" in _one_line_error(capsys, ["play", tiny_run, "--steps", 0, "--video", tmp_path / "v.mp4"])
-    assert ".mp4 or .gif" in _one_line_error(capsys, ["play", tiny_run, "--video", tmp_path / "v.avi"])
-    assert "cannot write" in _one_line_error(capsys, ["play", tiny_run, "--video", a_file / "v.mp4"])
+    assert "--lesson 9" in one_line_error(["play", tiny_run, "--lesson", 9, "--video", tmp_path / "v.mp4"])
+    assert "--steps" in one_line_error(["play", tiny_run, "--steps", 0, "--video", tmp_path / "v.mp4"])
+    assert ".mp4 or .gif" in one_line_error(["play", tiny_run, "--video", tmp_path / "v.avi"])
+    assert "cannot write" in one_line_error(["play", tiny_run, "--video", a_file / "v.mp4"])
     nopolicy = _without_policy(tiny_run, tmp_path)
-    assert "no trained policy" in _one_line_error(capsys, ["play", nopolicy, "--video", tmp_path / "v.mp4"])
+    assert "no trained policy" in one_line_error(["play", nopolicy, "--video", tmp_path / "v.mp4"])
     (nopolicy / "best" / "policy.zip").write_text("not a zip")
-    assert "cannot load the policy" in _one_line_error(capsys, ["play", nopolicy, "--video", tmp_path / "v.mp4"])
+    assert "cannot load the policy" in one_line_error(["play", nopolicy, "--video", tmp_path / "v.mp4"])
     assert not (tmp_path / "v.mp4").exists()
 
 
@@ -202,7 +192,7 @@ def test_play_with_an_unusable_display_is_a_one_line_error(run_cli, tiny_run):
         "gaitforge: error: cannot open a window on DISPLAY=:987; use --video FILE to write a video instead"]
 
 
-def test_report_of_a_run_that_has_not_finished_a_generation(tmp_path, capsys):
+def test_report_of_a_run_that_has_not_finished_a_generation(tmp_path, capsys, one_line_error):
     from gaitforge.run.config import resolve
     from gaitforge.run.store import RunDir
 
@@ -211,4 +201,4 @@ def test_report_of_a_run_that_has_not_finished_a_generation(tmp_path, capsys):
     html = (tmp_path / "out" / "index.html").read_text()
     assert "No video: the run has no best body yet." in html and "No generation yet." in html
     assert (tmp_path / "out" / "body_default.png").is_file()
-    assert "no best body yet" in _one_line_error(capsys, ["play", tmp_path / "fresh", "--video", tmp_path / "v.mp4"])
+    assert "no best body yet" in one_line_error(["play", tmp_path / "fresh", "--video", tmp_path / "v.mp4"])

@@ -265,44 +265,35 @@ def test_gait_verdicts_count_the_labels(collected, tmp_path):
         reproduction.build_results(src, out)
 
 
-def _one_line_error(capsys, argv):
-    rc = main([str(a) for a in argv])
-    err = capsys.readouterr().err
-    assert rc == 2, err
-    lines = err.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith("gaitforge: error: "), err
-    return lines[0]
-
-
 @pytest.mark.parametrize("how", ["missing", "empty", "a single run", "a stray folder", "corrupt run.json",
                                  "bad metrics", "not .md"])
-def test_bad_input_exits_2_with_one_line(collected, tmp_path, capsys, how):
+def test_bad_input_exits_2_with_one_line(collected, tmp_path, capsys, how, one_line_error):
     _, dest = collected
     src = tmp_path / "src"
     out = tmp_path / "docs" / "RESULTS.md"
     if how == "missing":
-        line = _one_line_error(capsys, ["results", src, "--out", out])
+        line = one_line_error(["results", src, "--out", out])
         assert "does not exist" in line
     elif how == "empty":
         src.mkdir()
-        assert "holds no run folders" in _one_line_error(capsys, ["results", src, "--out", out])
+        assert "holds no run folders" in one_line_error(["results", src, "--out", out])
     elif how == "a single run":
-        assert "is a single run" in _one_line_error(capsys, ["results", dest / next(iter(RUNS)), "--out", out])
+        assert "is a single run" in one_line_error(["results", dest / next(iter(RUNS)), "--out", out])
     else:
         shutil.copytree(dest, src)
         run = src / next(iter(RUNS))
         if how == "a stray folder":
             (src / "notes").mkdir()
-            assert "is not a gaitforge run" in _one_line_error(capsys, ["results", src, "--out", out])
+            assert "is not a gaitforge run" in one_line_error(["results", src, "--out", out])
         elif how == "corrupt run.json":
             (run / "run.json").write_text("{not json")
-            assert "run.json is unreadable" in _one_line_error(capsys, ["results", src, "--out", out])
+            assert "run.json is unreadable" in one_line_error(["results", src, "--out", out])
         elif how == "bad metrics":
             with open(run / "metrics.csv", "a") as f:
                 f.write(",".join(["9", "banana"] + ["1"] * 13) + "\n")  # a whole row, not a number
-            assert "metrics.csv" in _one_line_error(capsys, ["results", src, "--out", out])
+            assert "metrics.csv" in one_line_error(["results", src, "--out", out])
         else:
-            assert ".md" in _one_line_error(capsys, ["results", src, "--out", tmp_path / "RESULTS.html"])
+            assert ".md" in one_line_error(["results", src, "--out", tmp_path / "RESULTS.html"])
     assert not out.exists()
 
 

@@ -58,17 +58,7 @@ def _play(args: argparse.Namespace) -> int:
             out = Path(args.video)
             if out.suffix.lower() not in (".mp4", ".gif"):
                 raise _user_error(f"--video must name an .mp4 or .gif file, got {out}")
-        if out.is_dir():
-            raise _user_error(f"--video {out} is a directory")
-        try:
-            out.parent.mkdir(parents=True, exist_ok=True)
-            existed = out.exists()
-            with open(out, "ab"):
-                pass
-            if not existed:
-                out.unlink()
-        except OSError as e:
-            raise _user_error(f"cannot write {out}: {e.strerror or e}") from None
+        _check_writable(out, "--video")
 
     act, which = run.load_policy(args.generation)
     task = run.cfg.task_config(lesson)
@@ -97,6 +87,21 @@ def _play(args: argparse.Namespace) -> int:
     return 0
 
 
+def _check_writable(out: Path, flag: str) -> None:
+    """UserError (one line) unless the file `out` can be written; its folder is made, the file left as it was."""
+    if out.is_dir():
+        raise _user_error(f"{flag} {out} is a directory")
+    try:
+        out.parent.mkdir(parents=True, exist_ok=True)
+        existed = out.exists()
+        with open(out, "ab"):
+            pass
+        if not existed:
+            out.unlink()
+    except OSError as e:
+        raise _user_error(f"cannot write {out}: {e.strerror or e}") from None
+
+
 def _gait(args: argparse.Namespace) -> int:
     from .gait import describe, measure_run, write_json
     from .runs import RunData
@@ -107,17 +112,7 @@ def _gait(args: argparse.Namespace) -> int:
         raise _user_error(f"--seed must be >= 0, got {args.seed}")
     run = RunData(args.run)
     out = run.path / "gait.json" if args.out is None else Path(args.out)
-    if out.is_dir():
-        raise _user_error(f"--out {out} is a directory")
-    try:
-        out.parent.mkdir(parents=True, exist_ok=True)
-        existed = out.exists()
-        with open(out, "ab"):
-            pass
-        if not existed:
-            out.unlink()
-    except OSError as e:
-        raise _user_error(f"cannot write {out}: {e.strerror or e}") from None
+    _check_writable(out, "--out")
     doc = measure_run(run, episodes=args.episodes, seed=args.seed, lesson=args.lesson)
     try:
         write_json(doc, out)
