@@ -67,3 +67,21 @@ def test_reset_observation_is_the_batch_observation_of_that_env():
     o2 = batch.reset_env(2)
     assert o2.shape == (T.OBS_SIZE,) and o2.dtype == np.float32
     assert np.array_equal(o2, batch.observe()[2])
+
+
+def test_render_data_draws_the_goal_marker_at_the_goal_after_steps():
+    """data(i) is what renderers draw: the goal disc's pose must be the goal's, step after step."""
+    from gaitforge.world.arena import GOAL_DISC
+
+    task = T.TaskConfig(goal_distance=30.0, max_goal_angle=30.0, goal_radius=4.0)
+    batch = GoalReachBatch(GENOMES[:2], task=task, nthread=0, seed=1)
+    for i in range(batch.n):
+        batch.reset_env(i)
+    disc = mujoco.mj_name2id(batch.models[0], mujoco.mjtObj.mjOBJ_GEOM, GOAL_DISC)
+    for _ in range(3):
+        batch.step(np.zeros((batch.n, batch.nu)))
+        for i in range(batch.n):
+            d = batch.data(i)
+            assert np.allclose(d.geom_xpos[disc, 0:2], batch.goal[i]), (i, d.geom_xpos[disc], batch.goal[i])
+            assert np.linalg.norm(batch.goal[i] - d.qpos[0:2]) > 25.0  # 30 m away, not the model's default
+            assert batch.models[i].geom_size[disc, 0] == 4.0

@@ -257,10 +257,12 @@ class GoalReachBatch:
         """MjData of env i at its current state (forward kinematics done, goal marker placed), for rendering."""
         m, d = self.models[i], self._datas[i]
         mujoco.mj_setState(m, d, self.state[i], _FULL)
-        mujoco.mj_forward(m, d)
+        # The marker goes in before mj_forward, which computes the poses a renderer draws.  (The mocap
+        # position is not part of the physics state, and rollout resets it on every call.)
         mid = m.body_mocapid[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, GOAL_BODY)]
         d.mocap_pos[mid, 0:2] = self.goal[i]
         m.geom_size[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, GOAL_DISC), 0] = self.task.goal_radius
+        mujoco.mj_forward(m, d)
         return d
 
     def close(self) -> None:
