@@ -271,3 +271,15 @@ def test_gait_bad_input_is_a_one_line_error(run_copy, tmp_path, capsys, one_line
     assert "cannot load the policy" in one_line_error(["gait", run_copy])
     assert not (run_copy / "gait.json").exists() and not (empty / "gait.json").exists()
     assert not (tmp_path / "no-such-run").exists()
+
+
+def test_tipping_over_onto_the_legs_and_lying_there_topples():
+    """3 m covered in the first 1.5 s (a body toppling forward onto its legs), then lying still: topples."""
+    x = np.minimum(_t(), 1.5) * 2.0
+    m, label = _measure(_traj(xy=np.column_stack([x, np.zeros(501)])))
+    assert label == "topples"
+    assert m["path_length_m"] == pytest.approx(3.0) and m["early_path_fraction"] == pytest.approx(1.0)
+    assert m["late_speed_mps"] == 0.0 and m["speed_mps"] == pytest.approx(0.15)
+    # the same 3 m spread over the whole episode is a (slow) gait, not a topple
+    m, label = _measure(_traj(xy=_straight(0.15), contacts=_trot()))
+    assert label == "steps" and m["early_path_fraction"] == pytest.approx(0.25, abs=0.01)

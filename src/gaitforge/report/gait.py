@@ -19,7 +19,9 @@ Metrics of one episode (``episode_metrics``; pure numpy over a ``Trajectory``):
 - ``episode_steps`` S, ``duration_s`` = S dt, ``outcome``
 - ``path_length_m``: sum of the horizontal torso displacement per step; ``net_displacement_m``:
   start to end, horizontal; ``progress_m``: goal distance at reset minus at the end;
-  ``speed_mps`` = path_length / duration
+  ``speed_mps`` = path_length / duration; ``early_path_fraction``: the share of the path covered in
+  the first ``EARLY_FRACTION`` of the steps (0 when the path is under ``MIN_PATH``);
+  ``late_speed_mps``: the mean speed over the rest
 - heading yaw = atan2(fwd_y, fwd_x), unwrapped; ``yaw_rate_dps`` = sum |dyaw| / duration (deg/s);
   ``net_turn_deg`` = yaw_end - yaw_start; ``turns_per_metre`` = (sum |dyaw| / 360) / max(path, 0.1 m)
 - ``torso_height_rel`` = mean torso z / rest z; ``tilt_deg`` = mean angle between the up axis and
@@ -33,6 +35,9 @@ Metrics of one episode (``episode_metrics``; pure numpy over a ``Trajectory``):
 Labels (``classify``), first match wins, in ``LABELS`` order:
 
 - ``fell``: ended in a fall before ``EARLY_FALL_FRACTION`` of the time limit
+- ``topples``: at least ``TOPPLE_PATH_FRACTION`` of the path covered in the first
+  ``EARLY_FRACTION`` of the episode, then under ``STILL_SPEED``: it tips over forward (onto its
+  legs, the torso kept off the floor) and lies there, which earns the progress of one fall
 - ``spins``: yaw rate >= ``SPIN_YAW_RATE`` and turns per metre >= ``SPIN_TURNS_PER_METRE``
   (before ``still``: a body turning on the spot spins, it is not still)
 - ``still``: speed < ``STILL_SPEED``
@@ -70,10 +75,14 @@ import numpy as np
 FORMAT_VERSION = 1
 
 #: Labels in priority order (classification and tie-breaking).
-LABELS = ("fell", "spins", "still", "slithers", "steps", "other")
+LABELS = ("fell", "topples", "spins", "still", "slithers", "steps", "other")
 
 #: An early fall is a gait that never got going; a late fall ends a gait worth describing.
 EARLY_FALL_FRACTION = 0.25
+#: The opening part of an episode that ``early_path_fraction`` measures.
+EARLY_FRACTION = 0.25
+#: Most of the path (3/4) in that opening quarter, then standing still: a topple, not a gait.
+TOPPLE_PATH_FRACTION = 0.75
 #: m/s: below 0.1 m/s (2 m in a 20 s episode, under a body length) the body is not going anywhere.
 STILL_SPEED = 0.1
 #: deg/s: 45 deg/s is a full turn every 8 s, far beyond the steering a 30 deg goal needs.
@@ -96,8 +105,8 @@ MIN_PATH = 0.1
 
 #: The metrics of gait.json, per episode and (as means over episodes) for the run.
 METRIC_KEYS = ("speed_mps", "progress_m", "net_displacement_m", "path_length_m", "yaw_rate_dps",
-               "turns_per_metre", "torso_height_rel", "tilt_deg", "duty_factor", "touchdown_hz",
-               "fall_rate", "reach_rate", "episode_steps")
+               "turns_per_metre", "torso_height_rel", "tilt_deg", "duty_factor", "touchdown_hz", "early_path_fraction",
+               "late_speed_mps", "fall_rate", "reach_rate", "episode_steps")
 #: Decimals kept in gait.json.
 DECIMALS = 6
 
@@ -134,7 +143,11 @@ def episode_metrics(t: Trajectory) -> dict[str, Any]:
     duration = n * float(t.dt)
 
     xy = pos[:, 0:2]
-    path = float(np.linalg.norm(np.diff(xy, axis=0), axis=1).sum())
+    seg = np.linalg.norm(np.diff(xy, axis=0), axis=1)  # (S,) horizontal travel per step
+    path = float(seg.sum())
+    k = max(1, int(round(EARLY_FRACTION * n)))
+    early = float(seg[:k].sum() / path) if path >= MIN_PATH else 0.0
+    late_speed = float(seg[k:].sum() / ((n - k) * float(t.dt))) if n > k else 0.0
     net = float(np.linalg.norm(xy[-1] - xy[0]))
     goal = np.asarray(t.goal, dtype=np.float64)[0:2]
     progress = float(np.linalg.norm(goal - xy[0]) - np.linalg.norm(goal - xy[-1]))
@@ -160,6 +173,8 @@ def episode_metrics(t: Trajectory) -> dict[str, Any]:
         "progress_m": progress,
         "net_displacement_m": net,
         "path_length_m": path,
+        "early_path_fraction": early,
+        "late_speed_mps": late_speed,
         "yaw_rate_dps": turned / duration,
         "net_turn_deg": net_turn,
         "turns_per_metre": (turned / 360.0) / max(path, MIN_PATH),
@@ -191,6 +206,8 @@ def classify(m: dict[str, Any]) -> str:
     """One label (``LABELS``) for an episode's metrics (``episode_metrics``), first match in priority order."""
     if m["outcome"] == "fell" and m["episode_steps"] < EARLY_FALL_FRACTION * m["max_steps"]:
         return "fell"
+    if m["early_path_fraction"] >= TOPPLE_PATH_FRACTION and m["late_speed_mps"] < STILL_SPEED:
+        return "topples"
     if m["yaw_rate_dps"] >= SPIN_YAW_RATE and m["turns_per_metre"] >= SPIN_TURNS_PER_METRE:
         return "spins"
     if m["speed_mps"] < STILL_SPEED:

@@ -52,7 +52,7 @@ VERDICT_PLACEHOLDER = ("_No notes yet from a person who has watched the videos "
                        "(`gaitforge play RUN --video FILE` on the full run directories); "
                        "`gaitforge results` never writes this block._")
 GAIT_FILE = "gait.json"
-GAIT_LABELS = ("steps", "spins", "slithers", "still", "fell", "other")  # table order
+GAIT_LABELS = ("steps", "spins", "slithers", "topples", "still", "fell", "other")  # table order
 GAIT_METRICS = ("speed_mps", "yaw_rate_dps", "turns_per_metre", "torso_height_rel", "duty_factor", "touchdown_hz",
                 "fall_rate")
 DISCUSSION_START = "<!-- discussion: start (kept when gaitforge results rebuilds this page) -->"
@@ -1032,7 +1032,9 @@ def build_results(src: str | Path, out: str | Path = "docs/RESULTS.md", *, log=p
     L.append("Measurement: each run's `gait.json`, written by `gaitforge gait RUN` when the run's files were "
              "collected: its final policy (deterministic) replayed on its final best body for several episodes "
              "in the lesson the run ended in, and the torso path, heading and foot contacts summarised. Labels, "
-             "per episode, first that applies: *fell* (a fall in the first quarter of the time limit), *spins* "
+             "per episode, first that applies: *fell* (a fall in the first quarter of the time limit), *topples* "
+             "(≥ 75 % of the path in the first quarter of the episode, then under 0.1 m/s: it tips over onto its "
+             "legs and lies there), *spins* "
              "(yaw rate ≥ 45 °/s and ≥ 0.25 turns per metre travelled), *still* (under 0.1 m/s), *slithers* "
              "(feet down ≥ 80 % of the time with under 0.5 landings per second: it moves without lifting its "
              "feet), *steps* (3 or more feet landing ≥ 0.5 times a second, each down 10–95 % of the time; a "

@@ -25,126 +25,126 @@
       <geom name="goal_disc" size="6 0.005" pos="0 0 0.005" type="cylinder" contype="0" conaffinity="0" rgba="0.2 0.8 0.3 0.25"/>
       <geom name="goal_pole" size="0.08 1" pos="0 0 1" type="cylinder" contype="0" conaffinity="0" rgba="0.95 0.75 0.1 1"/>
     </body>
-    <body name="torso" pos="0 0 1.1563">
+    <body name="torso" pos="0 0 2.68283">
       <joint name="root" type="free"/>
-      <geom name="torso_geom" size="0.120351 0.36678" quat="0.707107 0 -0.707107 0" type="capsule" rgba="0.85 0.45 0.25 1"/>
+      <geom name="torso_geom" size="0.327419 0.233601" quat="0.707107 0 -0.707107 0" type="capsule" rgba="0.85 0.45 0.25 1"/>
       <site name="torso_site"/>
       <camera name="track" quat="0.798105 0.584758 -0.0858242 -0.117137" pos="-1.5 -5 1.8" mode="trackcom"/>
       <camera name="side" quat="0.741453 0.671005 0 0" pos="0.3 -4.2 0.4" mode="trackcom"/>
-      <body name="neck" pos="0.536983 0 0.170202">
+      <body name="neck" pos="0.613613 0 0.380012">
         <joint name="neck_jx" range="-0.349066 0.349066" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
         <joint name="neck_jy" range="-0.785398 0.785398" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
         <joint name="neck_jz" range="-0.785398 0.785398" armature="0.1" damping="1" limited="true"/>
-        <geom name="neck_geom" size="0.120351 0.191728" pos="0.135572 0 0.135572" quat="0.382683 0 -0.92388 0" type="capsule" rgba="0.9 0.6 0.3 1"/>
-        <site name="neck_site" pos="0.135572 0 0.135572"/>
-        <body name="head" pos="0.387576 0 0.387576">
+        <geom name="neck_geom" size="0.21 0.176677" pos="0.12493 0 0.12493" quat="0.382683 0 -0.92388 0" type="capsule" rgba="0.9 0.6 0.3 1"/>
+        <site name="neck_site" pos="0.12493 0 0.12493"/>
+        <body name="head" pos="0.440827 0 0.440827">
           <joint name="head_jx" range="-0.349066 0.349066" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
           <joint name="head_jy" range="-0.523599 0.523599" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
           <joint name="head_jz" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
-          <geom name="head_geom" size="0.0443076 0.0853299" pos="0.0853299 0 0" quat="0.707107 0 -0.707107 0" type="capsule" rgba="0.95 0.7 0.35 1"/>
-          <site name="head_site" pos="0.0853299 0 0"/>
+          <geom name="head_geom" size="0.06007 0.026578" pos="0.026578 0 0" quat="0.707107 0 -0.707107 0" type="capsule" rgba="0.95 0.7 0.35 1"/>
+          <site name="head_site" pos="0.026578 0 0"/>
         </body>
       </body>
-      <body name="tail" pos="-0.533039 0 0.0605131">
+      <body name="tail" pos="-0.564166 0 0.120316">
         <joint name="tail_jx" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
         <joint name="tail_jy" range="-0.785398 0.785398" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
         <joint name="tail_jz" range="-0.785398 0.785398" armature="0.1" damping="1" limited="true"/>
-        <geom name="tail_geom" size="0.0565772 0.3578" pos="-0.336222 0 0.122375" quat="0.573576 0 0.819152 0" type="capsule" rgba="0.7 0.4 0.3 1"/>
-        <site name="tail_site" pos="-0.336222 0 0.122375"/>
+        <geom name="tail_geom" size="0.024362 0.217747" pos="-0.204615 0 0.0744739" quat="0.573576 0 0.819152 0" type="capsule" rgba="0.7 0.4 0.3 1"/>
+        <site name="tail_site" pos="-0.204615 0 0.0744739"/>
       </body>
-      <body name="front_left_upper_leg" pos="0.36678 0.120351 -0.157308">
+      <body name="front_left_upper_leg" pos="0.233601 0.327419 -0.421482">
         <joint name="front_left_upper_leg_jx" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
         <joint name="front_left_upper_leg_jy" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
         <joint name="front_left_upper_leg_jz" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
-        <geom name="front_left_upper_leg_geom" size="0.0777153 0.218527" pos="0 0 -0.218527" type="capsule" rgba="0.35 0.55 0.8 1"/>
-        <site name="front_left_upper_leg_site" pos="0 0 -0.218527"/>
-        <body name="front_left_lower_leg" pos="0 0 -0.437054">
+        <geom name="front_left_upper_leg_geom" size="0.206295 0.502529" pos="0 0 -0.502529" type="capsule" rgba="0.35 0.55 0.8 1"/>
+        <site name="front_left_upper_leg_site" pos="0 0 -0.502529"/>
+        <body name="front_left_lower_leg" pos="0 0 -1.00506">
           <joint name="front_left_lower_leg_jx" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
           <joint name="front_left_lower_leg_jy" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
           <joint name="front_left_lower_leg_jz" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
-          <geom name="front_left_lower_leg_geom" size="0.0777153 0.242114" pos="0 0 -0.242114" type="capsule" rgba="0.25 0.4 0.65 1"/>
-          <site name="front_left_lower_leg_site" pos="0 0 -0.242114"/>
+          <geom name="front_left_lower_leg_geom" size="0.206295 0.525" pos="0 0 -0.525" type="capsule" rgba="0.25 0.4 0.65 1"/>
+          <site name="front_left_lower_leg_site" pos="0 0 -0.525"/>
         </body>
       </body>
-      <body name="front_right_upper_leg" pos="0.36678 -0.120351 -0.157308">
+      <body name="front_right_upper_leg" pos="0.233601 -0.327419 -0.421482">
         <joint name="front_right_upper_leg_jx" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
         <joint name="front_right_upper_leg_jy" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
         <joint name="front_right_upper_leg_jz" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
-        <geom name="front_right_upper_leg_geom" size="0.0777153 0.218527" pos="0 0 -0.218527" type="capsule" rgba="0.35 0.55 0.8 1"/>
-        <site name="front_right_upper_leg_site" pos="0 0 -0.218527"/>
-        <body name="front_right_lower_leg" pos="0 0 -0.437054">
+        <geom name="front_right_upper_leg_geom" size="0.206295 0.502529" pos="0 0 -0.502529" type="capsule" rgba="0.35 0.55 0.8 1"/>
+        <site name="front_right_upper_leg_site" pos="0 0 -0.502529"/>
+        <body name="front_right_lower_leg" pos="0 0 -1.00506">
           <joint name="front_right_lower_leg_jx" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
           <joint name="front_right_lower_leg_jy" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
           <joint name="front_right_lower_leg_jz" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
-          <geom name="front_right_lower_leg_geom" size="0.0777153 0.242114" pos="0 0 -0.242114" type="capsule" rgba="0.25 0.4 0.65 1"/>
-          <site name="front_right_lower_leg_site" pos="0 0 -0.242114"/>
+          <geom name="front_right_lower_leg_geom" size="0.206295 0.525" pos="0 0 -0.525" type="capsule" rgba="0.25 0.4 0.65 1"/>
+          <site name="front_right_lower_leg_site" pos="0 0 -0.525"/>
         </body>
       </body>
-      <body name="back_left_upper_leg" pos="-0.36678 0.120351 -0.180898">
+      <body name="back_left_upper_leg" pos="-0.233601 0.327419 -0.41348">
         <joint name="back_left_upper_leg_jx" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
         <joint name="back_left_upper_leg_jy" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
         <joint name="back_left_upper_leg_jz" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
-        <geom name="back_left_upper_leg_geom" size="0.0969243 0.232567" pos="0 0 -0.232567" type="capsule" rgba="0.35 0.55 0.8 1"/>
-        <site name="back_left_upper_leg_site" pos="0 0 -0.232567"/>
-        <body name="back_left_lower_leg" pos="0 0 -0.465133">
+        <geom name="back_left_upper_leg_geom" size="0.199998 0.511593" pos="0 0 -0.511593" type="capsule" rgba="0.35 0.55 0.8 1"/>
+        <site name="back_left_upper_leg_site" pos="0 0 -0.511593"/>
+        <body name="back_left_lower_leg" pos="0 0 -1.02319">
           <joint name="back_left_lower_leg_jx" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
           <joint name="back_left_lower_leg_jy" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
           <joint name="back_left_lower_leg_jz" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
-          <geom name="back_left_lower_leg_geom" size="0.0969243 0.206674" pos="0 0 -0.206674" type="capsule" rgba="0.25 0.4 0.65 1"/>
-          <site name="back_left_lower_leg_site" pos="0 0 -0.206674"/>
+          <geom name="back_left_lower_leg_geom" size="0.199998 0.523085" pos="0 0 -0.523085" type="capsule" rgba="0.25 0.4 0.65 1"/>
+          <site name="back_left_lower_leg_site" pos="0 0 -0.523085"/>
         </body>
       </body>
-      <body name="back_right_upper_leg" pos="-0.36678 -0.120351 -0.180898">
+      <body name="back_right_upper_leg" pos="-0.233601 -0.327419 -0.41348">
         <joint name="back_right_upper_leg_jx" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
         <joint name="back_right_upper_leg_jy" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
         <joint name="back_right_upper_leg_jz" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
-        <geom name="back_right_upper_leg_geom" size="0.0969243 0.232567" pos="0 0 -0.232567" type="capsule" rgba="0.35 0.55 0.8 1"/>
-        <site name="back_right_upper_leg_site" pos="0 0 -0.232567"/>
-        <body name="back_right_lower_leg" pos="0 0 -0.465133">
+        <geom name="back_right_upper_leg_geom" size="0.199998 0.511593" pos="0 0 -0.511593" type="capsule" rgba="0.35 0.55 0.8 1"/>
+        <site name="back_right_upper_leg_site" pos="0 0 -0.511593"/>
+        <body name="back_right_lower_leg" pos="0 0 -1.02319">
           <joint name="back_right_lower_leg_jx" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
           <joint name="back_right_lower_leg_jy" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
           <joint name="back_right_lower_leg_jz" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
-          <geom name="back_right_lower_leg_geom" size="0.0969243 0.206674" pos="0 0 -0.206674" type="capsule" rgba="0.25 0.4 0.65 1"/>
-          <site name="back_right_lower_leg_site" pos="0 0 -0.206674"/>
+          <geom name="back_right_lower_leg_geom" size="0.199998 0.523085" pos="0 0 -0.523085" type="capsule" rgba="0.25 0.4 0.65 1"/>
+          <site name="back_right_lower_leg_site" pos="0 0 -0.523085"/>
         </body>
       </body>
     </body>
   </worldbody>
 
   <actuator>
-    <general name="neck_jx_act" site="neck_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 455.041"/>
-    <general name="neck_jy_act" site="neck_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 455.041"/>
-    <general name="neck_jz_act" site="neck_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 455.041"/>
-    <general name="head_jx_act" site="head_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 61.6745"/>
-    <general name="head_jy_act" site="head_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 61.6745"/>
-    <general name="head_jz_act" site="head_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 61.6745"/>
-    <general name="tail_jx_act" site="tail_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 100.562"/>
-    <general name="tail_jy_act" site="tail_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 100.562"/>
-    <general name="tail_jz_act" site="tail_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 100.562"/>
-    <general name="front_left_upper_leg_jx_act" site="front_left_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 189.742"/>
-    <general name="front_left_upper_leg_jy_act" site="front_left_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 189.742"/>
-    <general name="front_left_upper_leg_jz_act" site="front_left_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 189.742"/>
-    <general name="front_left_lower_leg_jx_act" site="front_left_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 189.742"/>
-    <general name="front_left_lower_leg_jy_act" site="front_left_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 189.742"/>
-    <general name="front_left_lower_leg_jz_act" site="front_left_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 189.742"/>
-    <general name="front_right_upper_leg_jx_act" site="front_right_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 189.742"/>
-    <general name="front_right_upper_leg_jy_act" site="front_right_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 189.742"/>
-    <general name="front_right_upper_leg_jz_act" site="front_right_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 189.742"/>
-    <general name="front_right_lower_leg_jx_act" site="front_right_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 189.742"/>
-    <general name="front_right_lower_leg_jy_act" site="front_right_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 189.742"/>
-    <general name="front_right_lower_leg_jz_act" site="front_right_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 189.742"/>
-    <general name="back_left_upper_leg_jx_act" site="back_left_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 295.131"/>
-    <general name="back_left_upper_leg_jy_act" site="back_left_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 295.131"/>
-    <general name="back_left_upper_leg_jz_act" site="back_left_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 295.131"/>
-    <general name="back_left_lower_leg_jx_act" site="back_left_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 295.131"/>
-    <general name="back_left_lower_leg_jy_act" site="back_left_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 295.131"/>
-    <general name="back_left_lower_leg_jz_act" site="back_left_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 295.131"/>
-    <general name="back_right_upper_leg_jx_act" site="back_right_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 295.131"/>
-    <general name="back_right_upper_leg_jy_act" site="back_right_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 295.131"/>
-    <general name="back_right_upper_leg_jz_act" site="back_right_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 295.131"/>
-    <general name="back_right_lower_leg_jx_act" site="back_right_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 295.131"/>
-    <general name="back_right_lower_leg_jy_act" site="back_right_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 295.131"/>
-    <general name="back_right_lower_leg_jz_act" site="back_right_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 295.131"/>
+    <general name="neck_jx_act" site="neck_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 1385.44"/>
+    <general name="neck_jy_act" site="neck_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 1385.44"/>
+    <general name="neck_jz_act" site="neck_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 1385.44"/>
+    <general name="head_jx_act" site="head_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 113.361"/>
+    <general name="head_jy_act" site="head_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 113.361"/>
+    <general name="head_jz_act" site="head_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 113.361"/>
+    <general name="tail_jx_act" site="tail_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 18.6456"/>
+    <general name="tail_jy_act" site="tail_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 18.6456"/>
+    <general name="tail_jz_act" site="tail_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 18.6456"/>
+    <general name="front_left_upper_leg_jx_act" site="front_left_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 1336.98"/>
+    <general name="front_left_upper_leg_jy_act" site="front_left_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 1336.98"/>
+    <general name="front_left_upper_leg_jz_act" site="front_left_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 1336.98"/>
+    <general name="front_left_lower_leg_jx_act" site="front_left_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 1336.98"/>
+    <general name="front_left_lower_leg_jy_act" site="front_left_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 1336.98"/>
+    <general name="front_left_lower_leg_jz_act" site="front_left_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 1336.98"/>
+    <general name="front_right_upper_leg_jx_act" site="front_right_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 1336.98"/>
+    <general name="front_right_upper_leg_jy_act" site="front_right_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 1336.98"/>
+    <general name="front_right_upper_leg_jz_act" site="front_right_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 1336.98"/>
+    <general name="front_right_lower_leg_jx_act" site="front_right_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 1336.98"/>
+    <general name="front_right_lower_leg_jy_act" site="front_right_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 1336.98"/>
+    <general name="front_right_lower_leg_jz_act" site="front_right_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 1336.98"/>
+    <general name="back_left_upper_leg_jx_act" site="back_left_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 1256.62"/>
+    <general name="back_left_upper_leg_jy_act" site="back_left_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 1256.62"/>
+    <general name="back_left_upper_leg_jz_act" site="back_left_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 1256.62"/>
+    <general name="back_left_lower_leg_jx_act" site="back_left_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 1256.62"/>
+    <general name="back_left_lower_leg_jy_act" site="back_left_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 1256.62"/>
+    <general name="back_left_lower_leg_jz_act" site="back_left_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 1256.62"/>
+    <general name="back_right_upper_leg_jx_act" site="back_right_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 1256.62"/>
+    <general name="back_right_upper_leg_jy_act" site="back_right_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 1256.62"/>
+    <general name="back_right_upper_leg_jz_act" site="back_right_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 1256.62"/>
+    <general name="back_right_lower_leg_jx_act" site="back_right_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 1256.62"/>
+    <general name="back_right_lower_leg_jy_act" site="back_right_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 1256.62"/>
+    <general name="back_right_lower_leg_jz_act" site="back_right_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 1256.62"/>
   </actuator>
 
   <sensor>
