@@ -25,126 +25,126 @@
       <geom name="goal_disc" size="6 0.005" pos="0 0 0.005" type="cylinder" contype="0" conaffinity="0" rgba="0.2 0.8 0.3 0.25"/>
       <geom name="goal_pole" size="0.08 1" pos="0 0 1" type="cylinder" contype="0" conaffinity="0" rgba="0.95 0.75 0.1 1"/>
     </body>
-    <body name="torso" pos="0 0 2.45592">
+    <body name="torso" pos="0 0 2.64284">
       <joint name="root" type="free"/>
-      <geom name="torso_geom" size="0.230404 0.233577" quat="0.707107 0 -0.707107 0" type="capsule" rgba="0.85 0.45 0.25 1"/>
+      <geom name="torso_geom" size="0.343773 0.230137" quat="0.707107 0 -0.707107 0" type="capsule" rgba="0.85 0.45 0.25 1"/>
       <site name="torso_site"/>
       <camera name="track" quat="0.798105 0.584758 -0.0858242 -0.117137" pos="-1.5 -5 1.8" mode="trackcom"/>
       <camera name="side" quat="0.741453 0.671005 0 0" pos="0.3 -4.2 0.4" mode="trackcom"/>
-      <body name="neck" pos="0.416886 0 0.183309">
+      <body name="neck" pos="0.5944 0 0.364263">
         <joint name="neck_jx" range="-0.349066 0.349066" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
         <joint name="neck_jy" range="-0.785398 0.785398" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
         <joint name="neck_jz" range="-0.785398 0.785398" armature="0.1" damping="1" limited="true"/>
-        <geom name="neck_geom" size="0.0288336 0.0785745" pos="0.0555605 0 0.0555605" quat="0.382683 0 -0.92388 0" type="capsule" rgba="0.9 0.6 0.3 1"/>
-        <site name="neck_site" pos="0.0555605 0 0.0555605"/>
-        <body name="head" pos="0.229777 0 0.229777">
+        <geom name="neck_geom" size="0.171372 0.108011" pos="0.0763751 0 0.0763751" quat="0.382683 0 -0.92388 0" type="capsule" rgba="0.9 0.6 0.3 1"/>
+        <site name="neck_site" pos="0.0763751 0 0.0763751"/>
+        <body name="head" pos="0.342401 0 0.342401">
           <joint name="head_jx" range="-0.349066 0.349066" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
           <joint name="head_jy" range="-0.523599 0.523599" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
           <joint name="head_jz" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
-          <geom name="head_geom" size="0.138972 0.0444399" pos="0.0444399 0 0" quat="0.707107 0 -0.707107 0" type="capsule" rgba="0.95 0.7 0.35 1"/>
-          <site name="head_site" pos="0.0444399 0 0"/>
+          <geom name="head_geom" size="0.0968336 0.0552416" pos="0.0552416 0 0" quat="0.707107 0 -0.707107 0" type="capsule" rgba="0.95 0.7 0.35 1"/>
+          <site name="head_site" pos="0.0552416 0 0"/>
         </body>
       </body>
-      <body name="tail" pos="-0.488832 0 0.0929053">
+      <body name="tail" pos="-0.603687 0 0.135961">
         <joint name="tail_jx" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
         <joint name="tail_jy" range="-0.785398 0.785398" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
         <joint name="tail_jz" range="-0.785398 0.785398" armature="0.1" damping="1" limited="true"/>
-        <geom name="tail_geom" size="0.0412324 0.407714" pos="-0.383126 0 0.139447" quat="0.573576 0 0.819152 0" type="capsule" rgba="0.7 0.4 0.3 1"/>
-        <site name="tail_site" pos="-0.383126 0 0.139447"/>
+        <geom name="tail_geom" size="0.0537501 0.172476" pos="-0.162075 0 0.0589904" quat="0.573576 0 0.819152 0" type="capsule" rgba="0.7 0.4 0.3 1"/>
+        <site name="tail_site" pos="-0.162075 0 0.0589904"/>
       </body>
-      <body name="front_left_upper_leg" pos="0.233577 0.230404 -0.328821">
+      <body name="front_left_upper_leg" pos="0.230137 0.343773 -0.439254">
         <joint name="front_left_upper_leg_jx" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
         <joint name="front_left_upper_leg_jy" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
         <joint name="front_left_upper_leg_jz" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
-        <geom name="front_left_upper_leg_geom" size="0.171104 0.509475" pos="0 0 -0.509475" type="capsule" rgba="0.35 0.55 0.8 1"/>
-        <site name="front_left_upper_leg_site" pos="0 0 -0.509475"/>
-        <body name="front_left_lower_leg" pos="0 0 -1.01895">
+        <geom name="front_left_upper_leg_geom" size="0.214012 0.51844" pos="0 0 -0.51844" type="capsule" rgba="0.35 0.55 0.8 1"/>
+        <site name="front_left_upper_leg_site" pos="0 0 -0.51844"/>
+        <body name="front_left_lower_leg" pos="0 0 -1.03688">
           <joint name="front_left_lower_leg_jx" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
           <joint name="front_left_lower_leg_jy" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
           <joint name="front_left_lower_leg_jz" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
-          <geom name="front_left_lower_leg_geom" size="0.171104 0.468522" pos="0 0 -0.468522" type="capsule" rgba="0.25 0.4 0.65 1"/>
-          <site name="front_left_lower_leg_site" pos="0 0 -0.468522"/>
+          <geom name="front_left_lower_leg_geom" size="0.214012 0.476346" pos="0 0 -0.476346" type="capsule" rgba="0.25 0.4 0.65 1"/>
+          <site name="front_left_lower_leg_site" pos="0 0 -0.476346"/>
         </body>
       </body>
-      <body name="front_right_upper_leg" pos="0.233577 -0.230404 -0.328821">
+      <body name="front_right_upper_leg" pos="0.230137 -0.343773 -0.439254">
         <joint name="front_right_upper_leg_jx" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
         <joint name="front_right_upper_leg_jy" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
         <joint name="front_right_upper_leg_jz" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
-        <geom name="front_right_upper_leg_geom" size="0.171104 0.509475" pos="0 0 -0.509475" type="capsule" rgba="0.35 0.55 0.8 1"/>
-        <site name="front_right_upper_leg_site" pos="0 0 -0.509475"/>
-        <body name="front_right_lower_leg" pos="0 0 -1.01895">
+        <geom name="front_right_upper_leg_geom" size="0.214012 0.51844" pos="0 0 -0.51844" type="capsule" rgba="0.35 0.55 0.8 1"/>
+        <site name="front_right_upper_leg_site" pos="0 0 -0.51844"/>
+        <body name="front_right_lower_leg" pos="0 0 -1.03688">
           <joint name="front_right_lower_leg_jx" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
           <joint name="front_right_lower_leg_jy" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
           <joint name="front_right_lower_leg_jz" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
-          <geom name="front_right_lower_leg_geom" size="0.171104 0.468522" pos="0 0 -0.468522" type="capsule" rgba="0.25 0.4 0.65 1"/>
-          <site name="front_right_lower_leg_site" pos="0 0 -0.468522"/>
+          <geom name="front_right_lower_leg_geom" size="0.214012 0.476346" pos="0 0 -0.476346" type="capsule" rgba="0.25 0.4 0.65 1"/>
+          <site name="front_right_lower_leg_site" pos="0 0 -0.476346"/>
         </body>
       </body>
-      <body name="back_left_upper_leg" pos="-0.233577 0.230404 -0.387482">
+      <body name="back_left_upper_leg" pos="-0.230137 0.343773 -0.448985">
         <joint name="back_left_upper_leg_jx" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
         <joint name="back_left_upper_leg_jy" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
         <joint name="back_left_upper_leg_jz" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
-        <geom name="back_left_upper_leg_geom" size="0.220404 0.401982" pos="0 0 -0.401982" type="capsule" rgba="0.35 0.55 0.8 1"/>
-        <site name="back_left_upper_leg_site" pos="0 0 -0.401982"/>
-        <body name="back_left_lower_leg" pos="0 0 -0.803964">
+        <geom name="back_left_upper_leg_geom" size="0.221707 0.461073" pos="0 0 -0.461073" type="capsule" rgba="0.35 0.55 0.8 1"/>
+        <site name="back_left_upper_leg_site" pos="0 0 -0.461073"/>
+        <body name="back_left_lower_leg" pos="0 0 -0.922146">
           <joint name="back_left_lower_leg_jx" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
           <joint name="back_left_lower_leg_jy" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
           <joint name="back_left_lower_leg_jz" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
-          <geom name="back_left_lower_leg_geom" size="0.220404 0.522034" pos="0 0 -0.522034" type="capsule" rgba="0.25 0.4 0.65 1"/>
-          <site name="back_left_lower_leg_site" pos="0 0 -0.522034"/>
+          <geom name="back_left_lower_leg_geom" size="0.221707 0.525" pos="0 0 -0.525" type="capsule" rgba="0.25 0.4 0.65 1"/>
+          <site name="back_left_lower_leg_site" pos="0 0 -0.525"/>
         </body>
       </body>
-      <body name="back_right_upper_leg" pos="-0.233577 -0.230404 -0.387482">
+      <body name="back_right_upper_leg" pos="-0.230137 -0.343773 -0.448985">
         <joint name="back_right_upper_leg_jx" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
         <joint name="back_right_upper_leg_jy" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
         <joint name="back_right_upper_leg_jz" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
-        <geom name="back_right_upper_leg_geom" size="0.220404 0.401982" pos="0 0 -0.401982" type="capsule" rgba="0.35 0.55 0.8 1"/>
-        <site name="back_right_upper_leg_site" pos="0 0 -0.401982"/>
-        <body name="back_right_lower_leg" pos="0 0 -0.803964">
+        <geom name="back_right_upper_leg_geom" size="0.221707 0.461073" pos="0 0 -0.461073" type="capsule" rgba="0.35 0.55 0.8 1"/>
+        <site name="back_right_upper_leg_site" pos="0 0 -0.461073"/>
+        <body name="back_right_lower_leg" pos="0 0 -0.922146">
           <joint name="back_right_lower_leg_jx" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
           <joint name="back_right_lower_leg_jy" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
           <joint name="back_right_lower_leg_jz" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
-          <geom name="back_right_lower_leg_geom" size="0.220404 0.522034" pos="0 0 -0.522034" type="capsule" rgba="0.25 0.4 0.65 1"/>
-          <site name="back_right_lower_leg_site" pos="0 0 -0.522034"/>
+          <geom name="back_right_lower_leg_geom" size="0.221707 0.525" pos="0 0 -0.525" type="capsule" rgba="0.25 0.4 0.65 1"/>
+          <site name="back_right_lower_leg_site" pos="0 0 -0.525"/>
         </body>
       </body>
     </body>
   </worldbody>
 
   <actuator>
-    <general name="neck_jx_act" site="neck_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 6.52962"/>
-    <general name="neck_jy_act" site="neck_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 6.52962"/>
-    <general name="neck_jz_act" site="neck_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 6.52962"/>
-    <general name="head_jx_act" site="head_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 151.685"/>
-    <general name="head_jy_act" site="head_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 151.685"/>
-    <general name="head_jz_act" site="head_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 151.685"/>
-    <general name="tail_jx_act" site="tail_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 13.3527"/>
-    <general name="tail_jy_act" site="tail_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 13.3527"/>
-    <general name="tail_jz_act" site="tail_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 13.3527"/>
-    <general name="front_left_upper_leg_jx_act" site="front_left_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 229.939"/>
-    <general name="front_left_upper_leg_jy_act" site="front_left_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 229.939"/>
-    <general name="front_left_upper_leg_jz_act" site="front_left_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 229.939"/>
-    <general name="front_left_lower_leg_jx_act" site="front_left_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 229.939"/>
-    <general name="front_left_lower_leg_jy_act" site="front_left_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 229.939"/>
-    <general name="front_left_lower_leg_jz_act" site="front_left_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 229.939"/>
-    <general name="front_right_upper_leg_jx_act" site="front_right_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 229.939"/>
-    <general name="front_right_upper_leg_jy_act" site="front_right_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 229.939"/>
-    <general name="front_right_upper_leg_jz_act" site="front_right_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 229.939"/>
-    <general name="front_right_lower_leg_jx_act" site="front_right_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 229.939"/>
-    <general name="front_right_lower_leg_jy_act" site="front_right_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 229.939"/>
-    <general name="front_right_lower_leg_jz_act" site="front_right_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 229.939"/>
-    <general name="back_left_upper_leg_jx_act" site="back_left_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 381.532"/>
-    <general name="back_left_upper_leg_jy_act" site="back_left_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 381.532"/>
-    <general name="back_left_upper_leg_jz_act" site="back_left_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 381.532"/>
-    <general name="back_left_lower_leg_jx_act" site="back_left_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 381.532"/>
-    <general name="back_left_lower_leg_jy_act" site="back_left_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 381.532"/>
-    <general name="back_left_lower_leg_jz_act" site="back_left_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 381.532"/>
-    <general name="back_right_upper_leg_jx_act" site="back_right_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 381.532"/>
-    <general name="back_right_upper_leg_jy_act" site="back_right_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 381.532"/>
-    <general name="back_right_upper_leg_jz_act" site="back_right_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 381.532"/>
-    <general name="back_right_lower_leg_jx_act" site="back_right_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 381.532"/>
-    <general name="back_right_lower_leg_jy_act" site="back_right_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 381.532"/>
-    <general name="back_right_lower_leg_jz_act" site="back_right_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 381.532"/>
+    <general name="neck_jx_act" site="neck_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 230.66"/>
+    <general name="neck_jy_act" site="neck_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 230.66"/>
+    <general name="neck_jz_act" site="neck_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 230.66"/>
+    <general name="head_jx_act" site="head_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 73.6449"/>
+    <general name="head_jy_act" site="head_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 73.6449"/>
+    <general name="head_jz_act" site="head_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 73.6449"/>
+    <general name="tail_jx_act" site="tail_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 22.6907"/>
+    <general name="tail_jy_act" site="tail_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 22.6907"/>
+    <general name="tail_jz_act" site="tail_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 22.6907"/>
+    <general name="front_left_upper_leg_jx_act" site="front_left_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 359.721"/>
+    <general name="front_left_upper_leg_jy_act" site="front_left_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 359.721"/>
+    <general name="front_left_upper_leg_jz_act" site="front_left_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 359.721"/>
+    <general name="front_left_lower_leg_jx_act" site="front_left_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 359.721"/>
+    <general name="front_left_lower_leg_jy_act" site="front_left_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 359.721"/>
+    <general name="front_left_lower_leg_jz_act" site="front_left_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 359.721"/>
+    <general name="front_right_upper_leg_jx_act" site="front_right_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 359.721"/>
+    <general name="front_right_upper_leg_jy_act" site="front_right_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 359.721"/>
+    <general name="front_right_upper_leg_jz_act" site="front_right_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 359.721"/>
+    <general name="front_right_lower_leg_jx_act" site="front_right_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 359.721"/>
+    <general name="front_right_lower_leg_jy_act" site="front_right_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 359.721"/>
+    <general name="front_right_lower_leg_jz_act" site="front_right_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 359.721"/>
+    <general name="back_left_upper_leg_jx_act" site="back_left_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 386.055"/>
+    <general name="back_left_upper_leg_jy_act" site="back_left_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 386.055"/>
+    <general name="back_left_upper_leg_jz_act" site="back_left_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 386.055"/>
+    <general name="back_left_lower_leg_jx_act" site="back_left_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 386.055"/>
+    <general name="back_left_lower_leg_jy_act" site="back_left_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 386.055"/>
+    <general name="back_left_lower_leg_jz_act" site="back_left_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 386.055"/>
+    <general name="back_right_upper_leg_jx_act" site="back_right_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 386.055"/>
+    <general name="back_right_upper_leg_jy_act" site="back_right_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 386.055"/>
+    <general name="back_right_upper_leg_jz_act" site="back_right_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 386.055"/>
+    <general name="back_right_lower_leg_jx_act" site="back_right_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 386.055"/>
+    <general name="back_right_lower_leg_jy_act" site="back_right_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 386.055"/>
+    <general name="back_right_lower_leg_jz_act" site="back_right_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 386.055"/>
   </actuator>
 
   <sensor>

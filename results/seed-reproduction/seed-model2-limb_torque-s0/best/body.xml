@@ -25,126 +25,126 @@
       <geom name="goal_disc" size="6 0.005" pos="0 0 0.005" type="cylinder" contype="0" conaffinity="0" rgba="0.2 0.8 0.3 0.25"/>
       <geom name="goal_pole" size="0.08 1" pos="0 0 1" type="cylinder" contype="0" conaffinity="0" rgba="0.95 0.75 0.1 1"/>
     </body>
-    <body name="torso" pos="0 0 1.79312">
+    <body name="torso" pos="0 0 2.51756">
       <joint name="root" type="free"/>
-      <geom name="torso_geom" size="0.282009 0.190947" quat="0.707107 0 -0.707107 0" type="capsule" rgba="0.85 0.45 0.25 1"/>
+      <geom name="torso_geom" size="0.225601 0.219493" quat="0.707107 0 -0.707107 0" type="capsule" rgba="0.85 0.45 0.25 1"/>
       <site name="torso_site"/>
       <camera name="track" quat="0.798105 0.584758 -0.0858242 -0.117137" pos="-1.5 -5 1.8" mode="trackcom"/>
       <camera name="side" quat="0.741453 0.671005 0 0" pos="0.3 -4.2 0.4" mode="trackcom"/>
-      <body name="neck" pos="0.419784 0 0.228837">
+      <body name="neck" pos="0.397009 0 0.177516">
         <joint name="neck_jx" range="-0.349066 0.349066" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
         <joint name="neck_jy" range="-0.785398 0.785398" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
         <joint name="neck_jz" range="-0.785398 0.785398" armature="0.1" damping="1" limited="true"/>
-        <geom name="neck_geom" size="0.0416147 0.0783596" pos="0.0554086 0 0.0554086" quat="0.382683 0 -0.92388 0" type="capsule" rgba="0.9 0.6 0.3 1"/>
-        <site name="neck_site" pos="0.0554086 0 0.0554086"/>
-        <body name="head" pos="0.165953 0 0.165953">
+        <geom name="neck_geom" size="0.0254448 0.0264422" pos="0.0186975 0 0.0186975" quat="0.382683 0 -0.92388 0" type="capsule" rgba="0.9 0.6 0.3 1"/>
+        <site name="neck_site" pos="0.0186975 0 0.0186975"/>
+        <body name="head" pos="0.08099 0 0.08099">
           <joint name="head_jx" range="-0.349066 0.349066" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
           <joint name="head_jy" range="-0.523599 0.523599" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
           <joint name="head_jz" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
-          <geom name="head_geom" size="0.0363593 0.28206" pos="0.28206 0 0" quat="0.707107 0 -0.707107 0" type="capsule" rgba="0.95 0.7 0.35 1"/>
-          <site name="head_site" pos="0.28206 0 0"/>
+          <geom name="head_geom" size="0.036208 0.12802" pos="0.12802 0 0" quat="0.707107 0 -0.707107 0" type="capsule" rgba="0.95 0.7 0.35 1"/>
+          <site name="head_site" pos="0.12802 0 0"/>
         </body>
       </body>
-      <body name="tail" pos="-0.522719 0 0.120755">
+      <body name="tail" pos="-0.462255 0 0.0883581">
         <joint name="tail_jx" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
         <joint name="tail_jy" range="-0.785398 0.785398" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
         <joint name="tail_jz" range="-0.785398 0.785398" armature="0.1" damping="1" limited="true"/>
-        <geom name="tail_geom" size="0.0710547 0.177593" pos="-0.166883 0 0.0607404" quat="0.573576 0 0.819152 0" type="capsule" rgba="0.7 0.4 0.3 1"/>
-        <site name="tail_site" pos="-0.166883 0 0.0607404"/>
+        <geom name="tail_geom" size="0.0327411 0.374906" pos="-0.352296 0 0.128225" quat="0.573576 0 0.819152 0" type="capsule" rgba="0.7 0.4 0.3 1"/>
+        <site name="tail_site" pos="-0.352296 0 0.128225"/>
       </body>
-      <body name="front_left_upper_leg" pos="0.190947 0.282009 -0.240698">
+      <body name="front_left_upper_leg" pos="0.219493 0.225601 -0.3512">
         <joint name="front_left_upper_leg_jx" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
         <joint name="front_left_upper_leg_jy" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
         <joint name="front_left_upper_leg_jz" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
-        <geom name="front_left_upper_leg_geom" size="0.0887531 0.206835" pos="0 0 -0.206835" type="capsule" rgba="0.35 0.55 0.8 1"/>
-        <site name="front_left_upper_leg_site" pos="0 0 -0.206835"/>
-        <body name="front_left_lower_leg" pos="0 0 -0.413669">
+        <geom name="front_left_upper_leg_geom" size="0.191816 0.496268" pos="0 0 -0.496268" type="capsule" rgba="0.35 0.55 0.8 1"/>
+        <site name="front_left_upper_leg_site" pos="0 0 -0.496268"/>
+        <body name="front_left_lower_leg" pos="0 0 -0.992537">
           <joint name="front_left_lower_leg_jx" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
           <joint name="front_left_lower_leg_jy" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
           <joint name="front_left_lower_leg_jz" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
-          <geom name="front_left_lower_leg_geom" size="0.0887531 0.525" pos="0 0 -0.525" type="capsule" rgba="0.25 0.4 0.65 1"/>
-          <site name="front_left_lower_leg_site" pos="0 0 -0.525"/>
+          <geom name="front_left_lower_leg_geom" size="0.191816 0.491006" pos="0 0 -0.491006" type="capsule" rgba="0.25 0.4 0.65 1"/>
+          <site name="front_left_lower_leg_site" pos="0 0 -0.491006"/>
         </body>
       </body>
-      <body name="front_right_upper_leg" pos="0.190947 -0.282009 -0.240698">
+      <body name="front_right_upper_leg" pos="0.219493 -0.225601 -0.3512">
         <joint name="front_right_upper_leg_jx" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
         <joint name="front_right_upper_leg_jy" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
         <joint name="front_right_upper_leg_jz" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
-        <geom name="front_right_upper_leg_geom" size="0.0887531 0.206835" pos="0 0 -0.206835" type="capsule" rgba="0.35 0.55 0.8 1"/>
-        <site name="front_right_upper_leg_site" pos="0 0 -0.206835"/>
-        <body name="front_right_lower_leg" pos="0 0 -0.413669">
+        <geom name="front_right_upper_leg_geom" size="0.191816 0.496268" pos="0 0 -0.496268" type="capsule" rgba="0.35 0.55 0.8 1"/>
+        <site name="front_right_upper_leg_site" pos="0 0 -0.496268"/>
+        <body name="front_right_lower_leg" pos="0 0 -0.992537">
           <joint name="front_right_lower_leg_jx" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
           <joint name="front_right_lower_leg_jy" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
           <joint name="front_right_lower_leg_jz" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
-          <geom name="front_right_lower_leg_geom" size="0.0887531 0.525" pos="0 0 -0.525" type="capsule" rgba="0.25 0.4 0.65 1"/>
-          <site name="front_right_lower_leg_site" pos="0 0 -0.525"/>
+          <geom name="front_right_lower_leg_geom" size="0.191816 0.491006" pos="0 0 -0.491006" type="capsule" rgba="0.25 0.4 0.65 1"/>
+          <site name="front_right_lower_leg_site" pos="0 0 -0.491006"/>
         </body>
       </body>
-      <body name="back_left_upper_leg" pos="-0.190947 0.282009 -0.350823">
+      <body name="back_left_upper_leg" pos="-0.219493 0.225601 -0.318024">
         <joint name="back_left_upper_leg_jx" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
         <joint name="back_left_upper_leg_jy" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
         <joint name="back_left_upper_leg_jz" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
-        <geom name="back_left_upper_leg_geom" size="0.168109 0.150184" pos="0 0 -0.150184" type="capsule" rgba="0.35 0.55 0.8 1"/>
-        <site name="back_left_upper_leg_site" pos="0 0 -0.150184"/>
-        <body name="back_left_lower_leg" pos="0 0 -0.300367">
+        <geom name="back_left_upper_leg_geom" size="0.164316 0.498257" pos="0 0 -0.498257" type="capsule" rgba="0.35 0.55 0.8 1"/>
+        <site name="back_left_upper_leg_site" pos="0 0 -0.498257"/>
+        <body name="back_left_lower_leg" pos="0 0 -0.996514">
           <joint name="back_left_lower_leg_jx" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
           <joint name="back_left_lower_leg_jy" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
           <joint name="back_left_lower_leg_jz" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
-          <geom name="back_left_lower_leg_geom" size="0.168109 0.48691" pos="0 0 -0.48691" type="capsule" rgba="0.25 0.4 0.65 1"/>
-          <site name="back_left_lower_leg_site" pos="0 0 -0.48691"/>
+          <geom name="back_left_lower_leg_geom" size="0.164316 0.519355" pos="0 0 -0.519355" type="capsule" rgba="0.25 0.4 0.65 1"/>
+          <site name="back_left_lower_leg_site" pos="0 0 -0.519355"/>
         </body>
       </body>
-      <body name="back_right_upper_leg" pos="-0.190947 -0.282009 -0.350823">
+      <body name="back_right_upper_leg" pos="-0.219493 -0.225601 -0.318024">
         <joint name="back_right_upper_leg_jx" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
         <joint name="back_right_upper_leg_jy" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
         <joint name="back_right_upper_leg_jz" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
-        <geom name="back_right_upper_leg_geom" size="0.168109 0.150184" pos="0 0 -0.150184" type="capsule" rgba="0.35 0.55 0.8 1"/>
-        <site name="back_right_upper_leg_site" pos="0 0 -0.150184"/>
-        <body name="back_right_lower_leg" pos="0 0 -0.300367">
+        <geom name="back_right_upper_leg_geom" size="0.164316 0.498257" pos="0 0 -0.498257" type="capsule" rgba="0.35 0.55 0.8 1"/>
+        <site name="back_right_upper_leg_site" pos="0 0 -0.498257"/>
+        <body name="back_right_lower_leg" pos="0 0 -0.996514">
           <joint name="back_right_lower_leg_jx" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
           <joint name="back_right_lower_leg_jy" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
           <joint name="back_right_lower_leg_jz" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
-          <geom name="back_right_lower_leg_geom" size="0.168109 0.48691" pos="0 0 -0.48691" type="capsule" rgba="0.25 0.4 0.65 1"/>
-          <site name="back_right_lower_leg_site" pos="0 0 -0.48691"/>
+          <geom name="back_right_lower_leg_geom" size="0.164316 0.519355" pos="0 0 -0.519355" type="capsule" rgba="0.25 0.4 0.65 1"/>
+          <site name="back_right_lower_leg_site" pos="0 0 -0.519355"/>
         </body>
       </body>
     </body>
   </worldbody>
 
   <actuator>
-    <general name="neck_jx_act" site="neck_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 27.2028"/>
-    <general name="neck_jy_act" site="neck_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 27.2028"/>
-    <general name="neck_jz_act" site="neck_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 27.2028"/>
-    <general name="head_jx_act" site="head_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 20.7659"/>
-    <general name="head_jy_act" site="head_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 20.7659"/>
-    <general name="head_jz_act" site="head_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 20.7659"/>
-    <general name="tail_jx_act" site="tail_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 79.306"/>
-    <general name="tail_jy_act" site="tail_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 79.306"/>
-    <general name="tail_jz_act" site="tail_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 79.306"/>
-    <general name="front_left_upper_leg_jx_act" site="front_left_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 123.733"/>
-    <general name="front_left_upper_leg_jy_act" site="front_left_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 123.733"/>
-    <general name="front_left_upper_leg_jz_act" site="front_left_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 123.733"/>
-    <general name="front_left_lower_leg_jx_act" site="front_left_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 123.733"/>
-    <general name="front_left_lower_leg_jy_act" site="front_left_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 123.733"/>
-    <general name="front_left_lower_leg_jz_act" site="front_left_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 123.733"/>
-    <general name="front_right_upper_leg_jx_act" site="front_right_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 123.733"/>
-    <general name="front_right_upper_leg_jy_act" site="front_right_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 123.733"/>
-    <general name="front_right_upper_leg_jz_act" site="front_right_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 123.733"/>
-    <general name="front_right_lower_leg_jx_act" site="front_right_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 123.733"/>
-    <general name="front_right_lower_leg_jy_act" site="front_right_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 123.733"/>
-    <general name="front_right_lower_leg_jz_act" site="front_right_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 123.733"/>
-    <general name="back_left_upper_leg_jx_act" site="back_left_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 443.916"/>
-    <general name="back_left_upper_leg_jy_act" site="back_left_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 443.916"/>
-    <general name="back_left_upper_leg_jz_act" site="back_left_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 443.916"/>
-    <general name="back_left_lower_leg_jx_act" site="back_left_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 443.916"/>
-    <general name="back_left_lower_leg_jy_act" site="back_left_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 443.916"/>
-    <general name="back_left_lower_leg_jz_act" site="back_left_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 443.916"/>
-    <general name="back_right_upper_leg_jx_act" site="back_right_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 443.916"/>
-    <general name="back_right_upper_leg_jy_act" site="back_right_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 443.916"/>
-    <general name="back_right_upper_leg_jz_act" site="back_right_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 443.916"/>
-    <general name="back_right_lower_leg_jx_act" site="back_right_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 443.916"/>
-    <general name="back_right_lower_leg_jy_act" site="back_right_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 443.916"/>
-    <general name="back_right_lower_leg_jz_act" site="back_right_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 443.916"/>
+    <general name="neck_jx_act" site="neck_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 10.1699"/>
+    <general name="neck_jy_act" site="neck_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 10.1699"/>
+    <general name="neck_jz_act" site="neck_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 10.1699"/>
+    <general name="head_jx_act" site="head_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 20.5934"/>
+    <general name="head_jy_act" site="head_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 20.5934"/>
+    <general name="head_jz_act" site="head_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 20.5934"/>
+    <general name="tail_jx_act" site="tail_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 16.8386"/>
+    <general name="tail_jy_act" site="tail_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 16.8386"/>
+    <general name="tail_jz_act" site="tail_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 16.8386"/>
+    <general name="front_left_upper_leg_jx_act" site="front_left_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 577.952"/>
+    <general name="front_left_upper_leg_jy_act" site="front_left_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 577.952"/>
+    <general name="front_left_upper_leg_jz_act" site="front_left_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 577.952"/>
+    <general name="front_left_lower_leg_jx_act" site="front_left_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 577.952"/>
+    <general name="front_left_lower_leg_jy_act" site="front_left_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 577.952"/>
+    <general name="front_left_lower_leg_jz_act" site="front_left_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 577.952"/>
+    <general name="front_right_upper_leg_jx_act" site="front_right_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 577.952"/>
+    <general name="front_right_upper_leg_jy_act" site="front_right_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 577.952"/>
+    <general name="front_right_upper_leg_jz_act" site="front_right_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 577.952"/>
+    <general name="front_right_lower_leg_jx_act" site="front_right_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 577.952"/>
+    <general name="front_right_lower_leg_jy_act" site="front_right_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 577.952"/>
+    <general name="front_right_lower_leg_jz_act" site="front_right_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 577.952"/>
+    <general name="back_left_upper_leg_jx_act" site="back_left_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 424.112"/>
+    <general name="back_left_upper_leg_jy_act" site="back_left_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 424.112"/>
+    <general name="back_left_upper_leg_jz_act" site="back_left_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 424.112"/>
+    <general name="back_left_lower_leg_jx_act" site="back_left_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 424.112"/>
+    <general name="back_left_lower_leg_jy_act" site="back_left_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 424.112"/>
+    <general name="back_left_lower_leg_jz_act" site="back_left_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 424.112"/>
+    <general name="back_right_upper_leg_jx_act" site="back_right_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 424.112"/>
+    <general name="back_right_upper_leg_jy_act" site="back_right_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 424.112"/>
+    <general name="back_right_upper_leg_jz_act" site="back_right_upper_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 424.112"/>
+    <general name="back_right_lower_leg_jx_act" site="back_right_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 424.112"/>
+    <general name="back_right_lower_leg_jy_act" site="back_right_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 424.112"/>
+    <general name="back_right_lower_leg_jz_act" site="back_right_lower_leg_site" ctrlrange="-1 1" ctrllimited="true" gear="0 0 0 0 0 424.112"/>
   </actuator>
 
   <sensor>
