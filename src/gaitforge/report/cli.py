@@ -106,10 +106,6 @@ def _gait(args: argparse.Namespace) -> int:
     from .gait import describe, measure_run, write_json
     from .runs import RunData
 
-    if args.episodes < 1:
-        raise _user_error(f"--episodes must be >= 1, got {args.episodes}")
-    if args.seed < 0:
-        raise _user_error(f"--seed must be >= 0, got {args.seed}")
     run = RunData(args.run)
     out = run.path / "gait.json" if args.out is None else Path(args.out)
     _check_writable(out, "--out")

@@ -63,8 +63,6 @@ give byte-identical files)::
 from __future__ import annotations
 
 import json
-import os
-import tempfile
 from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
@@ -281,23 +279,12 @@ def describe(doc: dict[str, Any]) -> str:
 
 
 def write_json(doc: dict[str, Any], path: str | Path) -> Path:
-    """Write `doc` to `path` atomically (a temporary file beside it, then a rename)."""
+    """Write `doc` to `path` atomically (``run.store.atomic_write``), making its folder if needed."""
+    from ..run.store import atomic_write
+
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    text = json.dumps(doc, indent=2, allow_nan=True) + "\n"
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w") as f:
-            f.write(text)
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise
+    atomic_write(path, json.dumps(doc, indent=2, allow_nan=True) + "\n")
     return path
 
 

@@ -522,16 +522,29 @@ def _mode_lessons(runs: list[Run], mode: str) -> tuple[int, int] | None:
     return int(cfg.curriculum.start_lesson), len(cfg.lesson_list())
 
 
-def claim_a(runs: list[Run], models: list[str], modes: list[str]) -> str:
-    """Steps to reach each lesson (cumulative) vs T, the mutated models only (1-3)."""
-    mutated = [m for m in MODELS[:3]]
+def _per_mode_tables(runs: list[Run], modes: list[str], table: Callable[[str, int, int], str]) -> str:
+    """Per actuation mode, '**mode**' over ``table(mode, start lesson, number of lessons)``; 'no runs' if none."""
     out = []
     for mode in modes:
         lessons = _mode_lessons(runs, mode)
         if lessons is None:
             out.append(f"**{mode}**: no runs.\n")
             continue
-        start, nles = lessons
+        out.append(f"**{mode}**\n\n" + table(mode, *lessons) + "\n")
+    return "\n".join(out)
+
+
+def _lesson_cells(runs: list[Run], model: str, mode: str, start: int, lesson: int) -> list[str]:
+    """[the seed's step into `lesson`, ours (mean and spread over the cell's runs)] for one model and mode."""
+    return [_seed_step(seed_entered(model, start).get(lesson)),
+            stat_cell(_cell_runs(runs, model, mode), lambda r: r.entered.get(lesson))]
+
+
+def claim_a(runs: list[Run], models: list[str], modes: list[str]) -> str:
+    """Steps to reach each lesson (cumulative) vs T, the mutated models only (1-3)."""
+    mutated = [m for m in MODELS[:3]]
+
+    def table(mode: str, start: int, nles: int) -> str:
         head = ["reached lesson"]
         for m in mutated:
             t = model_torque(m, runs)
@@ -543,7 +556,7 @@ def claim_a(runs: list[Run], models: list[str], modes: list[str]) -> str:
             means = []
             for m in mutated:
                 rs = _cell_runs(runs, m, mode)
-                row += [_seed_step(seed_entered(m, start).get(i)), stat_cell(rs, lambda r, i=i: r.entered.get(i))]
+                row += _lesson_cells(runs, m, mode, start, i)
                 have = [r.entered[i] for r in rs if i in r.entered]
                 if have:
                     means.append((float(np.mean(have)), f"T = {model_torque(m, runs):g}", len(have), len(rs)))
@@ -558,27 +571,22 @@ def claim_a(runs: list[Run], models: list[str], modes: list[str]) -> str:
                     stat_cell(rs, lambda r: float(r.data.final_lesson), fmt=_lesson_fmt)]
             fit += [DASH, stat_cell(rs, lambda r: r.last_fitness(), fmt=lambda x: f"{x:.1f}")]
         rows += [fin + [""], fit + [""]]
-        out.append(f"**{mode}**\n\n" + _table(head, rows) + "\n")
-    return "\n".join(out)
+        return _table(head, rows)
+
+    return _per_mode_tables(runs, modes, table)
 
 
 def claim_b(runs: list[Run], modes: list[str]) -> str:
     """Model 3 (mutation) vs model 4 (no mutation) at T = 500, with model 1 beside (the seed: 4 ends near 1)."""
     ms = ["seed-model3", "seed-model4", "seed-model1"]
-    out = []
-    for mode in modes:
-        lessons = _mode_lessons(runs, mode)
-        if lessons is None:
-            out.append(f"**{mode}**: no runs.\n")
-            continue
-        start, nles = lessons
+
+    def table(mode: str, start: int, nles: int) -> str:
         head = ["measurement"] + [f"{model_title(m)}: {w}" for m in ms for w in ("seed", "ours")]
         rows = []
         for i in range(start + 1, nles):
             row = [f"steps to reach lesson {i}"]
             for m in ms:
-                row += [_seed_step(seed_entered(m, start).get(i)),
-                        stat_cell(_cell_runs(runs, m, mode), lambda r, i=i: r.entered.get(i))]
+                row += _lesson_cells(runs, m, mode, start, i)
             rows.append(row)
         specs = [
             ("final lesson", lambda r: float(r.data.final_lesson), _lesson_fmt),
@@ -597,8 +605,9 @@ def claim_b(runs: list[Run], modes: list[str]) -> str:
                 seed = str(max(seed_entered(m, start))) if label == "final lesson" else DASH
                 row += [seed, stat_cell(_cell_runs(runs, m, mode), fn, fmt=fmt, what="with data")]
             rows.append(row)
-        out.append(f"**{mode}**\n\n" + _table(head, rows) + "\n")
-    return "\n".join(out)
+        return _table(head, rows)
+
+    return _per_mode_tables(runs, modes, table)
 
 
 def _facts_row(f) -> list[str]:
@@ -775,11 +784,12 @@ def verdict_c(runs: list[Run], modes: list[str]) -> str:
             out.append(f"- **{mode}, taller as T grows**: not measured yet (one T only).")
         else:
             up = all(a[1] < b[1] for a, b in zip(hs, hs[1:]))
-            taller = all(h > BodyFacts.of(Genome.default()).torso_height for _, h in hs)
+            rest = BodyFacts.of(Genome.default()).torso_height
+            taller = all(h > rest for _, h in hs)
             word = "holds" if up else ("partly: all taller than the default body, but not in order of T" if taller
                                        else "does not hold")
             out.append(f"- **{mode}, taller as T grows: {word}**: torso height {', '.join(f'T = {t:g}: {h:.2f} m' for t, h in hs)} "
-                       f"(default body {BodyFacts.of(Genome.default()).torso_height:.2f} m).")
+                       f"(default body {rest:.2f} m).")
     return "\n".join(out) + "\n"
 
 
@@ -790,8 +800,8 @@ def _label_counts(gaits: list[dict]) -> str:
 
 def gait_section(runs: list[Run], models: list[str], modes: list[str]) -> str:
     """Claim (d): each run's gait label and descriptors, then what they say about spinning and slithering."""
-    have = [(r, r.gait()) for r in runs]
-    have = [(r, g) for r, g in have if g is not None]
+    gait = {r.name: r.gait() for r in runs}  # folder names are unique
+    have = [(r, gait[r.name]) for r in runs if gait[r.name] is not None]
     if not have:
         return ("**Not measured yet**: no run folder holds a `gait.json` (`scripts/collect_results.sh` writes one "
                 "for each finished run with `gaitforge gait`).\n")
@@ -801,7 +811,7 @@ def gait_section(runs: list[Run], models: list[str], modes: list[str]) -> str:
     for m in models:
         for mode in modes:
             for r in _cell_runs(runs, m, mode):
-                g = next((g for x, g in have if x is r), None)
+                g = gait[r.name]
                 if g is None:
                     rows.append([f"`{r.name}`{r.mark()}", "no gait.json"] + [DASH] * 7)
                     continue
@@ -811,13 +821,13 @@ def gait_section(runs: list[Run], models: list[str], modes: list[str]) -> str:
                              f"{x['yaw_rate_dps']:.0f}", f"{x['turns_per_metre']:.2f}", f"{x['torso_height_rel']:.2f}",
                              f"{x['duty_factor']:.2f}", f"{x['touchdown_hz']:.2f}", f"{x['fall_rate']:.0%}"])
     out = [_table(head, rows) + "\n"]
-    by_mode = {mode: [g for r, g in have if r.mode == mode] for mode in modes}
     lines = []
-    lt, jm = by_mode.get("limb_torque", []), by_mode.get("joint_motor", [])
+    lt = [g for r, g in have if r.mode == "limb_torque"]
+    jm = [g for r, g in have if r.mode == "joint_motor"]
     if lt:
         spin = sum(g["label"] == "spins" for g in lt)
         step = sum(g["label"] == "steps" for g in lt)
-        verdict = ("holds" if spin > len(lt) / 2 else "does not hold" if spin == 0 else "holds for some runs")
+        verdict = _verdict(spin, len(lt))
         yaw = np.mean([g["metrics"]["yaw_rate_dps"] for g in lt])
         jm_txt = (f"; joint_motor: {_label_counts(jm)} (mean yaw rate "
                   f"{np.mean([g['metrics']['yaw_rate_dps'] for g in jm]):.0f} °/s)") if jm else ""
@@ -831,7 +841,7 @@ def gait_section(runs: list[Run], models: list[str], modes: list[str]) -> str:
     m4 = [g for r, g in have if r.model == "seed-model4"]
     if m4:
         sl = sum(g["label"] == "slithers" for g in m4)
-        verdict = "holds" if sl > len(m4) / 2 else "does not hold" if sl == 0 else "holds for some runs"
+        verdict = _verdict(sl, len(m4))
         lines.append(f"- **\"The unmutated body slithers\": {verdict}** in our runs: of {len(m4)} model-4 "
                      f"run{'s' if len(m4) != 1 else ''} (the default body, no mutation), {sl} slither "
                      f"(labels: {_label_counts(m4)}; torso height / rest "
@@ -846,7 +856,7 @@ def gait_section(runs: list[Run], models: list[str], modes: list[str]) -> str:
 
 # --------------------------------------------------------------------------- the page
 
-def _keep_verdict(out: Path, start: str = VERDICT_START, end: str = VERDICT_END,
+def _kept_block(out: Path, start: str = VERDICT_START, end: str = VERDICT_END,
                   placeholder: str = VERDICT_PLACEHOLDER) -> str:
     """The text between the markers start and end in the page out as it is now, else the placeholder."""
     if out.is_file():
@@ -895,8 +905,8 @@ def build_results(src: str | Path, out: str | Path = "docs/RESULTS.md", *, log=p
     present_modes = sorted({r.mode for r in runs}, key=lambda x: (MODES.index(x) if x in MODES else 9, x))
     modes = list(MODES) + [m for m in present_modes if m not in MODES]
     unfinished = [r for r in runs if not r.finished]
-    verdict = _keep_verdict(out)
-    discussion = _keep_verdict(out, DISCUSSION_START, DISCUSSION_END, DISCUSSION_PLACEHOLDER)
+    verdict = _kept_block(out)
+    discussion = _kept_block(out, DISCUSSION_START, DISCUSSION_END, DISCUSSION_PLACEHOLDER)
 
     # ---------------- figures
     curves = {}

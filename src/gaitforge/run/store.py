@@ -51,13 +51,19 @@ class RunDirError(Exception):
     """A directory that is not a (readable) gaitforge run."""
 
 
-def _atomic_write(path: Path, text: str) -> None:
+def atomic_write(path: Path, text: str) -> None:
+    """Replace `path` with `text` all at once: a reader sees the old file or the new one, never half.
+    The temporary file beside it is removed if writing fails."""
     tmp = path.with_name(f".{path.name}.tmp")
-    with open(tmp, "w") as f:
-        f.write(text)
-        f.flush()
-        os.fsync(f.fileno())
-    os.replace(tmp, path)
+    try:
+        with open(tmp, "w") as f:
+            f.write(text)
+            f.flush()
+            os.fsync(f.fileno())
+        os.replace(tmp, path)
+    except BaseException:
+        tmp.unlink(missing_ok=True)
+        raise
 
 
 class RunDir:
@@ -113,10 +119,10 @@ class RunDir:
         return json.loads((self.path / "run.json").read_text())
 
     def write_meta(self, meta: dict[str, Any]) -> None:
-        _atomic_write(self.path / "run.json", json.dumps(meta, indent=2) + "\n")
+        atomic_write(self.path / "run.json", json.dumps(meta, indent=2) + "\n")
 
     def write_config(self, config: dict[str, Any]) -> None:
-        _atomic_write(self.path / "config.yaml", yaml.safe_dump(config, sort_keys=False))
+        atomic_write(self.path / "config.yaml", yaml.safe_dump(config, sort_keys=False))
 
     def config(self) -> dict[str, Any]:
         try:
@@ -176,7 +182,7 @@ class RunDir:
         return json.loads(p.read_text())["lessons"]
 
     def write_lessons(self, lessons: list[dict[str, Any]]) -> None:
-        _atomic_write(self.path / "lessons.json", json.dumps({"lessons": lessons}, indent=2) + "\n")
+        atomic_write(self.path / "lessons.json", json.dumps({"lessons": lessons}, indent=2) + "\n")
 
     def truncate_to(self, generation: int) -> None:
         """Drop every record of generations after `generation` (-1 drops all), atomically per file."""
@@ -184,7 +190,7 @@ class RunDir:
             p = self.path / name
             if p.exists():
                 keep = [json.dumps(rec) for rec in _read_jsonl(p) if rec["generation"] <= generation]
-                _atomic_write(p, "".join(line + "\n" for line in keep))
+                atomic_write(p, "".join(line + "\n" for line in keep))
         with open(self.path / "metrics.csv", newline="") as f:
             rows = list(csv.reader(f))
         buf = io.StringIO()
@@ -194,7 +200,7 @@ class RunDir:
             # a row cut short by a kill belongs to the generation in flight: drop it
             if len(r) == len(rows[0]) and int(float(r[0])) <= generation:
                 w.writerow(r)
-        _atomic_write(self.path / "metrics.csv", buf.getvalue())
+        atomic_write(self.path / "metrics.csv", buf.getvalue())
         self.write_lessons([x for x in self.lessons() if x["generation"] <= generation + 1])
 
     # ------------------------------------------------------------------ checkpoints
@@ -204,7 +210,7 @@ class RunDir:
     def commit_checkpoint(self, generation: int, keep: int = 2) -> None:
         """Point checkpoint.json at a fully written checkpoint dir; prune older ones."""
         d = self.checkpoint_dir(generation)
-        _atomic_write(self.path / "checkpoint.json",
+        atomic_write(self.path / "checkpoint.json",
                       json.dumps({"generation": generation, "path": str(d.relative_to(self.path))}) + "\n")
         dirs = sorted(x for x in (self.path / "checkpoints").iterdir() if x.is_dir())
         for old in dirs[:-keep]:

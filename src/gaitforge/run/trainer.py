@@ -91,7 +91,8 @@ class Trainer:
         self.lessons = self.run.lessons()
         return gen
 
-    def _save_checkpoint(self, gen: int) -> None:
+    def _save_checkpoint(self, gen: int) -> Path:
+        """Write and commit generation gen's checkpoint; returns its directory."""
         d = self.run.checkpoint_dir(gen)
         d.mkdir(parents=True, exist_ok=True)
         self.learner.save(d / "policy.zip", d / "vecnormalize.pkl")
@@ -107,6 +108,7 @@ class Trainer:
             pickle.dump(st, f)
         tmp.replace(d / "state.pkl")
         self.run.commit_checkpoint(gen)
+        return d
 
     def _save_best(self, best_genome, cfg_body, checkpoint: Path) -> None:
         """best/: the genome, its MJCF (re-exported only when the genome changed: ~25 ms) and the
@@ -192,8 +194,7 @@ class Trainer:
                 last_best = best.genome
                 done = self.steps >= cfg.total_steps
                 if done or (gen + 1) % cfg.checkpoint_every == 0:
-                    self._save_checkpoint(gen)
-                    self._save_best(best.genome, body_cfg, self.run.checkpoint_dir(gen))
+                    self._save_best(best.genome, body_cfg, self._save_checkpoint(gen))
                 if bar:
                     bar.update(cfg.round_steps)
                     bar.set_postfix_str(f"gen {gen} lesson {lesson_run} best {row['fitness_max']:.1f} "

@@ -2,7 +2,7 @@
 
 ``GoalReachBatch`` is the one runtime behind both the single Gymnasium env (N = 1,
 stepped in the calling thread) and the population's SB3 VecEnv (N = P, split over a
-persistent pool of threads; MuJoCo's ``mj_step`` releases the GIL, so they use every core).
+persistent pool of threads; MuJoCo releases the GIL while it steps, so they use every core).
 One ``step`` call advances every body ``frame_skip`` physics steps.
 
 Why threads over persistent MjData rather than one ``mujoco.rollout`` call over the whole
@@ -131,8 +131,6 @@ class GoalReachBatch:
         self._trajsens = np.zeros((self.n, fs, m0.nsensordata))
         self._order = sorted(range(self.n), key=lambda i: -float(models[i].body_mass.sum()))
         self.state = np.zeros((self.n, self.nstate))
-        self._new = np.zeros((self.n, self.nstate))
-        self._sens = np.zeros((self.n, m0.nsensordata))
         self.goal = np.zeros((self.n, 2))
         self.dist = np.zeros(self.n)
         self.feet = np.zeros((self.n, len(P.FEET)))
@@ -202,9 +200,7 @@ class GoalReachBatch:
             self._step_envs(shared, ctrl)
             for f in futures:
                 f.result()
-        self._new[:] = self._traj[:, -1]
-        self._sens[:] = self._trajsens[:, -1]
-        return self._new, self._sens
+        return self._traj[:, -1], self._trajsens[:, -1]  # views: valid until the next call
 
     def _step_envs(self, envs, ctrl: np.ndarray) -> None:
         # Same arithmetic as mj_setState(state[i]); ctrl = ctrl[i]; frame_skip x mj_step; mj_getState,
