@@ -131,6 +131,19 @@ class GoalReachBatch:
         self._trajsens = np.zeros((self.n, fs, m0.nsensordata))
         self._order = sorted(range(self.n), key=lambda i: -float(models[i].body_mass.sum()))
         self.state = np.zeros((self.n, self.nstate))
+        # Env i's rollout arguments, built once as views into the batch arrays, so that stepping an env
+        # costs one warm-start copy and one call.
+        self._args = [(self._m1[i], self._d1[i], fs, _CTRL, self.state[i:i + 1], self._warm[i:i + 1],
+                       self._ctrl[i:i + 1], self._traj[i:i + 1], self._trajsens[i:i + 1], None)
+                      for i in range(self.n)]
+        # What mj_resetData leaves in each env's physics state (clock at _CLOCK0), and its hinge limits:
+        # a reset starts from a copy of this instead of clearing the whole MjData.
+        self._rest = np.zeros((self.n, self.nstate))
+        for i, (m, d) in enumerate(zip(models, self._datas)):
+            d.time = _CLOCK0
+            mujoco.mj_getState(m, d, self._rest[i], _FULL)
+        self._jnt_lo = np.array([m.jnt_range[1:, 0] for m in models])
+        self._jnt_hi = np.array([m.jnt_range[1:, 1] for m in models])
         self.goal = np.zeros((self.n, 2))
         self.dist = np.zeros(self.n)
         self.feet = np.zeros((self.n, len(P.FEET)))
@@ -154,17 +167,22 @@ class GoalReachBatch:
     def reset_env(self, i: int) -> np.ndarray:
         """Start a new episode for env i; returns its observation (OBS_SIZE,)."""
         m, d, rng = self.models[i], self._datas[i], self._rng(i)
-        mujoco.mj_resetData(m, d)
+        # The state mj_resetData gives, with noise on the hinges.  The physics clock starts at 1 s
+        # (nothing depends on time): MuJoCo's own divergence reset sets it to 0, so a reset inside a
+        # step always shows as time going back.
+        st = self.state[i]
+        st[:] = self._rest[i]
         noise = self.task.reset_noise
         nj = self.nq - 7
-        d.qpos[7:] += rng.uniform(-noise, noise, nj)
-        d.qvel[6:] += rng.uniform(-noise, noise, nj)
-        d.qpos[7:] = np.clip(d.qpos[7:], m.jnt_range[1:, 0], m.jnt_range[1:, 1])
-        # The physics clock starts at 1 s (nothing depends on time): MuJoCo's own divergence reset
-        # sets it to 0, so a reset inside a step always shows as time going back.
-        d.time = _CLOCK0
+        hinge_q = st[self._iq + 7:self._iq + self.nq]
+        hinge_q += rng.uniform(-noise, noise, nj)
+        st[self._iv + 6:self._iv + self.nv] += rng.uniform(-noise, noise, nj)
+        np.clip(hinge_q, self._jnt_lo[i], self._jnt_hi[i], out=hinge_q)
+        # Stepping reads only this state, the controls and the warm start (mj_resetData's zero) from the
+        # data, so setting them replaces clearing all of it.
+        mujoco.mj_setState(m, d, st, _FULL)
+        d.qacc_warmstart[:] = 0.0
         mujoco.mj_kinematics(m, d)  # geom poses for the foot test below; the next step recomputes everything
-        mujoco.mj_getState(m, d, self.state[i], _FULL)
         self.goal[i] = T.sample_goal(self.task, d.qpos[0:2].copy(), rng)
         self.dist[i] = float(np.linalg.norm(self.goal[i] - d.qpos[0:2]))
         # The rest pose puts the feet exactly on the floor (distance 0, lifted or sunk a fraction of a
@@ -189,33 +207,31 @@ class GoalReachBatch:
         over that many threads (the calling one included), which MuJoCo runs without the GIL.
         The split never changes a result: each env's arithmetic is the same on any thread.
         """
+        self._ctrl[:] = ctrl[:, None, :]  # the same control on each of the frame_skip physics steps
         if self._workers is None:
-            self._step_envs(range(self.n), ctrl)
+            self._step_envs(range(self.n))
         else:
             # Dynamic split: every thread takes the next env from one shared iterator (next() is atomic
             # under the GIL), heaviest bodies first, so a slow body does not leave a thread idle.
             # Static halves measured 31 k physics steps/s here, this 38 k (one thread: 18.6 k).
             shared = iter(self._order)
-            futures = [self._workers.submit(self._step_envs, shared, ctrl) for _ in range(self.nthread - 1)]
-            self._step_envs(shared, ctrl)
+            futures = [self._workers.submit(self._step_envs, shared) for _ in range(self.nthread - 1)]
+            self._step_envs(shared)
             for f in futures:
                 f.result()
         return self._traj[:, -1], self._trajsens[:, -1]  # views: valid until the next call
 
-    def _step_envs(self, envs, ctrl: np.ndarray) -> None:
+    def _step_envs(self, envs) -> None:
         # Same arithmetic as mj_setState(state[i]); ctrl = ctrl[i]; frame_skip x mj_step; mj_getState,
         # done by rollout in C on env i's own MjData, its warm start carried in.  On a divergence
         # rollout stops and repeats MuJoCo's reset state, whose clock (0) marks the step unstable.
         runner = getattr(self._local, "runner", None)
         if runner is None:
             runner = self._local.runner = _rollout.Rollout(nthread=0)
-        fs, state, c, warm = self.task.frame_skip, self.state, self._ctrl, self._warm
-        traj, sens = self._traj, self._trajsens
+        warm, src, args, roll = self._warm, self._warm_src, self._args, runner.rollout
         for i in envs:
-            j = slice(i, i + 1)
-            c[i] = ctrl[i]
-            warm[i] = self._warm_src[i]  # a copy: rollout writes the data's warm start while reading this
-            runner.rollout(self._m1[i], self._d1[i], fs, _CTRL, state[j], warm[j], c[j], traj[j], sens[j], None)
+            warm[i] = src[i]  # a copy: rollout writes the data's warm start while reading this
+            roll(*args[i])
 
     def step(self, action: np.ndarray) -> StepResult:
         """Advance all N envs one control step with actions (N, 33), clipped to [-1, 1] (NaN -> 0).
