@@ -61,3 +61,13 @@ def test_bad_files(tmp_path):
         resolve(None, lst)
     with pytest.raises(ConfigError, match="unknown preset"):
         resolve("seed-model9")
+
+
+def test_max_tilt_deg_reaches_the_task_and_old_configs_keep_the_seed_rule():
+    cfg = resolve(None, sets=["task.max_tilt_deg=60"])
+    assert cfg.task_config(0).max_tilt_deg == 60.0
+    old = RunConfig().to_dict()
+    del old["task"]["max_tilt_deg"]  # a run saved before the option existed
+    assert RunConfig.from_dict(old).task_config(0).max_tilt_deg == 180.0
+    with pytest.raises(ConfigError, match="task.max_tilt_deg"):
+        resolve(None, sets=["task.max_tilt_deg=0"])

@@ -85,3 +85,41 @@ def test_render_data_draws_the_goal_marker_at_the_goal_after_steps():
             assert np.allclose(d.geom_xpos[disc, 0:2], batch.goal[i]), (i, d.geom_xpos[disc], batch.goal[i])
             assert np.linalg.norm(batch.goal[i] - d.qpos[0:2]) > 25.0  # 30 m away, not the model's default
             assert batch.models[i].geom_size[disc, 0] == 4.0
+
+
+def _pitched_state(batch: GoalReachBatch, deg: float) -> None:
+    """Env 0 lifted 3 m (nothing touches the floor) and pitched deg about its y axis, at rest."""
+    st = batch.state[0]
+    h = np.radians(deg) / 2
+    st[batch._iq + 2] = 3.0
+    st[batch._iq + 3:batch._iq + 7] = [np.cos(h), 0.0, np.sin(h), 0.0]
+    st[batch._iv:batch._iv + batch.nv] = 0.0
+
+
+@pytest.mark.parametrize("max_tilt, pitch, falls", [(180.0, 100.0, False), (60.0, 70.0, True), (60.0, 45.0, False)])
+def test_a_torso_tilted_past_max_tilt_is_a_fall(max_tilt, pitch, falls):
+    """Off by default (180: only head or torso contact is a fall); below 180 a torso tilted past it has fallen,
+    with the fall penalty and the episode's end, even in mid-air."""
+    task = T.TaskConfig(max_tilt_deg=max_tilt)
+    batch = GoalReachBatch([Genome.default()], task=task, nthread=0, seed=0)
+    batch.reset_env(0)
+    _pitched_state(batch, pitch)
+    res = batch.step(np.zeros((1, batch.nu)))
+    assert bool(res.fell[0]) is falls and bool(res.terminated[0]) is falls
+    assert res.terms["fall"][0] == (-task.fall_penalty if falls else 0.0)
+    batch.close()
+
+
+def test_tilted_measures_the_angle_between_up_axes():
+    angles = np.array([0.0, 30.0, 59.0, 61.0, 120.0, 180.0])
+    axis = np.array([0.6, 0.8, 0.0])  # any horizontal axis
+    h = np.radians(angles)[:, None] / 2
+    quat = np.hstack([np.cos(h), np.sin(h) * axis])
+    assert T.tilted(quat, 60.0).tolist() == [False, False, False, True, True, True]
+
+
+def test_max_tilt_deg_is_validated():
+    with pytest.raises(ValueError, match="max_tilt_deg"):
+        T.TaskConfig(max_tilt_deg=0.0)
+    with pytest.raises(ValueError, match="max_tilt_deg"):
+        T.TaskConfig(max_tilt_deg=181.0)

@@ -44,6 +44,8 @@ class TaskSection:
     fall_penalty: float = 100.0  #: penalty when head or torso touches the floor (4 m of progress)
     torque_cost: float = 0.01  #: penalty weight on mean(action^2)
     reset_noise: float = 0.02  #: uniform noise on hinge angles (rad) and velocities (rad/s) at reset
+    #: deg; tilting the torso further than this from upright counts as a fall (180: never, as in the seed)
+    max_tilt_deg: float = 180.0
 
 
 @dataclass
@@ -116,7 +118,7 @@ class RunConfig:
         return TaskConfig(goal_distance=les.distance, max_goal_angle=les.angle, goal_radius=les.radius,
                           max_episode_steps=t.max_episode_steps, frame_skip=t.frame_skip,
                           progress_scale=t.progress_scale, goal_bonus=t.goal_bonus, fall_penalty=t.fall_penalty,
-                          torque_cost=t.torque_cost, reset_noise=t.reset_noise)
+                          torque_cost=t.torque_cost, reset_noise=t.reset_noise, max_tilt_deg=t.max_tilt_deg)
 
     def to_dict(self) -> dict[str, Any]:
         return dataclasses.asdict(self)
@@ -151,6 +153,7 @@ class RunConfig:
         need(1 <= t.frame_skip <= 50, "task.frame_skip", t.frame_skip, "must be in [1, 50]")
         for k in ("goal_bonus", "fall_penalty", "torque_cost", "reset_noise", "progress_scale"):
             need(getattr(t, k) >= 0, f"task.{k}", getattr(t, k), "must be >= 0")
+        need(0 < t.max_tilt_deg <= 180, "task.max_tilt_deg", t.max_tilt_deg, "must be in (0, 180]")
         c = self.curriculum
         need(isinstance(c.lessons, list) and len(c.lessons) >= 1, "curriculum.lessons", c.lessons,
              "must be a non-empty list")

@@ -255,6 +255,8 @@ class GoalReachBatch:
         self.state[:] = new
         self.feet[:] = sens[:, self._feet_adr] > 0
         fell = (sens[:, self._fall_adr] > 0).any(axis=1)
+        if self.task.max_tilt_deg < 180.0:
+            fell |= T.tilted(new[:, self._iq + 3:self._iq + 7], self.task.max_tilt_deg)
         prev = self.dist.copy()
         self.dist[:] = T.goal_distance(new[:, self._iq:self._iv], self.goal)
         terms, reached, fell = T.reward_terms(self.task, prev, self.dist, a, fell, unstable)

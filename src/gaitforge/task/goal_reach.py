@@ -26,7 +26,9 @@ Reward per step = sum of the terms in ``info["reward_terms"]``:
 - ``goal``     = goal_bonus on the step the torso is within goal_radius (ends the episode)
 - ``torque``   = -torque_cost * mean(action^2), on the unscaled action in [-1, 1]
 - ``fall``     = -fall_penalty on the step head or torso touches the floor (ends the episode;
-  a fall on the same step as arrival counts as a fall, without the bonus)   (100 by default)
+  a fall on the same step as arrival counts as a fall, without the bonus)   (100 by default).
+  With ``max_tilt_deg`` below 180, a torso tilted further than that from upright is a fall too
+  (off by default, as in the seed: see ``TaskConfig.max_tilt_deg``).
 
 Scores on the seed's scale (default weights, goal 15 m away, 6 m radius, 20 s limit):
 standing still earns about -0.01 * 500 * mean(a^2), between 0 and -5; falling at once
@@ -79,6 +81,10 @@ class TaskConfig:
     fall_penalty: float = 100.0  #: 4 m of progress: a lunge-and-fall cannot pass a 0 threshold
     torque_cost: float = 0.01
     reset_noise: float = 0.02  #: uniform noise (rad, rad/s) on hinge angles and velocities at reset
+    #: deg; a torso whose up axis tilts further than this from the world's up has fallen (180 = never).
+    #: The seed counted only head or torso contact: long-legged bodies then learned to tip over onto
+    #: their legs (torso pitched 60-90 deg, off the floor), bank the progress and lie still.
+    max_tilt_deg: float = 180.0
 
     def __post_init__(self) -> None:
         checks = {
@@ -86,7 +92,7 @@ class TaskConfig:
             "max_goal_angle": 0 <= self.max_goal_angle <= 180, "max_episode_steps": self.max_episode_steps >= 1,
             "frame_skip": self.frame_skip >= 1, "torque_cost": self.torque_cost >= 0,
             "goal_bonus": self.goal_bonus >= 0, "fall_penalty": self.fall_penalty >= 0,
-            "reset_noise": self.reset_noise >= 0,
+            "reset_noise": self.reset_noise >= 0, "max_tilt_deg": 0 < self.max_tilt_deg <= 180,
         }
         for k, ok in checks.items():
             if not ok:
@@ -113,6 +119,12 @@ def quat_axes(quat: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Forward (x) and up (z) axes in world frame of (N, 4) unit quaternions (w, x, y, z)."""
     fu = (quat[:, :, None] * quat[:, None, :]).reshape(-1, 16) @ _AXES_MAP + _AXES_CONST
     return fu[:, 0:3], fu[:, 3:6]
+
+
+def tilted(quat: np.ndarray, max_tilt_deg: float) -> np.ndarray:
+    """(N,) bool: the torso's up axis is more than max_tilt_deg from the world's up; quat (N, 4) (w, x, y, z)."""
+    up_z = 1.0 - 2.0 * (quat[:, 1] * quat[:, 1] + quat[:, 2] * quat[:, 2])  # cos(tilt) for a unit quaternion
+    return up_z < np.cos(np.radians(max_tilt_deg))
 
 
 def goal_distance(qpos: np.ndarray, goal: np.ndarray) -> np.ndarray:
