@@ -63,7 +63,7 @@ def test_bad_files(tmp_path):
         resolve("seed-model9")
 
 
-def test_max_tilt_deg_reaches_the_task_and_old_configs_keep_the_seed_rule():
+def test_fall_posture_limits_reach_the_task_and_old_configs_keep_the_seed_rule():
     cfg = resolve(None, sets=["task.max_tilt_deg=60"])
     assert cfg.task_config(0).max_tilt_deg == 60.0
     old = RunConfig().to_dict()
@@ -71,3 +71,8 @@ def test_max_tilt_deg_reaches_the_task_and_old_configs_keep_the_seed_rule():
     assert RunConfig.from_dict(old).task_config(0).max_tilt_deg == 180.0
     with pytest.raises(ConfigError, match="task.max_tilt_deg"):
         resolve(None, sets=["task.max_tilt_deg=0"])
+    assert resolve(None, sets=["task.min_height_frac=0.4"]).task_config(0).min_height_frac == 0.4
+    del old["task"]["min_height_frac"]
+    assert RunConfig.from_dict(old).task_config(0).min_height_frac == 0.0
+    with pytest.raises(ConfigError, match="task.min_height_frac"):
+        resolve(None, sets=["task.min_height_frac=1"])

@@ -123,3 +123,19 @@ def test_max_tilt_deg_is_validated():
         T.TaskConfig(max_tilt_deg=0.0)
     with pytest.raises(ValueError, match="max_tilt_deg"):
         T.TaskConfig(max_tilt_deg=181.0)
+
+
+@pytest.mark.parametrize("frac, drop, falls", [(0.0, 0.8, False), (0.4, 0.7, True), (0.4, 0.5, False)])
+def test_a_torso_below_min_height_frac_of_its_start_height_is_a_fall(frac, drop, falls):
+    """Off at 0; above 0, a torso lower than frac x its height at reset has fallen, upright on its feet.
+    (The body stands still; its recorded start height is raised so that it stands `drop` below it.)"""
+    task = T.TaskConfig(min_height_frac=frac)
+    batch = GoalReachBatch([Genome.default()], task=task, nthread=0, seed=0)
+    batch.reset_env(0)
+    z0 = batch.start_z[0]
+    assert z0 == batch.state[0, batch._iq + 2] > 0
+    batch.start_z[0] = z0 / (1.0 - drop)
+    res = batch.step(np.zeros((1, batch.nu)))
+    assert abs(batch.state[0, batch._iq + 2] - z0) < 0.02 * z0  # it did stand still
+    assert bool(res.fell[0]) is falls
+    batch.close()

@@ -46,6 +46,8 @@ class TaskSection:
     reset_noise: float = 0.02  #: uniform noise on hinge angles (rad) and velocities (rad/s) at reset
     #: deg; tilting the torso further than this from upright counts as a fall (180: never, as in the seed)
     max_tilt_deg: float = 180.0
+    #: a torso below this fraction of its height at reset counts as a fall (0: never, as in the seed)
+    min_height_frac: float = 0.0
 
 
 @dataclass
@@ -118,7 +120,8 @@ class RunConfig:
         return TaskConfig(goal_distance=les.distance, max_goal_angle=les.angle, goal_radius=les.radius,
                           max_episode_steps=t.max_episode_steps, frame_skip=t.frame_skip,
                           progress_scale=t.progress_scale, goal_bonus=t.goal_bonus, fall_penalty=t.fall_penalty,
-                          torque_cost=t.torque_cost, reset_noise=t.reset_noise, max_tilt_deg=t.max_tilt_deg)
+                          torque_cost=t.torque_cost, reset_noise=t.reset_noise, max_tilt_deg=t.max_tilt_deg,
+                          min_height_frac=t.min_height_frac)
 
     def to_dict(self) -> dict[str, Any]:
         return dataclasses.asdict(self)
@@ -154,6 +157,7 @@ class RunConfig:
         for k in ("goal_bonus", "fall_penalty", "torque_cost", "reset_noise", "progress_scale"):
             need(getattr(t, k) >= 0, f"task.{k}", getattr(t, k), "must be >= 0")
         need(0 < t.max_tilt_deg <= 180, "task.max_tilt_deg", t.max_tilt_deg, "must be in (0, 180]")
+        need(0 <= t.min_height_frac < 1, "task.min_height_frac", t.min_height_frac, "must be in [0, 1)")
         c = self.curriculum
         need(isinstance(c.lessons, list) and len(c.lessons) >= 1, "curriculum.lessons", c.lessons,
              "must be a non-empty list")

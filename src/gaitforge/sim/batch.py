@@ -148,6 +148,7 @@ class GoalReachBatch:
         self.dist = np.zeros(self.n)
         self.feet = np.zeros((self.n, len(P.FEET)))
         self.steps = np.zeros(self.n, dtype=np.int64)
+        self.start_z = np.ones(self.n)  # m, each env's torso height at its last reset
         sid = [mujoco.mj_name2id(m0, mujoco.mjtObj.mjOBJ_SENSOR, f"{f}_floor") for f in P.FEET]
         self._feet_adr = np.array([m0.sensor_adr[i] for i in sid])
         self._fall_adr = np.array([m0.sensor_adr[mujoco.mj_name2id(m0, mujoco.mjtObj.mjOBJ_SENSOR, f"{p}_floor")]
@@ -183,6 +184,7 @@ class GoalReachBatch:
         mujoco.mj_setState(m, d, st, _FULL)
         d.qacc_warmstart[:] = 0.0
         mujoco.mj_kinematics(m, d)  # geom poses for the foot test below; the next step recomputes everything
+        self.start_z[i] = st[self._iq + 2]
         self.goal[i] = T.sample_goal(self.task, d.qpos[0:2].copy(), rng)
         self.dist[i] = float(np.linalg.norm(self.goal[i] - d.qpos[0:2]))
         # The rest pose puts the feet exactly on the floor (distance 0, lifted or sunk a fraction of a
@@ -257,6 +259,8 @@ class GoalReachBatch:
         fell = (sens[:, self._fall_adr] > 0).any(axis=1)
         if self.task.max_tilt_deg < 180.0:
             fell |= T.tilted(new[:, self._iq + 3:self._iq + 7], self.task.max_tilt_deg)
+        if self.task.min_height_frac > 0.0:
+            fell |= new[:, self._iq + 2] < self.task.min_height_frac * self.start_z
         prev = self.dist.copy()
         self.dist[:] = T.goal_distance(new[:, self._iq:self._iv], self.goal)
         terms, reached, fell = T.reward_terms(self.task, prev, self.dist, a, fell, unstable)

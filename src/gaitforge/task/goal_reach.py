@@ -27,8 +27,9 @@ Reward per step = sum of the terms in ``info["reward_terms"]``:
 - ``torque``   = -torque_cost * mean(action^2), on the unscaled action in [-1, 1]
 - ``fall``     = -fall_penalty on the step head or torso touches the floor (ends the episode;
   a fall on the same step as arrival counts as a fall, without the bonus)   (100 by default).
-  With ``max_tilt_deg`` below 180, a torso tilted further than that from upright is a fall too
-  (off by default, as in the seed: see ``TaskConfig.max_tilt_deg``).
+  With ``max_tilt_deg`` below 180, a torso tilted further than that from upright is a fall too,
+  and with ``min_height_frac`` above 0 a torso lower than that fraction of its height at reset
+  (both off by default, as in the seed: see ``TaskConfig``).
 
 Scores on the seed's scale (default weights, goal 15 m away, 6 m radius, 20 s limit):
 standing still earns about -0.01 * 500 * mean(a^2), between 0 and -5; falling at once
@@ -85,6 +86,9 @@ class TaskConfig:
     #: The seed counted only head or torso contact: long-legged bodies then learned to tip over onto
     #: their legs (torso pitched 60-90 deg, off the floor), bank the progress and lie still.
     max_tilt_deg: float = 180.0
+    #: a torso lower than this fraction of its height at reset has fallen (0 = never): tilting alone
+    #: left the exploit of lunging and then sinking onto the legs (torso at 0.33 of its height, measured)
+    min_height_frac: float = 0.0
 
     def __post_init__(self) -> None:
         checks = {
@@ -93,6 +97,7 @@ class TaskConfig:
             "frame_skip": self.frame_skip >= 1, "torque_cost": self.torque_cost >= 0,
             "goal_bonus": self.goal_bonus >= 0, "fall_penalty": self.fall_penalty >= 0,
             "reset_noise": self.reset_noise >= 0, "max_tilt_deg": 0 < self.max_tilt_deg <= 180,
+            "min_height_frac": 0 <= self.min_height_frac < 1,
         }
         for k, ok in checks.items():
             if not ok:
