@@ -252,3 +252,27 @@ def test_exported_mjcf_loads_and_matches(tmp_path, actuation):
         np.testing.assert_allclose(d2.geom_xpos[g2], d1.geom_xpos[g1], atol=1e-5)
         np.testing.assert_allclose(m2.geom_size[g2], m1.geom_size[g1], rtol=1e-5)
     np.testing.assert_array_equal(m2.actuator_trntype, m1.actuator_trntype)
+
+
+def test_a_model_without_textures_has_the_same_physics():
+    """textures=False drops only the arena's textures and material (visual arrays and name tables);
+    every other model array is equal, and 50 steps under random controls match bit for bit."""
+    g = sample_mutated_default(np.random.default_rng(1))
+    a, b = build_model(g), build_model(g, textures=False)
+    assert a.ntex == 2 and b.ntex == 0 and b.nmat == 0
+    visual = ("mat_", "tex_", "name_", "names_map", "geom_matid")
+    compared = 0
+    for name in dir(a):
+        x = getattr(a, name) if not name.startswith("_") else None
+        if isinstance(x, np.ndarray) and not name.startswith(visual):
+            assert np.array_equal(x, getattr(b, name)), name
+            compared += 1
+    assert compared > 100
+    da, db = mujoco.MjData(a), mujoco.MjData(b)
+    ctrl = np.random.default_rng(0).uniform(-1, 1, (50, a.nu))
+    for c in ctrl:
+        da.ctrl[:] = db.ctrl[:] = c
+        mujoco.mj_step(a, da)
+        mujoco.mj_step(b, db)
+    assert np.array_equal(da.qpos, db.qpos) and np.array_equal(da.sensordata, db.sensordata)
+    assert np.abs(da.qpos - a.qpos0).max() > 1e-3  # it moved

@@ -77,10 +77,11 @@ def peak_torques(genome: Genome, cfg: BodyConfig) -> dict[str, float]:
     return {p: cfg.torque_multiplier * caps[P.PART_SECTION[p]].area / cfg.ref_area for p in P.ACTUATED_PARTS}
 
 
-def build_spec(genome: Genome, cfg: BodyConfig = BodyConfig()) -> mujoco.MjSpec:
-    """The whole scene (arena + creature) as an MjSpec.  Raises GenomeError if invalid."""
+def build_spec(genome: Genome, cfg: BodyConfig = BodyConfig(), textures: bool = True) -> mujoco.MjSpec:
+    """The whole scene (arena + creature) as an MjSpec.  Raises GenomeError if invalid.
+    ``textures=False``: the same physics without the arena's textures (see ``make_arena``)."""
     validate(genome)
-    spec = make_arena(cfg.arena)
+    spec = make_arena(cfg.arena, textures=textures)
     pl = G.placement(genome.scales)
     caps = G.capsules(genome.scales)
     bodies: dict[str, mujoco.MjsBody] = {}
@@ -137,9 +138,9 @@ def build_spec(genome: Genome, cfg: BodyConfig = BodyConfig()) -> mujoco.MjSpec:
     return spec
 
 
-def build_model(genome: Genome, cfg: BodyConfig = BodyConfig()) -> mujoco.MjModel:
-    """Compile the scene for a genome."""
-    return build_spec(genome, cfg).compile()
+def build_model(genome: Genome, cfg: BodyConfig = BodyConfig(), textures: bool = True) -> mujoco.MjModel:
+    """Compile the scene for a genome (``textures=False`` for models that are never drawn: faster)."""
+    return build_spec(genome, cfg, textures).compile()
 
 
 def export_mjcf(genome: Genome, path: str | Path, cfg: BodyConfig = BodyConfig()) -> str:

@@ -64,11 +64,14 @@ class GoalReachBatch:
         task: the lesson, reward weights and limits (shared by all N).
         nthread: rollout threads; 0 steps in the calling thread.
         seed: base seed; env i draws its resets from its own generator (seed, i).
+        textures: build the models with the arena's textures (for drawing); False builds faster,
+            with the same physics.
     """
 
     def __init__(self, genomes: list[Genome], body: BodyConfig = BodyConfig(), task: T.TaskConfig = T.TaskConfig(),
-                 nthread: int = 0, seed: int | None = None):
+                 nthread: int = 0, seed: int | None = None, textures: bool = True):
         self.body = body
+        self.textures = textures
         self.task = task
         self.nthread = int(nthread)
         self._workers = ThreadPoolExecutor(self.nthread - 1) if self.nthread > 1 else None  # + the caller
@@ -107,7 +110,7 @@ class GoalReachBatch:
         old = dict(zip(getattr(self, "genomes", []), getattr(self, "models", [])))
         self.genomes = list(genomes)
         if models is None:
-            models = [old[g] if g in old else build_model(g, self.body) for g in self.genomes]
+            models = [old[g] if g in old else build_model(g, self.body, self.textures) for g in self.genomes]
         self.models = models
         self.n = len(models)
         m0 = models[0]

@@ -52,7 +52,8 @@ class PopulationVecEnv(VecEnv):
 
     def __init__(self, genomes: list[Genome], body: BodyConfig = BodyConfig(), task: T.TaskConfig = T.TaskConfig(),
                  nthread: int = 2, seed: int | None = None):
-        self.batch = GoalReachBatch(genomes, body, task, nthread=nthread, seed=seed)
+        # Never drawn (training only), so its models skip the arena's textures: bodies build 2-3x faster.
+        self.batch = GoalReachBatch(genomes, body, task, nthread=nthread, seed=seed, textures=False)
         self.render_mode = None
         obs_space = gym.spaces.Box(-np.inf, np.inf, (T.OBS_SIZE,), np.float32)
         act_space = gym.spaces.Box(-1.0, 1.0, (T.ACTION_SIZE,), np.float32)

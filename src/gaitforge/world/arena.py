@@ -26,8 +26,13 @@ class ArenaConfig:
     friction: float = 1.0  #: sliding friction of the floor
 
 
-def make_arena(cfg: ArenaConfig = ArenaConfig()) -> mujoco.MjSpec:
-    """A fresh MjSpec with the flat arena and physics options (radians, implicitfast)."""
+def make_arena(cfg: ArenaConfig = ArenaConfig(), textures: bool = True) -> mujoco.MjSpec:
+    """A fresh MjSpec with the flat arena and physics options (radians, implicitfast).
+
+    ``textures=False`` leaves out the floor's checker and the skybox (a plain grey floor): the
+    physics is the same, and compiling skips generating ~1.2 M texels, which was over half of a
+    body's build time (4.5-7 ms against 12-19 ms, measured).  For models that are never drawn.
+    """
     spec = mujoco.MjSpec()
     spec.modelname = "gaitforge"
     spec.compiler.degree = False  # MjSpec reads degrees by default; we give radians
@@ -40,16 +45,11 @@ def make_arena(cfg: ArenaConfig = ArenaConfig()) -> mujoco.MjSpec:
     spec.visual.global_.offheight = 720
     spec.visual.quality.shadowsize = 2048
 
-    spec.add_texture(name="grid", type=mujoco.mjtTexture.mjTEXTURE_2D, builtin=mujoco.mjtBuiltin.mjBUILTIN_CHECKER,
-                     rgb1=[0.30, 0.34, 0.38], rgb2=[0.22, 0.25, 0.28], width=512, height=512,
-                     mark=mujoco.mjtMark.mjMARK_EDGE, markrgb=[0.6, 0.6, 0.6])
-    spec.add_material(name="grid", textures=["", "grid"], texrepeat=[1, 1], texuniform=True, reflectance=0.05)
-    spec.add_texture(name="sky", type=mujoco.mjtTexture.mjTEXTURE_SKYBOX, builtin=mujoco.mjtBuiltin.mjBUILTIN_GRADIENT,
-                     rgb1=[0.55, 0.70, 0.90], rgb2=[0.95, 0.97, 1.0], width=256, height=256)
-
+    if textures:
+        _add_textures(spec)
     wb = spec.worldbody
     s = cfg.half_size
-    wb.add_geom(name=FLOOR, type=mujoco.mjtGeom.mjGEOM_PLANE, size=[s, s, 0.1], material="grid",
+    wb.add_geom(name=FLOOR, type=mujoco.mjtGeom.mjGEOM_PLANE, size=[s, s, 0.1], material="grid" if textures else "",
                 friction=[cfg.friction, 0.005, 0.0001])
     # Walls as planes facing inward: cheap to collide, and infinite, so nothing escapes.
     for i, (pos, axis) in enumerate((([s, 0, 1], [0, -1, 0]), ([-s, 0, 1], [0, 1, 0]),
@@ -64,3 +64,13 @@ def make_arena(cfg: ArenaConfig = ArenaConfig()) -> mujoco.MjSpec:
     goal.add_geom(name=GOAL_POLE, type=mujoco.mjtGeom.mjGEOM_CYLINDER, size=[0.08, 1.0, 0], pos=[0, 0, 1.0],
                   rgba=[0.95, 0.75, 0.1, 1], contype=0, conaffinity=0)
     return spec
+
+
+def _add_textures(spec: mujoco.MjSpec) -> None:
+    """The floor's checker material and the skybox."""
+    spec.add_texture(name="grid", type=mujoco.mjtTexture.mjTEXTURE_2D, builtin=mujoco.mjtBuiltin.mjBUILTIN_CHECKER,
+                     rgb1=[0.30, 0.34, 0.38], rgb2=[0.22, 0.25, 0.28], width=512, height=512,
+                     mark=mujoco.mjtMark.mjMARK_EDGE, markrgb=[0.6, 0.6, 0.6])
+    spec.add_material(name="grid", textures=["", "grid"], texrepeat=[1, 1], texuniform=True, reflectance=0.05)
+    spec.add_texture(name="sky", type=mujoco.mjtTexture.mjTEXTURE_SKYBOX, builtin=mujoco.mjtBuiltin.mjBUILTIN_GRADIENT,
+                     rgb1=[0.55, 0.70, 0.90], rgb2=[0.95, 0.97, 1.0], width=256, height=256)
