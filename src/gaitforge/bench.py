@@ -1,13 +1,21 @@
 """``gaitforge bench``: throughput against the physics limit and against SB3's defaults, in one run.
 
-Each stage runs in its own subprocess (so each gets its own peak memory figure and no
-stage warms another's caches), in this order, and the table prints ratios between them:
+This VM's speed drifts by 10-20 % over tens of seconds, so figures measured at different times
+are compared only where the drift cancels. Three kinds of subprocess run one after another
+(each has its own peak memory and warms no other's caches): ``physics``, then ``train``,
+``sb3`` and ``train`` again. The figures:
 
 - ``raw2``: the raw 2-thread MuJoCo limit on our bodies: ``mujoco.rollout`` over the P
   models, 150 physics steps of random control per call from the rest pose (control steps =
   physics steps / frame skip);
 - ``batched``: our PopulationVecEnv stepping random actions (collection without a policy);
-- ``train``: end-to-end co-evolution training (``Trainer``, PPO updates, GA, checkpoints);
+- both in the one ``physics`` process, in ``--windows`` pairs of timed ~1 s windows, raw first
+  in even pairs and batched first in odd ones; each is reported as its median over the
+  windows, and batched/raw as the median (and min-max) of the per-pair ratios, which drift
+  between pairs leaves alone;
+- ``train``: end-to-end co-evolution training (``Trainer``, PPO updates, GA, checkpoints),
+  run before and after ``sb3`` (when both are measured) and reported as the mean of the two,
+  so a drift across the ``sb3`` run cancels to first order in the ratio to SB3;
 - ``sb3``: SB3's default PPO (n_steps 2048, batch 64, 10 epochs, 64x64) on a plain
   ``DummyVecEnv`` of P ``GoalReachEnv`` copies of the same bodies.
 """
@@ -22,6 +30,7 @@ import subprocess
 import sys
 import tempfile
 import time
+from statistics import median
 
 SEED_STEPS_PER_S = 600.0
 
@@ -35,15 +44,27 @@ def _bodies(p: int, seed: int = 0):
     return [sample_mutated_default(rng) for _ in range(p)]
 
 
-def stage_raw2(p: int, steps: int, torque: float) -> dict:
+def _timed(step, window_s: float) -> float:
+    """Call ``step`` (which returns the steps it made) for at least ``window_s`` seconds; steps/s."""
+    n = 0
+    t = time.perf_counter()
+    while (dt := time.perf_counter() - t) < window_s:
+        n += step()
+    return n / dt
+
+
+def stage_physics(p: int, torque: float, windows: int = 6, window_s: float = 1.0) -> dict:
+    """``raw2`` and ``batched`` in alternating timed windows of one process, so drift cancels in their ratio."""
     import mujoco
     import numpy as np
     from mujoco import rollout
 
     from .body.builder import BodyConfig, build_model
+    from .sim.vec_env import PopulationVecEnv
     from .task.goal_reach import TaskConfig
 
-    models = [build_model(g, BodyConfig(torque_multiplier=torque)) for g in _bodies(p)]
+    body = BodyConfig(torque_multiplier=torque)
+    models = [build_model(g, body) for g in _bodies(p)]
     datas = [mujoco.MjData(models[0]) for _ in range(2)]
     full = mujoco.mjtState.mjSTATE_FULLPHYSICS
     s0 = np.zeros((p, mujoco.mj_stateSize(models[0], full)))
@@ -56,35 +77,43 @@ def stage_raw2(p: int, steps: int, torque: float) -> dict:
     # under random actions (episodes end in falls after ~40 control steps), so the comparison is fair.
     nstep = 150
     ctrl = np.random.default_rng(0).uniform(-1, 1, (p, nstep, models[0].nu))
-    with rollout.Rollout(nthread=2) as r:
-        r.rollout(models, datas, s0, ctrl, nstep=nstep)  # warm-up
-        n = max(1, steps * fs // (p * nstep))
-        t = time.perf_counter()
-        for _ in range(n):
-            st, _ = r.rollout(models, datas, s0, ctrl, nstep=nstep)
-        dt = time.perf_counter() - t
-    return {"physics_steps_per_s": n * p * nstep / dt, "steps_per_s": n * p * nstep / dt / fs}
-
-
-def stage_batched(p: int, steps: int, torque: float) -> dict:
-    import numpy as np
-
-    from .body.builder import BodyConfig
-    from .sim.vec_env import PopulationVecEnv
-
-    env = PopulationVecEnv(_bodies(p), BodyConfig(torque_multiplier=torque), nthread=2, seed=0)
+    env = PopulationVecEnv(_bodies(p), body, nthread=2, seed=0)
     env.reset()
-    rng = np.random.default_rng(0)
-    acts = rng.uniform(-1, 1, (64, p, 33)).astype(np.float32)
-    for k in range(20):
+    acts = np.random.default_rng(0).uniform(-1, 1, (64, p, 33)).astype(np.float32)
+    k = 0
+
+    def env_step() -> int:
+        nonlocal k
         env.step(acts[k % 64])
-    n = max(1, steps // p)
-    t = time.perf_counter()
-    for k in range(n):
-        env.step(acts[k % 64])
-    dt = time.perf_counter() - t
+        k += 1
+        return p
+
+    raw_sps, bat_sps = [], []
+    with rollout.Rollout(nthread=2) as r:
+        def raw_step() -> int:
+            r.rollout(models, datas, s0, ctrl, nstep=nstep)
+            return p * nstep
+
+        raw_step()  # warm-up
+        for _ in range(20):
+            env_step()
+        for w in range(windows):
+            if w % 2 == 0:
+                raw_sps.append(_timed(raw_step, window_s) / fs)
+                bat_sps.append(_timed(env_step, window_s))
+            else:
+                bat_sps.append(_timed(env_step, window_s))
+                raw_sps.append(_timed(raw_step, window_s) / fs)
     env.close()
-    return {"steps_per_s": n * p / dt}
+    ratios = [b / r for b, r in zip(bat_sps, raw_sps)]
+    return {
+        "raw2": {"steps_per_s": median(raw_sps), "physics_steps_per_s": median(raw_sps) * fs,
+                 "windows_steps_per_s": raw_sps},
+        "batched": {"steps_per_s": median(bat_sps), "windows_steps_per_s": bat_sps,
+                    "vs_raw_median": median(ratios), "vs_raw_min": min(ratios), "vs_raw_max": max(ratios),
+                    "vs_raw_windows": ratios},
+        "windows": windows, "window_s": window_s,
+    }
 
 
 def stage_train(p: int, steps: int, torque: float) -> dict:
@@ -126,58 +155,117 @@ def stage_sb3(p: int, steps: int, torque: float) -> dict:
     return {"steps_per_s": n / dt}
 
 
-STAGES = {"raw2": stage_raw2, "batched": stage_batched, "train": stage_train, "sb3": stage_sb3}
+STAGES = ["raw2", "batched", "train", "sb3"]  # the figures reported, in table order
+LABELS = {"raw2": "raw MuJoCo, 2 threads (limit)", "batched": "batched collection (no policy)",
+          "train": "end-to-end training (ours)", "sb3": "SB3 default PPO + DummyVecEnv (baseline)"}
 
 
-def _run_stage(name: str, p: int, steps: int, torque: float) -> dict:
+def _run_stage(name: str, p: int, steps: int, torque: float, windows: int) -> dict:
+    """Run one ``--stage`` process of this module; its JSON figures."""
     cmd = [sys.executable, "-m", "gaitforge.bench", "--stage", name, "--population", str(p),
-           "--steps", str(steps), "--torque", str(torque)]
-    out = subprocess.run(cmd, capture_output=True, text=True)
+           "--steps", str(steps), "--torque", str(torque), "--windows", str(windows)]
+    out = subprocess.run(cmd, check=False, capture_output=True, text=True)
     if out.returncode != 0:
         raise RuntimeError(f"bench stage {name} failed:\n{out.stderr[-2000:]}")
     return json.loads(out.stdout.strip().splitlines()[-1])
 
 
-def run_all(p: int, steps: int, torque: float, stages: list[str]) -> dict[str, dict]:
-    res = {}
-    for s in stages:
+def run_all(p: int, steps: int, torque: float, stages: list[str], windows: int = 6) -> dict[str, dict]:
+    """Run the processes that ``stages`` need; figures keyed by stage, in table order.
+
+    ``raw2`` and ``batched`` always come together from one ``physics`` process; ``train`` runs
+    before and after ``sb3`` when both are asked for, and is reported as the mean of its runs.
+    """
+    procs = (["physics"] if {"raw2", "batched"} & set(stages) else []) + [s for s in ("train", "sb3") if s in stages]
+    if "train" in procs and "sb3" in procs:
+        procs.append("train")
+    got: dict[str, list[dict]] = {}
+    for s in procs:
         print(f"  running {s} ...", file=sys.stderr, flush=True)
-        res[s] = _run_stage(s, p, steps, torque)
+        got.setdefault(s, []).append(_run_stage(s, p, steps, torque, windows))
+    res: dict[str, dict] = {}
+    if "physics" in got:
+        ph = got["physics"][0]
+        for k in ("raw2", "batched"):
+            res[k] = {**ph[k], "peak_mb": ph["peak_mb"], "windows": ph["windows"], "window_s": ph["window_s"]}
+    if "train" in got:
+        runs = got["train"]
+        res["train"] = {"steps_per_s": sum(r["steps_per_s"] for r in runs) / len(runs),
+                        "runs_steps_per_s": [r["steps_per_s"] for r in runs],
+                        "peak_mb": max(r["peak_mb"] for r in runs)}
+    if "sb3" in got:
+        res["sb3"] = got["sb3"][0]
     return res
 
 
 def format_table(res: dict[str, dict]) -> str:
+    """The figures as a table (ratios to the raw limit, SB3 and the seed) and notes on how they were paired."""
     raw = res.get("raw2", {}).get("steps_per_s")
     base = res.get("sb3", {}).get("steps_per_s")
-    label = {"raw2": "raw MuJoCo, 2 threads (limit)", "batched": "batched collection (no policy)",
-             "train": "end-to-end training (ours)", "sb3": "SB3 default PPO + DummyVecEnv (baseline)"}
     lines = [f"{'stage':<42}{'control steps/s':>16}{'vs limit':>10}{'vs SB3':>9}{'vs seed':>9}{'peak MB':>9}"]
-    for k, v in res.items():
+    for k in STAGES:
+        if k not in res:
+            continue
+        v = res[k]
         sps = v["steps_per_s"]
-        r_lim = f"{sps / raw:.2f}" if raw else "-"
+        lim = v.get("vs_raw_median", sps / raw if raw else None)  # batched: the median per-pair ratio
+        r_lim = f"{lim:.2f}" if lim is not None else "-"
         r_b = f"{sps / base:.2f}" if base else "-"
-        lines.append(f"{label[k]:<42}{sps:>16,.0f}{r_lim:>10}{r_b:>9}{sps / SEED_STEPS_PER_S:>9.1f}{v['peak_mb']:>9.0f}")
+        peak = f"{v['peak_mb']:.0f}" + ("*" if k in ("raw2", "batched") else " ")
+        lines.append(f"{LABELS[k]:<42}{sps:>16,.0f}{r_lim:>10}{r_b:>9}{sps / SEED_STEPS_PER_S:>9.1f}{peak:>9}")
     if "raw2" in res:
-        lines.append(f"(raw limit in physics steps/s: {res['raw2']['physics_steps_per_s']:,.0f}; "
+        v = res["raw2"]
+        lines.append(f"* raw and batched share one process (one peak); medians of {v['windows']} alternating pairs "
+                     f"of ~{v['window_s']:g} s windows")
+        lines.append(f"(raw limit in physics steps/s: {v['physics_steps_per_s']:,.0f}; "
                      f"control step = 4 physics steps; seed: {SEED_STEPS_PER_S:.0f} steps/s)")
+    if "batched" in res:
+        v = res["batched"]
+        lines.append(f"batched/raw per pair: median {v['vs_raw_median']:.3f}, "
+                     f"min-max {v['vs_raw_min']:.3f}-{v['vs_raw_max']:.3f}")
+    if "train" in res:
+        runs = res["train"]["runs_steps_per_s"]
+        how = "before and after sb3, mean" if len(runs) > 1 else "one run"
+        lines.append(f"train runs ({how}): " + ", ".join(f"{r:,.0f}" for r in runs) + " steps/s")
     return "\n".join(lines)
 
 
-def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog="gaitforge bench", description=__doc__.splitlines()[0])
-    ap.add_argument("--stage", choices=list(STAGES), help=argparse.SUPPRESS)
+def _windows(s: str) -> int:
+    """``--windows``: a whole number of at least 1, else a one-line argparse error."""
+    try:
+        n = int(s)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a whole number: {s!r}") from None
+    if n < 1:
+        raise argparse.ArgumentTypeError(f"must be at least 1, got {n}")
+    return n
+
+
+def _add_args(ap: argparse.ArgumentParser) -> None:
+    """The bench options, shared by ``python -m gaitforge.bench`` and ``gaitforge bench``."""
+    ap.add_argument("--stage", choices=["physics", "train", "sb3"], help=argparse.SUPPRESS)
     ap.add_argument("--population", type=int, default=10)
-    ap.add_argument("--steps", type=int, default=50_000, help="control steps measured per stage (default 50,000)")
+    ap.add_argument("--steps", type=int, default=50_000,
+                    help="control steps measured per train and sb3 run (default 50,000)")
     ap.add_argument("--torque", type=float, default=500.0)
-    ap.add_argument("--only", nargs="+", choices=list(STAGES), help="run only these stages")
-    ap.add_argument("--json", help="also write the figures to this JSON file")
-    args = ap.parse_args(argv)
+    ap.add_argument("--windows", type=_windows, default=6, metavar="N",
+                    help="raw/batched pairs of ~1 s timed windows (default 6)")
+    ap.add_argument("--only", nargs="+", choices=STAGES,
+                    help="run only these stages (raw2 or batched runs both: they are measured together)")
+    ap.add_argument("--json", help="also write the figures (per-window ones included) to this JSON file")
+
+
+def _execute(args: argparse.Namespace) -> int:
+    """One stage's figures as JSON (``--stage``, in a subprocess), or the whole bench and its table."""
     if args.stage:
-        r = STAGES[args.stage](args.population, args.steps, args.torque)
+        if args.stage == "physics":
+            r = stage_physics(args.population, args.torque, args.windows)
+        else:
+            r = {"train": stage_train, "sb3": stage_sb3}[args.stage](args.population, args.steps, args.torque)
         r["peak_mb"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
         print(json.dumps(r))
         return 0
-    res = run_all(args.population, args.steps, args.torque, args.only or list(STAGES))
+    res = run_all(args.population, args.steps, args.torque, args.only or STAGES, args.windows)
     print(format_table(res))
     if args.json:
         with open(args.json, "w") as f:
@@ -185,17 +273,18 @@ def main(argv: list[str] | None = None) -> int:
     return 0
 
 
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(prog="gaitforge bench", description=__doc__.splitlines()[0])
+    _add_args(ap)
+    return _execute(ap.parse_args(argv))
+
+
 def add_bench_commands(sub) -> None:
+    """Add ``gaitforge bench`` to the CLI's subcommands."""
     b = sub.add_parser("bench", help="throughput: physics limit, batched env, training, SB3 baseline",
                        description=__doc__.splitlines()[0])
-    b.add_argument("--population", type=int, default=10)
-    b.add_argument("--steps", type=int, default=50_000, help="control steps measured per stage (default 50,000)")
-    b.add_argument("--torque", type=float, default=500.0)
-    b.add_argument("--only", nargs="+", choices=list(STAGES))
-    b.add_argument("--json")
-    b.set_defaults(func=lambda a: main(
-        ["--population", str(a.population), "--steps", str(a.steps), "--torque", str(a.torque)]
-        + (["--only", *a.only] if a.only else []) + (["--json", a.json] if a.json else [])))
+    _add_args(b)
+    b.set_defaults(func=_execute)
 
 
 if __name__ == "__main__":

@@ -1,0 +1,75 @@
+"""Fast checks of ``gaitforge bench``: the paired physics stage, the sandwich order, the table, the CLI."""
+
+import math
+
+import pytest
+
+from gaitforge import bench
+from gaitforge.cli import main as cli_main
+
+
+def test_physics_stage_pairs_windows():
+    r = bench.stage_physics(2, 500.0, windows=3, window_s=0.05)
+    raw, bat = r["raw2"], r["batched"]
+    for v in (raw["steps_per_s"], raw["physics_steps_per_s"], bat["steps_per_s"], bat["vs_raw_median"]):
+        assert math.isfinite(v) and v > 0
+    assert len(raw["windows_steps_per_s"]) == len(bat["windows_steps_per_s"]) == len(bat["vs_raw_windows"]) == 3
+    assert bat["vs_raw_min"] <= bat["vs_raw_median"] <= bat["vs_raw_max"]
+    assert bat["vs_raw_windows"] == pytest.approx(
+        [b / a for a, b in zip(raw["windows_steps_per_s"], bat["windows_steps_per_s"])])
+
+
+def _fake_stage(calls: list[str]):
+    def run(name: str, p: int, steps: int, torque: float, windows: int) -> dict:
+        calls.append(name)
+        if name == "physics":
+            return {"raw2": {"steps_per_s": 10.0, "physics_steps_per_s": 40.0, "windows_steps_per_s": [10.0] * windows},
+                    "batched": {"steps_per_s": 6.0, "windows_steps_per_s": [6.0] * windows, "vs_raw_median": 0.6,
+                                "vs_raw_min": 0.6, "vs_raw_max": 0.6, "vs_raw_windows": [0.6] * windows},
+                    "windows": windows, "window_s": 1.0, "peak_mb": 100.0}
+        return {"steps_per_s": 2.0 * calls.count(name), "peak_mb": 50.0 + len(calls)}
+    return run
+
+
+def test_run_all_sandwiches_train_around_sb3(monkeypatch):
+    calls: list[str] = []
+    monkeypatch.setattr(bench, "_run_stage", _fake_stage(calls))
+    res = bench.run_all(2, 100, 500.0, ["raw2", "batched", "train", "sb3"], windows=4)
+    assert calls == ["physics", "train", "sb3", "train"]
+    assert list(res) == ["raw2", "batched", "train", "sb3"]
+    assert res["train"]["runs_steps_per_s"] == [2.0, 4.0] and res["train"]["steps_per_s"] == 3.0
+    assert res["train"]["peak_mb"] == 54.0
+    assert res["raw2"]["peak_mb"] == res["batched"]["peak_mb"] == 100.0
+    assert len(res["batched"]["vs_raw_windows"]) == 4
+
+
+def test_only_maps_user_stage_names(monkeypatch):
+    calls: list[str] = []
+    monkeypatch.setattr(bench, "_run_stage", _fake_stage(calls))
+    assert set(bench.run_all(2, 100, 500.0, ["batched"])) == {"raw2", "batched"}
+    assert bench.run_all(2, 100, 500.0, ["train"])["train"]["runs_steps_per_s"] == [2.0]
+    assert calls == ["physics", "train"]
+
+
+def test_format_table_synthetic():
+    res = {"raw2": {"steps_per_s": 10.0, "physics_steps_per_s": 40.0, "windows_steps_per_s": [9.0, 11.0],
+                    "peak_mb": 100.0, "windows": 2, "window_s": 1.0},
+           "batched": {"steps_per_s": 6.0, "windows_steps_per_s": [5.0, 7.0], "vs_raw_median": 0.6,
+                       "vs_raw_min": 0.55, "vs_raw_max": 0.65, "vs_raw_windows": [0.55, 0.65], "peak_mb": 100.0},
+           "train": {"steps_per_s": 3.0, "runs_steps_per_s": [2.0, 4.0], "peak_mb": 60.0},
+           "sb3": {"steps_per_s": 1.5, "peak_mb": 70.0}}
+    t = bench.format_table(res)
+    lines = t.splitlines()
+    assert lines[0].split() == ["stage", "control", "steps/s", "vs", "limit", "vs", "SB3", "vs", "seed", "peak", "MB"]
+    assert bench.LABELS["batched"] in lines[2] and " 0.60 " in lines[2] and " 4.00 " in lines[2]
+    assert bench.LABELS["train"] in lines[3] and " 2.00 " in lines[3]  # train mean 3.0 vs sb3 1.5
+    assert "median 0.600" in t and "min-max 0.550-0.650" in t
+    assert "2, 4 steps/s" in t and "share one process" in t
+
+
+@pytest.mark.parametrize("run", [lambda a: bench.main(a), lambda a: cli_main(["bench", *a])])
+def test_windows_must_be_positive(run, capsys):
+    with pytest.raises(SystemExit) as e:
+        run(["--windows", "0"])
+    assert e.value.code != 0
+    assert "--windows" in capsys.readouterr().err
