@@ -43,3 +43,27 @@ def test_a_round_updates_the_policy_and_keeps_thread_setting():
     assert "train/loss" in stats and np.isfinite(stats["train/loss"])
     assert torch.get_num_threads() == 1
     venv.close()
+
+
+def test_update_maths_is_the_same_on_one_and_two_torch_threads():
+    """gaitforge turns on MKL's strict reproducible mode, so a 2-thread gradient equals the 1-thread one
+    bit for bit (without it, an AVX-512 Xeon split the minibatch sum differently and the runs drifted)."""
+    import os
+
+    import gaitforge  # noqa: F401  (sets MKL_CBWR)
+
+    assert os.environ["MKL_CBWR"].endswith("STRICT")
+    torch.manual_seed(0)
+    net = torch.nn.Sequential(torch.nn.Linear(120, 256), torch.nn.Tanh(), torch.nn.Linear(256, 256),
+                              torch.nn.Tanh(), torch.nn.Linear(256, 33))
+    before = torch.get_num_threads()
+    try:
+        for batch in (1, 64, 1000, 2500):
+            x = torch.randn(batch, 120)
+            grads = []
+            for nt in (1, 2):
+                torch.set_num_threads(nt)
+                grads.append(torch.autograd.grad(net(x).pow(2).mean(), list(net.parameters())))
+            assert all(torch.equal(a, b) for a, b in zip(*grads)), batch
+    finally:
+        torch.set_num_threads(before)
