@@ -68,8 +68,11 @@ def test_format_table_synthetic():
 
 
 @pytest.mark.parametrize("run", [lambda a: bench.main(a), lambda a: cli_main(["bench", *a])])
-def test_windows_must_be_positive(run, capsys):
+@pytest.mark.parametrize("bad", [["--windows", "0"], ["--population", "0"], ["--population", "x"],
+                                 ["--steps", "10"], ["--torque", "nan"], ["--torque", "-5"]])
+def test_bad_numbers_exit_2_naming_the_flag(run, bad, capsys):
     with pytest.raises(SystemExit) as e:
-        run(["--windows", "0"])
-    assert e.value.code != 0
-    assert "--windows" in capsys.readouterr().err
+        run([*bad, "--only", "raw2"])
+    assert e.value.code == 2
+    err = capsys.readouterr().err
+    assert bad[0] in err and "Traceback" not in err and len(err.strip().splitlines()[-1]) < 200

@@ -230,24 +230,42 @@ def format_table(res: dict[str, dict]) -> str:
     return "\n".join(lines)
 
 
-def _windows(s: str) -> int:
-    """``--windows``: a whole number of at least 1, else a one-line argparse error."""
+def _whole(least: int):
+    """An argparse type: a whole number of at least ``least``, else a one-line argparse error."""
+    def parse(s: str) -> int:
+        try:
+            n = int(s)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"not a whole number: {s!r}") from None
+        if n < least:
+            raise argparse.ArgumentTypeError(f"must be at least {least}, got {n}")
+        return n
+    return parse
+
+
+_windows = _whole(1)
+
+
+def _torque(s: str) -> float:
+    """``--torque``: a finite number above 0 (N·m per 0.05 m² of cross-section), else a one-line error."""
     try:
-        n = int(s)
+        t = float(s)
     except ValueError:
-        raise argparse.ArgumentTypeError(f"not a whole number: {s!r}") from None
-    if n < 1:
-        raise argparse.ArgumentTypeError(f"must be at least 1, got {n}")
-    return n
+        raise argparse.ArgumentTypeError(f"not a number: {s!r}") from None
+    if not (t > 0 and t < float("inf")):
+        raise argparse.ArgumentTypeError(f"must be a finite number above 0, got {s}")
+    return t
 
 
 def _add_args(ap: argparse.ArgumentParser) -> None:
     """The bench options, shared by ``python -m gaitforge.bench`` and ``gaitforge bench``."""
     ap.add_argument("--stage", choices=["physics", "train", "sb3"], help=argparse.SUPPRESS)
-    ap.add_argument("--population", type=int, default=10)
-    ap.add_argument("--steps", type=int, default=50_000,
+    ap.add_argument("--population", type=_whole(1), default=10,
+                    help="bodies stepped together, as in a run's ga.population (default 10)")
+    ap.add_argument("--steps", type=_whole(1000), default=50_000,
                     help="control steps measured per train and sb3 run (default 50,000)")
-    ap.add_argument("--torque", type=float, default=500.0)
+    ap.add_argument("--torque", type=_torque, default=500.0,
+                    help="the strength T of the bodies, as in a run's body.torque_multiplier (default 500)")
     ap.add_argument("--windows", type=_windows, default=6, metavar="N",
                     help="raw/batched pairs of ~1 s timed windows (default 6)")
     ap.add_argument("--only", nargs="+", choices=STAGES,
