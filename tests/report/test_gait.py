@@ -283,3 +283,29 @@ def test_tipping_over_onto_the_legs_and_lying_there_topples():
     # the same 3 m spread over the whole episode is a (slow) gait, not a topple
     m, label = _measure(_traj(xy=_straight(0.15), contacts=_trot()))
     assert label == "steps" and m["early_path_fraction"] == pytest.approx(0.25, abs=0.01)
+
+
+def test_lying_tilted_on_its_legs_topples_whatever_the_feet_do():
+    """A toppled stilt body kicking its feet (trot contacts, moving 0.5 m/s) with its torso tilted 80 deg
+    topples; the same feet and path with the torso 40 deg over still step (the limit is 45 deg)."""
+    for deg, want in ((80.0, "topples"), (40.0, "steps")):
+        t = math.radians(deg)
+        up = np.tile([math.sin(t), 0.0, math.cos(t)], (501, 1))
+        m, label = _measure(_traj(xy=_straight(0.5), contacts=_trot(), up=up))
+        assert label == want, deg
+        assert m["tilt_deg"] == pytest.approx(deg) and m["early_path_fraction"] < 0.3
+
+
+def test_committed_gait_labels_agree_with_the_classifier():
+    """Every episode in the committed reproduction gait files relabels to what it stores (the rules are
+    the ones its table was measured with)."""
+    import glob
+
+    from pathlib import Path
+
+    files = sorted(glob.glob(str(Path(__file__).parents[2] / "results" / "seed-reproduction" / "*" / "gait.json")))
+    if not files:
+        pytest.skip("no committed gait files")
+    for f in files:
+        for e in json.loads(Path(f).read_text())["per_episode"]:
+            assert G.classify({**e, "max_steps": 500}) == e["label"], (f, e["label"])

@@ -37,7 +37,10 @@ Labels (``classify``), first match wins, in ``LABELS`` order:
 - ``fell``: ended in a fall before ``EARLY_FALL_FRACTION`` of the time limit
 - ``topples``: at least ``TOPPLE_PATH_FRACTION`` of the path covered in the first
   ``EARLY_FRACTION`` of the episode, then under ``STILL_SPEED``: it tips over forward (onto its
-  legs, the torso kept off the floor) and lies there, which earns the progress of one fall
+  legs, the torso kept off the floor) and lies there, which earns the progress of one fall; or
+  the torso tilted ``TOPPLE_TILT_DEG`` or more from upright on average: it lies on its legs or
+  side, whatever its legs do there (a stilt body, toppled, kicked its feet against the floor
+  and was labelled ``steps`` before this rule)
 - ``spins``: yaw rate >= ``SPIN_YAW_RATE`` and turns per metre >= ``SPIN_TURNS_PER_METRE``
   (before ``still``: a body turning on the spot spins, it is not still)
 - ``still``: speed < ``STILL_SPEED``
@@ -81,6 +84,9 @@ EARLY_FALL_FRACTION = 0.25
 EARLY_FRACTION = 0.25
 #: Most of the path (3/4) in that opening quarter, then standing still: a topple, not a gait.
 TOPPLE_PATH_FRACTION = 0.75
+#: deg: a torso tilted 45 deg or more on average is lying down (stepping gaits measured 6-25 deg,
+#: toppled bodies 30-88 deg).
+TOPPLE_TILT_DEG = 45.0
 #: m/s: below 0.1 m/s (2 m in a 20 s episode, under a body length) the body is not going anywhere.
 STILL_SPEED = 0.1
 #: deg/s: 45 deg/s is a full turn every 8 s, far beyond the steering a 30 deg goal needs.
@@ -204,7 +210,8 @@ def classify(m: dict[str, Any]) -> str:
     """One label (``LABELS``) for an episode's metrics (``episode_metrics``), first match in priority order."""
     if m["outcome"] == "fell" and m["episode_steps"] < EARLY_FALL_FRACTION * m["max_steps"]:
         return "fell"
-    if m["early_path_fraction"] >= TOPPLE_PATH_FRACTION and m["late_speed_mps"] < STILL_SPEED:
+    if (m["early_path_fraction"] >= TOPPLE_PATH_FRACTION and m["late_speed_mps"] < STILL_SPEED) \
+            or m["tilt_deg"] >= TOPPLE_TILT_DEG:
         return "topples"
     if m["yaw_rate_dps"] >= SPIN_YAW_RATE and m["turns_per_metre"] >= SPIN_TURNS_PER_METRE:
         return "spins"
