@@ -25,126 +25,126 @@
       <geom name="goal_disc" size="6 0.005" pos="0 0 0.005" type="cylinder" contype="0" conaffinity="0" rgba="0.2 0.8 0.3 0.25"/>
       <geom name="goal_pole" size="0.08 1" pos="0 0 1" type="cylinder" contype="0" conaffinity="0" rgba="0.95 0.75 0.1 1"/>
     </body>
-    <body name="torso" pos="0 0 2.11037">
+    <body name="torso" pos="0 0 1.30116">
       <joint name="root" type="free"/>
-      <geom name="torso_geom" size="0.174456 0.185041" quat="0.707107 0 -0.707107 0" type="capsule" rgba="0.85 0.45 0.25 1"/>
+      <geom name="torso_geom" size="0.220773 0.823548" quat="0.707107 0 -0.707107 0" type="capsule" rgba="0.85 0.45 0.25 1"/>
       <site name="torso_site"/>
       <camera name="track" quat="0.798105 0.584758 -0.0858242 -0.117137" pos="-1.5 -5 1.8" mode="trackcom"/>
       <camera name="side" quat="0.741453 0.671005 0 0" pos="0.3 -4.2 0.4" mode="trackcom"/>
-      <body name="neck" pos="0.394812 0 0.209771">
+      <body name="neck" pos="1.04364 0 0.220095">
         <joint name="neck_jx" range="-0.349066 0.349066" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
         <joint name="neck_jy" range="-0.785398 0.785398" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
         <joint name="neck_jz" range="-0.785398 0.785398" armature="0.1" damping="1" limited="true"/>
-        <geom name="neck_geom" size="0.122205 0.076234" pos="0.0539056 0 0.0539056" quat="0.382683 0 -0.92388 0" type="capsule" rgba="0.9 0.6 0.3 1"/>
-        <site name="neck_site" pos="0.0539056 0 0.0539056"/>
-        <body name="head" pos="0.277212 0 0.277212">
+        <geom name="neck_geom" size="0.0904883 0.040587" pos="0.0286993 0 0.0286993" quat="0.382683 0 -0.92388 0" type="capsule" rgba="0.9 0.6 0.3 1"/>
+        <site name="neck_site" pos="0.0286993 0 0.0286993"/>
+        <body name="head" pos="0.222248 0 0.222248">
           <joint name="head_jx" range="-0.349066 0.349066" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
           <joint name="head_jy" range="-0.523599 0.523599" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
           <joint name="head_jz" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
-          <geom name="head_geom" size="0.117364 0.0395813" pos="0.0395813 0 0" quat="0.707107 0 -0.707107 0" type="capsule" rgba="0.95 0.7 0.35 1"/>
-          <site name="head_site" pos="0.0395813 0 0"/>
+          <geom name="head_geom" size="0.142644 0.0111111" pos="0.0111111 0 0" quat="0.707107 0 -0.707107 0" type="capsule" rgba="0.95 0.7 0.35 1"/>
+          <site name="head_site" pos="0.0111111 0 0"/>
         </body>
       </body>
-      <body name="tail" pos="-0.393872 0 0.0760083">
+      <body name="tail" pos="-1.12624 0 0.110171">
         <joint name="tail_jx" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
         <joint name="tail_jy" range="-0.785398 0.785398" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
         <joint name="tail_jz" range="-0.785398 0.785398" armature="0.1" damping="1" limited="true"/>
-        <geom name="tail_geom" size="0.0477773 0.193962" pos="-0.182265 0 0.0663389" quat="0.573576 0 0.819152 0" type="capsule" rgba="0.7 0.4 0.3 1"/>
-        <site name="tail_site" pos="-0.182265 0 0.0663389"/>
+        <geom name="tail_geom" size="0.101347 0.0964404" pos="-0.0906244 0 0.0329846" quat="0.573576 0 0.819152 0" type="capsule" rgba="0.7 0.4 0.3 1"/>
+        <site name="tail_site" pos="-0.0906244 0 0.0329846"/>
       </body>
-      <body name="front_left_upper_leg" pos="0.185041 0.174456 -0.163826">
+      <body name="front_left_upper_leg" pos="0.823548 0.220773 -0.18381">
         <joint name="front_left_upper_leg_jx" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
         <joint name="front_left_upper_leg_jy" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
         <joint name="front_left_upper_leg_jz" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
-        <geom name="front_left_upper_leg_geom" size="0.0648637 0.43123" pos="0 0 -0.43123" type="capsule" rgba="0.35 0.55 0.8 1"/>
-        <site name="front_left_upper_leg_site" pos="0 0 -0.43123"/>
-        <body name="front_left_lower_leg" pos="0 0 -0.862459">
+        <geom name="front_left_upper_leg_geom" size="0.066502 0.148204" pos="0 0 -0.148204" type="capsule" rgba="0.35 0.55 0.8 1"/>
+        <site name="front_left_upper_leg_site" pos="0 0 -0.148204"/>
+        <body name="front_left_lower_leg" pos="0 0 -0.296408">
           <joint name="front_left_lower_leg_jx" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
           <joint name="front_left_lower_leg_jy" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
           <joint name="front_left_lower_leg_jz" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
-          <geom name="front_left_lower_leg_geom" size="0.0648637 0.509608" pos="0 0 -0.509608" type="capsule" rgba="0.25 0.4 0.65 1"/>
-          <site name="front_left_lower_leg_site" pos="0 0 -0.509608"/>
+          <geom name="front_left_lower_leg_geom" size="0.066502 0.377222" pos="0 0 -0.377222" type="capsule" rgba="0.25 0.4 0.65 1"/>
+          <site name="front_left_lower_leg_site" pos="0 0 -0.377222"/>
         </body>
       </body>
-      <body name="front_right_upper_leg" pos="0.185041 -0.174456 -0.163826">
+      <body name="front_right_upper_leg" pos="0.823548 -0.220773 -0.18381">
         <joint name="front_right_upper_leg_jx" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
         <joint name="front_right_upper_leg_jy" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
         <joint name="front_right_upper_leg_jz" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
-        <geom name="front_right_upper_leg_geom" size="0.0648637 0.43123" pos="0 0 -0.43123" type="capsule" rgba="0.35 0.55 0.8 1"/>
-        <site name="front_right_upper_leg_site" pos="0 0 -0.43123"/>
-        <body name="front_right_lower_leg" pos="0 0 -0.862459">
+        <geom name="front_right_upper_leg_geom" size="0.066502 0.148204" pos="0 0 -0.148204" type="capsule" rgba="0.35 0.55 0.8 1"/>
+        <site name="front_right_upper_leg_site" pos="0 0 -0.148204"/>
+        <body name="front_right_lower_leg" pos="0 0 -0.296408">
           <joint name="front_right_lower_leg_jx" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
           <joint name="front_right_lower_leg_jy" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
           <joint name="front_right_lower_leg_jz" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
-          <geom name="front_right_lower_leg_geom" size="0.0648637 0.509608" pos="0 0 -0.509608" type="capsule" rgba="0.25 0.4 0.65 1"/>
-          <site name="front_right_lower_leg_site" pos="0 0 -0.509608"/>
+          <geom name="front_right_lower_leg_geom" size="0.066502 0.377222" pos="0 0 -0.377222" type="capsule" rgba="0.25 0.4 0.65 1"/>
+          <site name="front_right_lower_leg_site" pos="0 0 -0.377222"/>
         </body>
       </body>
-      <body name="back_left_upper_leg" pos="-0.185041 0.174456 -0.284928">
+      <body name="back_left_upper_leg" pos="-0.823548 0.220773 -0.368487">
         <joint name="back_left_upper_leg_jx" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
         <joint name="back_left_upper_leg_jy" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
         <joint name="back_left_upper_leg_jz" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
-        <geom name="back_left_upper_leg_geom" size="0.159638 0.3079" pos="0 0 -0.3079" type="capsule" rgba="0.35 0.55 0.8 1"/>
-        <site name="back_left_upper_leg_site" pos="0 0 -0.3079"/>
-        <body name="back_left_lower_leg" pos="0 0 -0.6158">
+        <geom name="back_left_upper_leg_geom" size="0.208789 0.194138" pos="0 0 -0.194138" type="capsule" rgba="0.35 0.55 0.8 1"/>
+        <site name="back_left_upper_leg_site" pos="0 0 -0.194138"/>
+        <body name="back_left_lower_leg" pos="0 0 -0.388275">
           <joint name="back_left_lower_leg_jx" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
           <joint name="back_left_lower_leg_jy" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
           <joint name="back_left_lower_leg_jz" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
-          <geom name="back_left_lower_leg_geom" size="0.159638 0.525" pos="0 0 -0.525" type="capsule" rgba="0.25 0.4 0.65 1"/>
-          <site name="back_left_lower_leg_site" pos="0 0 -0.525"/>
+          <geom name="back_left_lower_leg_geom" size="0.208789 0.167806" pos="0 0 -0.167806" type="capsule" rgba="0.25 0.4 0.65 1"/>
+          <site name="back_left_lower_leg_site" pos="0 0 -0.167806"/>
         </body>
       </body>
-      <body name="back_right_upper_leg" pos="-0.185041 -0.174456 -0.284928">
+      <body name="back_right_upper_leg" pos="-0.823548 -0.220773 -0.368487">
         <joint name="back_right_upper_leg_jx" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
         <joint name="back_right_upper_leg_jy" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
         <joint name="back_right_upper_leg_jz" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
-        <geom name="back_right_upper_leg_geom" size="0.159638 0.3079" pos="0 0 -0.3079" type="capsule" rgba="0.35 0.55 0.8 1"/>
-        <site name="back_right_upper_leg_site" pos="0 0 -0.3079"/>
-        <body name="back_right_lower_leg" pos="0 0 -0.6158">
+        <geom name="back_right_upper_leg_geom" size="0.208789 0.194138" pos="0 0 -0.194138" type="capsule" rgba="0.35 0.55 0.8 1"/>
+        <site name="back_right_upper_leg_site" pos="0 0 -0.194138"/>
+        <body name="back_right_lower_leg" pos="0 0 -0.388275">
           <joint name="back_right_lower_leg_jx" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
           <joint name="back_right_lower_leg_jy" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
           <joint name="back_right_lower_leg_jz" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
-          <geom name="back_right_lower_leg_geom" size="0.159638 0.525" pos="0 0 -0.525" type="capsule" rgba="0.25 0.4 0.65 1"/>
-          <site name="back_right_lower_leg_site" pos="0 0 -0.525"/>
+          <geom name="back_right_lower_leg_geom" size="0.208789 0.167806" pos="0 0 -0.167806" type="capsule" rgba="0.25 0.4 0.65 1"/>
+          <site name="back_right_lower_leg_site" pos="0 0 -0.167806"/>
         </body>
       </body>
     </body>
   </worldbody>
 
   <actuator>
-    <general name="neck_jx_act" joint="neck_jx" ctrlrange="-1 1" ctrllimited="true" gear="469.17"/>
-    <general name="neck_jy_act" joint="neck_jy" ctrlrange="-1 1" ctrllimited="true" gear="469.17"/>
-    <general name="neck_jz_act" joint="neck_jz" ctrlrange="-1 1" ctrllimited="true" gear="469.17"/>
-    <general name="head_jx_act" joint="head_jx" ctrlrange="-1 1" ctrllimited="true" gear="432.732"/>
-    <general name="head_jy_act" joint="head_jy" ctrlrange="-1 1" ctrllimited="true" gear="432.732"/>
-    <general name="head_jz_act" joint="head_jz" ctrlrange="-1 1" ctrllimited="true" gear="432.732"/>
-    <general name="tail_jx_act" joint="tail_jx" ctrlrange="-1 1" ctrllimited="true" gear="71.7122"/>
-    <general name="tail_jy_act" joint="tail_jy" ctrlrange="-1 1" ctrllimited="true" gear="71.7122"/>
-    <general name="tail_jz_act" joint="tail_jz" ctrlrange="-1 1" ctrllimited="true" gear="71.7122"/>
-    <general name="front_left_upper_leg_jx_act" joint="front_left_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" gear="132.176"/>
-    <general name="front_left_upper_leg_jy_act" joint="front_left_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" gear="132.176"/>
-    <general name="front_left_upper_leg_jz_act" joint="front_left_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" gear="132.176"/>
-    <general name="front_left_lower_leg_jx_act" joint="front_left_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" gear="132.176"/>
-    <general name="front_left_lower_leg_jy_act" joint="front_left_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" gear="132.176"/>
-    <general name="front_left_lower_leg_jz_act" joint="front_left_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" gear="132.176"/>
-    <general name="front_right_upper_leg_jx_act" joint="front_right_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" gear="132.176"/>
-    <general name="front_right_upper_leg_jy_act" joint="front_right_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" gear="132.176"/>
-    <general name="front_right_upper_leg_jz_act" joint="front_right_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" gear="132.176"/>
-    <general name="front_right_lower_leg_jx_act" joint="front_right_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" gear="132.176"/>
-    <general name="front_right_lower_leg_jy_act" joint="front_right_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" gear="132.176"/>
-    <general name="front_right_lower_leg_jz_act" joint="front_right_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" gear="132.176"/>
-    <general name="back_left_upper_leg_jx_act" joint="back_left_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" gear="800.615"/>
-    <general name="back_left_upper_leg_jy_act" joint="back_left_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" gear="800.615"/>
-    <general name="back_left_upper_leg_jz_act" joint="back_left_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" gear="800.615"/>
-    <general name="back_left_lower_leg_jx_act" joint="back_left_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" gear="800.615"/>
-    <general name="back_left_lower_leg_jy_act" joint="back_left_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" gear="800.615"/>
-    <general name="back_left_lower_leg_jz_act" joint="back_left_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" gear="800.615"/>
-    <general name="back_right_upper_leg_jx_act" joint="back_right_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" gear="800.615"/>
-    <general name="back_right_upper_leg_jy_act" joint="back_right_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" gear="800.615"/>
-    <general name="back_right_upper_leg_jz_act" joint="back_right_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" gear="800.615"/>
-    <general name="back_right_lower_leg_jx_act" joint="back_right_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" gear="800.615"/>
-    <general name="back_right_lower_leg_jy_act" joint="back_right_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" gear="800.615"/>
-    <general name="back_right_lower_leg_jz_act" joint="back_right_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" gear="800.615"/>
+    <general name="neck_jx_act" joint="neck_jx" ctrlrange="-1 1" ctrllimited="true" gear="257.238"/>
+    <general name="neck_jy_act" joint="neck_jy" ctrlrange="-1 1" ctrllimited="true" gear="257.238"/>
+    <general name="neck_jz_act" joint="neck_jz" ctrlrange="-1 1" ctrllimited="true" gear="257.238"/>
+    <general name="head_jx_act" joint="head_jx" ctrlrange="-1 1" ctrllimited="true" gear="639.234"/>
+    <general name="head_jy_act" joint="head_jy" ctrlrange="-1 1" ctrllimited="true" gear="639.234"/>
+    <general name="head_jz_act" joint="head_jz" ctrlrange="-1 1" ctrllimited="true" gear="639.234"/>
+    <general name="tail_jx_act" joint="tail_jx" ctrlrange="-1 1" ctrllimited="true" gear="322.678"/>
+    <general name="tail_jy_act" joint="tail_jy" ctrlrange="-1 1" ctrllimited="true" gear="322.678"/>
+    <general name="tail_jz_act" joint="tail_jz" ctrlrange="-1 1" ctrllimited="true" gear="322.678"/>
+    <general name="front_left_upper_leg_jx_act" joint="front_left_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" gear="138.937"/>
+    <general name="front_left_upper_leg_jy_act" joint="front_left_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" gear="138.937"/>
+    <general name="front_left_upper_leg_jz_act" joint="front_left_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" gear="138.937"/>
+    <general name="front_left_lower_leg_jx_act" joint="front_left_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" gear="138.937"/>
+    <general name="front_left_lower_leg_jy_act" joint="front_left_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" gear="138.937"/>
+    <general name="front_left_lower_leg_jz_act" joint="front_left_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" gear="138.937"/>
+    <general name="front_right_upper_leg_jx_act" joint="front_right_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" gear="138.937"/>
+    <general name="front_right_upper_leg_jy_act" joint="front_right_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" gear="138.937"/>
+    <general name="front_right_upper_leg_jz_act" joint="front_right_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" gear="138.937"/>
+    <general name="front_right_lower_leg_jx_act" joint="front_right_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" gear="138.937"/>
+    <general name="front_right_lower_leg_jy_act" joint="front_right_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" gear="138.937"/>
+    <general name="front_right_lower_leg_jz_act" joint="front_right_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" gear="138.937"/>
+    <general name="back_left_upper_leg_jx_act" joint="back_left_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" gear="1369.51"/>
+    <general name="back_left_upper_leg_jy_act" joint="back_left_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" gear="1369.51"/>
+    <general name="back_left_upper_leg_jz_act" joint="back_left_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" gear="1369.51"/>
+    <general name="back_left_lower_leg_jx_act" joint="back_left_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" gear="1369.51"/>
+    <general name="back_left_lower_leg_jy_act" joint="back_left_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" gear="1369.51"/>
+    <general name="back_left_lower_leg_jz_act" joint="back_left_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" gear="1369.51"/>
+    <general name="back_right_upper_leg_jx_act" joint="back_right_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" gear="1369.51"/>
+    <general name="back_right_upper_leg_jy_act" joint="back_right_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" gear="1369.51"/>
+    <general name="back_right_upper_leg_jz_act" joint="back_right_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" gear="1369.51"/>
+    <general name="back_right_lower_leg_jx_act" joint="back_right_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" gear="1369.51"/>
+    <general name="back_right_lower_leg_jy_act" joint="back_right_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" gear="1369.51"/>
+    <general name="back_right_lower_leg_jz_act" joint="back_right_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" gear="1369.51"/>
   </actuator>
 
   <sensor>
