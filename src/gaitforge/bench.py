@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import os
 import resource
 import subprocess
@@ -243,16 +244,13 @@ def _whole(least: int):
     return parse
 
 
-_windows = _whole(1)
-
-
 def _torque(s: str) -> float:
     """``--torque``: a finite number above 0 (N·m per 0.05 m² of cross-section), else a one-line error."""
     try:
         t = float(s)
     except ValueError:
         raise argparse.ArgumentTypeError(f"not a number: {s!r}") from None
-    if not (t > 0 and t < float("inf")):
+    if not (math.isfinite(t) and t > 0):
         raise argparse.ArgumentTypeError(f"must be a finite number above 0, got {s}")
     return t
 
@@ -266,7 +264,7 @@ def _add_args(ap: argparse.ArgumentParser) -> None:
                     help="control steps measured per train and sb3 run (default 50,000)")
     ap.add_argument("--torque", type=_torque, default=500.0,
                     help="the strength T of the bodies, as in a run's body.torque_multiplier (default 500)")
-    ap.add_argument("--windows", type=_windows, default=6, metavar="N",
+    ap.add_argument("--windows", type=_whole(1), default=6, metavar="N",
                     help="raw/batched pairs of ~1 s timed windows (default 6)")
     ap.add_argument("--only", nargs="+", choices=STAGES,
                     help="run only these stages (raw2 or batched runs both: they are measured together)")

@@ -3,9 +3,11 @@
 import json
 import math
 import shutil
+from pathlib import Path
 
 import numpy as np
 import pytest
+import yaml
 
 from gaitforge.cli import main
 from gaitforge.report import gait as G
@@ -299,13 +301,10 @@ def test_lying_tilted_on_its_legs_topples_whatever_the_feet_do():
 def test_committed_gait_labels_agree_with_the_classifier():
     """Every episode in the committed reproduction gait files relabels to what it stores (the rules are
     the ones its table was measured with)."""
-    import glob
-
-    from pathlib import Path
-
-    files = sorted(glob.glob(str(Path(__file__).parents[2] / "results" / "seed-reproduction" / "*" / "gait.json")))
+    files = sorted((Path(__file__).parents[2] / "results" / "seed-reproduction").glob("*/gait.json"))
     if not files:
         pytest.skip("no committed gait files")
     for f in files:
-        for e in json.loads(Path(f).read_text())["per_episode"]:
-            assert G.classify({**e, "max_steps": 500}) == e["label"], (f, e["label"])
+        max_steps = yaml.safe_load((f.parent / "config.yaml").read_text())["task"]["max_episode_steps"]
+        for e in json.loads(f.read_text())["per_episode"]:
+            assert G.classify({**e, "max_steps": max_steps}) == e["label"], (f.parent.name, e["label"])
