@@ -46,8 +46,8 @@ def test_batched_steps_are_bitwise_a_plain_mj_step_loop(nthread):
             ref = np.zeros(batch.nstate)
             mujoco.mj_getState(m, d, ref, FULL)
             assert np.array_equal(batch.state[i], ref), (k, i)
-            assert np.array_equal(batch._trajsens[i, -1], d.sensordata), (k, i)
-            assert np.array_equal(batch._datas[i].qacc_warmstart, d.qacc_warmstart), (k, i)
+            assert np.array_equal(batch._sens[i], d.sensordata), (k, i)
+            assert np.array_equal(batch._warm[i], d.qacc_warmstart), (k, i)
         moved += float(np.abs(batch.state - before).sum())
         assert not res.unstable.any()
         if k == 30:  # restart two episodes mid-way: the reference follows from the new states

@@ -94,7 +94,7 @@ class RunConfig:
     total_steps: int = 1_000_000  #: env steps summed over the population
     population: int = 10
     round_steps: int = 5000  #: env steps per generation, summed over the population
-    nthread: int = 2  #: physics threads (mujoco.rollout)
+    nthread: int = 2  #: physics threads (mujoco.batch)
     checkpoint_every: int = 1  #: generations between checkpoints
     body: BodySection = field(default_factory=BodySection)
     task: TaskSection = field(default_factory=TaskSection)

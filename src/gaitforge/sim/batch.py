@@ -1,17 +1,20 @@
 """N bodies (same topology, any proportions) stepped as one batch, with the task around them.
 
 ``GoalReachBatch`` is the one runtime behind both the single Gymnasium env (N = 1,
-stepped in the calling thread) and the population's SB3 VecEnv (N = P, split over a
-persistent pool of threads; MuJoCo releases the GIL while it steps, so they use every core).
-One ``step`` call advances every body ``frame_skip`` physics steps.
+stepped in the calling thread) and the population's SB3 VecEnv (N = P, over ``nthread``
+threads).  One ``step`` call advances every body ``frame_skip`` physics steps.
 
-Why threads over persistent MjData rather than one ``mujoco.rollout`` call over the whole
-batch: rollout starts every trajectory from a cold solver and its pool's set-up, so called
-once per control step it ran 30 k physics steps/s against 42 k this way (measured).  Each
-thread does use rollout's C entry point on one env at a time (``nthread=0``, the env's own
-MjData and warm start passed in), so that the frame_skip physics steps of an env cost one
-release of the GIL instead of frame_skip + 3 Python calls: ~7% faster, and bit-identical
-to a plain ``mj_step`` loop (tested).
+The physics is MuJoCo's own batch (``mujoco.batch.Batch``): one call steps all N
+simulations on its C++ thread pool (the caller's thread included, no GIL, no Python per
+env), each on its own model (``set_models``), from its own ``mjSTATE_INTEGRATION`` row:
+time, qpos, qvel, solver warm start, controls.  Results are bit-identical to a plain
+``mj_step`` loop on one MjData per body, at any thread count (tested).  It replaced a
+Python thread pool calling ``mujoco.rollout`` once per env and control step, which reached
+0.58-0.61 of the raw 2-thread rollout limit in ``gaitforge bench`` against 0.70-0.71 this way
+(same day, same VM).  The batch keeps one MjData per body (``persistent=True``), as the old
+pool did, so no simulation ever runs on a data another one left behind.
+``state`` is a view of the rows' ``mjSTATE_FULLPHYSICS`` part (time, qpos, qvel), so
+writing it is what the next step starts from.
 Observations come from the physics state (exact, end of the control step) and from
 contact sensors, which MuJoCo evaluates at the start of the last physics step, 10 ms earlier.
 
@@ -21,13 +24,11 @@ has to offer the same ``reset_env`` / ``step`` / ``set_bodies`` methods.
 
 from __future__ import annotations
 
-import threading
-from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 import mujoco
 import numpy as np
-from mujoco import _rollout
+from mujoco.batch import Batch, SimulationError
 
 from ..body import parts as P
 from ..body.builder import BodyConfig, build_model, geom_name
@@ -36,7 +37,6 @@ from ..task import goal_reach as T
 from ..world.arena import FLOOR, GOAL_BODY, GOAL_DISC
 
 _FULL = mujoco.mjtState.mjSTATE_FULLPHYSICS
-_CTRL = int(mujoco.mjtState.mjSTATE_CTRL)
 _MAX_QVEL = 1e3  # rad/s or m/s: beyond this the simulation has blown up
 _CLOCK0 = 1.0  # s, physics time at the start of an episode
 
@@ -62,7 +62,7 @@ class GoalReachBatch:
         genomes: N valid genomes (built into N models).
         body: how genomes become models (actuation, T).
         task: the lesson, reward weights and limits (shared by all N).
-        nthread: rollout threads; 0 steps in the calling thread.
+        nthread: physics threads, the calling one included; 0 or 1 steps in the calling thread only.
         seed: base seed; env i draws its resets from its own generator (seed, i).
         textures: build the models with the arena's textures (for drawing); False builds faster,
             with the same physics.
@@ -74,8 +74,7 @@ class GoalReachBatch:
         self.textures = textures
         self.task = task
         self.nthread = int(nthread)
-        self._workers = ThreadPoolExecutor(self.nthread - 1) if self.nthread > 1 else None  # + the caller
-        self._local = threading.local()  # each thread's own rollout runner
+        self._sim: Batch | None = None
         self.seed(seed)
         self.set_bodies(genomes)
 
@@ -118,33 +117,29 @@ class GoalReachBatch:
             if (m.nq, m.nv, m.nu, m.nsensordata) != (m0.nq, m0.nv, m0.nu, m0.nsensordata):
                 raise ValueError("all bodies in a batch must share one topology")
         self.nq, self.nv, self.nu = m0.nq, m0.nv, m0.nu
-        self.nstate = mujoco.mj_stateSize(m0, _FULL)
         self._dt = float(m0.opt.timestep)
         self._iq = 1  # state layout: time, qpos, qvel, act, ...
         self._iv = 1 + self.nq
-        self._datas = [mujoco.MjData(m) for m in models]  # env i's own data: stepping, resets, rendering
-        # Per-env views and buffers for rollout's C entry point (shapes with a leading batch of 1).
-        fs = self.task.frame_skip
-        self._m1 = [[m] for m in models]
-        self._d1 = [[d] for d in self._datas]
-        self._warm_src = [d.qacc_warmstart for d in self._datas]  # views of each env's solver warm start
-        self._warm = np.zeros((self.n, self.nv))
-        self._ctrl = np.zeros((self.n, fs, m0.nu))
-        self._traj = np.zeros((self.n, fs, mujoco.mj_stateSize(m0, _FULL)))
-        self._trajsens = np.zeros((self.n, fs, m0.nsensordata))
-        self._order = sorted(range(self.n), key=lambda i: -float(models[i].body_mass.sum()))
-        self.state = np.zeros((self.n, self.nstate))
-        # Env i's rollout arguments, built once as views into the batch arrays, so that stepping an env
-        # costs one warm-start copy and one call.
-        self._args = [(self._m1[i], self._d1[i], fs, _CTRL, self.state[i:i + 1], self._warm[i:i + 1],
-                       self._ctrl[i:i + 1], self._traj[i:i + 1], self._trajsens[i:i + 1], None)
-                      for i in range(self.n)]
+        self._datas = [mujoco.MjData(m) for m in models]  # env i's own scratch data: resets, rendering
+        if mujoco.mj_stateSize(m0, _FULL) != 1 + self.nq + self.nv + m0.na:
+            raise ValueError("bodies with delays or plugin state are not supported by the batch")
+        self.nstate = mujoco.mj_stateSize(m0, _FULL)
+        if self._sim is None or self._sim.nsim != self.n:
+            self._sim = Batch(m0, self.n, nthread=max(1, self.nthread), persistent=True)
+        self._sim.set_models(models)
+        # mjSTATE_INTEGRATION rows begin with the mjSTATE_FULLPHYSICS components (time, qpos, qvel, act).
+        self.state = self._sim.state[:, :self.nstate]
+        self._ctrl = self._sim.bind("ctrl")
+        self._warm = self._sim.bind("qacc_warmstart")
+        self._sens = self._sim.bind("sensordata")  # read-only, refreshed after every step call
         # What mj_resetData leaves in each env's physics state (clock at _CLOCK0), and its hinge limits:
         # a reset starts from a copy of this instead of clearing the whole MjData.
         self._rest = np.zeros((self.n, self.nstate))
         for i, (m, d) in enumerate(zip(models, self._datas)):
             d.time = _CLOCK0
             mujoco.mj_getState(m, d, self._rest[i], _FULL)
+        self._sim.state[:] = 0.0  # zero warm starts, controls, applied forces
+        self.state[:] = self._rest  # a valid pose (unit quaternion) before the first reset
         self._jnt_lo = np.array([m.jnt_range[1:, 0] for m in models])
         self._jnt_hi = np.array([m.jnt_range[1:, 1] for m in models])
         self.goal = np.zeros((self.n, 2))
@@ -185,7 +180,7 @@ class GoalReachBatch:
         # Stepping reads only this state, the controls and the warm start (mj_resetData's zero) from the
         # data, so setting them replaces clearing all of it.
         mujoco.mj_setState(m, d, st, _FULL)
-        d.qacc_warmstart[:] = 0.0
+        self._warm[i] = 0.0
         mujoco.mj_kinematics(m, d)  # geom poses for the foot test below; the next step recomputes everything
         self.start_z[i] = st[self._iq + 2]
         self.goal[i] = T.sample_goal(self.task, d.qpos[0:2].copy(), rng)
@@ -204,39 +199,18 @@ class GoalReachBatch:
         return T.observe(st[:, self._iq:self._iv], st[:, self._iv:self._iv + self.nv], self.feet[envs], self.goal[envs])
 
     def _advance(self, ctrl: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Step every env frame_skip physics steps from self.state under ctrl (N, nu).
+        """Step every env frame_skip physics steps from self.state under ctrl (N, nu), in one call.
 
-        Returns the new states (N, nstate) and the sensor values of the last physics step
-        (N, nsensordata).  Env i always steps on its own MjData (its solver warm start carries
-        over from step to step, as in a plain MuJoCo loop); with nthread > 1 the envs are split
-        over that many threads (the calling one included), which MuJoCo runs without the GIL.
-        The split never changes a result: each env's arithmetic is the same on any thread.
+        Returns the mask of envs MuJoCo raised an error in (those kept their state) and the
+        sensor values of the last physics step (N, nsensordata, a read-only view).
         """
-        self._ctrl[:] = ctrl[:, None, :]  # the same control on each of the frame_skip physics steps
-        if self._workers is None:
-            self._step_envs(range(self.n))
-        else:
-            # Dynamic split: every thread takes the next env from one shared iterator (next() is atomic
-            # under the GIL), heaviest bodies first, so a slow body does not leave a thread idle.
-            # Static halves measured 31 k physics steps/s here, this 38 k (one thread: 18.6 k).
-            shared = iter(self._order)
-            futures = [self._workers.submit(self._step_envs, shared) for _ in range(self.nthread - 1)]
-            self._step_envs(shared)
-            for f in futures:
-                f.result()
-        return self._traj[:, -1], self._trajsens[:, -1]  # views: valid until the next call
-
-    def _step_envs(self, envs) -> None:
-        # Same arithmetic as mj_setState(state[i]); ctrl = ctrl[i]; frame_skip x mj_step; mj_getState,
-        # done by rollout in C on env i's own MjData, its warm start carried in.  On a divergence
-        # rollout stops and repeats MuJoCo's reset state, whose clock (0) marks the step unstable.
-        runner = getattr(self._local, "runner", None)
-        if runner is None:
-            runner = self._local.runner = _rollout.Rollout(nthread=0)
-        warm, src, args, roll = self._warm, self._warm_src, self._args, runner.rollout
-        for i in envs:
-            warm[i] = src[i]  # a copy: rollout writes the data's warm start while reading this
-            roll(*args[i])
+        self._ctrl[:] = ctrl  # the same control on each of the frame_skip physics steps
+        failed = np.zeros(self.n, dtype=bool)
+        try:
+            self._sim.step(nstep=self.task.frame_skip)
+        except SimulationError as e:
+            failed[e.ids] = True
+        return failed, self._sens
 
     def step(self, action: np.ndarray) -> StepResult:
         """Advance all N envs one control step with actions (N, 33), clipped to [-1, 1] (NaN -> 0).
@@ -247,17 +221,19 @@ class GoalReachBatch:
         a = np.clip(a, -1.0, 1.0)  # +-inf -> +-1
         if np.isnan(a.sum()):  # one reduction instead of an elementwise test
             a = np.where(np.isnan(a), 0.0, a)
-        t_min = self.state[:, 0] + 0.5 * self.task.frame_skip * self._dt
-        new, sens = self._advance(a)
+        before = self.state.copy()
+        t_min = before[:, 0] + 0.5 * self.task.frame_skip * self._dt
+        failed, sens = self._advance(a)
+        new = self.state
         # MuJoCo resets a diverged simulation itself (time goes back to 0); catch that, NaNs
-        # (NaN fails every comparison) and runaway speeds.
+        # (NaN fails every comparison), runaway speeds and errors.
         unstable = ~(np.abs(new[:, self._iv:self._iv + self.nv]).max(axis=1) < _MAX_QVEL) | ~(new[:, 0] >= t_min)
+        unstable |= failed
         if unstable.any():
-            new = np.where(unstable[:, None], self.state, new)  # hold the last good state for the final obs
+            new[unstable] = before[unstable]  # hold the last good state for the final obs
             sens = np.where(unstable[:, None], 0.0, sens)
             unstable |= ~np.isfinite(new).all(axis=1)
-            new = np.nan_to_num(new)
-        self.state[:] = new
+            new[:] = np.nan_to_num(new)
         self.feet[:] = sens[:, self._feet_adr] > 0
         fell = (sens[:, self._fall_adr] > 0).any(axis=1)
         if self.task.max_tilt_deg < 180.0:
@@ -279,7 +255,7 @@ class GoalReachBatch:
         m, d = self.models[i], self._datas[i]
         mujoco.mj_setState(m, d, self.state[i], _FULL)
         # The marker goes in before mj_forward, which computes the poses a renderer draws.  (The mocap
-        # position is not part of the physics state, and rollout resets it on every call.)
+        # position is not part of mjSTATE_FULLPHYSICS, which is all this scratch data is given.)
         mid = m.body_mocapid[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, GOAL_BODY)]
         d.mocap_pos[mid, 0:2] = self.goal[i]
         m.geom_size[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, GOAL_DISC), 0] = self.task.goal_radius
@@ -287,6 +263,5 @@ class GoalReachBatch:
         return d
 
     def close(self) -> None:
-        if self._workers is not None:
-            self._workers.shutdown()
-            self._workers = None
+        """Free the physics batch and its threads (the batch cannot step afterwards)."""
+        self._sim = None

@@ -48,7 +48,7 @@ class RoundStats:
 
 
 class PopulationVecEnv(VecEnv):
-    """P bodies, one SB3 env each, stepped as one batch over ``nthread`` rollout threads."""
+    """P bodies, one SB3 env each, stepped as one batch over ``nthread`` physics threads."""
 
     def __init__(self, genomes: list[Genome], body: BodyConfig = BodyConfig(), task: T.TaskConfig = T.TaskConfig(),
                  nthread: int = 2, seed: int | None = None):
