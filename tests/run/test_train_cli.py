@@ -119,6 +119,33 @@ def test_sigkill_then_resume_has_no_gap_and_no_duplicate(tmp_path, cli):
     assert RunDir(ref).population() == run.population()
 
 
+def test_kill_between_checkpoints_resumes_from_the_last_one(tmp_path, cli):
+    """With checkpoint_every = 4, a kill after generation 4 leaves rows past the checkpoint of
+    generation 3: resume drops them, redoes them, and ends exactly as an uninterrupted run."""
+    out = tmp_path / "run"
+    args = [sys.executable, "-m", "gaitforge.cli", "train", "--preset", "tiny", "--steps", "4000",
+            "--set", "checkpoint_every=4", "--out", str(out), "--no-progress"]
+    proc = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.time() + 120
+    while time.time() < deadline:
+        if (out / "metrics.csv").exists() and len((out / "metrics.csv").read_text().splitlines()) >= 1 + 5:
+            break
+        time.sleep(0.01)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    run = RunDir.open(out)
+    assert run.latest_checkpoint()[0] == 3
+    assert len(run.metrics()) >= 5  # generation 4 (and maybe more) was written after the checkpoint
+    cli("train", "--resume", str(out), "--no-progress", check=True)
+    run = RunDir.open(out)
+    assert [r["generation"] for r in run.metrics()] == list(range(10))
+    assert run.latest_checkpoint()[0] == 9
+    ref = tmp_path / "ref"
+    cli("train", "--preset", "tiny", "--steps", "4000", "--set", "checkpoint_every=4", "--out", str(ref),
+        "--no-progress", check=True)
+    assert RunDir(ref).population() == run.population()
+
+
 @pytest.mark.parametrize("args, needle", [
     (["--set", "population=1"], "population=1"),
     (["--set", "ga.mutation_rate=2"], "ga.mutation_rate=2"),

@@ -164,9 +164,13 @@ class _NumpyPolicy:
     @staticmethod
     def _mlp(x: np.ndarray, layers) -> np.ndarray:
         for w, b in layers[:-1]:
-            x = np.tanh(x @ w + b)
+            x = x @ w
+            x += b
+            np.tanh(x, out=x)
         w, b = layers[-1]
-        return x @ w + b
+        x = x @ w
+        x += b
+        return x
 
     def __call__(self, obs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         return self._mlp(obs, self.pi), self._mlp(obs, self.vf)[:, 0]
@@ -190,7 +194,7 @@ class FastVecNormalize(VecNormalize):
             self.returns = self.returns * self.gamma + rewards
             _update_rms(self.ret_rms, self.returns)
         rewards = self.normalize_reward(rewards)
-        for i in np.flatnonzero(dones):
+        for i in (np.flatnonzero(dones) if dones.any() else ()):
             if "terminal_observation" in infos[i]:
                 infos[i]["terminal_observation"] = self.normalize_obs(infos[i]["terminal_observation"])
         self.returns[dones] = 0
@@ -200,14 +204,16 @@ class FastVecNormalize(VecNormalize):
         if not self.norm_obs or not isinstance(obs, np.ndarray):
             return super().normalize_obs(obs)
         r = self.obs_rms
-        return np.clip((obs - r.mean) / np.sqrt(r.var + self.epsilon), -self.clip_obs, self.clip_obs).astype(np.float32)
+        x = obs - r.mean  # float64, a fresh array: divided and clipped in place (the same numbers)
+        x /= np.sqrt(r.var + self.epsilon)
+        return np.clip(x, -self.clip_obs, self.clip_obs, out=x).astype(np.float32)
 
 
 def _update_rms(rms, arr: np.ndarray) -> None:
     """RunningMeanStd.update with a cheaper variance (same moments, same parallel-merge formula)."""
     arr = np.asarray(arr, dtype=np.float64)
     n = arr.shape[0]
-    mean = arr.mean(axis=0)
+    mean = np.add.reduce(arr, axis=0) / n  # what arr.mean(axis=0) computes, minus its Python wrapper
     d = arr - mean
     var = (np.einsum("i...,i...->...", d, d) / n) if arr.ndim > 1 else np.dot(d, d) / n
     rms.update_from_moments(mean, var, n)

@@ -95,7 +95,7 @@ class RunConfig:
     population: int = 10
     round_steps: int = 5000  #: env steps per generation, summed over the population
     nthread: int = 2  #: physics threads (mujoco.batch)
-    checkpoint_every: int = 1  #: generations between checkpoints
+    checkpoint_every: int = 5  #: generations between checkpoints (and the last): ~25 ms each, a kill loses < 5 rounds
     body: BodySection = field(default_factory=BodySection)
     task: TaskSection = field(default_factory=TaskSection)
     curriculum: CurriculumSection = field(default_factory=CurriculumSection)
@@ -260,7 +260,7 @@ PRESETS: dict[str, dict[str, Any]] = {
     "seed-model3": _seed_preset(500.0, True),
     "seed-model4": _seed_preset(500.0, False),
     # A few-second run for smoke tests and first looks.
-    "tiny": {"total_steps": 2000, "population": 4, "round_steps": 400,
+    "tiny": {"total_steps": 2000, "population": 4, "round_steps": 400, "checkpoint_every": 1,
              "task": {"max_episode_steps": 100}, "curriculum": {"min_lesson_length": 4, "window": 4}},
 }
 PRESET_HELP = {

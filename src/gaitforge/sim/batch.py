@@ -120,7 +120,10 @@ class GoalReachBatch:
         self._dt = float(m0.opt.timestep)
         self._iq = 1  # state layout: time, qpos, qvel, act, ...
         self._iv = 1 + self.nq
-        self._datas = [mujoco.MjData(m) for m in models]  # env i's own scratch data: resets, rendering
+        # One scratch MjData serves every env's reset (the bodies share its layout); env i's data for
+        # drawing is made when first asked for (making 10 of them took ~5 ms per body swap).
+        self._scratch = mujoco.MjData(m0)
+        self._render: dict[int, mujoco.MjData] = {}
         if mujoco.mj_stateSize(m0, _FULL) != 1 + self.nq + self.nv + m0.na:
             raise ValueError("bodies with delays or plugin state are not supported by the batch")
         self.nstate = mujoco.mj_stateSize(m0, _FULL)
@@ -132,12 +135,12 @@ class GoalReachBatch:
         self._ctrl = self._sim.bind("ctrl")
         self._warm = self._sim.bind("qacc_warmstart")
         self._sens = self._sim.bind("sensordata")  # read-only, refreshed after every step call
-        # What mj_resetData leaves in each env's physics state (clock at _CLOCK0), and its hinge limits:
-        # a reset starts from a copy of this instead of clearing the whole MjData.
+        # What mj_resetData leaves in each env's physics state (clock at _CLOCK0, qpos0, zero velocities and
+        # activations), and its hinge limits: a reset starts from a copy of this instead of clearing an MjData.
         self._rest = np.zeros((self.n, self.nstate))
-        for i, (m, d) in enumerate(zip(models, self._datas)):
-            d.time = _CLOCK0
-            mujoco.mj_getState(m, d, self._rest[i], _FULL)
+        self._rest[:, 0] = _CLOCK0
+        for i, m in enumerate(models):
+            self._rest[i, self._iq:self._iv] = m.qpos0
         self._sim.state[:] = 0.0  # zero warm starts, controls, applied forces
         self.state[:] = self._rest  # a valid pose (unit quaternion) before the first reset
         self._jnt_lo = np.array([m.jnt_range[1:, 0] for m in models])
@@ -165,7 +168,7 @@ class GoalReachBatch:
     # ------------------------------------------------------------------ episodes
     def reset_env(self, i: int) -> np.ndarray:
         """Start a new episode for env i; returns its observation (OBS_SIZE,)."""
-        m, d, rng = self.models[i], self._datas[i], self._rng(i)
+        m, d, rng = self.models[i], self._scratch, self._rng(i)
         # The state mj_resetData gives, with noise on the hinges.  The physics clock starts at 1 s
         # (nothing depends on time): MuJoCo's own divergence reset sets it to 0, so a reset inside a
         # step always shows as time going back.
@@ -177,11 +180,12 @@ class GoalReachBatch:
         hinge_q += rng.uniform(-noise, noise, nj)
         st[self._iv + 6:self._iv + self.nv] += rng.uniform(-noise, noise, nj)
         np.clip(hinge_q, self._jnt_lo[i], self._jnt_hi[i], out=hinge_q)
-        # Stepping reads only this state, the controls and the warm start (mj_resetData's zero) from the
-        # data, so setting them replaces clearing all of it.
-        mujoco.mj_setState(m, d, st, _FULL)
+        # Stepping reads only env i's batch row (this state, the controls, the warm start), so writing the
+        # state and mj_resetData's zero warm start replaces a reset; the scratch data gets the state for
+        # the foot test below (geom poses; the next step recomputes everything).
         self._warm[i] = 0.0
-        mujoco.mj_kinematics(m, d)  # geom poses for the foot test below; the next step recomputes everything
+        mujoco.mj_setState(m, d, st, _FULL)
+        mujoco.mj_kinematics(m, d)
         self.start_z[i] = st[self._iq + 2]
         self.goal[i] = T.sample_goal(self.task, d.qpos[0:2].copy(), rng)
         self.dist[i] = float(np.linalg.norm(self.goal[i] - d.qpos[0:2]))
@@ -217,8 +221,7 @@ class GoalReachBatch:
 
         Envs that end here are not reset: call ``reset_env`` for them.
         """
-        a = np.asarray(action, dtype=np.float64).reshape(self.n, self.nu)
-        a = np.clip(a, -1.0, 1.0)  # +-inf -> +-1
+        a = np.clip(np.asarray(action).reshape(self.n, self.nu), -1.0, 1.0, out=np.empty((self.n, self.nu)))  # +-inf -> +-1
         if np.isnan(a.sum()):  # one reduction instead of an elementwise test
             a = np.where(np.isnan(a), 0.0, a)
         before = self.state.copy()
@@ -247,12 +250,16 @@ class GoalReachBatch:
         self.steps += 1
         terminated = reached | fell
         truncated = ((self.steps >= self.task.max_episode_steps) | unstable) & ~terminated
-        return StepResult(self.observe(), reward, terminated, truncated, terms, reached, fell, unstable)
+        obs = T.observe(new[:, self._iq:self._iv], new[:, self._iv:self._iv + self.nv], self.feet, self.goal, self.dist)
+        return StepResult(obs, reward, terminated, truncated, terms, reached, fell, unstable)
 
     # ------------------------------------------------------------------ views
     def data(self, i: int) -> mujoco.MjData:
         """MjData of env i at its current state (forward kinematics done, goal marker placed), for rendering."""
-        m, d = self.models[i], self._datas[i]
+        m = self.models[i]
+        d = self._render.get(i)
+        if d is None:
+            d = self._render[i] = mujoco.MjData(m)
         mujoco.mj_setState(m, d, self.state[i], _FULL)
         # The marker goes in before mj_forward, which computes the poses a renderer draws.  (The mocap
         # position is not part of mjSTATE_FULLPHYSICS, which is all this scratch data is given.)

@@ -98,7 +98,7 @@ class PopulationVecEnv(VecEnv):
         done = r.terminated | r.truncated
         obs = r.obs
         infos: list[dict[str, Any]] = [{} for _ in range(self.num_envs)]
-        for i in np.flatnonzero(done):
+        for i in (np.flatnonzero(done) if done.any() else ()):
             rec = EpisodeRecord(float(st.partial_return[i]), int(st.partial_length[i]), bool(r.reached[i]),
                                 bool(r.fell[i]), bool(r.unstable[i]))
             st.completed[i].append(rec)

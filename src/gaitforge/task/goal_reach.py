@@ -138,11 +138,17 @@ def goal_distance(qpos: np.ndarray, goal: np.ndarray) -> np.ndarray:
     return np.sqrt(np.einsum("ij,ij->i", d, d))
 
 
-def observe(qpos: np.ndarray, qvel: np.ndarray, feet: np.ndarray, goal: np.ndarray) -> np.ndarray:
-    """Observations (N, OBS_SIZE) float32; see the module table.  qpos (N, 7+33), qvel (N, 6+33)."""
+def observe(qpos: np.ndarray, qvel: np.ndarray, feet: np.ndarray, goal: np.ndarray,
+            dist: np.ndarray | None = None) -> np.ndarray:
+    """Observations (N, OBS_SIZE) float32; see the module table.  qpos (N, 7+33), qvel (N, 6+33).
+
+    ``dist``: ``goal_distance(qpos, goal)`` if the caller has it (the same numbers; saves recomputing it).
+    """
     delta = goal - qpos[:, 0:2]
-    dist = np.sqrt(np.einsum("ij,ij->i", delta, delta))[:, None]
-    zero = np.zeros_like(dist)
+    if dist is None:
+        dist = np.sqrt(np.einsum("ij,ij->i", delta, delta))
+    dist = dist[:, None]
+    zero = np.zeros((len(dist), 1))
     axes = (qpos[:, 3:7, None] * qpos[:, None, 3:7]).reshape(-1, 16) @ _AXES_MAP + _AXES_CONST
     return np.concatenate([qpos[:, 0:3], qvel[:, 0:6], goal, zero, axes, delta / np.maximum(dist, 1e-9), zero,
                            dist, qpos[:, 7:], qvel[:, 6:], feet], axis=1, dtype=np.float32)
