@@ -276,3 +276,26 @@ def test_a_model_without_textures_has_the_same_physics():
         mujoco.mj_step(b, db)
     assert np.array_equal(da.qpos, db.qpos) and np.array_equal(da.sensordata, db.sensordata)
     assert np.abs(da.qpos - a.qpos0).max() > 1e-3  # it moved
+
+
+def _model_bytes(m: mujoco.MjModel) -> bytes:
+    buf = np.zeros(mujoco.mj_sizeModel(m), np.uint8)
+    mujoco.mj_saveModel(m, None, buf)
+    return buf.tobytes()
+
+
+@pytest.mark.parametrize("cfg", [BodyConfig(), BodyConfig(actuation="limb_torque", torque_multiplier=500.0,
+                                                          stiffness=3.0)])
+@pytest.mark.parametrize("textures", [False, True])
+def test_build_model_reuses_its_scene_and_gives_the_fresh_spec_model_byte_for_byte(cfg, textures):
+    """build_model rewrites one kept spec per (config, textures): every genome, in any order, must
+    compile to exactly the model a fresh build_spec gives (nothing of the previous genome left)."""
+    from gaitforge.body.builder import build_spec
+
+    rng = np.random.default_rng(11)
+    genomes = [Genome.default()] + [sample_mutated_default(rng) for _ in range(5)]
+    for g in genomes + genomes[::-1]:
+        fresh = build_spec(g, cfg, textures).compile()
+        assert _model_bytes(build_model(g, cfg, textures)) == _model_bytes(fresh)
+    a, b = build_model(genomes[1], cfg, textures), build_model(genomes[2], cfg, textures)
+    assert a.body_mass.sum() != b.body_mass.sum()  # separate models, not views of one

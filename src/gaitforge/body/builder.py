@@ -20,6 +20,7 @@ A = 0.020 m^2) gets 0.40 T: 50, 100 and 200 N m at the seed's T = 125, 250, 500.
 
 from __future__ import annotations
 
+import threading
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -77,54 +78,42 @@ def peak_torques(genome: Genome, cfg: BodyConfig) -> dict[str, float]:
     return {p: cfg.torque_multiplier * caps[P.PART_SECTION[p]].area / cfg.ref_area for p in P.ACTUATED_PARTS}
 
 
-def build_spec(genome: Genome, cfg: BodyConfig = BodyConfig(), textures: bool = True) -> mujoco.MjSpec:
-    """The whole scene (arena + creature) as an MjSpec.  Raises GenomeError if invalid.
-    ``textures=False``: the same physics without the arena's textures (see ``make_arena``)."""
-    validate(genome)
+def _scene(cfg: BodyConfig, textures: bool) -> mujoco.MjSpec:
+    """Arena and creature with every element the genome does not change; ``_set_genome`` fills in the rest
+    (part positions, capsule sizes, joint stiffness, actuator gears)."""
     spec = make_arena(cfg.arena, textures=textures)
-    pl = G.placement(genome.scales)
-    caps = G.capsules(genome.scales)
     bodies: dict[str, mujoco.MjsBody] = {}
-
     for part in P.PARTS:
         parent = PARENT.get(part)
-        origin = pl.origin[part]
         if parent is None:
-            body = spec.worldbody.add_body(name=part, pos=origin)
+            body = spec.worldbody.add_body(name=part)
             body.add_freejoint(name=ROOT_JOINT)
             body.add_camera(name=TRACK_CAMERA, mode=mujoco.mjtCamLight.mjCAMLIGHT_TRACKCOM,
                             pos=[-1.5, -5.0, 1.8], xyaxes=[1, -0.3, 0, 0.1, 0.3, 1])
             body.add_camera(name=SIDE_CAMERA, mode=mujoco.mjtCamLight.mjCAMLIGHT_TRACKCOM,
                             pos=[0.3, -4.2, 0.4], xyaxes=[1, 0, 0, 0, 0.1, 1])
         else:
-            body = bodies[parent].add_body(name=part, pos=origin - pl.origin[parent])
+            body = bodies[parent].add_body(name=part)
             kind = P.joint_kind(part)
             for axis, jname, rng in zip(np.eye(3), P.joint_names(part), P.JOINT_RANGE_DEG[kind]):
                 body.add_joint(name=jname, type=mujoco.mjtJoint.mjJNT_HINGE, axis=axis,
                                range=np.radians(rng), limited=mujoco.mjtLimited.mjLIMITED_TRUE,
-                               armature=cfg.armature, damping=cfg.damping,
-                               stiffness=[cfg.stiffness * caps[P.PART_SECTION[part]].area / cfg.ref_area, 0, 0])
-        a, b = (np.asarray(x) - origin for x in pl.fromto[part])
+                               armature=cfg.armature, damping=cfg.damping)
         color = PART_COLOR.get(P.joint_kind(part), PART_COLOR["torso"])
-        body.add_geom(name=geom_name(part), type=mujoco.mjtGeom.mjGEOM_CAPSULE, fromto=np.concatenate([a, b]),
-                      size=[pl.radius[part], 0, 0], density=cfg.density, rgba=color, condim=3)
-        body.add_site(name=f"{part}_site", pos=(a + b) / 2)
+        body.add_geom(name=geom_name(part), type=mujoco.mjtGeom.mjGEOM_CAPSULE, density=cfg.density, rgba=color,
+                      condim=3)
+        body.add_site(name=f"{part}_site")
         bodies[part] = body
 
-    torques = peak_torques(genome, cfg)
     for part in P.ACTUATED_PARTS:
         for k, jname in enumerate(P.joint_names(part)):
             act = spec.add_actuator(name=f"{jname}_act", ctrlrange=[-1, 1], ctrllimited=mujoco.mjtLimited.mjLIMITED_TRUE)
             if cfg.actuation == "joint_motor":
                 act.trntype = mujoco.mjtTrn.mjTRN_JOINT
                 act.target = jname
-                act.gear = [torques[part], 0, 0, 0, 0, 0]
             else:
                 act.trntype = mujoco.mjtTrn.mjTRN_SITE
                 act.target = f"{part}_site"
-                g = np.zeros(6)
-                g[3 + k] = torques[part]
-                act.gear = g
 
     def contact_sensor(name: str, part: str) -> None:
         spec.add_sensor(name=name, type=mujoco.mjtSensor.mjSENS_CONTACT, objtype=mujoco.mjtObj.mjOBJ_GEOM,
@@ -138,9 +127,58 @@ def build_spec(genome: Genome, cfg: BodyConfig = BodyConfig(), textures: bool = 
     return spec
 
 
+def _set_genome(spec: mujoco.MjSpec, genome: Genome, cfg: BodyConfig) -> None:
+    """Write every genome-dependent attribute of a ``_scene`` spec (all of them, so a spec can be reused)."""
+    pl = G.placement(genome.scales)
+    caps = G.capsules(genome.scales)
+    torques = peak_torques(genome, cfg)
+    for part in P.PARTS:
+        parent = PARENT.get(part)
+        origin = pl.origin[part]
+        spec.body(part).pos = origin if parent is None else origin - pl.origin[parent]
+        if parent is not None:
+            stiffness = [cfg.stiffness * caps[P.PART_SECTION[part]].area / cfg.ref_area, 0, 0]
+            for jname in P.joint_names(part):
+                spec.joint(jname).stiffness = stiffness
+        a, b = (np.asarray(x) - origin for x in pl.fromto[part])
+        geom = spec.geom(geom_name(part))
+        geom.fromto = np.concatenate([a, b])
+        geom.size = [pl.radius[part], 0, 0]
+        spec.site(f"{part}_site").pos = (a + b) / 2
+    for part in P.ACTUATED_PARTS:
+        for k, jname in enumerate(P.joint_names(part)):
+            g = np.zeros(6)
+            g[0 if cfg.actuation == "joint_motor" else 3 + k] = torques[part]
+            spec.actuator(f"{jname}_act").gear = g
+
+
+def build_spec(genome: Genome, cfg: BodyConfig = BodyConfig(), textures: bool = True) -> mujoco.MjSpec:
+    """The whole scene (arena + creature) as an MjSpec.  Raises GenomeError if invalid.
+    ``textures=False``: the same physics without the arena's textures (see ``make_arena``)."""
+    validate(genome)
+    spec = _scene(cfg, textures)
+    _set_genome(spec, genome, cfg)
+    return spec
+
+
+_TEMPLATES: dict[tuple[BodyConfig, bool], mujoco.MjSpec] = {}
+_TEMPLATE_LOCK = threading.Lock()
+
+
 def build_model(genome: Genome, cfg: BodyConfig = BodyConfig(), textures: bool = True) -> mujoco.MjModel:
-    """Compile the scene for a genome (``textures=False`` for models that are never drawn: faster)."""
-    return build_spec(genome, cfg, textures).compile()
+    """Compile the scene for a genome (``textures=False`` for models that are never drawn: faster).
+
+    The scene's elements are made once per (cfg, textures) and kept; each call rewrites the
+    genome's values and compiles: ~1 ms against ~2.3 ms for a fresh ``build_spec``, and the
+    same model byte for byte (tested).
+    """
+    validate(genome)
+    with _TEMPLATE_LOCK:
+        spec = _TEMPLATES.get((cfg, textures))
+        if spec is None:
+            spec = _TEMPLATES[(cfg, textures)] = _scene(cfg, textures)
+        _set_genome(spec, genome, cfg)
+        return spec.compile()
 
 
 def export_mjcf(genome: Genome, path: str | Path, cfg: BodyConfig = BodyConfig()) -> str:

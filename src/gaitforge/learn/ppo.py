@@ -206,7 +206,18 @@ class FastVecNormalize(VecNormalize):
         r = self.obs_rms
         x = obs - r.mean  # float64, a fresh array: divided and clipped in place (the same numbers)
         x /= np.sqrt(r.var + self.epsilon)
-        return np.clip(x, -self.clip_obs, self.clip_obs, out=x).astype(np.float32)
+        return _clip(x, self.clip_obs).astype(np.float32)
+
+    def normalize_reward(self, reward: np.ndarray) -> np.ndarray:
+        if self.norm_reward:
+            reward = _clip(reward / np.sqrt(self.ret_rms.var + self.epsilon), self.clip_reward)
+        return reward.astype(np.float32)
+
+
+def _clip(x: np.ndarray, c: float) -> np.ndarray:
+    """``np.clip(x, -c, c)`` in place (the same numbers, NaN kept), without np.clip's Python wrapper."""
+    np.maximum(x, -c, out=x)
+    return np.minimum(x, c, out=x)
 
 
 def _update_rms(rms, arr: np.ndarray) -> None:

@@ -41,6 +41,12 @@ _MAX_QVEL = 1e3  # rad/s or m/s: beyond this the simulation has blown up
 _CLOCK0 = 1.0  # s, physics time at the start of an episode
 
 
+def _index(adr: list[int]) -> slice | np.ndarray:
+    """Sensor addresses as a slice where they are consecutive (a view, cheaper than fancy indexing)."""
+    a = np.asarray(adr)
+    return slice(int(a[0]), int(a[-1]) + 1) if np.array_equal(a, np.arange(a[0], a[0] + len(a))) else a
+
+
 @dataclass
 class StepResult:
     """Outcome of one batched step; every array has leading axis N."""
@@ -151,9 +157,9 @@ class GoalReachBatch:
         self.steps = np.zeros(self.n, dtype=np.int64)
         self.start_z = np.ones(self.n)  # m, each env's torso height at its last reset
         sid = [mujoco.mj_name2id(m0, mujoco.mjtObj.mjOBJ_SENSOR, f"{f}_floor") for f in P.FEET]
-        self._feet_adr = np.array([m0.sensor_adr[i] for i in sid])
-        self._fall_adr = np.array([m0.sensor_adr[mujoco.mj_name2id(m0, mujoco.mjtObj.mjOBJ_SENSOR, f"{p}_floor")]
-                                   for p in ("torso", "head")])
+        self._feet_adr = _index([m0.sensor_adr[i] for i in sid])
+        self._fall_adr = _index([m0.sensor_adr[mujoco.mj_name2id(m0, mujoco.mjtObj.mjOBJ_SENSOR, f"{p}_floor")]
+                                 for p in ("torso", "head")])
         self._foot_geoms = [mujoco.mj_name2id(m0, mujoco.mjtObj.mjOBJ_GEOM, geom_name(f)) for f in P.FEET]
         self._floor_geom = mujoco.mj_name2id(m0, mujoco.mjtObj.mjOBJ_GEOM, FLOOR)
 
