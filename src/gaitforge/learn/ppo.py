@@ -76,8 +76,8 @@ class Learner:
 
         Same buffer contents and the same time-limit bootstrapping (rewards of truncated
         episodes get gamma * V(terminal obs)), but the policy, frozen during collection, runs
-        as a few float32 numpy matmuls on the batch of P observations (~30 us against ~500 us
-        for SB3's torch forward at this size): action = mean + std * N(0, 1) from numpy's global
+        as a few float32 numpy matmuls on the batch of P observations (~60-85 us for both nets
+        against ~500 us for SB3's torch forward at this size): action = mean + std * N(0, 1) from numpy's global
         generator (checkpointed with the run), log-prob summed over the 33 dimensions.
         ``tests/learn/test_ppo.py`` checks log-probs and values against SB3's ``evaluate_actions``.
         """
