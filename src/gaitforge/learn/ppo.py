@@ -33,9 +33,10 @@ class Learner:
 
     def __init__(self, env: VecNormalize, cfg: PPOSection, steps_per_env: int, seed: int,
                  tb_dir: str | Path | None = None):
-        torch.set_num_threads(cfg.torch_threads)
         self.cfg = cfg
         self.train_threads = max(cfg.torch_threads, cfg.train_threads)
+        _warm_up_matmul(self.train_threads)
+        torch.set_num_threads(cfg.torch_threads)
         self.env = env
         n = env.num_envs * steps_per_env
         self.model = PPO(
@@ -136,6 +137,20 @@ class Learner:
         self.model._n_updates = int(data.get("_n_updates", 0))
         loaded = VecNormalize.load(str(vecnorm_pkl), self.env.venv)
         self.env.obs_rms, self.env.ret_rms = loaded.obs_rms, loaded.ret_rms
+
+
+def _warm_up_matmul(threads: int) -> None:
+    """One small matrix product and its backward pass with ``threads`` torch threads, now.
+
+    Without it the process's first multi-threaded matrix product came in the first PPO update,
+    after the physics threads and numpy had run, and in ~7 % of training processes (13 of ~185 on
+    this VM, same seed) that update's gradients differed from the usual ones from the very first
+    minibatch (relative 4e-6), from the same inputs; the process then stayed on that alternative
+    result. With this warm-up first: 0 of 80. The numbers it computes are thrown away.
+    """
+    torch.set_num_threads(threads)
+    a = torch.ones(1250, 256, requires_grad=True)
+    torch.tanh(a @ torch.ones(256, 256)).sum().backward()
 
 
 class _NumpyPolicy:
