@@ -6,7 +6,7 @@ Single body (the default genome):
   (c) their ratio (target >= 0.8).
 
 Population (10 mutated default bodies):
-  (d) ``PopulationVecEnv.step`` (2 rollout threads): env-steps/s x frame_skip x 10 bodies;
+  (d) ``PopulationVecEnv.step`` (2 physics threads, one mujoco.batch call): env-steps/s x frame_skip x 10 bodies;
   (e) a raw single-thread Python loop of ``mj_step`` over the same 10 models;
   (f) ``mujoco.rollout`` with 2 threads over the 10 models, many steps per call
       (the "raw 2-thread limit": no Python between physics steps);
@@ -170,7 +170,7 @@ def main(argv=None) -> None:
                          "2x this many in total over its 10 bodies (default 12000)")
     ap.add_argument("--repeats", type=int, default=3, help="interleaved repeats; the median is reported")
     ap.add_argument("--population", type=int, default=10)
-    ap.add_argument("--threads", type=int, default=2, help="rollout threads of the VecEnv and the limit")
+    ap.add_argument("--threads", type=int, default=2, help="physics threads of the VecEnv and of the rollout limit")
     args = ap.parse_args(argv)
 
     task = TaskConfig()
@@ -245,7 +245,7 @@ def main(argv=None) -> None:
     pool.close()
     v, r1, r2 = statistics.median(vecs), statistics.median(raws1), statistics.median(rolls)
     print(f"\npopulation of {P} bodies ({P * pctrl.shape[1]} physics steps per measurement, "
-          f"median of {args.repeats}, {args.threads} rollout threads)")
+          f"median of {args.repeats}, {args.threads} physics threads)")
     _row(f"(d) PopulationVecEnv.step x {fs}", v, vecs, f"   (= {v / fs:,.0f} env steps/s, all bodies)")
     _row("(e) raw mj_step loop, 1 thread", r1, raws1)
     _row(f"(f) mujoco.rollout, {args.threads} threads", r2, rolls, f"   ({chunk} steps x {P} models per call)")
