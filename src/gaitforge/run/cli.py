@@ -93,6 +93,7 @@ def add_train_commands(sub) -> None:
     t.add_argument("--threads", type=int, metavar="N",
                    help="physics threads and PPO-update threads of this process (default: the config's nthread "
                         "and ppo.train_threads, 2). Results do not depend on it and it is not saved: two runs "
-                        "with --threads 1 side by side beat one with 2 threads on a 2-core machine by ~25 %%")
+                        "with --threads 1 side by side beat one with 2 threads on a 2-core machine by ~50 %% "
+                        "in all (6.1 k against 4.0 k steps/s, measured)")
     t.add_argument("--no-progress", action="store_true", help="no progress bar")
     t.set_defaults(func=_train)
