@@ -67,3 +67,22 @@ def test_update_maths_is_the_same_on_one_and_two_torch_threads():
             assert all(torch.equal(a, b) for a, b in zip(*grads)), batch
     finally:
         torch.set_num_threads(before)
+
+
+def test_matmul_warm_up_leaves_random_states_and_results_alone():
+    """The Learner's start-up matrix product (see _warm_up_matmul) draws nothing from any generator
+    and leaves the thread count it was given; two learners built alike start from the same policy."""
+    from gaitforge.learn.ppo import _warm_up_matmul
+
+    t0, n0 = torch.get_rng_state(), np.random.get_state()[1].copy()
+    _warm_up_matmul(2)
+    assert torch.get_num_threads() == 2
+    assert torch.equal(torch.get_rng_state(), t0) and np.array_equal(np.random.get_state()[1], n0)
+    params = []
+    for _ in range(2):
+        venv = PopulationVecEnv([Genome.default()] * 2, nthread=1, seed=0)
+        lr = Learner(make_vec_normalize(venv, PPOSection(), 0.99), PPOSection(), steps_per_env=8, seed=4)
+        assert torch.get_num_threads() == PPOSection().torch_threads
+        params.append(torch.cat([p.detach().flatten() for p in lr.model.policy.parameters()]))
+        venv.close()
+    assert torch.equal(params[0], params[1])
