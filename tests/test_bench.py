@@ -68,7 +68,7 @@ def test_format_table_synthetic():
 
 
 @pytest.mark.parametrize("run", [lambda a: bench.main(a), lambda a: cli_main(["bench", *a])])
-@pytest.mark.parametrize("bad", [["--windows", "0"], ["--population", "0"], ["--population", "x"],
+@pytest.mark.parametrize("bad", [["--windows", "0"], ["--population", "0"], ["--population", "1"], ["--population", "x"],
                                  ["--steps", "10"], ["--torque", "nan"], ["--torque", "-5"]])
 def test_bad_numbers_exit_2_naming_the_flag(run, bad, capsys):
     with pytest.raises(SystemExit) as e:
@@ -76,3 +76,16 @@ def test_bad_numbers_exit_2_naming_the_flag(run, bad, capsys):
     assert e.value.code == 2
     err = capsys.readouterr().err
     assert bad[0] in err and "Traceback" not in err and len(err.strip().splitlines()[-1]) < 200
+
+
+def test_a_failing_stage_is_one_line_and_exit_1(monkeypatch, capsys):
+    """A stage process that dies (here: a real subprocess given a population it refuses) ends the
+    bench with its last line, after the progress lines, not a traceback."""
+    monkeypatch.setattr(bench, "_whole", lambda least: int)  # let --population 1 through argparse
+    ap = bench.argparse.ArgumentParser()
+    bench._add_args(ap)
+    rc = bench._execute(ap.parse_args(["--population", "1", "--only", "train", "--steps", "1000"]))
+    err = capsys.readouterr().err
+    last = err.strip().splitlines()[-1]
+    assert rc == 1 and "stage train failed" in last and "--population" in last and "at least 2" in last
+    assert "Traceback" not in err

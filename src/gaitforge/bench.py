@@ -167,7 +167,8 @@ def _run_stage(name: str, p: int, steps: int, torque: float, windows: int) -> di
            "--steps", str(steps), "--torque", str(torque), "--windows", str(windows)]
     out = subprocess.run(cmd, check=False, capture_output=True, text=True)
     if out.returncode != 0:
-        raise RuntimeError(f"bench stage {name} failed:\n{out.stderr[-2000:]}")
+        last = (out.stderr.strip().splitlines() or ["(no output)"])[-1]
+        raise RuntimeError(f"bench stage {name} failed (exit {out.returncode}): {last}")
     return json.loads(out.stdout.strip().splitlines()[-1])
 
 
@@ -258,8 +259,8 @@ def _torque(s: str) -> float:
 def _add_args(ap: argparse.ArgumentParser) -> None:
     """The bench options, shared by ``python -m gaitforge.bench`` and ``gaitforge bench``."""
     ap.add_argument("--stage", choices=["physics", "train", "sb3"], help=argparse.SUPPRESS)
-    ap.add_argument("--population", type=_whole(1), default=10,
-                    help="bodies stepped together, as in a run's ga.population (default 10)")
+    ap.add_argument("--population", type=_whole(2), default=10,
+                    help="bodies stepped together, as in a run's population (at least 2; default 10)")
     ap.add_argument("--steps", type=_whole(1000), default=50_000,
                     help="control steps measured per train and sb3 run (default 50,000)")
     ap.add_argument("--torque", type=_torque, default=500.0,
@@ -281,7 +282,11 @@ def _execute(args: argparse.Namespace) -> int:
         r["peak_mb"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
         print(json.dumps(r))
         return 0
-    res = run_all(args.population, args.steps, args.torque, args.only or STAGES, args.windows)
+    try:
+        res = run_all(args.population, args.steps, args.torque, args.only or STAGES, args.windows)
+    except RuntimeError as e:  # a stage's process failed: its last line, not a traceback
+        print(f"gaitforge bench: {str(e).strip().splitlines()[-1]}", file=sys.stderr)
+        return 1
     print(format_table(res))
     if args.json:
         with open(args.json, "w") as f:
