@@ -94,7 +94,7 @@ class Learner:
             noise = np.random.standard_normal(mean.shape).astype(np.float32)
             a = mean + net.std * noise
             log_prob = net.lp_const - 0.5 * np.einsum("ij,ij->i", noise, noise)
-            new_obs, rewards, dones, infos = env.step(np.clip(a, -1.0, 1.0))
+            new_obs, rewards, dones, infos = env.step(np.minimum(np.maximum(a, -1.0), 1.0))  # np.clip, cheaper
             m.num_timesteps += env.num_envs
             if dones.any():
                 m._update_info_buffer(infos, dones)

@@ -24,6 +24,7 @@ has to offer the same ``reset_env`` / ``step`` / ``set_bodies`` methods.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import mujoco
@@ -227,8 +228,10 @@ class GoalReachBatch:
 
         Envs that end here are not reset: call ``reset_env`` for them.
         """
-        a = np.clip(np.asarray(action).reshape(self.n, self.nu), -1.0, 1.0, out=np.empty((self.n, self.nu)))  # +-inf -> +-1
-        if np.isnan(a.sum()):  # one reduction instead of an elementwise test
+        a = np.array(action, dtype=np.float64).reshape(self.n, self.nu)  # a copy: clipped in place
+        np.maximum(a, -1.0, out=a)  # np.clip's numbers (+-inf -> +-1, NaN kept), without its wrapper
+        np.minimum(a, 1.0, out=a)
+        if math.isnan(a.sum()):  # one reduction instead of an elementwise test
             a = np.where(np.isnan(a), 0.0, a)
         before = self.state.copy()
         t_min = before[:, 0] + 0.5 * self.task.frame_skip * self._dt
