@@ -68,7 +68,8 @@ def test_format_table_synthetic():
 
 
 @pytest.mark.parametrize("run", [lambda a: bench.main(a), lambda a: cli_main(["bench", *a])])
-@pytest.mark.parametrize("bad", [["--windows", "0"], ["--population", "0"], ["--population", "1"], ["--population", "x"],
+@pytest.mark.parametrize("bad", [["--windows", "0"], ["--population", "0"], ["--population", "1"],
+                                 ["--population", "x"],
                                  ["--steps", "10"], ["--torque", "nan"], ["--torque", "-5"]])
 def test_bad_numbers_exit_2_naming_the_flag(run, bad, capsys):
     with pytest.raises(SystemExit) as e:

@@ -284,8 +284,8 @@ def _execute(args: argparse.Namespace) -> int:
         return 0
     try:
         res = run_all(args.population, args.steps, args.torque, args.only or STAGES, args.windows)
-    except RuntimeError as e:  # a stage's process failed: its last line, not a traceback
-        print(f"gaitforge bench: {str(e).strip().splitlines()[-1]}", file=sys.stderr)
+    except RuntimeError as e:  # a stage's process failed: _run_stage's one line, not a traceback
+        print(f"gaitforge bench: {e}", file=sys.stderr)
         return 1
     print(format_table(res))
     if args.json:

@@ -78,8 +78,8 @@ class Learner:
         Same buffer contents and the same time-limit bootstrapping (rewards of truncated
         episodes get gamma * V(terminal obs)), but the policy, frozen during collection, runs
         as a few float32 numpy matmuls on the batch of P observations (~60-85 us for both nets
-        against ~500 us for SB3's torch forward at this size): action = mean + std * N(0, 1) from numpy's global
-        generator (checkpointed with the run), log-prob summed over the 33 dimensions.
+        against ~500 us for SB3's torch forward at this size): action = mean + std * N(0, 1) from
+        numpy's global generator (checkpointed with the run), log-prob summed over the 33 dimensions.
         ``tests/learn/test_ppo.py`` checks log-probs and values against SB3's ``evaluate_actions``.
         """
         m, env, policy, buf = self.model, self.env, self.model.policy, self.model.rollout_buffer
@@ -94,7 +94,7 @@ class Learner:
             noise = np.random.standard_normal(mean.shape).astype(np.float32)
             a = mean + net.std * noise
             log_prob = net.lp_const - 0.5 * np.einsum("ij,ij->i", noise, noise)
-            new_obs, rewards, dones, infos = env.step(np.minimum(np.maximum(a, -1.0), 1.0))  # np.clip, cheaper
+            new_obs, rewards, dones, infos = env.step(_clip(a.copy(), 1.0))  # a itself goes into the buffer
             m.num_timesteps += env.num_envs
             if dones.any():
                 m._update_info_buffer(infos, dones)

@@ -131,9 +131,9 @@ class GoalReachBatch:
         # drawing is made when first asked for (making 10 of them took ~5 ms per body swap).
         self._scratch = mujoco.MjData(m0)
         self._render: dict[int, mujoco.MjData] = {}
-        if mujoco.mj_stateSize(m0, _FULL) != 1 + self.nq + self.nv + m0.na:
-            raise ValueError("bodies with delays or plugin state are not supported by the batch")
         self.nstate = mujoco.mj_stateSize(m0, _FULL)
+        if self.nstate != 1 + self.nq + self.nv + m0.na:
+            raise ValueError("bodies with delays or plugin state are not supported by the batch")
         if self._sim is None or self._sim.nsim != self.n:
             self._sim = Batch(m0, self.n, nthread=max(1, self.nthread), persistent=True)
         self._sim.set_models(models)
@@ -204,10 +204,14 @@ class GoalReachBatch:
         self.steps[i] = 0
         return self.observe(slice(i, i + 1))[0]
 
-    def observe(self, envs: slice = slice(None)) -> np.ndarray:
-        """Observations (n, OBS_SIZE) of the envs in ``envs`` (default all N), a fresh array."""
+    def observe(self, envs: slice = slice(None), dist: np.ndarray | None = None) -> np.ndarray:
+        """Observations (n, OBS_SIZE) of the envs in ``envs`` (default all N), a fresh array.
+
+        ``dist``: their goal distances if the caller has just computed them from this state.
+        """
         st = self.state[envs]
-        return T.observe(st[:, self._iq:self._iv], st[:, self._iv:self._iv + self.nv], self.feet[envs], self.goal[envs])
+        return T.observe(st[:, self._iq:self._iv], st[:, self._iv:self._iv + self.nv], self.feet[envs], self.goal[envs],
+                         dist)
 
     def _advance(self, ctrl: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         """Step every env frame_skip physics steps from self.state under ctrl (N, nu), in one call.
@@ -259,8 +263,7 @@ class GoalReachBatch:
         self.steps += 1
         terminated = reached | fell
         truncated = ((self.steps >= self.task.max_episode_steps) | unstable) & ~terminated
-        obs = T.observe(new[:, self._iq:self._iv], new[:, self._iv:self._iv + self.nv], self.feet, self.goal, self.dist)
-        return StepResult(obs, reward, terminated, truncated, terms, reached, fell, unstable)
+        return StepResult(self.observe(dist=self.dist), reward, terminated, truncated, terms, reached, fell, unstable)
 
     # ------------------------------------------------------------------ views
     def data(self, i: int) -> mujoco.MjData:
