@@ -140,6 +140,7 @@ def stage_train(p: int, steps: int, torque: float) -> dict:
 def stage_sb3(p: int, steps: int, torque: float) -> dict:
     import torch
     from stable_baselines3 import PPO
+    from stable_baselines3.common.logger import Logger
     from stable_baselines3.common.vec_env import DummyVecEnv
 
     from .sim.gym_env import GoalReachEnv
@@ -148,6 +149,7 @@ def stage_sb3(p: int, steps: int, torque: float) -> dict:
     bodies = _bodies(p)
     env = DummyVecEnv([lambda g=g: GoalReachEnv(genome=g, torque_multiplier=torque, seed=0) for g in bodies])
     model = PPO("MlpPolicy", env, seed=0, device="cpu", verbose=0)
+    model.set_logger(Logger(None, []))  # learn() would make an empty SB3-<time> folder in /tmp otherwise
     model.learn(2048 * p)  # warm-up: one default rollout + update
     n = max(2048 * p, (steps // (2048 * p)) * 2048 * p)
     t = time.perf_counter()

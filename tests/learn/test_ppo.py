@@ -86,3 +86,13 @@ def test_matmul_warm_up_leaves_random_states_and_results_alone():
         params.append(torch.cat([p.detach().flatten() for p in lr.model.policy.parameters()]))
         venv.close()
     assert torch.equal(params[0], params[1])
+
+
+def test_a_learner_without_tb_dir_leaves_nothing_in_the_temp_dir(tmp_path, monkeypatch):
+    import tempfile
+
+    monkeypatch.setattr(tempfile, "tempdir", str(tmp_path))
+    lr, venv = _learner(n_steps=8)
+    lr.learn_round()
+    assert list(tmp_path.iterdir()) == []  # SB3's configure(None, ...) made an SB3-<time> folder here
+    venv.close()

@@ -47,7 +47,9 @@ class Learner:
             policy_kwargs={"net_arch": list(cfg.net_arch), "log_std_init": cfg.log_std_init,
                            "activation_fn": torch.nn.Tanh},
         )
-        self.logger: Logger = configure(str(tb_dir), ["tensorboard"]) if tb_dir else configure(None, [])
+        # No tb_dir: a Logger with no outputs.  (SB3's configure(None, []) would make an empty
+        # SB3-<time> folder in the system temp directory on every call.)
+        self.logger: Logger = configure(str(tb_dir), ["tensorboard"]) if tb_dir else Logger(None, [])
         self.model.set_logger(self.logger)
         # What SB3's learn() would set up before its first rollout.
         self.model.ep_info_buffer = deque(maxlen=100)

@@ -1,0 +1,63 @@
+"""benchmarks/sample_efficiency.py: config parsing, lesson arithmetic, and a real two-config tiny sweep."""
+
+import importlib.util
+import json
+import sys
+from pathlib import Path
+
+import pytest
+
+_PATH = Path(__file__).resolve().parents[1] / "benchmarks" / "sample_efficiency.py"
+_spec = importlib.util.spec_from_file_location("sample_efficiency", _PATH)
+se = importlib.util.module_from_spec(_spec)
+sys.modules["sample_efficiency"] = se  # dataclasses look their module up there
+_spec.loader.exec_module(se)
+
+
+def test_parse_config():
+    c = se.parse_config("epochs3=ppo.n_epochs=3,ppo.minibatches=2")
+    assert c.name == "epochs3" and c.overrides == ["ppo.n_epochs=3", "ppo.minibatches=2"]
+    assert se.parse_config("base=").overrides == []
+    for bad in ("noequals", "=ppo.n_epochs=3", "a b=x=1", "a=ppo.n_epochs"):
+        with pytest.raises(ValueError):
+            se.parse_config(bad)
+
+
+def test_lesson_progress_is_the_step_weighted_mean_lesson():
+    assert se._lesson_progress([(0, 1)], 1000) == 1.0
+    assert se._lesson_progress([(0, 1), (500, 2)], 1000) == 1.5
+    assert se._lesson_progress([(0, 1), (250, 2), (750, 4)], 1000) == pytest.approx(0.25 + 1.0 + 1.0)
+
+
+def test_bad_configs_exit_2_in_one_line(capsys, tmp_path):
+    assert se.main(["--configs", "x", "--out", str(tmp_path)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and err[0].startswith("error: --configs 'x'")
+    assert se.main(["--configs", "a=", "a=ppo.n_epochs=1", "--out", str(tmp_path)]) == 2
+    assert se.main(["--configs", "a=", "--summary-only", "--seeds", "0", "--out", str(tmp_path)]) == 2
+    assert "error:" in capsys.readouterr().err
+    assert se.main(["--configs", "a=ppo.n_epochs=0", "--preset", "tiny", "--steps", "500", "--seeds", "0",
+                    "--out", str(tmp_path)]) == 2
+    assert "failed" in capsys.readouterr().err
+
+
+def test_tiny_sweep_is_deterministic_and_reuses_finished_runs(tmp_path, capsys):
+    argv = ["--preset", "tiny", "--steps", "1000", "--seeds", "0", "1", "--configs", "a=", "b=",
+            "--out", str(tmp_path)]
+    assert se.main(argv) == 0
+    s = json.loads((tmp_path / "summary.json").read_text())
+    assert set(s["configs"]) == {"a", "b"}
+    for seed in ("0", "1"):
+        a, b = s["configs"]["a"]["seeds"][seed], s["configs"]["b"]["seeds"][seed]
+        assert a["steps"] == b["steps"] >= 1000  # whole rounds
+        assert a["curve"] == b["curve"]  # same config, same seed, separate processes: same numbers
+        assert 1.0 <= a["lesson_progress"] <= a["final_lesson"]
+    assert s["configs"]["a"]["seeds"]["0"]["curve"] != s["configs"]["a"]["seeds"]["1"]["curve"]
+    for f in ("summary.md", "lessons.png", "returns.png"):
+        assert (tmp_path / f).stat().st_size > 100
+    metrics = tmp_path / "a" / "seed0" / "metrics.csv"
+    before = metrics.read_bytes()
+    capsys.readouterr()
+    assert se.main(argv) == 0  # a second call trains nothing
+    assert "already finished" in capsys.readouterr().out
+    assert metrics.read_bytes() == before
