@@ -96,3 +96,61 @@ def test_a_learner_without_tb_dir_leaves_nothing_in_the_temp_dir(tmp_path, monke
     lr.learn_round()
     assert list(tmp_path.iterdir()) == []  # SB3's configure(None, ...) made an SB3-<time> folder here
     venv.close()
+
+
+def test_fast_vec_normalize_keeps_its_numpy_numbers_and_sb3s_statistics():
+    """The compiled normalisation gives bit for bit what the numpy formulas it replaced gave (float64
+    moments, SB3's merge), observations, rewards, terminal observations and statistics alike, over
+    episodes that end and restart; and agrees with SB3's VecNormalize (float32 moments) to rounding."""
+    from stable_baselines3.common.vec_env import VecNormalize
+
+    from gaitforge.learn.ppo import FastVecNormalize, _update_rms
+
+    class NumpyReference(FastVecNormalize):
+        def step_wait(self):
+            obs, rewards, dones, infos = self.venv.step_wait()
+            _update_rms(self.obs_rms, obs)
+            obs = self._numpy_norm(obs)
+            self.returns = self.returns * self.gamma + rewards
+            _update_rms(self.ret_rms, self.returns)
+            rewards = self.normalize_reward(rewards)
+            for i in np.flatnonzero(dones):
+                infos[i]["terminal_observation"] = self._numpy_norm(infos[i]["terminal_observation"])
+            self.returns[dones] = 0
+            return obs, rewards, dones, infos
+
+        def _numpy_norm(self, obs):
+            r = self.obs_rms
+            return np.clip((obs - r.mean) / np.sqrt(r.var + self.epsilon), -10.0, 10.0).astype(np.float32)
+
+    def make():
+        return PopulationVecEnv([Genome.default()] * 3, task=TaskConfig(max_episode_steps=25), nthread=0, seed=4)
+
+    fast = make_vec_normalize(make(), PPOSection(), 0.99)
+    ref = NumpyReference(make(), norm_obs=True, norm_reward=True, gamma=0.99, clip_obs=10.0)
+    sb3 = VecNormalize(make(), norm_obs=True, norm_reward=True, gamma=0.99, clip_obs=10.0)
+    f0 = fast.reset()  # (reset updates the statistics too: once each)
+    assert np.array_equal(f0, ref.reset())
+    np.testing.assert_allclose(f0, sb3.reset(), rtol=1e-4, atol=1e-4)
+    rng = np.random.default_rng(0)
+    ends = 0
+    for _ in range(80):
+        a = rng.uniform(-1.5, 1.5, (3, 33)).astype(np.float32)
+        fo, fr, fd, fi = fast.step(a)
+        ro, rr, rd, ri = ref.step(a)
+        so, sr, _, _ = sb3.step(a)
+        assert fo.dtype == ro.dtype == np.float32 and fr.dtype == rr.dtype == np.float32
+        assert np.array_equal(fo, ro) and np.array_equal(fr, rr) and np.array_equal(fd, rd)
+        np.testing.assert_allclose(fo, so, rtol=1e-4, atol=1e-4)
+        np.testing.assert_allclose(fr, sr, rtol=1e-4, atol=1e-5)
+        for i in np.flatnonzero(fd):
+            ends += 1
+            assert np.array_equal(fi[i]["terminal_observation"], ri[i]["terminal_observation"])
+    assert ends >= 6
+    for a, b in ((fast.obs_rms, ref.obs_rms), (fast.ret_rms, ref.ret_rms)):
+        assert np.array_equal(a.mean, b.mean) and np.array_equal(a.var, b.var) and a.count == b.count
+    fast.training = False  # frozen statistics: normalisation only
+    o = rng.normal(0, 30, (3, fo.shape[1])).astype(np.float32)
+    o[0, 0] = np.nan
+    assert np.array_equal(fast.normalize_obs(o), ref._numpy_norm(o), equal_nan=True)
+    assert np.array_equal(fast.normalize_obs(o[1]), ref._numpy_norm(o[1]))

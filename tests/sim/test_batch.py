@@ -110,12 +110,67 @@ def test_a_torso_tilted_past_max_tilt_is_a_fall(max_tilt, pitch, falls):
     batch.close()
 
 
-def test_tilted_measures_the_angle_between_up_axes():
+def _outcome(qpos, task, sens=None, action=None, unstable=None, dist=None, goal=None):
+    """T.step_outcome on synthetic inputs (no physics): N envs of the default topology."""
+    n, nu = len(qpos), T.ACTION_SIZE
+    qvel = np.zeros((n, qpos.shape[1] - 1))
+    sens = np.zeros((n, 6)) if sens is None else sens
+    out = dict(feet=np.zeros((n, 4)), obs=np.zeros((n, T.OBS_SIZE), np.float32), reward=np.zeros(n),
+               terms=np.zeros((n, 4)), flags=np.zeros((n, 4), bool))
+    dist = np.full(n, 20.0) if dist is None else dist
+    cos_tilt = float(np.cos(np.radians(task.max_tilt_deg))) if task.max_tilt_deg < 180 else -2.0
+    T.step_outcome(qpos, qvel, sens, np.arange(4), np.array([4, 5]), np.full((n, 2), 100.0) if goal is None else goal,
+                   dist, np.zeros((n, nu)) if action is None else action,
+                   np.zeros(n, bool) if unstable is None else unstable, np.zeros(n, np.int64), np.ones(n),
+                   cos_tilt, task.min_height_frac, task.max_episode_steps, task.progress_scale, task.goal_radius,
+                   task.goal_bonus, task.fall_penalty, task.torque_cost, **out)
+    return out, dist
+
+
+def test_tilt_is_the_angle_between_up_axes():
     angles = np.array([0.0, 30.0, 59.0, 61.0, 120.0, 180.0])
     axis = np.array([0.6, 0.8, 0.0])  # any horizontal axis
     h = np.radians(angles)[:, None] / 2
-    quat = np.hstack([np.cos(h), np.sin(h) * axis])
-    assert T.tilted(quat, 60.0).tolist() == [False, False, False, True, True, True]
+    qpos = np.zeros((len(angles), 7 + T.N_JOINTS))
+    qpos[:, 2] = 1.0
+    qpos[:, 3:7] = np.hstack([np.cos(h), np.sin(h) * axis])
+    out, _ = _outcome(qpos, T.TaskConfig(max_tilt_deg=60.0))
+    assert out["flags"][:, 1].tolist() == [False, False, False, True, True, True]
+    # the observation's up vector (indices 15-17) is the rotated z axis: its z is cos(angle)
+    np.testing.assert_allclose(out["obs"][:, 17], np.cos(np.radians(angles)), atol=1e-6)
+    out, _ = _outcome(qpos, T.TaskConfig())  # 180: tilt never ends an episode
+    assert not out["flags"][:, 1].any()
+
+
+def test_step_outcome_terms_flags_and_distance():
+    """Progress, arrival bonus, torque cost and the fall penalty as the task module's docstring states them."""
+    task = T.TaskConfig(goal_radius=6.0, max_episode_steps=3)
+    qpos = np.zeros((4, 7 + T.N_JOINTS))
+    qpos[:, 3] = 1.0
+    qpos[:, 0] = [0.0, 95.0, 95.0, 50.0]  # goal at (100, 100): distances sqrt(100^2 + 100^2), then within 6 m
+    qpos[:, 1] = [0.0, 99.0, 99.0, 50.0]
+    goal = np.full((4, 2), 100.0)
+    sens = np.zeros((4, 6))
+    sens[2, 4] = 1.0  # env 2's torso touches the floor as it arrives: a fall, no bonus
+    sens[0, 0] = sens[0, 3] = 1.0  # env 0's FL and BR feet on the floor
+    action = np.zeros((4, T.ACTION_SIZE))
+    action[3] = 0.5
+    unstable = np.array([False, False, False, True])
+    out, dist = _outcome(qpos, task, sens, action, unstable, dist=np.full(4, 150.0), goal=goal)
+    d0 = np.hypot(100.0, 100.0)
+    np.testing.assert_allclose(dist, [d0, np.hypot(5, 1), np.hypot(5, 1), np.hypot(50, 50)])
+    reached, fell, terminated, truncated = out["flags"].T
+    assert reached.tolist() == [False, True, False, False] and fell.tolist() == [False, False, True, False]
+    assert terminated.tolist() == [False, True, True, False] and truncated.tolist() == [False, False, False, True]
+    np.testing.assert_allclose(out["terms"][:, 0], [25 * (150 - d0), 25 * (150 - np.hypot(5, 1)),
+                                                    25 * (150 - np.hypot(5, 1)), 0.0])
+    assert out["terms"][:, 1].tolist() == [0.0, 100.0, 0.0, 0.0]
+    assert out["terms"][:, 3].tolist() == [0.0, 0.0, -100.0, 0.0]
+    assert out["terms"][3, 2] == 0.0  # unstable: earns nothing
+    np.testing.assert_allclose(out["reward"], out["terms"].sum(axis=1))
+    assert out["feet"][0].tolist() == [1.0, 0.0, 0.0, 1.0]
+    np.testing.assert_allclose(out["obs"][:, 21], dist.astype(np.float32))
+    np.testing.assert_allclose(out["obs"][0, 18:20], [np.sqrt(0.5)] * 2, rtol=1e-6)
 
 
 def test_max_tilt_deg_is_validated():

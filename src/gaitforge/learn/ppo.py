@@ -16,6 +16,7 @@ from typing import Callable
 
 import numpy as np
 import torch
+from numba import njit
 from stable_baselines3 import PPO
 from stable_baselines3.common.logger import Logger, configure
 from stable_baselines3.common.vec_env import VecEnv, VecNormalize
@@ -204,9 +205,23 @@ class FastVecNormalize(VecNormalize):
     def step_wait(self):
         obs, rewards, dones, infos = self.venv.step_wait()
         self.old_obs, self.old_reward = obs, rewards
-        if self.training and self.norm_obs:
-            _update_rms(self.obs_rms, obs)
-        obs = self.normalize_obs(obs)
+        r = self.obs_rms
+        if self.norm_obs and isinstance(obs, np.ndarray) and obs.ndim == 2:
+            # One compiled pass: the batch's moments, SB3's merge (new arrays, as SB3 assigns them)
+            # and the normalisation with the updated statistics; bit-identical to the numpy path.
+            out = np.empty(obs.shape, dtype=np.float32)
+            if self.training:
+                mean, var = np.empty_like(r.mean), np.empty_like(r.var)
+                r.count = _update_normalize(obs, r.mean, r.var, float(r.count), mean, var, self.epsilon,
+                                            self.clip_obs, out)
+                r.mean, r.var = mean, var
+            else:
+                _normalize(obs, r.mean, r.var, self.epsilon, self.clip_obs, out)
+            obs = out
+        else:
+            if self.training and self.norm_obs:
+                _update_rms(r, obs)
+            obs = self.normalize_obs(obs)
         if self.training:
             self.returns = self.returns * self.gamma + rewards
             _update_rms(self.ret_rms, self.returns)
@@ -221,9 +236,10 @@ class FastVecNormalize(VecNormalize):
         if not self.norm_obs or not isinstance(obs, np.ndarray):
             return super().normalize_obs(obs)
         r = self.obs_rms
-        x = obs - r.mean  # float64, a fresh array: divided and clipped in place (the same numbers)
-        x /= np.sqrt(r.var + self.epsilon)
-        return _clip(x, self.clip_obs).astype(np.float32)
+        out = np.empty(obs.shape, dtype=np.float32)
+        _normalize(obs.reshape(-1, obs.shape[-1]), r.mean, r.var, self.epsilon, self.clip_obs,
+                   out.reshape(-1, obs.shape[-1]))
+        return out
 
     def normalize_reward(self, reward: np.ndarray) -> np.ndarray:
         if self.norm_reward:
@@ -245,6 +261,44 @@ def _update_rms(rms, arr: np.ndarray) -> None:
     d = arr - mean
     var = (np.einsum("i...,i...->...", d, d) / n) if arr.ndim > 1 else np.dot(d, d) / n
     rms.update_from_moments(mean, var, n)
+
+
+@njit(cache=True)
+def _normalize(obs, mean, var, eps: float, clip: float, out) -> None:
+    """out (N, D) float32 = clip((obs - mean) / sqrt(var + eps), -clip, clip): VecNormalize's numbers."""
+    n, dim = obs.shape
+    for j in range(dim):
+        s = math.sqrt(var[j] + eps)
+        for i in range(n):
+            x = (np.float64(obs[i, j]) - mean[j]) / s
+            out[i, j] = min(max(x, -clip), clip)  # NaN stays NaN, as with np.maximum / np.minimum
+
+
+@njit(cache=True)
+def _update_normalize(obs, mean, var, count: float, new_mean, new_var, eps: float, clip: float, out) -> float:
+    """RunningMeanStd.update(obs (N, D)) into new_mean/new_var, then ``_normalize`` with them; returns the new count.
+
+    The batch moments as ``_update_rms`` computes them (sums in row order), merged with SB3's
+    ``update_from_moments`` formulas term by term: the same float64 numbers (tested).
+    """
+    n, dim = obs.shape
+    tot = count + n
+    for j in range(dim):
+        s = np.float64(obs[0, j])
+        for i in range(1, n):
+            s += np.float64(obs[i, j])
+        bmean = s / n
+        acc = 0.0
+        for i in range(n):
+            d = np.float64(obs[i, j]) - bmean
+            acc += d * d
+        bvar = acc / n
+        delta = bmean - mean[j]
+        new_mean[j] = mean[j] + delta * n / tot
+        m_2 = var[j] * count + bvar * n + delta * delta * count * n / (count + n)
+        new_var[j] = m_2 / (count + n)
+    _normalize(obs, new_mean, new_var, eps, clip, out)
+    return n + count
 
 
 def load_policy(policy_zip: str | Path, vecnorm_pkl: str | Path | None) -> Callable[[np.ndarray], np.ndarray]:

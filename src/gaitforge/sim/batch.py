@@ -30,6 +30,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 from mujoco.batch import Batch, SimulationError
+from numba import njit
 
 from ..body import parts as P
 from ..body.builder import BodyConfig, build_model, geom_name
@@ -42,10 +43,44 @@ _MAX_QVEL = 1e3  # rad/s or m/s: beyond this the simulation has blown up
 _CLOCK0 = 1.0  # s, physics time at the start of an episode
 
 
-def _index(adr: list[int]) -> slice | np.ndarray:
-    """Sensor addresses as a slice where they are consecutive (a view, cheaper than fancy indexing)."""
-    a = np.asarray(adr)
-    return slice(int(a[0]), int(a[-1]) + 1) if np.array_equal(a, np.arange(a[0], a[0] + len(a))) else a
+@njit(cache=True)
+def _clean_actions(action, out) -> None:
+    """out (N, nu) float64 = action clipped to [-1, 1] (+-inf -> +-1), NaN -> 0."""
+    for i in range(action.shape[0]):
+        for k in range(action.shape[1]):
+            x = np.float64(action[i, k])
+            out[i, k] = 0.0 if x != x else min(max(x, -1.0), 1.0)
+
+
+@njit(cache=True)
+def _check_unstable(state, before, iv: int, nv: int, min_dt: float, failed, unstable) -> bool:
+    """Flag (unstable, (N,) out) and repair envs whose step went wrong; True if any did.
+
+    Wrong: MuJoCo raised an error (``failed``), a velocity is NaN or beyond _MAX_QVEL, or the
+    clock advanced less than ``min_dt`` (MuJoCo resets a diverged simulation itself, clock
+    to 0).  Such an env gets its state from before the step back (the last good state, for
+    the final observation); any env whose state is not finite is flagged and its NaNs set to
+    0 and infinities to +-max float, as np.nan_to_num does.
+    """
+    big = np.finfo(np.float64).max
+    anyu = False
+    for i in range(state.shape[0]):
+        bad = failed[i] or not (state[i, 0] >= before[i, 0] + min_dt)
+        if not bad:
+            for k in range(iv, iv + nv):
+                if not (abs(state[i, k]) < _MAX_QVEL):
+                    bad = True
+                    break
+        if bad:
+            state[i, :] = before[i, :]
+        for k in range(state.shape[1]):
+            x = state[i, k]
+            if not math.isfinite(x):
+                bad = True
+                state[i, k] = 0.0 if x != x else (big if x > 0 else -big)
+        unstable[i] = bad
+        anyu = anyu or bad
+    return anyu
 
 
 @dataclass
@@ -158,9 +193,9 @@ class GoalReachBatch:
         self.steps = np.zeros(self.n, dtype=np.int64)
         self.start_z = np.ones(self.n)  # m, each env's torso height at its last reset
         sid = [mujoco.mj_name2id(m0, mujoco.mjtObj.mjOBJ_SENSOR, f"{f}_floor") for f in P.FEET]
-        self._feet_adr = _index([m0.sensor_adr[i] for i in sid])
-        self._fall_adr = _index([m0.sensor_adr[mujoco.mj_name2id(m0, mujoco.mjtObj.mjOBJ_SENSOR, f"{p}_floor")]
-                                 for p in ("torso", "head")])
+        self._feet_idx = np.array([m0.sensor_adr[i] for i in sid], dtype=np.int64)
+        self._fall_idx = np.array([m0.sensor_adr[mujoco.mj_name2id(m0, mujoco.mjtObj.mjOBJ_SENSOR, f"{p}_floor")]
+                                   for p in ("torso", "head")], dtype=np.int64)
         self._foot_geoms = [mujoco.mj_name2id(m0, mujoco.mjtObj.mjOBJ_GEOM, geom_name(f)) for f in P.FEET]
         self._floor_geom = mujoco.mj_name2id(m0, mujoco.mjtObj.mjOBJ_GEOM, FLOOR)
 
@@ -204,66 +239,50 @@ class GoalReachBatch:
         self.steps[i] = 0
         return self.observe(slice(i, i + 1))[0]
 
-    def observe(self, envs: slice = slice(None), dist: np.ndarray | None = None) -> np.ndarray:
-        """Observations (n, OBS_SIZE) of the envs in ``envs`` (default all N), a fresh array.
-
-        ``dist``: their goal distances if the caller has just computed them from this state.
-        """
+    def observe(self, envs: slice = slice(None)) -> np.ndarray:
+        """Observations (n, OBS_SIZE) of the envs in ``envs`` (default all N), a fresh array."""
         st = self.state[envs]
-        return T.observe(st[:, self._iq:self._iv], st[:, self._iv:self._iv + self.nv], self.feet[envs], self.goal[envs],
-                         dist)
+        return T.observe(st[:, self._iq:self._iv], st[:, self._iv:self._iv + self.nv], self.feet[envs], self.goal[envs])
 
-    def _advance(self, ctrl: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        """Step every env frame_skip physics steps from self.state under ctrl (N, nu), in one call.
+    def _advance(self) -> np.ndarray:
+        """Step every env frame_skip physics steps from self.state under the controls in self._ctrl, in one call.
 
-        Returns the mask of envs MuJoCo raised an error in (those kept their state) and the
-        sensor values of the last physics step (N, nsensordata, a read-only view).
+        Returns the mask of envs MuJoCo raised an error in (those kept their state).
         """
-        self._ctrl[:] = ctrl  # the same control on each of the frame_skip physics steps
         failed = np.zeros(self.n, dtype=bool)
         try:
             self._sim.step(nstep=self.task.frame_skip)
         except SimulationError as e:
             failed[e.ids] = True
-        return failed, self._sens
+        return failed
 
     def step(self, action: np.ndarray) -> StepResult:
         """Advance all N envs one control step with actions (N, 33), clipped to [-1, 1] (NaN -> 0).
 
         Envs that end here are not reset: call ``reset_env`` for them.
         """
-        a = np.array(action, dtype=np.float64).reshape(self.n, self.nu)  # a copy: clipped in place
-        np.maximum(a, -1.0, out=a)  # np.clip's numbers (+-inf -> +-1, NaN kept), without its wrapper
-        np.minimum(a, 1.0, out=a)
-        if math.isnan(a.sum()):  # one reduction instead of an elementwise test
-            a = np.where(np.isnan(a), 0.0, a)
+        a = self._ctrl  # the same control on each of the frame_skip physics steps
+        _clean_actions(np.asarray(action).reshape(self.n, self.nu), a)
         before = self.state.copy()
-        t_min = before[:, 0] + 0.5 * self.task.frame_skip * self._dt
-        failed, sens = self._advance(a)
+        failed = self._advance()
         new = self.state
-        # MuJoCo resets a diverged simulation itself (time goes back to 0); catch that, NaNs
-        # (NaN fails every comparison), runaway speeds and errors.
-        unstable = ~(np.abs(new[:, self._iv:self._iv + self.nv]).max(axis=1) < _MAX_QVEL) | ~(new[:, 0] >= t_min)
-        unstable |= failed
-        if unstable.any():
-            new[unstable] = before[unstable]  # hold the last good state for the final obs
-            sens = np.where(unstable[:, None], 0.0, sens)
-            unstable |= ~np.isfinite(new).all(axis=1)
-            new[:] = np.nan_to_num(new)
-        self.feet[:] = sens[:, self._feet_adr] > 0
-        fell = (sens[:, self._fall_adr] > 0).any(axis=1)
-        if self.task.max_tilt_deg < 180.0:
-            fell |= T.tilted(new[:, self._iq + 3:self._iq + 7], self.task.max_tilt_deg)
-        if self.task.min_height_frac > 0.0:
-            fell |= new[:, self._iq + 2] < self.task.min_height_frac * self.start_z
-        prev = self.dist.copy()
-        self.dist[:] = T.goal_distance(new[:, self._iq:self._iv], self.goal)
-        terms, reached, fell = T.reward_terms(self.task, prev, self.dist, a, fell, unstable)
-        reward = terms["progress"] + terms["goal"] + terms["torque"] + terms["fall"]
-        self.steps += 1
-        terminated = reached | fell
-        truncated = ((self.steps >= self.task.max_episode_steps) | unstable) & ~terminated
-        return StepResult(self.observe(dist=self.dist), reward, terminated, truncated, terms, reached, fell, unstable)
+        sens = self._sens  # read-only, refreshed by the step
+        unstable = np.empty(self.n, dtype=bool)
+        if _check_unstable(new, before, self._iv, self.nv, 0.5 * self.task.frame_skip * self._dt, failed, unstable):
+            sens = np.where(unstable[:, None], 0.0, sens)  # an unstable env's contacts are void
+        n, task = self.n, self.task
+        cos_max_tilt = float(np.cos(np.radians(task.max_tilt_deg))) if task.max_tilt_deg < 180.0 else -2.0
+        obs = np.empty((n, T.OBS_SIZE), dtype=np.float32)
+        reward = np.empty(n)
+        terms = np.empty((n, len(T.REWARD_TERMS)))
+        flags = np.empty((n, 4), dtype=bool)
+        T.step_outcome(new[:, self._iq:self._iv], new[:, self._iv:self._iv + self.nv], sens, self._feet_idx,
+                       self._fall_idx, self.goal, self.dist, a, unstable, self.steps, self.start_z,
+                       cos_max_tilt, task.min_height_frac, task.max_episode_steps, task.progress_scale,
+                       task.goal_radius, task.goal_bonus, task.fall_penalty, task.torque_cost,
+                       self.feet, obs, reward, terms, flags)
+        return StepResult(obs, reward, flags[:, 2], flags[:, 3], dict(zip(T.REWARD_TERMS, terms.T)),
+                          flags[:, 0], flags[:, 1], unstable)
 
     # ------------------------------------------------------------------ views
     def data(self, i: int) -> mujoco.MjData:

@@ -41,9 +41,11 @@ With a 50 penalty a 2 m lunge-and-fall scored about 0 and passed lesson 1 at 100
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
+from numba import njit
 
 from ..body import parts as P
 
@@ -126,54 +128,114 @@ def quat_axes(quat: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return fu[:, 0:3], fu[:, 3:6]
 
 
-def tilted(quat: np.ndarray, max_tilt_deg: float) -> np.ndarray:
-    """(N,) bool: the torso's up axis is more than max_tilt_deg from the world's up; quat (N, 4) (w, x, y, z)."""
-    up_z = 1.0 - 2.0 * (quat[:, 1] * quat[:, 1] + quat[:, 2] * quat[:, 2])  # cos(tilt) for a unit quaternion
-    return up_z < np.cos(np.radians(max_tilt_deg))
+@njit(cache=True)
+def _observe_row(qpos, qvel, feet, gx: float, gy: float, dist: float, out) -> None:
+    """One observation row (see the module table) into out (OBS_SIZE,) float32; dist = horizontal goal distance."""
+    out[0] = qpos[0]
+    out[1] = qpos[1]
+    out[2] = qpos[2]
+    for k in range(6):
+        out[3 + k] = qvel[k]
+    out[9] = gx
+    out[10] = gy
+    out[11] = 0.0
+    # Forward (x) and up (z) axes of the torso quaternion (w, x, y, z).
+    w, x, y, z = qpos[3], qpos[4], qpos[5], qpos[6]
+    out[12] = 1.0 - 2.0 * (y * y + z * z)
+    out[13] = 2.0 * (x * y + w * z)
+    out[14] = 2.0 * (x * z - w * y)
+    out[15] = 2.0 * (x * z + w * y)
+    out[16] = 2.0 * (y * z - w * x)
+    out[17] = 1.0 - 2.0 * (x * x + y * y)
+    r = max(dist, 1e-9)
+    out[18] = (gx - qpos[0]) / r
+    out[19] = (gy - qpos[1]) / r
+    out[20] = 0.0
+    out[21] = dist
+    nj = qpos.shape[0] - 7
+    for k in range(nj):
+        out[22 + k] = qpos[7 + k]
+        out[22 + nj + k] = qvel[6 + k]
+    for k in range(feet.shape[0]):
+        out[22 + 2 * nj + k] = feet[k]
 
 
-def goal_distance(qpos: np.ndarray, goal: np.ndarray) -> np.ndarray:
-    """Horizontal torso-to-goal distance (N,) from qpos (N, nq) and goal (N, 2)."""
-    d = goal - qpos[:, 0:2]
-    return np.sqrt(np.einsum("ij,ij->i", d, d))
+@njit(cache=True)
+def _observe(qpos, qvel, feet, goal, out) -> None:
+    for i in range(qpos.shape[0]):
+        dx = goal[i, 0] - qpos[i, 0]
+        dy = goal[i, 1] - qpos[i, 1]
+        _observe_row(qpos[i], qvel[i], feet[i], goal[i, 0], goal[i, 1], math.sqrt(dx * dx + dy * dy), out[i])
 
 
-def observe(qpos: np.ndarray, qvel: np.ndarray, feet: np.ndarray, goal: np.ndarray,
-            dist: np.ndarray | None = None) -> np.ndarray:
-    """Observations (N, OBS_SIZE) float32; see the module table.  qpos (N, 7+33), qvel (N, 6+33).
+def observe(qpos: np.ndarray, qvel: np.ndarray, feet: np.ndarray, goal: np.ndarray) -> np.ndarray:
+    """Observations (N, OBS_SIZE) float32; see the module table.  qpos (N, 7+33), qvel (N, 6+33),
+    feet (N, 4) 0/1, goal (N, 2)."""
+    out = np.empty((qpos.shape[0], OBS_SIZE), dtype=np.float32)
+    _observe(qpos, qvel, feet, goal, out)
+    return out
 
-    ``dist``: ``goal_distance(qpos, goal)`` if the caller has it (the same numbers; saves recomputing it).
+
+@njit(cache=True)
+def step_outcome(qpos, qvel, sens, feet_adr, fall_adr, goal, dist, action, unstable, steps, start_z,
+                 cos_max_tilt: float, min_height_frac: float, max_steps: int, progress_scale: float,
+                 goal_radius: float, goal_bonus: float, fall_penalty: float, torque_cost: float,
+                 feet, obs, reward, terms, flags) -> None:
+    """Everything one control step decides, for N envs at once, after the physics moved them.
+
+    In: qpos (N, nq), qvel (N, nv) at the end of the step; sens (N, nsensordata) contact sensors;
+    feet_adr (4,), fall_adr (k,) sensor addresses; goal (N, 2); action (N, nu) in [-1, 1];
+    unstable (N,) bool (those earn nothing and neither reach nor fall); start_z (N,) torso
+    height at reset.  cos_max_tilt > -1 and min_height_frac > 0 switch the posture rules on.
+    In and out: dist (N,), the goal distance (previous in, new out); steps (N,) += 1.
+    Out: feet (N, 4) 0/1; obs (N, OBS_SIZE) float32; reward (N,); terms (N, 4) in REWARD_TERMS
+    order; flags (N, 4) bool: reached, fell, terminated, truncated.
+    One compiled pass instead of ~70 numpy calls on (N, ~90) arrays (~0.1 ms a step at N = 10).
     """
-    delta = goal - qpos[:, 0:2]
-    if dist is None:
-        dist = np.sqrt(np.einsum("ij,ij->i", delta, delta))
-    dist = dist[:, None]
-    zero = np.zeros((len(dist), 1))
-    axes = (qpos[:, 3:7, None] * qpos[:, None, 3:7]).reshape(-1, 16) @ _AXES_MAP + _AXES_CONST
-    return np.concatenate([qpos[:, 0:3], qvel[:, 0:6], goal, zero, axes, delta / np.maximum(dist, 1e-9), zero,
-                           dist, qpos[:, 7:], qvel[:, 6:], feet], axis=1, dtype=np.float32)
-
-
-def reward_terms(cfg: TaskConfig, prev_dist: np.ndarray, dist: np.ndarray, action: np.ndarray,
-                 fell: np.ndarray, unstable: np.ndarray | None = None
-                 ) -> tuple[dict[str, np.ndarray], np.ndarray, np.ndarray]:
-    """Reward terms (each (N,)), and the (reached, fell) flags that end an episode.
-
-    An unstable step (simulation diverged) earns nothing and neither reaches nor falls.
-    """
-    if unstable is not None and unstable.any():
-        ok = ~unstable
-        fell = fell & ok
-        progress = np.where(ok, cfg.progress_scale * (prev_dist - dist), 0.0)
-        torque = np.where(ok, -cfg.torque_cost * np.mean(np.square(action), axis=1), 0.0)
-        reached = (dist <= cfg.goal_radius) & ~fell & ok
-    else:
-        progress = cfg.progress_scale * (prev_dist - dist)
-        torque = (-cfg.torque_cost / action.shape[1]) * np.einsum("ij,ij->i", action, action)
-        reached = (dist <= cfg.goal_radius) & ~fell
-    terms = {"progress": progress, "goal": cfg.goal_bonus * reached, "torque": torque,
-             "fall": -cfg.fall_penalty * fell}
-    return terms, reached, fell
+    nu = action.shape[1]
+    for i in range(qpos.shape[0]):
+        for k in range(feet_adr.shape[0]):
+            feet[i, k] = 1.0 if sens[i, feet_adr[k]] > 0 else 0.0
+        fell = False
+        for k in range(fall_adr.shape[0]):
+            if sens[i, fall_adr[k]] > 0:
+                fell = True
+        if cos_max_tilt > -1.0:  # up_z = cos(tilt) for a unit quaternion
+            qx, qy = qpos[i, 4], qpos[i, 5]
+            if 1.0 - 2.0 * (qx * qx + qy * qy) < cos_max_tilt:
+                fell = True
+        if min_height_frac > 0.0 and qpos[i, 2] < min_height_frac * start_z[i]:
+            fell = True
+        dx = goal[i, 0] - qpos[i, 0]
+        dy = goal[i, 1] - qpos[i, 1]
+        d = math.sqrt(dx * dx + dy * dy)
+        progress = 0.0
+        torque = 0.0
+        ok = not unstable[i]
+        if ok:
+            progress = progress_scale * (dist[i] - d)
+            sq = 0.0
+            for k in range(nu):
+                sq += action[i, k] * action[i, k]
+            torque = (-torque_cost / nu) * sq
+        else:
+            fell = False
+        dist[i] = d
+        reached = ok and not fell and d <= goal_radius
+        bonus = goal_bonus if reached else 0.0
+        penalty = -fall_penalty if fell else 0.0
+        terms[i, 0] = progress
+        terms[i, 1] = bonus
+        terms[i, 2] = torque
+        terms[i, 3] = penalty
+        reward[i] = progress + bonus + torque + penalty
+        steps[i] += 1
+        terminated = reached or fell
+        flags[i, 0] = reached
+        flags[i, 1] = fell
+        flags[i, 2] = terminated
+        flags[i, 3] = (steps[i] >= max_steps or not ok) and not terminated
+        _observe_row(qpos[i], qvel[i], feet[i], goal[i, 0], goal[i, 1], d, obs[i])
 
 
 def sample_goal(cfg: TaskConfig, start_xy: np.ndarray, rng: np.random.Generator) -> np.ndarray:
