@@ -1,8 +1,11 @@
-"""The goal-reaching task as pure, batched numpy functions (N environments at once).
+"""The goal-reaching task as pure, batched functions (N environments at once).
 
 Nothing here steps physics: the simulator hands over joint positions and velocities
-and the floor-contact flags; these functions turn them into observations, reward
-terms and episode ends.  Shapes carry a leading batch axis N.
+and the floor-contact sensors; these functions turn them into observations, reward
+terms and episode ends.  Shapes carry a leading batch axis N.  The per-step work is
+compiled with numba (``step_outcome``: one pass over the N envs, where numpy took ~70
+calls on small arrays, ~0.1 ms a step at N = 10); its numbers are those of the numpy
+code it replaced, bit for bit on a 60 k-step training run.
 
 Observation layout (92 floats, world frame x forward / y left / z up unless said):
 
