@@ -154,3 +154,18 @@ def test_fast_vec_normalize_keeps_its_numpy_numbers_and_sb3s_statistics():
     o[0, 0] = np.nan
     assert np.array_equal(fast.normalize_obs(o), ref._numpy_norm(o), equal_nan=True)
     assert np.array_equal(fast.normalize_obs(o[1]), ref._numpy_norm(o[1]))
+
+
+def test_a_diverged_update_is_a_one_line_error():
+    """A NaN in the policy (e.g. from a far too high learning rate) stops the round with a UserError, not a
+    traceback from torch.distributions and not silent training on NaNs."""
+    import pytest
+
+    from gaitforge.errors import UserError
+
+    lr, venv = _learner(n_steps=8)
+    with torch.no_grad():
+        lr.model.policy.action_net.weight[0, 0] = float("nan")
+    with pytest.raises(UserError, match="training diverged"):
+        lr.learn_round()
+    venv.close()

@@ -21,6 +21,7 @@ from stable_baselines3 import PPO
 from stable_baselines3.common.logger import Logger, configure
 from stable_baselines3.common.vec_env import VecEnv, VecNormalize
 
+from ..errors import UserError
 from ..run.config import PPOSection
 
 
@@ -37,6 +38,10 @@ class Learner:
         self.cfg = cfg
         self.train_threads = max(cfg.torch_threads, cfg.train_threads)
         _warm_up_matmul(self.train_threads)
+        # torch.distributions re-checks every Normal's parameters and samples on each minibatch
+        # (~4 % of the update); the numbers do not depend on it, and a NaN is caught after each
+        # update instead (learn_round).
+        torch.distributions.Distribution.set_default_validate_args(False)
         torch.set_num_threads(cfg.torch_threads)
         self.env = env
         n = env.num_envs * steps_per_env
@@ -73,6 +78,10 @@ class Learner:
             m.train()
         finally:
             torch.set_num_threads(self.cfg.torch_threads)
+        if not all(bool(torch.isfinite(p).all()) for p in m.policy.parameters()):
+            raise UserError("training diverged: the PPO update made the policy's parameters non-finite "
+                            f"(at step {m.num_timesteps:,}); the run keeps its last checkpoint "
+                            "(try a lower ppo.learning_rate)")
         return {k: float(v) for k, v in self.logger.name_to_value.items() if k.startswith("train/")}
 
     def collect(self) -> None:
