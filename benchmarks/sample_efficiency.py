@@ -13,7 +13,8 @@ It prints, and writes to ``OUT/summary.md`` and ``OUT/summary.json``:
     (a seed that never reached it counts as later than any that did; the median is
     "not reached" when fewer than half did);
   - the curriculum progress, mean lesson over the run's steps (higher: further, sooner);
-  - the mean episode return over the last 20 % of steps, and steps/s;
+  - the mean episode return over the last 20 % of steps, and each run's steps/s (shared with
+    the runs beside it: not a speed measurement, ``gaitforge bench`` is);
 and draws ``OUT/lessons.png`` (lesson against steps, every seed) and ``OUT/returns.png``
 (median episode return per config against steps, band: min to max over seeds).
 
@@ -195,7 +196,7 @@ def markdown(summary: dict) -> str:
     max_lesson = max([2] + [max(c["lessons"], default=2) for c in cfgs.values()])
     lines = [f"Steps at which each lesson was entered ({summary['steps']:,} steps per run; '-': not reached)", ""]
     lines.append("| config | seed | " + " | ".join(f"L{le}" for le in range(2, max_lesson + 1))
-                 + " | final lesson | mean lesson | return, last 20 % | steps/s |")
+                 + " | final lesson | mean lesson | return, last 20 % | steps/s (shared machine) |")
     lines.append("|---|---|" + "---|" * (max_lesson - 1) + "---|---|---|---|")
     for name, c in cfgs.items():
         for s in seeds:

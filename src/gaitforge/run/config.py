@@ -72,7 +72,9 @@ class GASection:
 @dataclass
 class PPOSection:
     learning_rate: float = 3e-4
-    n_epochs: int = 5
+    #: 3, not 5: the update is ~40 % cheaper and, over 6 seeds of the default preset, every seed left lesson 1
+    #: (4 of 6 with 5) and 5 of 6 reached lesson 5 (2 of 6) in 1 M steps (docs/LEARNING.md)
+    n_epochs: int = 3
     minibatches: int = 4  #: per round's rollout (batch size = round_steps / minibatches)
     gamma: float = 0.99
     gae_lambda: float = 0.95
