@@ -73,8 +73,31 @@ def _status(run_dir: Path) -> str:
         return "partial"
 
 
+def _check_reusable(cfg: Config, seed: int, run_dir: Path, preset: str) -> int:
+    """The steps an existing run was asked for; ValueError (one line) if it is not this config and seed."""
+    import yaml
+
+    try:
+        meta = json.loads((run_dir / "run.json").read_text())
+        saved = yaml.safe_load((run_dir / "config.yaml").read_text())
+    except (OSError, ValueError, yaml.YAMLError) as e:
+        raise ValueError(f"{run_dir} is not a readable gaitforge run ({type(e).__name__}); move it away") from None
+    wants = [("preset", preset, meta.get("preset")), ("seed", seed, saved.get("seed"))]
+    for ov in cfg.overrides:
+        key, _, text = ov.partition("=")
+        node = saved
+        for part in key.split("."):
+            node = node.get(part) if isinstance(node, dict) else None
+        wants.append((key, yaml.safe_load(text), node))
+    for key, want, have in wants:
+        if want != have:
+            raise ValueError(f"{run_dir} was trained with {key}={have!r}, not {want!r}: "
+                             "give this config another NAME or --out")
+    return int(meta.get("steps") or 0)
+
+
 def _command(cfg: Config, seed: int, run_dir: Path, preset: str, steps: int) -> list[str]:
-    if _status(run_dir) == "partial" and (run_dir / "checkpoint.json").is_file():
+    if _status(run_dir) != "absent" and (run_dir / "checkpoint.json").is_file():
         return _gaitforge() + ["train", "--resume", str(run_dir), "--steps", str(steps),
                                "--threads", "1", "--no-progress"]
     cmd = _gaitforge() + ["train", "--preset", preset, "--seed", str(seed), "--steps", str(steps),
@@ -92,8 +115,10 @@ def run_all(configs: list[Config], seeds: list[int], out: Path, preset: str, ste
         for s in seeds:
             d = out / c.name / f"seed{s}"
             st = _status(d)
-            if st == "finished":
-                continue
+            if st != "absent" and (d / "checkpoint.json").is_file():
+                asked = _check_reusable(c, s, d, preset)
+                if st == "finished" and asked >= steps:
+                    continue  # (a longer run is summarised up to its end)
             if st == "partial" and not (d / "checkpoint.json").is_file():
                 # Killed before its first checkpoint: nothing to keep.  Only a directory this
                 # script made (under OUT/NAME/) is ever removed.
@@ -150,14 +175,18 @@ def summarize(configs: list[Config], seeds: list[int], out: Path, steps: int) ->
         per_seed = {}
         for s in seeds:
             run = RunData(out / c.name / f"seed{s}")
-            m = run.metrics
-            entries = {int(le["lesson"]): int(le["step"]) for le in run.lessons}
-            total = run.steps
+            m = []  # a longer run: its generations up to the one that reaches `steps`
+            for r in run.metrics:
+                m.append(r)
+                if r["steps"] >= steps:
+                    break
+            total = int(m[-1]["steps"]) if m else 0
+            entries = {int(le["lesson"]): int(le["step"]) for le in run.lessons if int(le["step"]) <= total}
             tail = [r for r in m if r["steps"] > 0.8 * total]
             rets = [r["episode_return_mean"] for r in tail if r["episode_return_mean"] == r["episode_return_mean"]]
             per_seed[s] = {
                 "lesson_entered": entries,
-                "final_lesson": run.final_lesson,
+                "final_lesson": max(entries, default=run.cfg.curriculum.start_lesson),
                 "lesson_progress": _lesson_progress(sorted((v, k) for k, v in entries.items()), total),
                 "return_last20pct": statistics.fmean(rets) if rets else None,
                 "steps_per_s": total / m[-1]["wall_time"] if m and m[-1]["wall_time"] else None,

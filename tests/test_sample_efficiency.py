@@ -61,3 +61,19 @@ def test_tiny_sweep_is_deterministic_and_reuses_finished_runs(tmp_path, capsys):
     assert se.main(argv) == 0  # a second call trains nothing
     assert "already finished" in capsys.readouterr().out
     assert metrics.read_bytes() == before
+
+    # The same NAME asked for another setting: refused in one line, nothing touched.
+    bad = ["--preset", "tiny", "--steps", "1000", "--seeds", "0", "--configs", "a=ppo.n_epochs=1",
+           "--out", str(tmp_path)]
+    assert se.main(bad) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "was trained with ppo.n_epochs=3, not 1" in err[0]
+    assert metrics.read_bytes() == before
+    # More steps: the finished runs are extended, and the summary covers what was asked.
+    assert se.main(argv[:3] + ["2000"] + argv[4:]) == 0
+    s2 = json.loads((tmp_path / "summary.json").read_text())
+    assert s2["configs"]["a"]["seeds"]["0"]["steps"] >= 2000
+    assert s2["configs"]["a"]["seeds"]["0"]["curve"][:len(a["curve"])] == s["configs"]["a"]["seeds"]["0"]["curve"]
+    assert se.main(argv) == 0  # asked for fewer again: summarised up to 1,000 (whole rounds), nothing trained
+    s3 = json.loads((tmp_path / "summary.json").read_text())
+    assert s3["configs"]["a"]["seeds"]["0"]["curve"] == s["configs"]["a"]["seeds"]["0"]["curve"]
