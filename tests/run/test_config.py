@@ -13,6 +13,21 @@ def test_presets_match_the_seed_models():
     assert set(PRESETS) >= {"default", "tiny"}
 
 
+def test_seed_presets_keep_the_settings_the_committed_reproduction_was_trained_with():
+    """results/seed-reproduction was trained with 5 PPO epochs; the seed presets keep them (the default is 3)."""
+    from pathlib import Path
+
+    import yaml
+
+    assert RunConfig().ppo.n_epochs == 3
+    runs = sorted((Path(__file__).resolve().parents[2] / "results" / "seed-reproduction").glob("*/config.yaml"))
+    assert len(runs) == 16
+    for f in runs:
+        saved = RunConfig.from_dict(yaml.safe_load(f.read_text()))
+        preset = resolve(f.parent.name.rsplit("-", 2)[0])
+        assert saved.ppo == preset.ppo, f.parent.name
+
+
 def test_layering_and_roundtrip(tmp_path):
     f = tmp_path / "c.yaml"
     f.write_text("population: 6\nround_steps: 600\nga:\n  tournament_size: 2\n")

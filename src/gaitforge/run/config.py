@@ -251,8 +251,10 @@ def _coerce(v: Any, default: Any, key: str) -> Any:
 # --------------------------------------------------------------------------- presets
 
 def _seed_preset(torque: float, mutate: bool) -> dict[str, Any]:
+    # 5 PPO epochs, as when results/seed-reproduction (docs/RESULTS.md) was trained: re-running
+    # scripts/reproduce_seed.sh repeats those runs rather than new ones (--set ppo.n_epochs=3 for the faster default).
     return {"total_steps": 3_000_000, "population": 10, "round_steps": 5000,
-            "body": {"torque_multiplier": torque}, "ga": {"mutate": mutate}}
+            "body": {"torque_multiplier": torque}, "ga": {"mutate": mutate}, "ppo": {"n_epochs": 5}}
 
 
 PRESETS: dict[str, dict[str, Any]] = {
