@@ -120,10 +120,10 @@ def _outcome(qpos, task, sens=None, action=None, unstable=None, dist=None, goal=
     dist = np.full(n, 20.0) if dist is None else dist
     cos_tilt = float(np.cos(np.radians(task.max_tilt_deg))) if task.max_tilt_deg < 180 else -2.0
     T.step_outcome(qpos, qvel, sens, np.arange(4), np.array([4, 5]), np.full((n, 2), 100.0) if goal is None else goal,
-                   dist, np.zeros((n, nu)) if action is None else action,
+                   dist, np.square(np.zeros((n, nu)) if action is None else action).sum(axis=1),
                    np.zeros(n, bool) if unstable is None else unstable, np.zeros(n, np.int64), np.ones(n),
                    cos_tilt, task.min_height_frac, task.max_episode_steps, task.progress_scale, task.goal_radius,
-                   task.goal_bonus, task.fall_penalty, task.torque_cost, **out)
+                   task.goal_bonus, task.fall_penalty, task.torque_cost / nu, **out)
     return out, dist
 
 
@@ -154,6 +154,7 @@ def test_step_outcome_terms_flags_and_distance():
     sens[2, 4] = 1.0  # env 2's torso touches the floor as it arrives: a fall, no bonus
     sens[0, 0] = sens[0, 3] = 1.0  # env 0's FL and BR feet on the floor
     action = np.zeros((4, T.ACTION_SIZE))
+    action[0, :3] = [1.0, -1.0, 0.5]
     action[3] = 0.5
     unstable = np.array([False, False, False, True])
     out, dist = _outcome(qpos, task, sens, action, unstable, dist=np.full(4, 150.0), goal=goal)
@@ -167,6 +168,7 @@ def test_step_outcome_terms_flags_and_distance():
     assert out["terms"][:, 1].tolist() == [0.0, 100.0, 0.0, 0.0]
     assert out["terms"][:, 3].tolist() == [0.0, 0.0, -100.0, 0.0]
     assert out["terms"][3, 2] == 0.0  # unstable: earns nothing
+    assert out["terms"][0, 2] == pytest.approx(-task.torque_cost * 2.25 / T.ACTION_SIZE)  # -cost x mean(a^2)
     np.testing.assert_allclose(out["reward"], out["terms"].sum(axis=1))
     assert out["feet"][0].tolist() == [1.0, 0.0, 0.0, 1.0]
     np.testing.assert_allclose(out["obs"][:, 21], dist.astype(np.float32))

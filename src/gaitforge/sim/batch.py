@@ -277,9 +277,9 @@ class GoalReachBatch:
         terms = np.empty((n, len(T.REWARD_TERMS)))
         flags = np.empty((n, 4), dtype=bool)
         T.step_outcome(new[:, self._iq:self._iv], new[:, self._iv:self._iv + self.nv], sens, self._feet_idx,
-                       self._fall_idx, self.goal, self.dist, a, unstable, self.steps, self.start_z,
-                       cos_max_tilt, task.min_height_frac, task.max_episode_steps, task.progress_scale,
-                       task.goal_radius, task.goal_bonus, task.fall_penalty, task.torque_cost,
+                       self._fall_idx, self.goal, self.dist, np.einsum("ij,ij->i", a, a), unstable, self.steps,
+                       self.start_z, cos_max_tilt, task.min_height_frac, task.max_episode_steps, task.progress_scale,
+                       task.goal_radius, task.goal_bonus, task.fall_penalty, task.torque_cost / self.nu,
                        self.feet, obs, reward, terms, flags)
         return StepResult(obs, reward, flags[:, 2], flags[:, 3], dict(zip(T.REWARD_TERMS, terms.T)),
                           flags[:, 0], flags[:, 1], unstable)

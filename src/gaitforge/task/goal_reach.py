@@ -180,22 +180,23 @@ def observe(qpos: np.ndarray, qvel: np.ndarray, feet: np.ndarray, goal: np.ndarr
 
 
 @njit(cache=True)
-def step_outcome(qpos, qvel, sens, feet_adr, fall_adr, goal, dist, action, unstable, steps, start_z,
+def step_outcome(qpos, qvel, sens, feet_adr, fall_adr, goal, dist, action_sq, unstable, steps, start_z,
                  cos_max_tilt: float, min_height_frac: float, max_steps: int, progress_scale: float,
                  goal_radius: float, goal_bonus: float, fall_penalty: float, torque_cost: float,
                  feet, obs, reward, terms, flags) -> None:
     """Everything one control step decides, for N envs at once, after the physics moved them.
 
     In: qpos (N, nq), qvel (N, nv) at the end of the step; sens (N, nsensordata) contact sensors;
-    feet_adr (4,), fall_adr (k,) sensor addresses; goal (N, 2); action (N, nu) in [-1, 1];
+    feet_adr (4,), fall_adr (k,) sensor addresses; goal (N, 2); action_sq (N,) the sum of the squared
+    actions over their nu dimensions, each in [-1, 1] (numpy's einsum: its sum order is not ours to copy);
     unstable (N,) bool (those earn nothing and neither reach nor fall); start_z (N,) torso
-    height at reset.  cos_max_tilt > -1 and min_height_frac > 0 switch the posture rules on.
+    height at reset.  cos_max_tilt > -1 and min_height_frac > 0 switch the posture rules on;
+    torque_cost is per action dimension (the task's torque_cost / nu).
     In and out: dist (N,), the goal distance (previous in, new out); steps (N,) += 1.
     Out: feet (N, 4) 0/1; obs (N, OBS_SIZE) float32; reward (N,); terms (N, 4) in REWARD_TERMS
     order; flags (N, 4) bool: reached, fell, terminated, truncated.
     One compiled pass instead of ~70 numpy calls on (N, ~90) arrays (~0.1 ms a step at N = 10).
     """
-    nu = action.shape[1]
     for i in range(qpos.shape[0]):
         for k in range(feet_adr.shape[0]):
             feet[i, k] = 1.0 if sens[i, feet_adr[k]] > 0 else 0.0
@@ -217,10 +218,7 @@ def step_outcome(qpos, qvel, sens, feet_adr, fall_adr, goal, dist, action, unsta
         ok = not unstable[i]
         if ok:
             progress = progress_scale * (dist[i] - d)
-            sq = 0.0
-            for k in range(nu):
-                sq += action[i, k] * action[i, k]
-            torque = (-torque_cost / nu) * sq
+            torque = -torque_cost * action_sq[i]
         else:
             fell = False
         dist[i] = d
