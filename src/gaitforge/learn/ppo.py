@@ -80,7 +80,7 @@ class Learner:
             torch.set_num_threads(self.cfg.torch_threads)
         if not all(bool(torch.isfinite(p).all()) for p in m.policy.parameters()):
             raise UserError("training diverged: the PPO update made the policy's parameters non-finite "
-                            f"(at step {m.num_timesteps:,}); the run keeps its last checkpoint "
+                            f"(at step {m.num_timesteps:,}); what the run saved before this round is kept "
                             "(try a lower ppo.learning_rate)")
         return {k: float(v) for k, v in self.logger.name_to_value.items() if k.startswith("train/")}
 
