@@ -28,6 +28,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import shutil
 import statistics
 import subprocess
 import sys
@@ -62,42 +63,46 @@ def _gaitforge() -> list[str]:
     return [str(exe)] if exe.is_file() else [sys.executable, "-m", "gaitforge"]
 
 
-def _status(run_dir: Path) -> str:
-    """'absent', 'finished' or 'partial' (a run.json exists but it did not finish)."""
-    meta = run_dir / "run.json"
-    if not meta.is_file():
-        return "absent"
+def _existing(run_dir: Path):
+    """The run already in run_dir (a ``RunDir``), or None if there is none; ValueError if it is not a run."""
+    from gaitforge.run.store import RunDir, RunDirError
+
+    if not run_dir.exists():
+        return None
     try:
-        return "finished" if json.loads(meta.read_text()).get("status") == "finished" else "partial"
-    except (OSError, ValueError):
-        return "partial"
+        return RunDir.open(run_dir)
+    except RunDirError as e:
+        raise ValueError(f"{e}; move it away") from None
 
 
-def _check_reusable(cfg: Config, seed: int, run_dir: Path, preset: str) -> int:
-    """The steps an existing run was asked for; ValueError (one line) if it is not this config and seed."""
-    import yaml
+def _flat(d: dict, prefix: str = "") -> dict:
+    out = {}
+    for k, v in d.items():
+        out.update(_flat(v, f"{prefix}{k}.") if isinstance(v, dict) else {f"{prefix}{k}": v})
+    return out
+
+
+def _check_reusable(cfg: Config, seed: int, run, preset: str) -> int:
+    """The steps an existing run was asked for; ValueError (one line) unless it was trained with exactly
+    this preset, seed and overrides (its config.yaml against the one they resolve to, total steps aside)."""
+    from gaitforge.run.config import ConfigError, resolve
 
     try:
-        meta = json.loads((run_dir / "run.json").read_text())
-        saved = yaml.safe_load((run_dir / "config.yaml").read_text())
-    except (OSError, ValueError, yaml.YAMLError) as e:
-        raise ValueError(f"{run_dir} is not a readable gaitforge run ({type(e).__name__}); move it away") from None
-    wants = [("preset", preset, meta.get("preset")), ("seed", seed, saved.get("seed"))]
-    for ov in cfg.overrides:
-        key, _, text = ov.partition("=")
-        node = saved
-        for part in key.split("."):
-            node = node.get(part) if isinstance(node, dict) else None
-        wants.append((key, yaml.safe_load(text), node))
-    for key, want, have in wants:
-        if want != have:
-            raise ValueError(f"{run_dir} was trained with {key}={have!r}, not {want!r}: "
+        want = _flat(resolve(preset, sets=cfg.overrides, overrides={"seed": seed}).to_dict())
+    except ConfigError as e:
+        raise ValueError(f"--configs {cfg.name}: {e}") from None
+    meta, have = run.meta(), _flat(run.config())
+    diff = [("preset", preset, meta.get("preset"))] + [
+        (k, want.get(k), have.get(k)) for k in sorted(set(want) | set(have)) if k != "total_steps"]
+    for key, w, h in diff:
+        if w != h:
+            raise ValueError(f"{run.path} was trained with {key}={h!r}, not {w!r}: "
                              "give this config another NAME or --out")
     return int(meta.get("steps") or 0)
 
 
-def _command(cfg: Config, seed: int, run_dir: Path, preset: str, steps: int) -> list[str]:
-    if _status(run_dir) != "absent" and (run_dir / "checkpoint.json").is_file():
+def _command(cfg: Config, seed: int, run_dir: Path, preset: str, steps: int, resume: bool) -> list[str]:
+    if resume:
         return _gaitforge() + ["train", "--resume", str(run_dir), "--steps", str(steps),
                                "--threads", "1", "--no-progress"]
     cmd = _gaitforge() + ["train", "--preset", preset, "--seed", str(seed), "--steps", str(steps),
@@ -114,17 +119,17 @@ def run_all(configs: list[Config], seeds: list[int], out: Path, preset: str, ste
     for c in configs:
         for s in seeds:
             d = out / c.name / f"seed{s}"
-            st = _status(d)
-            if st != "absent" and (d / "checkpoint.json").is_file():
-                asked = _check_reusable(c, s, d, preset)
-                if st == "finished" and asked >= steps:
-                    continue  # (a longer run is summarised up to its end)
-            if st == "partial" and not (d / "checkpoint.json").is_file():
-                # Killed before its first checkpoint: nothing to keep.  Only a directory this
-                # script made (under OUT/NAME/) is ever removed.
-                import shutil
+            run = _existing(d)
+            resume = run is not None and run.latest_checkpoint() is not None
+            if resume:
+                asked = _check_reusable(c, s, run, preset)
+                if run.meta().get("status") == "finished" and asked >= steps:
+                    continue  # (a longer run is summarised up to the asked steps)
+            elif run is not None:
+                # A run killed before its first checkpoint: nothing to keep.  Only a gaitforge run
+                # directory under OUT/NAME/, where this script puts them, is ever removed.
                 shutil.rmtree(d)
-            todo.append((c, s, d))
+            todo.append((c, s, d, resume))
     if not todo:
         log(f"all {len(configs) * len(seeds)} runs already finished in {out}")
         return
@@ -135,10 +140,11 @@ def run_all(configs: list[Config], seeds: list[int], out: Path, preset: str, ste
     done = 0
     while todo or running:
         while todo and len(running) < parallel:
-            c, s, d = todo.pop(0)
+            c, s, d, resume = todo.pop(0)
             d.parent.mkdir(parents=True, exist_ok=True)
             logf = open(d.parent / f"seed{s}.log", "a")
-            p = subprocess.Popen(_command(c, s, d, preset, steps), stdout=logf, stderr=subprocess.STDOUT, env=env)
+            p = subprocess.Popen(_command(c, s, d, preset, steps, resume), stdout=logf, stderr=subprocess.STDOUT,
+                                 env=env)
             logf.close()
             running.append((p, f"{c.name}/seed{s}", d, time.perf_counter()))
         time.sleep(1.0)
@@ -301,6 +307,9 @@ def plots(summary: dict, out: Path) -> list[Path]:
 
 
 def main(argv: list[str] | None = None) -> int:
+    from gaitforge.errors import UserError
+    from gaitforge.run.store import RunDirError
+
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0],
                                  formatter_class=argparse.RawDescriptionHelpFormatter, epilog=__doc__)
     ap.add_argument("--configs", nargs="+", required=True, metavar="NAME=OVERRIDES",
@@ -321,14 +330,9 @@ def main(argv: list[str] | None = None) -> int:
         if not args.summary_only:
             run_all(configs, args.seeds, args.out, args.preset, args.steps, args.parallel)
         summary = summarize(configs, args.seeds, args.out, args.steps)
-    except (ValueError, RuntimeError, OSError) as e:
+    except (ValueError, RuntimeError, OSError, UserError, RunDirError) as e:  # UserError, RunDirError: a bad run dir
         print(f"error: {e}", file=sys.stderr)
         return 2
-    except Exception as e:  # report.runs.UserError: a missing or corrupt run directory
-        if type(e).__name__ == "UserError":
-            print(f"error: {e}", file=sys.stderr)
-            return 2
-        raise
     text = markdown(summary)
     print(text)
     args.out.mkdir(parents=True, exist_ok=True)

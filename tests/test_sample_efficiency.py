@@ -41,6 +41,16 @@ def test_bad_configs_exit_2_in_one_line(capsys, tmp_path):
     assert "failed" in capsys.readouterr().err
 
 
+def test_a_foreign_directory_where_a_run_goes_is_refused_and_kept(tmp_path, capsys):
+    d = tmp_path / "a" / "seed0"
+    d.mkdir(parents=True)
+    (d / "notes.txt").write_text("mine")
+    assert se.main(["--configs", "a=", "--preset", "tiny", "--steps", "500", "--seeds", "0", "--out", str(tmp_path)]) == 2
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "is not a gaitforge run" in err[0] and "move it away" in err[0]
+    assert (d / "notes.txt").read_text() == "mine"
+
+
 def test_tiny_sweep_is_deterministic_and_reuses_finished_runs(tmp_path, capsys):
     argv = ["--preset", "tiny", "--steps", "1000", "--seeds", "0", "1", "--configs", "a=", "b=",
             "--out", str(tmp_path)]
