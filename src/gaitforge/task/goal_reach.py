@@ -164,11 +164,18 @@ def _observe_row(qpos, qvel, feet, gx: float, gy: float, dist: float, out) -> No
 
 
 @njit(cache=True)
+def _goal_distance(qpos, gx: float, gy: float) -> float:
+    """Horizontal torso-to-goal distance (m) of one env, from its qpos (nq,)."""
+    dx = gx - qpos[0]
+    dy = gy - qpos[1]
+    return math.sqrt(dx * dx + dy * dy)
+
+
+@njit(cache=True)
 def _observe(qpos, qvel, feet, goal, out) -> None:
     for i in range(qpos.shape[0]):
-        dx = goal[i, 0] - qpos[i, 0]
-        dy = goal[i, 1] - qpos[i, 1]
-        _observe_row(qpos[i], qvel[i], feet[i], goal[i, 0], goal[i, 1], math.sqrt(dx * dx + dy * dy), out[i])
+        _observe_row(qpos[i], qvel[i], feet[i], goal[i, 0], goal[i, 1], _goal_distance(qpos[i], goal[i, 0], goal[i, 1]),
+                     out[i])
 
 
 def observe(qpos: np.ndarray, qvel: np.ndarray, feet: np.ndarray, goal: np.ndarray) -> np.ndarray:
@@ -210,9 +217,7 @@ def step_outcome(qpos, qvel, sens, feet_adr, fall_adr, goal, dist, action_sq, un
                 fell = True
         if min_height_frac > 0.0 and qpos[i, 2] < min_height_frac * start_z[i]:
             fell = True
-        dx = goal[i, 0] - qpos[i, 0]
-        dy = goal[i, 1] - qpos[i, 1]
-        d = math.sqrt(dx * dx + dy * dy)
+        d = _goal_distance(qpos[i], goal[i, 0], goal[i, 1])
         progress = 0.0
         torque = 0.0
         ok = not unstable[i]
