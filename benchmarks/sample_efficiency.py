@@ -28,6 +28,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import re
 import shutil
 import statistics
 import subprocess
@@ -51,7 +52,8 @@ def parse_config(text: str) -> Config:
     if not sep or not name or not all(c.isalnum() or c in "-_." for c in name):
         raise ValueError(f"--configs {text!r}: expected NAME=KEY=VALUE[,KEY=VALUE...] or NAME= "
                          "(NAME of letters, digits, - _ .)")
-    overrides = [s for s in rest.split(",") if s]
+    # A comma starts the next override only before KEY=: list values keep theirs (ppo.net_arch=[128,128]).
+    overrides = [s for s in re.split(r",(?=[A-Za-z_][\w.]*=)", rest) if s]
     for s in overrides:
         if "=" not in s or not s.partition("=")[0]:
             raise ValueError(f"--configs {text!r}: override {s!r} is not KEY=VALUE")

@@ -18,6 +18,9 @@ def test_parse_config():
     c = se.parse_config("epochs3=ppo.n_epochs=3,ppo.minibatches=2")
     assert c.name == "epochs3" and c.overrides == ["ppo.n_epochs=3", "ppo.minibatches=2"]
     assert se.parse_config("base=").overrides == []
+    # a comma inside a list value does not split it
+    c = se.parse_config("small=ppo.net_arch=[128,128],ppo.n_epochs=2")
+    assert c.overrides == ["ppo.net_arch=[128,128]", "ppo.n_epochs=2"]
     for bad in ("noequals", "=ppo.n_epochs=3", "a b=x=1", "a=ppo.n_epochs"):
         with pytest.raises(ValueError):
             se.parse_config(bad)
