@@ -14,12 +14,13 @@ def test_presets_match_the_seed_models():
 
 
 def test_seed_presets_keep_the_settings_the_committed_reproduction_was_trained_with():
-    """results/seed-reproduction was trained with 5 PPO epochs; the seed presets keep them (the default is 3)."""
+    """results/seed-reproduction was trained with 5 PPO epochs on [256, 256] networks; the seed presets keep
+    them (the default is 3 epochs on [128, 128])."""
     from pathlib import Path
 
     import yaml
 
-    assert RunConfig().ppo.n_epochs == 3
+    assert RunConfig().ppo.n_epochs == 3 and RunConfig().ppo.net_arch == [128, 128]
     runs = sorted((Path(__file__).resolve().parents[2] / "results" / "seed-reproduction").glob("*/config.yaml"))
     assert len(runs) == 16
     for f in runs:

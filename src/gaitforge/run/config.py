@@ -82,7 +82,9 @@ class PPOSection:
     ent_coef: float = 0.0
     vf_coef: float = 0.5
     max_grad_norm: float = 0.5
-    net_arch: list[int] = field(default_factory=lambda: [256, 256])
+    #: [128, 128], not [256, 256] (until 2026-12-15): the update costs ~45 % less; over 6 seeds of the default
+    #: preset the same 5 of 6 reached lesson 5, sooner (median 675 k against 802 k), lessons 2-3 later (docs/LEARNING.md)
+    net_arch: list[int] = field(default_factory=lambda: [128, 128])
     log_std_init: float = -2.0  #: action noise std 0.14: cleared lessons 1-3 at 745 k steps, against 875 k at -1.6
     normalize_obs: bool = True  #: VecNormalize observation statistics, part of the policy's state
     normalize_reward: bool = True
@@ -251,10 +253,12 @@ def _coerce(v: Any, default: Any, key: str) -> Any:
 # --------------------------------------------------------------------------- presets
 
 def _seed_preset(torque: float, mutate: bool) -> dict[str, Any]:
-    # 5 PPO epochs, as when results/seed-reproduction (docs/RESULTS.md) was trained: re-running
-    # scripts/reproduce_seed.sh repeats those runs rather than new ones (--set ppo.n_epochs=3 for the faster default).
+    # 5 PPO epochs and [256, 256] networks, as when results/seed-reproduction (docs/RESULTS.md) was trained:
+    # re-running scripts/reproduce_seed.sh repeats those runs rather than new ones
+    # (--set ppo.n_epochs=3 --set ppo.net_arch=[128,128] for the faster default).
     return {"total_steps": 3_000_000, "population": 10, "round_steps": 5000,
-            "body": {"torque_multiplier": torque}, "ga": {"mutate": mutate}, "ppo": {"n_epochs": 5}}
+            "body": {"torque_multiplier": torque}, "ga": {"mutate": mutate},
+            "ppo": {"n_epochs": 5, "net_arch": [256, 256]}}
 
 
 PRESETS: dict[str, dict[str, Any]] = {
