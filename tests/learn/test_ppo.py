@@ -156,24 +156,6 @@ def test_fast_vec_normalize_keeps_its_numpy_numbers_and_sb3s_statistics():
     assert np.array_equal(fast.normalize_obs(o[1]), ref._numpy_norm(o[1]))
 
 
-def test_returns_statistics_merge_on_floats_is_sb3s_bit_for_bit():
-    """``_update_ret_rms`` (Python floats) against SB3's RunningMeanStd merge (0-d numpy arrays), over
-    population sizes and long sequences of returns of every scale, saved and loaded alike."""
-    from stable_baselines3.common.running_mean_std import RunningMeanStd
-
-    from gaitforge.learn.ppo import _update_ret_rms, _update_rms
-
-    rng = np.random.default_rng(5)
-    for n in (1, 3, 10, 33, 100):
-        a, b = RunningMeanStd(shape=()), RunningMeanStd(shape=())
-        for k in range(300):
-            x = rng.normal(rng.normal(0, 50), 10.0 ** rng.uniform(-3, 3), n)
-            _update_ret_rms(a, x)
-            _update_rms(b, x)
-            assert float(a.mean) == float(b.mean) and float(a.var) == float(b.var) and a.count == b.count
-    assert np.asarray(a.mean).shape == () and np.asarray(a.var).shape == ()
-
-
 def test_a_diverged_update_is_a_one_line_error():
     """A NaN in the policy (e.g. from a far too high learning rate) stops the round with a UserError, not a
     traceback from torch.distributions and not silent training on NaNs."""

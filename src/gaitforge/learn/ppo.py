@@ -234,7 +234,7 @@ class FastVecNormalize(VecNormalize):
             obs = self.normalize_obs(obs)
         if self.training:
             self.returns = self.returns * self.gamma + rewards
-            _update_ret_rms(self.ret_rms, self.returns)
+            _update_rms(self.ret_rms, self.returns)
         rewards = self.normalize_reward(rewards)
         for i in (np.flatnonzero(dones) if dones.any() else ()):
             if "terminal_observation" in infos[i]:
@@ -271,27 +271,6 @@ def _update_rms(rms, arr: np.ndarray) -> None:
     d = arr - mean
     var = (np.einsum("i...,i...->...", d, d) / n) if arr.ndim > 1 else np.dot(d, d) / n
     rms.update_from_moments(mean, var, n)
-
-
-def _update_ret_rms(rms, returns: np.ndarray) -> None:
-    """``_update_rms`` for the returns' scalar statistics, the merge done on Python floats.
-
-    The same float64 operations in the same order as ``RunningMeanStd.update_from_moments``
-    on 0-d arrays (bit-identical, tested), without a dozen numpy scalar calls a step.  The batch
-    moments stay numpy's (``np.add.reduce``'s pairwise sum, ``np.dot``'s BLAS sum).
-    """
-    arr = np.asarray(returns, dtype=np.float64)
-    n = arr.shape[0]
-    bmean = float(np.add.reduce(arr)) / n
-    d = arr - bmean
-    bvar = float(np.dot(d, d)) / n
-    mean, var, count = float(rms.mean), float(rms.var), float(rms.count)
-    delta = bmean - mean
-    tot = count + n
-    m_2 = var * count + bvar * n + delta * delta * count * n / (count + n)
-    rms.mean = np.float64(mean + delta * n / tot)
-    rms.var = np.float64(m_2 / (count + n))
-    rms.count = n + count
 
 
 @njit(cache=True)
