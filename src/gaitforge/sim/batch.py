@@ -199,6 +199,16 @@ class GoalReachBatch:
         self._foot_geoms = [mujoco.mj_name2id(m0, mujoco.mjtObj.mjOBJ_GEOM, geom_name(f)) for f in P.FEET]
         self._floor_geom = mujoco.mj_name2id(m0, mujoco.mjtObj.mjOBJ_GEOM, FLOOR)
 
+    @property
+    def task(self) -> T.TaskConfig:
+        return self._task
+
+    @task.setter
+    def task(self, task: T.TaskConfig) -> None:
+        self._task = task
+        # The tilt rule's threshold as step_outcome takes it (cos of the limit; -2: no rule), once per task.
+        self._cos_max_tilt = float(np.cos(np.radians(task.max_tilt_deg))) if task.max_tilt_deg < 180.0 else -2.0
+
     def set_task(self, task: T.TaskConfig) -> None:
         """Change the lesson: goals move at each env's next reset; reward weights, radius and time
         limit apply from the next step (the trainer changes it only between rounds, before resets).
@@ -271,14 +281,13 @@ class GoalReachBatch:
         if _check_unstable(new, before, self._iv, self.nv, 0.5 * self.task.frame_skip * self._dt, failed, unstable):
             sens = np.where(unstable[:, None], 0.0, sens)  # an unstable env's contacts are void
         n, task = self.n, self.task
-        cos_max_tilt = float(np.cos(np.radians(task.max_tilt_deg))) if task.max_tilt_deg < 180.0 else -2.0
         obs = np.empty((n, T.OBS_SIZE), dtype=np.float32)
         reward = np.empty(n)
         terms = np.empty((n, len(T.REWARD_TERMS)))
         flags = np.empty((n, 4), dtype=bool)
         T.step_outcome(new[:, self._iq:self._iv], new[:, self._iv:self._iv + self.nv], sens, self._feet_idx,
                        self._fall_idx, self.goal, self.dist, np.einsum("ij,ij->i", a, a), unstable, self.steps,
-                       self.start_z, cos_max_tilt, task.min_height_frac, task.max_episode_steps, task.progress_scale,
+                       self.start_z, self._cos_max_tilt, task.min_height_frac, task.max_episode_steps, task.progress_scale,
                        task.goal_radius, task.goal_bonus, task.fall_penalty, task.torque_cost / self.nu,
                        self.feet, obs, reward, terms, flags)
         return StepResult(obs, reward, flags[:, 2], flags[:, 3], dict(zip(T.REWARD_TERMS, terms.T)),
