@@ -92,20 +92,21 @@ class Learner:
         as a few float32 numpy matmuls on the batch of P observations (~60-85 us for both nets
         against ~500 us for SB3's torch forward at this size): action = mean + std * N(0, 1) from
         numpy's global generator (checkpointed with the run), log-prob summed over the 33 dimensions.
+        The whole rollout's noise is drawn at once and its log-probs computed at the end: the same
+        numbers as a draw and a sum per step (tested).
         ``tests/learn/test_ppo.py`` checks log-probs and values against SB3's ``evaluate_actions``.
         """
         m, env, policy, buf = self.model, self.env, self.model.policy, self.model.rollout_buffer
         policy.set_training_mode(False)
         buf.reset()
         net = _NumpyPolicy(policy)
+        noise = np.random.standard_normal((m.n_steps, env.num_envs, net.std.shape[0])).astype(np.float32)
         obs, starts = m._last_obs, m._last_episode_starts
         dones = starts
-        for _ in range(m.n_steps):
+        for k in range(m.n_steps):
             o = np.asarray(obs, dtype=np.float32)
             mean, values = net(o)
-            noise = np.random.standard_normal(mean.shape).astype(np.float32)
-            a = mean + net.std * noise
-            log_prob = net.lp_const - 0.5 * np.einsum("ij,ij->i", noise, noise)
+            a = mean + net.std * noise[k]
             # a goes into the buffer as drawn; the env clips what it applies to [-1, 1] (NaN -> 0)
             new_obs, rewards, dones, infos = env.step(a)
             m.num_timesteps += env.num_envs
@@ -117,16 +118,11 @@ class Learner:
                     _, tv = net(np.stack([infos[i]["terminal_observation"] for i in idx]).astype(np.float32))
                     rewards = np.array(rewards, dtype=np.float32)
                     rewards[idx] += m.gamma * tv
-            k = buf.pos
-            buf.observations[k] = o
-            buf.actions[k] = a
-            buf.rewards[k] = rewards
-            buf.episode_starts[k] = starts
-            buf.values[k] = values
-            buf.log_probs[k] = log_prob
-            buf.pos += 1
-            buf.full = buf.pos == buf.buffer_size
+            _store_step(buf.observations, buf.actions, buf.rewards, buf.episode_starts, buf.values, k,
+                        o, a, rewards, starts, values)
             obs, starts = new_obs, dones
+        buf.pos, buf.full = m.n_steps, True
+        buf.log_probs[:] = net.lp_const - 0.5 * np.einsum("tij,tij->ti", noise, noise)
         _, last = net(np.asarray(obs, dtype=np.float32))
         buf.compute_returns_and_advantage(last_values=torch.as_tensor(last), dones=dones)
         m._last_obs, m._last_episode_starts = obs, starts
@@ -150,6 +146,18 @@ class Learner:
         self.model._n_updates = int(data.get("_n_updates", 0))
         loaded = VecNormalize.load(str(vecnorm_pkl), self.env.venv)
         self.env.obs_rms, self.env.ret_rms = loaded.obs_rms, loaded.ret_rms
+
+
+@njit(cache=True)
+def _store_step(observations, actions, rewards, episode_starts, values, k: int, obs, action, reward, start,
+                value) -> None:
+    """Step k of N envs into the rollout buffer's (n_steps, N, ...) float32 arrays, as SB3's ``add`` stores it."""
+    for i in range(obs.shape[0]):
+        observations[k, i, :] = obs[i, :]
+        actions[k, i, :] = action[i, :]
+        rewards[k, i] = reward[i]
+        episode_starts[k, i] = np.float32(1.0) if start[i] else np.float32(0.0)
+        values[k, i] = value[i]
 
 
 def _warm_up_matmul(threads: int) -> None:
@@ -233,14 +241,16 @@ class FastVecNormalize(VecNormalize):
                 _update_rms(r, obs)
             obs = self.normalize_obs(obs)
         if self.training:
-            self.returns = self.returns * self.gamma + rewards
+            _discount(self.returns, self.gamma, rewards)
             _update_rms(self.ret_rms, self.returns)
-        rewards = self.normalize_reward(rewards)
-        for i in (np.flatnonzero(dones) if dones.any() else ()):
-            if "terminal_observation" in infos[i]:
-                infos[i]["terminal_observation"] = self.normalize_obs(infos[i]["terminal_observation"])
-        self.returns[dones] = 0
-        return obs, rewards, dones, infos
+        out = np.empty(rewards.shape, dtype=np.float32)
+        # The rewards scaled (or only made float32), then the returns of ended episodes restarted, as SB3 does.
+        if _scale_rewards(rewards, float(self.ret_rms.var) if self.norm_reward else -1.0, self.epsilon,
+                          self.clip_reward, out, self.returns, dones):
+            for i in np.flatnonzero(dones):
+                if "terminal_observation" in infos[i]:
+                    infos[i]["terminal_observation"] = self.normalize_obs(infos[i]["terminal_observation"])
+        return obs, out, dones, infos
 
     def normalize_obs(self, obs):
         if not self.norm_obs or not isinstance(obs, np.ndarray):
@@ -255,6 +265,28 @@ class FastVecNormalize(VecNormalize):
         if self.norm_reward:
             reward = _clip(reward / np.sqrt(self.ret_rms.var + self.epsilon), self.clip_reward)
         return reward.astype(np.float32)
+
+
+@njit(cache=True)
+def _discount(returns, gamma: float, rewards) -> None:
+    """returns (N,) float64 = returns * gamma + rewards, in place (VecNormalize's running returns)."""
+    for i in range(returns.shape[0]):
+        returns[i] = returns[i] * gamma + np.float64(rewards[i])
+
+
+@njit(cache=True)
+def _scale_rewards(rewards, var: float, eps: float, clip: float, out, returns, dones) -> bool:
+    """out (N,) float32 = clip(rewards / sqrt(var + eps), -clip, clip) in float64 (VecNormalize's
+    normalize_reward), or the rewards as they are if var < 0; then returns[dones] = 0.  True if any done."""
+    s = math.sqrt(var + eps) if var >= 0 else 1.0
+    anyd = False
+    for i in range(rewards.shape[0]):
+        x = np.float64(rewards[i])
+        out[i] = np.float32(min(max(x / s, -clip), clip) if var >= 0 else x)
+        if dones[i]:
+            returns[i] = 0.0
+            anyd = True
+    return anyd
 
 
 def _clip(x: np.ndarray, c: float) -> np.ndarray:

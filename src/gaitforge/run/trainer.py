@@ -13,6 +13,7 @@ Per generation g:
 
 from __future__ import annotations
 
+import gc
 import os
 import pickle
 import random
@@ -137,6 +138,10 @@ class Trainer:
             bar = tqdm(total=cfg.total_steps, initial=self.steps, unit="step", unit_scale=True,
                        dynamic_ncols=True, desc="train", smoothing=0.3)
         last_best = None
+        # What exists now (torch, SB3, the models: ~350 k objects) stays out of the garbage collector's
+        # passes: a full pass over it took ~150 ms, about one every 20 rounds (0.7 % of training).
+        gc.collect()
+        gc.freeze()
         try:
             while self.steps < cfg.total_steps:
                 gen = self.ga.generation
@@ -200,6 +205,7 @@ class Trainer:
                     bar.set_postfix_str(f"gen {gen} lesson {lesson_run} best {row['fitness_max']:.1f} "
                                         f"goal {goal_rate:.2f} {row['steps_per_s']:.0f} steps/s")
         finally:
+            gc.unfreeze()
             if bar:
                 bar.close()
         meta = self.run.meta()

@@ -44,12 +44,13 @@ _CLOCK0 = 1.0  # s, physics time at the start of an episode
 
 
 @njit(cache=True)
-def _clean_actions(action, out) -> None:
-    """out (N, nu) float64 = action clipped to [-1, 1] (+-inf -> +-1), NaN -> 0."""
+def _prepare_step(action, ctrl, state, before) -> None:
+    """ctrl (N, nu) float64 = action clipped to [-1, 1] (+-inf -> +-1), NaN -> 0; before[:] = state."""
     for i in range(action.shape[0]):
         for k in range(action.shape[1]):
             x = np.float64(action[i, k])
-            out[i, k] = 0.0 if x != x else min(max(x, -1.0), 1.0)
+            ctrl[i, k] = 0.0 if x != x else min(max(x, -1.0), 1.0)
+    before[:] = state
 
 
 @njit(cache=True)
@@ -83,18 +84,70 @@ def _check_unstable(state, before, iv: int, nv: int, min_dt: float, failed, unst
     return anyu
 
 
+# The task's numbers that _finish_step takes, in this order (GoalReachBatch._params).
+_P_COS_TILT, _P_MIN_H, _P_MAX_STEPS, _P_PROGRESS, _P_RADIUS, _P_BONUS, _P_FALL, _P_TORQUE, _P_FRAME_SKIP = range(9)
+
+
+@njit(cache=True)
+def _finish_step(state, before, failed, sens, iq: int, iv: int, nv: int, dt: float, feet_adr, fall_adr, goal, dist,
+                 action_sq, steps, start_z, params, feet, obs, values, flags) -> None:
+    """After the physics call: ``_check_unstable``, then ``goal_reach.step_outcome`` with an unstable
+    env's contact sensors read as 0; one compiled call instead of two and the numpy between them.
+
+    params (9,): the task's numbers in _P_* order; values (N, 5) out: reward, then the reward
+    terms in REWARD_TERMS order; flags (N, 5) bool out: reached, fell, terminated, truncated, unstable.
+    """
+    nu_cost = params[_P_TORQUE]
+    unstable = flags[:, 4]
+    if _check_unstable(state, before, iv, nv, 0.5 * params[_P_FRAME_SKIP] * dt, failed, unstable):
+        sens = sens.copy()
+        for i in range(sens.shape[0]):
+            if unstable[i]:
+                sens[i, :] = 0.0  # an unstable env's contacts are void
+    T.step_outcome(state[:, iq:iv], state[:, iv:iv + nv], sens, feet_adr, fall_adr, goal, dist, action_sq, unstable,
+                   steps, start_z, params[_P_COS_TILT], params[_P_MIN_H], int(params[_P_MAX_STEPS]),
+                   params[_P_PROGRESS], params[_P_RADIUS], params[_P_BONUS], params[_P_FALL], nu_cost,
+                   feet, obs, values[:, 0], values[:, 1:], flags[:, :4])
+
+
 @dataclass
 class StepResult:
-    """Outcome of one batched step; every array has leading axis N."""
+    """Outcome of one batched step; every array has leading axis N (the properties are views)."""
 
     obs: np.ndarray  # (N, OBS_SIZE) float32
-    reward: np.ndarray  # (N,)
-    terminated: np.ndarray  # (N,) bool: goal reached or fell
-    truncated: np.ndarray  # (N,) bool: time limit or unstable simulation
-    terms: dict[str, np.ndarray]  # reward terms, each (N,)
-    reached: np.ndarray  # (N,) bool
-    fell: np.ndarray  # (N,) bool
-    unstable: np.ndarray  # (N,) bool
+    values: np.ndarray  # (N, 5): reward, then the reward terms in REWARD_TERMS order
+    flags: np.ndarray  # (N, 5) bool: reached, fell, terminated, truncated, unstable
+
+    @property
+    def reward(self) -> np.ndarray:
+        return self.values[:, 0]
+
+    @property
+    def terms(self) -> dict[str, np.ndarray]:
+        """Reward terms by name, each (N,)."""
+        return dict(zip(T.REWARD_TERMS, self.values[:, 1:].T))
+
+    @property
+    def reached(self) -> np.ndarray:
+        return self.flags[:, 0]
+
+    @property
+    def fell(self) -> np.ndarray:
+        return self.flags[:, 1]
+
+    @property
+    def terminated(self) -> np.ndarray:
+        """Goal reached or fell."""
+        return self.flags[:, 2]
+
+    @property
+    def truncated(self) -> np.ndarray:
+        """Time limit or unstable simulation."""
+        return self.flags[:, 3]
+
+    @property
+    def unstable(self) -> np.ndarray:
+        return self.flags[:, 4]
 
 
 class GoalReachBatch:
@@ -185,6 +238,9 @@ class GoalReachBatch:
             self._rest[i, self._iq:self._iv] = m.qpos0
         self._sim.state[:] = 0.0  # zero warm starts, controls, applied forces
         self.state[:] = self._rest  # a valid pose (unit quaternion) before the first reset
+        self._before = np.empty_like(self.state)  # each step's starting state (the unstable check's fallback)
+        self._action_sq = np.empty(self.n)
+        self._params[_P_TORQUE] = self.task.torque_cost / self.nu  # per action dimension
         self._jnt_lo = np.array([m.jnt_range[1:, 0] for m in models])
         self._jnt_hi = np.array([m.jnt_range[1:, 1] for m in models])
         self.goal = np.zeros((self.n, 2))
@@ -206,8 +262,13 @@ class GoalReachBatch:
     @task.setter
     def task(self, task: T.TaskConfig) -> None:
         self._task = task
-        # The tilt rule's threshold as step_outcome takes it (cos of the limit; -2: no rule), once per task.
-        self._cos_max_tilt = float(np.cos(np.radians(task.max_tilt_deg))) if task.max_tilt_deg < 180.0 else -2.0
+        # What _finish_step takes from the task, once per task; the tilt rule as the cos of its limit (-2: no rule).
+        cos_tilt = float(np.cos(np.radians(task.max_tilt_deg))) if task.max_tilt_deg < 180.0 else -2.0
+        self._params = np.array([cos_tilt, task.min_height_frac, task.max_episode_steps, task.progress_scale,
+                                 task.goal_radius, task.goal_bonus, task.fall_penalty, task.torque_cost,
+                                 task.frame_skip], dtype=np.float64)
+        if hasattr(self, "nu"):
+            self._params[_P_TORQUE] = task.torque_cost / self.nu
 
     def set_task(self, task: T.TaskConfig) -> None:
         """Change the lesson: goals move at each env's next reset; reward weights, radius and time
@@ -271,27 +332,18 @@ class GoalReachBatch:
 
         Envs that end here are not reset: call ``reset_env`` for them.
         """
-        a = self._ctrl  # the same control on each of the frame_skip physics steps
-        _clean_actions(np.asarray(action).reshape(self.n, self.nu), a)
-        before = self.state.copy()
+        n, a = self.n, self._ctrl  # the same control on each of the frame_skip physics steps
+        _prepare_step(np.asarray(action).reshape(n, self.nu), a, self.state, self._before)
+        # The torque term's sum of squares, before the physics call (numpy's einsum: its sum order is its own).
+        np.einsum("ij,ij->i", a, a, out=self._action_sq)
         failed = self._advance()
-        new = self.state
-        sens = self._sens  # read-only, refreshed by the step
-        unstable = np.empty(self.n, dtype=bool)
-        if _check_unstable(new, before, self._iv, self.nv, 0.5 * self.task.frame_skip * self._dt, failed, unstable):
-            sens = np.where(unstable[:, None], 0.0, sens)  # an unstable env's contacts are void
-        n, task = self.n, self.task
         obs = np.empty((n, T.OBS_SIZE), dtype=np.float32)
-        reward = np.empty(n)
-        terms = np.empty((n, len(T.REWARD_TERMS)))
-        flags = np.empty((n, 4), dtype=bool)
-        T.step_outcome(new[:, self._iq:self._iv], new[:, self._iv:self._iv + self.nv], sens, self._feet_idx,
-                       self._fall_idx, self.goal, self.dist, np.einsum("ij,ij->i", a, a), unstable, self.steps,
-                       self.start_z, self._cos_max_tilt, task.min_height_frac, task.max_episode_steps, task.progress_scale,
-                       task.goal_radius, task.goal_bonus, task.fall_penalty, task.torque_cost / self.nu,
-                       self.feet, obs, reward, terms, flags)
-        return StepResult(obs, reward, flags[:, 2], flags[:, 3], dict(zip(T.REWARD_TERMS, terms.T)),
-                          flags[:, 0], flags[:, 1], unstable)
+        values = np.empty((n, 1 + len(T.REWARD_TERMS)))
+        flags = np.empty((n, 5), dtype=bool)
+        _finish_step(self.state, self._before, failed, self._sens, self._iq, self._iv, self.nv, self._dt,
+                     self._feet_idx, self._fall_idx, self.goal, self.dist, self._action_sq, self.steps, self.start_z,
+                     self._params, self.feet, obs, values, flags)
+        return StepResult(obs, values, flags)
 
     # ------------------------------------------------------------------ views
     def data(self, i: int) -> mujoco.MjData:

@@ -12,12 +12,30 @@ from typing import Any
 
 import gymnasium as gym
 import numpy as np
+from numba import njit
 from stable_baselines3.common.vec_env import VecEnv
 
 from ..body.builder import BodyConfig
 from ..body.genome import Genome
 from ..task import goal_reach as T
 from .batch import GoalReachBatch
+
+
+@njit(cache=True)
+def _tally(values, flags, partial_return, partial_length, done, reward32) -> bool:
+    """One step's bookkeeping for N envs; True if any episode ended.
+
+    values, flags: a StepResult's arrays (reward in values[:, 0]; terminated, truncated in flags[:, 2:4]).
+    Out: partial_return += reward, partial_length += 1, done = terminated | truncated, reward32 = reward (float32).
+    """
+    anyd = False
+    for i in range(values.shape[0]):
+        partial_return[i] += values[i, 0]
+        partial_length[i] += 1
+        done[i] = flags[i, 2] or flags[i, 3]
+        reward32[i] = np.float32(values[i, 0])
+        anyd = anyd or done[i]
+    return anyd
 
 
 @dataclass
@@ -93,12 +111,13 @@ class PopulationVecEnv(VecEnv):
     def step_wait(self):
         r = self.batch.step(self._actions)
         st = self.stats
-        st.partial_return += r.reward
-        st.partial_length += 1
-        done = r.terminated | r.truncated
+        n = self.num_envs
+        done = np.empty(n, dtype=bool)
+        reward = np.empty(n, dtype=np.float32)
+        ended = _tally(r.values, r.flags, st.partial_return, st.partial_length, done, reward)
         obs = r.obs
-        infos: list[dict[str, Any]] = [{} for _ in range(self.num_envs)]
-        for i in (np.flatnonzero(done) if done.any() else ()):
+        infos: list[dict[str, Any]] = [{} for _ in range(n)]
+        for i in (np.flatnonzero(done) if ended else ()):
             rec = EpisodeRecord(float(st.partial_return[i]), int(st.partial_length[i]), bool(r.reached[i]),
                                 bool(r.fell[i]), bool(r.unstable[i]))
             st.completed[i].append(rec)
@@ -111,7 +130,7 @@ class PopulationVecEnv(VecEnv):
             obs[i] = self.batch.reset_env(i)
             st.partial_return[i] = 0.0
             st.partial_length[i] = 0
-        return obs, r.reward.astype(np.float32), done, infos
+        return obs, reward, done, infos
 
     def close(self) -> None:
         self.batch.close()
