@@ -34,6 +34,52 @@ def test_collect_matches_sb3_log_probs_values_and_bootstraps():
     venv.close()
 
 
+def _collect_step_by_step(lr):
+    """The plain per-step loop that ``Learner.collect`` restructures: a noise draw, both nets and the
+    truncation bootstrap at every step, SB3's ``add`` for the buffer."""
+    from gaitforge.learn.ppo import _NumpyPolicy
+
+    m, env, buf = lr.model, lr.env, lr.model.rollout_buffer
+    buf.reset()
+    net = _NumpyPolicy(m.policy)
+    obs, starts = m._last_obs, m._last_episode_starts
+    for _ in range(m.n_steps):
+        o = np.asarray(obs, dtype=np.float32)
+        mean, values = net(o)
+        noise = np.random.standard_normal(mean.shape).astype(np.float32)
+        a = mean + net.std * noise
+        log_prob = net.lp_const - 0.5 * np.einsum("ij,ij->i", noise, noise)
+        new_obs, rewards, dones, infos = env.step(a)
+        idx = [i for i in np.flatnonzero(dones) if infos[i].get("TimeLimit.truncated", False)]
+        if idx:
+            rewards = np.array(rewards, dtype=np.float32)
+            rewards[idx] += m.gamma * net(np.stack([infos[i]["terminal_observation"] for i in idx]))[1]
+        buf.add(o, a, rewards, starts, torch.as_tensor(values), torch.as_tensor(log_prob))
+        obs, starts = new_obs, dones
+    buf.compute_returns_and_advantage(last_values=torch.as_tensor(net(obs)[1]), dones=dones)
+    return buf
+
+
+def test_collect_is_the_step_by_step_loop_bit_for_bit():
+    """One noise draw per rollout, values and bootstraps after the loop, log-probs summed at the end:
+    every buffer array equals that of the per-step loop, bit for bit, over episodes that end by time limit."""
+    bufs, truncations = [], []
+    for fast in (True, False):
+        lr, venv = _learner(n_steps=70)
+        lr.restart_episodes(lr.env.reset())
+        np.random.seed(7)
+        if fast:
+            lr.collect()
+            bufs.append(lr.model.rollout_buffer)
+        else:
+            bufs.append(_collect_step_by_step(lr))
+        truncations.append(sum(e.length == 30 and not e.fell and not e.reached for e in venv.stats.episodes()))
+        venv.close()
+    assert truncations[0] == truncations[1] >= 3  # the bootstrap path ran
+    for name in ("observations", "actions", "rewards", "episode_starts", "values", "log_probs", "returns", "advantages"):
+        assert np.array_equal(getattr(bufs[0], name), getattr(bufs[1], name)), name
+
+
 def test_a_round_updates_the_policy_and_keeps_thread_setting():
     lr, venv = _learner()
     before = [p.detach().clone() for p in lr.model.policy.parameters()]

@@ -92,8 +92,10 @@ class Learner:
         as a few float32 numpy matmuls on the batch of P observations (~60-85 us for both nets
         against ~500 us for SB3's torch forward at this size): action = mean + std * N(0, 1) from
         numpy's global generator (checkpointed with the run), log-prob summed over the 33 dimensions.
-        The whole rollout's noise is drawn at once and its log-probs computed at the end: the same
-        numbers as a draw and a sum per step (tested).
+        Only the action net runs inside the loop: the rollout's noise is drawn at once, and the values,
+        the truncation bootstraps and the log-probs are computed after it, on the same batches: every
+        buffer array is bit for bit that of a per-step loop (tested), and the work moved out of the loop
+        no longer runs on caches the physics call has just emptied (~2x the warm cost inside it).
         ``tests/learn/test_ppo.py`` checks log-probs and values against SB3's ``evaluate_actions``.
         """
         m, env, policy, buf = self.model, self.env, self.model.policy, self.model.rollout_buffer
@@ -103,10 +105,10 @@ class Learner:
         noise = np.random.standard_normal((m.n_steps, env.num_envs, net.std.shape[0])).astype(np.float32)
         obs, starts = m._last_obs, m._last_episode_starts
         dones = starts
+        truncated = []  # (step, envs, their terminal observations): bootstrapped after the loop
         for k in range(m.n_steps):
             o = np.asarray(obs, dtype=np.float32)
-            mean, values = net(o)
-            a = mean + net.std * noise[k]
+            a = net.mean(o) + net.std * noise[k]
             # a goes into the buffer as drawn; the env clips what it applies to [-1, 1] (NaN -> 0)
             new_obs, rewards, dones, infos = env.step(a)
             m.num_timesteps += env.num_envs
@@ -115,15 +117,18 @@ class Learner:
                 idx = [i for i in np.flatnonzero(dones)
                        if infos[i].get("TimeLimit.truncated", False) and infos[i].get("terminal_observation") is not None]
                 if idx:
-                    _, tv = net(np.stack([infos[i]["terminal_observation"] for i in idx]).astype(np.float32))
-                    rewards = np.array(rewards, dtype=np.float32)
-                    rewards[idx] += m.gamma * tv
-            _store_step(buf.observations, buf.actions, buf.rewards, buf.episode_starts, buf.values, k,
-                        o, a, rewards, starts, values)
+                    truncated.append((k, idx, np.stack([infos[i]["terminal_observation"] for i in idx])))
+            _store_step(buf.observations, buf.actions, buf.rewards, buf.episode_starts, k, o, a, rewards, starts)
             obs, starts = new_obs, dones
+        # The value net after the loop, on each step's observations as they were batched (the same
+        # numbers as in the loop; there it ran on cold caches after every physics call).
+        for k in range(m.n_steps):
+            buf.values[k] = net.value(buf.observations[k])
+        for k, idx, term in truncated:
+            buf.rewards[k, idx] += m.gamma * net.value(term.astype(np.float32))
         buf.pos, buf.full = m.n_steps, True
         buf.log_probs[:] = net.lp_const - 0.5 * np.einsum("tij,tij->ti", noise, noise)
-        _, last = net(np.asarray(obs, dtype=np.float32))
+        last = net.value(np.asarray(obs, dtype=np.float32))
         buf.compute_returns_and_advantage(last_values=torch.as_tensor(last), dones=dones)
         m._last_obs, m._last_episode_starts = obs, starts
 
@@ -149,15 +154,13 @@ class Learner:
 
 
 @njit(cache=True)
-def _store_step(observations, actions, rewards, episode_starts, values, k: int, obs, action, reward, start,
-                value) -> None:
+def _store_step(observations, actions, rewards, episode_starts, k: int, obs, action, reward, start) -> None:
     """Step k of N envs into the rollout buffer's (n_steps, N, ...) float32 arrays, as SB3's ``add`` stores it."""
     for i in range(obs.shape[0]):
         observations[k, i, :] = obs[i, :]
         actions[k, i, :] = action[i, :]
         rewards[k, i] = reward[i]
         episode_starts[k, i] = np.float32(1.0) if start[i] else np.float32(0.0)
-        values[k, i] = value[i]
 
 
 def _warm_up_matmul(threads: int) -> None:
@@ -208,8 +211,16 @@ class _NumpyPolicy:
         x += b
         return x
 
+    def mean(self, obs: np.ndarray) -> np.ndarray:
+        """Action means (N, 33) of observations (N, d)."""
+        return self._mlp(obs, self.pi)
+
+    def value(self, obs: np.ndarray) -> np.ndarray:
+        """Values (N,) of observations (N, d)."""
+        return self._mlp(obs, self.vf)[:, 0]
+
     def __call__(self, obs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-        return self._mlp(obs, self.pi), self._mlp(obs, self.vf)[:, 0]
+        return self.mean(obs), self.value(obs)
 
 
 class FastVecNormalize(VecNormalize):
