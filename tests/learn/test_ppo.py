@@ -61,9 +61,10 @@ def _collect_step_by_step(lr):
 
 
 def test_collect_is_the_step_by_step_loop_bit_for_bit():
-    """One noise draw per rollout, values and bootstraps after the loop, log-probs summed at the end:
-    every buffer array equals that of the per-step loop, bit for bit, over episodes that end by time limit."""
-    bufs, truncations = [], []
+    """One noise draw per rollout; reward scaling, values and bootstraps after the loop; log-probs summed
+    at the end: every buffer array and the normalisation's statistics equal those of the per-step loop,
+    bit for bit, over episodes that end by time limit."""
+    bufs, truncations, stats = [], [], []
     for fast in (True, False):
         lr, venv = _learner(n_steps=70)
         lr.restart_episodes(lr.env.reset())
@@ -74,10 +75,15 @@ def test_collect_is_the_step_by_step_loop_bit_for_bit():
         else:
             bufs.append(_collect_step_by_step(lr))
         truncations.append(sum(e.length == 30 and not e.fell and not e.reached for e in venv.stats.episodes()))
+        e = lr.env
+        stats.append([e.returns, e.ret_rms.mean, e.ret_rms.var, e.ret_rms.count, e.obs_rms.mean, e.obs_rms.var])
+        assert e.scale_in_step  # back to SB3's behaviour after the rollout
         venv.close()
     assert truncations[0] == truncations[1] >= 3  # the bootstrap path ran
     for name in ("observations", "actions", "rewards", "episode_starts", "values", "log_probs", "returns", "advantages"):
         assert np.array_equal(getattr(bufs[0], name), getattr(bufs[1], name)), name
+    for a, b in zip(*stats):  # the normalisation's state (checkpointed) as after per-step scaling
+        assert np.array_equal(a, b)
 
 
 def test_a_round_updates_the_policy_and_keeps_thread_setting():

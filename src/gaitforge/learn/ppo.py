@@ -92,8 +92,9 @@ class Learner:
         as a few float32 numpy matmuls on the batch of P observations (~60-85 us for both nets
         against ~500 us for SB3's torch forward at this size): action = mean + std * N(0, 1) from
         numpy's global generator (checkpointed with the run), log-prob summed over the 33 dimensions.
-        Only the action net runs inside the loop: the rollout's noise is drawn at once, and the values,
-        the truncation bootstraps and the log-probs are computed after it, on the same batches: every
+        Only the action net runs inside the loop: the rollout's noise is drawn at once, and the reward
+        scaling, the values, the truncation bootstraps and the log-probs are computed after it, step by
+        step on the same batches: every
         buffer array is bit for bit that of a per-step loop (tested), and the work moved out of the loop
         no longer runs on caches the physics call has just emptied (~2x the warm cost inside it).
         ``tests/learn/test_ppo.py`` checks log-probs and values against SB3's ``evaluate_actions``.
@@ -103,9 +104,30 @@ class Learner:
         buf.reset()
         net = _NumpyPolicy(policy)
         noise = np.random.standard_normal((m.n_steps, env.num_envs, net.std.shape[0])).astype(np.float32)
-        obs, starts = m._last_obs, m._last_episode_starts
-        dones = starts
         truncated = []  # (step, envs, their terminal observations): bootstrapped after the loop
+        ended = np.zeros((m.n_steps, env.num_envs), dtype=bool)
+        env.scale_in_step = False  # the rewards are scaled after the loop (the same numbers)
+        try:
+            self._rollout(net, noise, truncated, ended)
+        finally:
+            env.scale_in_step = True
+        env.scale_rewards(buf.rewards, ended)
+        # The value net after the loop, on each step's observations as they were batched (the same
+        # numbers as in the loop; there it ran on cold caches after every physics call).
+        for k in range(m.n_steps):
+            buf.values[k] = net.value(buf.observations[k])
+        for k, idx, term in truncated:
+            buf.rewards[k, idx] += m.gamma * net.value(term.astype(np.float32))
+        buf.pos, buf.full = m.n_steps, True
+        buf.log_probs[:] = net.lp_const - 0.5 * np.einsum("tij,tij->ti", noise, noise)
+        last = net.value(np.asarray(m._last_obs, dtype=np.float32))
+        buf.compute_returns_and_advantage(last_values=torch.as_tensor(last), dones=ended[-1])
+
+    def _rollout(self, net: "_NumpyPolicy", noise: np.ndarray, truncated: list, ended: np.ndarray) -> None:
+        """The stepping loop of ``collect``: actions from the action net, raw rewards, observations,
+        actions and episode starts into the buffer; where the next rollout starts into the model."""
+        m, env, buf = self.model, self.env, self.model.rollout_buffer
+        obs, starts = m._last_obs, m._last_episode_starts
         for k in range(m.n_steps):
             o = np.asarray(obs, dtype=np.float32)
             a = net.mean(o) + net.std * noise[k]
@@ -119,17 +141,8 @@ class Learner:
                 if idx:
                     truncated.append((k, idx, np.stack([infos[i]["terminal_observation"] for i in idx])))
             _store_step(buf.observations, buf.actions, buf.rewards, buf.episode_starts, k, o, a, rewards, starts)
+            ended[k] = dones
             obs, starts = new_obs, dones
-        # The value net after the loop, on each step's observations as they were batched (the same
-        # numbers as in the loop; there it ran on cold caches after every physics call).
-        for k in range(m.n_steps):
-            buf.values[k] = net.value(buf.observations[k])
-        for k, idx, term in truncated:
-            buf.rewards[k, idx] += m.gamma * net.value(term.astype(np.float32))
-        buf.pos, buf.full = m.n_steps, True
-        buf.log_probs[:] = net.lp_const - 0.5 * np.einsum("tij,tij->ti", noise, noise)
-        last = net.value(np.asarray(obs, dtype=np.float32))
-        buf.compute_returns_and_advantage(last_values=torch.as_tensor(last), dones=dones)
         m._last_obs, m._last_episode_starts = obs, starts
 
     @property
@@ -231,6 +244,10 @@ class FastVecNormalize(VecNormalize):
     VecNormalize (``load_policy`` reads its ``obs_rms``).
     """
 
+    #: False while ``Learner.collect`` runs: ``step_wait`` then returns the raw rewards (float32) and
+    #: leaves the running returns alone, and ``scale_rewards`` replays them after the rollout.
+    scale_in_step = True
+
     def step_wait(self):
         obs, rewards, dones, infos = self.venv.step_wait()
         self.old_obs, self.old_reward = obs, rewards
@@ -251,17 +268,30 @@ class FastVecNormalize(VecNormalize):
             if self.training and self.norm_obs:
                 _update_rms(r, obs)
             obs = self.normalize_obs(obs)
+        if self.scale_in_step:
+            out = np.empty(rewards.shape, dtype=np.float32)
+            ended = self._scale(rewards, dones, out)
+        else:
+            out, ended = rewards, dones.any()
+        for i in (np.flatnonzero(dones) if ended else ()):
+            if "terminal_observation" in infos[i]:
+                infos[i]["terminal_observation"] = self.normalize_obs(infos[i]["terminal_observation"])
+        return obs, out, dones, infos
+
+    def _scale(self, rewards: np.ndarray, dones: np.ndarray, out: np.ndarray) -> bool:
+        """One step of SB3's reward handling: the running returns and their statistics move on, out
+        (float32) = the rewards scaled (or only made float32), then ended returns restart; True if any ended."""
         if self.training:
             _discount(self.returns, self.gamma, rewards)
             _update_rms(self.ret_rms, self.returns)
-        out = np.empty(rewards.shape, dtype=np.float32)
-        # The rewards scaled (or only made float32), then the returns of ended episodes restarted, as SB3 does.
-        if _scale_rewards(rewards, float(self.ret_rms.var) if self.norm_reward else -1.0, self.epsilon,
-                          self.clip_reward, out, self.returns, dones):
-            for i in np.flatnonzero(dones):
-                if "terminal_observation" in infos[i]:
-                    infos[i]["terminal_observation"] = self.normalize_obs(infos[i]["terminal_observation"])
-        return obs, out, dones, infos
+        return _scale_rewards(rewards, float(self.ret_rms.var) if self.norm_reward else -1.0, self.epsilon,
+                              self.clip_reward, out, self.returns, dones)
+
+    def scale_rewards(self, rewards: np.ndarray, dones: np.ndarray) -> None:
+        """Raw rewards (T, N) float32, returned while ``scale_in_step`` was False, scaled in place, with the
+        running returns moved on over the T steps: the numbers T calls of ``step_wait`` would have given."""
+        for k in range(rewards.shape[0]):
+            self._scale(rewards[k], dones[k], rewards[k])
 
     def normalize_obs(self, obs):
         if not self.norm_obs or not isinstance(obs, np.ndarray):
