@@ -121,7 +121,9 @@ class Learner:
         buf.pos, buf.full = m.n_steps, True
         buf.log_probs[:] = net.lp_const - 0.5 * np.einsum("tij,tij->ti", noise, noise)
         last = net.value(np.asarray(m._last_obs, dtype=np.float32))
-        buf.compute_returns_and_advantage(last_values=torch.as_tensor(last), dones=ended[-1])
+        # SB3's compute_returns_and_advantage, compiled (~5 ms of numpy calls a round): the same float32 numbers.
+        _gae(buf.rewards, buf.values, buf.episode_starts, last, ended[-1], buf.gamma, buf.gae_lambda, buf.advantages)
+        buf.returns = buf.advantages + buf.values
 
     def _rollout(self, net: "_NumpyPolicy", noise: np.ndarray, truncated: list, ended: np.ndarray) -> None:
         """The stepping loop of ``collect``: actions from the action net, raw rewards, observations,
@@ -164,6 +166,26 @@ class Learner:
         self.model._n_updates = int(data.get("_n_updates", 0))
         loaded = VecNormalize.load(str(vecnorm_pkl), self.env.venv)
         self.env.obs_rms, self.env.ret_rms = loaded.obs_rms, loaded.ret_rms
+
+
+@njit(cache=True)
+def _gae(rewards, values, episode_starts, last_values, last_dones, gamma: float, gae_lambda: float, advantages) -> None:
+    """GAE(lambda) advantages (T, N) float32 of a rollout, as SB3's ``compute_returns_and_advantage``
+    computes them: float32 arithmetic with gamma and gamma * lambda rounded to float32, its order."""
+    g, gl, one = np.float32(gamma), np.float32(gamma * gae_lambda), np.float32(1.0)
+    n_steps, n = rewards.shape
+    last = np.zeros(n, dtype=np.float32)
+    for t in range(n_steps - 1, -1, -1):
+        for i in range(n):
+            if t == n_steps - 1:
+                nnt = one - (one if last_dones[i] else np.float32(0.0))
+                nv = last_values[i]
+            else:
+                nnt = one - episode_starts[t + 1, i]
+                nv = values[t + 1, i]
+            delta = rewards[t, i] + g * nv * nnt - values[t, i]
+            last[i] = delta + gl * nnt * last[i]
+            advantages[t, i] = last[i]
 
 
 @njit(cache=True)
