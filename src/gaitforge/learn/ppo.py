@@ -311,9 +311,28 @@ class FastVecNormalize(VecNormalize):
 
     def scale_rewards(self, rewards: np.ndarray, dones: np.ndarray) -> None:
         """Raw rewards (T, N) float32, returned while ``scale_in_step`` was False, scaled in place, with the
-        running returns moved on over the T steps: the numbers T calls of ``step_wait`` would have given."""
-        for k in range(rewards.shape[0]):
-            self._scale(rewards[k], dones[k], rewards[k])
+        running returns moved on over the T steps: the numbers T calls of ``step_wait`` would have given.
+
+        While training, in four passes instead of T rounds of ~20 numpy calls (~10 ms a round): the
+        running returns (compiled), each step's batch moments as ``_update_rms`` takes them (numpy's
+        row sums and dot products), SB3's merges in sequence (compiled), the scaling (compiled).
+        """
+        if not self.training:
+            for k in range(rewards.shape[0]):
+                self._scale(rewards[k], dones[k], rewards[k])
+            return
+        t, n = rewards.shape
+        ret = np.empty((t, n))
+        _running_returns(self.returns, self.gamma, rewards, dones, ret)
+        bmean = np.add.reduce(ret, axis=1) / n
+        d = ret - bmean[:, None]
+        bvar = np.array([np.dot(row, row) for row in d]) / n
+        rms = self.ret_rms
+        var_after = np.empty(t)
+        mean, var, count = _merge_steps(float(rms.mean), float(rms.var), float(rms.count), bmean, bvar, n, var_after)
+        rms.mean, rms.var, rms.count = np.float64(mean), np.float64(var), count
+        if self.norm_reward:
+            _scale_steps(rewards, var_after, self.epsilon, self.clip_reward)
 
     def normalize_obs(self, obs):
         if not self.norm_obs or not isinstance(obs, np.ndarray):
@@ -387,7 +406,6 @@ def _update_normalize(obs, mean, var, count: float, new_mean, new_var, eps: floa
     ``update_from_moments`` formulas term by term: the same float64 numbers (tested).
     """
     n, dim = obs.shape
-    tot = count + n
     for j in range(dim):
         s = np.float64(obs[0, j])
         for i in range(1, n):
@@ -397,13 +415,51 @@ def _update_normalize(obs, mean, var, count: float, new_mean, new_var, eps: floa
         for i in range(n):
             d = np.float64(obs[i, j]) - bmean
             acc += d * d
-        bvar = acc / n
-        delta = bmean - mean[j]
-        new_mean[j] = mean[j] + delta * n / tot
-        m_2 = var[j] * count + bvar * n + delta * delta * count * n / (count + n)
-        new_var[j] = m_2 / (count + n)
+        new_mean[j], new_var[j] = _merge(mean[j], var[j], count, bmean, acc / n, n)
     _normalize(obs, new_mean, new_var, eps, clip, out)
     return n + count
+
+
+@njit(cache=True)
+def _merge(mean: float, var: float, count: float, bmean: float, bvar: float, n: int) -> tuple[float, float]:
+    """SB3's ``RunningMeanStd.update_from_moments`` for one statistic, term by term: (new mean, new var)."""
+    delta = bmean - mean
+    tot = count + n
+    new_mean = mean + delta * n / tot
+    m_2 = var * count + bvar * n + delta * delta * count * n / (count + n)
+    return new_mean, m_2 / (count + n)
+
+
+@njit(cache=True)
+def _running_returns(returns, gamma: float, rewards, dones, out) -> None:
+    """VecNormalize's running returns over T steps: out[k] = returns after step k's discount (T, N);
+    returns (N,) moves on in place, restarting at 0 after an env's episode ended."""
+    for k in range(rewards.shape[0]):
+        for i in range(rewards.shape[1]):
+            returns[i] = returns[i] * gamma + np.float64(rewards[k, i])
+            out[k, i] = returns[i]
+            if dones[k, i]:
+                returns[i] = 0.0
+
+
+@njit(cache=True)
+def _merge_steps(mean: float, var: float, count: float, bmean, bvar, n: int, var_after) -> tuple[float, float, float]:
+    """T successive ``_merge`` calls (one per step's batch moments); var_after (T,) out: the variance
+    after each; returns the final (mean, var, count)."""
+    for k in range(bmean.shape[0]):
+        mean, var = _merge(mean, var, count, bmean[k], bvar[k], n)
+        count = n + count
+        var_after[k] = var
+    return mean, var, count
+
+
+@njit(cache=True)
+def _scale_steps(rewards, var_after, eps: float, clip: float) -> None:
+    """rewards (T, N) float32, in place: clip(rewards / sqrt(var_after[k] + eps)) in float64, as _scale_rewards."""
+    for k in range(rewards.shape[0]):
+        s = math.sqrt(var_after[k] + eps)
+        for i in range(rewards.shape[1]):
+            rewards[k, i] = np.float32(min(max(np.float64(rewards[k, i]) / s, -clip), clip))
 
 
 def load_policy(policy_zip: str | Path, vecnorm_pkl: str | Path | None) -> Callable[[np.ndarray], np.ndarray]:
