@@ -138,9 +138,9 @@ class Trainer:
             bar = tqdm(total=cfg.total_steps, initial=self.steps, unit="step", unit_scale=True,
                        dynamic_ncols=True, desc="train", smoothing=0.3)
         last_best = None
-        # What exists now (torch, SB3, the models: ~350 k objects) stays out of the garbage collector's
-        # passes: a full pass over it took ~150 ms, about one every 20 rounds (0.7 % of training).
-        gc.collect()
+        # What exists now (torch, SB3, the models: ~350-400 k objects) stays out of the garbage collector's
+        # passes: a full pass over it took ~150-200 ms, about one every 20 rounds (0.7 % of training).  No
+        # collection first: it would cost such a pass on every call, to free ~200 objects (measured).
         gc.freeze()
         try:
             while self.steps < cfg.total_steps:
