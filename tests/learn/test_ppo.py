@@ -1,6 +1,7 @@
 """The fused collection path agrees with SB3's own policy maths, and a round fills the buffer."""
 
 import numpy as np
+import pytest
 import torch
 
 from gaitforge.body.genome import Genome
@@ -10,10 +11,11 @@ from gaitforge.sim.vec_env import PopulationVecEnv
 from gaitforge.task.goal_reach import TaskConfig
 
 
-def _learner(n_steps=40):
+def _learner(n_steps=40, **ppo):
     venv = PopulationVecEnv([Genome.default()] * 3, task=TaskConfig(max_episode_steps=30), nthread=0, seed=0)
-    env = make_vec_normalize(venv, PPOSection(), 0.99)
-    return Learner(env, PPOSection(minibatches=2, n_epochs=2), n_steps, seed=0), venv
+    cfg = PPOSection(minibatches=2, n_epochs=2, **ppo)
+    env = make_vec_normalize(venv, cfg, 0.99)
+    return Learner(env, cfg, n_steps, seed=0), venv
 
 
 def test_collect_matches_sb3_log_probs_values_and_bootstraps():
@@ -95,6 +97,31 @@ def test_a_round_updates_the_policy_and_keeps_thread_setting():
     assert "train/loss" in stats and np.isfinite(stats["train/loss"])
     assert torch.get_num_threads() == 1
     venv.close()
+
+
+@pytest.mark.parametrize("ppo", [{"normalize_obs": False}, {"normalize_reward": False},
+                                 {"normalize_obs": False, "normalize_reward": False}])
+def test_rounds_save_and_load_with_normalisation_switched_off(ppo, tmp_path):
+    """ppo.normalize_obs / normalize_reward false: raw observations or rewards reach the buffer,
+    and a learner saves and loads (SB3 keeps no observation statistics without normalisation)."""
+    lr, venv = _learner(**ppo)
+    stats = lr.learn_round()
+    assert np.isfinite(stats["train/loss"])
+    buf = lr.model.rollout_buffer
+    if not ppo.get("normalize_obs", True):
+        assert np.abs(buf.observations).max() > 10.0  # raw: positions, velocities unclipped
+    if not ppo.get("normalize_reward", True):
+        rewards = np.concatenate([[e.ret for e in eps] for eps in venv.stats.completed])
+        assert np.isfinite(rewards).all() and np.abs(buf.rewards).max() > 0
+    lr.save(tmp_path / "policy.zip", tmp_path / "vecnormalize.pkl")
+    lr2, venv2 = _learner(**ppo)
+    lr2.load(tmp_path / "policy.zip", tmp_path / "vecnormalize.pkl")
+    for a, b in zip(lr.model.policy.parameters(), lr2.model.policy.parameters()):
+        assert torch.equal(a, b)
+    assert lr2.env.ret_rms.count == lr.env.ret_rms.count
+    lr2.learn_round()
+    venv.close()
+    venv2.close()
 
 
 def test_update_maths_is_the_same_on_one_and_two_torch_threads():

@@ -165,7 +165,9 @@ class Learner:
         self.model.num_timesteps = int(data["num_timesteps"])
         self.model._n_updates = int(data.get("_n_updates", 0))
         loaded = VecNormalize.load(str(vecnorm_pkl), self.env.venv)
-        self.env.obs_rms, self.env.ret_rms = loaded.obs_rms, loaded.ret_rms
+        if self.env.norm_obs:  # SB3 keeps no observation statistics without observation normalisation
+            self.env.obs_rms = loaded.obs_rms
+        self.env.ret_rms = loaded.ret_rms
 
 
 @njit(cache=True)
@@ -273,8 +275,8 @@ class FastVecNormalize(VecNormalize):
     def step_wait(self):
         obs, rewards, dones, infos = self.venv.step_wait()
         self.old_obs, self.old_reward = obs, rewards
-        r = self.obs_rms
         if self.norm_obs and isinstance(obs, np.ndarray) and obs.ndim == 2:
+            r = self.obs_rms
             # One compiled pass: the batch's moments, SB3's merge (new arrays, as SB3 assigns them)
             # and the normalisation with the updated statistics; bit-identical to the numpy path.
             out = np.empty(obs.shape, dtype=np.float32)
@@ -288,7 +290,7 @@ class FastVecNormalize(VecNormalize):
             obs = out
         else:
             if self.training and self.norm_obs:
-                _update_rms(r, obs)
+                _update_rms(self.obs_rms, obs)
             obs = self.normalize_obs(obs)
         if self.scale_in_step:
             out = np.empty(rewards.shape, dtype=np.float32)
