@@ -89,15 +89,15 @@ _P_COS_TILT, _P_MIN_H, _P_MAX_STEPS, _P_PROGRESS, _P_RADIUS, _P_BONUS, _P_FALL, 
 
 
 @njit(cache=True)
-def _finish_step(state, before, failed, sens, iq: int, iv: int, nv: int, dt: float, feet_adr, fall_adr, goal, dist,
-                 action_sq, steps, start_z, params, feet, obs, values, flags) -> None:
+def _finish_step(state, before, failed, sens, iq: int, iv: int, nv: int, nu: int, dt: float, feet_adr, fall_adr, goal,
+                 dist, action_sq, steps, start_z, params, feet, obs, values, flags) -> None:
     """After the physics call: ``_check_unstable``, then ``goal_reach.step_outcome`` with an unstable
     env's contact sensors read as 0; one compiled call instead of two and the numpy between them.
 
-    params (9,): the task's numbers in _P_* order; values (N, 5) out: reward, then the reward
-    terms in REWARD_TERMS order; flags (N, 5) bool out: reached, fell, terminated, truncated, unstable.
+    params (9,): the task's numbers in _P_* order (the torque cost is the task's, over all nu action
+    dimensions); values (N, 5) out: reward, then the reward terms in REWARD_TERMS order; flags (N, 5)
+    bool out: reached, fell, terminated, truncated, unstable.
     """
-    nu_cost = params[_P_TORQUE]
     unstable = flags[:, 4]
     if _check_unstable(state, before, iv, nv, 0.5 * params[_P_FRAME_SKIP] * dt, failed, unstable):
         sens = sens.copy()
@@ -106,7 +106,7 @@ def _finish_step(state, before, failed, sens, iq: int, iv: int, nv: int, dt: flo
                 sens[i, :] = 0.0  # an unstable env's contacts are void
     T.step_outcome(state[:, iq:iv], state[:, iv:iv + nv], sens, feet_adr, fall_adr, goal, dist, action_sq, unstable,
                    steps, start_z, params[_P_COS_TILT], params[_P_MIN_H], int(params[_P_MAX_STEPS]),
-                   params[_P_PROGRESS], params[_P_RADIUS], params[_P_BONUS], params[_P_FALL], nu_cost,
+                   params[_P_PROGRESS], params[_P_RADIUS], params[_P_BONUS], params[_P_FALL], params[_P_TORQUE] / nu,
                    feet, obs, values[:, 0], values[:, 1:], flags[:, :4])
 
 
@@ -240,7 +240,6 @@ class GoalReachBatch:
         self.state[:] = self._rest  # a valid pose (unit quaternion) before the first reset
         self._before = np.empty_like(self.state)  # each step's starting state (the unstable check's fallback)
         self._action_sq = np.empty(self.n)
-        self._params[_P_TORQUE] = self.task.torque_cost / self.nu  # per action dimension
         self._jnt_lo = np.array([m.jnt_range[1:, 0] for m in models])
         self._jnt_hi = np.array([m.jnt_range[1:, 1] for m in models])
         self.goal = np.zeros((self.n, 2))
@@ -267,8 +266,6 @@ class GoalReachBatch:
         self._params = np.array([cos_tilt, task.min_height_frac, task.max_episode_steps, task.progress_scale,
                                  task.goal_radius, task.goal_bonus, task.fall_penalty, task.torque_cost,
                                  task.frame_skip], dtype=np.float64)
-        if hasattr(self, "nu"):
-            self._params[_P_TORQUE] = task.torque_cost / self.nu
 
     def set_task(self, task: T.TaskConfig) -> None:
         """Change the lesson: goals move at each env's next reset; reward weights, radius and time
@@ -340,7 +337,7 @@ class GoalReachBatch:
         obs = np.empty((n, T.OBS_SIZE), dtype=np.float32)
         values = np.empty((n, 1 + len(T.REWARD_TERMS)))
         flags = np.empty((n, 5), dtype=bool)
-        _finish_step(self.state, self._before, failed, self._sens, self._iq, self._iv, self.nv, self._dt,
+        _finish_step(self.state, self._before, failed, self._sens, self._iq, self._iv, self.nv, self.nu, self._dt,
                      self._feet_idx, self._fall_idx, self.goal, self.dist, self._action_sq, self.steps, self.start_z,
                      self._params, self.feet, obs, values, flags)
         return StepResult(obs, values, flags)
