@@ -293,48 +293,47 @@ class FastVecNormalize(VecNormalize):
                 _update_rms(self.obs_rms, obs)
             obs = self.normalize_obs(obs)
         if self.scale_in_step:
-            out = np.empty(rewards.shape, dtype=np.float32)
-            ended = self._scale(rewards, dones, out)
+            out = np.empty((1,) + rewards.shape, dtype=np.float32)
+            self.scale_rewards(rewards[None], dones[None], out)
+            out = out[0]
         else:
-            out, ended = rewards, dones.any()
-        for i in (np.flatnonzero(dones) if ended else ()):
+            out = rewards
+        for i in (np.flatnonzero(dones) if dones.any() else ()):
             if "terminal_observation" in infos[i]:
                 infos[i]["terminal_observation"] = self.normalize_obs(infos[i]["terminal_observation"])
         return obs, out, dones, infos
 
-    def _scale(self, rewards: np.ndarray, dones: np.ndarray, out: np.ndarray) -> bool:
-        """One step of SB3's reward handling: the running returns and their statistics move on, out
-        (float32) = the rewards scaled (or only made float32), then ended returns restart; True if any ended."""
-        if self.training:
-            _discount(self.returns, self.gamma, rewards)
-            _update_rms(self.ret_rms, self.returns)
-        return _scale_rewards(rewards, float(self.ret_rms.var) if self.norm_reward else -1.0, self.epsilon,
-                              self.clip_reward, out, self.returns, dones)
+    def scale_rewards(self, rewards: np.ndarray, dones: np.ndarray, out: np.ndarray | None = None) -> None:
+        """SB3's reward handling over T steps: raw rewards (T, N) and their dones (T, N) in, out (T, N)
+        float32 (default: rewards, in place) = the rewards as T calls of SB3's ``step_wait`` return them;
+        the running returns and their statistics move on over the T steps.  ``step_wait`` calls it with
+        T = 1; ``Learner.collect`` once per rollout, on the raw rewards it kept while ``scale_in_step``
+        was False.
 
-    def scale_rewards(self, rewards: np.ndarray, dones: np.ndarray) -> None:
-        """Raw rewards (T, N) float32, returned while ``scale_in_step`` was False, scaled in place, with the
-        running returns moved on over the T steps: the numbers T calls of ``step_wait`` would have given.
-
-        While training, in four passes instead of T rounds of ~20 numpy calls (~10 ms a round): the
+        In four passes instead of T rounds of ~20 numpy calls (~10 ms a round of 500 steps): the
         running returns (compiled), each step's batch moments as ``_update_rms`` takes them (numpy's
         row sums and dot products), SB3's merges in sequence (compiled), the scaling (compiled).
         """
-        if not self.training:
-            for k in range(rewards.shape[0]):
-                self._scale(rewards[k], dones[k], rewards[k])
-            return
+        out = rewards if out is None else out
         t, n = rewards.shape
-        ret = np.empty((t, n))
-        _running_returns(self.returns, self.gamma, rewards, dones, ret)
-        bmean = np.add.reduce(ret, axis=1) / n
-        d = ret - bmean[:, None]
-        bvar = np.array([np.dot(row, row) for row in d]) / n
         rms = self.ret_rms
-        var_after = np.empty(t)
-        mean, var, count = _merge_steps(float(rms.mean), float(rms.var), float(rms.count), bmean, bvar, n, var_after)
-        rms.mean, rms.var, rms.count = np.float64(mean), np.float64(var), count
+        if self.training:
+            ret = np.empty((t, n))
+            _running_returns(self.returns, self.gamma, rewards, dones, ret)
+            bmean = np.add.reduce(ret, axis=1) / n
+            d = ret - bmean[:, None]
+            bvar = np.array([np.dot(row, row) for row in d]) / n
+            var_after = np.empty(t)
+            mean, var, count = _merge_steps(float(rms.mean), float(rms.var), float(rms.count), bmean, bvar, n,
+                                            var_after)
+            rms.mean, rms.var, rms.count = np.float64(mean), np.float64(var), count
+        else:
+            self.returns[dones.any(axis=0)] = 0  # SB3 restarts ended returns, training or not
+            var_after = np.full(t, float(rms.var))
         if self.norm_reward:
-            _scale_steps(rewards, var_after, self.epsilon, self.clip_reward)
+            _scale_steps(rewards, var_after, self.epsilon, self.clip_reward, out)
+        else:
+            out[:] = rewards
 
     def normalize_obs(self, obs):
         if not self.norm_obs or not isinstance(obs, np.ndarray):
@@ -349,28 +348,6 @@ class FastVecNormalize(VecNormalize):
         if self.norm_reward:
             reward = _clip(reward / np.sqrt(self.ret_rms.var + self.epsilon), self.clip_reward)
         return reward.astype(np.float32)
-
-
-@njit(cache=True)
-def _discount(returns, gamma: float, rewards) -> None:
-    """returns (N,) float64 = returns * gamma + rewards, in place (VecNormalize's running returns)."""
-    for i in range(returns.shape[0]):
-        returns[i] = returns[i] * gamma + np.float64(rewards[i])
-
-
-@njit(cache=True)
-def _scale_rewards(rewards, var: float, eps: float, clip: float, out, returns, dones) -> bool:
-    """out (N,) float32 = clip(rewards / sqrt(var + eps), -clip, clip) in float64 (VecNormalize's
-    normalize_reward), or the rewards as they are if var < 0; then returns[dones] = 0.  True if any done."""
-    s = math.sqrt(var + eps) if var >= 0 else 1.0
-    anyd = False
-    for i in range(rewards.shape[0]):
-        x = np.float64(rewards[i])
-        out[i] = np.float32(min(max(x / s, -clip), clip) if var >= 0 else x)
-        if dones[i]:
-            returns[i] = 0.0
-            anyd = True
-    return anyd
 
 
 def _clip(x: np.ndarray, c: float) -> np.ndarray:
@@ -456,12 +433,13 @@ def _merge_steps(mean: float, var: float, count: float, bmean, bvar, n: int, var
 
 
 @njit(cache=True)
-def _scale_steps(rewards, var_after, eps: float, clip: float) -> None:
-    """rewards (T, N) float32, in place: clip(rewards / sqrt(var_after[k] + eps)) in float64, as _scale_rewards."""
+def _scale_steps(rewards, var_after, eps: float, clip: float, out) -> None:
+    """out (T, N) float32 = clip(rewards / sqrt(var_after[k] + eps), -clip, clip) in float64: VecNormalize's
+    normalize_reward with step k's return variance."""
     for k in range(rewards.shape[0]):
         s = math.sqrt(var_after[k] + eps)
         for i in range(rewards.shape[1]):
-            rewards[k, i] = np.float32(min(max(np.float64(rewards[k, i]) / s, -clip), clip))
+            out[k, i] = np.float32(min(max(np.float64(rewards[k, i]) / s, -clip), clip))
 
 
 def load_policy(policy_zip: str | Path, vecnorm_pkl: str | Path | None) -> Callable[[np.ndarray], np.ndarray]:
