@@ -93,10 +93,10 @@ class Learner:
         against ~500 us for SB3's torch forward at this size): action = mean + std * N(0, 1) from
         numpy's global generator (checkpointed with the run), log-prob summed over the 33 dimensions.
         Only the action net runs inside the loop: the rollout's noise is drawn at once, and the reward
-        scaling, the values, the truncation bootstraps and the log-probs are computed after it, step by
-        step on the same batches: every
-        buffer array is bit for bit that of a per-step loop (tested), and the work moved out of the loop
-        no longer runs on caches the physics call has just emptied (~2x the warm cost inside it).
+        scaling, the values, the truncation bootstraps, the log-probs and GAE are computed after it, step
+        by step on the same batches: every buffer array is bit for bit that of a per-step loop (tested),
+        and the work moved out of the loop no longer runs on caches the physics call has just emptied
+        (~2x the warm cost inside it).
         ``tests/learn/test_ppo.py`` checks log-probs and values against SB3's ``evaluate_actions``.
         """
         m, env, policy, buf = self.model, self.env, self.model.policy, self.model.rollout_buffer
