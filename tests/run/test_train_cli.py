@@ -102,9 +102,13 @@ def test_sigkill_then_resume_has_no_gap_and_no_duplicate(tmp_path, cli):
     # Kill the resumed run too, at another moment, then let it finish.
     proc = subprocess.Popen([sys.executable, "-m", "gaitforge.cli", "train", "--resume", str(out), "--no-progress"],
                             env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    time.sleep(4.0)
+    # Wait for two more rows (not a fixed time: a fast machine finishes all 15 rows in seconds).
+    deadline = time.time() + 120
+    while time.time() < deadline and len((out / "metrics.csv").read_text().splitlines()) < 1 + killed_at + 2:
+        time.sleep(0.01)
     proc.send_signal(signal.SIGKILL)
     proc.wait()
+    assert killed_at < len(RunDir(out).metrics()) < 15
     p = cli("train", "--resume", str(out), "--no-progress", check=True)
     assert "resuming" in p.stdout
     run = RunDir.open(out)
