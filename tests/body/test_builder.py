@@ -278,6 +278,29 @@ def test_a_model_without_textures_has_the_same_physics():
     assert np.abs(da.qpos - a.qpos0).max() > 1e-3  # it moved
 
 
+@pytest.mark.parametrize("kind", ["mutated", "all_min", "all_max"])
+def test_islands_and_midphase_off_change_no_number(kind):
+    """The arena switches off MuJoCo's constraint islands and collision midphase (speed only): with
+    both back on, 400 steps of random control through falls and floor contacts match bit for bit."""
+    g = sample_mutated_default(np.random.default_rng(2)) if kind == "mutated" else _extreme(kind)
+    a = build_model(g, textures=False)
+    off = mujoco.mjtDisableBit.mjDSBL_ISLAND | mujoco.mjtDisableBit.mjDSBL_MIDPHASE
+    assert a.opt.disableflags & off == off
+    b = build_model(g, textures=False)
+    b.opt.disableflags &= ~int(off)
+    da, db = mujoco.MjData(a), mujoco.MjData(b)
+    ctrl = np.random.default_rng(3).uniform(-1, 1, (400, a.nu))
+    contacts = []
+    for c in ctrl:
+        da.ctrl[:] = db.ctrl[:] = c
+        mujoco.mj_step(a, da)
+        mujoco.mj_step(b, db)
+        contacts.append(da.ncon)
+    assert np.array_equal(da.qpos, db.qpos) and np.array_equal(da.qvel, db.qvel)
+    assert np.array_equal(da.sensordata, db.sensordata) and np.array_equal(da.efc_force, db.efc_force)
+    assert max(contacts) >= 4 and np.mean(contacts) > 1  # the steps did solve contacts
+
+
 def _model_bytes(m: mujoco.MjModel) -> bytes:
     buf = np.zeros(mujoco.mj_sizeModel(m), np.uint8)
     mujoco.mj_saveModel(m, None, buf)
