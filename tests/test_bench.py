@@ -51,6 +51,22 @@ def test_only_maps_user_stage_names(monkeypatch):
     assert calls == ["physics", "train"]
 
 
+@pytest.mark.parametrize("given, expect", [([], None), (["--torque", "500"], 500.0)])
+def test_bench_bodies_are_a_default_runs_unless_told(monkeypatch, capsys, given, expect):
+    from gaitforge.run.config import resolve
+
+    seen: list[float] = []
+
+    def run(name: str, p: int, steps: int, torque: float, windows: int) -> dict:
+        seen.append(torque)
+        return _fake_stage([])(name, p, steps, torque, windows)
+
+    monkeypatch.setattr(bench, "_run_stage", run)
+    assert bench.main([*given, "--only", "train"]) == 0
+    default = resolve(None).body.torque_multiplier
+    assert default == 250.0 and seen == [expect if expect is not None else default]
+
+
 def test_format_table_synthetic():
     res = {"raw2": {"steps_per_s": 10.0, "physics_steps_per_s": 40.0, "windows_steps_per_s": [9.0, 11.0],
                     "peak_mb": 100.0, "windows": 2, "window_s": 1.0},

@@ -265,8 +265,9 @@ def _add_args(ap: argparse.ArgumentParser) -> None:
                     help="bodies stepped together, as in a run's population (at least 2; default 10)")
     ap.add_argument("--steps", type=_whole(1000), default=50_000,
                     help="control steps measured per train and sb3 run (default 50,000)")
-    ap.add_argument("--torque", type=_torque, default=500.0,
-                    help="the strength T of the bodies, as in a run's body.torque_multiplier (default 500)")
+    ap.add_argument("--torque", type=_torque, default=None,
+                    help="the strength T of the bodies, as in a run's body.torque_multiplier (default: a default "
+                         "run's, 250)")
     ap.add_argument("--windows", type=_whole(1), default=6, metavar="N",
                     help="raw/batched pairs of ~1 s timed windows (default 6)")
     ap.add_argument("--only", nargs="+", choices=STAGES,
@@ -276,6 +277,10 @@ def _add_args(ap: argparse.ArgumentParser) -> None:
 
 def _execute(args: argparse.Namespace) -> int:
     """One stage's figures as JSON (``--stage``, in a subprocess), or the whole bench and its table."""
+    if args.torque is None:  # the bodies of a default run (``gaitforge train`` with no options)
+        from .run.config import resolve
+
+        args.torque = float(resolve(None).body.torque_multiplier)
     if args.stage:
         if args.stage == "physics":
             r = stage_physics(args.population, args.torque, args.windows)
