@@ -39,6 +39,23 @@ def test_layering_and_roundtrip(tmp_path):
     assert parse_set(["a.b.c=3", "x=true"]) == {"a": {"b": {"c": 3}}, "x": True}
 
 
+def test_exponent_numbers_are_numbers_in_files_and_sets(tmp_path):
+    """YAML 1.1 (PyYAML) reads 3e-4 as a string; a config says what it means: 1e6 steps, lr 3e-4."""
+    f = tmp_path / "c.yaml"
+    f.write_text("total_steps: 1e6\nppo:\n  learning_rate: 3e-4\ncurriculum:\n  lessons:\n"
+                 "    - {distance: 1e1, angle: 0, radius: .5e1, threshold: 1.5E+2}\n"
+                 "    - {distance: 2e1, angle: 0, radius: 5, threshold: 150}\n")
+    c = resolve(None, f, ["body.torque_multiplier=1e3", "ppo.max_grad_norm=5e-1"])
+    assert c.total_steps == 1_000_000 and isinstance(c.total_steps, int)
+    assert c.ppo.learning_rate == 3e-4 and c.body.torque_multiplier == 1000.0 and c.ppo.max_grad_norm == 0.5
+    les = c.curriculum.lessons[0]
+    les = les if isinstance(les, dict) else les.__dict__
+    assert (les["distance"], les["radius"], les["threshold"]) == (10.0, 5.0, 150.0)
+    assert parse_set(["a=1e", "b=e5", "c=1.0", "d=7"]) == {"a": "1e", "b": "e5", "c": 1.0, "d": 7}
+    with pytest.raises(ConfigError, match="total_steps=2.5"):
+        resolve(None, None, ["total_steps=2.5e0"])
+
+
 @pytest.mark.parametrize("sets, needle", [
     (["population=1"], "population=1"),
     (["body.torque_multiplier=0"], "body.torque_multiplier=0"),

@@ -10,6 +10,7 @@ from __future__ import annotations
 import copy
 import dataclasses
 import math
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -291,6 +292,24 @@ def deep_merge(base: dict[str, Any], over: dict[str, Any]) -> dict[str, Any]:
     return out
 
 
+class _YAMLLoader(yaml.SafeLoader):
+    """PyYAML's safe loader, reading numbers such as ``1e9`` and ``3e-4`` as YAML 1.2 does: as floats.
+
+    PyYAML follows YAML 1.1, whose floats need a dot, so ``learning_rate: 3e-4`` came back as the
+    string '3e-4' and was refused as "not a number".
+    """
+
+
+_YAMLLoader.add_implicit_resolver(
+    "tag:yaml.org,2002:float", re.compile(r"^[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9_]+)[eE][-+]?[0-9]+$"),
+    list("-+.0123456789"))
+
+
+def yaml_load(text: str) -> Any:
+    """YAML text -> Python values, with YAML 1.2 exponent floats (``_YAMLLoader``)."""
+    return yaml.load(text, Loader=_YAMLLoader)
+
+
 def parse_set(items: list[str]) -> dict[str, Any]:
     """``["ga.mutation_rate=0.2", "body.actuation=limb_torque"]`` -> nested dict (values parsed as YAML)."""
     out: dict[str, Any] = {}
@@ -302,7 +321,7 @@ def parse_set(items: list[str]) -> dict[str, Any]:
         if not key or any(not part for part in key.split(".")):
             raise ConfigError(f"--set {item!r}: empty key")
         try:
-            value = yaml.safe_load(raw) if raw.strip() else raw
+            value = yaml_load(raw) if raw.strip() else raw
         except yaml.YAMLError:
             value = raw
         node = out
@@ -322,7 +341,7 @@ def load_yaml(path: str | Path) -> dict[str, Any]:
     except OSError as e:
         raise ConfigError(f"cannot read config file {p}: {e.strerror}") from None
     try:
-        d = yaml.safe_load(text)
+        d = yaml_load(text)
     except yaml.YAMLError as e:
         raise ConfigError(f"config file {p} is not valid YAML: {str(e).splitlines()[0]}") from None
     if d is None:

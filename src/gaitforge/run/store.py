@@ -126,7 +126,9 @@ class RunDir:
 
     def config(self) -> dict[str, Any]:
         try:
-            cfg = yaml.safe_load((self.path / "config.yaml").read_text())
+            from .config import yaml_load
+
+            cfg = yaml_load((self.path / "config.yaml").read_text())
         except yaml.YAMLError as e:
             raise RunDirError(f"{self.path}/config.yaml is not valid YAML: {e}") from None
         if not isinstance(cfg, dict):
