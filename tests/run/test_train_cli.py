@@ -22,7 +22,7 @@ def _gens(path):
 def test_tiny_run_writes_a_complete_run_directory(tmp_path, cli):
     out = tmp_path / "run"
     p = cli("train", "--preset", "tiny", "--out", str(out), "--no-progress", check=True)
-    assert "done: 2,000 steps, 5 generations" in p.stdout
+    assert "done: 2,000 steps, 5 generations" in p.stdout and "diverged" not in p.stderr
     run = RunDir.open(out)
     assert run.meta()["status"] == "finished" and run.meta()["preset"] == "tiny"
     assert run.config()["population"] == 4
@@ -60,6 +60,19 @@ def test_tiny_run_writes_a_complete_run_directory(tmp_path, cli):
     p = cli("train", "--resume", str(out))
     assert p.returncode == 0 and "already finished" in p.stdout
     assert (out / "population.jsonl").read_text() == before
+
+
+def test_bodies_too_strong_for_the_physics_train_and_say_so_once(tmp_path, cli):
+    """At T = 1e9 (a YAML 1.2 float) every step diverges: the run finishes, every episode lasts one
+    step with reward 0, and one warning on stderr names the cause."""
+    out = tmp_path / "run"
+    p = cli("train", "--preset", "tiny", "--steps", "800", "--set", "body.torque_multiplier=1e9", "--out", str(out),
+            "--no-progress", check=True)
+    assert p.stderr.count("the physics diverged in 100% of the episodes") == 1
+    assert "body.torque_multiplier=1e+09" in p.stderr and "Traceback" not in p.stderr
+    rows = RunDir.open(out).metrics()
+    assert [r["episodes"] for r in rows] == [400, 400] and all(r["episode_length_mean"] == 1 for r in rows)
+    assert all(r["fitness_max"] == 0 for r in rows)
 
 
 def test_same_seed_same_history(tmp_path, cli):

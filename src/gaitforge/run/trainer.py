@@ -18,6 +18,7 @@ import os
 import pickle
 import random
 import shutil
+import sys
 import time
 from pathlib import Path
 from typing import Any
@@ -138,6 +139,7 @@ class Trainer:
             bar = tqdm(total=cfg.total_steps, initial=self.steps, unit="step", unit_scale=True,
                        dynamic_ncols=True, desc="train", smoothing=0.3)
         last_best = None
+        warned_unstable = False
         # What exists now (torch, SB3, the models: ~350-400 k objects) stays out of the garbage collector's
         # passes: a full pass over it took ~150-200 ms, about one every 20 rounds (0.7 % of training).  No
         # collection first: it would cost such a pass on every call, to free ~200 objects (measured).
@@ -159,6 +161,13 @@ class Trainer:
                 n_ep = len(episodes)
                 goal_rate = sum(e.reached for e in episodes) / n_ep if n_ep else 0.0
                 fall_rate = sum(e.fell for e in episodes) / n_ep if n_ep else 0.0
+                unstable = sum(e.unstable for e in episodes) / n_ep if n_ep else 0.0
+                if unstable >= 0.5 and not warned_unstable:
+                    warned_unstable = True
+                    msg = (f"warning: in generation {gen} the physics diverged in {unstable:.0%} of the episodes "
+                           f"(such an episode ends there); the bodies may be too strong for the physics "
+                           f"(body.torque_multiplier={cfg.body.torque_multiplier:g})")
+                    (bar.write(msg) if bar else print(msg, file=sys.stderr))
                 ib = int(np.argmax(fitness))
                 best = pop[ib]
                 records = [{
