@@ -133,11 +133,13 @@ def test_usage_errors_exit_2_with_one_line(tmp_path):
         ("--genome", tmp_path / "g.json", "--out", tmp_path / "b.xml", "--torque", "-5"),
         ("--random", 0, "--out", tmp_path / "d"),
         ("--random", 2, "--out", tmp_path / "g.json"),  # exists, not a directory
+        ("--random", 2, "--seed", -1, "--out", tmp_path / "e"),
     ]
     for args in cases:
         line = _one_error_line(_cli(*args))
         assert len(line) < 300, line
     assert json.loads((tmp_path / "g.json").read_text())["format"] == "gaitforge.genome"  # untouched
+    assert not (tmp_path / "d").exists() and not (tmp_path / "e").exists()
 
 
 def test_binary_genome_file_exits_2_with_one_line(tmp_path):

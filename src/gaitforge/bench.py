@@ -302,7 +302,9 @@ def _execute(args: argparse.Namespace) -> int:
 
 
 def main(argv: list[str] | None = None) -> int:
-    ap = argparse.ArgumentParser(prog="gaitforge bench", description=__doc__.splitlines()[0])
+    from .errors import OneLineParser
+
+    ap = OneLineParser(prog="gaitforge bench", description=__doc__.splitlines()[0])
     _add_args(ap)
     return _execute(ap.parse_args(argv))
 

@@ -11,7 +11,7 @@ import sys
 from pathlib import Path
 
 
-from .errors import UserError  # noqa: F401  (re-exported: gaitforge.cli.UserError)
+from .errors import OneLineParser, UserError, seed_arg  # noqa: F401  (UserError re-exported: gaitforge.cli.UserError)
 
 
 def _body(args: argparse.Namespace) -> int:
@@ -67,14 +67,14 @@ def _body(args: argparse.Namespace) -> int:
 def build_parser() -> argparse.ArgumentParser:
     from . import __version__
 
-    p = argparse.ArgumentParser(
+    p = OneLineParser(
         prog="gaitforge",
         description="Evolve a simulated quadruped's body and learn its gait together "
                     "(MuJoCo physics, one shared PPO policy, a genetic algorithm between rounds).",
         epilog="Start with: gaitforge train --preset tiny --out runs/first; "
                "gaitforge report runs/first --out runs/first/report")
     p.add_argument("--version", action="version", version=f"gaitforge {__version__}")
-    sub = p.add_subparsers(dest="cmd", required=True)
+    sub = p.add_subparsers(dest="cmd", required=True, metavar="COMMAND")
 
     b = sub.add_parser("body", help="export a genome as MJCF, or sample random valid bodies",
                        description="Export a genome (JSON) as an MJCF scene that mujoco.MjModel.from_xml_path "
@@ -84,7 +84,7 @@ def build_parser() -> argparse.ArgumentParser:
                    help="repair the genome first; the repaired genome goes beside --out as .json "
                         "(.repaired.json if that would overwrite the input)")
     b.add_argument("--random", type=int, metavar="N", help="sample N mutated default bodies")
-    b.add_argument("--seed", type=int, default=0, help="seed for --random (default 0)")
+    b.add_argument("--seed", type=seed_arg, default=0, help="seed for --random (default 0)")
     b.add_argument("--out", required=True, help="output .xml (with --genome) or directory (with --random)")
     b.add_argument("--actuation", default="joint_motor", choices=["joint_motor", "limb_torque"])
     b.add_argument("--torque", type=float, default=250.0, help="torque multiplier T (default 250)")

@@ -10,6 +10,7 @@ import pytest
 import yaml
 
 from gaitforge.cli import main
+from gaitforge.errors import UserError
 from gaitforge.report import gait as G
 
 DT = 0.04
@@ -265,7 +266,13 @@ def test_gait_bad_input_is_a_one_line_error(run_copy, tmp_path, capsys, one_line
     assert "--episodes must be >= 1" in one_line_error(["gait", run_copy, "--episodes", 0])
     assert "--lesson 9 is out of range" in one_line_error(["gait", run_copy, "--lesson", 9])
     assert "--lesson -1 is out of range" in one_line_error(["gait", run_copy, "--lesson", -1])
-    assert "--seed must be >= 0" in one_line_error(["gait", run_copy, "--seed", -1])
+    with pytest.raises(SystemExit) as e:  # a flag's type, checked by the parser: one line too
+        main(["gait", str(run_copy), "--seed", "-1"])
+    err = capsys.readouterr().err
+    assert e.value.code == 2 and err == ("gaitforge: error: argument --seed: must be in [0, 4294967295], got -1 "
+                                         "(see gaitforge gait --help)\n")
+    with pytest.raises(UserError, match="--seed must be >= 0"):
+        G.measure_run(run_copy, seed=-1)
     assert "is a directory" in one_line_error(["gait", run_copy, "--out", tmp_path])
     (run_copy / "best" / "policy.zip").unlink()
     assert "no trained policy" in one_line_error(["gait", run_copy])

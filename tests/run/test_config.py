@@ -71,6 +71,8 @@ def test_exponent_numbers_are_numbers_in_files_and_sets(tmp_path):
     (["ppo.net_arch=[0]"], "ppo.net_arch"),
     (["curriculum.start_lesson=9"], "curriculum.start_lesson=9"),
     (["total_steps=nan"], "total_steps"),
+    (["seed=-1"], "seed=-1: must be in [0, 4294967295]"),
+    (["seed=99999999999999999999999"], "seed=99999999999999999999999: must be in [0, 4294967295]"),
     (["ga.mutate=maybe"], "ga.mutate='maybe'"),
     (["curriculum.lessons=[{distance: 10, angle: 0, radius: -1, threshold: 0}]"], "curriculum.lessons[0].radius=-1"),
 ])

@@ -170,6 +170,8 @@ def test_kill_between_checkpoints_resumes_from_the_last_one(tmp_path, cli):
     (["--preset", "nope"], "invalid choice"),
     (["--config", "/nonexistent/c.yaml"], "cannot read config file"),
     (["--steps", "abc"], "invalid int value"),
+    (["--seed", "-1"], "argument --seed: must be in [0, 4294967295], got -1"),
+    (["--set", "seed=4294967296"], "seed=4294967296: must be in [0, 4294967295]"),
 ])
 def test_bad_train_input_exits_2_with_one_line(tmp_path, cli, args, needle):
     p = cli("train", *args, "--out", str(tmp_path / "r"), "--no-progress")

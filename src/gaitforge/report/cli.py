@@ -11,6 +11,8 @@ import os
 import sys
 from pathlib import Path
 
+from ..errors import seed_arg
+
 
 def _user_error(msg: str):
     from ..cli import UserError
@@ -150,7 +152,7 @@ def add_report_commands(sub) -> None:
                                                                 "(default: one whole episode)")
     r.add_argument("--milestones", type=int, default=4, metavar="N",
                    help="best bodies of N evenly spaced generations besides the last (default 4)")
-    r.add_argument("--seed", type=int, default=0, help="seed of the video's goal and reset noise (default 0)")
+    r.add_argument("--seed", type=seed_arg, default=0, help="seed of the video's goal and reset noise (default 0)")
     r.add_argument("--no-progress", action="store_true", help="no progress bars")
     r.set_defaults(func=_report)
 
@@ -164,7 +166,7 @@ def add_report_commands(sub) -> None:
     p.add_argument("--video", metavar="FILE", help="write the episode to FILE (.mp4 or .gif)")
     p.add_argument("--steps", type=int, metavar="N", help="at most N control steps (default: the episode limit)")
     p.add_argument("--lesson", type=int, metavar="L", help="curriculum lesson to play (default: the run's last)")
-    p.add_argument("--seed", type=int, default=0, help="seed of the goal's direction and reset noise (default 0)")
+    p.add_argument("--seed", type=seed_arg, default=0, help="seed of the goal's direction and reset noise (default 0)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(func=_play)
 
@@ -178,7 +180,7 @@ def add_report_commands(sub) -> None:
                     "(RUN/gait.json unless --out).")
     g.add_argument("run", metavar="RUN", help="run directory")
     g.add_argument("--episodes", type=int, default=5, metavar="N", help="episodes to replay (default 5)")
-    g.add_argument("--seed", type=int, default=0, help="episode i's goal and reset noise come from (seed, i) "
+    g.add_argument("--seed", type=seed_arg, default=0, help="episode i's goal and reset noise come from (seed, i) "
                                                        "(default 0)")
     g.add_argument("--lesson", type=int, metavar="L", help="curriculum lesson (default: the run's last)")
     g.add_argument("--out", metavar="FILE", help="JSON file to write (default RUN/gait.json)")

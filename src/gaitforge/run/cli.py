@@ -6,6 +6,7 @@ import argparse
 import time
 from pathlib import Path
 
+from ..errors import seed_arg
 from .config import PRESET_HELP, PRESETS, ConfigError, RunConfig, resolve
 from .store import RunDir, RunDirError
 
@@ -87,7 +88,7 @@ def add_train_commands(sub) -> None:
     t.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
                    help="override a config key, e.g. --set body.actuation=limb_torque (repeatable)")
     t.add_argument("--steps", type=int, help="total env steps (with --resume: extend the run to this many)")
-    t.add_argument("--seed", type=int, help="random seed (default 0)")
+    t.add_argument("--seed", type=seed_arg, help="random seed (default 0)")
     t.add_argument("--out", help="run directory to create (default runs/<preset>-<time>)")
     t.add_argument("--resume", metavar="RUN_DIR", help="continue a run from its last checkpoint")
     t.add_argument("--threads", type=int, metavar="N",

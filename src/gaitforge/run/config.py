@@ -18,6 +18,7 @@ from typing import Any
 import yaml
 
 from ..body.builder import ACTUATIONS, BodyConfig
+from ..errors import SEED_MAX
 from ..task.curriculum import Lesson, SEED_LESSONS
 from ..task.goal_reach import TaskConfig
 from ..world.arena import ArenaConfig
@@ -143,6 +144,7 @@ class RunConfig:
             if not ok:
                 raise ConfigError(f"{key}={value!r}: {why}")
 
+        need(0 <= self.seed <= SEED_MAX, "seed", self.seed, f"must be in [0, {SEED_MAX}]")
         need(self.population >= 2, "population", self.population, "must be >= 2")
         need(self.round_steps >= self.population, "round_steps", self.round_steps, "must be >= population")
         need(self.round_steps % self.population == 0, "round_steps", self.round_steps,
@@ -232,8 +234,8 @@ def _coerce(v: Any, default: Any, key: str) -> Any:
             raise ConfigError(f"{key}={v!r}: must be true or false")
         return v
     if isinstance(default, int):
-        if (isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v)
-                or float(v) != int(v)):
+        if isinstance(v, bool) or not (isinstance(v, int) or (isinstance(v, float) and math.isfinite(v)
+                                                               and v == int(v))):
             raise ConfigError(f"{key}={v!r}: must be a whole number")
         return int(v)
     if isinstance(default, float):
