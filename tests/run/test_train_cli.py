@@ -181,6 +181,16 @@ def test_bad_train_input_exits_2_with_one_line(tmp_path, cli, args, needle):
     assert not (tmp_path / "r").exists()
 
 
+def test_out_that_is_a_file_or_under_one_is_a_one_line_error(tmp_path, cli):
+    f = tmp_path / "afile"
+    f.write_text("keep")
+    for out, needle in ((f, "exists and is not a directory"), (f / "run", "cannot create the run directory")):
+        p = cli("train", "--preset", "tiny", "--out", str(out), "--no-progress")
+        assert p.returncode == 2 and needle in p.stderr and "Traceback" not in p.stderr
+        assert len(p.stderr.strip().splitlines()) == 1
+    assert f.read_text() == "keep"
+
+
 def test_resume_of_a_directory_that_is_not_a_run(tmp_path, cli):
     p = cli("train", "--resume", str(tmp_path))
     assert p.returncode == 2 and "not a gaitforge run" in p.stderr and "Traceback" not in p.stderr

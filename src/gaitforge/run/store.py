@@ -76,9 +76,14 @@ class RunDir:
     @classmethod
     def create(cls, path: str | Path, config: dict[str, Any], preset: str | None) -> "RunDir":
         p = Path(path)
+        if p.exists() and not p.is_dir():
+            raise RunDirError(f"{p} exists and is not a directory")
         if p.exists() and any(p.iterdir()):
             raise RunDirError(f"{p} already exists and is not empty (use --resume {p} to continue it)")
-        p.mkdir(parents=True, exist_ok=True)
+        try:
+            p.mkdir(parents=True, exist_ok=True)
+        except OSError as e:
+            raise RunDirError(f"cannot create the run directory {p}: {e.strerror}") from None
         rd = cls(p)
         (p / "best").mkdir()
         (p / "checkpoints").mkdir()
