@@ -74,6 +74,9 @@ def test_bad_flags_are_one_line_errors(tiny_run, tmp_path, capsys, one_line_erro
     assert "cannot write" in one_line_error(["report", tiny_run, "--out", a_file / "sub"])
     assert "--video-steps" in one_line_error(["report", tiny_run, "--out", tmp_path / "o",
                                                         "--video-steps", 0])
+    assert "--milestones must be >= 0, got -1" in one_line_error(["report", tiny_run, "--out", tmp_path / "o",
+                                                                  "--milestones", -1])
+    assert not (tmp_path / "o").exists()
     line = one_line_error(["play", tiny_run, "--generation", 99, "--video", tmp_path / "v.mp4"])
     assert "no generation 99 (generations: 0..4)" in line
     assert "--lesson 9" in one_line_error(["play", tiny_run, "--lesson", 9, "--video", tmp_path / "v.mp4"])

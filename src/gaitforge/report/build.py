@@ -236,6 +236,8 @@ def build_report(paths: list[str | Path], out: str | Path, *, video: bool = True
             r.slug = f"{r.slug}-{n + 1}"
     if video_steps is not None and video_steps < 1:
         raise UserError(f"--video-steps must be >= 1, got {video_steps}")
+    if milestones < 0:
+        raise UserError(f"--milestones must be >= 0, got {milestones}")
     outdir = prepare_out(out)
     t0 = time.perf_counter()
 
