@@ -175,10 +175,15 @@ def test_every_broken_constraint_is_named_at_once():
         assert name in str(e.value)
 
 
+@pytest.mark.parametrize("axis", [0, 1, 2])
 @pytest.mark.parametrize("value", [LO * 0.999, HI * 1.001, 0.0, -1.0])
-def test_out_of_bounds_scale_is_named_bounds(value):
-    g = _with({"tail": (1, value, 1)})
+def test_out_of_bounds_scale_is_named_bounds(value, axis):
+    """On any axis, zero and negative included (no capsule radius to take a square root of)."""
+    xyz = [1.0, 1.0, 1.0]
+    xyz[axis] = value
+    g = _with({"tail": tuple(xyz)})
     assert violations(g) == ["bounds"]
+    assert is_valid(repair(g))
 
 
 def test_genome_rejects_bad_shape_and_non_finite():

@@ -142,6 +142,8 @@ def violations(genome: Genome) -> list[str]:
     out = []
     if np.any(s < P.SCALE_MIN - 1e-12) or np.any(s > P.SCALE_MAX + 1e-12):
         out.append("bounds")
+    if np.any(s <= 0):  # no capsule to measure: the geometric constraints cannot be checked
+        return out
     caps = G.capsules(s)
     if abs(G.leg_height(caps, "front") - G.leg_height(caps, "back")) > _TOL:
         out.append("equal_leg_length")
