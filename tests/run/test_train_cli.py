@@ -75,6 +75,15 @@ def test_bodies_too_strong_for_the_physics_train_and_say_so_once(tmp_path, cli):
     assert all(r["fitness_max"] == 0 for r in rows)
 
 
+def test_steps_between_generations_say_where_the_run_ends(tmp_path, cli):
+    out = tmp_path / "run"
+    p = cli("train", "--preset", "tiny", "--steps", "1000", "--out", str(out), "--no-progress", check=True)
+    assert "1,000 steps (it runs to 1,200: whole generations of 400 steps)" in p.stdout
+    assert RunDir.open(out).metrics()[-1]["steps"] == 1200 and "done: 1,200 steps" in p.stdout
+    p = cli("train", "--resume", str(out), "--steps", "1500", "--no-progress", check=True)
+    assert "towards 1,500 (it runs to 1,600" in p.stdout and RunDir.open(out).metrics()[-1]["steps"] == 1600
+
+
 def test_same_seed_same_history(tmp_path, cli):
     a, b, c = tmp_path / "a", tmp_path / "b", tmp_path / "c"
     for d, seed in ((a, "3"), (b, "3"), (c, "4")):

@@ -54,10 +54,14 @@ def _train(args: argparse.Namespace) -> int:
     trainer = Trainer(cfg, run)
     try:
         gen = trainer.restore()
+        whole = -(-cfg.total_steps // cfg.round_steps) * cfg.round_steps
+        ends = (f" (it runs to {whole:,}: whole generations of {cfg.round_steps:,} steps)"
+                if whole != cfg.total_steps else "")
         if gen >= 0:
-            print(f"resuming {run.path} after generation {gen} ({trainer.steps:,} steps)")
+            print(f"resuming {run.path} after generation {gen} ({trainer.steps:,} steps) "
+                  f"towards {cfg.total_steps:,}{ends}")
         else:
-            print(f"training into {run.path}: {cfg.total_steps:,} steps, population {cfg.population}, "
+            print(f"training into {run.path}: {cfg.total_steps:,} steps{ends}, population {cfg.population}, "
                   f"T = {cfg.body.torque_multiplier:g}, {cfg.body.actuation}")
         try:
             s = trainer.train(progress=not args.no_progress)
