@@ -116,6 +116,16 @@ def test_dragging_feet_slithers_and_a_crouched_trot_steps():
     assert m["torso_height_rel"] == pytest.approx(0.4)
 
 
+def test_a_diverged_simulation_is_unstable_whatever_it_did():
+    """An episode that ended as 'unstable simulation' is labelled so, even when its samples look like a
+    trot or standing still (a body too strong for the physics diverged on its first step)."""
+    for traj in (_traj(xy=_straight(1.0), contacts=_trot(), outcome="unstable simulation"),
+                 _traj(steps=1, outcome="unstable simulation")):
+        m, label = _measure(traj)
+        assert label == "unstable" and m["outcome"] == "unstable simulation"
+    assert _measure(_traj(steps=1))[1] == "still"  # the same single step, ended by time: still
+
+
 def test_standing_is_still():
     m, label = _measure(_traj(contacts=np.ones((501, 4))))
     assert label == "still"

@@ -175,7 +175,7 @@ def add_report_commands(sub) -> None:
                      "touchdowns) and label it",
         description="Replay N deterministic episodes of the run's best body with its final policy and measure "
                     "the gait: speed, progress, yaw rate, turns per metre, torso height and tilt, and each foot's "
-                    "duty factor and touchdown rate; label each episode fell / topples / spins / still / slithers / steps "
+                    "duty factor and touchdown rate; label each episode unstable / fell / topples / spins / still / slithers / steps "
                     "/ other (thresholds in gaitforge.report.gait). Prints a summary and writes JSON "
                     "(RUN/gait.json unless --out).")
     g.add_argument("run", metavar="RUN", help="run directory")

@@ -34,6 +34,8 @@ Metrics of one episode (``episode_metrics``; pure numpy over a ``Trajectory``):
 
 Labels (``classify``), first match wins, in ``LABELS`` order:
 
+- ``unstable``: the simulation diverged (the episode ended as 'unstable simulation'); its motion
+  says nothing about a gait
 - ``fell``: ended in a fall before ``EARLY_FALL_FRACTION`` of the time limit
 - ``topples``: at least ``TOPPLE_PATH_FRACTION`` of the path covered in the first
   ``EARLY_FRACTION`` of the episode, then under ``STILL_SPEED``: it tips over forward (onto its
@@ -76,7 +78,7 @@ import numpy as np
 FORMAT_VERSION = 1
 
 #: Labels in priority order (classification and tie-breaking).
-LABELS = ("fell", "topples", "spins", "still", "slithers", "steps", "other")
+LABELS = ("unstable", "fell", "topples", "spins", "still", "slithers", "steps", "other")
 
 #: An early fall is a gait that never got going; a late fall ends a gait worth describing.
 EARLY_FALL_FRACTION = 0.25
@@ -208,6 +210,8 @@ def _landings(down: np.ndarray) -> int:
 
 def classify(m: dict[str, Any]) -> str:
     """One label (``LABELS``) for an episode's metrics (``episode_metrics``), first match in priority order."""
+    if m["outcome"] == "unstable simulation":
+        return "unstable"
     if m["outcome"] == "fell" and m["episode_steps"] < EARLY_FALL_FRACTION * m["max_steps"]:
         return "fell"
     if (m["early_path_fraction"] >= TOPPLE_PATH_FRACTION and m["late_speed_mps"] < STILL_SPEED) \
@@ -275,7 +279,8 @@ def describe(doc: dict[str, Any]) -> str:
     length = (f"{secs[0]} steps" if min(secs) == max(secs) else
               f"{m['episode_steps']:.0f} steps on average, {min(secs)}-{max(secs)}")
     return (f"{doc['run']} ({doc['actuation']}, T = {doc['torque_multiplier']:g}), lesson {doc['lesson']}, "
-            f"{n} episode{'s' if n != 1 else ''} from seed {doc['seed']}: the gait {doc['label']} "
+            f"{n} episode{'s' if n != 1 else ''} from seed {doc['seed']}: "
+            f"{'no gait, the simulation diverged' if doc['label'] == 'unstable' else 'the gait ' + doc['label']} "
             f"({counts}). Speed {m['speed_mps']:.2f} m/s along the path ({m['path_length_m']:.1f} m walked, "
             f"{m['net_displacement_m']:.1f} m net, {m['progress_m']:.1f} m towards the goal, "
             f"episodes of {length}); yaw rate "

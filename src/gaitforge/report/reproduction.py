@@ -52,7 +52,7 @@ VERDICT_PLACEHOLDER = ("_No notes yet from a person who has watched the videos "
                        "(`gaitforge play RUN --video FILE` on the full run directories); "
                        "`gaitforge results` never writes this block._")
 GAIT_FILE = "gait.json"
-GAIT_LABELS = ("steps", "spins", "slithers", "topples", "still", "fell", "other")  # table order
+GAIT_LABELS = ("steps", "spins", "slithers", "topples", "still", "fell", "unstable", "other")  # table order
 GAIT_METRICS = ("speed_mps", "yaw_rate_dps", "turns_per_metre", "torso_height_rel", "duty_factor", "touchdown_hz",
                 "fall_rate")
 DISCUSSION_START = "<!-- discussion: start (kept when gaitforge results rebuilds this page) -->"
