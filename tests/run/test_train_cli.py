@@ -200,6 +200,26 @@ def test_out_that_is_a_file_or_under_one_is_a_one_line_error(tmp_path, cli):
     assert f.read_text() == "keep"
 
 
+def test_a_run_being_trained_is_not_trained_again_at_once(tmp_path, cli):
+    """While a process holds the run (here: this test, through RunDir.lock), a resume is a one-line
+    error naming that process and touches nothing; once it lets go (or dies), the resume runs."""
+    import os
+
+    out = tmp_path / "run"
+    cli("train", "--preset", "tiny", "--steps", "800", "--out", str(out), "--no-progress", check=True)
+    holder = RunDir.open(out)
+    holder.lock()
+    assert (out / "train.lock").read_text().strip() == str(os.getpid())
+    before = {f: (out / f).read_bytes() for f in ("metrics.csv", "population.jsonl", "config.yaml", "checkpoint.json")}
+    p = cli("train", "--resume", str(out), "--steps", "1600", "--no-progress")
+    assert p.returncode == 2 and "Traceback" not in p.stderr
+    assert f"is being trained by another process (pid {os.getpid()})" in p.stderr
+    assert {f: (out / f).read_bytes() for f in before} == before
+    holder.unlock()
+    p = cli("train", "--resume", str(out), "--steps", "1600", "--no-progress", check=True)
+    assert "resuming" in p.stdout and RunDir.open(out).metrics()[-1]["steps"] == 1600
+
+
 def test_resume_of_a_directory_that_is_not_a_run(tmp_path, cli):
     p = cli("train", "--resume", str(tmp_path))
     assert p.returncode == 2 and "not a gaitforge run" in p.stderr and "Traceback" not in p.stderr

@@ -15,6 +15,7 @@ def _train(args: argparse.Namespace) -> int:
     from ..errors import UserError
     from .trainer import Trainer
 
+    run = None
     try:
         if args.threads is not None and args.threads < 1:
             raise UserError(f"--threads {args.threads}: must be >= 1")
@@ -22,6 +23,7 @@ def _train(args: argparse.Namespace) -> int:
             if args.preset or args.config or args.set or args.seed is not None or args.out:
                 raise UserError("--resume continues a run with its saved config; drop --preset/--config/--set/--seed/--out")
             run = RunDir.open(args.resume)
+            run.lock()  # before anything is read for writing: one training process per run
             cfg = RunConfig.from_dict(run.config())
             if args.steps is not None:
                 if args.steps < cfg.total_steps:
@@ -32,6 +34,7 @@ def _train(args: argparse.Namespace) -> int:
             steps_done = int(run.metrics()[-1]["steps"]) if (done and run.metrics()) else 0
             if run.meta().get("status") == "finished" and steps_done >= cfg.total_steps:
                 print(f"{run.path}: run already finished ({steps_done:,} of {cfg.total_steps:,} steps); nothing to do")
+                run.unlock()
                 return 0
             if args.steps is not None:
                 run.write_config(cfg.to_dict())
@@ -44,8 +47,12 @@ def _train(args: argparse.Namespace) -> int:
             cfg = resolve(args.preset, args.config, args.set, over)
             out = Path(args.out) if args.out else Path("runs") / f"{args.preset or 'default'}-{time.strftime('%Y%m%d-%H%M%S')}"
             run = RunDir.create(out, cfg.to_dict(), args.preset or "default")
-    except (ConfigError, RunDirError) as e:
-        raise UserError(str(e)) from None
+    except BaseException as e:
+        if run is not None:
+            run.unlock()
+        if isinstance(e, (ConfigError, RunDirError)):
+            raise UserError(str(e)) from None
+        raise
     if args.threads is not None:
         # Runtime only (config.yaml keeps its values): results do not depend on thread counts (tested).
         cfg.nthread = args.threads
@@ -72,6 +79,7 @@ def _train(args: argparse.Namespace) -> int:
         raise UserError(str(e)) from None
     finally:
         trainer.close()
+        run.unlock()
     rows = run.metrics()
     last = rows[-1] if rows else {}
     print(f"done: {s['steps']:,} steps, {s['generations']} generations, lesson {s['lesson']}, "

@@ -19,6 +19,8 @@ Layout (all paths relative to the run directory)::
     checkpoints/gen_NNNNNN/  policy.zip (policy + optimizer), vecnormalize.pkl, state.pkl (GA, curriculum,
                           counters, random states); only the newest two are kept
     tb/                   TensorBoard scalars
+    train.lock            the pid of the process training the run; its exclusive flock (released when
+                          that process ends, a kill included) keeps a second ``train`` out
 
 Appends to metrics.csv / population.jsonl happen before the checkpoint of the same
 generation; resuming first cuts both back to the checkpoint's generation, so a kill at
@@ -85,6 +87,7 @@ class RunDir:
         except OSError as e:
             raise RunDirError(f"cannot create the run directory {p}: {e.strerror}") from None
         rd = cls(p)
+        rd.lock()
         (p / "best").mkdir()
         (p / "checkpoints").mkdir()
         rd.write_config(config)
@@ -96,6 +99,40 @@ class RunDir:
                        "created": time.strftime("%Y-%m-%dT%H:%M:%S")})
         rd.write_lessons([])
         return rd
+
+    def lock(self) -> None:
+        """Hold the run for this process: an exclusive, non-blocking flock on ``train.lock`` (which
+        then holds our pid), kept until the process ends, a kill included.  A second process that
+        tries to train the run gets RunDirError naming the holder; nothing of the run is touched."""
+        import fcntl
+
+        if getattr(self, "_lock", None) is not None:
+            return
+        try:
+            f = open(self.path / "train.lock", "a+")
+        except OSError as e:
+            raise RunDirError(f"cannot lock {self.path} for training: {e.strerror}") from None
+        try:
+            fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except OSError:
+            f.seek(0)
+            holder = f.read().strip()
+            f.close()
+            who = f" (pid {holder})" if holder.isdigit() else ""
+            raise RunDirError(f"{self.path} is being trained by another process{who}; "
+                              "let it finish or stop it first") from None
+        f.seek(0)
+        f.truncate()
+        f.write(f"{os.getpid()}\n")
+        f.flush()
+        self._lock = f
+
+    def unlock(self) -> None:
+        """Release ``lock`` (the process's end does it too)."""
+        f = getattr(self, "_lock", None)
+        if f is not None:
+            f.close()
+            self._lock = None
 
     @classmethod
     def open(cls, path: str | Path) -> "RunDir":
