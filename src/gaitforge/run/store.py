@@ -114,13 +114,16 @@ class RunDir:
             raise RunDirError(f"cannot lock {self.path} for training: {e.strerror}") from None
         try:
             fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
-        except OSError:
+        except BlockingIOError:
             f.seek(0)
             holder = f.read().strip()
             f.close()
             who = f" (pid {holder})" if holder.isdigit() else ""
             raise RunDirError(f"{self.path} is being trained by another process{who}; "
                               "let it finish or stop it first") from None
+        except OSError:  # a filesystem without locks (some network mounts): train unguarded, as before
+            f.close()
+            return
         f.seek(0)
         f.truncate()
         f.write(f"{os.getpid()}\n")
