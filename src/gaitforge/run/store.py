@@ -200,18 +200,27 @@ class RunDir:
 
     def metrics(self) -> list[dict[str, float]]:
         """Rows of metrics.csv as dicts of floats (generation, steps, lesson as ints)."""
-        text = (self.path / "metrics.csv").read_text()
-        rows = list(csv.DictReader(io.StringIO(text, newline="")))
+        path = self.path / "metrics.csv"
+        try:
+            text = path.read_text()
+        except (OSError, UnicodeDecodeError) as e:
+            raise RunDirError(f"{path} is unreadable: {getattr(e, 'strerror', None) or e}") from None
+        reader = csv.DictReader(io.StringIO(text, newline=""))
+        if tuple(reader.fieldnames or ()) != METRIC_COLUMNS:
+            got = ",".join(reader.fieldnames or ())
+            raise RunDirError(f"{path}: its header is not gaitforge's metric columns (got {got[:80]!r})")
+        rows = list(reader)
         if rows and not text.endswith("\n"):
             rows = rows[:-1]  # a last row without its newline: cut short by a kill mid-write
         out = []
-        for r in rows:
+        for i, r in enumerate(rows):
             try:
                 d = {k: float(v) for k, v in r.items()}
-            except (TypeError, ValueError):
-                raise RunDirError(f"{self.path}/metrics.csv has a malformed row: {r}") from None
-            for k in ("generation", "steps", "lesson", "episodes"):
-                d[k] = int(d[k])
+                for k in ("generation", "steps", "lesson", "episodes"):
+                    d[k] = int(d[k])
+            except (TypeError, ValueError, OverflowError):
+                row = ",".join("" if v is None else str(v) for v in r.values())
+                raise RunDirError(f"{path}: row {i + 1} is malformed ({row[:80]!r})") from None
             out.append(d)
         return out
 

@@ -1,0 +1,51 @@
+"""RunDir's table reading: what a kill leaves is tolerated, anything else foreign is a one-line RunDirError."""
+
+from __future__ import annotations
+
+import csv
+import io
+
+import pytest
+
+from gaitforge.run.store import METRIC_COLUMNS, RunDir, RunDirError
+
+
+def _run(tmp_path, rows: list[list], header=METRIC_COLUMNS, tail="\r\n"):
+    rd = RunDir.create(tmp_path / "run", {"population": 2}, "tiny")
+    rd.unlock()
+    buf = io.StringIO(newline="")
+    w = csv.writer(buf)  # as the trainer writes it: \r\n after every row
+    w.writerow(header)
+    for r in rows:
+        w.writerow(r)
+    text = buf.getvalue()
+    with open(rd.path / "metrics.csv", "w", newline="") as f:
+        f.write(text[:-2] + tail)
+    return rd
+
+
+def _row(gen: int) -> list:
+    return [gen, 400 * (gen + 1), 1, 15.0, 0.0, -1.0, 2.0, -3.0, 4, 0.0, 0.5, 20.0, -1.5, 3000.0, 1.0 + gen]
+
+
+def test_rows_read_back_as_numbers_and_a_row_cut_by_a_kill_is_dropped(tmp_path):
+    rd = _run(tmp_path, [_row(0), _row(1)])
+    rows = rd.metrics()
+    assert [r["generation"] for r in rows] == [0, 1] and rows[1]["steps"] == 800
+    assert isinstance(rows[0]["episodes"], int) and rows[0]["fall_rate"] == 0.5
+    cut = _run(tmp_path / "b", [_row(0), _row(1)], tail="")  # the last row lost its newline
+    assert [r["generation"] for r in cut.metrics()] == [0]
+
+
+@pytest.mark.parametrize("header, rows, needle", [
+    (("generation", "steps", "foo"), [[0, 400, 1]], "its header is not gaitforge's metric columns"),
+    (METRIC_COLUMNS, [_row(0)[:5]], "row 1 is malformed"),
+    (METRIC_COLUMNS, [_row(0), ["nan"] + _row(1)[1:]], "row 2 is malformed ('nan,800,"),
+    (METRIC_COLUMNS, [_row(0), ["x"] * len(METRIC_COLUMNS)], "row 2 is malformed"),
+])
+def test_foreign_tables_are_one_line_errors(tmp_path, header, rows, needle):
+    rd = _run(tmp_path, rows + [_row(9)], header=header)
+    with pytest.raises(RunDirError) as e:
+        rd.metrics()
+    msg = str(e.value)
+    assert needle in msg and "\n" not in msg and len(msg) < 250
