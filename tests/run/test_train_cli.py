@@ -220,6 +220,18 @@ def test_a_run_being_trained_is_not_trained_again_at_once(tmp_path, cli):
     assert "resuming" in p.stdout and RunDir.open(out).metrics()[-1]["steps"] == 1600
 
 
+@pytest.mark.parametrize("lessons", ["[1, 2", '{"lessons": 5}', '{"lessons": [{"step": 0}]}'])
+def test_resume_with_a_corrupt_lessons_table_changes_nothing(tmp_path, cli, lessons):
+    out = tmp_path / "run"
+    cli("train", "--preset", "tiny", "--steps", "800", "--out", str(out), "--no-progress", check=True)
+    (out / "lessons.json").write_text(lessons)
+    before = {f.name: f.read_bytes() for f in out.iterdir() if f.is_file() and f.name != "train.lock"}
+    p = cli("train", "--resume", str(out), "--steps", "1600", "--no-progress")
+    assert p.returncode == 2 and "lessons.json" in p.stderr and "Traceback" not in p.stderr
+    assert len(p.stderr.strip().splitlines()) == 1
+    assert {f.name: f.read_bytes() for f in out.iterdir() if f.is_file() and f.name != "train.lock"} == before
+
+
 def test_resume_of_a_directory_that_is_not_a_run(tmp_path, cli):
     p = cli("train", "--resume", str(tmp_path))
     assert p.returncode == 2 and "not a gaitforge run" in p.stderr and "Traceback" not in p.stderr

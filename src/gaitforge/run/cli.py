@@ -16,6 +16,7 @@ def _train(args: argparse.Namespace) -> int:
     from .trainer import Trainer
 
     run = None
+    extended = None  # a resume's config with the new --steps, saved once the run has loaded
     try:
         if args.threads is not None and args.threads < 1:
             raise UserError(f"--threads {args.threads}: must be >= 1")
@@ -30,14 +31,13 @@ def _train(args: argparse.Namespace) -> int:
                     raise UserError(f"--steps {args.steps} is below the run's total_steps {cfg.total_steps}")
                 cfg.total_steps = args.steps
                 cfg.validate()
+                extended = cfg.to_dict()
             done = run.latest_checkpoint()
             steps_done = int(run.metrics()[-1]["steps"]) if (done and run.metrics()) else 0
             if run.meta().get("status") == "finished" and steps_done >= cfg.total_steps:
                 print(f"{run.path}: run already finished ({steps_done:,} of {cfg.total_steps:,} steps); nothing to do")
                 run.unlock()
                 return 0
-            if args.steps is not None:
-                run.write_config(cfg.to_dict())
         else:
             over: dict = {}
             if args.steps is not None:
@@ -58,9 +58,15 @@ def _train(args: argparse.Namespace) -> int:
         cfg.nthread = args.threads
         cfg.ppo.train_threads = args.threads
 
-    trainer = Trainer(cfg, run)
+    try:
+        trainer = Trainer(cfg, run)
+    except RunDirError as e:
+        run.unlock()
+        raise UserError(str(e)) from None
     try:
         gen = trainer.restore()
+        if extended is not None:  # (not before: a run that fails to load keeps its config as it was)
+            run.write_config(extended)
         whole = -(-cfg.total_steps // cfg.round_steps) * cfg.round_steps
         ends = (f" (it runs to {whole:,}: whole generations of {cfg.round_steps:,} steps)"
                 if whole != cfg.total_steps else "")

@@ -235,7 +235,15 @@ class RunDir:
         p = self.path / "lessons.json"
         if not p.exists():
             return []
-        return json.loads(p.read_text())["lessons"]
+        try:
+            d = json.loads(p.read_text())
+        except (OSError, UnicodeDecodeError, json.JSONDecodeError) as e:
+            raise RunDirError(f"{p} is unreadable: {e}") from None
+        lessons = d.get("lessons") if isinstance(d, dict) else None
+        if not (isinstance(lessons, list) and all(isinstance(x, dict) and {"lesson", "step"} <= set(x)
+                                                  for x in lessons)):
+            raise RunDirError(f"{p} is not a lessons table ({{'lessons': [{{'lesson', 'step', ...}}, ...]}})")
+        return lessons
 
     def write_lessons(self, lessons: list[dict[str, Any]]) -> None:
         atomic_write(self.path / "lessons.json", json.dumps({"lessons": lessons}, indent=2) + "\n")
