@@ -232,6 +232,19 @@ def test_resume_with_a_corrupt_lessons_table_changes_nothing(tmp_path, cli, less
     assert {f.name: f.read_bytes() for f in out.iterdir() if f.is_file() and f.name != "train.lock"} == before
 
 
+@pytest.mark.parametrize("damaged", ["state.pkl", "policy.zip", "vecnormalize.pkl"])
+def test_resume_from_a_damaged_checkpoint_file_is_a_one_line_error(tmp_path, cli, damaged):
+    out = tmp_path / "run"
+    cli("train", "--preset", "tiny", "--steps", "800", "--out", str(out), "--no-progress", check=True)
+    gen, path = RunDir.open(out).latest_checkpoint()
+    (path / damaged).write_text("garbage\n")
+    before = {f.name: f.read_bytes() for f in out.iterdir() if f.is_file() and f.name != "train.lock"}
+    p = cli("train", "--resume", str(out), "--steps", "1600", "--no-progress")
+    assert p.returncode == 2 and "Traceback" not in p.stderr and len(p.stderr.strip().splitlines()) == 1
+    assert f"checkpoint {path} is unreadable" in p.stderr and damaged in p.stderr
+    assert {f.name: f.read_bytes() for f in out.iterdir() if f.is_file() and f.name != "train.lock"} == before
+
+
 def test_resume_of_a_directory_that_is_not_a_run(tmp_path, cli):
     p = cli("train", "--resume", str(tmp_path))
     assert p.returncode == 2 and "not a gaitforge run" in p.stderr and "Traceback" not in p.stderr

@@ -77,11 +77,16 @@ class Trainer:
         try:
             with open(path / "state.pkl", "rb") as f:
                 st = pickle.load(f)
-        except (OSError, pickle.UnpicklingError, EOFError) as e:
-            raise RunDirError(f"checkpoint {path} is unreadable: {e}") from None
-        if st.get("version") != STATE_VERSION:
-            raise RunDirError(f"checkpoint {path} has state version {st.get('version')!r}")
-        self.learner.load(path / "policy.zip", path / "vecnormalize.pkl")
+        except Exception as e:  # a damaged pickle raises almost anything (ValueError, KeyError, ...)
+            raise RunDirError(f"checkpoint {path} is unreadable: state.pkl: {type(e).__name__}: {e}") from None
+        if not isinstance(st, dict) or st.get("version") != STATE_VERSION:
+            v = st.get("version") if isinstance(st, dict) else type(st).__name__
+            raise RunDirError(f"checkpoint {path} has state version {v!r}")
+        try:
+            self.learner.load(path / "policy.zip", path / "vecnormalize.pkl")
+        except Exception as e:
+            raise RunDirError(f"checkpoint {path} is unreadable: policy.zip / vecnormalize.pkl: "
+                              f"{type(e).__name__}: {str(e).splitlines()[0] if str(e) else ''}") from None
         self.ga = GA.from_state(ga_params(self.cfg), st["ga"])
         self.curriculum.load_state(st["curriculum"])
         self.steps, self.wall_time = int(st["steps"]), float(st["wall_time"])
