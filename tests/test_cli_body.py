@@ -134,12 +134,15 @@ def test_usage_errors_exit_2_with_one_line(tmp_path):
         ("--random", 0, "--out", tmp_path / "d"),
         ("--random", 2, "--out", tmp_path / "g.json"),  # exists, not a directory
         ("--random", 2, "--seed", -1, "--out", tmp_path / "e"),
+        ("--random", 2, "--out", tmp_path / "g.json" / "sub"),  # under a file
+        ("--genome", tmp_path / "g.json", "--out", tmp_path / "g.json" / "b.xml"),
+        ("--genome", tmp_path / "g.json", "--out", tmp_path / "b.xml", "--torque", "inf"),
     ]
     for args in cases:
         line = _one_error_line(_cli(*args))
         assert len(line) < 300, line
     assert json.loads((tmp_path / "g.json").read_text())["format"] == "gaitforge.genome"  # untouched
-    assert not (tmp_path / "d").exists() and not (tmp_path / "e").exists()
+    assert not (tmp_path / "d").exists() and not (tmp_path / "e").exists() and not (tmp_path / "b.xml").exists()
 
 
 def test_binary_genome_file_exits_2_with_one_line(tmp_path):

@@ -39,7 +39,10 @@ def _body(args: argparse.Namespace) -> int:
             raise UserError(f"{args.genome}: invalid genome, violates: {', '.join(bad)} (use --repair)")
         if out.suffix.lower() != ".xml":
             raise UserError(f"--out must name an .xml file, got {out}")
-        out.parent.mkdir(parents=True, exist_ok=True)
+        try:
+            out.parent.mkdir(parents=True, exist_ok=True)
+        except OSError as e:
+            raise UserError(f"cannot write {out}: {e.strerror}") from None
         export_mjcf(g, out, cfg)
         msg = f"wrote {out}"
         if args.repair:
@@ -54,7 +57,10 @@ def _body(args: argparse.Namespace) -> int:
         raise UserError(f"--random must be >= 1, got {args.random}")
     if out.exists() and not out.is_dir():
         raise UserError(f"--out {out} exists and is not a directory")
-    out.mkdir(parents=True, exist_ok=True)
+    try:
+        out.mkdir(parents=True, exist_ok=True)
+    except OSError as e:
+        raise UserError(f"cannot create --out {out}: {e.strerror}") from None
     rng = np.random.default_rng(args.seed)
     for i in range(args.random):
         g = sample_mutated_default(rng)

@@ -20,6 +20,8 @@ A = 0.020 m^2) gets 0.40 T: 50, 100 and 200 N m at the seed's T = 125, 250, 500.
 
 from __future__ import annotations
 
+import math
+
 import threading
 from dataclasses import dataclass
 from pathlib import Path
@@ -64,8 +66,9 @@ class BodyConfig:
         if self.actuation not in ACTUATIONS:
             raise ValueError(f"actuation must be one of {ACTUATIONS}, got {self.actuation!r}")
         for name in ("torque_multiplier", "ref_area", "density"):
-            if not float(getattr(self, name)) > 0:
-                raise ValueError(f"{name} must be > 0, got {getattr(self, name)!r}")
+            v = float(getattr(self, name))
+            if not (v > 0 and math.isfinite(v)):
+                raise ValueError(f"{name} must be a finite number > 0, got {getattr(self, name)!r}")
 
 
 def geom_name(part: str) -> str:
