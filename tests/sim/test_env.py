@@ -400,6 +400,17 @@ def test_nan_and_inf_actions_are_cleaned():
     assert not im["unstable"]
 
 
+def test_an_action_of_the_wrong_size_is_refused_by_name():
+    env = GoalReachEnv(seed=9)
+    env.reset()
+    for bad in (np.zeros(32), np.zeros((2, 33)), 0.5):
+        with pytest.raises(ValueError, match=r"action must hold 33 numbers \(shape \(33,\)\), got shape"):
+            env.step(bad)
+    o, *_ = env.step(np.zeros((1, 33)))  # 33 numbers in another shape are the action
+    assert o.shape == (T.OBS_SIZE,)
+    env.close()
+
+
 def test_huge_torque_goes_unstable_without_nan_or_crash():
     env = GoalReachEnv(body=BodyConfig(torque_multiplier=1e7), seed=0)
     env.reset()

@@ -90,7 +90,10 @@ class GoalReachEnv(gym.Env):
         return obs, {"goal": self.batch.goal[0].copy(), "distance": float(self.batch.dist[0])}
 
     def step(self, action):
-        r = self.batch.step(np.asarray(action, dtype=np.float64)[None, :])
+        a = np.asarray(action, dtype=np.float64)
+        if a.size != self.batch.nu:
+            raise ValueError(f"action must hold {self.batch.nu} numbers (shape ({self.batch.nu},)), got shape {a.shape}")
+        r = self.batch.step(a.reshape(1, -1))
         reward = float(r.reward[0])
         self._episode_return += reward
         info = {
