@@ -12,10 +12,19 @@ from .store import RunDir, RunDirError
 
 
 def _train(args: argparse.Namespace) -> int:
+    """``gaitforge train``: the run it opens or creates stays locked (``RunDir.lock``) until it returns."""
+    held: list[RunDir] = []
+    try:
+        return _train_held(args, held)
+    finally:
+        for run in held:
+            run.unlock()
+
+
+def _train_held(args: argparse.Namespace, held: list[RunDir]) -> int:
     from ..errors import UserError
     from .trainer import Trainer
 
-    run = None
     extended = None  # a resume's config with the new --steps, saved once the run has loaded
     try:
         if args.threads is not None and args.threads < 1:
@@ -25,6 +34,7 @@ def _train(args: argparse.Namespace) -> int:
                 raise UserError("--resume continues a run with its saved config; drop --preset/--config/--set/--seed/--out")
             run = RunDir.open(args.resume)
             run.lock()  # before anything is read for writing: one training process per run
+            held.append(run)
             cfg = RunConfig.from_dict(run.config())
             if args.steps is not None:
                 if args.steps < cfg.total_steps:
@@ -36,7 +46,6 @@ def _train(args: argparse.Namespace) -> int:
             steps_done = int(run.metrics()[-1]["steps"]) if (done and run.metrics()) else 0
             if run.meta().get("status") == "finished" and steps_done >= cfg.total_steps:
                 print(f"{run.path}: run already finished ({steps_done:,} of {cfg.total_steps:,} steps); nothing to do")
-                run.unlock()
                 return 0
         else:
             over: dict = {}
@@ -47,12 +56,9 @@ def _train(args: argparse.Namespace) -> int:
             cfg = resolve(args.preset, args.config, args.set, over)
             out = Path(args.out) if args.out else Path("runs") / f"{args.preset or 'default'}-{time.strftime('%Y%m%d-%H%M%S')}"
             run = RunDir.create(out, cfg.to_dict(), args.preset or "default")
-    except BaseException as e:
-        if run is not None:
-            run.unlock()
-        if isinstance(e, (ConfigError, RunDirError)):
-            raise UserError(str(e)) from None
-        raise
+            held.append(run)
+    except (ConfigError, RunDirError) as e:
+        raise UserError(str(e)) from None
     if args.threads is not None:
         # Runtime only (config.yaml keeps its values): results do not depend on thread counts (tested).
         cfg.nthread = args.threads
@@ -61,7 +67,6 @@ def _train(args: argparse.Namespace) -> int:
     try:
         trainer = Trainer(cfg, run)
     except RunDirError as e:
-        run.unlock()
         raise UserError(str(e)) from None
     try:
         gen = trainer.restore()
@@ -85,7 +90,6 @@ def _train(args: argparse.Namespace) -> int:
         raise UserError(str(e)) from None
     finally:
         trainer.close()
-        run.unlock()
     rows = run.metrics()
     last = rows[-1] if rows else {}
     print(f"done: {s['steps']:,} steps, {s['generations']} generations, lesson {s['lesson']}, "
