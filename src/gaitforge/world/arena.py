@@ -42,8 +42,9 @@ def make_arena(cfg: ArenaConfig = ArenaConfig(), textures: bool = True) -> mujoc
     spec.option.iterations = 50
     spec.option.ls_iterations = 20
     # One body is one kinematic tree, so MuJoCo's constraint islands (on by default) can only ever
-    # find one island: solving it as the whole system gives the same numbers (a 60 k-step run
-    # identical to the bit) and skips the island bookkeeping, ~5 % of a physics step (measured).
+    # find one island, and its bodies hold 1-2 geoms, so the collision midphase prunes nothing:
+    # without both the numbers are the same (tests/body/test_builder.py, a 60 k-step run identical
+    # to the bit) and a 2-thread batch step takes ~0.93 (islands) and ~0.95 (midphase) of the time.
     spec.option.disableflags |= mujoco.mjtDisableBit.mjDSBL_ISLAND | mujoco.mjtDisableBit.mjDSBL_MIDPHASE
     spec.visual.global_.offwidth = 1280
     spec.visual.global_.offheight = 720
