@@ -28,7 +28,7 @@ def _register() -> None:
     import gymnasium
 
     if ENV_ID not in gymnasium.registry:
-        gymnasium.register(id=ENV_ID, entry_point="gaitforge.sim.gym_env:GoalReachEnv")
+        gymnasium.register(id=ENV_ID, entry_point="gaitforge.envs:make_goal_reach")
 
 
 _register()

@@ -10,7 +10,10 @@ Actuation, 33 controls in [-1, 1] either way, in ``parts.ACTUATED_PARTS`` x (x, 
 - ``joint_motor`` (default): a motor on each hinge, equal and opposite torques on the
   part and its parent;
 - ``limb_torque``: the seed's external torque on each part about its own axes
-  (a site-transmission motor: the reaction goes to the world, so the body can spin).
+  (a site-transmission motor: the reaction goes to the world, so the body can spin);
+- ``pd_target``: a PD servo on each hinge towards a target angle, ``ctrl * (hinge limit)`` about
+  the rest pose (0 = stand as built), with gains ``pd_kp`` / ``pd_kv`` per ref_area of the part's
+  cross-section, its torque clipped to the same peak torque as the motors.
 
 Peak torque of a part (N m) = T * A / ``ref_area``, with A its cross-section (m^2):
 T is the torque multiplier of the seed and ``ref_area`` (0.05 m^2 by default) makes
@@ -34,7 +37,7 @@ from . import geometry as G
 from . import parts as P
 from .genome import Genome, validate
 
-ACTUATIONS = ("joint_motor", "limb_torque")
+ACTUATIONS = ("joint_motor", "limb_torque", "pd_target")
 PARENT = {"neck": "torso", "head": "neck", "tail": "torso"}
 for _leg, _, _, _ in P.LEGS:
     PARENT[f"{_leg}_upper_leg"] = "torso"
@@ -53,13 +56,15 @@ PART_COLOR = {
 class BodyConfig:
     """How a genome becomes a MuJoCo model (everything but the genome itself)."""
 
-    actuation: str = "joint_motor"  #: 'joint_motor' or 'limb_torque'
+    actuation: str = "joint_motor"  #: 'joint_motor', 'limb_torque' or 'pd_target'
     torque_multiplier: float = 250.0  #: the seed's T (N m per ref_area of cross-section)
     ref_area: float = 0.05  #: m^2; a part of this cross-section gets peak torque T
     density: float = P.DENSITY  #: kg/m^3
     armature: float = 0.1  #: kg m^2 on every hinge; 0.02 blew up at dt 0.01, 0.1 held
     damping: float = 1.0  #: N m s/rad on every hinge
     stiffness: float = 0.0  #: passive spring to the rest pose, N m/rad per ref_area of cross-section
+    pd_kp: float = 2000.0  #: pd_target only: servo stiffness, N m/rad per ref_area of cross-section
+    pd_kv: float = 20.0  #: pd_target only: servo damping, N m s/rad per ref_area of cross-section
     arena: ArenaConfig = ArenaConfig()
 
     def __post_init__(self) -> None:
@@ -69,6 +74,10 @@ class BodyConfig:
             v = float(getattr(self, name))
             if not (v > 0 and math.isfinite(v)):
                 raise ValueError(f"{name} must be a finite number > 0, got {getattr(self, name)!r}")
+        for name in ("armature", "damping", "stiffness", "pd_kp", "pd_kv"):
+            v = float(getattr(self, name))
+            if not (v >= 0 and math.isfinite(v)):
+                raise ValueError(f"{name} must be a finite number >= 0, got {getattr(self, name)!r}")
 
 
 def geom_name(part: str) -> str:
@@ -111,9 +120,12 @@ def _scene(cfg: BodyConfig, textures: bool) -> mujoco.MjSpec:
     for part in P.ACTUATED_PARTS:
         for k, jname in enumerate(P.joint_names(part)):
             act = spec.add_actuator(name=f"{jname}_act", ctrlrange=[-1, 1], ctrllimited=mujoco.mjtLimited.mjLIMITED_TRUE)
-            if cfg.actuation == "joint_motor":
+            if cfg.actuation in ("joint_motor", "pd_target"):
                 act.trntype = mujoco.mjtTrn.mjTRN_JOINT
                 act.target = jname
+                if cfg.actuation == "pd_target":  # force = gain * ctrl + bias1 * q + bias2 * qdot
+                    act.biastype = mujoco.mjtBias.mjBIAS_AFFINE
+                    act.forcelimited = mujoco.mjtLimited.mjLIMITED_TRUE
             else:
                 act.trntype = mujoco.mjtTrn.mjTRN_SITE
                 act.target = f"{part}_site"
@@ -149,10 +161,19 @@ def _set_genome(spec: mujoco.MjSpec, genome: Genome, cfg: BodyConfig) -> None:
         geom.size = [pl.radius[part], 0, 0]
         spec.site(f"{part}_site").pos = (a + b) / 2
     for part in P.ACTUATED_PARTS:
-        for k, jname in enumerate(P.joint_names(part)):
+        size = caps[P.PART_SECTION[part]].area / cfg.ref_area
+        for k, (jname, (_, hi)) in enumerate(zip(P.joint_names(part), P.JOINT_RANGE_DEG[P.joint_kind(part)])):
+            act = spec.actuator(f"{jname}_act")
             g = np.zeros(6)
-            g[0 if cfg.actuation == "joint_motor" else 3 + k] = torques[part]
-            spec.actuator(f"{jname}_act").gear = g
+            if cfg.actuation == "pd_target":  # target angle ctrl * hi (rad), torque within +-peak
+                kp, kv = cfg.pd_kp * size, cfg.pd_kv * size
+                g[0] = 1.0
+                act.gainprm[0] = kp * math.radians(hi)
+                act.biasprm[0:3] = [0.0, -kp, -kv]
+                act.forcerange = [-torques[part], torques[part]]
+            else:
+                g[0 if cfg.actuation == "joint_motor" else 3 + k] = torques[part]
+            act.gear = g
 
 
 def build_spec(genome: Genome, cfg: BodyConfig = BodyConfig(), textures: bool = True) -> mujoco.MjSpec:

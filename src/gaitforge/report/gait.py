@@ -8,8 +8,8 @@ noise from the generator ``SeedSequence(seed, spawn_key=(i,))`` (episode 0 is th
 episode ``play --seed S`` shows).  It writes RUN/gait.json (schema below) and prints a summary.
 
 Recording (one sample at reset, then one after every control step; S steps give S + 1 samples):
-torso position (qpos[0:3]), the torso's forward (x) and up (z) axes, the 4 foot contacts of the
-observation (``OBSERVATION_STRUCTURE["foot_contact"]``: FL, FR, BL, BR), the goal, and how the
+torso position (qpos[0:3]), the torso's forward (x) and up (z) axes, the 4 foot contacts the task
+observes (``GoalReachBatch.feet``: FL, FR, BL, BR), the goal, and how the
 episode ended (``video.outcome_of``: 'reached goal', 'fell', 'time out', 'unstable simulation').
 The rest torso height is the torso z at reset.  dt is the control step,
 ``frame_skip * model.opt.timestep`` (0.04 s by default).
@@ -21,7 +21,8 @@ Metrics of one episode (``episode_metrics``; pure numpy over a ``Trajectory``):
   start to end, horizontal; ``progress_m``: goal distance at reset minus at the end;
   ``speed_mps`` = path_length / duration; ``early_path_fraction``: the share of the path covered in
   the first ``EARLY_FRACTION`` of the steps (0 when the path is under ``MIN_PATH``);
-  ``late_speed_mps``: the mean speed over the rest
+  ``late_speed_mps``: the mean speed over the rest; ``late_progress_share``: the share of the
+  progress made in the second half of the steps (0 when the progress is under ``LUNGE_MIN_PROGRESS``)
 - heading yaw = atan2(fwd_y, fwd_x), unwrapped; ``yaw_rate_dps`` = sum |dyaw| / duration (deg/s);
   ``net_turn_deg`` = yaw_end - yaw_start; ``turns_per_metre`` = (sum |dyaw| / 360) / max(path, 0.1 m)
 - ``torso_height_rel`` = mean torso z / rest z; ``tilt_deg`` = mean angle between the up axis and
@@ -43,6 +44,8 @@ Labels (``classify``), first match wins, in ``LABELS`` order:
   the torso tilted ``TOPPLE_TILT_DEG`` or more from upright on average: it lies on its legs or
   side, whatever its legs do there (a stilt body, toppled, kicked its feet against the floor
   and was labelled ``steps`` before this rule)
+- ``lunges``: not at the goal, at least ``LUNGE_MIN_PROGRESS`` of progress towards it, and under
+  ``LUNGE_LATE_SHARE`` of that made in the second half of the episode: a burst, then nothing
 - ``spins``: yaw rate >= ``SPIN_YAW_RATE`` and turns per metre >= ``SPIN_TURNS_PER_METRE``
   (before ``still``: a body turning on the spot spins, it is not still)
 - ``still``: speed < ``STILL_SPEED``
@@ -78,7 +81,7 @@ import numpy as np
 FORMAT_VERSION = 1
 
 #: Labels in priority order (classification and tie-breaking).
-LABELS = ("unstable", "fell", "topples", "spins", "still", "slithers", "steps", "other")
+LABELS = ("unstable", "fell", "topples", "lunges", "spins", "still", "slithers", "steps", "other")
 
 #: An early fall is a gait that never got going; a late fall ends a gait worth describing.
 EARLY_FALL_FRACTION = 0.25
@@ -104,6 +107,10 @@ STEP_TOUCHDOWN_HZ = 0.5
 STEP_FEET = 3
 #: A stepping foot is on the ground between 10 % (not a foot held up) and 95 % (not a dragged one) of the time.
 STEP_DUTY_RANGE = (0.1, 0.95)
+#: m: a lunge has made at least this much progress towards the goal ...
+LUNGE_MIN_PROGRESS = 1.0
+#: ... and under this share of it in the second half of the episode (a walk that lasts makes about half).
+LUNGE_LATE_SHARE = 0.1
 #: Samples (control steps) a foot must be off the floor before its next contact counts as a landing.
 MIN_AIR_STEPS = 2
 #: Horizontal path below which turns per metre uses this length instead (m): no division by ~0.
@@ -112,7 +119,7 @@ MIN_PATH = 0.1
 #: The metrics of gait.json, per episode and (as means over episodes) for the run.
 METRIC_KEYS = ("speed_mps", "progress_m", "net_displacement_m", "path_length_m", "yaw_rate_dps",
                "turns_per_metre", "torso_height_rel", "tilt_deg", "duty_factor", "touchdown_hz", "early_path_fraction",
-               "late_speed_mps", "fall_rate", "reach_rate", "episode_steps")
+               "late_speed_mps", "late_progress_share", "fall_rate", "reach_rate", "episode_steps")
 #: Decimals kept in gait.json.
 DECIMALS = 6
 
@@ -157,6 +164,9 @@ def episode_metrics(t: Trajectory) -> dict[str, Any]:
     net = float(np.linalg.norm(xy[-1] - xy[0]))
     goal = np.asarray(t.goal, dtype=np.float64)[0:2]
     progress = float(np.linalg.norm(goal - xy[0]) - np.linalg.norm(goal - xy[-1]))
+    half = n // 2
+    late_progress = float(np.linalg.norm(goal - xy[half]) - np.linalg.norm(goal - xy[-1]))
+    late_share = late_progress / progress if progress >= LUNGE_MIN_PROGRESS else 0.0
 
     yaw = np.unwrap(np.arctan2(fwd[:, 1], fwd[:, 0]))
     turned = float(np.degrees(np.abs(np.diff(yaw)).sum()))
@@ -181,6 +191,7 @@ def episode_metrics(t: Trajectory) -> dict[str, Any]:
         "path_length_m": path,
         "early_path_fraction": early,
         "late_speed_mps": late_speed,
+        "late_progress_share": late_share,
         "yaw_rate_dps": turned / duration,
         "net_turn_deg": net_turn,
         "turns_per_metre": (turned / 360.0) / max(path, MIN_PATH),
@@ -217,6 +228,9 @@ def classify(m: dict[str, Any]) -> str:
     if (m["early_path_fraction"] >= TOPPLE_PATH_FRACTION and m["late_speed_mps"] < STILL_SPEED) \
             or m["tilt_deg"] >= TOPPLE_TILT_DEG:
         return "topples"
+    if (m["outcome"] != "reached goal" and m["progress_m"] >= LUNGE_MIN_PROGRESS
+            and m.get("late_progress_share", 1.0) < LUNGE_LATE_SHARE):
+        return "lunges"
     if m["yaw_rate_dps"] >= SPIN_YAW_RATE and m["turns_per_metre"] >= SPIN_TURNS_PER_METRE:
         return "spins"
     if m["speed_mps"] < STILL_SPEED:
@@ -315,12 +329,11 @@ def replay(genome, body_cfg, task_cfg, act: Callable[[np.ndarray], np.ndarray], 
     (goal, fall, time limit or unstable simulation).
     """
     from ..sim.batch import GoalReachBatch
-    from ..task import goal_reach as T
+    from ..task import goal_reach
     from .video import outcome_of
 
     if episodes < 1:
         raise ValueError(f"episodes must be >= 1, got {episodes}")
-    feet_slice = T.OBSERVATION_STRUCTURE["foot_contact"]
     batch = GoalReachBatch([genome], body_cfg, task_cfg, nthread=0, seed=seed)
     try:
         dt = task_cfg.frame_skip * float(batch.models[0].opt.timestep)
@@ -331,17 +344,17 @@ def replay(genome, body_cfg, task_cfg, act: Callable[[np.ndarray], np.ndarray], 
             obs = batch.reset_env(0)
             goal = batch.goal[0].copy()
             qpos = [batch.state[0, 1:1 + nq].copy()]  # mjSTATE_FULLPHYSICS: time, qpos, qvel, ...
-            feet = [np.asarray(obs[feet_slice], dtype=np.float64)]
+            feet = [batch.feet[0].copy()]
             outcome = None
             while outcome is None:
                 r = batch.step(np.asarray(act(obs), dtype=np.float64)[None, :])
                 obs = r.obs[0]
                 qpos.append(batch.state[0, 1:1 + nq].copy())
-                feet.append(np.asarray(obs[feet_slice], dtype=np.float64))
+                feet.append(batch.feet[0].copy())
                 outcome = outcome_of(bool(r.reached[0]), bool(r.fell[0]), bool(r.unstable[0]),
                                      bool(r.truncated[0]))
             q = np.asarray(qpos)
-            fwd, up = T.quat_axes(q[:, 3:7])
+            fwd, up = goal_reach.quat_axes(q[:, 3:7])
             out.append(Trajectory(q[:, 0:3], fwd, up, np.asarray(feet), goal, outcome, dt,
                                   int(task_cfg.max_episode_steps)))
         return out

@@ -19,8 +19,9 @@ import yaml
 
 from ..body.builder import ACTUATIONS, BodyConfig
 from ..errors import SEED_MAX
-from ..task.curriculum import Lesson, SEED_LESSONS
-from ..task.goal_reach import TaskConfig
+from ..task.curriculum import METRICS, SEED_LESSONS, WALK_LESSONS, Lesson
+from ..task.goal_reach import TASK_KINDS, TaskConfig
+from ..task.walk import WEIGHTS
 from ..world.arena import ArenaConfig
 
 
@@ -30,34 +31,49 @@ class ConfigError(ValueError):
 
 @dataclass
 class BodySection:
-    actuation: str = "joint_motor"  #: 'joint_motor' (motors on joints) or 'limb_torque' (seed: external torques)
+    #: 'pd_target' (servos to target angles about the rest pose), 'joint_motor' (motors on joints: the seed
+    #: presets') or 'limb_torque' (the seed's external torques)
+    actuation: str = "pd_target"
     torque_multiplier: float = 250.0  #: the seed's T; peak torque of a part = T * area / ref_area (N m)
     ref_area: float = 0.05  #: m^2
     armature: float = 0.1  #: kg m^2 per hinge
     damping: float = 1.0  #: N m s / rad per hinge
+    #: passive spring to the rest pose, N m/rad per ref_area: 2000 stands at zero action (0: the seed's limp body)
+    stiffness: float = 2000.0
+    pd_kp: float = 2000.0  #: pd_target: servo stiffness, N m/rad per ref_area
+    pd_kv: float = 20.0  #: pd_target: servo damping, N m s/rad per ref_area
 
 
 @dataclass
 class TaskSection:
-    max_episode_steps: int = 500  #: control steps (25 Hz) before an episode is truncated
+    kind: str = "walk"  #: 'walk' (bounded walking reward, task/walk.py) or 'seed' (the seed's, task/goal_reach.py)
+    #: control steps (25 Hz) before an episode is truncated, where a lesson gives no time_limit
+    max_episode_steps: int = 1000
     frame_skip: int = 4  #: physics steps (0.01 s) per control step
-    progress_scale: float = 25.0  #: reward per metre of approach
-    goal_bonus: float = 100.0  #: reward on arrival
-    fall_penalty: float = 100.0  #: penalty when head or torso touches the floor (4 m of progress)
-    torque_cost: float = 0.01  #: penalty weight on mean(action^2)
+    progress_scale: float = 25.0  #: seed: reward per metre of approach
+    goal_bonus: float = 100.0  #: seed: reward on arrival
+    fall_penalty: float = 100.0  #: seed: penalty when head or torso touches the floor (4 m of progress)
+    torque_cost: float = 0.01  #: seed: penalty weight on mean(action^2)
     reset_noise: float = 0.02  #: uniform noise on hinge angles (rad) and velocities (rad/s) at reset
     #: deg; tilting the torso further than this from upright counts as a fall (180: never, as in the seed)
-    max_tilt_deg: float = 180.0
+    max_tilt_deg: float = 50.0
     #: a torso below this fraction of its height at reset counts as a fall (0: never, as in the seed)
-    min_height_frac: float = 0.0
+    min_height_frac: float = 0.5
+    target_speed: float = 1.0  #: walk: m/s towards the goal that the walk term pays most for
+    #: walk: weight of each reward term (task/walk.py): walk, arrival, action, fall, healthy
+    rewards: dict[str, float] = field(default_factory=lambda: dict(WEIGHTS))
 
 
 @dataclass
 class CurriculumSection:
-    lessons: list[dict[str, float]] = field(default_factory=lambda: [dataclasses.asdict(x) for x in SEED_LESSONS])
-    start_lesson: int = 1  #: index into lessons; the seed starts at lesson 1 ('default' is index 0)
-    min_lesson_length: int = 50  #: completed episodes in a lesson before it may advance
-    window: int = 50  #: the pass mark is the mean return of this many most recent episodes in the lesson
+    #: distance (m), angle (deg), radius (m), threshold (pass mark) and optionally time_limit (s) of each lesson
+    lessons: list[dict[str, float]] = field(default_factory=lambda: [dataclasses.asdict(x) for x in WALK_LESSONS])
+    start_lesson: int = 0  #: index into lessons (the seed starts at 1: its index 0 is Table 1's 'default')
+    min_lesson_length: int = 100  #: completed episodes in a lesson before it may advance
+    window: int = 100  #: the pass mark is met by this many most recent episodes in the lesson
+    #: 'arrivals': the share of the window's episodes that reached the goal is >= the threshold;
+    #: 'return' (the seed's): their mean return is above it
+    metric: str = "arrivals"
 
 
 @dataclass
@@ -76,8 +92,8 @@ class PPOSection:
     learning_rate: float = 3e-4
     #: 3, not 5: the update is ~40 % cheaper and, over 6 seeds of the default preset, every seed left lesson 1
     #: (4 of 6 with 5) and 5 of 6 reached lesson 5 (2 of 6) in 1 M steps (docs/LEARNING.md)
-    n_epochs: int = 3
-    minibatches: int = 4  #: per round's rollout (batch size = round_steps / minibatches)
+    n_epochs: int = 5
+    minibatches: int = 8  #: per round's rollout (batch size = round_steps / minibatches)
     gamma: float = 0.99
     gae_lambda: float = 0.95
     clip_range: float = 0.2
@@ -87,7 +103,7 @@ class PPOSection:
     #: [128, 128], not [256, 256] (until 2026-12-15): the update costs ~45 % less; over 6 seeds of the default
     #: preset the same 5 of 6 reached lesson 5, sooner (median 675 k against 802 k), lessons 2-3 later (docs/LEARNING.md)
     net_arch: list[int] = field(default_factory=lambda: [128, 128])
-    log_std_init: float = -2.0  #: action noise std 0.14: cleared lessons 1-3 at 745 k steps, against 875 k at -1.6
+    log_std_init: float = -1.0  #: action noise std 0.37 at the start (the seed presets: -2.0, std 0.14)
     normalize_obs: bool = True  #: VecNormalize observation statistics, part of the policy's state
     normalize_reward: bool = True
     torch_threads: int = 1  #: for inference during collection: 1 is as fast as 2 and leaves a core to the physics
@@ -97,9 +113,13 @@ class PPOSection:
 @dataclass
 class RunConfig:
     seed: int = 0
-    total_steps: int = 1_000_000  #: env steps summed over the population
+    total_steps: int = 2_000_000  #: env steps summed over the population
     population: int = 10
-    round_steps: int = 5000  #: env steps per generation, summed over the population
+    #: env steps per generation, summed over the population; round_steps / population must hold the longest episode
+    round_steps: int = 10_000
+    #: a body's GA fitness: 'mean_return' (mean return of its completed episodes in the round) or
+    #: 'last_return' (the seed's: the return of its last completed episode)
+    fitness: str = "mean_return"
     nthread: int = 2  #: physics threads (mujoco.batch)
     checkpoint_every: int = 5  #: generations between checkpoints (and the last): ~25 ms each, a kill loses < 5 rounds
     body: BodySection = field(default_factory=BodySection)
@@ -116,18 +136,27 @@ class RunConfig:
     def body_config(self) -> BodyConfig:
         b = self.body
         return BodyConfig(actuation=b.actuation, torque_multiplier=b.torque_multiplier, ref_area=b.ref_area,
-                          armature=b.armature, damping=b.damping, arena=ArenaConfig())
+                          armature=b.armature, damping=b.damping, stiffness=b.stiffness, pd_kp=b.pd_kp,
+                          pd_kv=b.pd_kv, arena=ArenaConfig())
 
     def lesson_list(self) -> list[Lesson]:
         return [Lesson(**x) for x in self.curriculum.lessons]
 
+    def episode_steps(self, lesson: int) -> int:
+        """Control steps of lesson `lesson`'s episode limit: its time_limit, else task.max_episode_steps."""
+        les = self.lesson_list()[lesson]
+        if les.time_limit > 0:
+            return max(1, int(round(les.time_limit / (self.task.frame_skip * ArenaConfig().timestep))))
+        return self.task.max_episode_steps
+
     def task_config(self, lesson: int) -> TaskConfig:
         t, les = self.task, self.lesson_list()[lesson]
         return TaskConfig(goal_distance=les.distance, max_goal_angle=les.angle, goal_radius=les.radius,
-                          max_episode_steps=t.max_episode_steps, frame_skip=t.frame_skip,
+                          max_episode_steps=self.episode_steps(lesson), frame_skip=t.frame_skip,
                           progress_scale=t.progress_scale, goal_bonus=t.goal_bonus, fall_penalty=t.fall_penalty,
                           torque_cost=t.torque_cost, reset_noise=t.reset_noise, max_tilt_deg=t.max_tilt_deg,
-                          min_height_frac=t.min_height_frac)
+                          min_height_frac=t.min_height_frac, kind=t.kind, target_speed=t.target_speed,
+                          rewards=tuple(sorted(t.rewards.items())))
 
     def to_dict(self) -> dict[str, Any]:
         return dataclasses.asdict(self)
@@ -135,6 +164,10 @@ class RunConfig:
     # ------------------------------------------------------------------ parse
     @classmethod
     def from_dict(cls, d: dict[str, Any]) -> "RunConfig":
+        if isinstance(d, dict) and isinstance(d.get("task"), dict) and "kind" not in d["task"]:
+            # A config.yaml written before the walking task (every key of the seed's system, none of the
+            # new ones): the keys it lacks take the seed's values, so it trains and reports as it did.
+            d = deep_merge(_SEED_SYSTEM, d)
         cfg = _build(cls, d, "")
         cfg.validate()
         return cfg
@@ -152,13 +185,22 @@ class RunConfig:
         need(self.total_steps >= self.round_steps, "total_steps", self.total_steps, "must be >= round_steps")
         need(self.nthread >= 0, "nthread", self.nthread, "must be >= 0")
         need(self.checkpoint_every >= 1, "checkpoint_every", self.checkpoint_every, "must be >= 1")
+        need(self.fitness in FITNESS, "fitness", self.fitness, f"must be one of {list(FITNESS)}")
         b = self.body
         need(b.actuation in ACTUATIONS, "body.actuation", b.actuation, f"must be one of {list(ACTUATIONS)}")
         for k in ("torque_multiplier", "ref_area"):
             need(getattr(b, k) > 0, f"body.{k}", getattr(b, k), "must be > 0")
-        for k in ("armature", "damping"):
+        for k in ("armature", "damping", "stiffness", "pd_kp", "pd_kv"):
             need(getattr(b, k) >= 0, f"body.{k}", getattr(b, k), "must be >= 0")
         t = self.task
+        need(t.kind in TASK_KINDS, "task.kind", t.kind, f"must be one of {list(TASK_KINDS)}")
+        need(t.target_speed > 0, "task.target_speed", t.target_speed, "must be > 0")
+        need(isinstance(t.rewards, dict), "task.rewards", t.rewards, "must be a mapping of term: weight")
+        for k, w in t.rewards.items():
+            if k not in WEIGHTS:
+                raise ConfigError(f"unknown reward term 'task.rewards.{k}' (known: {', '.join(WEIGHTS)})")
+            need(isinstance(w, (int, float)) and not isinstance(w, bool) and math.isfinite(w) and w >= 0,
+                 f"task.rewards.{k}", w, "a weight must be a finite number >= 0 (each term carries its own sign)")
         need(t.max_episode_steps >= 1, "task.max_episode_steps", t.max_episode_steps, "must be >= 1")
         need(1 <= t.frame_skip <= 50, "task.frame_skip", t.frame_skip, "must be in [1, 50]")
         for k in ("goal_bonus", "fall_penalty", "torque_cost", "reset_noise", "progress_scale"):
@@ -168,15 +210,28 @@ class RunConfig:
         c = self.curriculum
         need(isinstance(c.lessons, list) and len(c.lessons) >= 1, "curriculum.lessons", c.lessons,
              "must be a non-empty list")
+        need(c.metric in METRICS, "curriculum.metric", c.metric, f"must be one of {list(METRICS)}")
         for i, les in enumerate(c.lessons):
-            if not isinstance(les, dict) or set(les) != {"distance", "angle", "radius", "threshold"}:
-                raise ConfigError(f"curriculum.lessons[{i}]={les!r}: needs exactly distance, angle, radius, threshold")
+            if (not isinstance(les, dict) or not {"distance", "angle", "radius", "threshold"} <= set(les)
+                    or not set(les) <= {"distance", "angle", "radius", "threshold", "time_limit"}):
+                raise ConfigError(f"curriculum.lessons[{i}]={les!r}: needs distance, angle, radius, threshold "
+                                  f"and optionally time_limit")
             for k, v in les.items():
                 need(isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v),
                      f"curriculum.lessons[{i}].{k}", v, "must be a finite number")
             need(les["distance"] > 0, f"curriculum.lessons[{i}].distance", les["distance"], "must be > 0")
             need(les["radius"] > 0, f"curriculum.lessons[{i}].radius", les["radius"], "must be > 0")
             need(0 <= les["angle"] <= 180, f"curriculum.lessons[{i}].angle", les["angle"], "must be in [0, 180]")
+            need(les.get("time_limit", 0) >= 0, f"curriculum.lessons[{i}].time_limit", les.get("time_limit"),
+                 "must be >= 0 (s; 0: task.max_episode_steps)")
+            if c.metric == "arrivals":
+                need(0 <= les["threshold"] <= 1, f"curriculum.lessons[{i}].threshold", les["threshold"],
+                     "is a share of arrivals, must be in [0, 1]")
+            if t.kind == "walk":
+                steps = self.episode_steps(i)
+                need(steps <= self.steps_per_individual, f"curriculum.lessons[{i}]", les,
+                     f"its episodes ({steps} control steps) do not fit in a round's {self.steps_per_individual} "
+                     f"steps per body (round_steps / population): no episode could end")
         need(0 <= c.start_lesson < len(c.lessons), "curriculum.start_lesson", c.start_lesson,
              f"must index the {len(c.lessons)} lessons")
         need(c.min_lesson_length >= 0, "curriculum.min_lesson_length", c.min_lesson_length, "must be >= 0")
@@ -253,35 +308,7 @@ def _coerce(v: Any, default: Any, key: str) -> Any:
     return v
 
 
-# --------------------------------------------------------------------------- presets
-
-def _seed_preset(torque: float, mutate: bool) -> dict[str, Any]:
-    # 5 PPO epochs and [256, 256] networks, as when results/seed-reproduction (docs/RESULTS.md) was trained:
-    # re-running scripts/reproduce_seed.sh repeats those runs rather than new ones
-    # (--set ppo.n_epochs=3 --set ppo.net_arch=[128,128] for the faster default).
-    return {"total_steps": 3_000_000, "population": 10, "round_steps": 5000,
-            "body": {"torque_multiplier": torque}, "ga": {"mutate": mutate},
-            "ppo": {"n_epochs": 5, "net_arch": [256, 256]}}
-
-
-PRESETS: dict[str, dict[str, Any]] = {
-    "default": {},
-    "seed-model1": _seed_preset(125.0, True),
-    "seed-model2": _seed_preset(250.0, True),
-    "seed-model3": _seed_preset(500.0, True),
-    "seed-model4": _seed_preset(500.0, False),
-    # A few-second run for smoke tests and first looks.
-    "tiny": {"total_steps": 2000, "population": 4, "round_steps": 400, "checkpoint_every": 1,
-             "task": {"max_episode_steps": 100}, "curriculum": {"min_lesson_length": 4, "window": 4}},
-}
-PRESET_HELP = {
-    "default": "1 M steps, T = 250, joint motors, mutation on",
-    "seed-model1": "seed model 1: T = 125, mutation, 3 M steps",
-    "seed-model2": "seed model 2: T = 250, mutation, 3 M steps",
-    "seed-model3": "seed model 3: T = 500, mutation, 3 M steps",
-    "seed-model4": "seed model 4: T = 500, no mutation (default bodies), 3 M steps",
-    "tiny": "2,000 steps, 4 bodies: a smoke test",
-}
+FITNESS = ("mean_return", "last_return")
 
 
 def deep_merge(base: dict[str, Any], over: dict[str, Any]) -> dict[str, Any]:
@@ -292,6 +319,55 @@ def deep_merge(base: dict[str, Any], over: dict[str, Any]) -> dict[str, Any]:
         else:
             out[k] = copy.deepcopy(v)
     return out
+
+# --------------------------------------------------------------------------- presets
+
+#: The seed's system: every key whose default changed with the walking task, at its seed value.
+#: The seed presets start from it, and a run directory's config.yaml from before the walking task
+#: (no task.kind) is read over it.
+_SEED_SYSTEM: dict[str, Any] = {
+    "total_steps": 1_000_000, "round_steps": 5000, "fitness": "last_return",
+    "body": {"actuation": "joint_motor", "stiffness": 0.0},
+    "task": {"kind": "seed", "max_episode_steps": 500, "max_tilt_deg": 180.0, "min_height_frac": 0.0},
+    "curriculum": {"lessons": [{k: v for k, v in dataclasses.asdict(x).items() if k != "time_limit"}
+                               for x in SEED_LESSONS],
+                   "start_lesson": 1, "min_lesson_length": 50, "window": 50, "metric": "return"},
+    "ppo": {"n_epochs": 3, "minibatches": 4, "log_std_init": -2.0},
+}
+
+
+def _seed_preset(torque: float, mutate: bool) -> dict[str, Any]:
+    # 5 PPO epochs and [256, 256] networks, as when results/seed-reproduction (docs/RESULTS.md) was trained:
+    # re-running scripts/reproduce_seed.sh repeats those runs rather than new ones
+    # (--set ppo.n_epochs=3 --set ppo.net_arch=[128,128] for the faster default).
+    return deep_merge(_SEED_SYSTEM, {"total_steps": 3_000_000, "population": 10, "round_steps": 5000,
+                                     "body": {"torque_multiplier": torque}, "ga": {"mutate": mutate},
+                                     "ppo": {"n_epochs": 5, "net_arch": [256, 256]}})
+
+
+PRESETS: dict[str, dict[str, Any]] = {
+    "default": {},
+    # The seed's system at the seed's 1 M-step default (the default preset before the walking task).
+    "seed": _SEED_SYSTEM,
+    "seed-model1": _seed_preset(125.0, True),
+    "seed-model2": _seed_preset(250.0, True),
+    "seed-model3": _seed_preset(500.0, True),
+    "seed-model4": _seed_preset(500.0, False),
+    # A few-second run for smoke tests and first looks.
+    "tiny": {"total_steps": 2000, "population": 4, "round_steps": 400, "checkpoint_every": 1,
+             "task": {"max_episode_steps": 100},
+             "curriculum": {"lessons": [{**dataclasses.asdict(x), "time_limit": 0.0} for x in WALK_LESSONS],
+                            "min_lesson_length": 4, "window": 4}},
+}
+PRESET_HELP = {
+    "default": "the walking task: 2 M steps, T = 250, PD servos with springs, mutation on",
+    "seed": "the seed's task and curriculum at 1 M steps (the default before the walking task)",
+    "seed-model1": "seed model 1: T = 125, mutation, 3 M steps",
+    "seed-model2": "seed model 2: T = 250, mutation, 3 M steps",
+    "seed-model3": "seed model 3: T = 500, mutation, 3 M steps",
+    "seed-model4": "seed model 4: T = 500, no mutation (default bodies), 3 M steps",
+    "tiny": "2,000 steps, 4 bodies of the walking task: a smoke test",
+}
 
 
 class _YAMLLoader(yaml.SafeLoader):

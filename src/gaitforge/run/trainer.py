@@ -51,7 +51,7 @@ class Trainer:
         self.cfg = cfg
         self.run = run
         c = cfg.curriculum
-        self.curriculum = Curriculum(cfg.lesson_list(), c.start_lesson, c.min_lesson_length, c.window)
+        self.curriculum = Curriculum(cfg.lesson_list(), c.start_lesson, c.min_lesson_length, c.window, c.metric)
         self.ga = GA.start(ga_params(cfg), cfg.seed)
         self.steps = 0
         self.wall_time = 0.0
@@ -159,10 +159,10 @@ class Trainer:
                 self.learner.restart_episodes(self.env.reset())
                 self.learner.learn_round()  # SB3 records its train/ scalars in the shared logger
                 stats = self.venv.stats
-                fitness = stats.fitness()
+                fitness = stats.fitness(cfg.fitness)
                 episodes = stats.episodes()
                 lesson_run = self.curriculum.lesson
-                advanced = self.curriculum.update([e.ret for e in episodes])
+                advanced = self.curriculum.update([e.ret for e in episodes], [e.reached for e in episodes])
                 n_ep = len(episodes)
                 goal_rate = sum(e.reached for e in episodes) / n_ep if n_ep else 0.0
                 fall_rate = sum(e.fell for e in episodes) / n_ep if n_ep else 0.0

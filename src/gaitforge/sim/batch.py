@@ -36,6 +36,7 @@ from ..body import parts as P
 from ..body.builder import BodyConfig, build_model, geom_name
 from ..body.genome import Genome
 from ..task import goal_reach as T
+from ..task import walk
 from ..world.arena import FLOOR, GOAL_BODY, GOAL_DISC
 
 _FULL = mujoco.mjtState.mjSTATE_FULLPHYSICS
@@ -110,13 +111,32 @@ def _finish_step(state, before, failed, sens, iq: int, iv: int, nv: int, nu: int
                    feet, obs, values[:, 0], values[:, 1:], flags[:, :4])
 
 
+@njit(cache=True)
+def _finish_walk(state, before, failed, sens, iq: int, iv: int, nv: int, dt: float, feet_adr, fall_adr, goal, dist,
+                 ctrl, action_sq, steps, start_z, last_action, features, params, feet, obs, values, flags) -> None:
+    """The walking task's ``_finish_step``: ``_check_unstable``, then ``walk.step_outcome``.
+
+    params in ``walk.PARAMS`` order; values (N, 1 + len(walk.REWARD_TERMS)); flags (N, 5) as above.
+    """
+    unstable = flags[:, 4]
+    if _check_unstable(state, before, iv, nv, 0.5 * params[6] * dt, failed, unstable):
+        sens = sens.copy()
+        for i in range(sens.shape[0]):
+            if unstable[i]:
+                sens[i, :] = 0.0
+    walk.step_outcome(state[:, iq:iv], state[:, iv:iv + nv], before[:, iq:iq + 2], sens, feet_adr, fall_adr, goal,
+                      dist, ctrl, action_sq, unstable, steps, start_z, last_action, features, params, feet, obs,
+                      values, flags[:, :4])
+
+
 @dataclass
 class StepResult:
     """Outcome of one batched step; every array has leading axis N (the properties are views)."""
 
-    obs: np.ndarray  # (N, OBS_SIZE) float32
-    values: np.ndarray  # (N, 5): reward, then the reward terms in REWARD_TERMS order
+    obs: np.ndarray  # (N, obs_size) float32
+    values: np.ndarray  # (N, 1 + terms): reward, then the reward terms in term_names order
     flags: np.ndarray  # (N, 5) bool: reached, fell, terminated, truncated, unstable
+    term_names: tuple[str, ...] = T.REWARD_TERMS
 
     @property
     def reward(self) -> np.ndarray:
@@ -125,7 +145,7 @@ class StepResult:
     @property
     def terms(self) -> dict[str, np.ndarray]:
         """Reward terms by name, each (N,)."""
-        return dict(zip(T.REWARD_TERMS, self.values[:, 1:].T))
+        return dict(zip(self.term_names, self.values[:, 1:].T))
 
     @property
     def reached(self) -> np.ndarray:
@@ -213,6 +233,7 @@ class GoalReachBatch:
                 raise ValueError("all bodies in a batch must share one topology")
         self.nq, self.nv, self.nu = m0.nq, m0.nv, m0.nu
         self._dt = float(m0.opt.timestep)
+        self.task = self._task  # the walking task's parameters hold the control period
         self._iq = 1  # state layout: time, qpos, qvel, act, ...
         self._iv = 1 + self.nq
         # One scratch MjData serves every env's reset (the bodies share its layout); env i's data for
@@ -247,6 +268,8 @@ class GoalReachBatch:
         self.feet = np.zeros((self.n, len(P.FEET)))
         self.steps = np.zeros(self.n, dtype=np.int64)
         self.start_z = np.ones(self.n)  # m, each env's torso height at its last reset
+        self.last_action = np.zeros((self.n, self.nu))  # walk: the previous control, observed
+        self.features = np.array([walk.genome_features(g) for g in self.genomes])  # walk: (N, 24) observed genome
         sid = [mujoco.mj_name2id(m0, mujoco.mjtObj.mjOBJ_SENSOR, f"{f}_floor") for f in P.FEET]
         self._feet_idx = np.array([m0.sensor_adr[i] for i in sid], dtype=np.int64)
         self._fall_idx = np.array([m0.sensor_adr[mujoco.mj_name2id(m0, mujoco.mjtObj.mjOBJ_SENSOR, f"{p}_floor")]
@@ -261,6 +284,13 @@ class GoalReachBatch:
     @task.setter
     def task(self, task: T.TaskConfig) -> None:
         self._task = task
+        self.kind = task.kind
+        self.obs_size = walk.OBS_SIZE if task.kind == "walk" else T.OBS_SIZE
+        self.reward_terms = walk.REWARD_TERMS if task.kind == "walk" else T.REWARD_TERMS
+        if task.kind == "walk":
+            dt = getattr(self, "_dt", None)
+            self._params = walk.make_params(task, task.frame_skip * (dt if dt is not None else 0.01))
+            return
         # What _finish_step takes from the task, once per task; the tilt rule as the cos of its limit (-2: no rule).
         cos_tilt = float(np.cos(np.radians(task.max_tilt_deg))) if task.max_tilt_deg < 180.0 else -2.0
         self._params = np.array([cos_tilt, task.min_height_frac, task.max_episode_steps, task.progress_scale,
@@ -273,6 +303,8 @@ class GoalReachBatch:
         frame_skip must not change."""
         if task.frame_skip != self.task.frame_skip:
             raise ValueError("frame_skip cannot change on a live batch")
+        if task.kind != self.task.kind:
+            raise ValueError("the task's kind cannot change on a live batch")
         self.task = task
 
     # ------------------------------------------------------------------ episodes
@@ -305,11 +337,18 @@ class GoalReachBatch:
         self.feet[i] = [mujoco.mj_geomDistance(m, d, g, self._floor_geom, 1e-2, None) <= 5e-3
                         for g in self._foot_geoms]
         self.steps[i] = 0
+        self.last_action[i] = 0.0
         return self.observe(slice(i, i + 1))[0]
 
     def observe(self, envs: slice = slice(None)) -> np.ndarray:
-        """Observations (n, OBS_SIZE) of the envs in ``envs`` (default all N), a fresh array."""
+        """Observations (n, obs_size) of the envs in ``envs`` (default all N), a fresh array."""
         st = self.state[envs]
+        if self.kind == "walk":
+            q, v = st[:, self._iq:self._iv], st[:, self._iv:self._iv + self.nv]
+            out = np.empty((q.shape[0], walk.OBS_SIZE), dtype=np.float32)
+            walk.observe_rows(q, v, self.feet[envs], self.last_action[envs], self.features[envs], self.goal[envs],
+                              self.start_z[envs], out)
+            return out
         return T.observe(st[:, self._iq:self._iv], st[:, self._iv:self._iv + self.nv], self.feet[envs], self.goal[envs])
 
     def _advance(self) -> np.ndarray:
@@ -325,7 +364,7 @@ class GoalReachBatch:
         return failed
 
     def step(self, action: np.ndarray) -> StepResult:
-        """Advance all N envs one control step with actions (N, 33), clipped to [-1, 1] (NaN -> 0).
+        """Advance all N envs one control step with actions (N, nu), clipped to [-1, 1] (NaN -> 0).
 
         Envs that end here are not reset: call ``reset_env`` for them.
         """
@@ -334,9 +373,14 @@ class GoalReachBatch:
         # The torque term's sum of squares, before the physics call (numpy's einsum: its sum order is its own).
         np.einsum("ij,ij->i", a, a, out=self._action_sq)
         failed = self._advance()
-        obs = np.empty((n, T.OBS_SIZE), dtype=np.float32)
-        values = np.empty((n, 1 + len(T.REWARD_TERMS)))
+        obs = np.empty((n, self.obs_size), dtype=np.float32)
+        values = np.empty((n, 1 + len(self.reward_terms)))
         flags = np.empty((n, 5), dtype=bool)
+        if self.kind == "walk":
+            _finish_walk(self.state, self._before, failed, self._sens, self._iq, self._iv, self.nv, self._dt,
+                         self._feet_idx, self._fall_idx, self.goal, self.dist, a, self._action_sq, self.steps,
+                         self.start_z, self.last_action, self.features, self._params, self.feet, obs, values, flags)
+            return StepResult(obs, values, flags, walk.REWARD_TERMS)
         _finish_step(self.state, self._before, failed, self._sens, self._iq, self._iv, self.nv, self.nu, self._dt,
                      self._feet_idx, self._fall_idx, self.goal, self.dist, self._action_sq, self.steps, self.start_z,
                      self._params, self.feet, obs, values, flags)

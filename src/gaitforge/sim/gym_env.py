@@ -1,7 +1,9 @@
-"""``gaitforge/GoalReach-v0``: one quadruped walking to a goal, as a Gymnasium env.
+"""One quadruped walking to a goal, as a Gymnasium env (registered as ``gaitforge/GoalReach-v0``).
 
 A thin adapter over ``GoalReachBatch`` with N = 1, so the env and the population's
-VecEnv run exactly the same physics and task code.
+VecEnv run exactly the same physics and task code.  ``gym.make("gaitforge/GoalReach-v0", ...)``
+goes through ``gaitforge.envs.make_goal_reach``, which reads presets, run directories and
+genome files; this class takes the configs themselves.
 """
 
 from __future__ import annotations
@@ -20,20 +22,21 @@ from .batch import GoalReachBatch
 class GoalReachEnv(gym.Env):
     """A quadruped (genome-defined proportions) walks to a goal on a flat arena.
 
-    Observation: Box(92,) float32, laid out as in ``gaitforge.task.goal_reach`` (and
-    ``OBSERVATION_STRUCTURE``): torso position (0-2, m), velocity (3-5, m/s), angular
-    velocity in torso frame (6-8, rad/s), goal position (9-11, m), forward vector
-    (12-14), up vector (15-17), direction to goal (18-20), distance to goal (21, m),
-    33 hinge angles (22-54, rad), 33 hinge velocities (55-87, rad/s), 4 foot contacts (88-91).
+    Observation: the task's (``task.kind``).  'walk': Box(140,) float32, egocentric, laid out in
+    ``gaitforge.task.walk`` (``OBSERVATION_STRUCTURE``): height, body-frame velocities, gravity,
+    goal distance and bearing, hinge angles and velocities, the previous action, foot contacts and
+    the body's genome.  'seed': Box(92,) float32 in world frame (``gaitforge.task.goal_reach``).
 
-    Action: Box(33,) in [-1, 1]: per actuated part (head, neck, tail, 8 leg parts) a
-    torque about its x, y, z axes, times T * area / ref_area (N m); see ``body.builder``.
+    Action: Box(33,) in [-1, 1]: per actuated part (head, neck, tail, 8 leg parts) and axis, a
+    torque (``joint_motor``, ``limb_torque``: times T * area / ref_area, N m) or a target angle
+    (``pd_target``); see ``body.builder``.
 
-    Reward: progress + goal + torque + fall, each in ``info["reward_terms"]`` (see the task module).
+    Reward: the sum of ``info["reward_terms"]`` (the task module lists them and their weights).
 
-    Episode end: terminated on reaching the goal radius (bonus) or on head/torso touching the
-    floor (penalty); truncated after ``max_episode_steps`` or when the simulation goes unstable
-    (``info["unstable"] = True``: NaN, a MuJoCo divergence reset, or speeds over 1e3).
+    Episode end: terminated on reaching the goal radius or on falling (head or torso on the floor;
+    for 'walk' also a torso tilted or sunk past the task's limits); truncated after
+    ``max_episode_steps`` or when the simulation goes unstable (``info["unstable"] = True``: NaN, a
+    MuJoCo divergence reset, or speeds over 1e3).
 
     Args:
         genome: body proportions (default body if None); must be valid.
@@ -64,8 +67,8 @@ class GoalReachEnv(gym.Env):
         self._renderer = None
         self.batch = GoalReachBatch([self.genome], self.body_cfg, self.task_cfg, nthread=0, seed=seed)
         self.metadata = {**self.metadata, "render_fps": round(1.0 / (self.task_cfg.frame_skip * self.dt_physics))}
-        self.observation_space = gym.spaces.Box(-np.inf, np.inf, (T.OBS_SIZE,), np.float32)
-        self.action_space = gym.spaces.Box(-1.0, 1.0, (T.ACTION_SIZE,), np.float32)
+        self.observation_space = gym.spaces.Box(-np.inf, np.inf, (self.batch.obs_size,), np.float32)
+        self.action_space = gym.spaces.Box(-1.0, 1.0, (self.batch.nu,), np.float32)
         self._episode_return = 0.0
 
     @property
@@ -79,7 +82,14 @@ class GoalReachEnv(gym.Env):
 
     @property
     def model(self):
+        """The body's ``mujoco.MjModel``."""
         return self.batch.models[0]
+
+    @property
+    def data(self):
+        """A ``mujoco.MjData`` at the env's current state (positions, velocities, forward kinematics done);
+        a copy kept in step with the batch: writing to it does not move the simulation."""
+        return self.batch.data(0)
 
     def reset(self, *, seed: int | None = None, options: dict[str, Any] | None = None):
         super().reset(seed=seed)

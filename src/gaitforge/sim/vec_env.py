@@ -57,9 +57,13 @@ class RoundStats:
     partial_return: np.ndarray = field(default_factory=lambda: np.zeros(0))
     partial_length: np.ndarray = field(default_factory=lambda: np.zeros(0, dtype=np.int64))
 
-    def fitness(self) -> np.ndarray:
-        """Per individual: return of its last completed episode, or of the one in progress if none completed."""
-        return np.array([eps[-1].ret if eps else float(self.partial_return[i]) for i, eps in enumerate(self.completed)])
+    def fitness(self, mode: str = "last_return") -> np.ndarray:
+        """Per individual: 'last_return', the return of its last completed episode, or 'mean_return', the
+        mean return of its completed episodes; the return of the one in progress if none completed."""
+        if mode not in ("last_return", "mean_return"):
+            raise ValueError(f"unknown fitness {mode!r}")
+        pick = (lambda eps: eps[-1].ret) if mode == "last_return" else (lambda eps: float(np.mean([e.ret for e in eps])))
+        return np.array([pick(eps) if eps else float(self.partial_return[i]) for i, eps in enumerate(self.completed)])
 
     def episodes(self) -> list[EpisodeRecord]:
         return [e for eps in self.completed for e in eps]
@@ -73,8 +77,8 @@ class PopulationVecEnv(VecEnv):
         # Never drawn (training only), so its models skip the arena's textures: bodies build 2-3x faster.
         self.batch = GoalReachBatch(genomes, body, task, nthread=nthread, seed=seed, textures=False)
         self.render_mode = None
-        obs_space = gym.spaces.Box(-np.inf, np.inf, (T.OBS_SIZE,), np.float32)
-        act_space = gym.spaces.Box(-1.0, 1.0, (T.ACTION_SIZE,), np.float32)
+        obs_space = gym.spaces.Box(-np.inf, np.inf, (self.batch.obs_size,), np.float32)
+        act_space = gym.spaces.Box(-1.0, 1.0, (self.batch.nu,), np.float32)
         super().__init__(len(genomes), obs_space, act_space)
         self._actions: np.ndarray | None = None
         self._new_round()

@@ -1,9 +1,11 @@
-"""The seed's curriculum (SPEC 4, Table 1): lessons and the rule that moves between them.
+"""Curricula: lessons and the rule that moves between them.
 
-Lesson i's ``threshold`` is the mean score needed to move on from lesson i.  The
-population advances when it has completed at least ``min_lesson_length`` episodes in
-the current lesson (ML-Agents' idea) and the mean return of its last ``window``
-completed episodes in that lesson is above the threshold.  It never goes back.
+Lesson i's ``threshold`` is the pass mark of lesson i, on the curriculum's ``metric``:
+'return' (the seed's, SPEC 4 Table 1: the mean return of the last ``window`` completed
+episodes must be above it) or 'arrivals' (the walking task's: the share of the last
+``window`` completed episodes that reached the goal must be at least it).  The population
+advances when it has completed at least ``min_lesson_length`` episodes in the current
+lesson (ML-Agents' idea) and passes.  It never goes back.
 """
 
 from __future__ import annotations
@@ -16,7 +18,8 @@ class Lesson:
     distance: float  #: m from start to goal
     angle: float  #: deg, max goal angle off the forward axis
     radius: float  #: m, acceptance radius
-    threshold: float  #: mean return needed to move on (ignored on the last lesson)
+    threshold: float  #: pass mark on the curriculum's metric (ignored on the last lesson)
+    time_limit: float = 0.0  #: s, this lesson's episode limit (0: the task's max_episode_steps)
 
 
 #: Seed Table 1; index 0 is its 'default' column, 1-5 its lessons.
@@ -29,6 +32,17 @@ SEED_LESSONS: tuple[Lesson, ...] = (
     Lesson(55.0, 30.0, 6.0, 0.0),
 )
 
+#: The walking task's lessons: the bearing widens to any direction; each limit leaves time to
+#: walk the distance (less the radius) at ~0.45-0.6 m/s, turning included.
+WALK_LESSONS: tuple[Lesson, ...] = (
+    Lesson(15.0, 0.0, 6.0, 0.8, 20.0),
+    Lesson(15.0, 30.0, 6.0, 0.8, 20.0),
+    Lesson(20.0, 60.0, 6.0, 0.8, 30.0),
+    Lesson(20.0, 120.0, 6.0, 0.8, 36.0),
+    Lesson(25.0, 180.0, 6.0, 0.8, 40.0),
+)
+METRICS = ("return", "arrivals")
+
 
 @dataclass
 class Curriculum:
@@ -38,7 +52,8 @@ class Curriculum:
     lesson: int = 1
     min_lesson_length: int = 50
     window: int = 50
-    returns: list[float] = field(default_factory=list)  #: completed-episode returns in this lesson
+    metric: str = "return"  #: 'return' or 'arrivals'
+    returns: list[float] = field(default_factory=list)  #: completed-episode returns (or 0/1 arrivals) in this lesson
 
     @property
     def current(self) -> Lesson:
@@ -49,19 +64,27 @@ class Curriculum:
         return self.lesson >= len(self.lessons) - 1
 
     def score(self) -> float | None:
-        """Mean return of the last `window` episodes in this lesson (None before any)."""
+        """Mean return (or arrival share) of the last `window` episodes in this lesson (None before any)."""
         if not self.returns:
             return None
         recent = self.returns[-self.window:]
         return sum(recent) / len(recent)
 
-    def update(self, episode_returns: list[float]) -> bool:
-        """Record completed episodes' returns; advance one lesson if the pass mark is met. True if advanced."""
-        self.returns.extend(float(r) for r in episode_returns)
+    def update(self, episode_returns: list[float], reached: list[bool] | None = None) -> bool:
+        """Record completed episodes (their returns, and whether each reached the goal); advance one
+        lesson if the pass mark is met.  True if advanced."""
+        if self.metric == "arrivals":
+            if reached is None:
+                raise ValueError("an 'arrivals' curriculum needs each episode's arrival")
+            self.returns.extend(1.0 if r else 0.0 for r in reached)
+        else:
+            self.returns.extend(float(r) for r in episode_returns)
         if self.is_last or len(self.returns) < max(self.min_lesson_length, 1):
             return False
         s = self.score()
-        if s is not None and s > self.current.threshold:
+        passed = s is not None and (s >= self.current.threshold if self.metric == "arrivals"
+                                    else s > self.current.threshold)
+        if passed:
             self.lesson += 1
             self.returns = []
             return True

@@ -73,9 +73,18 @@ OBSERVATION_STRUCTURE: dict[str, slice] = {
 }
 
 
+TASK_KINDS = ("walk", "seed")
+
+
 @dataclass(frozen=True)
 class TaskConfig:
-    """One lesson of the goal-reaching task plus the reward weights and episode limits."""
+    """One lesson of the goal-reaching task plus the reward weights and episode limits.
+
+    ``kind`` picks the reward, observation and health rules: 'walk' (``task.walk``, the
+    default preset's) or 'seed' (this module's, the seed's presets).  ``progress_scale``,
+    ``goal_bonus``, ``fall_penalty`` and ``torque_cost`` weigh the seed's terms;
+    ``rewards`` and ``target_speed`` the walking task's.
+    """
 
     goal_distance: float = 15.0  #: m from the start to the goal
     max_goal_angle: float = 0.0  #: deg; the goal is drawn uniformly within +-this of the forward axis
@@ -94,6 +103,9 @@ class TaskConfig:
     #: a torso lower than this fraction of its height at reset has fallen (0 = never): tilting alone
     #: left the exploit of lunging and then sinking onto the legs (torso at 0.33 of its height, measured)
     min_height_frac: float = 0.0
+    kind: str = "seed"  #: 'walk' or 'seed'
+    target_speed: float = 1.0  #: walk: m/s, the speed the walk term pays most for
+    rewards: tuple[tuple[str, float], ...] = ()  #: walk: (term, weight) pairs over walk.WEIGHTS
 
     def __post_init__(self) -> None:
         checks = {
@@ -107,6 +119,16 @@ class TaskConfig:
         for k, ok in checks.items():
             if not ok:
                 raise ValueError(f"task.{k} out of range: {getattr(self, k)!r}")
+        if self.kind not in TASK_KINDS:
+            raise ValueError(f"task.kind must be one of {list(TASK_KINDS)}, got {self.kind!r}")
+        if not (self.target_speed > 0 and math.isfinite(self.target_speed)):
+            raise ValueError(f"task.target_speed out of range: {self.target_speed!r}")
+        from .walk import WEIGHTS
+        for name, w in self.rewards:
+            if name not in WEIGHTS:
+                raise ValueError(f"task.rewards.{name}: unknown reward term (known: {', '.join(WEIGHTS)})")
+            if not (w >= 0 and math.isfinite(w)):
+                raise ValueError(f"task.rewards.{name}={w!r}: a weight must be a finite number >= 0")
 
     def with_lesson(self, distance: float, angle: float, radius: float) -> "TaskConfig":
         from dataclasses import replace

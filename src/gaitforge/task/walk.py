@@ -1,0 +1,220 @@
+"""The walking task: reach the goal on foot, with a bounded reward that only walking maximises.
+
+The default task (``task.kind: walk``).  The seed's task (``task.kind: seed``,
+``goal_reach.py``) paid 25 per metre of approach and ended on head or torso contact
+only, so a tall body could bank a 1-2 m lunge, topple onto its legs and lie there above
+every lesson's pass mark.  Here the reward per step is bounded, standing earns nothing,
+and an unhealthy body ends its episode.
+
+Observation (egocentric: no world x or y; ``observation_structure`` gives the slices):
+
+| index   | meaning                                                             | unit   |
+|---------|---------------------------------------------------------------------|--------|
+| 0       | torso height / its height at reset                                  | 1      |
+| 1-3     | torso linear velocity, torso frame                                  | m/s    |
+| 4-6     | torso angular velocity, torso frame                                 | rad/s  |
+| 7-9     | gravity direction, torso frame (0, 0, -1 when level)                | unit   |
+| 10      | horizontal distance to the goal                                     | m      |
+| 11-12   | sin, cos of the goal's bearing from the heading (+ = to the left)   | 1      |
+| 13-45   | hinge angles from the rest pose, 11 parts x (x, y, z)               | rad    |
+| 46-78   | hinge velocities                                                    | rad/s  |
+| 79-111  | the previous action                                                 | [-1, 1]|
+| 112-115 | lower leg touches floor: FL, FR, BL, BR                             | 0 or 1 |
+| 116-139 | the body's genome, log-scale normalised to [-1, 1] (8 sections x 3) | 1      |
+
+Reward per step = the sum of ``info["reward_terms"]``, each a raw term times its weight
+in ``task.rewards`` (``WEIGHTS`` gives the defaults):
+
+- ``walk`` = speed_match * facing, in [0, 1]: ML-Agents Crawler's form.  With v the torso's
+  horizontal velocity over the control step and g the unit vector to the goal,
+  speed_match = (1 - (min(|v - v* g|, v*) / v*)^2)^2 (1 at v = v* g, 0 when standing or
+  moving away) and facing = (cos(bearing) + 1) / 2.  Only approach pays, and a lunge faster
+  than 2 v* pays nothing, so its sum over an episode is bounded by about
+  1.19 * (distance walked) / (v* dt).
+- ``arrival`` = 1 on the step the torso comes within the goal radius (ends the episode).
+- ``action`` = -mean(a^2) over the 33 action components.
+- ``fall`` = -1 on the step the body becomes unhealthy (ends the episode): head or torso on
+  the floor, the torso tilted beyond ``max_tilt_deg``, or lower than ``min_height_frac`` of its
+  height at reset.  Small: that the episode ends is the loss.
+- ``healthy`` = 1 on every step that ends healthy.  Weight 0 by default: a per-step bonus makes
+  standing still pay more than walking once episodes are long enough.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+from ..body import parts
+from ..body.genome import Genome
+
+N_JOINTS = 3 * len(parts.ACTUATED_PARTS)
+N_FEET = len(parts.FEET)
+GENOME_SIZE = 3 * len(parts.SECTIONS)
+OBS_SIZE = 13 + 3 * N_JOINTS + N_FEET + GENOME_SIZE
+REWARD_TERMS = ("walk", "arrival", "action", "fall", "healthy")
+#: Default weight of every reward term (``task.rewards`` overrides any of them).
+WEIGHTS: dict[str, float] = {"walk": 1.0, "arrival": 10.0, "action": 0.01, "fall": 10.0, "healthy": 0.0}
+
+_J0 = 13
+OBSERVATION_STRUCTURE: dict[str, slice] = {
+    "height": slice(0, 1),
+    "velocity": slice(1, 4),
+    "angular_velocity": slice(4, 7),
+    "gravity": slice(7, 10),
+    "goal_distance": slice(10, 11),
+    "goal_bearing": slice(11, 13),
+    "joint_pos": slice(_J0, _J0 + N_JOINTS),
+    "joint_vel": slice(_J0 + N_JOINTS, _J0 + 2 * N_JOINTS),
+    "last_action": slice(_J0 + 2 * N_JOINTS, _J0 + 3 * N_JOINTS),
+    "foot_contact": slice(_J0 + 3 * N_JOINTS, _J0 + 3 * N_JOINTS + N_FEET),
+    "genome": slice(_J0 + 3 * N_JOINTS + N_FEET, OBS_SIZE),
+}
+
+# The numbers the outcome kernel takes, in this order (``params``).
+PARAMS = ("cos_max_tilt", "min_height_frac", "max_steps", "goal_radius", "target_speed", "control_dt",
+          "frame_skip") + tuple(f"w_{t}" for t in REWARD_TERMS)
+_COS, _MINH, _MAXS, _RAD, _VSTAR, _CDT, _FSKIP, _WWALK, _WARR, _WACT, _WFALL, _WHEALTHY = range(len(PARAMS))
+
+_LOG_LO, _LOG_HI = math.log(parts.SCALE_MIN), math.log(parts.SCALE_MAX)
+
+
+def genome_features(genome: Genome) -> np.ndarray:
+    """(GENOME_SIZE,) the genome's scales on a log scale, bounds mapped to -1 and +1 (scale 1 -> 1/3)."""
+    x = np.log(np.asarray(genome.scales, dtype=np.float64).ravel())
+    return (2.0 * (x - _LOG_LO) / (_LOG_HI - _LOG_LO) - 1.0).astype(np.float64)
+
+
+def make_params(task, control_dt: float) -> np.ndarray:
+    """The kernel's parameter vector (``PARAMS`` order) for a ``TaskConfig`` of kind 'walk'."""
+    w = {**WEIGHTS, **dict(task.rewards)}
+    cos_tilt = math.cos(math.radians(task.max_tilt_deg)) if task.max_tilt_deg < 180.0 else -2.0
+    return np.array([cos_tilt, task.min_height_frac, task.max_episode_steps, task.goal_radius, task.target_speed,
+                     control_dt, task.frame_skip] + [float(w[t]) for t in REWARD_TERMS], dtype=np.float64)
+
+
+@njit(cache=True)
+def _observe_row(qpos, qvel, feet, last_action, features, gx: float, gy: float, start_z: float, out) -> None:
+    """One observation row (module table) into out (OBS_SIZE,) float32."""
+    w, x, y, z = qpos[3], qpos[4], qpos[5], qpos[6]
+    # Torso rotation matrix R (columns: the torso's x, y, z axes in world frame).
+    r00 = 1.0 - 2.0 * (y * y + z * z)
+    r01 = 2.0 * (x * y - w * z)
+    r02 = 2.0 * (x * z + w * y)
+    r10 = 2.0 * (x * y + w * z)
+    r11 = 1.0 - 2.0 * (x * x + z * z)
+    r12 = 2.0 * (y * z - w * x)
+    r20 = 2.0 * (x * z - w * y)
+    r21 = 2.0 * (y * z + w * x)
+    r22 = 1.0 - 2.0 * (x * x + y * y)
+    out[0] = qpos[2] / start_z
+    vx, vy, vz = qvel[0], qvel[1], qvel[2]  # world frame (free joint)
+    out[1] = r00 * vx + r10 * vy + r20 * vz
+    out[2] = r01 * vx + r11 * vy + r21 * vz
+    out[3] = r02 * vx + r12 * vy + r22 * vz
+    out[4] = qvel[3]  # the free joint's angular velocity is in the body frame already
+    out[5] = qvel[4]
+    out[6] = qvel[5]
+    out[7] = -r20
+    out[8] = -r21
+    out[9] = -r22
+    dx, dy = gx - qpos[0], gy - qpos[1]
+    d = math.sqrt(dx * dx + dy * dy)
+    out[10] = d
+    hn = math.sqrt(r00 * r00 + r10 * r10)
+    if hn > 1e-9 and d > 1e-9:
+        fx, fy = r00 / hn, r10 / hn
+        ux, uy = dx / d, dy / d
+        out[11] = fx * uy - fy * ux
+        out[12] = fx * ux + fy * uy
+    else:
+        out[11] = 0.0
+        out[12] = 1.0
+    nj = qpos.shape[0] - 7
+    for k in range(nj):
+        out[_J0 + k] = qpos[7 + k]
+        out[_J0 + nj + k] = qvel[6 + k]
+        out[_J0 + 2 * nj + k] = last_action[k]
+    b = _J0 + 3 * nj
+    for k in range(feet.shape[0]):
+        out[b + k] = feet[k]
+    b += feet.shape[0]
+    for k in range(features.shape[0]):
+        out[b + k] = features[k]
+
+
+@njit(cache=True)
+def observe_rows(qpos, qvel, feet, last_action, features, goal, start_z, out) -> None:
+    """Observations of N envs into out (N, OBS_SIZE) float32."""
+    for i in range(qpos.shape[0]):
+        _observe_row(qpos[i], qvel[i], feet[i], last_action[i], features[i], goal[i, 0], goal[i, 1], start_z[i], out[i])
+
+
+@njit(cache=True)
+def step_outcome(qpos, qvel, xy_before, sens, feet_adr, fall_adr, goal, dist, ctrl, action_sq, unstable, steps,
+                 start_z, last_action, features, params, feet, obs, values, flags) -> None:
+    """Everything one control step decides, for N envs, after the physics moved them.
+
+    In: qpos (N, nq), qvel (N, nv) at the end of the step; xy_before (N, 2) torso position at its
+    start; sens (N, nsensordata); ctrl (N, nu) the clipped action; action_sq (N,) its sum of
+    squares; unstable (N,) bool; start_z (N,) torso height at reset; features (N, GENOME_SIZE);
+    params (``PARAMS``).  In and out: dist (N,) goal distance; steps (N,) += 1; last_action (N, nu)
+    = ctrl.  Out: feet (N, 4); obs (N, OBS_SIZE) float32; values (N, 1 + len(REWARD_TERMS)): reward,
+    then the weighted terms; flags (N, 4) bool: reached, fell, terminated, truncated.
+    """
+    vstar = params[_VSTAR]
+    nu = ctrl.shape[1]
+    for i in range(qpos.shape[0]):
+        for k in range(feet_adr.shape[0]):
+            feet[i, k] = 1.0 if sens[i, feet_adr[k]] > 0 else 0.0
+        fell = False
+        for k in range(fall_adr.shape[0]):
+            if sens[i, fall_adr[k]] > 0:
+                fell = True
+        qw, qx, qy, qz = qpos[i, 3], qpos[i, 4], qpos[i, 5], qpos[i, 6]
+        if params[_COS] > -1.0 and 1.0 - 2.0 * (qx * qx + qy * qy) < params[_COS]:
+            fell = True
+        if params[_MINH] > 0.0 and qpos[i, 2] < params[_MINH] * start_z[i]:
+            fell = True
+        dx, dy = goal[i, 0] - qpos[i, 0], goal[i, 1] - qpos[i, 1]
+        d = math.sqrt(dx * dx + dy * dy)
+        ok = not unstable[i]
+        if not ok:
+            fell = False
+        walk = 0.0
+        if ok and d > 1e-9:
+            ux, uy = dx / d, dy / d
+            vx = (qpos[i, 0] - xy_before[i, 0]) / params[_CDT]
+            vy = (qpos[i, 1] - xy_before[i, 1]) / params[_CDT]
+            ex, ey = vx - vstar * ux, vy - vstar * uy
+            err = min(math.sqrt(ex * ex + ey * ey), vstar) / vstar
+            match = (1.0 - err * err) ** 2
+            fx = 1.0 - 2.0 * (qy * qy + qz * qz)
+            fy = 2.0 * (qx * qy + qw * qz)
+            fn = math.sqrt(fx * fx + fy * fy)
+            facing = 0.5 * ((fx * ux + fy * uy) / fn + 1.0) if fn > 1e-9 else 0.0
+            walk = match * facing
+        dist[i] = d
+        reached = ok and not fell and d <= params[_RAD]
+        t_walk = params[_WWALK] * walk
+        t_arr = params[_WARR] if reached else 0.0
+        t_act = -params[_WACT] * action_sq[i] / nu if ok else 0.0
+        t_fall = -params[_WFALL] if fell else 0.0
+        t_healthy = params[_WHEALTHY] if (ok and not fell) else 0.0
+        values[i, 1] = t_walk
+        values[i, 2] = t_arr
+        values[i, 3] = t_act
+        values[i, 4] = t_fall
+        values[i, 5] = t_healthy
+        values[i, 0] = t_walk + t_arr + t_act + t_fall + t_healthy
+        steps[i] += 1
+        terminated = reached or fell
+        flags[i, 0] = reached
+        flags[i, 1] = fell
+        flags[i, 2] = terminated
+        flags[i, 3] = (steps[i] >= params[_MAXS] or not ok) and not terminated
+        for k in range(nu):
+            last_action[i, k] = ctrl[i, k]
+        _observe_row(qpos[i], qvel[i], feet[i], last_action[i], features[i], goal[i, 0], goal[i, 1], start_z[i], obs[i])
