@@ -54,17 +54,24 @@ def _timed(step, window_s: float) -> float:
     return n / dt
 
 
+def _default_run(torque: float):
+    """(body config, task config of the start lesson) of a default run at strength `torque`."""
+    from .run.config import resolve
+
+    cfg = resolve(None, overrides={"body": {"torque_multiplier": torque}})
+    return cfg.body_config(), cfg.task_config(cfg.curriculum.start_lesson)
+
+
 def stage_physics(p: int, torque: float, windows: int = 6, window_s: float = 1.0) -> dict:
     """``raw2`` and ``batched`` in alternating timed windows of one process, so drift cancels in their ratio."""
     import mujoco
     import numpy as np
     from mujoco import rollout
 
-    from .body.builder import BodyConfig, build_model
+    from .body.builder import build_model
     from .sim.vec_env import PopulationVecEnv
-    from .task.goal_reach import TaskConfig
 
-    body = BodyConfig(torque_multiplier=torque)
+    body, task = _default_run(torque)
     models = [build_model(g, body) for g in _bodies(p)]
     datas = [mujoco.MjData(models[0]) for _ in range(2)]
     full = mujoco.mjtState.mjSTATE_FULLPHYSICS
@@ -73,12 +80,12 @@ def stage_physics(p: int, torque: float, windows: int = 6, window_s: float = 1.0
         d = mujoco.MjData(m)
         mujoco.mj_forward(m, d)
         mujoco.mj_getState(m, d, s0[i], full)
-    fs = TaskConfig().frame_skip
+    fs = task.frame_skip
     # Random controls from the rest pose, restarted every 150 physics steps: what the env does
     # under random actions (episodes end in falls after ~40 control steps), so the comparison is fair.
     nstep = 150
     ctrl = np.random.default_rng(0).uniform(-1, 1, (p, nstep, models[0].nu))
-    env = PopulationVecEnv(_bodies(p), body, nthread=2, seed=0)
+    env = PopulationVecEnv(_bodies(p), body, task, nthread=2, seed=0)
     env.reset()
     acts = np.random.default_rng(0).uniform(-1, 1, (64, p, 33)).astype(np.float32)
     k = 0
@@ -122,19 +129,21 @@ def stage_train(p: int, steps: int, torque: float) -> dict:
     from .run.store import RunDir
     from .run.trainer import Trainer
 
-    rounds = max(2, steps // (p * 500))
-    cfg = resolve(None, overrides={"population": p, "round_steps": p * 500, "total_steps": p * 500 * (rounds + 1),
-                                   "body": {"torque_multiplier": torque}})
+    base = resolve(None)
+    per_body = base.round_steps // base.population  # a default run's steps per body and generation
+    rounds = max(2, steps // (p * per_body))
+    cfg = resolve(None, overrides={"population": p, "round_steps": p * per_body,
+                                   "total_steps": p * per_body * (rounds + 1), "body": {"torque_multiplier": torque}})
     with tempfile.TemporaryDirectory() as d:
         tr = Trainer(cfg, RunDir.create(os.path.join(d, "run"), cfg.to_dict(), "bench"))
-        cfg.total_steps = p * 500  # one warm-up generation
+        cfg.total_steps = p * per_body  # one warm-up generation
         tr.train(progress=False)
-        cfg.total_steps = p * 500 * (rounds + 1)
+        cfg.total_steps = p * per_body * (rounds + 1)
         t = time.perf_counter()
         tr.train(progress=False)
         dt = time.perf_counter() - t
         tr.close()
-    return {"steps_per_s": p * 500 * rounds / dt}
+    return {"steps_per_s": p * per_body * rounds / dt}
 
 
 def stage_sb3(p: int, steps: int, torque: float) -> dict:
@@ -147,7 +156,8 @@ def stage_sb3(p: int, steps: int, torque: float) -> dict:
 
     torch.set_num_threads(1)
     bodies = _bodies(p)
-    env = DummyVecEnv([lambda g=g: GoalReachEnv(genome=g, torque_multiplier=torque, seed=0) for g in bodies])
+    body, task = _default_run(torque)
+    env = DummyVecEnv([lambda g=g: GoalReachEnv(genome=g, body=body, task=task, seed=0) for g in bodies])
     model = PPO("MlpPolicy", env, seed=0, device="cpu", verbose=0)
     model.set_logger(Logger(None, []))  # learn() would make an empty SB3-<time> folder in /tmp otherwise
     model.learn(2048 * p)  # warm-up: one default rollout + update

@@ -22,3 +22,6 @@ def add_commands(sub) -> None:
     from .report.reproduction import add_results_commands
 
     add_results_commands(sub)
+    from .studies.walking import add_walking_commands
+
+    add_walking_commands(sub)

@@ -15,12 +15,13 @@ def test_presets_match_the_seed_models():
 
 def test_seed_presets_keep_the_settings_the_committed_reproduction_was_trained_with():
     """results/seed-reproduction was trained with 5 PPO epochs on [256, 256] networks; the seed presets keep
-    them (the default is 3 epochs on [128, 128])."""
+    them (the default is 5 epochs on [128, 128], the seed preset 3)."""
     from pathlib import Path
 
     import yaml
 
-    assert RunConfig().ppo.n_epochs == 3 and RunConfig().ppo.net_arch == [128, 128]
+    assert RunConfig().ppo.n_epochs == 5 and RunConfig().ppo.net_arch == [128, 128]
+    assert resolve("seed").ppo.n_epochs == 3
     runs = sorted((Path(__file__).resolve().parents[2] / "results" / "seed-reproduction").glob("*/config.yaml"))
     assert len(runs) == 16
     for f in runs:
@@ -45,7 +46,7 @@ def test_exponent_numbers_are_numbers_in_files_and_sets(tmp_path):
     f.write_text("total_steps: 1e6\nppo:\n  learning_rate: 3e-4\ncurriculum:\n  lessons:\n"
                  "    - {distance: 1e1, angle: 0, radius: .5e1, threshold: 1.5E+2}\n"
                  "    - {distance: 2e1, angle: 0, radius: 5, threshold: 150}\n")
-    c = resolve(None, f, ["body.torque_multiplier=1e3", "ppo.max_grad_norm=5e-1"])
+    c = resolve("seed", f, ["body.torque_multiplier=1e3", "ppo.max_grad_norm=5e-1"])
     assert c.total_steps == 1_000_000 and isinstance(c.total_steps, int)
     assert c.ppo.learning_rate == 3e-4 and c.body.torque_multiplier == 1000.0 and c.ppo.max_grad_norm == 0.5
     les = c.curriculum.lessons[0]
@@ -98,11 +99,36 @@ def test_bad_files(tmp_path):
         resolve("seed-model9")
 
 
+def test_saved_configs_from_before_the_walking_task_keep_the_seeds_system():
+    """A config.yaml of the committed reproduction (no task.kind) reads as the seed's task, curriculum and
+    fitness, and as the seed-model preset it was trained with."""
+    from pathlib import Path
+
+    import yaml
+
+    f = Path(__file__).resolve().parents[2] / "results" / "seed-reproduction" / "seed-model3-joint_motor-s0"
+    saved = RunConfig.from_dict(yaml.safe_load((f / "config.yaml").read_text()))
+    assert saved == resolve("seed-model3", overrides={"seed": 0, "checkpoint_every": 1})  # (saved so then)
+    assert (saved.task.kind, saved.fitness, saved.curriculum.metric, saved.body.stiffness) == \
+        ("seed", "last_return", "return", 0.0)
+    assert saved.task_config(1).max_episode_steps == 500 and saved.round_steps == 5000
+
+
+def test_the_default_is_the_walking_task():
+    c = resolve(None)
+    assert (c.task.kind, c.body.actuation, c.curriculum.metric, c.fitness) == ("walk", "pd_target", "arrivals",
+                                                                             "mean_return")
+    assert c.curriculum.lessons[-1]["angle"] == 180
+    assert all(c.episode_steps(i) <= c.steps_per_individual for i in range(len(c.curriculum.lessons)))
+    assert c.task_config(0).max_episode_steps == 500 and c.task_config(4).max_episode_steps == 1000
+
+
 def test_fall_posture_limits_reach_the_task_and_old_configs_keep_the_seed_rule():
     cfg = resolve(None, sets=["task.max_tilt_deg=60"])
     assert cfg.task_config(0).max_tilt_deg == 60.0
-    old = RunConfig().to_dict()
-    del old["task"]["max_tilt_deg"]  # a run saved before the option existed
+    old = resolve("seed").to_dict()
+    del old["task"]["kind"]  # a run saved before the walking task ...
+    del old["task"]["max_tilt_deg"]  # ... and before the option existed
     assert RunConfig.from_dict(old).task_config(0).max_tilt_deg == 180.0
     with pytest.raises(ConfigError, match="task.max_tilt_deg"):
         resolve(None, sets=["task.max_tilt_deg=0"])

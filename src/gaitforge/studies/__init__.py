@@ -1,0 +1,1 @@
+"""Studies: experiments over many runs, each a page regenerated from committed small files."""

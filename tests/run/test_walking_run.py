@@ -1,0 +1,130 @@
+"""Outcomes of whole runs of the walking task: a lesson advances, a resume repeats everything, a policy learns."""
+
+import csv
+
+import numpy as np
+import pytest
+import yaml
+
+from gaitforge.run.store import RunDir
+
+#: Lesson 0's goal starts inside its radius (every episode arrives on its first step), lesson 1's is far.
+EASY_THEN_FAR = {
+    "total_steps": 2400, "population": 4, "round_steps": 400, "checkpoint_every": 1,
+    "curriculum": {"lessons": [{"distance": 5.0, "angle": 0.0, "radius": 6.0, "threshold": 0.8, "time_limit": 0.0},
+                               {"distance": 30.0, "angle": 90.0, "radius": 6.0, "threshold": 0.8, "time_limit": 0.0}],
+                   "min_lesson_length": 4, "window": 4},
+    "task": {"max_episode_steps": 100},
+}
+
+
+def _table(path):
+    """metrics.csv without its timing columns."""
+    with open(path / "metrics.csv") as f:
+        return [{k: v for k, v in r.items() if k not in ("steps_per_s", "wall_time")} for r in csv.DictReader(f)]
+
+
+def _policy_params(path):
+    from stable_baselines3 import PPO
+
+    model = PPO.load(path / "best" / "policy.zip", device="cpu")
+    return {k: v.numpy().copy() for k, v in model.policy.state_dict().items()}
+
+
+@pytest.fixture
+def easy_config(tmp_path):
+    p = tmp_path / "easy.yaml"
+    p.write_text(yaml.safe_dump(EASY_THEN_FAR))
+    return p
+
+
+def test_the_curriculum_advances_on_arrivals_and_the_goals_move(tmp_path, cli, easy_config):
+    out = tmp_path / "run"
+    p = cli("train", "--config", str(easy_config), "--out", str(out), "--no-progress", check=True)
+    assert "lesson 0 -> 1 at step 400 (generation 0, goal-reach rate 1.00)" in p.stdout
+    run = RunDir.open(out)
+    assert run.lessons() == [{"lesson": 0, "step": 0, "generation": 0, "goal_rate": None},
+                             {"lesson": 1, "step": 400, "generation": 1, "goal_rate": 1.0}]
+    rows = run.metrics()
+    assert [r["lesson"] for r in rows] == [0, 1, 1, 1, 1, 1]
+    assert [r["goal_distance"] for r in rows] == [5.0] + [30.0] * 5
+    assert rows[0]["goal_rate"] == 1.0 and all(r["goal_rate"] == 0.0 for r in rows[1:])
+    assert rows[0]["episode_length_mean"] == 1.0 and rows[1]["episode_length_mean"] > 1.0
+
+
+def test_a_resume_across_a_lesson_change_repeats_the_whole_run(tmp_path, cli, easy_config):
+    """Stopped after the first generation (the one that passes lesson 0), then resumed: every table,
+    the lessons, the best body and its history and the final policy's weights are the uninterrupted run's."""
+    a, b = tmp_path / "a", tmp_path / "b"
+    cli("train", "--config", str(easy_config), "--out", str(a), "--no-progress", check=True)
+    cli("train", "--config", str(easy_config), "--steps", "400", "--out", str(b), "--no-progress", check=True)
+    assert [r["lesson"] for r in RunDir.open(b).metrics()] == [0]
+    assert len(RunDir.open(b).lessons()) == 2  # lesson 1 was entered at the end of its only generation
+    p = cli("train", "--resume", str(b), "--steps", "2400", "--no-progress", check=True)
+    assert "resuming" in p.stdout
+    assert _table(a) == _table(b)
+    for f in ("population.jsonl", "lessons.json", "best/genome.json", "best/history.jsonl", "best/body.xml"):
+        assert (a / f).read_bytes() == (b / f).read_bytes(), f
+    pa, pb = _policy_params(a), _policy_params(b)
+    assert pa.keys() == pb.keys() and all(np.array_equal(pa[k], pb[k]) for k in pa)
+
+
+def test_ppo_learns_to_walk_better_than_a_random_policy(tmp_path, cli):
+    """40 k steps of the default task on 4 bodies: the final policy, deterministic on the best body,
+    goes further towards lesson 0's goal and earns more than uniform random actions do."""
+    from gaitforge.report.runs import RunData
+    from gaitforge.sim.batch import GoalReachBatch
+
+    out = tmp_path / "run"
+    cli("train", "--steps", "40000", "--set", "population=4", "--set", "round_steps=4000",
+        "--seed", "1", "--out", str(out), "--no-progress", check=True, timeout=900)
+    run = RunData(out)
+    act, _ = run.load_policy()
+    genome = run.best_genome().genome
+    task = run.cfg.task_config(0)
+    rng = np.random.default_rng(0)
+
+    def episodes(policy, n=4):
+        b = GoalReachBatch([genome] * n, run.cfg.body_config(), task, nthread=0, seed=7)
+        obs = np.stack([b.reset_env(i) for i in range(n)])
+        d0 = b.dist.copy()
+        ret, done = np.zeros(n), np.zeros(n, bool)
+        gained = np.zeros(n)
+        for _ in range(task.max_episode_steps):
+            r = b.step(np.stack([policy(o) for o in obs]))
+            ret += np.where(done, 0.0, r.reward)
+            gained = np.where(done, gained, d0 - b.dist)
+            done |= r.terminated | r.truncated
+            obs = r.obs
+            if done.all():
+                break
+        return ret.mean(), gained.mean()
+
+    learned, learned_gain = episodes(act)
+    random, random_gain = episodes(lambda o: rng.uniform(-1, 1, 33))
+    assert learned > random + 20.0, (learned, random)
+    assert learned_gain > random_gain + 1.0, (learned_gain, random_gain)
+
+
+def test_reward_config_errors_are_one_line_and_touch_nothing(tmp_path, cli):
+    for sets, needle in ((["task.rewards.speed=1"], "unknown reward term 'task.rewards.speed'"),
+                         (["task.rewards.fall=-1"], "task.rewards.fall=-1: a weight must be a finite number >= 0"),
+                         (["body.actuation=muscle"], "body.actuation='muscle': must be one of"),
+                         (["task.kind=swim"], "task.kind='swim': must be one of"),
+                         (["curriculum.metric=fun"], "curriculum.metric='fun'"),
+                         (["fitness=best"], "fitness='best'"),
+                         (["round_steps=5000"], "do not fit in a round's 500 steps per body")):
+        out = tmp_path / "x"
+        p = cli("train", *[a for s in sets for a in ("--set", s)], "--out", str(out), "--no-progress")
+        assert p.returncode == 2 and needle in p.stderr and p.stderr.count("\n") == 1, (sets, p.stderr)
+        assert not out.exists()
+
+
+def test_lessons_json_and_config_record_the_walking_defaults(tmp_path, cli):
+    out = tmp_path / "run"
+    cli("train", "--preset", "tiny", "--out", str(out), "--no-progress", check=True)
+    cfg = RunDir.open(out).config()
+    assert cfg["task"]["kind"] == "walk" and cfg["body"]["actuation"] == "pd_target"
+    assert cfg["curriculum"]["metric"] == "arrivals" and cfg["fitness"] == "mean_return"
+    assert set(cfg["task"]["rewards"]) == {"walk", "arrival", "action", "fall", "healthy"}
+    assert RunDir.open(out).lessons()[0]["lesson"] == 0

@@ -1,0 +1,174 @@
+"""The walking task: observation layout, reward terms, health rules, and exploits that must not pay."""
+
+import math
+
+import numpy as np
+import pytest
+
+from gaitforge.body.builder import BodyConfig
+from gaitforge.body.genome import Genome, repair
+from gaitforge.run.config import resolve
+from gaitforge.sim.batch import GoalReachBatch
+from gaitforge.task import walk
+
+CFG = resolve("default")
+BODY = CFG.body_config()
+LESSON0 = CFG.task_config(0)
+
+
+def _batch(genomes, task=LESSON0, seed=0):
+    return GoalReachBatch(genomes, BODY, task, nthread=0, seed=seed)
+
+
+def test_observation_structure_tiles_the_vector():
+    spans = sorted((s.start, s.stop) for s in walk.OBSERVATION_STRUCTURE.values())
+    assert spans[0][0] == 0 and spans[-1][1] == walk.OBS_SIZE == 140
+    assert all(a[1] == b[0] for a, b in zip(spans, spans[1:]))
+
+
+def test_reset_observation_is_egocentric():
+    from dataclasses import replace
+
+    task = replace(LESSON0, max_goal_angle=90.0, reset_noise=0.0)
+    b = _batch([Genome.default()], task, seed=4)
+    obs = b.reset_env(0)
+    S = walk.OBSERVATION_STRUCTURE
+    assert obs.shape == (140,) and obs.dtype == np.float32
+    assert obs[S["height"]][0] == pytest.approx(1.0)
+    np.testing.assert_allclose(obs[S["gravity"]], [0, 0, -1], atol=1e-6)
+    np.testing.assert_allclose(obs[S["velocity"]], 0, atol=1e-9)
+    assert obs[S["goal_distance"]][0] == pytest.approx(15.0, rel=1e-6)
+    bearing = math.atan2(b.goal[0, 1], b.goal[0, 0])  # the body faces +x at reset
+    np.testing.assert_allclose(obs[S["goal_bearing"]], [math.sin(bearing), math.cos(bearing)], atol=1e-6)
+    np.testing.assert_allclose(obs[S["last_action"]], 0)
+    np.testing.assert_allclose(obs[S["genome"]], 1 / 3, atol=1e-6)  # scale 1 on [1/9, 3] in log scale
+    # world x and y appear nowhere: the same pose shifted gives the same observation
+    b.state[0, 1:3] += [7.0, -3.0]
+    b.goal[0] += [7.0, -3.0]
+    np.testing.assert_allclose(b.observe()[0], obs, atol=1e-5)
+
+
+def test_genome_features_span_the_bounds():
+    lo, hi = np.full((8, 3), 1 / 9), np.full((8, 3), 3.0)
+    np.testing.assert_allclose(walk.genome_features(Genome(lo)), -1)
+    np.testing.assert_allclose(walk.genome_features(Genome(hi)), 1)
+
+
+def test_reward_is_the_sum_of_its_weighted_terms_and_the_walk_term_is_crawlers():
+    rng = np.random.default_rng(0)
+    b = _batch([Genome.default()] * 3)
+    for i in range(3):
+        b.reset_env(i)
+    weights = dict(LESSON0.rewards)
+    dt = LESSON0.frame_skip * 0.01
+    for _ in range(60):
+        xy0 = b.state[:, 1:3].copy()
+        a = rng.uniform(-1, 1, (3, 33))
+        r = b.step(a)
+        np.testing.assert_allclose(r.reward, sum(r.terms.values()), rtol=1e-12, atol=1e-12)
+        assert set(r.terms) == set(walk.REWARD_TERMS)
+        for i in range(3):
+            if r.unstable[i]:
+                continue
+            xy = b.state[i, 1:3]
+            v = (xy - xy0[i]) / dt
+            g = b.goal[i] - xy
+            u = g / np.linalg.norm(g)
+            err = min(np.linalg.norm(v - LESSON0.target_speed * u), LESSON0.target_speed) / LESSON0.target_speed
+            w, x, y, z = b.state[i, 4:8]
+            fwd = np.array([1 - 2 * (y * y + z * z), 2 * (x * y + w * z)])
+            facing = (fwd @ u / np.linalg.norm(fwd) + 1) / 2
+            assert r.terms["walk"][i] == pytest.approx(weights["walk"] * (1 - err ** 2) ** 2 * facing, abs=1e-9)
+            assert r.terms["action"][i] == pytest.approx(-weights["action"] * np.mean(np.clip(a[i], -1, 1) ** 2))
+            assert r.terms["fall"][i] == (-weights["fall"] if r.fell[i] else 0.0)
+            assert 0.0 <= r.terms["walk"][i] <= weights["walk"]
+        for i in np.flatnonzero(r.terminated | r.truncated):
+            b.reset_env(i)
+
+
+def test_a_tilted_or_sunken_torso_is_unhealthy():
+    b = _batch([Genome.default()] * 3)
+    for i in range(3):
+        b.reset_env(i)
+    tilt = math.radians(LESSON0.max_tilt_deg + 5)
+    b.state[1, 4:8] = [math.cos(tilt / 2), math.sin(tilt / 2), 0, 0]  # rolled past the limit
+    b.start_z[2] /= LESSON0.min_height_frac - 0.1  # its reset height, as if it had stood that much higher
+    r = b.step(np.zeros((3, 33)))
+    assert list(r.fell) == [False, True, True] and list(r.terminated) == [False, True, True]
+    assert r.terms["fall"][1] == -dict(LESSON0.rewards)["fall"]
+
+
+def test_zero_action_stands():
+    """PD servos and springs hold every body of these up for a whole lesson-0 episode at zero action."""
+    rng = np.random.default_rng(2)
+    genomes = [Genome.default(), repair(Genome(np.exp(rng.normal(0, 0.35, (8, 3)))))]
+    b = _batch(genomes)
+    for i in range(2):
+        b.reset_env(i)
+    low = np.ones(2)
+    for _ in range(LESSON0.max_episode_steps - 1):
+        r = b.step(np.zeros((2, 33)))
+        assert not r.terminated.any() and not r.truncated.any()
+        low = np.minimum(low, b.state[:, 3] / b.start_z)
+    assert low.min() > 0.9
+
+
+# --------------------------------------------------------------------------- exploits
+
+def ideal_walk_return(task) -> float:
+    """The return of walking straight in at the target speed, facing the goal: the task's best."""
+    w = dict(task.rewards)
+    steps = (task.goal_distance - task.goal_radius) / (task.target_speed * task.frame_skip * 0.01)
+    return w["walk"] * steps + w["arrival"]
+
+
+def _episodes(genome, policy, n, task=LESSON0, seed=0):
+    """Returns and arrivals of n episodes of `policy(step, obs) -> (n, 33)` on n copies of genome."""
+    b = _batch([genome] * n, task, seed=seed)
+    obs = np.stack([b.reset_env(i) for i in range(n)])
+    ret, done, reached = np.zeros(n), np.zeros(n, bool), np.zeros(n, bool)
+    for t in range(task.max_episode_steps):
+        r = b.step(policy(t, obs))
+        obs = r.obs
+        ret += np.where(done, 0.0, r.reward)
+        reached |= r.reached & ~done
+        done |= r.terminated | r.truncated
+        if done.all():
+            break
+    return ret, reached
+
+
+TALL = repair(Genome(np.array([[1, 1, 1]] * 4 + [[1, 3, 1]] * 4, dtype=float)))
+
+
+@pytest.mark.parametrize("name", ["zero", "lunge_forward", "lunge_back", "random"])
+def test_scripted_policies_do_not_pay(name):
+    rng = np.random.default_rng(1)
+    push = np.zeros(33)
+    push[[3 * k + 1 for k in range(3, 11)]] = 1.0  # every leg part's pitch hinge at its limit
+    policies = {
+        "zero": lambda t, o: np.zeros((len(o), 33)),
+        "lunge_forward": lambda t, o: np.tile(push, (len(o), 1)),
+        "lunge_back": lambda t, o: np.tile(-push, (len(o), 1)),
+        "random": lambda t, o: rng.uniform(-1, 1, (len(o), 33)),
+    }
+    for genome in (Genome.default(), TALL):
+        ret, reached = _episodes(genome, policies[name], 6)
+        assert not reached.any()
+        assert ret.max() < 0.1 * ideal_walk_return(LESSON0), (name, ret)
+
+
+def test_an_optimised_stand_up_and_tip_over_does_not_pay():
+    """Cross-entropy search over constant actions against a tall body (what toppled onto its legs
+    and banked the progress under the seed's reward): the best found earns under 10 % of a walk."""
+    rng = np.random.default_rng(0)
+    mean, std = np.zeros(33), np.full(33, 0.6)
+    best = -np.inf
+    for _ in range(4):
+        cand = np.clip(mean + std * rng.standard_normal((24, 33)), -1, 1)
+        ret, reached = _episodes(TALL, lambda t, o: cand, 24)
+        assert not reached.any()
+        best = max(best, ret.max())
+        elite = cand[np.argsort(ret)[-6:]]
+        mean, std = elite.mean(0), elite.std(0) + 0.05
+    assert best < 0.1 * ideal_walk_return(LESSON0)
