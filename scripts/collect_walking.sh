@@ -1,17 +1,24 @@
 #!/usr/bin/env bash
-# After training the walking study: copy each run's small files from runs/walking/ into results/walking/
-# and evaluate its final policy on held-out goals (gaitforge eval, deterministic, 30 episodes each).
-# The best run's policy files are kept too (its video and the exploit tests use them).
-# Usage: bash scripts/collect_walking.sh [SRC] [DEST] [BEST_RUN]
+# After training the walking study: copy each run's small files into results/walking/ and evaluate its
+# final policy on held-out goals (gaitforge eval: 30 deterministic episodes near, 30 far).
+# The --best run's policy files are kept too (the page's video and the exploit tests use them).
+# Usage: bash scripts/collect_walking.sh [--dest DIR] [--best NAME] RUN_DIR [RUN_DIR ...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
-src=${1:-runs/walking}
-dest=${2:-results/walking}
-best=${3:-}
+dest=results/walking
+best=
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --dest) dest=$2; shift 2 ;;
+    --best) best=$2; shift 2 ;;
+    *) break ;;
+  esac
+done
+[ $# -gt 0 ] || { echo "usage: $0 [--dest DIR] [--best NAME] RUN_DIR [RUN_DIR ...]" >&2; exit 2; }
 gf=${GAITFORGE:-.venv/bin/gaitforge}
-mkdir -p "$dest"
-for run in "$src"/*/; do
-  [ -f "$run/run.json" ] || continue
+for run in "$@"; do
+  run=${run%/}
+  [ -f "$run/run.json" ] || { echo "$run is not a run directory" >&2; exit 2; }
   name=$(basename "$run")
   out="$dest/$name"
   mkdir -p "$out/best"

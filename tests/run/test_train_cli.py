@@ -47,7 +47,7 @@ def test_tiny_run_writes_a_complete_run_directory(tmp_path, cli):
         best = max((x for x in pop if x["generation"] == g), key=lambda x: x["fitness"])
         elite = next(x for x in pop if x["generation"] == g + 1 and x["elite"])
         assert elite["id"] == best["id"] and elite["genome"] == best["genome"]
-    assert run.lessons()[0] == {"lesson": 1, "step": 0, "generation": 0, "goal_rate": None}
+    assert run.lessons()[0] == {"lesson": 0, "step": 0, "generation": 0, "goal_rate": None}
     assert len(run.best_history()) == 5
     m = mujoco.MjModel.from_xml_path(str(out / "best" / "body.xml"))
     assert m.nu == 33
@@ -63,11 +63,11 @@ def test_tiny_run_writes_a_complete_run_directory(tmp_path, cli):
 
 
 def test_bodies_too_strong_for_the_physics_train_and_say_so_once(tmp_path, cli):
-    """At T = 1e9 (a YAML 1.2 float) every step diverges: the run finishes, every episode lasts one
-    step with reward 0, and one warning on stderr names the cause."""
+    """At T = 1e9 (a YAML 1.2 float) every step of joint motors diverges: the run finishes, every episode
+    lasts one step with reward 0, and one warning on stderr names the cause."""
     out = tmp_path / "run"
-    p = cli("train", "--preset", "tiny", "--steps", "800", "--set", "body.torque_multiplier=1e9", "--out", str(out),
-            "--no-progress", check=True)
+    p = cli("train", "--preset", "tiny", "--steps", "800", "--set", "body.torque_multiplier=1e9",
+            "--set", "body.actuation=joint_motor", "--out", str(out), "--no-progress", check=True)
     assert p.stderr.count("the physics diverged in 100% of the episodes") == 1
     assert "body.torque_multiplier=1e+09" in p.stderr and "Traceback" not in p.stderr
     rows = RunDir.open(out).metrics()

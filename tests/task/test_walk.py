@@ -1,6 +1,7 @@
 """The walking task: observation layout, reward terms, health rules, and exploits that must not pay."""
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -138,11 +139,29 @@ def _episodes(genome, policy, n, task=LESSON0, seed=0):
     return ret, reached
 
 
+#: The walking study's best walker, committed with its policy (results/walking, docs/WALKING.md).
+WALKER = Path(__file__).resolve().parents[2] / "results" / "walking" / "coevo-s0"
+
+
+@pytest.fixture(scope="module")
+def walking_return():
+    """Mean return of the committed walker (its final policy, deterministic, on its best body) on lesson 0;
+    it must also arrive."""
+    from gaitforge.learn.ppo import load_policy
+
+    act = load_policy(WALKER / "best" / "policy.zip", WALKER / "best" / "vecnormalize.pkl")
+    genome = Genome.load(WALKER / "best" / "genome.json")
+    ret, reached = _episodes(genome, lambda t, o: np.stack([act(x) for x in o]), 4)
+    assert reached.sum() >= 3, ret
+    assert ret.mean() > 0.5 * ideal_walk_return(LESSON0)
+    return float(ret.mean())
+
+
 TALL = repair(Genome(np.array([[1, 1, 1]] * 4 + [[1, 3, 1]] * 4, dtype=float)))
 
 
 @pytest.mark.parametrize("name", ["zero", "lunge_forward", "lunge_back", "random"])
-def test_scripted_policies_do_not_pay(name):
+def test_scripted_policies_do_not_pay(name, walking_return):
     rng = np.random.default_rng(1)
     push = np.zeros(33)
     push[[3 * k + 1 for k in range(3, 11)]] = 1.0  # every leg part's pitch hinge at its limit
@@ -155,10 +174,10 @@ def test_scripted_policies_do_not_pay(name):
     for genome in (Genome.default(), TALL):
         ret, reached = _episodes(genome, policies[name], 6)
         assert not reached.any()
-        assert ret.max() < 0.1 * ideal_walk_return(LESSON0), (name, ret)
+        assert ret.max() < 0.1 * walking_return, (name, ret)
 
 
-def test_an_optimised_stand_up_and_tip_over_does_not_pay():
+def test_an_optimised_stand_up_and_tip_over_does_not_pay(walking_return):
     """Cross-entropy search over constant actions against a tall body (what toppled onto its legs
     and banked the progress under the seed's reward): the best found earns under 10 % of a walk."""
     rng = np.random.default_rng(0)
@@ -171,4 +190,4 @@ def test_an_optimised_stand_up_and_tip_over_does_not_pay():
         best = max(best, ret.max())
         elite = cand[np.argsort(ret)[-6:]]
         mean, std = elite.mean(0), elite.std(0) + 0.05
-    assert best < 0.1 * ideal_walk_return(LESSON0)
+    assert best < 0.1 * walking_return

@@ -113,7 +113,7 @@ def load_study(src: str | Path) -> list[StudyRun]:
                 rows = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]
         except (OSError, ValueError) as e:
             raise UserError(f"{d}: unreadable run files: {e}") from None
-        lessons = _read_json(d / "lessons.json") if (d / "lessons.json").is_file() else []
+        lessons = _read_json(d / "lessons.json").get("lessons", []) if (d / "lessons.json").is_file() else []
         evals = {tag: _read_json(d / f) for f, tag in EVALS.items() if (d / f).is_file()}
         runs.append(StudyRun(d, config, _read_json(d / "run.json"), rows, lessons, evals))
     if not runs:
@@ -327,7 +327,7 @@ def build_walking(src: str | Path, out: str | Path = "docs/WALKING.md", *, video
     L.append(_verdict(study) + "\n")
 
     curves = figs / "curves.png"
-    curves_figure(runs, curves)
+    curves_figure(study, curves)
     L.append(f"![lesson and arrivals per generation]({figs.name}/{curves.name})\n")
 
     L.append("## What the evolved walkers look like\n")
