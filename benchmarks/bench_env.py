@@ -42,7 +42,8 @@ import mujoco  # noqa: E402
 import numpy as np  # noqa: E402
 from mujoco import rollout  # noqa: E402
 
-from gaitforge.body.builder import BodyConfig, build_model  # noqa: E402
+from gaitforge.world.arena import ArenaConfig  # noqa: E402
+from gaitforge.world.scene import build_model  # noqa: E402
 from gaitforge.body.genome import Genome, sample_mutated_default  # noqa: E402
 from gaitforge.sim.gym_env import GoalReachEnv  # noqa: E402
 from gaitforge.sim.vec_env import PopulationVecEnv  # noqa: E402
@@ -177,7 +178,7 @@ def main(argv=None) -> None:
     fs = task.frame_skip
     rng = np.random.default_rng(0)
     print(f"gaitforge bench_env: mujoco {mujoco.__version__}, numpy {np.__version__}, python "
-          f"{platform.python_version()}, {os.cpu_count()} cpus, frame_skip {fs}, dt {BodyConfig().arena.timestep}")
+          f"{platform.python_version()}, {os.cpu_count()} cpus, frame_skip {fs}, dt {ArenaConfig().timestep}")
 
     # ---------------- single body
     genome = Genome.default()

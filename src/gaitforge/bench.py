@@ -60,7 +60,8 @@ def stage_physics(p: int, torque: float, windows: int = 6, window_s: float = 1.0
     import numpy as np
     from mujoco import rollout
 
-    from .body.builder import BodyConfig, build_model
+    from .body.builder import BodyConfig
+    from .world.scene import build_model
     from .sim.vec_env import PopulationVecEnv
     from .task.goal_reach import TaskConfig
 

@@ -17,7 +17,8 @@ from .errors import OneLineParser, UserError, seed_arg  # noqa: F401  (UserError
 def _body(args: argparse.Namespace) -> int:
     import numpy as np
 
-    from .body.builder import BodyConfig, export_mjcf
+    from .body.builder import BodyConfig
+    from .world.scene import export_mjcf
     from .body.genome import Genome, GenomeError, repair, sample_mutated_default, violations
 
     try:

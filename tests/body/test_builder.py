@@ -17,14 +17,13 @@ from gaitforge.body import parts as P
 from gaitforge.body.builder import (
     PARENT,
     BodyConfig,
-    build_model,
-    export_mjcf,
     geom_name,
     peak_torques,
     total_mass,
 )
 from gaitforge.body.genome import Genome, GenomeError, repair, sample_mutated_default
 from gaitforge.world.arena import FLOOR
+from gaitforge.world.scene import build_model, build_spec, export_mjcf
 
 S = P.SECTION_INDEX
 LO, HI = P.SCALE_MIN, P.SCALE_MAX
@@ -313,7 +312,6 @@ def _model_bytes(m: mujoco.MjModel) -> bytes:
 def test_build_model_reuses_its_scene_and_gives_the_fresh_spec_model_byte_for_byte(cfg, textures):
     """build_model rewrites one kept spec per (config, textures): every genome, in any order, must
     compile to exactly the model a fresh build_spec gives (nothing of the previous genome left)."""
-    from gaitforge.body.builder import build_spec
 
     rng = np.random.default_rng(11)
     genomes = [Genome.default()] + [sample_mutated_default(rng) for _ in range(5)]

@@ -1,10 +1,19 @@
-"""The GA's operators and its ask/tell loop (fitness is maximised)."""
+"""The GA's operators and its ask/tell loop (fitness is maximised), on the trainer's genome problem."""
 
 import numpy as np
 import pytest
 
-from gaitforge.body.genome import Genome, is_valid, mutate, sample_mutated_default
-from gaitforge.evolve.ga import GA, GAParams, tournament, uniform_crossover
+from gaitforge.body.genome import Genome, is_valid, sample_mutated_default
+from gaitforge.evolve.ga import GA, GAConfig, mutate, tournament, uniform_crossover
+from gaitforge.run.design import GENOME_PROBLEM
+
+
+def start(population=10, seed=0, **kw) -> GA:
+    return GA.start(GAConfig(**kw), GENOME_PROBLEM, population, seed)
+
+
+def genomes(pop):
+    return [Genome(c.x) for c in pop]
 
 
 def test_tournament_prefers_the_fitter():
@@ -42,50 +51,59 @@ def _run(ga: GA, gens: int, score):
     history = []
     for _ in range(gens):
         pop = ga.ask()
-        f = np.array([score(i.genome) for i in pop])
+        f = np.array([score(Genome(i.x)) for i in pop])
         history.append((pop, f))
         ga.tell(f)
     return history
 
 
 def test_elite_is_never_lost_and_children_are_valid():
-    ga = GA.start(GAParams(population=10), seed=3)
+    ga = start(10, seed=3)
     score = lambda g: float(g.scales[2, 1])  # noqa: E731  favour long torsos
     hist = _run(ga, 15, score)
     for (pop, f), (nxt, _) in zip(hist, hist[1:]):
         best = pop[int(np.argmax(f))]
         elites = [i for i in nxt if i.elite]
-        assert len(elites) == 1 and elites[0].id == best.id and elites[0].genome == best.genome
-        assert all(is_valid(i.genome) for i in nxt)
+        assert len(elites) == 1 and elites[0].id == best.id and np.array_equal(elites[0].x, best.x)
+        assert all(is_valid(g) for g in genomes(nxt))
         children = [i for i in nxt if not i.elite]
         ids = {i.id for i in pop}
         assert all(len(c.parents) == 2 and set(c.parents) <= ids for c in children)
     # Selection works: the favoured trait rose.
-    first = np.mean([i.genome.scales[2, 1] for i in hist[0][0]])
-    last = np.mean([i.genome.scales[2, 1] for i in hist[-1][0]])
+    first = np.mean([i.x[2, 1] for i in hist[0][0]])
+    last = np.mean([i.x[2, 1] for i in hist[-1][0]])
     assert last > first
 
 
 def test_mutation_operator_rate_and_bounds():
     rng = np.random.default_rng(5)
-    draws = [mutate(np.ones((8, 3)), rng, 0.1, 0.3) for _ in range(3000)]
+    draws = [mutate(np.ones((8, 3)), rng, 0.1, 0.3, 1 / 9, 3.0) for _ in range(3000)]
     frac = np.mean([np.mean(d != 1.0) for d in draws])
     assert abs(frac - 0.1) < 0.005
-    big = mutate(np.ones((8, 3)), rng, 1.0, 50.0)
+    big = mutate(np.ones((8, 3)), rng, 1.0, 50.0, 1 / 9, 3.0)
     assert big.min() >= 1 / 9 and big.max() <= 3.0
 
 
+def test_mutation_draws_what_the_body_mutation_draws():
+    """The GA's operator on arrays and body.genome.mutate take the same draws and give the same numbers."""
+    from gaitforge.body.genome import mutate as body_mutate
+
+    a, b = np.random.default_rng(9), np.random.default_rng(9)
+    for rate in (0.0, 0.1, 1.0):
+        assert np.array_equal(mutate(np.ones((8, 3)), a, rate, 0.35, 1 / 9, 3.0),
+                              body_mutate(np.ones((8, 3)), b, rate, 0.35))
+
+
 def test_children_mutate_at_about_rate_with_identical_parents():
-    p = GAParams(population=10, mutation_rate=0.1, mutation_sigma=0.3, init_mutation_rate=0.0)
-    ga = GA.start(p, 6)
+    ga = start(10, 6, mutation_rate=0.1, mutation_sigma=0.3, init_mutation_rate=0.0)
     free, overall = [], []
     lengths = [(0, 1), (1, 1), (3, 1)]  # head, neck, tail length: attributes repair never moves
     for _ in range(150):
         for ind in ga.population:
-            ind.genome = Genome.default()
+            ind.x = Genome.default().scales
         for c in ga.tell(np.arange(10.0)):
             if not c.elite:
-                d = np.abs(c.genome.scales - 1.0) > 1e-12
+                d = np.abs(c.x - 1.0) > 1e-12
                 free.extend(d[i, j] for i, j in lengths)
                 overall.append(d.mean())
     assert abs(np.mean(free) - 0.1) < 0.02, np.mean(free)
@@ -94,25 +112,25 @@ def test_children_mutate_at_about_rate_with_identical_parents():
 
 
 def test_no_mutation_keeps_every_body_the_default():
-    ga = GA.start(GAParams(population=6, mutate=False), 7)
+    ga = start(6, 7, mutate=False)
     for _ in range(5):
-        assert all(i.genome == Genome.default() for i in ga.ask())
+        assert all(g == Genome.default() for g in genomes(ga.ask()))
         ga.tell(np.random.default_rng(0).normal(size=6))
 
 
 def test_same_seed_same_populations_and_state_roundtrip():
-    a, b = GA.start(GAParams(), 11), GA.start(GAParams(), 11)
+    a, b = start(10, 11), start(10, 11)
     score = lambda g: float(g.scales.sum())  # noqa: E731
     ha, hb = _run(a, 5, score), _run(b, 5, score)
     for (pa, _), (pb, _) in zip(ha, hb):
-        assert [i.genome for i in pa] == [i.genome for i in pb]
-    c = GA.from_state(GAParams(), a.state())
+        assert genomes(pa) == genomes(pb)
+    c = GA.from_state(GAConfig(), GENOME_PROBLEM, 10, a.state())
     f = np.arange(10.0)
-    assert [i.genome for i in a.tell(f)] == [i.genome for i in c.tell(f)]
+    assert genomes(a.tell(f)) == genomes(c.tell(f))
 
 
 def test_tell_rejects_bad_fitness():
-    ga = GA.start(GAParams(population=4), 0)
+    ga = start(4, 0)
     with pytest.raises(ValueError):
         ga.tell(np.array([1.0, np.nan, 0.0, 0.0]))
     with pytest.raises(ValueError):
@@ -120,8 +138,24 @@ def test_tell_rejects_bad_fitness():
 
 
 def test_initial_population_is_mutated_defaults():
-    ga = GA.start(GAParams(population=10), 8)
-    gs = [i.genome for i in ga.ask()]
+    ga = start(10, 8)
+    gs = genomes(ga.ask())
     assert len({g for g in gs}) == 10
     assert all(is_valid(g) and g != Genome.default() for g in gs)
     assert sample_mutated_default(np.random.default_rng(0)) == sample_mutated_default(np.random.default_rng(0))
+
+
+def test_the_ga_draws_the_numbers_of_the_seeds_ga():
+    """Ids, parents, elite flags and genomes of 6 generations, hashed, as the GA before ask/tell on arrays
+    (commit 6c770de's ``GA.start(GAParams(population=10), 3)``) gave them: same draws, same order."""
+    import hashlib
+
+    ga = start(10, 3)
+    h = hashlib.md5()
+    for _ in range(6):
+        pop = ga.ask()
+        for c in pop:
+            h.update(np.asarray(c.x, dtype=np.float64).tobytes())
+            h.update(str((c.id, c.parents, c.elite)).encode())
+        ga.tell(np.array([float(c.x[2, 1] - c.x[0, 0]) for c in pop]))
+    assert h.hexdigest() == "af75c3f842513674dd6341fab6f0ed5c"

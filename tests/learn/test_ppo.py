@@ -6,14 +6,14 @@ import torch
 
 from gaitforge.body.genome import Genome
 from gaitforge.learn.ppo import Learner, make_vec_normalize
-from gaitforge.run.config import PPOSection
+from gaitforge.learn.ppo import PPOConfig
 from gaitforge.sim.vec_env import PopulationVecEnv
 from gaitforge.task.goal_reach import TaskConfig
 
 
 def _learner(n_steps=40, **ppo):
     venv = PopulationVecEnv([Genome.default()] * 3, task=TaskConfig(max_episode_steps=30), nthread=0, seed=0)
-    cfg = PPOSection(minibatches=2, n_epochs=2, **ppo)
+    cfg = PPOConfig(minibatches=2, n_epochs=2, **ppo)
     env = make_vec_normalize(venv, cfg, 0.99)
     return Learner(env, cfg, n_steps, seed=0), venv
 
@@ -160,8 +160,8 @@ def test_matmul_warm_up_leaves_random_states_and_results_alone():
     params = []
     for _ in range(2):
         venv = PopulationVecEnv([Genome.default()] * 2, nthread=1, seed=0)
-        lr = Learner(make_vec_normalize(venv, PPOSection(), 0.99), PPOSection(), steps_per_env=8, seed=4)
-        assert torch.get_num_threads() == PPOSection().torch_threads
+        lr = Learner(make_vec_normalize(venv, PPOConfig(), 0.99), PPOConfig(), steps_per_env=8, seed=4)
+        assert torch.get_num_threads() == PPOConfig().torch_threads
         params.append(torch.cat([p.detach().flatten() for p in lr.model.policy.parameters()]))
         venv.close()
     assert torch.equal(params[0], params[1])
@@ -205,7 +205,7 @@ def test_fast_vec_normalize_keeps_its_numpy_numbers_and_sb3s_statistics():
     def make():
         return PopulationVecEnv([Genome.default()] * 3, task=TaskConfig(max_episode_steps=25), nthread=0, seed=4)
 
-    fast = make_vec_normalize(make(), PPOSection(), 0.99)
+    fast = make_vec_normalize(make(), PPOConfig(), 0.99)
     ref = NumpyReference(make(), norm_obs=True, norm_reward=True, gamma=0.99, clip_obs=10.0)
     sb3 = VecNormalize(make(), norm_obs=True, norm_reward=True, gamma=0.99, clip_obs=10.0)
     f0 = fast.reset()  # (reset updates the statistics too: once each)

@@ -8,7 +8,7 @@ from gaitforge.run.config import PRESETS, ConfigError, RunConfig, parse_set, res
 def test_presets_match_the_seed_models():
     t = {k: resolve(k) for k in ("seed-model1", "seed-model2", "seed-model3", "seed-model4")}
     assert [c.body.torque_multiplier for c in t.values()] == [125, 250, 500, 500]
-    assert [c.ga.mutate for c in t.values()] == [True, True, True, False]
+    assert [c.search.ga.mutate for c in t.values()] == [True, True, True, False]
     assert all(c.total_steps == 3_000_000 and c.population == 10 and c.round_steps == 5000 for c in t.values())
     assert set(PRESETS) >= {"default", "tiny"}
 
@@ -27,16 +27,55 @@ def test_seed_presets_keep_the_settings_the_committed_reproduction_was_trained_w
         saved = RunConfig.from_dict(yaml.safe_load(f.read_text()))
         preset = resolve(f.parent.name.rsplit("-", 2)[0])
         assert saved.ppo == preset.ppo, f.parent.name
+        assert saved.search == preset.search, f.parent.name  # their ga: is search.ga
+        assert saved.body.torque_multiplier == preset.body.torque_multiplier, f.parent.name
 
 
 def test_layering_and_roundtrip(tmp_path):
     f = tmp_path / "c.yaml"
     f.write_text("population: 6\nround_steps: 600\nga:\n  tournament_size: 2\n")
     c = resolve("seed-model2", f, ["ga.mutation_rate=0.25", "body.actuation=limb_torque"], {"seed": 9})
-    assert (c.population, c.round_steps, c.ga.tournament_size, c.ga.mutation_rate) == (6, 600, 2, 0.25)
+    assert (c.population, c.round_steps, c.search.ga.tournament_size, c.search.ga.mutation_rate) == (6, 600, 2, 0.25)
     assert c.body.actuation == "limb_torque" and c.body.torque_multiplier == 250 and c.seed == 9
     assert RunConfig.from_dict(c.to_dict()) == c
     assert parse_set(["a.b.c=3", "x=true"]) == {"a": {"b": {"c": 3}}, "x": True}
+
+
+def test_ga_is_the_search_ga_section_in_every_layer(tmp_path):
+    """``ga:`` (the key of runs before the search had a name) and ``search.ga`` are one section; a later
+    layer wins whichever key it uses."""
+    f = tmp_path / "c.yaml"
+    f.write_text("search:\n  ga:\n    mutation_rate: 0.3\n")
+    assert resolve(None, f).search.ga.mutation_rate == 0.3
+    assert resolve(None, f, ["ga.mutation_rate=0.4"]).search.ga.mutation_rate == 0.4
+    f.write_text("ga:\n  mutation_rate: 0.3\n")
+    c = resolve("seed-model4", f, ["search.ga.crossover_p=0.2"])
+    assert (c.search.ga.mutation_rate, c.search.ga.crossover_p, c.search.ga.mutate) == (0.3, 0.2, False)
+    assert "ga" not in c.to_dict() and c.to_dict()["search"]["ga"]["mutate"] is False
+    assert RunConfig.from_dict({"ga": {"elitism": False}}).search.ga.elitism is False
+
+
+def _leaves(d, prefix=""):
+    for k, v in d.items():
+        if isinstance(v, dict):
+            yield from _leaves(v, f"{prefix}{k}.")
+        else:
+            yield f"{prefix}{k}", v
+
+
+def test_every_field_of_every_section_is_settable_with_set():
+    import yaml
+
+    keys = dict(_leaves(RunConfig().to_dict()))
+    assert {"body.stiffness", "body.density", "search.algorithm", "search.cmaes.sigma0", "ppo.train_threads",
+            "search.ga.elitism", "task.max_tilt_deg"} <= set(keys)
+    for key, value in keys.items():
+        c = resolve(None, None, [f"{key}={yaml.safe_dump(value, default_flow_style=True).strip().removesuffix('...').strip()}"])
+        assert dict(_leaves(c.to_dict()))[key] == value, key
+    c = resolve(None, None, ["body.stiffness=2.5", "body.density=500", "search.algorithm=cmaes",
+                             "search.cmaes.repair_penalty=0"])
+    assert (c.body.stiffness, c.body.density, c.search.algorithm, c.search.cmaes.repair_penalty) == (2.5, 500.0,
+                                                                                                     "cmaes", 0.0)
 
 
 def test_exponent_numbers_are_numbers_in_files_and_sets(tmp_path):
@@ -74,6 +113,10 @@ def test_exponent_numbers_are_numbers_in_files_and_sets(tmp_path):
     (["seed=-1"], "seed=-1: must be in [0, 4294967295]"),
     (["seed=99999999999999999999999"], "seed=99999999999999999999999: must be in [0, 4294967295]"),
     (["ga.mutate=maybe"], "ga.mutate='maybe'"),
+    (["search.algorithm=nes"], "search.algorithm='nes'"),
+    (["search.cmaes.sigma0=0"], "search.cmaes.sigma0=0"),
+    (["body.stiffness=-1"], "body.stiffness=-1"),
+    (["body.density=0"], "body.density=0"),
     (["curriculum.lessons=[{distance: 10, angle: 0, radius: -1, threshold: 0}]"], "curriculum.lessons[0].radius=-1"),
 ])
 def test_bad_values_name_key_and_value(sets, needle):

@@ -1,6 +1,7 @@
-"""Genome -> MjSpec -> MjModel, and MJCF export.
+"""The creature from a genome: its bodies, joints, geoms and actuators, added to a given MjSpec.
 
-The creature's 12 parts are bodies in a tree rooted at the torso (free joint
+Only the creature: the scene (arena, contact sensors against its floor), compiling and MJCF
+export are ``world.scene``'s.  The creature's 12 parts are bodies in a tree rooted at the torso (free joint
 ``root``).  Every other part hangs on its parent by three limited hinges about the
 part's x, y, z axes (world-aligned at rest), the MuJoCo counterpart of Unity's
 CharacterJoint.  Mass and inertia come from the capsule geoms at fixed density.
@@ -21,18 +22,15 @@ A = 0.020 m^2) gets 0.40 T: 50, 100 and 200 N m at the seed's T = 125, 250, 500.
 from __future__ import annotations
 
 import math
-
-import threading
 from dataclasses import dataclass
-from pathlib import Path
 
 import mujoco
 import numpy as np
 
-from ..world.arena import FLOOR, ArenaConfig, make_arena
+from ..config import ConfigError, need
 from . import geometry as G
 from . import parts as P
-from .genome import Genome, validate
+from .genome import Genome
 
 ACTUATIONS = ("joint_motor", "limb_torque")
 PARENT = {"neck": "torso", "head": "neck", "tail": "torso"}
@@ -51,7 +49,7 @@ PART_COLOR = {
 
 @dataclass(frozen=True)
 class BodyConfig:
-    """How a genome becomes a MuJoCo model (everything but the genome itself)."""
+    """How a genome becomes a creature (everything but the genome itself); run config section ``body``."""
 
     actuation: str = "joint_motor"  #: 'joint_motor' or 'limb_torque'
     torque_multiplier: float = 250.0  #: the seed's T (N m per ref_area of cross-section)
@@ -60,15 +58,19 @@ class BodyConfig:
     armature: float = 0.1  #: kg m^2 on every hinge; 0.02 blew up at dt 0.01, 0.1 held
     damping: float = 1.0  #: N m s/rad on every hinge
     stiffness: float = 0.0  #: passive spring to the rest pose, N m/rad per ref_area of cross-section
-    arena: ArenaConfig = ArenaConfig()
 
     def __post_init__(self) -> None:
-        if self.actuation not in ACTUATIONS:
-            raise ValueError(f"actuation must be one of {ACTUATIONS}, got {self.actuation!r}")
-        for name in ("torque_multiplier", "ref_area", "density"):
-            v = float(getattr(self, name))
-            if not (v > 0 and math.isfinite(v)):
-                raise ValueError(f"{name} must be a finite number > 0, got {getattr(self, name)!r}")
+        self.validate()
+
+    def validate(self, key: str = "body") -> None:
+        """ConfigError (a ValueError) naming ``key.field`` for a value the builder cannot use."""
+        need(self.actuation in ACTUATIONS, f"{key}.actuation", self.actuation, f"must be one of {list(ACTUATIONS)}")
+        for name in ("torque_multiplier", "ref_area", "density", "armature", "damping", "stiffness"):
+            v = getattr(self, name)
+            strict = name in ("torque_multiplier", "ref_area", "density")
+            if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or not (
+                    v > 0 if strict else v >= 0):
+                raise ConfigError(f"{key}.{name}={v!r}: must be a finite number {'>' if strict else '>='} 0")
 
 
 def geom_name(part: str) -> str:
@@ -81,10 +83,9 @@ def peak_torques(genome: Genome, cfg: BodyConfig) -> dict[str, float]:
     return {p: cfg.torque_multiplier * caps[P.PART_SECTION[p]].area / cfg.ref_area for p in P.ACTUATED_PARTS}
 
 
-def _scene(cfg: BodyConfig, textures: bool) -> mujoco.MjSpec:
-    """Arena and creature with every element the genome does not change; ``_set_genome`` fills in the rest
-    (part positions, capsule sizes, joint stiffness, actuator gears)."""
-    spec = make_arena(cfg.arena, textures=textures)
+def add_creature(spec: mujoco.MjSpec, cfg: BodyConfig) -> None:
+    """Add the creature to ``spec``'s world body, with every element the genome does not change;
+    ``set_genome`` fills in the rest (part positions, capsule sizes, joint stiffness, actuator gears)."""
     bodies: dict[str, mujoco.MjsBody] = {}
     for part in P.PARTS:
         parent = PARENT.get(part)
@@ -118,20 +119,9 @@ def _scene(cfg: BodyConfig, textures: bool) -> mujoco.MjSpec:
                 act.trntype = mujoco.mjtTrn.mjTRN_SITE
                 act.target = f"{part}_site"
 
-    def contact_sensor(name: str, part: str) -> None:
-        spec.add_sensor(name=name, type=mujoco.mjtSensor.mjSENS_CONTACT, objtype=mujoco.mjtObj.mjOBJ_GEOM,
-                        objname=FLOOR, reftype=mujoco.mjtObj.mjOBJ_GEOM, refname=geom_name(part),
-                        intprm=[1, 0, 1])  # data="found", no reduction, 1 slot: 1.0 if touching
 
-    for foot in P.FEET:
-        contact_sensor(f"{foot}_floor", foot)
-    for part in ("torso", "head"):
-        contact_sensor(f"{part}_floor", part)
-    return spec
-
-
-def _set_genome(spec: mujoco.MjSpec, genome: Genome, cfg: BodyConfig) -> None:
-    """Write every genome-dependent attribute of a ``_scene`` spec (all of them, so a spec can be reused)."""
+def set_genome(spec: mujoco.MjSpec, genome: Genome, cfg: BodyConfig) -> None:
+    """Write every genome-dependent attribute of an ``add_creature`` spec (all of them, so a spec can be reused)."""
     pl = G.placement(genome.scales)
     caps = G.capsules(genome.scales)
     torques = peak_torques(genome, cfg)
@@ -153,44 +143,6 @@ def _set_genome(spec: mujoco.MjSpec, genome: Genome, cfg: BodyConfig) -> None:
             g = np.zeros(6)
             g[0 if cfg.actuation == "joint_motor" else 3 + k] = torques[part]
             spec.actuator(f"{jname}_act").gear = g
-
-
-def build_spec(genome: Genome, cfg: BodyConfig = BodyConfig(), textures: bool = True) -> mujoco.MjSpec:
-    """The whole scene (arena + creature) as an MjSpec.  Raises GenomeError if invalid.
-    ``textures=False``: the same physics without the arena's textures (see ``make_arena``)."""
-    validate(genome)
-    spec = _scene(cfg, textures)
-    _set_genome(spec, genome, cfg)
-    return spec
-
-
-_TEMPLATES: dict[tuple[BodyConfig, bool], mujoco.MjSpec] = {}
-_TEMPLATE_LOCK = threading.Lock()
-
-
-def build_model(genome: Genome, cfg: BodyConfig = BodyConfig(), textures: bool = True) -> mujoco.MjModel:
-    """Compile the scene for a genome (``textures=False`` for models that are never drawn: faster).
-
-    The scene's elements are made once per (cfg, textures) and kept; each call rewrites the
-    genome's values and compiles: ~1 ms against ~2.3 ms for a fresh ``build_spec``, and the
-    same model byte for byte (tested).
-    """
-    validate(genome)
-    with _TEMPLATE_LOCK:
-        spec = _TEMPLATES.get((cfg, textures))
-        if spec is None:
-            spec = _TEMPLATES[(cfg, textures)] = _scene(cfg, textures)
-        _set_genome(spec, genome, cfg)
-        return spec.compile()
-
-
-def export_mjcf(genome: Genome, path: str | Path, cfg: BodyConfig = BodyConfig()) -> str:
-    """Write the scene as MJCF that ``mujoco.MjModel.from_xml_path`` loads; returns the XML."""
-    spec = build_spec(genome, cfg)
-    spec.compile()
-    xml = spec.to_xml()
-    Path(path).write_text(xml)
-    return xml
 
 
 def total_mass(model: mujoco.MjModel) -> float:

@@ -7,31 +7,42 @@ Per generation, ``tell(fitness)`` breeds the next population:
 - elitism: the fittest individual of the generation just scored (the previous elite,
   scored again under the newer policy, competes too) goes on unchanged, keeping its id;
 - every other child: two parents, each the winner of a tournament of ``tournament_size``
-  drawn without replacement; each of the 24 attributes from parent B with probability
+  drawn without replacement; each attribute from parent B with probability
   ``crossover_p``, else from A; each attribute mutated with probability ``mutation_rate``
-  (value * exp(sigma * N(0, 1)), clipped to [1/9, 3]); then repaired to validity.
+  (value * exp(sigma * N(0, 1)), clipped to the problem's bounds); then the problem's repair.
+The first population: ``population`` draws of the problem's sampler (its center, mutated at
+``init_mutation_rate``), or the center itself for every individual when ``mutate`` is off.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
 
-from ..body.genome import Genome, mutate, repair, sample_mutated_default
+from ..config import need
+from .base import Candidate, Problem, Search, candidates_from_state, candidates_state, check_fitness, register, rng_for
 
 
-@dataclass(frozen=True)
-class GAParams:
-    population: int = 10
-    tournament_size: int = 3
-    crossover_p: float = 0.5
-    mutation_rate: float = 0.1
-    mutation_sigma: float = 0.35
-    init_mutation_rate: float = 1.0
-    mutate: bool = True  #: False: every body the default and no mutation (seed model 4)
-    elitism: bool = True
+@dataclass
+class GAConfig:
+    """The GA's settings (run config section ``search.ga``; ``ga:`` is the same section)."""
+
+    tournament_size: int = 3  #: individuals drawn (without replacement) per tournament; the fittest is a parent
+    crossover_p: float = 0.5  #: per attribute: take parent B's value with this probability
+    mutation_rate: float = 0.1  #: per attribute mutation probability
+    mutation_sigma: float = 0.35  #: log-normal step: value * exp(sigma * N(0, 1))
+    init_mutation_rate: float = 1.0  #: per attribute, for the first generation's mutations of the default body
+    mutate: bool = True  #: False: no mutation at all and every body the default (seed model 4)
+    elitism: bool = True  #: the fittest of each generation goes on unchanged and is scored again
+
+    def validate(self, key: str, population: int) -> None:
+        need(1 <= self.tournament_size <= population, f"{key}.tournament_size", self.tournament_size,
+             f"must be in [1, population={population}]")
+        for k in ("crossover_p", "mutation_rate", "init_mutation_rate"):
+            need(0 <= getattr(self, k) <= 1, f"{key}.{k}", getattr(self, k), "is a probability, must be in [0, 1]")
+        need(self.mutation_sigma >= 0, f"{key}.mutation_sigma", self.mutation_sigma, "must be >= 0")
 
 
 def tournament(fitness: np.ndarray, k: int, rng: np.random.Generator) -> int:
@@ -46,74 +57,70 @@ def uniform_crossover(a: np.ndarray, b: np.ndarray, p: float, rng: np.random.Gen
     return np.where(mask, b, a)
 
 
-@dataclass
-class Individual:
-    id: int
-    genome: Genome
-    parents: tuple[int, ...] = ()
-    elite: bool = False
+def mutate(x: np.ndarray, rng: np.random.Generator, rate: float, sigma: float, low: float, high: float) -> np.ndarray:
+    """Each entry, with probability `rate`, multiplied by exp(sigma * N(0, 1)), then clipped to [low, high].
+
+    Log-normal steps treat shrinking and growing alike (x2 and x0.5 are equally likely).  Draws
+    rng.random then rng.standard_normal, each of x's shape, whatever the rate.
+    """
+    s = np.array(x, dtype=np.float64)
+    mask = rng.random(s.shape) < rate
+    s = np.where(mask, s * np.exp(sigma * rng.standard_normal(s.shape)), s)
+    return np.clip(s, low, high)
 
 
-@dataclass
-class GA:
+@register
+class GA(Search):
     """State of the GA; ``ask`` gives the population to score, ``tell`` takes its fitness."""
 
-    params: GAParams
-    rng: np.random.Generator
-    generation: int = 0
-    population: list[Individual] = field(default_factory=list)
-    next_id: int = 0
+    name = "ga"
+    config = GAConfig
+
+    def __init__(self, cfg: GAConfig, problem: Problem, size: int, rng: np.random.Generator, generation: int = 0,
+                 population: list[Candidate] | None = None, next_id: int = 0):
+        self.cfg, self.problem, self.size, self.rng = cfg, problem, size, rng
+        self.generation, self.population, self.next_id = generation, population or [], next_id
 
     @classmethod
-    def start(cls, params: GAParams, seed: int) -> "GA":
-        ga = cls(params, np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(7,))))
-        for _ in range(params.population):
-            g = (sample_mutated_default(ga.rng, params.init_mutation_rate, params.mutation_sigma)
-                 if params.mutate else Genome.default())
-            ga.population.append(Individual(ga._new_id(), g))
+    def start(cls, cfg: GAConfig, problem: Problem, population: int, seed: int) -> "GA":
+        ga = cls(cfg, problem, population, rng_for(seed))
+        for _ in range(population):
+            x = (problem.sample(ga.rng, cfg.init_mutation_rate, cfg.mutation_sigma) if cfg.mutate
+                 else np.array(problem.center, dtype=np.float64))
+            ga.population.append(Candidate(ga._new_id(), x))
         return ga
 
     def _new_id(self) -> int:
         self.next_id += 1
         return self.next_id - 1
 
-    def ask(self) -> list[Individual]:
-        return list(self.population)
-
-    def tell(self, fitness: np.ndarray) -> list[Individual]:
+    def tell(self, fitness: np.ndarray) -> list[Candidate]:
         """Breed the next generation from this one's fitness (P,); returns the new population."""
-        f = np.asarray(fitness, dtype=np.float64)
-        p = self.params
-        if f.shape != (len(self.population),) or not np.all(np.isfinite(f)):
-            raise ValueError(f"fitness must be {len(self.population)} finite numbers")
-        nxt: list[Individual] = []
-        if p.elitism:
+        f = check_fitness(fitness, len(self.population))
+        c, pb = self.cfg, self.problem
+        nxt: list[Candidate] = []
+        if c.elitism:
             best = self.population[int(np.argmax(f))]
-            nxt.append(Individual(best.id, best.genome, best.parents, elite=True))
-        rate = p.mutation_rate if p.mutate else 0.0
-        while len(nxt) < p.population:
-            ia, ib = tournament(f, p.tournament_size, self.rng), tournament(f, p.tournament_size, self.rng)
+            nxt.append(Candidate(best.id, best.x, best.parents, elite=True))
+        rate = c.mutation_rate if c.mutate else 0.0
+        while len(nxt) < self.size:
+            ia, ib = tournament(f, c.tournament_size, self.rng), tournament(f, c.tournament_size, self.rng)
             a, b = self.population[ia], self.population[ib]
-            child = uniform_crossover(a.genome.scales, b.genome.scales, p.crossover_p, self.rng)
-            child = mutate(child, self.rng, rate, p.mutation_sigma)
-            nxt.append(Individual(self._new_id(), repair(Genome(child)), (a.id, b.id)))
+            child = uniform_crossover(a.x, b.x, c.crossover_p, self.rng)
+            child = mutate(child, self.rng, rate, c.mutation_sigma, pb.low, pb.high)
+            nxt.append(Candidate(self._new_id(), pb.repair(child), (a.id, b.id)))
         self.population = nxt
         self.generation += 1
         return nxt
 
     # ------------------------------------------------------------------ persistence
     def state(self) -> dict[str, Any]:
-        return {
-            "generation": self.generation, "next_id": self.next_id,
-            "rng": self.rng.bit_generator.state,
-            "population": [{"id": i.id, "genome": i.genome.scales.tolist(), "parents": list(i.parents),
-                            "elite": i.elite} for i in self.population],
-        }
+        return {"generation": self.generation, "next_id": self.next_id, "rng": self.rng.bit_generator.state,
+                "population": candidates_state(self.population)}
 
     @classmethod
-    def from_state(cls, params: GAParams, st: dict[str, Any]) -> "GA":
+    def from_state(cls, cfg: GAConfig, problem: Problem, population: int, st: dict[str, Any]) -> "GA":
         rng = np.random.default_rng()
         rng.bit_generator.state = st["rng"]
-        pop = [Individual(int(x["id"]), Genome(np.array(x["genome"])), tuple(x["parents"]), bool(x["elite"]))
-               for x in st["population"]]
-        return cls(params, rng, int(st["generation"]), pop, int(st["next_id"]))
+        return cls(cfg, problem, population, rng, int(st["generation"]), candidates_from_state(st["population"]),
+                   int(st["next_id"]))

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import math
 from collections import deque
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Callable
 
@@ -21,11 +22,52 @@ from stable_baselines3 import PPO
 from stable_baselines3.common.logger import Logger, configure
 from stable_baselines3.common.vec_env import VecEnv, VecNormalize
 
+from ..config import need
 from ..errors import UserError
-from ..run.config import PPOSection
 
 
-def make_vec_normalize(venv: VecEnv, cfg: PPOSection, gamma: float) -> VecNormalize:
+@dataclass
+class PPOConfig:
+    """PPO's hyperparameters and threads (run config section ``ppo``); why these values: docs/DECISIONS.md."""
+
+    learning_rate: float = 3e-4  #: Adam's step size
+    n_epochs: int = 3  #: passes over each round's rollout (3, not 5: as good over 6 seeds, the update ~40 % cheaper)
+    minibatches: int = 4  #: per round's rollout (batch size = round_steps / minibatches)
+    gamma: float = 0.99  #: discount per control step
+    gae_lambda: float = 0.95  #: GAE's lambda
+    clip_range: float = 0.2  #: PPO's ratio clip
+    ent_coef: float = 0.0  #: entropy bonus weight
+    vf_coef: float = 0.5  #: value loss weight
+    max_grad_norm: float = 0.5  #: gradient norm clip
+    #: hidden layers of policy and value nets (tanh); [128, 128]: as good as [256, 256], the update ~45 % cheaper
+    net_arch: list[int] = field(default_factory=lambda: [128, 128])
+    log_std_init: float = -2.0  #: initial log std of the action noise (std 0.14)
+    normalize_obs: bool = True  #: VecNormalize observation statistics, part of the policy's state
+    normalize_reward: bool = True  #: VecNormalize's reward scaling by a running return std
+    torch_threads: int = 1  #: for inference during collection: 1 is as fast as 2 and leaves a core to the physics
+    train_threads: int = 2  #: for the PPO update, while the physics threads are idle
+
+    def validate(self, key: str, round_steps: int) -> None:
+        """ConfigError naming ``key.field``; ``round_steps``: the rollout the minibatches split."""
+        need(self.learning_rate > 0, f"{key}.learning_rate", self.learning_rate, "must be > 0")
+        need(self.n_epochs >= 1, f"{key}.n_epochs", self.n_epochs, "must be >= 1")
+        need(self.minibatches >= 1 and round_steps % self.minibatches == 0, f"{key}.minibatches", self.minibatches,
+             f"must be >= 1 and divide round_steps ({round_steps})")
+        need(round_steps // max(self.minibatches, 1) >= 2, f"{key}.minibatches", self.minibatches,
+             "leaves minibatches of fewer than 2 samples")
+        for k in ("gamma", "gae_lambda"):
+            need(0 < getattr(self, k) <= 1, f"{key}.{k}", getattr(self, k), "must be in (0, 1]")
+        need(self.clip_range > 0, f"{key}.clip_range", self.clip_range, "must be > 0")
+        need(self.ent_coef >= 0 and self.vf_coef >= 0, f"{key}.ent_coef", self.ent_coef, "coefficients must be >= 0")
+        need(self.max_grad_norm > 0, f"{key}.max_grad_norm", self.max_grad_norm, "must be > 0")
+        need(isinstance(self.net_arch, list) and len(self.net_arch) >= 1
+             and all(isinstance(x, int) and not isinstance(x, bool) and x >= 1 for x in self.net_arch),
+             f"{key}.net_arch", self.net_arch, "must be a list of positive layer widths")
+        need(self.torch_threads >= 1, f"{key}.torch_threads", self.torch_threads, "must be >= 1")
+        need(self.train_threads >= 1, f"{key}.train_threads", self.train_threads, "must be >= 1")
+
+
+def make_vec_normalize(venv: VecEnv, cfg: PPOConfig, gamma: float) -> VecNormalize:
     return FastVecNormalize(venv, norm_obs=cfg.normalize_obs, norm_reward=cfg.normalize_reward, gamma=gamma,
                             clip_obs=10.0)
 
@@ -33,7 +75,7 @@ def make_vec_normalize(venv: VecEnv, cfg: PPOSection, gamma: float) -> VecNormal
 class Learner:
     """A PPO policy shared by all envs of a VecNormalize-wrapped population VecEnv."""
 
-    def __init__(self, env: VecNormalize, cfg: PPOSection, steps_per_env: int, seed: int,
+    def __init__(self, env: VecNormalize, cfg: PPOConfig, steps_per_env: int, seed: int,
                  tb_dir: str | Path | None = None):
         self.cfg = cfg
         self.train_threads = max(cfg.torch_threads, cfg.train_threads)
@@ -201,13 +243,10 @@ def _store_step(observations, actions, rewards, episode_starts, k: int, obs, act
 
 
 def _warm_up_matmul(threads: int) -> None:
-    """One small matrix product and its backward pass with ``threads`` torch threads, now.
+    """One small matrix product and its backward pass with ``threads`` torch threads, now (results thrown away).
 
-    Without it the process's first multi-threaded matrix product came in the first PPO update,
-    after the physics threads and numpy had run, and in ~7 % of training processes (13 of ~185 on
-    this VM, same seed) that update's gradients differed from the usual ones from the very first
-    minibatch (relative 4e-6), from the same inputs; the process then stayed on that alternative
-    result. With this warm-up first: 0 of 80. The numbers it computes are thrown away.
+    Without it a few % of processes computed the first update's gradients another way and stayed on
+    it (docs/DECISIONS.md, "a warm-up matmul").
     """
     torch.set_num_threads(threads)
     a = torch.ones(1250, 256, requires_grad=True)

@@ -204,7 +204,8 @@ def rest_pose(genome, body_cfg=None):
     """(model, data) of a genome standing in its rest pose, goal hidden, kinematics done."""
     import mujoco
 
-    from ..body.builder import BodyConfig, build_model
+    from ..body.builder import BodyConfig
+    from ..world.scene import build_model
 
     model = build_model(genome, body_cfg or BodyConfig())
     hide_goal(model)

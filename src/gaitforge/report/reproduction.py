@@ -92,7 +92,7 @@ class Run:
 
     @property
     def mutate(self) -> bool:
-        return bool(self.data.cfg.ga.mutate)
+        return bool(self.data.cfg.search.ga.mutate)
 
     def mark(self) -> str:
         """' (unfinished)' for a run still training or stopped early."""

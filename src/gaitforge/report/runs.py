@@ -236,7 +236,7 @@ class RunData:
             "population": cfg.population,
             "torque_multiplier": cfg.body.torque_multiplier,
             "actuation": cfg.body.actuation,
-            "mutation": cfg.ga.mutate,
+            "mutation": cfg.search.ga.mutate,
             "final_lesson": self.final_lesson,
             "lessons": len(cfg.lesson_list()) - 1,
             "best_fitness": max(fit) if fit else None,

@@ -3,6 +3,12 @@
 A config is a nested dict of plain values (saved as config.yaml with every run) that
 ``RunConfig.from_dict`` turns into typed, validated dataclasses.  Unknown keys,
 values of the wrong type and values out of range raise ConfigError naming the key.
+
+The run config composes the packages' own configs, each with its checks beside it:
+``body`` is ``body.builder.BodyConfig``, ``search`` is ``evolve.search.SearchConfig`` (its
+``ga`` section is also read from a top-level ``ga:``, the key of runs before it), ``ppo`` is
+``learn.ppo.PPOConfig``; ``task`` and ``curriculum`` are the sections below.  The generic
+dict-to-dataclass builder is ``gaitforge.config.build``.
 """
 
 from __future__ import annotations
@@ -17,24 +23,15 @@ from typing import Any
 
 import yaml
 
-from ..body.builder import ACTUATIONS, BodyConfig
+from ..body.builder import BodyConfig
+from ..config import ConfigError, build, need
 from ..errors import SEED_MAX
+from ..evolve.search import SearchConfig
+from ..learn.ppo import PPOConfig
 from ..task.curriculum import Lesson, SEED_LESSONS
 from ..task.goal_reach import TaskConfig
-from ..world.arena import ArenaConfig
 
-
-class ConfigError(ValueError):
-    """A bad config: the message names the key and the value."""
-
-
-@dataclass
-class BodySection:
-    actuation: str = "joint_motor"  #: 'joint_motor' (motors on joints) or 'limb_torque' (seed: external torques)
-    torque_multiplier: float = 250.0  #: the seed's T; peak torque of a part = T * area / ref_area (N m)
-    ref_area: float = 0.05  #: m^2
-    armature: float = 0.1  #: kg m^2 per hinge
-    damping: float = 1.0  #: N m s / rad per hinge
+__all__ = ["ConfigError", "PRESETS", "PRESET_HELP", "RunConfig", "parse_set", "load_yaml", "resolve", "yaml_load"]
 
 
 @dataclass
@@ -61,52 +58,20 @@ class CurriculumSection:
 
 
 @dataclass
-class GASection:
-    tournament_size: int = 3
-    crossover_p: float = 0.5  #: per attribute: take parent B's value with this probability
-    mutation_rate: float = 0.1  #: per attribute mutation probability
-    mutation_sigma: float = 0.35  #: log-normal step: value * exp(sigma * N(0, 1))
-    init_mutation_rate: float = 1.0  #: per attribute, for the first generation's mutations of the default body
-    mutate: bool = True  #: False: no mutation at all and every body the default (seed model 4)
-    elitism: bool = True  #: the fittest of each generation goes on unchanged and is scored again
-
-
-@dataclass
-class PPOSection:
-    learning_rate: float = 3e-4
-    #: 3, not 5: the update is ~40 % cheaper and, over 6 seeds of the default preset, every seed left lesson 1
-    #: (4 of 6 with 5) and 5 of 6 reached lesson 5 (2 of 6) in 1 M steps (docs/LEARNING.md)
-    n_epochs: int = 3
-    minibatches: int = 4  #: per round's rollout (batch size = round_steps / minibatches)
-    gamma: float = 0.99
-    gae_lambda: float = 0.95
-    clip_range: float = 0.2
-    ent_coef: float = 0.0
-    vf_coef: float = 0.5
-    max_grad_norm: float = 0.5
-    #: [128, 128], not [256, 256] (until 2026-12-15): the update costs ~45 % less; over 6 seeds of the default
-    #: preset the same 5 of 6 reached lesson 5, sooner (median 675 k against 802 k), lessons 2-3 later (docs/LEARNING.md)
-    net_arch: list[int] = field(default_factory=lambda: [128, 128])
-    log_std_init: float = -2.0  #: action noise std 0.14: cleared lessons 1-3 at 745 k steps, against 875 k at -1.6
-    normalize_obs: bool = True  #: VecNormalize observation statistics, part of the policy's state
-    normalize_reward: bool = True
-    torch_threads: int = 1  #: for inference during collection: 1 is as fast as 2 and leaves a core to the physics
-    train_threads: int = 2  #: for the PPO update, while the physics threads are idle
-
-
-@dataclass
 class RunConfig:
-    seed: int = 0
+    """A whole run: the top-level settings and every package's section."""
+
+    seed: int = 0  #: seeds every random draw of the run (search, env resets, torch, numpy)
     total_steps: int = 1_000_000  #: env steps summed over the population
-    population: int = 10
+    population: int = 10  #: bodies per generation, stepped together
     round_steps: int = 5000  #: env steps per generation, summed over the population
     nthread: int = 2  #: physics threads (mujoco.batch)
-    checkpoint_every: int = 5  #: generations between checkpoints (and the last): ~25 ms each, a kill loses < 5 rounds
-    body: BodySection = field(default_factory=BodySection)
-    task: TaskSection = field(default_factory=TaskSection)
-    curriculum: CurriculumSection = field(default_factory=CurriculumSection)
-    ga: GASection = field(default_factory=GASection)
-    ppo: PPOSection = field(default_factory=PPOSection)
+    checkpoint_every: int = 5  #: generations between checkpoints (and the last); a kill loses fewer rounds than this
+    body: BodyConfig = field(default_factory=BodyConfig)  #: how a genome becomes a creature
+    task: TaskSection = field(default_factory=TaskSection)  #: episode, reward and posture settings
+    curriculum: CurriculumSection = field(default_factory=CurriculumSection)  #: lessons and when to advance
+    search: SearchConfig = field(default_factory=SearchConfig)  #: the body search (GA or CMA-ES)
+    ppo: PPOConfig = field(default_factory=PPOConfig)  #: the shared policy's learner
 
     # ------------------------------------------------------------------ derived
     @property
@@ -114,9 +79,7 @@ class RunConfig:
         return self.round_steps // self.population
 
     def body_config(self) -> BodyConfig:
-        b = self.body
-        return BodyConfig(actuation=b.actuation, torque_multiplier=b.torque_multiplier, ref_area=b.ref_area,
-                          armature=b.armature, damping=b.damping, arena=ArenaConfig())
+        return self.body
 
     def lesson_list(self) -> list[Lesson]:
         return [Lesson(**x) for x in self.curriculum.lessons]
@@ -135,15 +98,11 @@ class RunConfig:
     # ------------------------------------------------------------------ parse
     @classmethod
     def from_dict(cls, d: dict[str, Any]) -> "RunConfig":
-        cfg = _build(cls, d, "")
+        cfg = build(cls, legacy_keys(d), "")
         cfg.validate()
         return cfg
 
     def validate(self) -> None:
-        def need(ok: bool, key: str, value: Any, why: str) -> None:
-            if not ok:
-                raise ConfigError(f"{key}={value!r}: {why}")
-
         need(0 <= self.seed <= SEED_MAX, "seed", self.seed, f"must be in [0, {SEED_MAX}]")
         need(self.population >= 2, "population", self.population, "must be >= 2")
         need(self.round_steps >= self.population, "round_steps", self.round_steps, "must be >= population")
@@ -152,12 +111,6 @@ class RunConfig:
         need(self.total_steps >= self.round_steps, "total_steps", self.total_steps, "must be >= round_steps")
         need(self.nthread >= 0, "nthread", self.nthread, "must be >= 0")
         need(self.checkpoint_every >= 1, "checkpoint_every", self.checkpoint_every, "must be >= 1")
-        b = self.body
-        need(b.actuation in ACTUATIONS, "body.actuation", b.actuation, f"must be one of {list(ACTUATIONS)}")
-        for k in ("torque_multiplier", "ref_area"):
-            need(getattr(b, k) > 0, f"body.{k}", getattr(b, k), "must be > 0")
-        for k in ("armature", "damping"):
-            need(getattr(b, k) >= 0, f"body.{k}", getattr(b, k), "must be >= 0")
         t = self.task
         need(t.max_episode_steps >= 1, "task.max_episode_steps", t.max_episode_steps, "must be >= 1")
         need(1 <= t.frame_skip <= 50, "task.frame_skip", t.frame_skip, "must be in [1, 50]")
@@ -181,76 +134,20 @@ class RunConfig:
              f"must index the {len(c.lessons)} lessons")
         need(c.min_lesson_length >= 0, "curriculum.min_lesson_length", c.min_lesson_length, "must be >= 0")
         need(c.window >= 1, "curriculum.window", c.window, "must be >= 1")
-        g = self.ga
-        need(1 <= g.tournament_size <= self.population, "ga.tournament_size", g.tournament_size,
-             f"must be in [1, population={self.population}]")
-        for k in ("crossover_p", "mutation_rate", "init_mutation_rate"):
-            need(0 <= getattr(g, k) <= 1, f"ga.{k}", getattr(g, k), "is a probability, must be in [0, 1]")
-        need(g.mutation_sigma >= 0, "ga.mutation_sigma", g.mutation_sigma, "must be >= 0")
-        p = self.ppo
-        need(p.learning_rate > 0, "ppo.learning_rate", p.learning_rate, "must be > 0")
-        need(p.n_epochs >= 1, "ppo.n_epochs", p.n_epochs, "must be >= 1")
-        need(p.minibatches >= 1 and self.round_steps % p.minibatches == 0, "ppo.minibatches", p.minibatches,
-             f"must be >= 1 and divide round_steps ({self.round_steps})")
-        need(self.round_steps // max(p.minibatches, 1) >= 2, "ppo.minibatches", p.minibatches,
-             "leaves minibatches of fewer than 2 samples")
-        for k in ("gamma", "gae_lambda"):
-            need(0 < getattr(p, k) <= 1, f"ppo.{k}", getattr(p, k), "must be in (0, 1]")
-        need(p.clip_range > 0, "ppo.clip_range", p.clip_range, "must be > 0")
-        need(p.ent_coef >= 0 and p.vf_coef >= 0, "ppo.ent_coef", p.ent_coef, "coefficients must be >= 0")
-        need(p.max_grad_norm > 0, "ppo.max_grad_norm", p.max_grad_norm, "must be > 0")
-        need(isinstance(p.net_arch, list) and len(p.net_arch) >= 1
-             and all(isinstance(x, int) and not isinstance(x, bool) and x >= 1 for x in p.net_arch),
-             "ppo.net_arch", p.net_arch, "must be a list of positive layer widths")
-        need(p.torch_threads >= 1, "ppo.torch_threads", p.torch_threads, "must be >= 1")
-        need(p.train_threads >= 1, "ppo.train_threads", p.train_threads, "must be >= 1")
+        self.search.validate("search", self.population)
+        self.ppo.validate("ppo", self.round_steps)
 
 
-def _build(cls, d: Any, prefix: str):
-    """Make dataclass `cls` from dict `d`, checking keys and types; error keys are dotted paths."""
-    if not isinstance(d, dict):
-        raise ConfigError(f"{prefix.rstrip('.') or 'config'}={d!r}: must be a mapping")
-    fields = {f.name: f for f in dataclasses.fields(cls)}
-    unknown = [k for k in d if k not in fields]
-    if unknown:
-        raise ConfigError(f"unknown config key '{prefix}{unknown[0]}' (known: {', '.join(fields)})")
-    kwargs = {}
-    defaults = cls()
-    for name, f in fields.items():
-        if name not in d:
-            continue
-        v, key = d[name], f"{prefix}{name}"
-        default = getattr(defaults, name)
-        if dataclasses.is_dataclass(default):
-            kwargs[name] = _build(type(default), v, key + ".")
-        else:
-            kwargs[name] = _coerce(v, default, key)
-    return cls(**kwargs)
-
-
-def _coerce(v: Any, default: Any, key: str) -> Any:
-    if isinstance(default, bool):
-        if not isinstance(v, bool):
-            raise ConfigError(f"{key}={v!r}: must be true or false")
-        return v
-    if isinstance(default, int):
-        if isinstance(v, bool) or not (isinstance(v, int) or (isinstance(v, float) and math.isfinite(v)
-                                                               and v == int(v))):
-            raise ConfigError(f"{key}={v!r}: must be a whole number")
-        return int(v)
-    if isinstance(default, float):
-        if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v):
-            raise ConfigError(f"{key}={v!r}: must be a finite number")
-        return float(v)
-    if isinstance(default, str):
-        if not isinstance(v, str):
-            raise ConfigError(f"{key}={v!r}: must be a string")
-        return v
-    if isinstance(default, list):
-        if not isinstance(v, list):
-            raise ConfigError(f"{key}={v!r}: must be a list")
-        return copy.deepcopy(v)
-    return v
+def legacy_keys(d: Any) -> Any:
+    """A config dict with the keys of older runs mapped to today's: top-level ``ga:`` -> ``search.ga``
+    (merged over it: ``ga`` came from a later layer, or is the only one).  Other values pass through."""
+    if not isinstance(d, dict) or "ga" not in d:
+        return d
+    out = {k: v for k, v in d.items() if k != "ga"}
+    search = out.get("search", {})
+    if not isinstance(search, dict):
+        return out  # build() names search's bad value
+    return {**out, "search": deep_merge(search, {"ga": d["ga"]})}
 
 
 # --------------------------------------------------------------------------- presets
@@ -359,11 +256,8 @@ def resolve(preset: str | None = None, file: str | Path | None = None, sets: lis
     name = preset or "default"
     if name not in PRESETS:
         raise ConfigError(f"unknown preset '{name}' (known: {', '.join(PRESETS)})")
-    d = deep_merge(RunConfig().to_dict(), PRESETS[name])
-    if file is not None:
-        d = deep_merge(d, load_yaml(file))
-    if sets:
-        d = deep_merge(d, parse_set(sets))
-    if overrides:
-        d = deep_merge(d, overrides)
+    d = deep_merge(RunConfig().to_dict(), legacy_keys(PRESETS[name]))
+    for layer in (load_yaml(file) if file is not None else None, parse_set(sets) if sets else None, overrides):
+        if layer:
+            d = deep_merge(d, legacy_keys(layer))
     return RunConfig.from_dict(d)

@@ -1,13 +1,13 @@
-"""The co-evolution loop: one shared PPO policy trains P bodies a round at a time; the GA breeds between rounds.
+"""The co-evolution loop: one shared PPO policy trains P bodies a round at a time; the search breeds between rounds.
 
 Per generation g:
-1. the GA's population (P genomes) is built into the batched sim and every env resets;
+1. the search's population (P genomes; ``search.algorithm``: the GA or CMA-ES) is built into the batched sim and every env resets;
 2. PPO collects ``round_steps / P`` steps in each env and updates once;
 3. each individual's fitness = return of its last completed episode in the round (of the
    episode in progress if none completed; with the default 500-step time limit and
    500 steps per individual every individual completes at least one);
 4. the curriculum sees every completed episode's return and may advance a lesson;
-5. the GA breeds generation g+1; metrics and population records are appended; then a
+5. the search breeds generation g+1; metrics and population records are appended; then a
    checkpoint is written and committed atomically (see ``run.store``).
 """
 
@@ -26,37 +26,31 @@ from typing import Any
 import numpy as np
 import torch
 
-from ..body.builder import export_mjcf
-from ..evolve.ga import GA, GAParams
+from ..evolve import search
 from ..learn.ppo import Learner, make_vec_normalize
 from ..sim.vec_env import PopulationVecEnv
 from ..task.curriculum import Curriculum
+from ..world.scene import export_mjcf
 from .config import RunConfig
+from .design import individuals, restore_search, start_search
 from .store import RunDir, RunDirError
 
 STATE_VERSION = 1
 
 
-def ga_params(cfg: RunConfig) -> GAParams:
-    g = cfg.ga
-    return GAParams(population=cfg.population, tournament_size=g.tournament_size, crossover_p=g.crossover_p,
-                    mutation_rate=g.mutation_rate, mutation_sigma=g.mutation_sigma,
-                    init_mutation_rate=g.init_mutation_rate, mutate=g.mutate, elitism=g.elitism)
-
-
 class Trainer:
-    """Owns the loop; body, task, sim, GA and curriculum know nothing of each other or of it."""
+    """Owns the loop; body, task, sim, search and curriculum know nothing of each other or of it."""
 
     def __init__(self, cfg: RunConfig, run: RunDir):
         self.cfg = cfg
         self.run = run
         c = cfg.curriculum
         self.curriculum = Curriculum(cfg.lesson_list(), c.start_lesson, c.min_lesson_length, c.window)
-        self.ga = GA.start(ga_params(cfg), cfg.seed)
+        self.search = start_search(cfg.search, cfg.population, cfg.seed)
         self.steps = 0
         self.wall_time = 0.0
         self._best_exported = None  # the genome whose MJCF best/body.xml holds
-        genomes = [i.genome for i in self.ga.ask()]
+        genomes = [i.genome for i in individuals(self.search)]
         self.venv = PopulationVecEnv(genomes, cfg.body_config(), cfg.task_config(self.curriculum.lesson),
                                      nthread=cfg.nthread, seed=cfg.seed)
         self.env = make_vec_normalize(self.venv, cfg.ppo, cfg.ppo.gamma)
@@ -87,7 +81,10 @@ class Trainer:
         except Exception as e:
             raise RunDirError(f"checkpoint {path} is unreadable: policy.zip / vecnormalize.pkl: "
                               f"{type(e).__name__}: {str(e).splitlines()[0] if str(e) else ''}") from None
-        self.ga = GA.from_state(ga_params(self.cfg), st["ga"])
+        try:  # runs of before the search had a name saved the GA's state as "ga"
+            self.search = restore_search(self.cfg.search, self.cfg.population, st.get("search", st.get("ga")))
+        except (ValueError, KeyError, TypeError) as e:
+            raise RunDirError(f"checkpoint {path}: the search state does not fit the config: {e}") from None
         self.curriculum.load_state(st["curriculum"])
         self.steps, self.wall_time = int(st["steps"]), float(st["wall_time"])
         random.setstate(st["random"]["python"])
@@ -104,7 +101,7 @@ class Trainer:
         d.mkdir(parents=True, exist_ok=True)
         self.learner.save(d / "policy.zip", d / "vecnormalize.pkl")
         st = {
-            "version": STATE_VERSION, "ga": self.ga.state(), "curriculum": self.curriculum.state(),
+            "version": STATE_VERSION, "search": search.save(self.search), "curriculum": self.curriculum.state(),
             "steps": self.steps, "wall_time": self.wall_time,
             "random": {"python": random.getstate(), "numpy": np.random.get_state(),
                        "torch": torch.get_rng_state(),
@@ -151,9 +148,9 @@ class Trainer:
         gc.freeze()
         try:
             while self.steps < cfg.total_steps:
-                gen = self.ga.generation
+                gen = self.search.generation
                 t0 = time.perf_counter()
-                pop = self.ga.ask()
+                pop = individuals(self.search)
                 self.venv.set_task(cfg.task_config(self.curriculum.lesson))
                 self.venv.set_bodies([i.genome for i in pop])
                 self.learner.restart_episodes(self.env.reset())
@@ -180,7 +177,7 @@ class Trainer:
                     "fitness": float(fitness[k]), "elite": ind.elite, "episodes": len(stats.completed[k]),
                     "reached_goal": sum(e.reached for e in stats.completed[k]),
                 } for k, ind in enumerate(pop)]
-                self.ga.tell(fitness)
+                self.search.tell(fitness)
                 self.steps += cfg.round_steps
                 dt = time.perf_counter() - t0
                 self.wall_time += dt
@@ -225,7 +222,7 @@ class Trainer:
         meta = self.run.meta()
         meta.update(status="finished", finished_at=time.strftime("%Y-%m-%dT%H:%M:%S"), steps=self.steps)
         self.run.write_meta(meta)
-        return {"steps": self.steps, "generations": self.ga.generation, "lesson": self.curriculum.lesson,
+        return {"steps": self.steps, "generations": self.search.generation, "lesson": self.curriculum.lesson,
                 "wall_time": self.wall_time, "best": last_best}
 
     def close(self) -> None:

@@ -33,10 +33,11 @@ from mujoco.batch import Batch, SimulationError
 from numba import njit
 
 from ..body import parts as P
-from ..body.builder import BodyConfig, build_model, geom_name
+from ..body.builder import BodyConfig, geom_name
 from ..body.genome import Genome
 from ..task import goal_reach as T
 from ..world.arena import FLOOR, GOAL_BODY, GOAL_DISC
+from ..world.scene import build_model
 
 _FULL = mujoco.mjtState.mjSTATE_FULLPHYSICS
 _MAX_QVEL = 1e3  # rad/s or m/s: beyond this the simulation has blown up

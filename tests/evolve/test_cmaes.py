@@ -1,0 +1,147 @@
+"""CMA-ES behind ask/tell: valid candidates, it optimises, its state resumes bit for bit, the registry."""
+
+import pickle
+
+import numpy as np
+import pytest
+
+from gaitforge.body.genome import Genome, is_valid
+from gaitforge.evolve import search
+from gaitforge.evolve.base import ALGORITHMS, Problem
+from gaitforge.evolve.cmaes import CMAES, CMAESConfig
+from gaitforge.evolve.ga import GA
+from gaitforge.evolve.search import SearchConfig
+from gaitforge.run.design import GENOME_PROBLEM
+
+TARGET = np.array([[0.5, 2.0, 1.0], [1.5, 0.3, 2.5]])
+# A problem of plain arrays (no body): maximise closeness to TARGET in log space; repair is the identity.
+PLAIN = Problem(center=np.ones((2, 3)), low=1 / 9, high=3.0, repair=lambda x: np.array(x, dtype=np.float64),
+                sample=lambda rng, rate, sigma: np.ones((2, 3)))
+
+
+def plain_fitness(pop):
+    return np.array([-float(np.sum((np.log(c.x) - np.log(TARGET)) ** 2)) for c in pop])
+
+
+def test_candidates_are_valid_repaired_genomes_and_ask_repeats_until_tell():
+    es = CMAES.start(CMAESConfig(), GENOME_PROBLEM, 10, seed=1)
+    pop = es.ask()
+    assert len(pop) == 10 and len({c.id for c in pop}) == 10
+    assert all(is_valid(Genome(c.x)) for c in pop)
+    assert all(c.parents == () and not c.elite for c in pop)
+    assert [c.id for c in es.ask()] == [c.id for c in pop]
+    nxt = es.tell(np.arange(10.0))
+    assert es.generation == 1 and {c.id for c in nxt}.isdisjoint({c.id for c in pop})
+    assert all(is_valid(Genome(c.x)) for c in nxt)
+
+
+def test_it_optimises_within_the_bounds():
+    es = CMAES.start(CMAESConfig(sigma0=0.5), PLAIN, 10, seed=0)
+    first = plain_fitness(es.ask()).max()
+    for _ in range(60):
+        pop = es.ask()
+        assert all(np.all((c.x >= 1 / 9) & (c.x <= 3.0)) for c in pop)
+        es.tell(plain_fitness(pop))
+    last = plain_fitness(es.ask()).max()
+    assert last > -0.01 > first
+
+
+def test_the_repair_penalty_pulls_samples_towards_designs_that_need_none():
+    """With a repair that sets entry (0, 0) to 1, a flat fitness, and the penalty on, the mean of that
+    entry's samples (log) goes to 0; told values are -fitness + penalty * squared log distance moved."""
+    def repair(x):
+        y = np.array(x, dtype=np.float64)
+        y[0, 0] = 1.0
+        return y
+
+    pb = Problem(center=np.full((2, 3), 2.0), low=1 / 9, high=3.0, repair=repair, sample=PLAIN.sample)
+    es = CMAES.start(CMAESConfig(sigma0=0.3, repair_penalty=10.0), pb, 10, seed=4)
+    for _ in range(40):
+        es.tell(np.zeros(10))
+    assert abs(es.es.mean[0]) < 0.1 and abs(es.es.mean[1] - np.log(2.0)) < 0.5
+
+
+def test_state_roundtrip_resumes_bit_for_bit():
+    a = CMAES.start(CMAESConfig(), GENOME_PROBLEM, 10, seed=7)
+    for _ in range(3):
+        a.tell(np.array([float(c.x.sum()) for c in a.ask()]))
+    saved = pickle.loads(pickle.dumps(search.save(a)))
+    b = search.restore(SearchConfig(algorithm="cmaes"), GENOME_PROBLEM, 10, saved)
+    for _ in range(4):
+        pa, pb = a.ask(), b.ask()
+        assert [c.id for c in pa] == [c.id for c in pb]
+        assert all(np.array_equal(x.x, y.x) for x, y in zip(pa, pb))
+        f = np.array([float(c.x[2, 1]) for c in pa])
+        a.tell(f)
+        b.tell(f)
+
+
+def test_same_seed_same_samples_and_no_global_numpy_draws():
+    before = np.random.get_state()[1].copy()
+    a, b = CMAES.start(CMAESConfig(), GENOME_PROBLEM, 6, 3), CMAES.start(CMAESConfig(), GENOME_PROBLEM, 6, 3)
+    c = CMAES.start(CMAESConfig(), GENOME_PROBLEM, 6, 4)
+    a.tell(np.arange(6.0))
+    b.tell(np.arange(6.0))
+    assert all(np.array_equal(x.x, y.x) for x, y in zip(a.ask(), b.ask()))
+    assert not all(np.array_equal(x.x, y.x) for x, y in zip(a.ask(), c.ask()))
+    assert np.array_equal(np.random.get_state()[1], before)
+
+
+def test_registry_config_and_a_mismatched_state():
+    assert ALGORITHMS == {"ga": GA, "cmaes": CMAES}
+    assert isinstance(search.start(SearchConfig(algorithm="cmaes"), GENOME_PROBLEM, 4, 0), CMAES)
+    ga = search.start(SearchConfig(), GENOME_PROBLEM, 4, 0)
+    assert isinstance(ga, GA)
+    with pytest.raises(ValueError, match="saved search is 'ga'"):
+        search.restore(SearchConfig(algorithm="cmaes"), GENOME_PROBLEM, 4, search.save(ga))
+    with pytest.raises(ValueError, match="search.algorithm='nes'"):
+        SearchConfig(algorithm="nes").validate("search", 4)
+    with pytest.raises(ValueError, match="search.cmaes.sigma0=0.0"):
+        SearchConfig(algorithm="cmaes", cmaes=CMAESConfig(sigma0=0.0)).validate("search", 4)
+
+
+def test_tell_rejects_bad_fitness():
+    es = CMAES.start(CMAESConfig(), GENOME_PROBLEM, 4, 0)
+    with pytest.raises(ValueError):
+        es.tell(np.array([1.0, np.inf, 0.0, 0.0]))
+    with pytest.raises(ValueError):
+        es.tell(np.zeros(5))
+
+
+def _train(*args, wait_rows=None):
+    """``gaitforge train`` in a subprocess; with wait_rows, SIGKILL it once metrics.csv holds that many rows."""
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    cmd = [sys.executable, "-m", "gaitforge.cli", "train", *args, "--no-progress"]
+    if wait_rows is None:
+        p = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+        assert p.returncode == 0, p.stderr
+        return
+    out = args[args.index("--out") + 1]
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    metrics = os.path.join(out, "metrics.csv")
+    deadline = time.time() + 300
+    while time.time() < deadline and not (os.path.exists(metrics) and len(open(metrics).readlines()) >= 1 + wait_rows):
+        time.sleep(0.01)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+
+
+def test_a_cmaes_run_killed_and_resumed_writes_what_an_uninterrupted_one_does(tmp_path):
+    from gaitforge.run.store import RunDir
+
+    args = ["--preset", "tiny", "--steps", "4000", "--set", "search.algorithm=cmaes", "--set", "checkpoint_every=3"]
+    ref, run = tmp_path / "ref", tmp_path / "run"
+    _train(*args, "--out", str(ref))
+    _train(*args, "--out", str(run), wait_rows=4)  # generation 3 written after the checkpoint of generation 2
+    assert 4 <= len(RunDir(run).metrics()) < 10 and RunDir.open(run).latest_checkpoint()[0] == 2
+    _train("--resume", str(run))
+    strip = lambda rows: [{k: v for k, v in r.items() if k not in ("steps_per_s", "wall_time")} for r in rows]  # noqa: E731
+    assert strip(RunDir(run).metrics()) == strip(RunDir(ref).metrics())
+    assert len(RunDir(ref).metrics()) == 10
+    assert (run / "population.jsonl").read_bytes() == (ref / "population.jsonl").read_bytes()
+    assert RunDir(run).config()["search"]["algorithm"] == "cmaes"
