@@ -16,6 +16,6 @@ def add_commands(sub) -> None:
     except ImportError:  # the report room may be absent in a partial install
         return
     add_report_commands(sub)
-    from .report.reproduction import add_results_commands
+    from .studies.seed_reproduction import add_results_commands
 
     add_results_commands(sub)

@@ -1,43 +1,13 @@
-"""One real tiny run (``gaitforge train --preset tiny``) and one real report of it, shared by the report tests."""
-
-import os
-import subprocess
-import sys
+"""The real report of the session's tiny run (``tiny_run``, tests/conftest.py), shared by the report tests."""
 
 import pytest
 
 
-def gaitforge(*args, timeout=300, check=False, display=False, env_extra=None):
-    """The real CLI in a subprocess (no DISPLAY unless asked); returns CompletedProcess (text)."""
-    env = {**os.environ, "PYTHONUNBUFFERED": "1"}
-    if not display:
-        env.pop("DISPLAY", None)
-    env.update(env_extra or {})
-    p = subprocess.run([sys.executable, "-m", "gaitforge.cli", *map(str, args)], capture_output=True, text=True,
-                       timeout=timeout, env=env)
-    if check and p.returncode != 0:
-        raise AssertionError(f"gaitforge {' '.join(map(str, args))} failed ({p.returncode}):\n{p.stdout}\n{p.stderr}")
-    return p
-
-
 @pytest.fixture(scope="session")
-def run_cli():
-    return gaitforge
-
-
-@pytest.fixture(scope="session")
-def tiny_run(tmp_path_factory):
-    """A finished 'tiny' run directory (2,000 steps, 5 generations of 4 bodies)."""
-    out = tmp_path_factory.mktemp("report_run") / "tiny"
-    gaitforge("train", "--preset", "tiny", "--out", out, "--no-progress", check=True)
-    return out
-
-
-@pytest.fixture(scope="session")
-def report(tiny_run, tmp_path_factory):
+def report(tiny_run, run_cli, tmp_path_factory):
     """``gaitforge report`` of the tiny run: (output directory, CompletedProcess)."""
     out = tmp_path_factory.mktemp("report_out") / "report"
-    p = gaitforge("report", tiny_run, "--out", out, "--no-progress", check=True)
+    p = run_cli("report", tiny_run, "--out", out, "--no-progress", check=True)
     return out, p
 
 

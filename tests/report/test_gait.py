@@ -11,7 +11,7 @@ import yaml
 
 from gaitforge.cli import main
 from gaitforge.errors import UserError
-from gaitforge.report import gait as G
+from gaitforge.report import gait
 
 DT = 0.04
 REST_Z = 0.95
@@ -33,7 +33,7 @@ def _traj(steps=500, *, xy=None, yaw=None, z=None, contacts=None, up=None, outco
     fwd = np.column_stack([np.cos(yaw), np.sin(yaw), np.zeros(n)])
     up = np.tile([0.0, 0.0, 1.0], (n, 1)) if up is None else np.asarray(up, float)
     contacts = np.ones((n, 4)) if contacts is None else np.asarray(contacts, float)
-    return G.Trajectory(pos, fwd, up, contacts, np.asarray(goal, float), outcome, DT, max_steps)
+    return gait.Trajectory(pos, fwd, up, contacts, np.asarray(goal, float), outcome, DT, max_steps)
 
 
 def _t(steps=500):
@@ -52,8 +52,8 @@ def _straight(speed, steps=500):
 
 
 def _measure(traj):
-    m = G.episode_metrics(traj)
-    return m, G.classify(m)
+    m = gait.episode_metrics(traj)
+    return m, gait.classify(m)
 
 
 def test_turning_in_place_spins():
@@ -161,42 +161,42 @@ def test_two_feet_stepping_is_other_and_tilt_is_measured():
 def test_reached_goal_rate_and_run_label_ties():
     m, _ = _measure(_traj(xy=_straight(1.0), contacts=_trot(), outcome="reached goal"))
     assert m["reach_rate"] == 1.0 and m["fall_rate"] == 0.0
-    assert G.run_label(["steps", "spins"]) == "spins"  # tie: the earlier in priority
-    assert G.run_label(["steps", "steps", "spins"]) == "steps"
-    assert G.run_label(["other", "slithers", "other", "slithers", "still"]) == "slithers"
+    assert gait.run_label(["steps", "spins"]) == "spins"  # tie: the earlier in priority
+    assert gait.run_label(["steps", "steps", "spins"]) == "steps"
+    assert gait.run_label(["other", "slithers", "other", "slithers", "still"]) == "slithers"
     with pytest.raises(ValueError):
-        G.run_label([])
+        gait.run_label([])
 
 
 def test_document_means_and_atomic_deterministic_json(tmp_path):
     spin_yaw = np.radians(90.0 * _t())
-    eps = [G.episode_metrics(_traj(xy=_straight(1.0), contacts=_trot())),
-           G.episode_metrics(_traj(xy=0.4 * np.column_stack([np.cos(spin_yaw), np.sin(spin_yaw)]), yaw=spin_yaw)),
-           G.episode_metrics(_traj(50, xy=_straight(1.0, 50), contacts=_trot(50), outcome="fell"))]
-    doc = G.gait_document(eps, run="r", lesson=3, seed=7, actuation="limb_torque", torque_multiplier=500.0)
+    eps = [gait.episode_metrics(_traj(xy=_straight(1.0), contacts=_trot())),
+           gait.episode_metrics(_traj(xy=0.4 * np.column_stack([np.cos(spin_yaw), np.sin(spin_yaw)]), yaw=spin_yaw)),
+           gait.episode_metrics(_traj(50, xy=_straight(1.0, 50), contacts=_trot(50), outcome="fell"))]
+    doc = gait.gait_document(eps, run="r", lesson=3, seed=7, actuation="limb_torque", torque_multiplier=500.0)
     assert list(doc) == ["version", "run", "lesson", "episodes", "seed", "actuation", "torque_multiplier", "label",
                          "labels", "metrics", "per_episode"]
     assert doc["labels"] == {"fell": 1, "spins": 1, "steps": 1} and doc["label"] == "fell"
-    assert set(doc["metrics"]) == set(G.METRIC_KEYS)
+    assert set(doc["metrics"]) == set(gait.METRIC_KEYS)
     assert doc["metrics"]["episode_steps"] == pytest.approx((500 + 500 + 50) / 3, abs=1e-6)
     assert doc["metrics"]["fall_rate"] == pytest.approx(1 / 3, abs=1e-6)
     assert doc["metrics"]["yaw_rate_dps"] == pytest.approx(30.0, rel=0.01)
     for e in doc["per_episode"]:
-        assert set(e) == {"outcome", "label", *G.METRIC_KEYS, "duty_factor_feet", "touchdown_hz_feet"}
+        assert set(e) == {"outcome", "label", *gait.METRIC_KEYS, "duty_factor_feet", "touchdown_hz_feet"}
     a, b = tmp_path / "a.json", tmp_path / "b.json"
-    G.write_json(doc, a)
-    G.write_json(doc, b)
+    gait.write_json(doc, a)
+    gait.write_json(doc, b)
     assert a.read_bytes() == b.read_bytes() and json.loads(a.read_text()) == doc
     assert sorted(p.name for p in tmp_path.iterdir()) == ["a.json", "b.json"]  # no temporary files left
 
 
 def test_bad_trajectories_are_rejected():
     with pytest.raises(ValueError):
-        G.episode_metrics(_traj(0))
+        gait.episode_metrics(_traj(0))
     t = _traj(10)
     t.contacts = t.contacts[:5]
     with pytest.raises(ValueError):
-        G.episode_metrics(t)
+        gait.episode_metrics(t)
 
 
 # --------------------------------------------------------------------------- a real replay through the CLI
@@ -233,12 +233,12 @@ def test_gait_of_a_real_tiny_run(run_copy, tmp_path, capsys):
                          "labels", "metrics", "per_episode"]
     assert doc["version"] == 1 and doc["run"] == "tiny" and doc["lesson"] == lesson and doc["episodes"] == 2
     assert doc["seed"] == 0 and doc["actuation"] == "joint_motor" and doc["torque_multiplier"] == 250.0
-    assert doc["label"] in G.LABELS and set(doc["labels"]) <= set(G.LABELS) and sum(doc["labels"].values()) == 2
-    assert set(doc["metrics"]) == set(G.METRIC_KEYS) and len(doc["per_episode"]) == 2
+    assert doc["label"] in gait.LABELS and set(doc["labels"]) <= set(gait.LABELS) and sum(doc["labels"].values()) == 2
+    assert set(doc["metrics"]) == set(gait.METRIC_KEYS) and len(doc["per_episode"]) == 2
     for e in doc["per_episode"]:
-        assert set(e) == {"outcome", "label", *G.METRIC_KEYS, "duty_factor_feet", "touchdown_hz_feet"}
+        assert set(e) == {"outcome", "label", *gait.METRIC_KEYS, "duty_factor_feet", "touchdown_hz_feet"}
         assert e["outcome"] in ("reached goal", "fell", "time out", "unstable simulation")
-        assert e["label"] in G.LABELS
+        assert e["label"] in gait.LABELS
         assert 1 <= e["episode_steps"] <= 100  # the tiny preset's time limit
         if e["outcome"] == "time out":
             assert e["episode_steps"] == 100
@@ -282,7 +282,7 @@ def test_gait_bad_input_is_a_one_line_error(run_copy, tmp_path, capsys, one_line
     assert e.value.code == 2 and err == ("gaitforge: error: argument --seed: must be in [0, 4294967295], got -1 "
                                          "(see gaitforge gait --help)\n")
     with pytest.raises(UserError, match="--seed must be >= 0"):
-        G.measure_run(run_copy, seed=-1)
+        gait.measure_run(run_copy, seed=-1)
     assert "is a directory" in one_line_error(["gait", run_copy, "--out", tmp_path])
     (run_copy / "best" / "policy.zip").unlink()
     assert "no trained policy" in one_line_error(["gait", run_copy])
@@ -324,4 +324,4 @@ def test_committed_gait_labels_agree_with_the_classifier():
     for f in files:
         max_steps = yaml.safe_load((f.parent / "config.yaml").read_text())["task"]["max_episode_steps"]
         for e in json.loads(f.read_text())["per_episode"]:
-            assert G.classify({**e, "max_steps": max_steps}) == e["label"], (f.parent.name, e["label"])
+            assert gait.classify({**e, "max_steps": max_steps}) == e["label"], (f.parent.name, e["label"])

@@ -9,7 +9,7 @@ import pytest
 from gaitforge.body.builder import BodyConfig
 from gaitforge.body.genome import Genome, sample_mutated_default
 from gaitforge.sim.batch import GoalReachBatch
-from gaitforge.task import goal_reach as T
+from gaitforge.task import goal_reach
 
 GENOMES = [Genome.default()] + [sample_mutated_default(np.random.default_rng(s)) for s in range(4)]
 FULL = mujoco.mjtState.mjSTATE_FULLPHYSICS
@@ -25,7 +25,7 @@ def test_batched_steps_are_bitwise_a_plain_mj_step_loop(nthread):
     """Each env's states, sensors and solver warm starts equal those of a plain
     ``mj_setState; ctrl; frame_skip x mj_step`` loop on a fresh MjData of the same model,
     over 60 control steps of strong random actions (T = 500) with episodes restarted."""
-    task = T.TaskConfig(max_episode_steps=1000)
+    task = goal_reach.TaskConfig(max_episode_steps=1000)
     batch = GoalReachBatch(GENOMES, BodyConfig(torque_multiplier=500.0), task, nthread=nthread, seed=3)
     for i in range(batch.n):
         batch.reset_env(i)
@@ -65,7 +65,7 @@ def test_reset_observation_is_the_batch_observation_of_that_env():
         batch.reset_env(i)
     batch.step(np.zeros((batch.n, batch.nu)))
     o2 = batch.reset_env(2)
-    assert o2.shape == (T.OBS_SIZE,) and o2.dtype == np.float32
+    assert o2.shape == (goal_reach.OBS_SIZE,) and o2.dtype == np.float32
     assert np.array_equal(o2, batch.observe()[2])
 
 
@@ -73,7 +73,7 @@ def test_render_data_draws_the_goal_marker_at_the_goal_after_steps():
     """data(i) is what renderers draw: the goal disc's pose must be the goal's, step after step."""
     from gaitforge.world.arena import GOAL_DISC
 
-    task = T.TaskConfig(goal_distance=30.0, max_goal_angle=30.0, goal_radius=4.0)
+    task = goal_reach.TaskConfig(goal_distance=30.0, max_goal_angle=30.0, goal_radius=4.0)
     batch = GoalReachBatch(GENOMES[:2], task=task, nthread=0, seed=1)
     for i in range(batch.n):
         batch.reset_env(i)
@@ -100,7 +100,7 @@ def _pitched_state(batch: GoalReachBatch, deg: float) -> None:
 def test_a_torso_tilted_past_max_tilt_is_a_fall(max_tilt, pitch, falls):
     """Off by default (180: only head or torso contact is a fall); below 180 a torso tilted past it has fallen,
     with the fall penalty and the episode's end, even in mid-air."""
-    task = T.TaskConfig(max_tilt_deg=max_tilt)
+    task = goal_reach.TaskConfig(max_tilt_deg=max_tilt)
     batch = GoalReachBatch([Genome.default()], task=task, nthread=0, seed=0)
     batch.reset_env(0)
     _pitched_state(batch, pitch)
@@ -111,15 +111,15 @@ def test_a_torso_tilted_past_max_tilt_is_a_fall(max_tilt, pitch, falls):
 
 
 def _outcome(qpos, task, sens=None, action=None, unstable=None, dist=None, goal=None):
-    """T.step_outcome on synthetic inputs (no physics): N envs of the default topology."""
-    n, nu = len(qpos), T.ACTION_SIZE
+    """goal_reach.step_outcome on synthetic inputs (no physics): N envs of the default topology."""
+    n, nu = len(qpos), goal_reach.ACTION_SIZE
     qvel = np.zeros((n, qpos.shape[1] - 1))
     sens = np.zeros((n, 6)) if sens is None else sens
-    out = dict(feet=np.zeros((n, 4)), obs=np.zeros((n, T.OBS_SIZE), np.float32), reward=np.zeros(n),
+    out = dict(feet=np.zeros((n, 4)), obs=np.zeros((n, goal_reach.OBS_SIZE), np.float32), reward=np.zeros(n),
                terms=np.zeros((n, 4)), flags=np.zeros((n, 4), bool))
     dist = np.full(n, 20.0) if dist is None else dist
     cos_tilt = float(np.cos(np.radians(task.max_tilt_deg))) if task.max_tilt_deg < 180 else -2.0
-    T.step_outcome(qpos, qvel, sens, np.arange(4), np.array([4, 5]), np.full((n, 2), 100.0) if goal is None else goal,
+    goal_reach.step_outcome(qpos, qvel, sens, np.arange(4), np.array([4, 5]), np.full((n, 2), 100.0) if goal is None else goal,
                    dist, np.square(np.zeros((n, nu)) if action is None else action).sum(axis=1),
                    np.zeros(n, bool) if unstable is None else unstable, np.zeros(n, np.int64), np.ones(n),
                    cos_tilt, task.min_height_frac, task.max_episode_steps, task.progress_scale, task.goal_radius,
@@ -131,21 +131,21 @@ def test_tilt_is_the_angle_between_up_axes():
     angles = np.array([0.0, 30.0, 59.0, 61.0, 120.0, 180.0])
     axis = np.array([0.6, 0.8, 0.0])  # any horizontal axis
     h = np.radians(angles)[:, None] / 2
-    qpos = np.zeros((len(angles), 7 + T.N_JOINTS))
+    qpos = np.zeros((len(angles), 7 + goal_reach.N_JOINTS))
     qpos[:, 2] = 1.0
     qpos[:, 3:7] = np.hstack([np.cos(h), np.sin(h) * axis])
-    out, _ = _outcome(qpos, T.TaskConfig(max_tilt_deg=60.0))
+    out, _ = _outcome(qpos, goal_reach.TaskConfig(max_tilt_deg=60.0))
     assert out["flags"][:, 1].tolist() == [False, False, False, True, True, True]
     # the observation's up vector (indices 15-17) is the rotated z axis: its z is cos(angle)
     np.testing.assert_allclose(out["obs"][:, 17], np.cos(np.radians(angles)), atol=1e-6)
-    out, _ = _outcome(qpos, T.TaskConfig())  # 180: tilt never ends an episode
+    out, _ = _outcome(qpos, goal_reach.TaskConfig())  # 180: tilt never ends an episode
     assert not out["flags"][:, 1].any()
 
 
 def test_step_outcome_terms_flags_and_distance():
     """Progress, arrival bonus, torque cost and the fall penalty as the task module's docstring states them."""
-    task = T.TaskConfig(goal_radius=6.0, max_episode_steps=3)
-    qpos = np.zeros((4, 7 + T.N_JOINTS))
+    task = goal_reach.TaskConfig(goal_radius=6.0, max_episode_steps=3)
+    qpos = np.zeros((4, 7 + goal_reach.N_JOINTS))
     qpos[:, 3] = 1.0
     qpos[:, 0] = [0.0, 95.0, 95.0, 50.0]  # goal at (100, 100): distances sqrt(100^2 + 100^2), then within 6 m
     qpos[:, 1] = [0.0, 99.0, 99.0, 50.0]
@@ -153,7 +153,7 @@ def test_step_outcome_terms_flags_and_distance():
     sens = np.zeros((4, 6))
     sens[2, 4] = 1.0  # env 2's torso touches the floor as it arrives: a fall, no bonus
     sens[0, 0] = sens[0, 3] = 1.0  # env 0's FL and BR feet on the floor
-    action = np.zeros((4, T.ACTION_SIZE))
+    action = np.zeros((4, goal_reach.ACTION_SIZE))
     action[0, :3] = [1.0, -1.0, 0.5]
     action[3] = 0.5
     unstable = np.array([False, False, False, True])
@@ -168,7 +168,7 @@ def test_step_outcome_terms_flags_and_distance():
     assert out["terms"][:, 1].tolist() == [0.0, 100.0, 0.0, 0.0]
     assert out["terms"][:, 3].tolist() == [0.0, 0.0, -100.0, 0.0]
     assert out["terms"][3, 2] == 0.0  # unstable: earns nothing
-    assert out["terms"][0, 2] == pytest.approx(-task.torque_cost * 2.25 / T.ACTION_SIZE)  # -cost x mean(a^2)
+    assert out["terms"][0, 2] == pytest.approx(-task.torque_cost * 2.25 / goal_reach.ACTION_SIZE)  # -cost x mean(a^2)
     np.testing.assert_allclose(out["reward"], out["terms"].sum(axis=1))
     assert out["feet"][0].tolist() == [1.0, 0.0, 0.0, 1.0]
     np.testing.assert_allclose(out["obs"][:, 21], dist.astype(np.float32))
@@ -177,16 +177,16 @@ def test_step_outcome_terms_flags_and_distance():
 
 def test_max_tilt_deg_is_validated():
     with pytest.raises(ValueError, match="max_tilt_deg"):
-        T.TaskConfig(max_tilt_deg=0.0)
+        goal_reach.TaskConfig(max_tilt_deg=0.0)
     with pytest.raises(ValueError, match="max_tilt_deg"):
-        T.TaskConfig(max_tilt_deg=181.0)
+        goal_reach.TaskConfig(max_tilt_deg=181.0)
 
 
 @pytest.mark.parametrize("frac, drop, falls", [(0.0, 0.8, False), (0.4, 0.7, True), (0.4, 0.5, False)])
 def test_a_torso_below_min_height_frac_of_its_start_height_is_a_fall(frac, drop, falls):
     """Off at 0; above 0, a torso lower than frac x its height at reset has fallen, upright on its feet.
     (The body stands still; its recorded start height is raised so that it stands `drop` below it.)"""
-    task = T.TaskConfig(min_height_frac=frac)
+    task = goal_reach.TaskConfig(min_height_frac=frac)
     batch = GoalReachBatch([Genome.default()], task=task, nthread=0, seed=0)
     batch.reset_env(0)
     z0 = batch.start_z[0]

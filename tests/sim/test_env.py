@@ -13,7 +13,7 @@ import gaitforge
 from gaitforge.body.builder import BodyConfig, peak_torques
 from gaitforge.body.genome import Genome, sample_mutated_default
 from gaitforge.sim.gym_env import GoalReachEnv
-from gaitforge.task import goal_reach as T
+from gaitforge.task import goal_reach
 
 IQ = 1  # full-physics state layout: time, qpos, qvel, ...
 MUTANT = sample_mutated_default(np.random.default_rng(42))
@@ -84,18 +84,18 @@ def test_render_rgb_array_frame():
 # --------------------------------------------------------------------------- observation layout
 
 def test_observation_structure_tiles_the_observation():
-    assert T.OBS_SIZE == 92 and T.ACTION_SIZE == 33
+    assert goal_reach.OBS_SIZE == 92 and goal_reach.ACTION_SIZE == 33
     env = GoalReachEnv()
     assert env.observation_space.shape == (92,) and env.action_space.shape == (33,)
     assert np.all(env.action_space.low == -1) and np.all(env.action_space.high == 1)
     covered = np.zeros(92, dtype=int)
     stop = 0
-    for name, sl in T.OBSERVATION_STRUCTURE.items():
+    for name, sl in goal_reach.OBSERVATION_STRUCTURE.items():
         assert sl.start == stop, name  # contiguous, in order
         covered[sl] += 1
         stop = sl.stop
     assert stop == 92 and np.all(covered == 1)
-    assert T.OBSERVATION_STRUCTURE["joint_pos"].stop - T.OBSERVATION_STRUCTURE["joint_pos"].start == 33
+    assert goal_reach.OBSERVATION_STRUCTURE["joint_pos"].stop - goal_reach.OBSERVATION_STRUCTURE["joint_pos"].start == 33
     env.close()
 
 
@@ -103,7 +103,7 @@ def test_observation_contents_match_the_physics_state():
     env = GoalReachEnv(genome=MUTANT, seed=3, max_goal_angle=30.0)
     obs, info = env.reset()
     rng = np.random.default_rng(0)
-    O = T.OBSERVATION_STRUCTURE
+    O = goal_reach.OBSERVATION_STRUCTURE
     for _ in range(30):
         obs, _, term, trunc, info = env.step(rng.uniform(-1, 1, 33).astype(np.float32))
         if term or trunc:
@@ -148,7 +148,7 @@ def test_first_observation_reports_the_feet_on_the_floor(genome):
     observation must say so, like every later one."""
     env = GoalReachEnv(genome=genome, seed=0)
     obs, _ = env.reset()
-    np.testing.assert_array_equal(obs[T.OBSERVATION_STRUCTURE["foot_contact"]], [1, 1, 1, 1])
+    np.testing.assert_array_equal(obs[goal_reach.OBSERVATION_STRUCTURE["foot_contact"]], [1, 1, 1, 1])
     env.close()
 
 
@@ -156,11 +156,11 @@ def test_feet_touch_the_floor_when_standing():
     env = GoalReachEnv(seed=0)
     env.reset()
     obs, *_ = env.step(np.zeros(33))
-    np.testing.assert_array_equal(obs[T.OBSERVATION_STRUCTURE["foot_contact"]], [1, 1, 1, 1])
+    np.testing.assert_array_equal(obs[goal_reach.OBSERVATION_STRUCTURE["foot_contact"]], [1, 1, 1, 1])
     # on its back, high in the air: no foot touches
     _flip(env, 5.0)
     obs, *_ = env.step(np.zeros(33))
-    np.testing.assert_array_equal(obs[T.OBSERVATION_STRUCTURE["foot_contact"]], [0, 0, 0, 0])
+    np.testing.assert_array_equal(obs[goal_reach.OBSERVATION_STRUCTURE["foot_contact"]], [0, 0, 0, 0])
     env.close()
 
 
@@ -183,7 +183,7 @@ def test_reward_is_the_sum_of_its_terms_and_finite(actuation, genome):
         assert obs.shape == (92,) and obs.dtype == np.float32
         assert np.all(np.isfinite(obs)) and np.isfinite(r)
         terms = info["reward_terms"]
-        assert set(terms) == set(T.REWARD_TERMS)
+        assert set(terms) == set(goal_reach.REWARD_TERMS)
         assert r == pytest.approx(sum(terms.values()), abs=1e-9)
         ret += r
         assert info["episode_return"] == pytest.approx(ret, abs=1e-6)
@@ -237,16 +237,16 @@ def test_same_seed_same_trajectory_bitwise():
 
 
 def test_reset_noise_is_what_makes_seeds_differ():
-    task = T.TaskConfig(reset_noise=0.0)
+    task = goal_reach.TaskConfig(reset_noise=0.0)
     e = GoalReachEnv(task=task)
     o1, _ = e.reset(seed=1)
     o2, _ = e.reset(seed=2)
     assert np.array_equal(o1, o2)
-    np.testing.assert_array_equal(o1[T.OBSERVATION_STRUCTURE["joint_pos"]], 0.0)
+    np.testing.assert_array_equal(o1[goal_reach.OBSERVATION_STRUCTURE["joint_pos"]], 0.0)
     e.close()
     e = GoalReachEnv()  # reset_noise 0.02 by default
     o1, _ = e.reset(seed=1)
-    q = o1[T.OBSERVATION_STRUCTURE["joint_pos"]]
+    q = o1[goal_reach.OBSERVATION_STRUCTURE["joint_pos"]]
     assert 0 < np.abs(q).max() <= 0.02 + 1e-7
     e.close()
 
@@ -264,7 +264,7 @@ def test_goal_inside_the_radius_ends_the_first_step_with_the_bonus():
     assert r == pytest.approx(bonus + info["reward_terms"]["progress"] + info["reward_terms"]["torque"], abs=1e-9)
     env.close()
     # custom bonus
-    env = GoalReachEnv(task=T.TaskConfig(goal_distance=1.0, goal_radius=3.0, goal_bonus=7.5))
+    env = GoalReachEnv(task=goal_reach.TaskConfig(goal_distance=1.0, goal_radius=3.0, goal_bonus=7.5))
     env.reset(seed=0)
     _, _, term, _, info = env.step(np.zeros(33))
     assert term and info["reward_terms"]["goal"] == 7.5
@@ -320,12 +320,12 @@ def test_time_limit_truncates():
 @pytest.mark.parametrize("actuation", ["joint_motor", "limb_torque"])
 def test_actions_move_the_joints(actuation):
     def run(action):
-        env = GoalReachEnv(actuation=actuation, seed=5, task=T.TaskConfig(reset_noise=0.0))
+        env = GoalReachEnv(actuation=actuation, seed=5, task=goal_reach.TaskConfig(reset_noise=0.0))
         env.reset()
         for _ in range(10):
             obs, *_ = env.step(action)
         env.close()
-        return obs[T.OBSERVATION_STRUCTURE["joint_pos"]]
+        return obs[goal_reach.OBSERVATION_STRUCTURE["joint_pos"]]
 
     still = run(np.zeros(33))
     pushed = run(np.full(33, 0.3))
@@ -349,7 +349,7 @@ def test_limb_torque_is_external_and_joint_motors_are_internal():
     a = np.full(33, 0.2)
     L = {}
     for act in ("joint_motor", "limb_torque"):
-        env = GoalReachEnv(actuation=act, task=T.TaskConfig(reset_noise=0.0))
+        env = GoalReachEnv(actuation=act, task=goal_reach.TaskConfig(reset_noise=0.0))
         env.reset(seed=0)
         env.model.opt.integrator = mujoco.mjtIntegrator.mjINT_RK4
         _qpos(env)[2] = 100.0
@@ -392,7 +392,7 @@ def test_nan_and_inf_actions_are_cleaned():
     o1, r1, _ = first_obs(np.ones(33))
     oi, ri, ii = first_obs(np.full(33, np.inf))
     assert np.array_equal(oi, o1) and ri == r1  # +inf clips to 1
-    assert ii["reward_terms"]["torque"] == pytest.approx(-T.TaskConfig().torque_cost)
+    assert ii["reward_terms"]["torque"] == pytest.approx(-goal_reach.TaskConfig().torque_cost)
     mixed = np.zeros(33)
     mixed[::3] = np.nan
     om, rm, im = first_obs(mixed)
@@ -407,7 +407,7 @@ def test_an_action_of_the_wrong_size_is_refused_by_name():
         with pytest.raises(ValueError, match=r"action must hold 33 numbers \(shape \(33,\)\), got shape"):
             env.step(bad)
     o, *_ = env.step(np.zeros((1, 33)))  # 33 numbers in another shape are the action
-    assert o.shape == (T.OBS_SIZE,)
+    assert o.shape == (goal_reach.OBS_SIZE,)
     env.close()
 
 

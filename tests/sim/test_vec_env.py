@@ -8,7 +8,7 @@ import pytest
 from gaitforge.body.genome import Genome, sample_mutated_default
 from gaitforge.sim.gym_env import GoalReachEnv
 from gaitforge.sim.vec_env import PopulationVecEnv
-from gaitforge.task import goal_reach as T
+from gaitforge.task import goal_reach
 
 GENOMES = [Genome.default()] + [sample_mutated_default(np.random.default_rng(s)) for s in range(3)]
 
@@ -39,7 +39,7 @@ def test_each_env_is_the_single_env_of_its_body():
 
     No reset noise and a goal straight ahead, so both start alike whatever their generators.
     """
-    task = T.TaskConfig(reset_noise=0.0, max_episode_steps=25)
+    task = goal_reach.TaskConfig(reset_noise=0.0, max_episode_steps=25)
     venv = PopulationVecEnv(GENOMES[:3], task=task, nthread=2, seed=11)
     obs = venv.reset()
     singles = [GoalReachEnv(genome=g, task=task) for g in GENOMES[:3]]
@@ -65,7 +65,7 @@ def test_each_env_is_the_single_env_of_its_body():
 
 
 def test_auto_reset_gives_terminal_observation_and_episode_info():
-    task = T.TaskConfig(max_episode_steps=3)
+    task = goal_reach.TaskConfig(max_episode_steps=3)
     venv = PopulationVecEnv(GENOMES, task=task, nthread=2, seed=1)
     venv.reset()
     zeros = np.zeros((4, 33))
@@ -85,12 +85,12 @@ def test_auto_reset_gives_terminal_observation_and_episode_info():
         assert np.abs(term[0:2] - before[i, 0:2]).max() < 0.2
         assert not np.array_equal(obs[i], term)
         np.testing.assert_allclose(obs[i][0:2], 0.0, atol=1e-9)  # back at the start
-        assert np.abs(obs[i][T.OBSERVATION_STRUCTURE["joint_pos"]]).max() <= 0.02 + 1e-7
+        assert np.abs(obs[i][goal_reach.OBSERVATION_STRUCTURE["joint_pos"]]).max() <= 0.02 + 1e-7
     venv.close()
 
 
 def test_terminated_episode_is_not_marked_truncated():
-    task = T.TaskConfig(goal_distance=1.0, goal_radius=6.0)
+    task = goal_reach.TaskConfig(goal_distance=1.0, goal_radius=6.0)
     venv = PopulationVecEnv(GENOMES[:2], task=task, nthread=0, seed=0)
     venv.reset()
     _, rew, done, infos = venv.step(np.zeros((2, 33)))
@@ -103,7 +103,7 @@ def test_terminated_episode_is_not_marked_truncated():
 
 
 def test_fitness_is_last_completed_return_else_partial():
-    task = T.TaskConfig(max_episode_steps=4)
+    task = goal_reach.TaskConfig(max_episode_steps=4)
     venv = PopulationVecEnv(GENOMES, task=task, nthread=2, seed=2)
     venv.reset()
     rng = np.random.default_rng(3)
@@ -161,8 +161,8 @@ def test_set_bodies_keeps_models_of_unchanged_genomes():
     with pytest.raises(ValueError):
         venv.set_bodies(GENOMES[:3])
     # the new body is really simulated: its rest height is its own
-    from gaitforge.body import geometry as G
-    np.testing.assert_allclose(obs[2][2], G.placement(new_g.scales).torso_height, atol=1e-9)
+    from gaitforge.body import geometry
+    np.testing.assert_allclose(obs[2][2], geometry.placement(new_g.scales).torso_height, atol=1e-9)
     venv.close()
 
 
@@ -188,7 +188,7 @@ def test_works_under_sb3_wrappers_and_ppo():
     from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
 
     torch.set_num_threads(1)
-    venv = VecNormalize(VecMonitor(PopulationVecEnv(GENOMES[:2], task=T.TaskConfig(max_episode_steps=16),
+    venv = VecNormalize(VecMonitor(PopulationVecEnv(GENOMES[:2], task=goal_reach.TaskConfig(max_episode_steps=16),
                                                     nthread=2, seed=0)))
     model = PPO("MlpPolicy", venv, n_steps=32, batch_size=32, n_epochs=1, seed=0, device="cpu",
                 policy_kwargs={"net_arch": [16]})

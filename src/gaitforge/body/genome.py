@@ -27,8 +27,8 @@ from typing import Any
 
 import numpy as np
 
-from . import geometry as G
-from . import parts as P
+from . import geometry
+from . import parts
 
 FORMAT = "gaitforge.genome"
 FORMAT_VERSION = 1
@@ -39,7 +39,7 @@ CONSTRAINTS = (
     "torso_holds_legs",
 )
 _TOL = 1e-6
-_S = P.SECTION_INDEX
+_S = parts.SECTION_INDEX
 
 
 class GenomeError(ValueError):
@@ -54,8 +54,8 @@ class Genome:
 
     def __post_init__(self) -> None:
         a = np.array(self.scales, dtype=np.float64)
-        if a.shape != (len(P.SECTIONS), 3):
-            raise GenomeError(f"genome must be {len(P.SECTIONS)}x3 scales, got shape {a.shape}")
+        if a.shape != (len(parts.SECTIONS), 3):
+            raise GenomeError(f"genome must be {len(parts.SECTIONS)}x3 scales, got shape {a.shape}")
         if not np.all(np.isfinite(a)):
             raise GenomeError("genome has a non-finite scale")
         a.setflags(write=False)
@@ -64,7 +64,7 @@ class Genome:
     @classmethod
     def default(cls) -> "Genome":
         """Every section at scale 1 (the seed's Figure 1 body)."""
-        return cls(np.ones((len(P.SECTIONS), 3)))
+        return cls(np.ones((len(parts.SECTIONS), 3)))
 
     def __eq__(self, other: object) -> bool:
         return isinstance(other, Genome) and bool(np.array_equal(self.scales, other.scales))
@@ -81,7 +81,7 @@ class Genome:
             "format": FORMAT,
             "version": FORMAT_VERSION,
             "axes": ["x", "y", "z"],
-            "sections": {sec: [float(v) for v in self.scales[i]] for i, sec in enumerate(P.SECTIONS)},
+            "sections": {sec: [float(v) for v in self.scales[i]] for i, sec in enumerate(parts.SECTIONS)},
         }
 
     @classmethod
@@ -93,12 +93,12 @@ class Genome:
         secs = d.get("sections")
         if not isinstance(secs, dict):
             raise GenomeError("genome has no 'sections' table")
-        missing = [s for s in P.SECTIONS if s not in secs]
-        extra = sorted(set(secs) - set(P.SECTIONS))
+        missing = [s for s in parts.SECTIONS if s not in secs]
+        extra = sorted(set(secs) - set(parts.SECTIONS))
         if missing or extra:
             raise GenomeError(f"genome sections wrong: missing {missing}, unknown {extra}")
         rows = []
-        for s in P.SECTIONS:
+        for s in parts.SECTIONS:
             v = secs[s]
             if (not isinstance(v, list) or len(v) != 3
                     or not all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in v)):
@@ -140,12 +140,12 @@ def violations(genome: Genome) -> list[str]:
     """Names of every violated constraint ('bounds' first if any scale is out of [1/9, 3])."""
     s = genome.scales
     out = []
-    if np.any(s < P.SCALE_MIN - 1e-12) or np.any(s > P.SCALE_MAX + 1e-12):
+    if np.any(s < parts.SCALE_MIN - 1e-12) or np.any(s > parts.SCALE_MAX + 1e-12):
         out.append("bounds")
     if np.any(s <= 0):  # no capsule to measure: the geometric constraints cannot be checked
         return out
-    caps = G.capsules(s)
-    if abs(G.leg_height(caps, "front") - G.leg_height(caps, "back")) > _TOL:
+    caps = geometry.capsules(s)
+    if abs(geometry.leg_height(caps, "front") - geometry.leg_height(caps, "back")) > _TOL:
         out.append("equal_leg_length")
     for pair in ("front", "back"):
         up, lo = s[_S[f"{pair}_upper_leg"]], s[_S[f"{pair}_lower_leg"]]
@@ -160,12 +160,12 @@ def violations(genome: Genome) -> list[str]:
     return out
 
 
-def _torso_holds_legs(caps: dict[str, G.Capsule]) -> bool:
+def _torso_holds_legs(caps: dict[str, geometry.Capsule]) -> bool:
     t = caps["torso"]
     rf, rb = caps["front_upper_leg"].r, caps["back_upper_leg"].r
-    wide = t.r + 1e-9 >= max(rf, rb, caps["front_lower_leg"].r, caps["back_lower_leg"].r) + P.CLEARANCE / 2
-    long = 2 * t.h + 1e-9 >= rf + rb + P.CLEARANCE
-    off_floor = min(G.leg_height(caps, "front"), G.leg_height(caps, "back")) - t.r + 1e-9 >= P.CLEARANCE
+    wide = t.r + 1e-9 >= max(rf, rb, caps["front_lower_leg"].r, caps["back_lower_leg"].r) + parts.CLEARANCE / 2
+    long = 2 * t.h + 1e-9 >= rf + rb + parts.CLEARANCE
+    off_floor = min(geometry.leg_height(caps, "front"), geometry.leg_height(caps, "back")) - t.r + 1e-9 >= parts.CLEARANCE
     return wide and long and off_floor
 
 
@@ -186,20 +186,20 @@ def validate(genome: Genome) -> Genome:
 def _scale_radius(row: np.ndarray, factor: float) -> None:
     """Scale a capsule's radius by `factor` through its x and z scales, in place, within bounds."""
     target = row[0] * row[2] * factor**2  # r ~ sqrt(sx * sz)
-    row[0] = np.clip(row[0] * factor, P.SCALE_MIN, P.SCALE_MAX)
-    row[2] = np.clip(target / row[0], P.SCALE_MIN, P.SCALE_MAX)
-    row[0] = np.clip(target / row[2], P.SCALE_MIN, P.SCALE_MAX)
+    row[0] = np.clip(row[0] * factor, parts.SCALE_MIN, parts.SCALE_MAX)
+    row[2] = np.clip(target / row[0], parts.SCALE_MIN, parts.SCALE_MAX)
+    row[0] = np.clip(target / row[2], parts.SCALE_MIN, parts.SCALE_MAX)
 
 
 def _set_leg_length(s: np.ndarray, pair: str, length: float) -> None:
     """Give a leg pair the total cylinder length `length` (m), keeping the upper:lower ratio."""
     iu, il = _S[f"{pair}_upper_leg"], _S[f"{pair}_lower_leg"]
-    hu, hl = P.DEFAULT_HALF_LENGTH[f"{pair}_upper_leg"], P.DEFAULT_HALF_LENGTH[f"{pair}_lower_leg"]
+    hu, hl = parts.DEFAULT_HALF_LENGTH[f"{pair}_upper_leg"], parts.DEFAULT_HALF_LENGTH[f"{pair}_lower_leg"]
     cur = 2 * (hu * s[iu, 1] + hl * s[il, 1])
     f = length / cur
-    s[iu, 1] = np.clip(s[iu, 1] * f, P.SCALE_MIN, P.SCALE_MAX)
-    s[il, 1] = np.clip((length / 2 - hu * s[iu, 1]) / hl, P.SCALE_MIN, P.SCALE_MAX)
-    s[iu, 1] = np.clip((length / 2 - hl * s[il, 1]) / hu, P.SCALE_MIN, P.SCALE_MAX)
+    s[iu, 1] = np.clip(s[iu, 1] * f, parts.SCALE_MIN, parts.SCALE_MAX)
+    s[il, 1] = np.clip((length / 2 - hu * s[iu, 1]) / hl, parts.SCALE_MIN, parts.SCALE_MAX)
+    s[iu, 1] = np.clip((length / 2 - hl * s[il, 1]) / hu, parts.SCALE_MIN, parts.SCALE_MAX)
 
 
 def repair(genome: Genome) -> Genome:
@@ -213,39 +213,39 @@ def repair(genome: Genome) -> Genome:
     5. set both leg pairs' lengths (y) so they hold the torso at the same height, the
        mean of their two heights, raised if needed to keep the torso off the floor.
     """
-    s = np.clip(np.array(genome.scales, dtype=np.float64), P.SCALE_MIN, P.SCALE_MAX)
+    s = np.clip(np.array(genome.scales, dtype=np.float64), parts.SCALE_MIN, parts.SCALE_MAX)
     for pair in ("front", "back"):
         iu, il = _S[f"{pair}_upper_leg"], _S[f"{pair}_lower_leg"]
         for ax in (0, 2):
             g = math.sqrt(s[iu, ax] * s[il, ax])
             s[iu, ax] = s[il, ax] = g
 
-    caps = G.capsules(s)
+    caps = geometry.capsules(s)
     it = _S["torso"]
-    r_need = max(caps["front_upper_leg"].r, caps["back_upper_leg"].r) + P.CLEARANCE / 2 + 1e-9
+    r_need = max(caps["front_upper_leg"].r, caps["back_upper_leg"].r) + parts.CLEARANCE / 2 + 1e-9
     if caps["torso"].r < r_need:
         _scale_radius(s[it], r_need / caps["torso"].r)
-    h_need = (caps["front_upper_leg"].r + caps["back_upper_leg"].r + P.CLEARANCE) / 2 + 1e-9
+    h_need = (caps["front_upper_leg"].r + caps["back_upper_leg"].r + parts.CLEARANCE) / 2 + 1e-9
     if caps["torso"].h < h_need:
-        s[it, 1] = min(P.SCALE_MAX, h_need / P.DEFAULT_HALF_LENGTH["torso"])
+        s[it, 1] = min(parts.SCALE_MAX, h_need / parts.DEFAULT_HALF_LENGTH["torso"])
 
-    caps = G.capsules(s)
+    caps = geometry.capsules(s)
     for part in ("head", "neck", "tail"):
         if caps[part].r > caps["torso"].r:
             _scale_radius(s[_S[part]], caps["torso"].r / caps[part].r * (1 - 1e-12))
 
-    caps = G.capsules(s)
+    caps = geometry.capsules(s)
     rt = caps["torso"].r
 
     def offset(pair: str) -> float:  # height that is not cylinder length
-        return caps[f"{pair}_lower_leg"].r + G.hip_drop(rt, caps[f"{pair}_upper_leg"].r)
+        return caps[f"{pair}_lower_leg"].r + geometry.hip_drop(rt, caps[f"{pair}_upper_leg"].r)
 
     def length_range(pair: str) -> tuple[float, float]:
-        h = P.DEFAULT_HALF_LENGTH[f"{pair}_upper_leg"] + P.DEFAULT_HALF_LENGTH[f"{pair}_lower_leg"]
-        return 2 * h * P.SCALE_MIN, 2 * h * P.SCALE_MAX
+        h = parts.DEFAULT_HALF_LENGTH[f"{pair}_upper_leg"] + parts.DEFAULT_HALF_LENGTH[f"{pair}_lower_leg"]
+        return 2 * h * parts.SCALE_MIN, 2 * h * parts.SCALE_MAX
 
-    heights = [G.leg_height(caps, p) for p in ("front", "back")]
-    target = max(sum(heights) / 2, rt + P.CLEARANCE + 1e-6)
+    heights = [geometry.leg_height(caps, p) for p in ("front", "back")]
+    target = max(sum(heights) / 2, rt + parts.CLEARANCE + 1e-6)
     lo = max(offset(p) + length_range(p)[0] for p in ("front", "back"))
     hi = min(offset(p) + length_range(p)[1] for p in ("front", "back"))
     target = float(np.clip(target, lo, hi))
@@ -265,9 +265,9 @@ def mutate(scales: np.ndarray, rng: np.random.Generator, rate: float, sigma: flo
     s = np.array(scales, dtype=np.float64)
     mask = rng.random(s.shape) < rate
     s = np.where(mask, s * np.exp(sigma * rng.standard_normal(s.shape)), s)
-    return np.clip(s, P.SCALE_MIN, P.SCALE_MAX)
+    return np.clip(s, parts.SCALE_MIN, parts.SCALE_MAX)
 
 
 def sample_mutated_default(rng: np.random.Generator, rate: float = 1.0, sigma: float = 0.35) -> Genome:
     """A mutation of the default body (every scale mutated by default), repaired to validity."""
-    return repair(Genome(mutate(np.ones((len(P.SECTIONS), 3)), rng, rate, sigma)))
+    return repair(Genome(mutate(np.ones((len(parts.SECTIONS), 3)), rng, rate, sigma)))

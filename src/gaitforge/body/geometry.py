@@ -19,7 +19,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from . import parts as P
+from . import parts
 
 
 @dataclass(frozen=True)
@@ -43,9 +43,9 @@ class Capsule:
 def capsules(scales: np.ndarray) -> dict[str, Capsule]:
     """Capsule dimensions per section from an (8, 3) scale array (x, y, z per row)."""
     out = {}
-    for i, sec in enumerate(P.SECTIONS):
+    for i, sec in enumerate(parts.SECTIONS):
         sx, sy, sz = (float(v) for v in scales[i])
-        out[sec] = Capsule(P.DEFAULT_RADIUS[sec] * math.sqrt(sx * sz), P.DEFAULT_HALF_LENGTH[sec] * sy)
+        out[sec] = Capsule(parts.DEFAULT_RADIUS[sec] * math.sqrt(sx * sz), parts.DEFAULT_HALF_LENGTH[sec] * sy)
     return out
 
 
@@ -89,7 +89,7 @@ def placement(scales: np.ndarray) -> Placement:
     fromto["torso"] = (c + [-t.h, 0, 0], c + [t.h, 0, 0])
     radius["torso"] = t.r
 
-    for leg, pair, sx, sy in P.LEGS:
+    for leg, pair, sx, sy in parts.LEGS:
         up, lo = caps[f"{pair}_upper_leg"], caps[f"{pair}_lower_leg"]
         hip = np.array([sx * t.h, sy * t.r, height - hip_drop(t.r, up.r)])
         knee = hip - [0, 0, 2.0 * up.h]
@@ -99,12 +99,12 @@ def placement(scales: np.ndarray) -> Placement:
         radius[f"{leg}_upper_leg"], radius[f"{leg}_lower_leg"] = up.r, lo.r
 
     n, hd, tl = caps["neck"], caps["head"], caps["tail"]
-    u = _unit(P.NECK_ANGLE_DEG)
+    u = _unit(parts.NECK_ANGLE_DEG)
     neck0 = c + [t.h, 0, 0] + (t.r + n.r) * u
     neck1 = neck0 + 2.0 * n.h * u
     head0 = neck1 + (n.r + hd.r) * u
     head1 = head0 + [2.0 * hd.h, 0, 0]
-    v = _unit(P.TAIL_ANGLE_DEG, backward=True)
+    v = _unit(parts.TAIL_ANGLE_DEG, backward=True)
     tail0 = c + [-t.h, 0, 0] + (t.r + tl.r) * v
     tail1 = tail0 + 2.0 * tl.h * v
     for name, a, b, r in (("neck", neck0, neck1, n.r), ("head", head0, head1, hd.r), ("tail", tail0, tail1, tl.r)):

@@ -20,10 +20,10 @@ from pathlib import Path
 
 import numpy as np
 
-from ..body import geometry as G
-from ..body import parts as P
+from ..body import geometry
+from ..body import parts
 from ..body.genome import Genome
-from ..cli import UserError
+from ..errors import UserError
 from . import plots
 from .runs import SEED_MODEL_TITLE, Body, RunData
 
@@ -64,7 +64,7 @@ def _imwrite(path: Path, img: np.ndarray) -> None:
 def render_stills(bodies: list[tuple[Body, str]], body_cfg, out: Path, progress: bool = True) -> dict[str, Still]:
     """Render every (body, file name) pair once, all from the same camera distance so sizes compare."""
     from ..body.builder import total_mass
-    from .render import Renderer, rest_pose, still_view
+    from ..render import Renderer, rest_pose, still_view
 
     poses, seen = [], set()
     for body, name in bodies:
@@ -86,7 +86,7 @@ def render_stills(bodies: list[tuple[Body, str]], body_cfg, out: Path, progress:
         view.distance = dist
         with Renderer(model, STILL_H, STILL_W, camera=view, nice=True) as r:
             _imwrite(out / name, r.frame(data))
-        stills[name] = Still(body, name, total_mass(model), G.placement(body.genome.scales).torso_height)
+        stills[name] = Still(body, name, total_mass(model), geometry.placement(body.genome.scales).torso_height)
     return stills
 
 
@@ -117,7 +117,7 @@ def _num(x, fmt: str = "{:,.1f}", none: str = "–") -> str:
 def genome_table(genome: Genome) -> str:
     """The 8 x 3 scales as a compact table; cells tinted red above 1 and blue below."""
     rows = []
-    for i, sec in enumerate(P.SECTIONS):
+    for i, sec in enumerate(parts.SECTIONS):
         cells = []
         for v in genome.scales[i]:
             t = math.log(v) / math.log(3.0)  # -2 .. 1
@@ -282,7 +282,7 @@ def build_report(paths: list[str | Path], out: str | Path, *, video: bool = True
                                                             progress, log)
 
     # ---------------- page
-    parts = [f"<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'>"
+    chunks = [f"<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'>"
              f"<title>gaitforge report: {_e(', '.join(r.name for r in runs))}</title><style>{CSS}</style></head><body>",
              "<h1>gaitforge report</h1>",
              f"<p class='lead'>{len(runs)} run{'s' if len(runs) > 1 else ''}: "
@@ -299,25 +299,25 @@ def build_report(paths: list[str | Path], out: str | Path, *, video: bool = True
              "entered each lesson (Table 2), for runs that reproduce one.</p>",
              '<img class="chart" src="learning_curves.png" alt="learning curves" width="1200" height="720">']
     for r in runs:
-        parts.append(f"<h2 id='run-{_e(r.slug)}'>Run {_e(r.name)}</h2>")
+        chunks.append(f"<h2 id='run-{_e(r.slug)}'>Run {_e(r.name)}</h2>")
         if video:
-            parts.append(walks[r.slug])
-        parts.append("<h3>Bodies</h3><p class='note'>All stills share one camera distance, so sizes compare "
+            chunks.append(walks[r.slug])
+        chunks.append("<h3>Bodies</h3><p class='note'>All stills share one camera distance, so sizes compare "
                      "(checker squares are 0.5 m). Genome tables: scales per section, x lateral, y along the "
                      "capsule, z; red above 1, blue below.</p><div class='gallery'>")
         for title, items in per_run[r.slug]:
-            parts.append(f"<div class='group'><h4>{_e(title)}</h4><div class='row'>"
+            chunks.append(f"<div class='group'><h4>{_e(title)}</h4><div class='row'>"
                          + "".join(card(stills[n]) for _, n in items) + "</div></div>")
         if len(per_run[r.slug]) == 1:
-            parts.append("<p class='note'>No generation finished yet.</p>")
-        parts.append("</div>")
-        parts.append("<h3>Genome over generations</h3>")
-        parts.append(f"<img class='chart' src='{_e(r.slug)}_genome_evolution.png' alt='genome evolution' "
+            chunks.append("<p class='note'>No generation finished yet.</p>")
+        chunks.append("</div>")
+        chunks.append("<h3>Genome over generations</h3>")
+        chunks.append(f"<img class='chart' src='{_e(r.slug)}_genome_evolution.png' alt='genome evolution' "
                      "width='1200' height='560'>" if r.population else "<p class='note'>No generation yet.</p>")
-    parts.append(f"<p class='note'>Rendered with MuJoCo offscreen ({_e(os.environ.get('MUJOCO_GL', 'default GL'))}) "
+    chunks.append(f"<p class='note'>Rendered with MuJoCo offscreen ({_e(os.environ.get('MUJOCO_GL', 'default GL'))}) "
                  f"in {time.perf_counter() - t0:.0f} s.</p></body></html>")
     index = outdir / "index.html"
-    index.write_text("\n".join(parts))
+    index.write_text("\n".join(chunks))
     facts = {"format": "gaitforge.report", "version": 1, "runs": []}
     for r in runs:
         facts["runs"].append({

@@ -8,16 +8,9 @@ from __future__ import annotations
 
 import argparse
 import os
-import sys
 from pathlib import Path
 
-from ..errors import seed_arg
-
-
-def _user_error(msg: str):
-    from ..cli import UserError
-
-    return UserError(msg)
+from ..errors import UserError, seed_arg
 
 
 def _report(args: argparse.Namespace) -> int:
@@ -39,18 +32,18 @@ def _play(args: argparse.Namespace) -> int:
     else:
         body = run.best_genome()
         if body is None:
-            raise _user_error(f"{run.path} has no best body yet (no generation finished)")
+            raise UserError(f"{run.path} has no best body yet (no generation finished)")
     nles = len(run.cfg.lesson_list())
     lesson = run.final_lesson if args.lesson is None else args.lesson
     if not 0 <= lesson < nles:
-        raise _user_error(f"--lesson {lesson} is out of range: this run has lessons 0..{nles - 1}")
+        raise UserError(f"--lesson {lesson} is out of range: this run has lessons 0..{nles - 1}")
     if args.steps is not None and args.steps < 1:
-        raise _user_error(f"--steps must be >= 1, got {args.steps}")
+        raise UserError(f"--steps must be >= 1, got {args.steps}")
     viewer = args.video is None and bool(os.environ.get("DISPLAY"))
     if viewer:
         why = _no_window()
         if why:
-            raise _user_error(f"{why}; use --video FILE to write a video instead")
+            raise UserError(f"{why}; use --video FILE to write a video instead")
     out = None
     if not viewer:
         if args.video is None:
@@ -59,7 +52,7 @@ def _play(args: argparse.Namespace) -> int:
         else:
             out = Path(args.video)
             if out.suffix.lower() not in (".mp4", ".gif"):
-                raise _user_error(f"--video must name an .mp4 or .gif file, got {out}")
+                raise UserError(f"--video must name an .mp4 or .gif file, got {out}")
         _check_writable(out, "--video")
 
     act, which = run.load_policy(args.generation)
@@ -75,7 +68,7 @@ def _play(args: argparse.Namespace) -> int:
             res = record_episode(body.genome, run.cfg.body_config(), task, act, None, seed=args.seed,
                                  steps=args.steps, viewer=True)
         except Exception as e:  # no usable GL display, viewer failed to start
-            raise _user_error(f"cannot open the viewer ({type(e).__name__}: {e}); use --video FILE") from None
+            raise UserError(f"cannot open the viewer ({type(e).__name__}: {e}); use --video FILE") from None
         print(f"episode: {res.describe()}")
         return 0
 
@@ -92,7 +85,7 @@ def _play(args: argparse.Namespace) -> int:
 def _check_writable(out: Path, flag: str) -> None:
     """UserError (one line) unless the file `out` can be written; its folder is made, the file left as it was."""
     if out.is_dir():
-        raise _user_error(f"{flag} {out} is a directory")
+        raise UserError(f"{flag} {out} is a directory")
     try:
         out.parent.mkdir(parents=True, exist_ok=True)
         existed = out.exists()
@@ -101,7 +94,7 @@ def _check_writable(out: Path, flag: str) -> None:
         if not existed:
             out.unlink()
     except OSError as e:
-        raise _user_error(f"cannot write {out}: {e.strerror or e}") from None
+        raise UserError(f"cannot write {out}: {e.strerror or e}") from None
 
 
 def _gait(args: argparse.Namespace) -> int:
@@ -115,7 +108,7 @@ def _gait(args: argparse.Namespace) -> int:
     try:
         write_json(doc, out)
     except OSError as e:
-        raise _user_error(f"cannot write {out}: {e.strerror or e}") from None
+        raise UserError(f"cannot write {out}: {e.strerror or e}") from None
     print(describe(doc))
     print(f"wrote {out}")
     return 0
@@ -185,14 +178,3 @@ def add_report_commands(sub) -> None:
     g.add_argument("--lesson", type=int, metavar="L", help="curriculum lesson (default: the run's last)")
     g.add_argument("--out", metavar="FILE", help="JSON file to write (default RUN/gait.json)")
     g.set_defaults(func=_gait)
-
-
-def main(argv: list[str] | None = None) -> int:
-    """Run ``gaitforge`` (whose parser includes these commands)."""
-    from ..cli import main as gaitforge_main
-
-    return gaitforge_main(argv)
-
-
-if __name__ == "__main__":
-    sys.exit(main())

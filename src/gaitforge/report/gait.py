@@ -355,7 +355,7 @@ def measure_run(run, *, episodes: int = 5, seed: int = 0, lesson: int | None = N
     `run` is a run directory or a ``runs.RunData``; bad input (run, lesson, episodes, seed, a
     missing or unloadable policy) raises ``UserError`` before any episode runs.
     """
-    from ..cli import UserError
+    from ..errors import UserError
     from .runs import RunData
 
     if episodes < 1:

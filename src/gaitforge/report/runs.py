@@ -15,7 +15,7 @@ from typing import Any
 import numpy as np
 
 from ..body.genome import Genome, GenomeError
-from ..cli import UserError
+from ..errors import UserError
 from ..run.config import ConfigError, RunConfig
 from ..run.store import RunDir, RunDirError
 

@@ -21,7 +21,7 @@ from typing import Callable
 
 import numpy as np
 
-from .render import Renderer, View, still_view
+from ..render import Renderer, View, still_view
 
 #: Frames are this size by default (cheap settings: no shadows, no MSAA).
 VIDEO_HEIGHT, VIDEO_WIDTH = 480, 640
@@ -137,7 +137,7 @@ def record_episode(genome, body_cfg, task_cfg, act: Callable[[np.ndarray], np.nd
         viewer: show the episode in MuJoCo's interactive viewer (needs a display) instead of writing a file.
     """
     from ..sim.batch import GoalReachBatch
-    from .render import annotate
+    from ..render import annotate
 
     limit = int(steps) if steps is not None else int(task_cfg.max_episode_steps)
     if limit < 1:

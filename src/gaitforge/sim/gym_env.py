@@ -13,7 +13,7 @@ import numpy as np
 
 from ..body.builder import BodyConfig
 from ..body.genome import Genome
-from ..task import goal_reach as T
+from ..task import goal_reach
 from .batch import GoalReachBatch
 
 
@@ -51,10 +51,10 @@ class GoalReachEnv(gym.Env):
                  actuation: str = "joint_motor", goal_distance: float = 15.0, max_goal_angle: float = 0.0,
                  goal_radius: float = 6.0, max_episode_steps: int = 500, frame_skip: int = 4,
                  seed: int | None = None, render_mode: str | None = None, width: int = 640, height: int = 480,
-                 task: T.TaskConfig | None = None, body: BodyConfig | None = None):
+                 task: goal_reach.TaskConfig | None = None, body: BodyConfig | None = None):
         self.genome = genome or Genome.default()
         self.body_cfg = body or BodyConfig(actuation=actuation, torque_multiplier=torque_multiplier)
-        self.task_cfg = task or T.TaskConfig(goal_distance=goal_distance, max_goal_angle=max_goal_angle,
+        self.task_cfg = task or goal_reach.TaskConfig(goal_distance=goal_distance, max_goal_angle=max_goal_angle,
                                              goal_radius=goal_radius, max_episode_steps=max_episode_steps,
                                              frame_skip=frame_skip)
         if render_mode not in (None, "rgb_array"):
@@ -64,8 +64,8 @@ class GoalReachEnv(gym.Env):
         self._renderer = None
         self.batch = GoalReachBatch([self.genome], self.body_cfg, self.task_cfg, nthread=0, seed=seed)
         self.metadata = {**self.metadata, "render_fps": round(1.0 / (self.task_cfg.frame_skip * self.dt_physics))}
-        self.observation_space = gym.spaces.Box(-np.inf, np.inf, (T.OBS_SIZE,), np.float32)
-        self.action_space = gym.spaces.Box(-1.0, 1.0, (T.ACTION_SIZE,), np.float32)
+        self.observation_space = gym.spaces.Box(-np.inf, np.inf, (goal_reach.OBS_SIZE,), np.float32)
+        self.action_space = gym.spaces.Box(-1.0, 1.0, (goal_reach.ACTION_SIZE,), np.float32)
         self._episode_return = 0.0
 
     @property
@@ -106,7 +106,7 @@ class GoalReachEnv(gym.Env):
     def render(self):
         if self.render_mode != "rgb_array":
             return None
-        from ..report.render import Renderer  # imported lazily: needs an OpenGL backend
+        from ..render import Renderer  # imported lazily: needs an OpenGL backend
         if self._renderer is None:
             self._renderer = Renderer(self.model, *self._size)
         return self._renderer.frame(self.batch.data(0))

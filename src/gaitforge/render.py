@@ -135,9 +135,9 @@ def creature_spheres(model, data) -> tuple[np.ndarray, np.ndarray]:
     """
     import mujoco
 
-    from ..body import parts as P
+    from .body import parts
 
-    ids = {mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, p) for p in P.PARTS} - {-1}
+    ids = {mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, p) for p in parts.PARTS} - {-1}
     centres, radii = [], []
     for g in range(model.ngeom):
         if model.geom_bodyid[g] not in ids:
@@ -192,7 +192,7 @@ def hide_goal(model) -> None:
     """Make the goal marker invisible in `model` (for stills of a body alone)."""
     import mujoco
 
-    from ..world.arena import GOAL_DISC, GOAL_POLE
+    from .world.arena import GOAL_DISC, GOAL_POLE
 
     for name in (GOAL_DISC, GOAL_POLE):
         gid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_GEOM, name)
@@ -204,8 +204,8 @@ def rest_pose(genome, body_cfg=None):
     """(model, data) of a genome standing in its rest pose, goal hidden, kinematics done."""
     import mujoco
 
-    from ..body.builder import BodyConfig
-    from ..world.scene import build_model
+    from .body.builder import BodyConfig
+    from .world.scene import build_model
 
     model = build_model(genome, body_cfg or BodyConfig())
     hide_goal(model)

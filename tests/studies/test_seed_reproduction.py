@@ -22,7 +22,7 @@ from gaitforge.body.genome import Genome
 from gaitforge.body.geometry import placement
 from gaitforge.cli import main
 from gaitforge.errors import UserError
-from gaitforge.report import reproduction
+from gaitforge.studies import seed_reproduction
 from gaitforge.report.runs import SEED_TABLE2
 from gaitforge.run.store import RunDir
 
@@ -46,7 +46,7 @@ def results_command():
     def add(sub):
         orig(sub)
         if "results" not in sub.choices:
-            reproduction.add_results_commands(sub)
+            seed_reproduction.add_results_commands(sub)
 
     with pytest.MonkeyPatch.context() as mp:
         mp.setattr(commands, "add_commands", add)
@@ -148,7 +148,7 @@ def test_table2_shows_the_seeds_numbers_beside_ours_from_lessons_json(collected,
     head, rows = _md_table(_section(text, "### joint_motor"))
     by_lesson = {r[0]: r for r in rows}
     assert [r[0] for r in rows][:5] == ["1", "2", "3", "4", "5"]
-    for k, model in enumerate(reproduction.MODELS):
+    for k, model in enumerate(seed_reproduction.MODELS):
         seed_col, ours_col = 1 + 2 * k, 2 + 2 * k
         assert head[seed_col].endswith(": seed") and head[ours_col] == "ours"
         for les, v in enumerate(SEED_TABLE2[model], start=1):
@@ -234,14 +234,14 @@ def test_gaits_come_from_gait_json_and_human_notes_survive_a_rebuild(collected, 
     # no finished limb_torque or model-4 run has a gait here: those verdicts say so, they do not guess
     assert "Limb-torque gaits spin rather than step\": **not measured yet**" in d
     assert "The unmutated body slithers\": **not measured yet**" in d
-    assert reproduction.VERDICT_PLACEHOLDER in d
+    assert seed_reproduction.VERDICT_PLACEHOLDER in d
     mine = "Watched 2 videos: model 2 steps, it does not spin."
-    edited = text.replace(reproduction.VERDICT_PLACEHOLDER, mine)
+    edited = text.replace(seed_reproduction.VERDICT_PLACEHOLDER, mine)
     other = out.parent / "EDITED.md"
     other.write_text(edited)
     assert main(["results", str(dest), "--out", str(other)]) == 0
     again = other.read_text()
-    assert mine in again and reproduction.VERDICT_PLACEHOLDER not in again
+    assert mine in again and seed_reproduction.VERDICT_PLACEHOLDER not in again
     assert (out.parent / "edited" / "curves_joint_motor.png").is_file()
 
 
@@ -262,7 +262,7 @@ def test_gait_verdicts_count_the_labels(collected, tmp_path):
     assert "The unmutated body slithers\": does not hold** in our runs: of 1 model-4 run" in d
     (lt / "gait.json").write_text("{broken")
     with pytest.raises(UserError, match="gait.json is unreadable"):
-        reproduction.build_results(src, out)
+        seed_reproduction.build_results(src, out)
 
 
 @pytest.mark.parametrize("how", ["missing", "empty", "a single run", "a stray folder", "corrupt run.json",
@@ -317,34 +317,34 @@ def test_verdicts_on_learning_speed_follow_the_lesson_steps(collected, tmp_path)
     _, dest = collected
     src = tmp_path / "src"
     shutil.copytree(dest, src)
-    n = len(reproduction.load_runs(src)[0].data.cfg.lesson_list())
+    n = len(seed_reproduction.load_runs(src)[0].data.cfg.lesson_list())
     s0, s1 = src / "seed-model2-joint_motor-s0", src / "seed-model2-joint_motor-s1"
     _recast(s0, "seed-model2", 250.0, 3000, n)
     _recast(s1, "seed-model3", 500.0, 1000, n)
-    a = reproduction.verdict_a(reproduction.load_runs(src), ["joint_motor"])
+    a = seed_reproduction.verdict_a(seed_reproduction.load_runs(src), ["joint_motor"])
     assert f"**joint_motor: holds**: lesson {n - 1} entered at T = 250: 3,000 (1/1), T = 500: 1,000 (1/1)" in a
     assert "(only 2 of 3 models have runs)" in a
     _recast(s0, "seed-model2", 250.0, 500, n)  # the lower T now gets there first
-    a = reproduction.verdict_a(reproduction.load_runs(src), ["joint_motor"])
+    a = seed_reproduction.verdict_a(seed_reproduction.load_runs(src), ["joint_motor"])
     assert "**joint_motor: does not hold**" in a
     _recast(s0, "seed-model4", 500.0, None, n)  # no mutation, never entered
-    b = reproduction.verdict_b(reproduction.load_runs(src), ["joint_motor", "limb_torque"])
+    b = seed_reproduction.verdict_b(seed_reproduction.load_runs(src), ["joint_motor", "limb_torque"])
     assert f"**joint_motor: holds**: model 3 entered lesson {n - 1} at 1,000 (1/1); model 4 never did (0/1)." in b
     assert ("**limb_torque**: not measured yet (needs finished runs of both model 3 and model 4) "
             "(1 unfinished run of this mode not counted)." in b)
     _recast(s0, "seed-model4", 500.0, 4000, n)
-    b = reproduction.verdict_b(reproduction.load_runs(src), ["joint_motor"])
+    b = seed_reproduction.verdict_b(seed_reproduction.load_runs(src), ["joint_motor"])
     assert "against 4,000 without (1/1), 4.0× the steps (the seed: 535,000 against 1,055,000, 2.0×)" in b
 
 
 def test_body_verdicts_count_the_runs_from_their_populations(collected):
     _, dest = collected
-    runs = reproduction.load_runs(dest)
-    c = reproduction.verdict_c(runs, ["joint_motor", "limb_torque"])
+    runs = seed_reproduction.load_runs(dest)
+    c = seed_reproduction.verdict_c(runs, ["joint_motor", "limb_torque"])
     jm = [r for r in runs if r.mode == "joint_motor"]  # both model 2, mutated
-    facts = [reproduction.population_facts(r) for r in jm]
-    big = sum(max(f.radius_ratio, 1 / f.radius_ratio) >= reproduction.LARGE_PAIR_RATIO for f in facts)
-    short = sum(f.tail_len < reproduction.SHRUNK_TAIL for f in facts)
+    facts = [seed_reproduction.population_facts(r) for r in jm]
+    big = sum(max(f.radius_ratio, 1 / f.radius_ratio) >= seed_reproduction.LARGE_PAIR_RATIO for f in facts)
+    short = sum(f.tail_len < seed_reproduction.SHRUNK_TAIL for f in facts)
     assert f"in {big} of 2 mutated runs one pair's radius is ≥ 1.5× the other's" in c
     assert f"in {short} of 2 the tail is shorter than 0.8 of the default" in c
     assert ", ".join(f"{f.tail_len:.2f}" for f in facts) in c

@@ -29,13 +29,13 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ..body import geometry as G
-from ..body import parts as P
+from ..body import geometry
+from ..body import parts
 from ..body.genome import Genome
 from ..errors import UserError
 
 if TYPE_CHECKING:  # run.config and report.runs import mujoco: imported where used, so `gaitforge` starts fast
-    from .runs import Body, RunData
+    from ..report.runs import Body, RunData
 
 MODELS = ("seed-model1", "seed-model2", "seed-model3", "seed-model4")
 MODES = ("joint_motor", "limb_torque")
@@ -100,7 +100,7 @@ class Run:
 
     def final_body(self) -> Body | None:
         """The last generation's fittest body, from best/history.jsonl."""
-        from .runs import Body
+        from ..report.runs import Body
 
         h = self.data.history
         if not h:
@@ -138,7 +138,7 @@ class Run:
 
 def load_runs(path: str | Path) -> list[Run]:
     """Every run folder in `path`, read and checked; UserError (one line) if `path` is not such a folder."""
-    from .runs import RunData
+    from ..report.runs import RunData
 
     p = Path(path)
     if not p.exists():
@@ -170,7 +170,7 @@ def _model_order(runs: list[Run]) -> list[str]:
 
 
 def model_title(model: str) -> str:
-    from .runs import SEED_MODEL_TITLE
+    from ..report.runs import SEED_MODEL_TITLE
 
     t = SEED_MODEL_TITLE.get(model)
     return t[len("seed "):] if t else f"preset {model}"
@@ -197,7 +197,7 @@ def seed_entered(model: str, start: int = 1) -> dict[int, int]:
     'not reached' in the lesson-5 row says they never finished it.  This matches the learning-curve
     overlay of ``gaitforge report``.
     """
-    from .runs import SEED_TABLE2
+    from ..report.runs import SEED_TABLE2
 
     col = SEED_TABLE2.get(model)
     if col is None:
@@ -279,14 +279,14 @@ class BodyFacts:
 
     @classmethod
     def of(cls, g: Genome) -> BodyFacts:
-        caps = G.capsules(g.scales)
+        caps = geometry.capsules(g.scales)
         tail = g.section("tail")
-        mass = sum(caps[sec].volume for sec in P.PART_SECTION.values()) * P.DENSITY
+        mass = sum(caps[sec].volume for sec in parts.PART_SECTION.values()) * parts.DENSITY
         return cls(caps["front_upper_leg"].r, caps["back_upper_leg"].r,
                    2.0 * (caps["front_upper_leg"].h + caps["front_lower_leg"].h),
                    2.0 * (caps["back_upper_leg"].h + caps["back_lower_leg"].h),
                    math.sqrt(float(tail[0]) * float(tail[2])), float(tail[1]),
-                   G.placement(g.scales).torso_height, mass)
+                   geometry.placement(g.scales).torso_height, mass)
 
     @classmethod
     def mean(cls, facts: list[BodyFacts]) -> MeanFacts:
@@ -358,7 +358,7 @@ def learning_curves(runs: list[Run], mode: str, models: list[str], path: Path) -
     """
     from matplotlib.ticker import FuncFormatter, MaxNLocator
 
-    from .plots import _plt, _steps_fmt
+    from ..report.plots import _plt, _steps_fmt
 
     cells = [(m, [r for r in runs if r.model == m and r.mode == mode and r.data.metrics]) for m in models]
     cells = [(m, rs) for m, rs in cells if rs]
@@ -470,7 +470,7 @@ def runs_section(runs: list[Run], models: list[str], modes: list[str]) -> str:
 
 def table2_section(runs: list[Run], models: list[str], mode: str) -> str:
     """Our Table 2 for one actuation mode, the seed's column beside each model's."""
-    from .runs import SEED_TABLE2
+    from ..report.runs import SEED_TABLE2
 
     shown = [m for m in models if m in MODELS or _cell_runs(runs, m, mode)]
     head = ["lesson"]
@@ -669,7 +669,7 @@ def claim_c(runs: list[Run], models: list[str], modes: list[str]) -> str:
 def genome_table(bodies: list[tuple[str, Genome]]) -> str:
     head = ["section (x / y / z)"] + [name for name, _ in bodies]
     rows = []
-    for i, sec in enumerate(P.SECTIONS):
+    for i, sec in enumerate(parts.SECTIONS):
         rows.append([sec.replace("_", " ")] + [" / ".join(f"{v:.2f}" for v in g.scales[i]) for _, g in bodies])
     return _table(head, rows)
 
@@ -894,8 +894,8 @@ def _prepare(out: Path) -> Path:
 
 def build_results(src: str | Path, out: str | Path = "docs/RESULTS.md", *, log=print) -> Path:
     """Write the results page `out` and its figures from the run folders in `src`; returns `out`."""
-    from .build import render_stills
-    from .runs import Body
+    from ..report.build import render_stills
+    from ..report.runs import Body
 
     runs = load_runs(src)
     out = Path(out)
