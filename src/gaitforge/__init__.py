@@ -11,12 +11,8 @@ if "MUJOCO_GL" not in _os.environ and not _os.environ.get("DISPLAY"):
     _os.environ["MUJOCO_GL"] = "egl"
     _os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
 
-# Same result on any thread count: by default MKL splits a matrix product's sum differently for 1 and 2
-# threads on some CPUs (seen on an AVX-512/AMX Xeon: PPO's weight gradients differed in the last bit
-# for minibatches of 1,000+), so a run with --threads 1 drifted from one with 2.  MKL's strict
-# reproducible mode fixes the split (read at MKL's first call, so setting it here is in time even when
-# torch is already imported).  No cost measured end to end: alternating 30 k-step `bench --only train`
-# runs, 3 each, gave 3,978 steps/s without it and 4,023 with it.
+# Same result on any thread count: MKL's strict reproducible mode fixes how a matrix product's sum is split
+# across threads (read at MKL's first call, so in time even when torch is already imported); docs/DECISIONS.md.
 _os.environ.setdefault("MKL_CBWR", "AUTO,STRICT")
 
 __version__ = "0.1.0"

@@ -8,11 +8,9 @@ The physics is MuJoCo's own batch (``mujoco.batch.Batch``): one call steps all N
 simulations on its C++ thread pool (the caller's thread included, no GIL, no Python per
 env), each on its own model (``set_models``), from its own ``mjSTATE_INTEGRATION`` row:
 time, qpos, qvel, solver warm start, controls.  Results are bit-identical to a plain
-``mj_step`` loop on one MjData per body, at any thread count (tested).  It replaced a
-Python thread pool calling ``mujoco.rollout`` once per env and control step, which reached
-0.58-0.61 of the raw 2-thread rollout limit in ``gaitforge bench`` against 0.70-0.71 this way
-(same day, same VM).  The batch keeps one MjData per body (``persistent=True``), as the old
-pool did, so no simulation ever runs on a data another one left behind.
+``mj_step`` loop on one MjData per body, at any thread count (tested); faster than the
+Python thread pool it replaced (docs/DECISIONS.md).  The batch keeps one MjData per body
+(``persistent=True``), so no simulation ever runs on a data another one left behind.
 ``state`` is a view of the rows' ``mjSTATE_FULLPHYSICS`` part (time, qpos, qvel), so
 writing it is what the next step starts from.
 Observations come from the physics state (exact, end of the control step) and from

@@ -30,8 +30,8 @@ def make_arena(cfg: ArenaConfig = ArenaConfig(), textures: bool = True) -> mujoc
     """A fresh MjSpec with the flat arena and physics options (radians, implicitfast).
 
     ``textures=False`` leaves out the floor's checker and the skybox (a plain grey floor): the
-    physics is the same, and compiling skips generating ~1.2 M texels, which was over half of a
-    body's build time (4.5-7 ms against 12-19 ms, measured).  For models that are never drawn.
+    physics is the same, and compiling skips generating ~1.2 M texels (most of a body's build time).
+    For models that are never drawn.
     """
     spec = mujoco.MjSpec()
     spec.modelname = "gaitforge"
@@ -41,10 +41,8 @@ def make_arena(cfg: ArenaConfig = ArenaConfig(), textures: bool = True) -> mujoc
     spec.option.integrator = mujoco.mjtIntegrator.mjINT_IMPLICITFAST
     spec.option.iterations = 50
     spec.option.ls_iterations = 20
-    # One body is one kinematic tree, so MuJoCo's constraint islands (on by default) can only ever
-    # find one island, and its bodies hold 1-2 geoms, so the collision midphase prunes nothing:
-    # without both the numbers are the same (tests/body/test_builder.py, a 60 k-step run identical
-    # to the bit) and a 2-thread batch step takes ~0.93 (islands) and ~0.95 (midphase) of the time.
+    # One body is one kinematic tree (one island) of 1-2-geom bodies (nothing for the midphase to prune):
+    # without both, the same numbers (tests/body/test_builder.py) and faster physics (docs/DECISIONS.md).
     spec.option.disableflags |= mujoco.mjtDisableBit.mjDSBL_ISLAND | mujoco.mjtDisableBit.mjDSBL_MIDPHASE
     spec.visual.global_.offwidth = 1280
     spec.visual.global_.offheight = 720
