@@ -165,7 +165,8 @@ def _torso_holds_legs(caps: dict[str, geometry.Capsule]) -> bool:
     rf, rb = caps["front_upper_leg"].r, caps["back_upper_leg"].r
     wide = t.r + 1e-9 >= max(rf, rb, caps["front_lower_leg"].r, caps["back_lower_leg"].r) + parts.CLEARANCE / 2
     long = 2 * t.h + 1e-9 >= rf + rb + parts.CLEARANCE
-    off_floor = min(geometry.leg_height(caps, "front"), geometry.leg_height(caps, "back")) - t.r + 1e-9 >= parts.CLEARANCE
+    lowest = min(geometry.leg_height(caps, "front"), geometry.leg_height(caps, "back"))
+    off_floor = lowest - t.r + 1e-9 >= parts.CLEARANCE
     return wide and long and off_floor
 
 

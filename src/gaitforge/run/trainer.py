@@ -1,7 +1,8 @@
 """The co-evolution loop: one shared PPO policy trains P bodies a round at a time; the search breeds between rounds.
 
 Per generation g:
-1. the search's population (P genomes; ``search.algorithm``: the GA or CMA-ES) is built into the batched sim and every env resets;
+1. the search's population (P genomes; ``search.algorithm``: the GA or CMA-ES) is built into the
+   batched sim and every env resets;
 2. PPO collects ``round_steps / P`` steps in each env and updates once;
 3. each individual's fitness = return of its last completed episode in the round (of the
    episode in progress if none completed; with the default 500-step time limit and
