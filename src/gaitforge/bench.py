@@ -68,7 +68,7 @@ def stage_physics(p: int, torque: float, windows: int = 6, window_s: float = 1.0
     import numpy as np
     from mujoco import rollout
 
-    from .body.builder import build_model
+    from .world.scene import build_model
     from .sim.vec_env import PopulationVecEnv
 
     body, task = _default_run(torque)

@@ -1,4 +1,4 @@
-"""Registers the subcommands that live beside their rooms (train, bench, report, play, gait, results)."""
+"""Registers the subcommands that live beside their rooms (train, bench, report, play, gait, eval, results, walking-results)."""
 
 from __future__ import annotations
 
@@ -19,7 +19,7 @@ def add_commands(sub) -> None:
     from .report.evaluate import add_eval_commands
 
     add_eval_commands(sub)
-    from .report.reproduction import add_results_commands
+    from .studies.seed_reproduction import add_results_commands
 
     add_results_commands(sub)
     from .studies.walking import add_walking_commands

@@ -15,7 +15,7 @@ import numpy as np
 
 from ..body.builder import BodyConfig
 from ..body.genome import Genome
-from ..task import goal_reach as T
+from ..task import goal_reach
 from .batch import GoalReachBatch
 
 
@@ -54,10 +54,10 @@ class GoalReachEnv(gym.Env):
                  actuation: str = "joint_motor", goal_distance: float = 15.0, max_goal_angle: float = 0.0,
                  goal_radius: float = 6.0, max_episode_steps: int = 500, frame_skip: int = 4,
                  seed: int | None = None, render_mode: str | None = None, width: int = 640, height: int = 480,
-                 task: T.TaskConfig | None = None, body: BodyConfig | None = None):
+                 task: goal_reach.TaskConfig | None = None, body: BodyConfig | None = None):
         self.genome = genome or Genome.default()
         self.body_cfg = body or BodyConfig(actuation=actuation, torque_multiplier=torque_multiplier)
-        self.task_cfg = task or T.TaskConfig(goal_distance=goal_distance, max_goal_angle=max_goal_angle,
+        self.task_cfg = task or goal_reach.TaskConfig(goal_distance=goal_distance, max_goal_angle=max_goal_angle,
                                              goal_radius=goal_radius, max_episode_steps=max_episode_steps,
                                              frame_skip=frame_skip)
         if render_mode not in (None, "rgb_array"):
@@ -116,7 +116,7 @@ class GoalReachEnv(gym.Env):
     def render(self):
         if self.render_mode != "rgb_array":
             return None
-        from ..report.render import Renderer  # imported lazily: needs an OpenGL backend
+        from ..render import Renderer  # imported lazily: needs an OpenGL backend
         if self._renderer is None:
             self._renderer = Renderer(self.model, *self._size)
         return self._renderer.frame(self.batch.data(0))

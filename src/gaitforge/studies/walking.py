@@ -52,7 +52,8 @@ class StudyRun:
 
     @property
     def arm(self) -> str:
-        return ARMS[0] if self.config.get("ga", {}).get("mutate", True) else ARMS[1]
+        ga = self.config.get("search", {}).get("ga") or self.config.get("ga", {})  # (runs before 'search:')
+        return ARMS[0] if ga.get("mutate", True) else ARMS[1]
 
     @property
     def seed(self) -> int:
