@@ -299,8 +299,9 @@ def build_walking(src: str | Path, out: str | Path = "docs/WALKING.md", *, video
         cells += [_pct(r.last_arrivals()), _eval_cells(near)[0], _eval_cells(far)[0], _eval_cells(far)[3]]
         rows.append(cells)
     L.append(_table(head, rows) + "\n")
-    L.append("Each cell: the step at which the lesson was entered (the running total) and the training wall "
-             "time to it. '–': not reached within the budget.\n")
+    L.append("Each cell: the step at which the lesson was entered (the running total) and the run's own training "
+             "time to it (metrics.csv `wall_time`: it depends on the machine and on what else ran beside it). "
+             "'–': not reached within the budget.\n")
 
     L.append("## Median over seeds\n")
     head = ["arm", "seeds"] + [f"lesson {i}" for i in range(1, n_lessons)] + ["far: arrivals"]
