@@ -37,3 +37,21 @@ def tiny_run(tmp_path_factory):
     out = tmp_path_factory.mktemp("report_run") / "tiny"
     run_gaitforge("train", "--preset", "tiny", "--out", out, "--no-progress", check=True)
     return out
+
+
+@pytest.fixture
+def one_line_error(capsys):
+    """check(argv) runs ``gaitforge argv`` in-process, asserts exit 2 with one 'gaitforge: error: ' line
+    and no traceback on stderr, and returns that line."""
+    from gaitforge.cli import main
+
+    def check(argv):
+        rc = main([str(a) for a in argv])
+        err = capsys.readouterr().err
+        assert rc == 2, err
+        lines = err.strip().splitlines()
+        assert len(lines) == 1 and lines[0].startswith("gaitforge: error: "), err
+        assert "Traceback" not in err
+        return lines[0]
+
+    return check

@@ -17,11 +17,13 @@ ALLOWED = {
     "render": {"body", "world"},
     "run": {"body", "evolve", "learn", "sim", "task", "world"},
     "report": {"body", "learn", "render", "run", "sim", "task", "world"},
-    "studies": {"body", "report", "run"},
+    "studies": {"body", "learn", "report", "run"},
     # the command line: it composes everything
     "bench": {"body", "run", "sim", "task", "world"},
     "commands": {"bench", "report", "run", "studies"},
     "cli": {"body", "commands", "world"},
+    # gym.make's factory: an env from a preset or a run directory
+    "envs": {"body", "report", "run", "sim"},
 }
 #: Imported by anyone, importing no other part of gaitforge.
 NEUTRAL = {"errors", "config", "__init__"}

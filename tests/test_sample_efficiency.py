@@ -64,7 +64,7 @@ def test_tiny_sweep_is_deterministic_and_reuses_finished_runs(tmp_path, capsys):
         a, b = s["configs"]["a"]["seeds"][seed], s["configs"]["b"]["seeds"][seed]
         assert a["steps"] == b["steps"] >= 1000  # whole rounds
         assert a["curve"] == b["curve"]  # same config, same seed, separate processes: same numbers
-        assert 1.0 <= a["lesson_progress"] <= a["final_lesson"]
+        assert 0.0 <= a["lesson_progress"] <= a["final_lesson"]
     assert s["configs"]["a"]["seeds"]["0"]["curve"] != s["configs"]["a"]["seeds"]["1"]["curve"]
     for f in ("summary.md", "lessons.png", "returns.png"):
         assert (tmp_path / f).stat().st_size > 100

@@ -60,13 +60,15 @@ def test_bad_eval_input_is_one_line(walk_run, cli, args, needle):
 
 def test_eval_refuses_genomes_that_break_a_constraint_or_do_not_fit(walk_run, cli, tmp_path):
     bad = Genome.default().to_dict()
-    bad["scales"]["front_lower_leg"] = [1.0, 2.5, 1.0]  # front legs longer than back legs
+    bad["sections"]["front_lower_leg"] = [1.0, 2.5, 1.0]  # front legs longer than back legs
     f = tmp_path / "bad.json"
     f.write_text(json.dumps(bad))
     p = cli("eval", str(walk_run), "--body", str(f))
     assert p.returncode == 2 and "violates: equal_leg_length" in p.stderr and p.stderr.count("\n") == 1
     wrong = tmp_path / "wrong.json"
-    wrong.write_text(json.dumps({"format": "gaitforge.genome", "version": 1, "scales": [[1, 1, 1]] * 5}))
+    short = Genome.default().to_dict()
+    del short["sections"]["tail"]  # a body of another plan: not this policy's 24 genome numbers
+    wrong.write_text(json.dumps(short))
     p = cli("eval", str(walk_run), "--body", str(wrong))
     assert p.returncode == 2 and "Traceback" not in p.stderr and p.stderr.count("\n") == 1
 

@@ -227,12 +227,12 @@ def test_gait_of_a_real_tiny_run(run_copy, tmp_path, capsys):
     stdout = capsys.readouterr().out
     out = run_copy / "gait.json"
     assert f"wrote {out}" in stdout
-    assert f"tiny (joint_motor, T = 250), lesson {lesson}, 2 episodes from seed 0: the gait " in stdout
+    assert f"tiny (pd_target, T = 250), lesson {lesson}, 2 episodes from seed 0: the gait " in stdout
     doc = json.loads(out.read_text())
     assert list(doc) == ["version", "run", "lesson", "episodes", "seed", "actuation", "torque_multiplier", "label",
                          "labels", "metrics", "per_episode"]
     assert doc["version"] == 1 and doc["run"] == "tiny" and doc["lesson"] == lesson and doc["episodes"] == 2
-    assert doc["seed"] == 0 and doc["actuation"] == "joint_motor" and doc["torque_multiplier"] == 250.0
+    assert doc["seed"] == 0 and doc["actuation"] == "pd_target" and doc["torque_multiplier"] == 250.0
     assert doc["label"] in gait.LABELS and set(doc["labels"]) <= set(gait.LABELS) and sum(doc["labels"].values()) == 2
     assert set(doc["metrics"]) == set(gait.METRIC_KEYS) and len(doc["per_episode"]) == 2
     for e in doc["per_episode"]:

@@ -145,9 +145,18 @@ def test_episode_to_gif(tiny_run, tmp_path):
 
 
 def _with_lessons(run_copy, preset, entries):
+    """The tiny run relabelled as a run of `preset`, with the seed's curriculum and these lesson entries."""
+    import yaml
+
+    from gaitforge.run.config import resolve
+
     meta = json.loads((run_copy / "run.json").read_text())
     meta["preset"] = preset
     (run_copy / "run.json").write_text(json.dumps(meta))
+    cfg = yaml.safe_load((run_copy / "config.yaml").read_text())
+    seed = resolve("seed").to_dict()
+    cfg["curriculum"], cfg["task"], cfg["fitness"] = seed["curriculum"], seed["task"], seed["fitness"]
+    (run_copy / "config.yaml").write_text(yaml.safe_dump(cfg))
     (run_copy / "lessons.json").write_text(json.dumps({"lessons": [
         {"lesson": les, "step": step, "generation": step // 400, "goal_rate": None} for les, step in entries]}))
     return RunData(run_copy)

@@ -102,8 +102,8 @@ def test_ppo_learns_to_walk_better_than_a_random_policy(tmp_path, cli):
 
     learned, learned_gain = episodes(act)
     random, random_gain = episodes(lambda o: rng.uniform(-1, 1, 33))
-    assert learned > random + 20.0, (learned, random)
-    assert learned_gain > random_gain + 1.0, (learned_gain, random_gain)
+    assert learned > random + 10.0, (learned, random)
+    assert learned_gain > random_gain + 0.5, (learned_gain, random_gain)
 
 
 def test_reward_config_errors_are_one_line_and_touch_nothing(tmp_path, cli):

@@ -17,6 +17,7 @@ import numpy as np
 import pytest
 import yaml
 
+
 from gaitforge import commands
 from gaitforge.body.genome import Genome
 from gaitforge.body.geometry import placement
@@ -67,8 +68,20 @@ def _collect(src, dest):
 
 
 @pytest.fixture(scope="module")
-def collected(tiny_run, tmp_path_factory):
+def seed_tiny_run(run_cli, tmp_path_factory):
+    """The tiny preset's sizes under the seed's system (preset 'seed'): what the reproduction's runs are."""
+    out = tmp_path_factory.mktemp("seed_tiny") / "tiny"
+    run_cli("train", "--preset", "seed", "--steps", "2000", "--set", "population=4", "--set", "round_steps=400",
+            "--set", "checkpoint_every=1", "--set", "task.max_episode_steps=100", "--set",
+            "curriculum.min_lesson_length=4", "--set", "curriculum.window=4", "--out", out, "--no-progress",
+            check=True)
+    return out
+
+
+@pytest.fixture(scope="module")
+def collected(seed_tiny_run, tmp_path_factory):
     """(runs folder with full run dirs, collected results folder)."""
+    tiny_run = seed_tiny_run
     base = tmp_path_factory.mktemp("repro")
     runs = base / "runs"
     for name, (preset, edits, status, lessons, keep) in RUNS.items():
@@ -76,6 +89,7 @@ def collected(tiny_run, tmp_path_factory):
         shutil.copytree(tiny_run, d, ignore=shutil.ignore_patterns("play.mp4"))
         rd = RunDir(d)
         cfg = rd.config()
+        edits = {("search" if k == "ga" else k): ({"ga": v} if k == "ga" else v) for k, v in edits.items()}
         _deep_update(cfg, edits)
         (d / "config.yaml").write_text(yaml.safe_dump(cfg, sort_keys=False))
         if keep is not None:
