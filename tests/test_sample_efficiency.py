@@ -80,7 +80,7 @@ def test_tiny_sweep_is_deterministic_and_reuses_finished_runs(tmp_path, capsys):
            "--out", str(tmp_path)]
     assert se.main(bad) == 2
     err = capsys.readouterr().err.strip().splitlines()
-    assert len(err) == 1 and "was trained with ppo.n_epochs=3, not 1" in err[0]
+    assert len(err) == 1 and "was trained with ppo.n_epochs=5, not 1" in err[0]
     assert metrics.read_bytes() == before
     # More steps: the finished runs are extended, and the summary covers what was asked.
     assert se.main(argv[:3] + ["2000"] + argv[4:]) == 0
