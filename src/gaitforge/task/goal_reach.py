@@ -209,6 +209,19 @@ def observe(qpos: np.ndarray, qvel: np.ndarray, feet: np.ndarray, goal: np.ndarr
 
 
 @njit(cache=True)
+def floor_contacts(sens, feet_adr, fall_adr, feet) -> bool:
+    """One env's foot contacts into feet (4,) 0/1 from its contact sensors sens (nsensordata,); True if a
+    fall part (head or torso) touches the floor."""
+    for k in range(feet_adr.shape[0]):
+        feet[k] = 1.0 if sens[feet_adr[k]] > 0 else 0.0
+    fell = False
+    for k in range(fall_adr.shape[0]):
+        if sens[fall_adr[k]] > 0:
+            fell = True
+    return fell
+
+
+@njit(cache=True)
 def step_outcome(qpos, qvel, sens, feet_adr, fall_adr, goal, dist, action_sq, unstable, steps, start_z,
                  cos_max_tilt: float, min_height_frac: float, max_steps: int, progress_scale: float,
                  goal_radius: float, goal_bonus: float, fall_penalty: float, torque_cost: float,
@@ -227,12 +240,7 @@ def step_outcome(qpos, qvel, sens, feet_adr, fall_adr, goal, dist, action_sq, un
     One compiled pass instead of ~70 numpy calls on (N, ~90) arrays (~0.1 ms a step at N = 10).
     """
     for i in range(qpos.shape[0]):
-        for k in range(feet_adr.shape[0]):
-            feet[i, k] = 1.0 if sens[i, feet_adr[k]] > 0 else 0.0
-        fell = False
-        for k in range(fall_adr.shape[0]):
-            if sens[i, fall_adr[k]] > 0:
-                fell = True
+        fell = floor_contacts(sens[i], feet_adr, fall_adr, feet[i])
         if cos_max_tilt > -1.0:  # up_z = cos(tilt) for a unit quaternion
             qx, qy = qpos[i, 4], qpos[i, 5]
             if 1.0 - 2.0 * (qx * qx + qy * qy) < cos_max_tilt:

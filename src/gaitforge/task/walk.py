@@ -49,6 +49,7 @@ from numba import njit
 
 from ..body import parts
 from ..body.genome import Genome
+from .goal_reach import floor_contacts
 
 N_JOINTS = 3 * len(parts.ACTUATED_PARTS)
 N_FEET = len(parts.FEET)
@@ -167,12 +168,7 @@ def step_outcome(qpos, qvel, xy_before, sens, feet_adr, fall_adr, goal, dist, ct
     vstar = params[_VSTAR]
     nu = ctrl.shape[1]
     for i in range(qpos.shape[0]):
-        for k in range(feet_adr.shape[0]):
-            feet[i, k] = 1.0 if sens[i, feet_adr[k]] > 0 else 0.0
-        fell = False
-        for k in range(fall_adr.shape[0]):
-            if sens[i, fall_adr[k]] > 0:
-                fell = True
+        fell = floor_contacts(sens[i], feet_adr, fall_adr, feet[i])
         qw, qx, qy, qz = qpos[i, 3], qpos[i, 4], qpos[i, 5], qpos[i, 6]
         if params[_COS] > -1.0 and 1.0 - 2.0 * (qx * qx + qy * qy) < params[_COS]:
             fell = True
