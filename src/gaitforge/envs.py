@@ -91,4 +91,4 @@ def make_goal_reach(genome: Any = None, preset: str | None = None, run: str | Pa
                               ("goal_radius", goal_radius), ("max_episode_steps", max_episode_steps)) if v is not None}
     task = replace(task, **over)
     return GoalReachEnv(genome=_genome(genome), task=task, body=cfg.body_config(), seed=seed,
-                        render_mode=render_mode, width=width, height=height)
+                        render_mode=render_mode, width=width, height=height, world=cfg.world_model())

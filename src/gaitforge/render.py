@@ -116,6 +116,13 @@ class Renderer:
                     light.pos[:] = centre - d / max(np.linalg.norm(d), 1e-9) * 10.0
         return self._r.render().copy()
 
+    def refresh_hfields(self) -> None:
+        """Upload the model's heightfields again: a world rewrites its terrain at every reset."""
+        if self._r._gl_context:
+            self._r._gl_context.make_current()
+        for h in range(self.model.nhfield):
+            self._mj.mjr_uploadHField(self.model, self._r._mjr_context, h)
+
     def close(self) -> None:
         self._r.close()
 

@@ -345,6 +345,7 @@ def _walk_section(r: RunData, outdir: Path, record_episode, video_steps, seed, p
     task = r.cfg.task_config(lesson)
     log(f"rendering {r.name}: best body walking in lesson {lesson} ...")
     res = record_episode(best.genome, r.cfg.body_config(), task, act, outdir / f"{r.slug}_walk.mp4", seed=seed,
+                         world=r.cfg.world_model(),
                          steps=video_steps, label=f"{r.name} · lesson {lesson} · best body", progress=progress)
     poster = f"{r.slug}_walk_poster.png"
     _imwrite(outdir / poster, res.poster)

@@ -66,7 +66,7 @@ def _play(args: argparse.Namespace) -> int:
         print(f"{what}; opening MuJoCo's viewer (close the window to stop)")
         try:
             res = record_episode(body.genome, run.cfg.body_config(), task, act, None, seed=args.seed,
-                                 steps=args.steps, viewer=True)
+                                 steps=args.steps, viewer=True, world=run.cfg.world_model())
         except Exception as e:  # no usable GL display, viewer failed to start
             raise UserError(f"cannot open the viewer ({type(e).__name__}: {e}); use --video FILE") from None
         print(f"episode: {res.describe()}")
@@ -74,7 +74,7 @@ def _play(args: argparse.Namespace) -> int:
 
     print(what)
     res = record_episode(body.genome, run.cfg.body_config(), task, act, out, seed=args.seed, steps=args.steps,
-                         label=f"{run.name} · {gen} · lesson {lesson}", progress=not args.no_progress)
+                         world=run.cfg.world_model(), label=f"{run.name} · {gen} · lesson {lesson}", progress=not args.no_progress)
     if res.note:
         print(res.note)
     print(f"wrote {res.path} ({res.frames} frames, {res.seconds:.1f} s at {res.fps:g} fps)")

@@ -90,13 +90,13 @@ def evaluate(run, *, body: str = "best", goal_distance: float = 15.0, goal_angle
     task = replace(last, goal_distance=float(goal_distance), max_goal_angle=float(goal_angle),
                    max_episode_steps=_time_limit_steps(cfg, goal_distance, time_limit))
     _check_policy_fits(run, genome, task, act)
-    trajs = replay(genome, cfg.body_config(), task, act, episodes, seed)
+    trajs = replay(genome, cfg.body_config(), task, act, episodes, seed, world=cfg.world_model())
     per = [episode_metrics(t) for t in trajs]
     labels = [classify(m) for m in per]
     arrived = [m for m in per if m["outcome"] == "reached goal"]
     r = lambda x: None if x is None else round(float(x), 6)  # noqa: E731
     return {
-        "version": FORMAT_VERSION, "run": run.name, "policy": which, "body": body,
+        "version": FORMAT_VERSION, "run": run.name, "policy": which, "body": body, "world": cfg.world.kind,
         "genome": genome.to_dict(), "episodes": episodes, "seed": int(seed),
         "goal_distance_m": float(goal_distance), "goal_angle_deg": float(goal_angle),
         "goal_radius_m": float(task.goal_radius), "time_limit_s": r(task.max_episode_steps * trajs[0].dt),
@@ -118,7 +118,7 @@ def _check_policy_fits(run, genome, task, act) -> None:
     """UserError unless the policy takes this body's observation (a foreign genome shape or task)."""
     from ..sim.batch import GoalReachBatch
 
-    batch = GoalReachBatch([genome], run.cfg.body_config(), task, nthread=0, seed=0)
+    batch = GoalReachBatch([genome], run.cfg.body_config(), task, nthread=0, seed=0, world=run.cfg.world_model())
     try:
         obs = batch.reset_env(0)
         try:

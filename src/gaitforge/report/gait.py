@@ -322,7 +322,7 @@ def episode_rng_state(seed: int, episode: int) -> dict:
 
 
 def replay(genome, body_cfg, task_cfg, act: Callable[[np.ndarray], np.ndarray], episodes: int,
-           seed: int = 0) -> list[Trajectory]:
+           seed: int = 0, world=None) -> list[Trajectory]:
     """Run `episodes` deterministic episodes of `genome` under policy `act` and record them.
 
     Episode i is seeded from (seed, i) (``episode_rng_state``); every episode runs to its end
@@ -334,7 +334,7 @@ def replay(genome, body_cfg, task_cfg, act: Callable[[np.ndarray], np.ndarray], 
 
     if episodes < 1:
         raise ValueError(f"episodes must be >= 1, got {episodes}")
-    batch = GoalReachBatch([genome], body_cfg, task_cfg, nthread=0, seed=seed)
+    batch = GoalReachBatch([genome], body_cfg, task_cfg, nthread=0, seed=seed, world=world)
     try:
         dt = task_cfg.frame_skip * float(batch.models[0].opt.timestep)
         nq = batch.nq
@@ -385,6 +385,7 @@ def measure_run(run, *, episodes: int = 5, seed: int = 0, lesson: int | None = N
     if not 0 <= lesson < nles:
         raise UserError(f"--lesson {lesson} is out of range: this run has lessons 0..{nles - 1}")
     act, _ = run.load_policy()
-    trajs = replay(body.genome, run.cfg.body_config(), run.cfg.task_config(lesson), act, episodes, seed)
+    trajs = replay(body.genome, run.cfg.body_config(), run.cfg.task_config(lesson), act, episodes, seed,
+                   world=run.cfg.world_model())
     return gait_document([episode_metrics(t) for t in trajs], run=run.name, lesson=lesson, seed=seed,
                          actuation=run.cfg.body.actuation, torque_multiplier=run.cfg.body.torque_multiplier)

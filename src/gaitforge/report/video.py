@@ -123,7 +123,7 @@ def follow_view(centre: np.ndarray, heading: float, distance: float) -> View:
 
 def record_episode(genome, body_cfg, task_cfg, act: Callable[[np.ndarray], np.ndarray], path: str | Path | None, *,
                    seed: int = 0, steps: int | None = None, height: int = VIDEO_HEIGHT, width: int = VIDEO_WIDTH,
-                   label: str = "", progress: bool = True, viewer: bool = False) -> EpisodeResult:
+                   label: str = "", progress: bool = True, viewer: bool = False, world=None) -> EpisodeResult:
     """Run one deterministic episode of `genome` under policy `act` and render it.
 
     Args:
@@ -135,6 +135,7 @@ def record_episode(genome, body_cfg, task_cfg, act: Callable[[np.ndarray], np.nd
         label: text for the top-left caption (e.g. 'run tiny, generation 4').
         progress: tqdm progress bar on stderr (shown when stderr is a terminal).
         viewer: show the episode in MuJoCo's interactive viewer (needs a display) instead of writing a file.
+        world: the world (``world.kinds``; None: flat), its terrain drawn as the episode made it.
     """
     from ..sim.batch import GoalReachBatch
     from ..render import annotate
@@ -146,7 +147,7 @@ def record_episode(genome, body_cfg, task_cfg, act: Callable[[np.ndarray], np.nd
         from dataclasses import replace
 
         task_cfg = replace(task_cfg, max_episode_steps=limit)
-    batch = GoalReachBatch([genome], body_cfg, task_cfg, nthread=0, seed=seed)
+    batch = GoalReachBatch([genome], body_cfg, task_cfg, nthread=0, seed=seed, world=world)
     try:
         obs = batch.reset_env(0)
         model = batch.models[0]

@@ -7,7 +7,8 @@ values of the wrong type and values out of range raise ConfigError naming the ke
 The run config composes the packages' own configs, each with its checks beside it:
 ``body`` is ``body.builder.BodyConfig``, ``search`` is ``evolve.search.SearchConfig`` (its
 ``ga`` section is also read from a top-level ``ga:``, the key of runs before it), ``ppo`` is
-``learn.ppo.PPOConfig``; ``task`` and ``curriculum`` are the sections below.  The generic
+``learn.ppo.PPOConfig``, ``world`` is ``world.kinds.WorldSection`` (the kind and every kind's
+parameters); ``task`` and ``curriculum`` are the sections below.  The generic
 dict-to-dataclass builder is ``gaitforge.config.build``.
 """
 
@@ -32,6 +33,8 @@ from ..task.curriculum import METRICS, SEED_LESSONS, WALK_LESSONS, Lesson
 from ..task.goal_reach import TASK_KINDS, TaskConfig
 from ..task.walk import WEIGHTS
 from ..world.arena import ArenaConfig
+from ..world.base import World
+from ..world.kinds import WorldSection, make_world, validate_section
 
 __all__ = ["ConfigError", "PRESETS", "PRESET_HELP", "RunConfig", "parse_set", "load_yaml", "resolve", "yaml_load"]
 
@@ -89,6 +92,9 @@ class RunConfig:
     search: SearchConfig = field(default_factory=SearchConfig)  #: the body search (GA or CMA-ES)
     #: the shared policy's learner (the walking task's: 5 epochs of 8 minibatches, action noise std 0.37)
     ppo: PPOConfig = field(default_factory=lambda: PPOConfig(n_epochs=5, minibatches=8, log_std_init=-1.0))
+    #: the world the bodies walk in: kind 'flat' (the default), 'rough', 'slope', 'steps', 'water', 'amphibious',
+    #: and each kind's parameters (world/<kind>.py)
+    world: WorldSection = field(default_factory=WorldSection)
 
     # ------------------------------------------------------------------ derived
     @property
@@ -97,6 +103,10 @@ class RunConfig:
 
     def body_config(self) -> BodyConfig:
         return self.body
+
+    def world_model(self) -> World:
+        """The world of ``world.kind`` with its parameters."""
+        return make_world(self.world)
 
     def lesson_list(self) -> list[Lesson]:
         return [Lesson(**x) for x in self.curriculum.lessons]
@@ -185,6 +195,9 @@ class RunConfig:
              f"must index the {len(c.lessons)} lessons")
         need(c.min_lesson_length >= 0, "curriculum.min_lesson_length", c.min_lesson_length, "must be >= 0")
         need(c.window >= 1, "curriculum.window", c.window, "must be >= 1")
+        validate_section(self.world, "world")
+        need(self.world.kind == "flat" or t.kind == "walk", "world.kind", self.world.kind,
+             "needs the walking task (task.kind: walk): the seed's task measures height from a flat floor")
         self.search.validate("search", self.population)
         self.ppo.validate("ppo", self.round_steps)
 

@@ -53,7 +53,7 @@ class Trainer:
         self._best_exported = None  # the genome whose MJCF best/body.xml holds
         genomes = [i.genome for i in individuals(self.search)]
         self.venv = PopulationVecEnv(genomes, cfg.body_config(), cfg.task_config(self.curriculum.lesson),
-                                     nthread=cfg.nthread, seed=cfg.seed)
+                                     nthread=cfg.nthread, seed=cfg.seed, world=cfg.world_model())
         self.env = make_vec_normalize(self.venv, cfg.ppo, cfg.ppo.gamma)
         self.learner = Learner(self.env, cfg.ppo, cfg.steps_per_individual, cfg.seed, tb_dir=run.path / "tb")
         self.lessons = run.lessons()
@@ -121,7 +121,7 @@ class Trainer:
         b = self.run.path / "best"
         best_genome.save(b / "genome.json")
         if best_genome != self._best_exported or not (b / "body.xml").exists():
-            export_mjcf(best_genome, b / "body.xml", cfg_body)
+            export_mjcf(best_genome, b / "body.xml", cfg_body, world=cfg.world_model())
             self._best_exported = best_genome
         for name in ("policy.zip", "vecnormalize.pkl"):
             tmp = b / f"{name}.tmp"

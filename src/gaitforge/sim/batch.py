@@ -22,6 +22,7 @@ has to offer the same ``reset_env`` / ``step`` / ``set_bodies`` methods.
 
 from __future__ import annotations
 
+import copy
 import math
 from dataclasses import dataclass
 
@@ -36,7 +37,8 @@ from ..body.genome import Genome
 from ..task import goal_reach as T
 from ..task import walk
 from ..world.arena import FLOOR, GOAL_BODY, GOAL_DISC
-from ..world.scene import build_model
+from ..world.base import FOOT_TOL, World, foot_clearance
+from ..world.scene import FLAT, build_model
 
 _FULL = mujoco.mjtState.mjSTATE_FULLPHYSICS
 _MAX_QVEL = 1e3  # rad/s or m/s: beyond this the simulation has blown up
@@ -112,7 +114,7 @@ def _finish_step(state, before, failed, sens, iq: int, iv: int, nv: int, nu: int
 
 @njit(cache=True)
 def _finish_walk(state, before, failed, sens, iq: int, iv: int, nv: int, dt: float, feet_adr, fall_adr, goal, dist,
-                 ctrl, action_sq, steps, start_z, last_action, features, params, feet, obs, values, flags) -> None:
+                 ctrl, action_sq, steps, start_z, ground, last_action, features, params, feet, obs, values, flags) -> None:
     """The walking task's ``_finish_step``: ``_check_unstable``, then ``walk.step_outcome``.
 
     params in ``walk.PARAMS`` order; values (N, 1 + len(walk.REWARD_TERMS)); flags (N, 5) as above.
@@ -124,7 +126,7 @@ def _finish_walk(state, before, failed, sens, iq: int, iv: int, nv: int, dt: flo
             if unstable[i]:
                 sens[i, :] = 0.0
     walk.step_outcome(state[:, iq:iv], state[:, iv:iv + nv], before[:, iq:iq + 2], sens, feet_adr, fall_adr, goal,
-                      dist, ctrl, action_sq, unstable, steps, start_z, last_action, features, params, feet, obs,
+                      dist, ctrl, action_sq, unstable, steps, start_z, ground, last_action, features, params, feet, obs,
                       values, flags[:, :4])
 
 
@@ -180,11 +182,16 @@ class GoalReachBatch:
         seed: base seed; env i draws its resets from its own generator (seed, i).
         textures: build the models with the arena's textures (for drawing); False builds faster,
             with the same physics.
+        world: the world the bodies are in (``world.kinds``; None: flat).  Its hooks run at each reset
+            (new terrain, the body set on it) and after each step (the terrain height under each torso).
     """
 
     def __init__(self, genomes: list[Genome], body: BodyConfig = BodyConfig(), task: T.TaskConfig = T.TaskConfig(),
-                 nthread: int = 0, seed: int | None = None, textures: bool = True):
+                 nthread: int = 0, seed: int | None = None, textures: bool = True, world: World | None = None):
         self.body = body
+        self.world = FLAT if world is None else world
+        if self.world.terrain and task.kind != "walk":
+            raise ValueError(f"world {self.world.kind!r} needs the walking task (task.kind: walk)")
         self.textures = textures
         self.task = task
         self.nthread = int(nthread)
@@ -223,7 +230,13 @@ class GoalReachBatch:
         old = dict(zip(getattr(self, "genomes", []), getattr(self, "models", [])))
         self.genomes = list(genomes)
         if models is None:
-            models = [old[g] if g in old else build_model(g, self.body, self.textures) for g in self.genomes]
+            models = [old[g] if g in old else build_model(g, self.body, self.textures, world=self.world)
+                      for g in self.genomes]
+        if self.world.terrain:  # each env rewrites its own model's terrain: no two envs may share a model
+            models = list(models)
+            for k in range(1, len(models)):
+                if any(models[k] is m for m in models[:k]):
+                    models[k] = copy.copy(models[k])
         self.models = models
         self.n = len(models)
         m0 = models[0]
@@ -266,7 +279,8 @@ class GoalReachBatch:
         self.dist = np.zeros(self.n)
         self.feet = np.zeros((self.n, len(P.FEET)))
         self.steps = np.zeros(self.n, dtype=np.int64)
-        self.start_z = np.ones(self.n)  # m, each env's torso height at its last reset
+        self.start_z = np.ones(self.n)  # m, each env's torso height over the terrain at its last reset
+        self.ground = np.zeros(self.n)  # m, the terrain height under each torso (0 on the flat floor)
         self.last_action = np.zeros((self.n, self.nu))  # walk: the previous control, observed
         self.features = np.array([walk.genome_features(g) for g in self.genomes])  # walk: (N, 24) observed genome
         sid = [mujoco.mj_name2id(m0, mujoco.mjtObj.mjOBJ_SENSOR, f"{f}_floor") for f in P.FEET]
@@ -333,11 +347,31 @@ class GoalReachBatch:
         # The rest pose puts the feet exactly on the floor (distance 0, lifted or sunk a fraction of a
         # mm by the reset noise), where MuJoCo makes no contact and the contact sensors read 0:
         # a foot within 5 mm of the floor stands on it.
-        self.feet[i] = [mujoco.mj_geomDistance(m, d, g, self._floor_geom, 1e-2, None) <= 5e-3
-                        for g in self._foot_geoms]
+        if self.world.terrain:
+            self._set_on_terrain(i, rng)
+        else:
+            self.feet[i] = [mujoco.mj_geomDistance(m, d, g, self._floor_geom, 1e-2, None) <= 5e-3
+                            for g in self._foot_geoms]
         self.steps[i] = 0
         self.last_action[i] = 0.0
         return self.observe(slice(i, i + 1))[0]
+
+    def _set_on_terrain(self, i: int, rng: np.random.Generator) -> None:
+        """Env i's episode terrain from its generator, and its body lifted by the terrain height under the torso
+        (its feet then stand on the terrain as they stood on the flat floor); start_z stays the height over it."""
+        m, d, st = self.models[i], self._scratch, self.state[i]
+        self.world.new_episode(m, rng, st[self._iq:self._iq + 2].copy(), self.goal[i])
+        self.ground[i] = self.world.height(m, st[self._iq], st[self._iq + 1])
+        st[self._iq + 2] += self.ground[i]
+        mujoco.mj_setState(m, d, st, _FULL)
+        mujoco.mj_kinematics(m, d)
+        self.feet[i] = [foot_clearance(m, d, self.world, g) <= FOOT_TOL for g in self._foot_geoms]
+
+    def _after_physics(self) -> None:
+        """The terrain height under each torso, and the world's per-env changes for the next step."""
+        for i, m in enumerate(self.models):
+            self.ground[i] = self.world.height(m, self.state[i, self._iq], self.state[i, self._iq + 1])
+        self.world.after_step(self.models, self.ground)
 
     def observe(self, envs: slice = slice(None)) -> np.ndarray:
         """Observations (n, obs_size) of the envs in ``envs`` (default all N), a fresh array."""
@@ -346,7 +380,7 @@ class GoalReachBatch:
             q, v = st[:, self._iq:self._iv], st[:, self._iv:self._iv + self.nv]
             out = np.empty((q.shape[0], walk.OBS_SIZE), dtype=np.float32)
             walk.observe_rows(q, v, self.feet[envs], self.last_action[envs], self.features[envs], self.goal[envs],
-                              self.start_z[envs], out)
+                              self.start_z[envs], self.ground[envs], out)
             return out
         return T.observe(st[:, self._iq:self._iv], st[:, self._iv:self._iv + self.nv], self.feet[envs], self.goal[envs])
 
@@ -372,13 +406,16 @@ class GoalReachBatch:
         # The torque term's sum of squares, before the physics call (numpy's einsum: its sum order is its own).
         np.einsum("ij,ij->i", a, a, out=self._action_sq)
         failed = self._advance()
+        if self.world.terrain:
+            self._after_physics()
         obs = np.empty((n, self.obs_size), dtype=np.float32)
         values = np.empty((n, 1 + len(self.reward_terms)))
         flags = np.empty((n, 5), dtype=bool)
         if self.kind == "walk":
             _finish_walk(self.state, self._before, failed, self._sens, self._iq, self._iv, self.nv, self._dt,
                          self._feet_idx, self._fall_idx, self.goal, self.dist, a, self._action_sq, self.steps,
-                         self.start_z, self.last_action, self.features, self._params, self.feet, obs, values, flags)
+                         self.start_z, self.ground, self.last_action, self.features, self._params, self.feet, obs, values,
+                         flags)
             return StepResult(obs, values, flags, walk.REWARD_TERMS)
         _finish_step(self.state, self._before, failed, self._sens, self._iq, self._iv, self.nv, self.nu, self._dt,
                      self._feet_idx, self._fall_idx, self.goal, self.dist, self._action_sq, self.steps, self.start_z,
@@ -397,6 +434,8 @@ class GoalReachBatch:
         # position is not part of mjSTATE_FULLPHYSICS, which is all this scratch data is given.)
         mid = m.body_mocapid[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, GOAL_BODY)]
         d.mocap_pos[mid, 0:2] = self.goal[i]
+        if self.world.terrain:  # the goal stands on the terrain
+            d.mocap_pos[mid, 2] = self.world.height(m, self.goal[i, 0], self.goal[i, 1])
         m.geom_size[mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, GOAL_DISC), 0] = self.task.goal_radius
         mujoco.mj_forward(m, d)
         return d

@@ -46,6 +46,7 @@ class GoalReachEnv(gym.Env):
         max_episode_steps, frame_skip: episode length and control period (x 0.01 s).
         seed: seeds resets (also via ``reset(seed=...)``).
         render_mode: None or 'rgb_array' (offscreen, needs MUJOCO_GL=egl or osmesa without a screen).
+        world: the world (``world.kinds.make_world``; None: flat).
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 25}
@@ -54,7 +55,7 @@ class GoalReachEnv(gym.Env):
                  actuation: str = "joint_motor", goal_distance: float = 15.0, max_goal_angle: float = 0.0,
                  goal_radius: float = 6.0, max_episode_steps: int = 500, frame_skip: int = 4,
                  seed: int | None = None, render_mode: str | None = None, width: int = 640, height: int = 480,
-                 task: goal_reach.TaskConfig | None = None, body: BodyConfig | None = None):
+                 task: goal_reach.TaskConfig | None = None, body: BodyConfig | None = None, world=None):
         self.genome = genome or Genome.default()
         self.body_cfg = body or BodyConfig(actuation=actuation, torque_multiplier=torque_multiplier)
         self.task_cfg = task or goal_reach.TaskConfig(goal_distance=goal_distance, max_goal_angle=max_goal_angle,
@@ -65,7 +66,7 @@ class GoalReachEnv(gym.Env):
         self.render_mode = render_mode
         self._size = (height, width)
         self._renderer = None
-        self.batch = GoalReachBatch([self.genome], self.body_cfg, self.task_cfg, nthread=0, seed=seed)
+        self.batch = GoalReachBatch([self.genome], self.body_cfg, self.task_cfg, nthread=0, seed=seed, world=world)
         self.metadata = {**self.metadata, "render_fps": round(1.0 / (self.task_cfg.frame_skip * self.dt_physics))}
         self.observation_space = gym.spaces.Box(-np.inf, np.inf, (self.batch.obs_size,), np.float32)
         self.action_space = gym.spaces.Box(-1.0, 1.0, (self.batch.nu,), np.float32)
@@ -96,6 +97,8 @@ class GoalReachEnv(gym.Env):
         if seed is not None:
             self.batch.seed(seed)
         obs = self.batch.reset_env(0)
+        if self._renderer is not None and self.batch.world.terrain:
+            self._renderer.refresh_hfields()  # this episode's terrain
         self._episode_return = 0.0
         return obs, {"goal": self.batch.goal[0].copy(), "distance": float(self.batch.dist[0])}
 

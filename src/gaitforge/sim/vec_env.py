@@ -73,9 +73,9 @@ class PopulationVecEnv(VecEnv):
     """P bodies, one SB3 env each, stepped as one batch over ``nthread`` physics threads."""
 
     def __init__(self, genomes: list[Genome], body: BodyConfig = BodyConfig(), task: T.TaskConfig = T.TaskConfig(),
-                 nthread: int = 2, seed: int | None = None):
+                 nthread: int = 2, seed: int | None = None, world=None):
         # Never drawn (training only), so its models skip the arena's textures: bodies build 2-3x faster.
-        self.batch = GoalReachBatch(genomes, body, task, nthread=nthread, seed=seed, textures=False)
+        self.batch = GoalReachBatch(genomes, body, task, nthread=nthread, seed=seed, textures=False, world=world)
         self.render_mode = None
         obs_space = gym.spaces.Box(-np.inf, np.inf, (self.batch.obs_size,), np.float32)
         act_space = gym.spaces.Box(-1.0, 1.0, (self.batch.nu,), np.float32)

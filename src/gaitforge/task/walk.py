@@ -10,7 +10,7 @@ Observation (egocentric: no world x or y; ``observation_structure`` gives the sl
 
 | index   | meaning                                                             | unit   |
 |---------|---------------------------------------------------------------------|--------|
-| 0       | torso height / its height at reset                                  | 1      |
+| 0       | torso height over the terrain / that at reset                       | 1      |
 | 1-3     | torso linear velocity, torso frame                                  | m/s    |
 | 4-6     | torso angular velocity, torso frame                                 | rad/s  |
 | 7-9     | gravity direction, torso frame (0, 0, -1 when level)                | unit   |
@@ -34,8 +34,8 @@ in ``task.rewards`` (``WEIGHTS`` gives the defaults):
 - ``arrival`` = 1 on the step the torso comes within the goal radius (ends the episode).
 - ``action`` = -mean(a^2) over the 33 action components.
 - ``fall`` = -1 on the step the body becomes unhealthy (ends the episode): head or torso on
-  the floor, the torso tilted beyond ``max_tilt_deg``, or lower than ``min_height_frac`` of its
-  height at reset.  Small: that the episode ends is the loss.
+  the floor, the torso tilted beyond ``max_tilt_deg``, or lower over the terrain under it than
+  ``min_height_frac`` of that at reset.  Small: that the episode ends is the loss.
 - ``healthy`` = 1 on every step that ends healthy.  Weight 0 by default: a per-step bonus makes
   standing still pay more than walking once episodes are long enough.
 """
@@ -97,8 +97,9 @@ def make_params(task, control_dt: float) -> np.ndarray:
 
 
 @njit(cache=True)
-def _observe_row(qpos, qvel, feet, last_action, features, gx: float, gy: float, start_z: float, out) -> None:
-    """One observation row (module table) into out (OBS_SIZE,) float32."""
+def _observe_row(qpos, qvel, feet, last_action, features, gx: float, gy: float, start_z: float, ground: float,
+                 out) -> None:
+    """One observation row (module table) into out (OBS_SIZE,) float32; ground: terrain height (m) under the torso."""
     w, x, y, z = qpos[3], qpos[4], qpos[5], qpos[6]
     # Torso rotation matrix R (columns: the torso's x, y, z axes in world frame).
     r00 = 1.0 - 2.0 * (y * y + z * z)
@@ -110,7 +111,7 @@ def _observe_row(qpos, qvel, feet, last_action, features, gx: float, gy: float, 
     r20 = 2.0 * (x * z - w * y)
     r21 = 2.0 * (y * z + w * x)
     r22 = 1.0 - 2.0 * (x * x + y * y)
-    out[0] = qpos[2] / start_z
+    out[0] = (qpos[2] - ground) / start_z
     vx, vy, vz = qvel[0], qvel[1], qvel[2]  # world frame (free joint)
     out[1] = r00 * vx + r10 * vy + r20 * vz
     out[2] = r01 * vx + r11 * vy + r21 * vz
@@ -147,20 +148,22 @@ def _observe_row(qpos, qvel, feet, last_action, features, gx: float, gy: float, 
 
 
 @njit(cache=True)
-def observe_rows(qpos, qvel, feet, last_action, features, goal, start_z, out) -> None:
-    """Observations of N envs into out (N, OBS_SIZE) float32."""
+def observe_rows(qpos, qvel, feet, last_action, features, goal, start_z, ground, out) -> None:
+    """Observations of N envs into out (N, OBS_SIZE) float32; ground (N,) terrain heights (m) under the torsos."""
     for i in range(qpos.shape[0]):
-        _observe_row(qpos[i], qvel[i], feet[i], last_action[i], features[i], goal[i, 0], goal[i, 1], start_z[i], out[i])
+        _observe_row(qpos[i], qvel[i], feet[i], last_action[i], features[i], goal[i, 0], goal[i, 1], start_z[i], ground[i],
+                     out[i])
 
 
 @njit(cache=True)
 def step_outcome(qpos, qvel, xy_before, sens, feet_adr, fall_adr, goal, dist, ctrl, action_sq, unstable, steps,
-                 start_z, last_action, features, params, feet, obs, values, flags) -> None:
+                 start_z, ground, last_action, features, params, feet, obs, values, flags) -> None:
     """Everything one control step decides, for N envs, after the physics moved them.
 
     In: qpos (N, nq), qvel (N, nv) at the end of the step; xy_before (N, 2) torso position at its
     start; sens (N, nsensordata); ctrl (N, nu) the clipped action; action_sq (N,) its sum of
-    squares; unstable (N,) bool; start_z (N,) torso height at reset; features (N, GENOME_SIZE);
+    squares; unstable (N,) bool; start_z (N,) torso height above the terrain at reset; ground (N,) terrain
+    height (m) under each torso now (0 on the flat floor); features (N, GENOME_SIZE);
     params (``PARAMS``).  In and out: dist (N,) goal distance; steps (N,) += 1; last_action (N, nu)
     = ctrl.  Out: feet (N, 4); obs (N, OBS_SIZE) float32; values (N, 1 + len(REWARD_TERMS)): reward,
     then the weighted terms; flags (N, 4) bool: reached, fell, terminated, truncated.
@@ -172,7 +175,7 @@ def step_outcome(qpos, qvel, xy_before, sens, feet_adr, fall_adr, goal, dist, ct
         qw, qx, qy, qz = qpos[i, 3], qpos[i, 4], qpos[i, 5], qpos[i, 6]
         if params[_COS] > -1.0 and 1.0 - 2.0 * (qx * qx + qy * qy) < params[_COS]:
             fell = True
-        if params[_MINH] > 0.0 and qpos[i, 2] < params[_MINH] * start_z[i]:
+        if params[_MINH] > 0.0 and qpos[i, 2] - ground[i] < params[_MINH] * start_z[i]:
             fell = True
         dx, dy = goal[i, 0] - qpos[i, 0], goal[i, 1] - qpos[i, 1]
         d = math.sqrt(dx * dx + dy * dy)
@@ -213,4 +216,5 @@ def step_outcome(qpos, qvel, xy_before, sens, feet_adr, fall_adr, goal, dist, ct
         flags[i, 3] = (steps[i] >= params[_MAXS] or not ok) and not terminated
         for k in range(nu):
             last_action[i, k] = ctrl[i, k]
-        _observe_row(qpos[i], qvel[i], feet[i], last_action[i], features[i], goal[i, 0], goal[i, 1], start_z[i], obs[i])
+        _observe_row(qpos[i], qvel[i], feet[i], last_action[i], features[i], goal[i, 0], goal[i, 1], start_z[i], ground[i],
+                     obs[i])

@@ -17,6 +17,9 @@ from ..body import parts
 from ..body.builder import BodyConfig, add_creature, geom_name, set_genome
 from ..body.genome import Genome, validate
 from .arena import FLOOR, ArenaConfig, make_arena
+from .base import World
+
+FLAT = World()  # the flat world: its hooks change nothing
 
 
 def _add_contact_sensors(spec: mujoco.MjSpec) -> None:
@@ -32,50 +35,52 @@ def _add_contact_sensors(spec: mujoco.MjSpec) -> None:
         contact_sensor(f"{part}_floor", part)
 
 
-def _scene(body: BodyConfig, arena: ArenaConfig, textures: bool) -> mujoco.MjSpec:
-    """Arena, creature and sensors, with every element the genome does not change."""
+def _scene(body: BodyConfig, arena: ArenaConfig, textures: bool, world: World = FLAT) -> mujoco.MjSpec:
+    """Arena (as the world edits it), creature and sensors, with every element the genome does not change."""
     spec = make_arena(arena, textures=textures)
+    world.edit_arena(spec, arena, textures)
     add_creature(spec, body)
     _add_contact_sensors(spec)
+    world.edit_scene(spec)
     return spec
 
 
 def build_spec(genome: Genome, body: BodyConfig = BodyConfig(), textures: bool = True,
-               arena: ArenaConfig = ArenaConfig()) -> mujoco.MjSpec:
+               arena: ArenaConfig = ArenaConfig(), world: World = FLAT) -> mujoco.MjSpec:
     """The whole scene (arena + creature) as an MjSpec.  Raises GenomeError if invalid.
     ``textures=False``: the same physics without the arena's textures (see ``make_arena``)."""
     validate(genome)
-    spec = _scene(body, arena, textures)
+    spec = _scene(body, arena, textures, world)
     set_genome(spec, genome, body)
     return spec
 
 
-_TEMPLATES: dict[tuple[BodyConfig, ArenaConfig, bool], mujoco.MjSpec] = {}
+_TEMPLATES: dict[tuple, mujoco.MjSpec] = {}
 _TEMPLATE_LOCK = threading.Lock()
 
 
 def build_model(genome: Genome, body: BodyConfig = BodyConfig(), textures: bool = True,
-                arena: ArenaConfig = ArenaConfig()) -> mujoco.MjModel:
+                arena: ArenaConfig = ArenaConfig(), world: World = FLAT) -> mujoco.MjModel:
     """Compile the scene for a genome (``textures=False`` for models that are never drawn: faster).
 
-    The scene's elements are made once per (body config, arena, textures) and kept; each call rewrites
-    the genome's values and compiles: ~1 ms against ~2.3 ms for a fresh ``build_spec``, and the
-    same model byte for byte (tested).
+    The scene's elements are made once per (body config, arena, textures, world) and kept; each call
+    rewrites the genome's values and compiles: ~1 ms against ~2.3 ms for a fresh ``build_spec``, and
+    the same model byte for byte (tested).
     """
     validate(genome)
     with _TEMPLATE_LOCK:
-        key = (body, arena, textures)
+        key = (body, arena, textures, world.key)
         spec = _TEMPLATES.get(key)
         if spec is None:
-            spec = _TEMPLATES[key] = _scene(body, arena, textures)
+            spec = _TEMPLATES[key] = _scene(body, arena, textures, world)
         set_genome(spec, genome, body)
         return spec.compile()
 
 
 def export_mjcf(genome: Genome, path: str | Path, body: BodyConfig = BodyConfig(),
-                arena: ArenaConfig = ArenaConfig()) -> str:
+                arena: ArenaConfig = ArenaConfig(), world: World = FLAT) -> str:
     """Write the scene as MJCF that ``mujoco.MjModel.from_xml_path`` loads; returns the XML."""
-    spec = build_spec(genome, body, arena=arena)
+    spec = build_spec(genome, body, arena=arena, world=world)
     spec.compile()
     xml = spec.to_xml()
     Path(path).write_text(xml)
