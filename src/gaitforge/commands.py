@@ -1,4 +1,4 @@
-"""Registers the subcommands that live beside their rooms (train, bench, report, play, gait, eval, results, walking-results)."""
+"""Registers the subcommands that live beside their rooms (train, bench, report, play, gait, eval, results, walking-results, worlds-results)."""
 
 from __future__ import annotations
 
@@ -25,3 +25,6 @@ def add_commands(sub) -> None:
     from .studies.walking import add_walking_commands
 
     add_walking_commands(sub)
+    from .studies.worlds import add_worlds_commands
+
+    add_worlds_commands(sub)

@@ -244,3 +244,30 @@ def _watch(batch, act, obs, limit: int, fps: float, start: float) -> EpisodeResu
                 obs, ret, n = batch.reset_env(0), 0.0, 0
             time.sleep(max(0.0, 1.0 / fps - (time.perf_counter() - t0)))
     return EpisodeResult(None, "viewer", 0, n, outcome, ret, start, float(batch.dist[0]), fps)
+
+
+def world_still(genome, body_cfg, task_cfg, world, path: str | Path, *, seed: int = 0, height: int = 360,
+                width: int = 640) -> Path:
+    """A PNG of `genome` standing at its start in `world`, seen from behind and above, looking toward its goal
+    (the episode's terrain as the reset of seed `seed` drew it)."""
+    from ..sim.batch import GoalReachBatch
+    from .build import _imwrite
+
+    batch = GoalReachBatch([genome], body_cfg, task_cfg, nthread=0, seed=seed, world=world)
+    try:
+        batch.reset_env(0)
+        data = batch.data(0)
+        to_goal = batch.goal[0] - data.qpos[0:2]
+        heading = math.atan2(to_goal[1], to_goal[0])
+        ahead = data.qpos[0:2] + 5.0 * np.array([math.cos(heading), math.sin(heading)])
+        look = (float(ahead[0]), float(ahead[1]), float(batch.world.height(batch.models[0], *ahead)))
+        view = View(look, 11.0, math.degrees(heading) + 160.0, -22.0)
+        with Renderer(batch.models[0], height, width, camera=view, nice=True) as r:
+            img = r.frame(data)
+        label = f"world: {batch.world.kind}"
+        from ..render import annotate
+
+        _imwrite(Path(path), annotate(img, [label]))
+        return Path(path)
+    finally:
+        batch.close()

@@ -121,7 +121,7 @@ class Trainer:
         b = self.run.path / "best"
         best_genome.save(b / "genome.json")
         if best_genome != self._best_exported or not (b / "body.xml").exists():
-            export_mjcf(best_genome, b / "body.xml", cfg_body, world=cfg.world_model())
+            export_mjcf(best_genome, b / "body.xml", cfg_body)
             self._best_exported = best_genome
         for name in ("policy.zip", "vecnormalize.pkl"):
             tmp = b / f"{name}.tmp"

@@ -1,0 +1,155 @@
+"""``gaitforge worlds-results DIR``: the worlds page (docs/WORLDS.md), rebuilt from small files.
+
+For every world kind, a render of the default body at its start (the terrain of one seeded
+reset).  DIR (``results/worlds``) holds one folder per training run in a world, with its small
+files (``scripts/collect_worlds.sh`` copies them and evaluates the run): run.json, config.yaml,
+metrics.csv, lessons.json, population.jsonl, best/genome.json and ``eval-near.json`` (``gaitforge
+eval``: 30 deterministic goals 15 m away within +-30 deg).  A run that keeps ``best/policy.zip``
+and ``best/vecnormalize.pkl`` also gets a video.  Every figure on the page comes from those files.
+"""
+
+from __future__ import annotations
+
+import argparse
+import csv
+import json
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from ..errors import UserError
+from ..run.config import RunConfig, resolve
+
+#: What each world is, for the page (its parameters come from the config).
+ABOUT = {
+    "flat": "the seed's floor: a plane",
+    "rough": "a heightfield of smooth random bumps, new every episode (seeded)",
+    "slope": "the ground rises toward the goal at a set grade",
+    "steps": "ledges of a set height toward the goal",
+    "water": "a pool between the start and the goal, with MuJoCo's fluid forces",
+    "amphibious": "the pool, with land again on the far side where the goal is",
+}
+
+
+def _pct(x: float | None) -> str:
+    return "–" if x is None else f"{100 * x:.0f} %"
+
+
+def _table(head: list[str], rows: list[list[str]]) -> str:
+    return "\n".join(["| " + " | ".join(head) + " |", "|" + "---|" * len(head)] +
+                     ["| " + " | ".join(r) + " |" for r in rows])
+
+
+def _params(section: dict[str, Any], kind: str) -> str:
+    p = section.get(kind) or {}
+    return ", ".join(f"`{k}` {v:g}" for k, v in p.items()) or "–"
+
+
+def _run_row(path: Path) -> tuple[list[str], dict[str, Any]]:
+    cfg = yaml.safe_load((path / "config.yaml").read_text())
+    rows = list(csv.DictReader(open(path / "metrics.csv")))
+    lessons = json.loads((path / "lessons.json").read_text())
+    ev = json.loads((path / "eval-near.json").read_text()) if (path / "eval-near.json").exists() else {}
+    last = rows[-1] if rows else {}
+    med = ev.get("median_time_to_goal_s")
+    cells = [f"`{path.name}`", cfg["world"]["kind"], f"{int(float(last.get('steps', 0))):,}",
+             f"{float(last.get('wall_time', 0)) / 60:.0f} min", str(max(int(x["lesson"]) for x in lessons)),
+             f"{ev.get('episodes', '–')}", _pct(ev.get("arrivals")), _pct(ev.get("falls")),
+             "–" if med is None else f"{med:.1f} s", str(ev.get("label", "–")),
+             "–" if ev.get("torso_height_rel") is None else f"{ev['torso_height_rel']:.2f}"]
+    return cells, cfg
+
+
+def build_worlds(results: str | Path, out: str | Path, video: bool = True, log=print) -> Path:
+    from ..body.genome import Genome
+    from ..report.video import world_still
+
+    results, out = Path(results), Path(out)
+    runs = sorted(p for p in results.iterdir() if (p / "run.json").exists()) if results.is_dir() else []
+    if results.exists() and not results.is_dir():
+        raise UserError(f"{results} is not a folder of runs")
+    figs = out.parent / out.stem.lower()
+    figs.mkdir(parents=True, exist_ok=True)
+    base = resolve()
+    section = base.to_dict()["world"]
+    L = ["# Worlds\n",
+         "*Written by `gaitforge worlds-results` from the small files in `results/worlds/`; do not edit.*\n",
+         "A world is one module of `src/gaitforge/world/` (`--set world.kind=KIND`, its parameters under "
+         "`world.KIND.*`, saved in each run's config.yaml). Terrain worlds replace the floor plane with a "
+         "heightfield (the geom `floor`, so contact sensors and fall rules read it) rewritten at every reset "
+         "from the episode's generator; the body is set down on it at its standing height, and the walking "
+         "task's height rule and height observation are measured from the terrain under the torso. "
+         "MuJoCo's fluid models (inertia and ellipsoid) have no buoyancy: in `water` and `amphibious` the "
+         "body wades along the bottom against drag and added mass.\n",
+         "## The worlds\n"]
+    rows = []
+    for kind, about in ABOUT.items():
+        png = figs / f"{kind}.png"
+        cfg = resolve(sets=[f"world.kind={kind}"])
+        log(f"rendering {kind} ...")
+        world_still(Genome.default(), cfg.body_config(), cfg.task_config(1), cfg.world_model(), png, seed=0)
+        rows.append([f"![{kind}]({figs.name}/{png.name})", f"`{kind}`", about, _params(section, kind)])
+    L.append(_table(["render (default body, seed 0, a lesson-1 goal)", "kind", "what", "default parameters"],
+                    rows) + "\n")
+
+    L.append("## Trained worlds\n")
+    if not runs:
+        L.append("No run in `results/worlds/` yet.\n")
+    else:
+        trows = []
+        for p in runs:
+            cells, _ = _run_row(p)
+            trows.append(cells)
+        L.append(_table(["run", "world", "steps", "training time", "last lesson", "eval episodes", "arrivals",
+                         "falls", "median time to goal", "gait", "torso height"], trows) + "\n")
+        L.append("The default walking budget (2 M steps, co-evolution). Eval: `gaitforge eval RUN --episodes 30` "
+                 "(the final policy on the best body, deterministic, goals 15 m away within ±30°, in the run's "
+                 "world with fresh seeded terrain per episode). Training time is the run's own wall time "
+                 "beside other runs on 2 cores.\n")
+        if video:
+            for p in runs:
+                if (p / "best" / "policy.zip").exists():
+                    L.append(_video(p, figs, log) + "\n")
+    out.write_text("\n".join(L))
+    return out
+
+
+def _video(path: Path, figs: Path, log) -> str:
+    from ..body.genome import Genome
+    from ..learn.ppo import load_policy
+    from ..report.build import _imwrite
+    from ..report.video import record_episode
+
+    cfg = RunConfig.from_dict(yaml.safe_load((path / "config.yaml").read_text()))
+    task = cfg.task_config(1)
+    act = load_policy(path / "best" / "policy.zip", path / "best" / "vecnormalize.pkl")
+    genome = Genome.from_dict(json.loads((path / "best" / "genome.json").read_text())["genome"])
+    mp4 = figs / f"{path.name}.mp4"
+    log(f"recording {path.name} ...")
+    res = record_episode(genome, cfg.body_config(), task, act, mp4, seed=1, world=cfg.world_model(),
+                         label=f"{path.name}: {cfg.world.kind}, {task.goal_distance:g} m goal", progress=False)
+    poster = figs / f"{path.name}.png"
+    _imwrite(poster, res.poster)
+    return (f"### `{path.name}`\n\nThe best body on a {task.goal_distance:g} m goal within ±{task.max_goal_angle:g}° "
+            f"(seed 1): {res.describe()}.\n\n[![{path.name}]({figs.name}/{poster.name})]({figs.name}/{mp4.name}) "
+            "(click for the video)")
+
+
+def _worlds_results(args: argparse.Namespace) -> int:
+    out = build_worlds(args.dir, args.out, video=not args.no_video)
+    print(f"wrote {out} and its figures in {out.parent / out.stem.lower()}/")
+    return 0
+
+
+def add_worlds_commands(sub) -> None:
+    """Add ``worlds-results`` to an argparse subparsers object."""
+    r = sub.add_parser("worlds-results", help="rebuild docs/WORLDS.md: a render of every world and its trained runs",
+                       description="Render every world kind and read the run folders in DIR "
+                                   "(scripts/collect_worlds.sh copies their small files and evaluation) into the "
+                                   "worlds page: eval figures per trained world and a video where the policy is kept.")
+    r.add_argument("dir", nargs="?", default="results/worlds", metavar="DIR",
+                   help="folder of run folders (default results/worlds)")
+    r.add_argument("--out", default="docs/WORLDS.md", metavar="FILE.md", help="the page (default docs/WORLDS.md)")
+    r.add_argument("--no-video", action="store_true", help="skip the videos")
+    r.set_defaults(func=_worlds_results)
