@@ -124,7 +124,7 @@ def _video(path: Path, figs: Path, log) -> str:
     cfg = RunConfig.from_dict(yaml.safe_load((path / "config.yaml").read_text()))
     task = cfg.task_config(1)
     act = load_policy(path / "best" / "policy.zip", path / "best" / "vecnormalize.pkl")
-    genome = Genome.from_dict(json.loads((path / "best" / "genome.json").read_text())["genome"])
+    genome = Genome.load(path / "best" / "genome.json")
     mp4 = figs / f"{path.name}.mp4"
     log(f"recording {path.name} ...")
     res = record_episode(genome, cfg.body_config(), task, act, mp4, seed=1, world=cfg.world_model(),

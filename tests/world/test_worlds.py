@@ -1,0 +1,250 @@
+"""Every world: the body stands on its terrain at reset, steps stably, draws differently from flat; rough
+terrain is seeded and fresh per episode; the walking task's height rule follows the terrain; bad world
+config is refused with one line and exit 2."""
+
+from __future__ import annotations
+
+import mujoco
+import numpy as np
+import pytest
+
+from gaitforge.body.genome import Genome, sample_mutated_default
+from gaitforge.run.config import resolve
+from gaitforge.sim.batch import GoalReachBatch
+from gaitforge.world.base import FOOT_TOL, PAD_RADIUS, foot_clearance
+from gaitforge.world.kinds import WORLD_KINDS
+from gaitforge.world.water import WET_BELOW
+
+GENOMES = [Genome.default(), sample_mutated_default(np.random.default_rng(1))]
+
+
+@pytest.fixture(autouse=True)
+def _scratch_cwd(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)  # MuJoCo writes MUJOCO_LOG.TXT into the cwd on instability warnings
+
+
+def make_batch(kind: str, seed: int = 0, textures: bool = False, sets: tuple[str, ...] = (), lesson: int = 0):
+    cfg = resolve(sets=[f"world.kind={kind}", *sets])
+    return GoalReachBatch(GENOMES, cfg.body_config(), cfg.task_config(lesson), nthread=0, seed=seed,
+                          textures=textures, world=cfg.world_model())
+
+
+def test_every_world_module_is_found():
+    assert set(WORLD_KINDS) == {"flat", "rough", "slope", "steps", "water", "amphibious"}
+    assert WORLD_KINDS[0] == "flat"
+
+
+@pytest.mark.parametrize("kind", WORLD_KINDS)
+def test_feet_on_the_terrain_and_no_interpenetration_at_reset(kind):
+    b = make_batch(kind)
+    for i in range(b.n):
+        b.reset_env(i)
+        m, d = b.models[i], b.data(i)
+        clear = [foot_clearance(m, d, b.world, g) for g in b._foot_geoms] if b.world.terrain else [
+            mujoco.mj_geomDistance(m, d, g, b._floor_geom, 1e-2, None) for g in b._foot_geoms]
+        assert np.all(np.abs(clear) <= FOOT_TOL), (kind, i, clear)
+        assert b.feet[i].tolist() == [1.0, 1.0, 1.0, 1.0]
+        # no contact deeper than 5 mm anywhere (the reset noise moves the feet a fraction of a mm)
+        depth = [d.contact[k].dist for k in range(d.ncon)]
+        assert min(depth, default=0.0) > -5e-3, (kind, i, depth)
+        # the torso stands at its standing height over the terrain under it
+        over = d.qpos[2] - b.world.height(m, d.qpos[0], d.qpos[1])
+        assert over == pytest.approx(b.start_z[i], abs=1e-9)
+    b.close()
+
+
+@pytest.mark.parametrize("kind", WORLD_KINDS)
+def test_1000_random_steps_stay_finite(kind):
+    b = make_batch(kind, seed=2)
+    for i in range(b.n):
+        b.reset_env(i)
+    rng = np.random.default_rng(0)
+    ends = 0
+    for _ in range(1000):
+        r = b.step(rng.uniform(-1, 1, (b.n, b.nu)))
+        assert not r.unstable.any()
+        assert np.isfinite(b.state).all() and np.abs(b.state[:, b._iv:b._iv + b.nv]).max() < 1e3
+        for i in np.flatnonzero(r.terminated | r.truncated):
+            ends += 1
+            b.reset_env(i)
+    assert ends >= 2  # random actions fall over: episodes ended and restarted on fresh terrain
+    b.close()
+
+
+def test_rough_terrain_is_seeded_and_fresh_per_episode():
+    def terrain(seed, episodes):
+        b = make_batch("rough", seed=seed)
+        out = []
+        for _ in range(episodes):
+            b.reset_env(0)
+            out.append(b.models[0].hfield_data.copy())
+        b.close()
+        return out
+
+    a, a2 = terrain(5, 2), terrain(5, 1)
+    assert np.array_equal(a[0], a2[0])  # same seed, same first terrain
+    assert not np.array_equal(a[0], a[1])  # the next episode draws new terrain
+    assert not np.array_equal(a[0], terrain(6, 1)[0])
+    span = resolve(sets=["world.kind=rough"]).world.rough.amplitude * 2
+    heights = a[0] * span - span / 2
+    assert 0.6 * span / 2 < np.abs(heights).max() <= span / 2 + 1e-6  # reaches near +-amplitude
+    assert heights.std() > 0.1 * span / 2
+
+
+def test_two_bodies_with_one_genome_get_their_own_terrain():
+    cfg = resolve(sets=["world.kind=rough"])
+    b = GoalReachBatch([Genome.default()] * 2, cfg.body_config(), cfg.task_config(0), seed=0, textures=False,
+                       world=cfg.world_model())
+    assert b.models[0] is not b.models[1]
+    b.reset_env(0)
+    b.reset_env(1)
+    assert not np.array_equal(b.models[0].hfield_data, b.models[1].hfield_data)
+    b.close()
+
+
+@pytest.mark.parametrize("kind, sets, rise", [("slope", ("world.slope.grade=0.2",), lambda s: 0.2 * (s - PAD_RADIUS)),
+                                              ("steps", ("world.steps.height=0.1", "world.steps.tread=2.0"),
+                                               lambda s: 0.1 * np.floor((s - PAD_RADIUS) / 2.0))])
+def test_the_goal_is_uphill_on_the_terrain(kind, sets, rise):
+    b = make_batch(kind, sets=sets, lesson=1)  # lesson 1: goals at up to +-30 deg
+    for i in range(b.n):
+        b.reset_env(i)
+        m, d = b.models[i], b.data(i)
+        s = float(np.hypot(*b.goal[i]))
+        assert b.world.height(m, *b.goal[i]) == pytest.approx(rise(s), abs=0.02)
+        assert d.mocap_pos[0, 2] == pytest.approx(b.world.height(m, *b.goal[i]), abs=1e-9)  # the marker stands on it
+        # behind the start the ground is level
+        assert b.world.height(m, *(-0.3 * b.goal[i])) == pytest.approx(0.0, abs=1e-6)
+    b.close()
+
+
+def test_height_rule_and_observation_follow_the_terrain_on_a_slope():
+    """A body set down 8 m up a 0.2 slope, at its standing height over the ground there, is healthy
+    and observes its height as 1, though 1.3 m above its height at reset."""
+    b = make_batch("slope", sets=("world.slope.grade=0.2",))
+    b.reset_env(0)
+    b.reset_env(1)
+    m = b.models[0]
+    ux, uy = b.goal[0] / np.hypot(*b.goal[0])
+    x, y = 8.0 * ux, 8.0 * uy
+    g = b.world.height(m, x, y)
+    assert g == pytest.approx(0.2 * (8.0 - PAD_RADIUS), abs=0.01)
+    b.state[0, b._iq:b._iq + 3] = [x, y, b.start_z[0] + g + 0.05]  # 5 cm up: the body drops onto the slope
+    r = b.step(np.zeros((b.n, b.nu)))
+    assert not r.fell[0]
+    assert r.obs[0, 0] == pytest.approx((b.state[0, b._iq + 2] - b.ground[0]) / b.start_z[0], rel=1e-6)
+    assert 0.9 < r.obs[0, 0] < 1.1
+    assert b.ground[0] == pytest.approx(g, abs=0.05)
+    b.close()
+
+
+@pytest.mark.parametrize("kind", ["water", "amphibious"])
+def test_water_switches_the_fluid_on_over_the_pool(kind):
+    b = make_batch(kind)
+    b.reset_env(0)
+    b.reset_env(1)
+    m = b.models[0]
+    body_geoms = [g for g in range(m.ngeom) if m.geom_bodyid[g] > 1]  # 0: world, 1: the goal marker
+    assert len(body_geoms) >= 12 and all(m.geom_fluid[g, 0] == 1.0 for g in body_geoms)  # ellipsoid model on
+    assert m.opt.density == 0.0  # on the shore at reset
+    u = b.goal[0] / np.hypot(*b.goal[0])
+    s_pool = b.world.params.shore + 3.0  # past the 2 m bank: full depth
+    x, y = s_pool * u
+    assert b.world.height(m, x, y) == pytest.approx(-b.world.params.depth, abs=1e-3)
+    b.state[0, b._iq:b._iq + 3] = [x, y, b.start_z[0] + b.world.height(m, x, y)]
+    b.step(np.zeros((b.n, b.nu)))
+    assert b.ground[0] < WET_BELOW
+    assert (m.opt.density, m.opt.viscosity) == (b.world.params.density, b.world.params.viscosity)
+    assert b.models[1].opt.density == 0.0  # the other body is still on the shore
+    if kind == "amphibious":  # land again beyond the pool, where the goal is
+        far = b.world.params.shore + b.world.params.width + 2.5
+        assert b.world.height(m, *(far * u)) == pytest.approx(0.0, abs=1e-6)
+    b.close()
+
+
+def _frame(kind: str) -> np.ndarray:
+    from gaitforge.render import Renderer, View
+
+    b = make_batch(kind, textures=True, lesson=1)
+    b.reset_env(0)
+    d = b.data(0)
+    u = b.goal[0] / np.hypot(*b.goal[0])
+    look = (6.0 * u[0], 6.0 * u[1], 0.0)
+    with Renderer(b.models[0], 120, 160, camera=View(look, 16.0, azimuth=float(np.degrees(np.arctan2(u[1], u[0]))) + 150,
+                                                        elevation=-25.0)) as r:
+        img = r.frame(d)
+    b.close()
+    return img.astype(np.float64)
+
+
+def test_every_world_renders_and_differs_from_flat():
+    flat = _frame("flat")
+    assert flat.std() > 5.0  # a real image, not a blank one
+    for kind in WORLD_KINDS[1:]:
+        img = _frame(kind)
+        assert img.std() > 5.0, kind
+        assert np.abs(img - flat).mean() > 3.0, kind  # mean absolute difference per channel (0-255)
+
+
+def test_renderer_shows_each_episodes_terrain():
+    """After a reset rewrites the terrain, refresh_hfields draws the new one."""
+    from gaitforge.render import Renderer, View
+
+    b = make_batch("rough", textures=True, sets=("world.rough.amplitude=0.3",))
+    b.reset_env(0)
+    view = View((4.0, 0.0, 0.0), 8.0, azimuth=180.0, elevation=-20.0)
+    with Renderer(b.models[0], 120, 160, camera=view) as r:
+        first = r.frame(b.data(0)).astype(np.float64)
+        b.reset_env(0)
+        stale = r.frame(b.data(0)).astype(np.float64)
+        r.refresh_hfields()
+        fresh = r.frame(b.data(0)).astype(np.float64)
+    assert np.abs(stale - first).mean() < 1.0  # the GPU still had the old terrain
+    assert np.abs(fresh - first).mean() > 2.0
+    b.close()
+
+
+@pytest.mark.parametrize("setting, message", [
+    ("world.kind=lava", "world.kind='lava': must be one of"),
+    ("world.rough.amplitude=-0.1", "world.rough.amplitude=-0.1: must be in [0.0, 0.3]"),
+    ("world.slope.grade=0.9", "world.slope.grade=0.9: must be in [0.0, 0.5]"),
+    ("world.steps.height=1.0", "world.steps.height=1.0: must be in [0.0, 0.3]"),
+    ("world.water.depth=-1", "world.water.depth=-1.0: must be in [0.0, 3.0]"),
+])
+def test_bad_world_config_is_one_line_and_exit_2(run_cli, tmp_path, setting, message):
+    out = tmp_path / "run"
+    p = run_cli("train", "--preset", "tiny", "--set", setting, "--out", out, "--no-progress", timeout=120)
+    assert p.returncode == 2
+    assert message in p.stderr and len(p.stderr.strip().splitlines()) == 1, p.stderr
+    assert "Traceback" not in p.stderr
+    assert not out.exists()
+
+
+def test_seed_task_refuses_a_terrain_world(run_cli, tmp_path):
+    p = run_cli("train", "--preset", "seed", "--set", "world.kind=rough", "--out", tmp_path / "r", timeout=120)
+    assert p.returncode == 2 and "needs the walking task" in p.stderr
+
+
+def test_flat_is_the_default_and_adds_nothing_to_the_model():
+    """The flat world's model is the one from before worlds: no heightfield, no fluid, the floor a plane first."""
+    cfg = resolve()
+    assert cfg.world.kind == "flat" and cfg.world_model().terrain is False
+    b = GoalReachBatch(GENOMES[:1], cfg.body_config(), cfg.task_config(0), textures=False, world=cfg.world_model())
+    m = b.models[0]
+    assert m.nhfield == 0 and m.opt.density == 0.0 and not m.geom_fluid[:, 0].any()
+    assert mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_GEOM, 0) == "floor"
+    assert m.geom_type[0] == mujoco.mjtGeom.mjGEOM_PLANE
+    b.close()
+
+
+def test_a_rough_run_trains_and_evaluates(run_cli, tmp_path):
+    out = tmp_path / "rough"
+    run_cli("train", "--preset", "tiny", "--set", "world.kind=rough", "--out", out, "--no-progress", check=True,
+            timeout=900)
+    assert "kind: rough" in (out / "config.yaml").read_text()
+    p = run_cli("eval", out, "--episodes", "2", "--json", tmp_path / "e.json", check=True, timeout=600)
+    import json
+
+    doc = json.loads((tmp_path / "e.json").read_text())
+    assert doc["world"] == "rough" and doc["episodes"] == 2 and 0.0 <= doc["arrivals"] <= 1.0
+    assert "arrivals" in p.stdout
