@@ -259,9 +259,9 @@ def world_still(genome, body_cfg, task_cfg, world, path: str | Path, *, seed: in
         data = batch.data(0)
         to_goal = batch.goal[0] - data.qpos[0:2]
         heading = math.atan2(to_goal[1], to_goal[0])
-        ahead = data.qpos[0:2] + 5.0 * np.array([math.cos(heading), math.sin(heading)])
+        ahead = data.qpos[0:2] + 4.0 * np.array([math.cos(heading), math.sin(heading)])
         look = (float(ahead[0]), float(ahead[1]), float(batch.world.height(batch.models[0], *ahead)))
-        view = View(look, 11.0, math.degrees(heading) + 160.0, -22.0)
+        view = View(look, 10.0, math.degrees(heading) + 25.0, -18.0)  # from behind the body, toward the goal
         with Renderer(batch.models[0], height, width, camera=view, nice=True) as r:
             img = r.frame(data)
         label = f"world: {batch.world.kind}"
