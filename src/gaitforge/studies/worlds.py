@@ -107,6 +107,13 @@ def build_worlds(results: str | Path, out: str | Path, video: bool = True, log=p
                  "(the final policy on the best body, deterministic, goals 15 m away within ±30°, in the run's "
                  "world with fresh seeded terrain per episode). Training time is the run's own wall time "
                  "beside other runs on 2 cores.\n")
+        trained = {yaml.safe_load((p / "config.yaml").read_text())["world"]["kind"] for p in runs}
+        rest = [k for k in ABOUT if k not in trained and k != "flat"]
+        if rest:
+            L.append(f"No training run here yet for: {', '.join(f'`{k}`' for k in rest)} (each passes the same "
+                     "world tests: feet on the terrain and no interpenetration at reset, 1000 stable random "
+                     "steps, a render unlike flat; `tests/world/`). The flat world's runs are in "
+                     "`docs/WALKING.md`.\n")
         if video:
             for p in runs:
                 if (p / "best" / "policy.zip").exists():
