@@ -49,11 +49,12 @@ def _params(section: dict[str, Any], kind: str) -> str:
 def _run_row(path: Path) -> tuple[list[str], dict[str, Any]]:
     cfg = yaml.safe_load((path / "config.yaml").read_text())
     rows = list(csv.DictReader(open(path / "metrics.csv")))
-    lessons = json.loads((path / "lessons.json").read_text())
+    lessons = json.loads((path / "lessons.json").read_text())["lessons"]
     ev = json.loads((path / "eval-near.json").read_text()) if (path / "eval-near.json").exists() else {}
     last = rows[-1] if rows else {}
     med = ev.get("median_time_to_goal_s")
-    cells = [f"`{path.name}`", cfg["world"]["kind"], f"{int(float(last.get('steps', 0))):,}",
+    steps = f"{int(float(last.get('steps', 0))):,} of {int(cfg['total_steps']):,}"
+    cells = [f"`{path.name}`", cfg["world"]["kind"], steps,
              f"{float(last.get('wall_time', 0)) / 60:.0f} min", str(max(int(x["lesson"]) for x in lessons)),
              f"{ev.get('episodes', '–')}", _pct(ev.get("arrivals")), _pct(ev.get("falls")),
              "–" if med is None else f"{med:.1f} s", str(ev.get("label", "–")),
@@ -103,7 +104,7 @@ def build_worlds(results: str | Path, out: str | Path, video: bool = True, log=p
             trows.append(cells)
         L.append(_table(["run", "world", "steps", "training time", "last lesson", "eval episodes", "arrivals",
                          "falls", "median time to goal", "gait", "torso height"], trows) + "\n")
-        L.append("The default walking budget (2 M steps, co-evolution). Eval: `gaitforge eval RUN --episodes 30` "
+        L.append("Steps: those trained, of the run's budget (the walking default: 2 M, co-evolution). Eval: `gaitforge eval RUN --episodes 30` "
                  "(the final policy on the best body, deterministic, goals 15 m away within ±30°, in the run's "
                  "world with fresh seeded terrain per episode). Training time is the run's own wall time "
                  "beside other runs on 2 cores.\n")
