@@ -73,7 +73,7 @@ class RunConfig:
     """A whole run: the top-level settings and every package's section."""
 
     seed: int = 0  #: seeds every random draw of the run (search, env resets, torch, numpy)
-    total_steps: int = 2_000_000  #: env steps summed over the population
+    total_steps: int = 1_500_000  #: env steps summed over the population
     population: int = 10  #: bodies per generation, stepped together
     #: env steps per generation, summed over the population; round_steps / population must hold the longest episode
     round_steps: int = 10_000
@@ -253,7 +253,7 @@ PRESETS: dict[str, dict[str, Any]] = {
                             "min_lesson_length": 4, "window": 4}},
 }
 PRESET_HELP = {
-    "default": "the walking task: 2 M steps, T = 250, PD servos with springs, mutation on",
+    "default": "the walking task: 1.5 M steps, T = 250, PD servos with springs, mutation on",
     "seed": "the seed's task and curriculum at 1 M steps (the default before the walking task)",
     "seed-model1": "seed model 1: T = 125, mutation, 3 M steps",
     "seed-model2": "seed model 2: T = 250, mutation, 3 M steps",
