@@ -1,5 +1,5 @@
 seed: 0
-total_steps: 2000000
+total_steps: 1500000
 population: 10
 round_steps: 10000
 fitness: mean_return
@@ -9,6 +9,7 @@ body:
   actuation: pd_target
   torque_multiplier: 250.0
   ref_area: 0.05
+  density: 1000.0
   armature: 0.1
   damping: 1.0
   stiffness: 2000.0
@@ -63,14 +64,19 @@ curriculum:
   min_lesson_length: 100
   window: 100
   metric: arrivals
-ga:
-  tournament_size: 3
-  crossover_p: 0.5
-  mutation_rate: 0.1
-  mutation_sigma: 0.35
-  init_mutation_rate: 1.0
-  mutate: true
-  elitism: true
+search:
+  algorithm: ga
+  ga:
+    tournament_size: 3
+    crossover_p: 0.5
+    mutation_rate: 0.1
+    mutation_sigma: 0.35
+    init_mutation_rate: 1.0
+    mutate: true
+    elitism: true
+  cmaes:
+    sigma0: 0.35
+    repair_penalty: 10.0
 ppo:
   learning_rate: 0.0003
   n_epochs: 5
