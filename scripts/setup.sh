@@ -31,8 +31,8 @@ command -v "$PY" >/dev/null || PY=python3
 # torch first and pinned: this picks the CPU build kept on disk, not a multi-GB CUDA one.
 .venv/bin/python -m pip install -q torch==2.13.0
 if [ "$want_test" = 1 ]; then
-  .venv/bin/python -m pip install -q -e '.[test]'
+  .venv/bin/python -m pip install -q -e '.[test,sweep]'
 else
-  .venv/bin/python -m pip install -q -e .
+  .venv/bin/python -m pip install -q -e '.[sweep]'  # [sweep]: ray, for gaitforge sweep
 fi
 echo "setup: ready (.venv)" >&2

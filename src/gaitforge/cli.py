@@ -100,6 +100,9 @@ def build_parser() -> argparse.ArgumentParser:
     from .commands import add_commands  # train, report, play, bench
 
     add_commands(sub)
+    from .sweep.cli import add_sweep_commands  # sweep, sweep-report (issue 17; Ray is imported only by a sweep)
+
+    add_sweep_commands(sub)
     return p
 
 

@@ -1,0 +1,160 @@
+"""The sweep directory: ordinary run directories side by side, and the sweep's own files.
+
+Layout::
+
+    sweep.json        {"format": "gaitforge.sweep", "version": 1, "source": the sweep file,
+                       "spec": the checked sweep spec (``SweepSpec.to_dict``),
+                       "runs": [{"name", "setting", "seed"}, ...] in run order}
+    runs.csv          one row per run: name, setting, seed, status, steps, total_steps, generations,
+                      lesson, fitness_max, attempts (rewritten as runs progress)
+    runs.md           the same table for a person
+    sweep.lock        the driver's pid; its flock keeps a second driver out of the sweep
+    <run name>/       an ordinary run directory (``gaitforge train``; ``run.store``)
+    .logs/<run>.log   every attempt's ``gaitforge train`` output, each after a ``=== attempt`` line
+    summary.md, summary.json, curves-<setting>.png   ``gaitforge sweep-report``
+
+Only files and hidden folders sit beside the runs, so ``gaitforge results`` and
+``scripts/collect_results.sh`` read a sweep directory as a folder of runs.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import os
+from pathlib import Path
+from typing import Any
+
+from ..errors import UserError
+from ..run.store import atomic_write
+
+FORMAT = "gaitforge.sweep"
+FORMAT_VERSION = 1
+STATUS_COLUMNS = ("name", "setting", "seed", "status", "steps", "total_steps", "generations", "lesson",
+                  "fitness_max", "attempts")
+ATTEMPT_MARK = "=== attempt"
+
+
+class SweepDir:
+    """One sweep directory; see the module docstring."""
+
+    def __init__(self, path: str | Path):
+        self.path = Path(path)
+        self._lock = None
+
+    @classmethod
+    def check_new_or_ours(cls, path: str | Path) -> bool:
+        """True if `path` holds a sweep already, False if it is absent or empty; UserError if it is
+        anything else (a file, or a folder without sweep.json): it is never written into."""
+        p = Path(path)
+        if p.exists() and not p.is_dir():
+            raise UserError(f"{p} exists and is not a directory")
+        if not p.exists() or not any(p.iterdir()):
+            return False
+        cls.open(p)
+        return True
+
+    @classmethod
+    def open(cls, path: str | Path) -> "SweepDir":
+        """An existing sweep directory, or UserError (one line) saying why `path` is not one."""
+        p = Path(path)
+        if not p.is_dir():
+            raise UserError(f"{p} is not a directory")
+        meta = p / "sweep.json"
+        if not meta.is_file():
+            raise UserError(f"{p} is not a sweep directory (no sweep.json); give a new or empty --out")
+        try:
+            d = json.loads(meta.read_text())
+        except (OSError, UnicodeDecodeError, json.JSONDecodeError) as e:
+            raise UserError(f"{meta} is unreadable: {e}") from None
+        if not isinstance(d, dict) or d.get("format") != FORMAT or not isinstance(d.get("spec"), dict):
+            raise UserError(f"{p} is not a sweep directory (sweep.json has another format)")
+        if d.get("version") != FORMAT_VERSION:
+            raise UserError(f"{p}: sweep format version {d.get('version')!r} is not supported")
+        return cls(p)
+
+    def meta(self) -> dict[str, Any]:
+        return json.loads((self.path / "sweep.json").read_text())
+
+    def write_meta(self, source: str | None, spec: dict[str, Any], runs: list[dict[str, Any]]) -> None:
+        self.path.mkdir(parents=True, exist_ok=True)
+        atomic_write(self.path / "sweep.json", json.dumps(
+            {"format": FORMAT, "version": FORMAT_VERSION, "source": source, "spec": spec, "runs": runs},
+            indent=2) + "\n")
+
+    def lock(self) -> None:
+        """Hold the sweep for this driver (flock on sweep.lock, released when the process ends)."""
+        import fcntl
+
+        f = open(self.path / "sweep.lock", "a+")
+        try:
+            fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            f.seek(0)
+            holder = f.read().strip()
+            f.close()
+            raise UserError(f"{self.path} is being run by another gaitforge sweep (pid {holder or '?'}); "
+                            "let it finish or stop it first") from None
+        except OSError:  # no locks on this filesystem: go on unguarded
+            f.close()
+            return
+        f.seek(0)
+        f.truncate()
+        f.write(f"{os.getpid()}\n")
+        f.flush()
+        self._lock = f
+
+    def run_path(self, name: str) -> Path:
+        return self.path / name
+
+    def log_path(self, name: str) -> Path:
+        return self.path / ".logs" / f"{name}.log"
+
+    def attempts(self, name: str) -> int:
+        """How many times the run's training was started (all sweeps on this directory)."""
+        p = self.log_path(name)
+        if not p.is_file():
+            return 0
+        return sum(line.startswith(ATTEMPT_MARK) for line in p.read_text(errors="replace").splitlines())
+
+    def write_status(self, rows: list[dict[str, Any]]) -> None:
+        """runs.csv and runs.md, each replaced at once."""
+        buf = io.StringIO()
+        w = csv.DictWriter(buf, STATUS_COLUMNS, lineterminator="\n")
+        w.writeheader()
+        w.writerows(rows)
+        atomic_write(self.path / "runs.csv", buf.getvalue())
+        done = sum(r["status"] == "finished" for r in rows)
+        lines = [f"# Sweep {self.path.name}: {done} of {len(rows)} runs finished", "",
+                 "| " + " | ".join(STATUS_COLUMNS) + " |", "|" + "---|" * len(STATUS_COLUMNS)]
+        lines += ["| " + " | ".join(str(r[c]) for c in STATUS_COLUMNS) + " |" for r in rows]
+        atomic_write(self.path / "runs.md", "\n".join(lines) + "\n")
+
+    def status(self) -> list[dict[str, str]]:
+        p = self.path / "runs.csv"
+        if not p.is_file():
+            return []
+        return list(csv.DictReader(io.StringIO(p.read_text())))
+
+
+def last_metrics_row(run_dir: Path) -> dict[str, str] | None:
+    """The last complete row of a run's metrics.csv (read from its end: cheap for long runs), or None."""
+    p = run_dir / "metrics.csv"
+    try:
+        with open(p, "rb") as f:
+            header = f.readline().decode().strip().split(",")
+            f.seek(0, os.SEEK_END)
+            size = f.tell()
+            f.seek(max(0, size - 4096))
+            tail = f.read().decode(errors="replace")
+    except OSError:
+        return None
+    lines = tail.split("\n")
+    complete = [x.strip() for x in lines[:-1] if x.strip()]  # the piece after the last newline is unfinished
+    if not complete:
+        return None
+    values = complete[-1].split(",")
+    if len(values) != len(header) or not values[0].isdigit():  # the header, or a row cut by the 4 kB window
+        return None
+    return dict(zip(header, values))

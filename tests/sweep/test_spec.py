@@ -1,0 +1,113 @@
+"""The sweep file: parsing, checks (one line each), expansion into named runs; the shipped sweep files."""
+
+import pytest
+import yaml
+
+from gaitforge.errors import UserError
+from gaitforge.run.config import resolve
+from gaitforge.sweep.spec import check_runs, load_spec, spec_from_dict
+
+from sweep_helpers import ROOT
+
+
+def _spec(d):
+    return spec_from_dict(d, "s.yaml")
+
+
+def test_tiny_sweep_is_two_settings_by_two_seeds_of_the_tiny_preset():
+    spec = load_spec(ROOT / "sweeps" / "tiny.yaml")
+    runs = check_runs(spec, "tiny.yaml")
+    assert [r.name for r, _ in runs] == ["n_epochs3-s0", "n_epochs1-s0", "n_epochs3-s1", "n_epochs1-s1"]
+    for r, cfg in runs:
+        assert cfg == resolve("tiny", None, r.sets, {"seed": r.seed}).to_dict()
+        assert cfg["population"] == 4 and cfg["ppo"]["n_epochs"] == int(r.setting[-1])
+    assert runs[1][0].train_args("D/x") == ["--preset", "tiny", "--set", "ppo.n_epochs=1", "--seed", "0",
+                                           "--out", "D/x"]
+    # --steps replaces every run's total steps
+    assert {cfg["total_steps"] for _, cfg in check_runs(load_spec(ROOT / "sweeps" / "tiny.yaml", 800), "t")} == {800}
+
+
+def test_seed_reproduction_sweep_is_the_sixteen_runs_of_results_seed_reproduction():
+    """Same names as the committed runs, the train arguments reproduce_seed.sh gave, and every key of
+    their config.yaml the same (checkpoint_every aside: 1 then, 5 now; it does not change results)."""
+    spec = load_spec(ROOT / "sweeps" / "seed-reproduction.yaml")
+    runs = check_runs(spec, "seed-reproduction.yaml")
+    committed = sorted(d.name for d in (ROOT / "results" / "seed-reproduction").iterdir() if d.is_dir())
+    assert len(runs) == 16 and sorted(r.name for r, _ in runs) == committed
+    # the order reproduce_seed.sh started them in: seed, mode, then models 3 4 2 1
+    assert [r.name for r, _ in runs[:5]] == ["seed-model3-joint_motor-s0", "seed-model4-joint_motor-s0",
+                                            "seed-model2-joint_motor-s0", "seed-model1-joint_motor-s0",
+                                            "seed-model3-limb_torque-s0"]
+
+    def common(a, b, path=""):
+        for k, v in b.items():
+            if isinstance(v, dict):
+                common(a[k], v, f"{path}{k}.")
+            elif f"{path}{k}" != "checkpoint_every":
+                assert a[k] == v, (path + k, a[k], v)
+
+    for r, cfg in runs:
+        model, mode, seed = r.name.rsplit("-", 2)
+        assert r.train_args("OUT") == ["--preset", model, "--set", f"body.actuation={mode}", "--seed", seed[1:],
+                                       "--out", "OUT"]
+        have = yaml.safe_load((ROOT / "results" / "seed-reproduction" / r.name / "config.yaml").read_text())
+        common(cfg, have)
+        run_json = (ROOT / "results" / "seed-reproduction" / r.name / "run.json").read_text()
+        assert f'"preset": "{model}"' in run_json
+
+
+def test_settings_list_grid_templates_and_value_names():
+    s = _spec({"preset": "tiny", "seeds": [3], "set": {"ga.mutation_rate": 0.2},
+               "settings": [{"name": "base"}, {"name": "lt", "set": ["body.actuation=limb_torque"]},
+                            {"name": "m4", "preset": "seed-model4", "set": {"ppo.net_arch": [64, 64]}}]})
+    runs = s.runs()
+    assert [(r.name, r.preset, r.sets) for r in runs] == [
+        ("base-s3", "tiny", ["ga.mutation_rate=0.2"]),
+        ("lt-s3", "tiny", ["ga.mutation_rate=0.2", "body.actuation=limb_torque"]),
+        ("m4-s3", "seed-model4", ["ga.mutation_rate=0.2", "ppo.net_arch=[64, 64]"])]
+    assert runs[2].resolve().ppo.net_arch == [64, 64] and runs[2].resolve().ga.mutate is False
+    g = _spec({"seeds": [0], "grid": {"ppo.net_arch": [[128, 128]], "ppo.learning_rate": [3e-4, 1e-3],
+                                      "body.actuation": ["joint_motor"]}})
+    assert [r.name for r in g.runs()] == ["net_arch128x128-learning_rate0.0003-joint_motor-s0",
+                                          "net_arch128x128-learning_rate0.001-joint_motor-s0"]
+    assert g.runs()[1].resolve().ppo.learning_rate == 1e-3
+    t = _spec({"seeds": [0, 1], "grid": {"body.actuation": ["joint_motor"], "preset": ["tiny", "default"]},
+               "name": "{preset}-{body.actuation}"})
+    assert [r.name for r in t.runs()] == ["tiny-joint_motor-s0", "default-joint_motor-s0",
+                                          "tiny-joint_motor-s1", "default-joint_motor-s1"]
+    assert _spec({"seeds": [0], "preset": "tiny"}).runs()[0].name == "tiny-s0"  # no grid: the base alone
+
+
+@pytest.mark.parametrize("d, needle", [
+    ({"seeds": [0], "bogus": 1}, "s.yaml: unknown key 'bogus'"),
+    ({"preset": "tiny"}, "needs 'seeds'"),
+    ({"seeds": []}, "must be a non-empty list of seeds"),
+    ({"seeds": [0, 0]}, "must be distinct"),
+    ({"seeds": [-1]}, "seeds=-1: must be a whole number in [0, 4294967295]"),
+    ({"seeds": [0], "grid": {}}, "the grid is empty"),
+    ({"seeds": [0], "grid": {"ppo.n_epochs": []}}, "the grid is empty: grid key 'ppo.n_epochs' has no values"),
+    ({"seeds": [0], "grid": {"seed": [1, 2]}}, "seeds go in 'seeds'"),
+    ({"seeds": [0], "grid": {"a": [1]}, "settings": [{"name": "x"}]}, "either 'grid' or 'settings'"),
+    ({"seeds": [0], "settings": [{"name": "x"}, {"name": "x"}]}, "two settings are named 'x'"),
+    ({"seeds": [0], "settings": [{"name": "a/b"}]}, "settings[0].name='a/b'"),
+    ({"seeds": [0], "settings": [{"name": "a", "sets": []}]}, "settings[0]: unknown key 'sets'"),
+    ({"seeds": [0], "grid": {"a": [1, 2]}, "name": "{b}"}, "must be a template of grid keys"),
+    ({"seeds": [0], "steps": 0}, "steps=0"),
+    ({"seeds": [0], "set": [3]}, "must be a list of KEY=VALUE strings"),
+])
+def test_bad_sweep_files_are_one_line_errors(d, needle):
+    with pytest.raises(UserError) as e:
+        _spec(d)
+    assert needle in str(e.value) and "\n" not in str(e.value)
+
+
+@pytest.mark.parametrize("d, needle", [
+    ({"seeds": [0], "preset": "nope"}, "run nope-s0: unknown preset 'nope'"),
+    ({"seeds": [0], "grid": {"preset": ["tiny", "nope"]}}, "run nope-s0: unknown preset 'nope'"),
+    ({"seeds": [0], "grid": {"bogus.key": [1]}}, "unknown config key 'bogus'"),
+    ({"seeds": [0], "grid": {"ga.mutation_rate": [0.5, 2]}}, "ga.mutation_rate=2"),
+])
+def test_every_run_config_is_checked_before_anything_starts(d, needle):
+    with pytest.raises(UserError) as e:
+        check_runs(_spec(d), "s.yaml")
+    assert needle in str(e.value) and "\n" not in str(e.value)
