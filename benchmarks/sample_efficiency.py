@@ -1,13 +1,15 @@
 """Sample efficiency of training settings, across seeds: K seeds x C configs, lessons and returns compared.
 
-One training run per (config, seed), each a plain ``gaitforge train`` process with
-``--threads 1`` (results do not depend on the thread count), ``--parallel`` of them at a
-time (2 on a 2-core machine: ~50 % more steps/s in all than one 2-thread run).  A config
-is ``NAME=KEY=VALUE,KEY=VALUE`` (``--set`` overrides of the preset; ``NAME=`` for the preset
-as is).  Runs go to ``OUT/NAME/seedK``; one that finished is reused, one that was killed is
-resumed, so the script can be stopped and started again.
+One training run per (config, seed): the configs and seeds become a sweep (``sweep_spec``: a
+setting per config) that ``gaitforge sweep`` trains on a local Ray, ``--parallel`` runs at a
+time of one thread each (results do not depend on the thread count; 2 on a 2-core machine:
+~50 % more steps/s in all than one 2-thread run).  A config is ``NAME=KEY=VALUE,KEY=VALUE``
+(``--set`` overrides of the preset; ``NAME=`` for the preset as is).  Runs go to
+``OUT/NAME-sK``; one that finished is reused, one that was killed is resumed, so the script can
+be stopped and started again (``gaitforge sweep-report OUT`` summarises them too).
 
-It prints, and writes to ``OUT/summary.md`` and ``OUT/summary.json``:
+It prints, and writes to ``OUT/efficiency.md`` and ``OUT/efficiency.json`` (beside the sweep's own
+``summary.md``):
   - per config and seed: the step at which each lesson was entered;
   - per config: for each lesson, how many seeds reached it and the median entry step
     (a seed that never reached it counts as later than any that did; the median is
@@ -29,11 +31,9 @@ import argparse
 import json
 import os
 import re
-import shutil
 import statistics
 import subprocess
 import sys
-import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -60,110 +60,44 @@ def parse_config(text: str) -> Config:
     return Config(name, overrides)
 
 
-def _gaitforge() -> list[str]:
-    exe = Path(sys.executable).with_name("gaitforge")
-    return [str(exe)] if exe.is_file() else [sys.executable, "-m", "gaitforge"]
+def sweep_spec(configs: list[Config], seeds: list[int], preset: str, steps: int) -> dict:
+    """The configs and seeds as a sweep file's mapping (``gaitforge sweep``): a setting per config."""
+    return {"preset": preset, "seeds": list(seeds), "steps": steps,
+            "settings": [{"name": c.name, "set": list(c.overrides)} for c in configs]}
 
 
-def _existing(run_dir: Path):
-    """The run already in run_dir (a ``RunDir``), or None if there is none; ValueError if it is not a run."""
-    from gaitforge.run.store import RunDir, RunDirError
-
-    if not run_dir.exists():
-        return None
-    try:
-        return RunDir.open(run_dir)
-    except RunDirError as e:
-        raise ValueError(f"{e}; move it away") from None
-
-
-def _flat(d: dict, prefix: str = "") -> dict:
-    out = {}
-    for k, v in d.items():
-        out.update(_flat(v, f"{prefix}{k}.") if isinstance(v, dict) else {f"{prefix}{k}": v})
-    return out
-
-
-def _check_reusable(cfg: Config, seed: int, run, preset: str) -> int:
-    """The steps an existing run was asked for; ValueError (one line) unless it was trained with exactly
-    this preset, seed and overrides (its config.yaml against the one they resolve to, total steps aside)."""
-    from gaitforge.run.config import ConfigError, resolve
-
-    try:
-        want = _flat(resolve(preset, sets=cfg.overrides, overrides={"seed": seed}).to_dict())
-    except ConfigError as e:
-        raise ValueError(f"--configs {cfg.name}: {e}") from None
-    meta, have = run.meta(), _flat(run.config())
-    diff = [("preset", preset, meta.get("preset"))] + [
-        (k, want.get(k), have.get(k)) for k in sorted(set(want) | set(have)) if k != "total_steps"]
-    for key, w, h in diff:
-        if w != h:
-            raise ValueError(f"{run.path} was trained with {key}={h!r}, not {w!r}: "
-                             "give this config another NAME or --out")
-    return int(meta.get("steps") or 0)
-
-
-def _command(cfg: Config, seed: int, run_dir: Path, preset: str, steps: int, resume: bool) -> list[str]:
-    if resume:
-        return _gaitforge() + ["train", "--resume", str(run_dir), "--steps", str(steps),
-                               "--threads", "1", "--no-progress"]
-    cmd = _gaitforge() + ["train", "--preset", preset, "--seed", str(seed), "--steps", str(steps),
-                          "--threads", "1", "--no-progress", "--out", str(run_dir)]
-    for s in cfg.overrides:
-        cmd += ["--set", s]
-    return cmd
+def run_dir(out: Path, name: str, seed: int) -> Path:
+    """Where the sweep puts a config's run of a seed."""
+    return out / f"{name}-s{seed}"
 
 
 def run_all(configs: list[Config], seeds: list[int], out: Path, preset: str, steps: int,
             parallel: int, log=print) -> None:
-    """Train every (config, seed) not finished yet, `parallel` processes at a time."""
-    todo = []
-    for c in configs:
-        for s in seeds:
-            d = out / c.name / f"seed{s}"
-            run = _existing(d)
-            resume = run is not None and run.latest_checkpoint() is not None
-            if resume:
-                asked = _check_reusable(c, s, run, preset)
-                if run.meta().get("status") == "finished" and asked >= steps:
-                    continue  # (a longer run is summarised up to the asked steps)
-            elif run is not None:
-                # A run killed before its first checkpoint: nothing to keep.  Only a gaitforge run
-                # directory under OUT/NAME/, where this script puts them, is ever removed.
-                shutil.rmtree(d)
-            todo.append((c, s, d, resume))
-    if not todo:
-        log(f"all {len(configs) * len(seeds)} runs already finished in {out}")
-        return
-    log(f"{len(todo)} runs to train ({steps:,} steps each, {parallel} at a time) into {out}")
-    running: list[tuple[subprocess.Popen, str, Path, float]] = []
-    env = {**os.environ, "PYTHONUNBUFFERED": "1"}
-    t0 = time.perf_counter()
-    done = 0
-    while todo or running:
-        while todo and len(running) < parallel:
-            c, s, d, resume = todo.pop(0)
-            d.parent.mkdir(parents=True, exist_ok=True)
-            logf = open(d.parent / f"seed{s}.log", "a")
-            p = subprocess.Popen(_command(c, s, d, preset, steps, resume), stdout=logf, stderr=subprocess.STDOUT,
-                                 env=env)
-            logf.close()
-            running.append((p, f"{c.name}/seed{s}", d, time.perf_counter()))
-        time.sleep(1.0)
-        for item in list(running):
-            p, label, d, ts = item
-            if p.poll() is None:
-                continue
-            running.remove(item)
-            done += 1
-            if p.returncode != 0:
-                log_path = d.parent / f"{d.name}.log"
-                tail = log_path.read_text().strip().splitlines()[-1:] if log_path.is_file() else []
-                for q, *_ in running:
-                    q.terminate()
-                raise RuntimeError(f"{label} failed (exit {p.returncode}): {tail[0] if tail else 'no output'}")
-            log(f"[{done}/{done + len(todo) + len(running)}] {label} finished in {time.perf_counter() - ts:.0f} s "
-                f"({time.perf_counter() - t0:.0f} s in all)")
+    """Train every (config, seed) not finished yet: ``gaitforge sweep`` (a local Ray), `parallel` runs at a
+    time of one thread each.  A finished run is skipped (a longer one too), a killed one resumes, a
+    shorter one is extended; a run directory of another config, or anything else where a run goes, is a
+    one-line ValueError before anything starts."""
+    import tempfile
+
+    import yaml
+
+    with tempfile.NamedTemporaryFile("w", suffix=".yaml", prefix="sample-efficiency-", delete=False) as f:
+        yaml.safe_dump(sweep_spec(configs, seeds, preset, steps), f, sort_keys=False)
+    try:
+        cmd = [sys.executable, "-m", "gaitforge.cli", "sweep", f.name, "--out", str(out), "--jobs", str(parallel),
+               "--threads-per-run", "1", "--no-progress"]
+        p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                             env={**os.environ, "PYTHONUNBUFFERED": "1"})
+        for line in p.stdout:
+            log(line.rstrip("\n"))
+        err = p.stderr.read().strip().splitlines()
+        p.wait()
+    finally:
+        os.unlink(f.name)
+    if p.returncode == 2:  # the sweep's one-line error: bad input, nothing started
+        raise ValueError(err[-1].removeprefix("gaitforge: error: ") if err else "gaitforge sweep: bad input")
+    if p.returncode != 0:
+        raise RuntimeError(f"gaitforge sweep failed (exit {p.returncode}): {err[-1] if err else 'no output'}")
 
 
 def _lesson_progress(lessons: list[tuple[int, int]], total: int) -> float:
@@ -182,7 +116,7 @@ def summarize(configs: list[Config], seeds: list[int], out: Path, steps: int) ->
     for c in configs:
         per_seed = {}
         for s in seeds:
-            run = RunData(out / c.name / f"seed{s}")
+            run = RunData(run_dir(out, c.name, s))
             m = []  # a longer run: its generations up to the one that reaches `steps`
             for r in run.metrics:
                 m.append(r)
@@ -338,8 +272,8 @@ def main(argv: list[str] | None = None) -> int:
     text = markdown(summary)
     print(text)
     args.out.mkdir(parents=True, exist_ok=True)
-    (args.out / "summary.md").write_text(text)
-    (args.out / "summary.json").write_text(json.dumps(summary, indent=1, default=str))
+    (args.out / "efficiency.md").write_text(text)
+    (args.out / "efficiency.json").write_text(json.dumps(summary, indent=1, default=str))
     for p in plots(summary, args.out):
         print(f"wrote {p}")
     return 0

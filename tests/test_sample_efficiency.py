@@ -41,11 +41,12 @@ def test_bad_configs_exit_2_in_one_line(capsys, tmp_path):
     assert "error:" in capsys.readouterr().err
     assert se.main(["--configs", "a=ppo.n_epochs=0", "--preset", "tiny", "--steps", "500", "--seeds", "0",
                     "--out", str(tmp_path)]) == 2
-    assert "failed" in capsys.readouterr().err
+    err = capsys.readouterr().err.strip().splitlines()  # checked before anything starts
+    assert len(err) == 1 and "run a-s0: ppo.n_epochs=0: must be >= 1" in err[0]
 
 
 def test_a_foreign_directory_where_a_run_goes_is_refused_and_kept(tmp_path, capsys):
-    d = tmp_path / "a" / "seed0"
+    d = tmp_path / "a-s0"
     d.mkdir(parents=True)
     (d / "notes.txt").write_text("mine")
     assert se.main(["--configs", "a=", "--preset", "tiny", "--steps", "500", "--seeds", "0", "--out", str(tmp_path)]) == 2
@@ -58,7 +59,7 @@ def test_tiny_sweep_is_deterministic_and_reuses_finished_runs(tmp_path, capsys):
     argv = ["--preset", "tiny", "--steps", "1000", "--seeds", "0", "1", "--configs", "a=", "b=",
             "--out", str(tmp_path)]
     assert se.main(argv) == 0
-    s = json.loads((tmp_path / "summary.json").read_text())
+    s = json.loads((tmp_path / "efficiency.json").read_text())
     assert set(s["configs"]) == {"a", "b"}
     for seed in ("0", "1"):
         a, b = s["configs"]["a"]["seeds"][seed], s["configs"]["b"]["seeds"][seed]
@@ -66,13 +67,13 @@ def test_tiny_sweep_is_deterministic_and_reuses_finished_runs(tmp_path, capsys):
         assert a["curve"] == b["curve"]  # same config, same seed, separate processes: same numbers
         assert 0.0 <= a["lesson_progress"] <= a["final_lesson"]
     assert s["configs"]["a"]["seeds"]["0"]["curve"] != s["configs"]["a"]["seeds"]["1"]["curve"]
-    for f in ("summary.md", "lessons.png", "returns.png"):
+    for f in ("efficiency.md", "lessons.png", "returns.png", "summary.md", "runs.md"):  # the last two: the sweep's
         assert (tmp_path / f).stat().st_size > 100
-    metrics = tmp_path / "a" / "seed0" / "metrics.csv"
+    metrics = tmp_path / "a-s0" / "metrics.csv"
     before = metrics.read_bytes()
     capsys.readouterr()
     assert se.main(argv) == 0  # a second call trains nothing
-    assert "already finished" in capsys.readouterr().out
+    assert "all 4 runs finished" in capsys.readouterr().out
     assert metrics.read_bytes() == before
 
     # The same NAME asked for another setting: refused in one line, nothing touched.
@@ -84,9 +85,9 @@ def test_tiny_sweep_is_deterministic_and_reuses_finished_runs(tmp_path, capsys):
     assert metrics.read_bytes() == before
     # More steps: the finished runs are extended, and the summary covers what was asked.
     assert se.main(argv[:3] + ["2000"] + argv[4:]) == 0
-    s2 = json.loads((tmp_path / "summary.json").read_text())
+    s2 = json.loads((tmp_path / "efficiency.json").read_text())
     assert s2["configs"]["a"]["seeds"]["0"]["steps"] >= 2000
     assert s2["configs"]["a"]["seeds"]["0"]["curve"][:len(a["curve"])] == s["configs"]["a"]["seeds"]["0"]["curve"]
     assert se.main(argv) == 0  # asked for fewer again: summarised up to 1,000 (whole rounds), nothing trained
-    s3 = json.loads((tmp_path / "summary.json").read_text())
+    s3 = json.loads((tmp_path / "efficiency.json").read_text())
     assert s3["configs"]["a"]["seeds"]["0"]["curve"] == s["configs"]["a"]["seeds"]["0"]["curve"]

@@ -111,3 +111,21 @@ def test_every_run_config_is_checked_before_anything_starts(d, needle):
     with pytest.raises(UserError) as e:
         check_runs(_spec(d), "s.yaml")
     assert needle in str(e.value) and "\n" not in str(e.value)
+
+
+def test_a_folder_of_only_this_sweeps_runs_is_adopted_anything_else_refused(tmp_path):
+    """As scripts/reproduce_seed.sh left runs/seed-reproduction before it ran a sweep: adopted."""
+    from gaitforge.sweep.store import SweepDir
+
+    (tmp_path / "a-s0").mkdir()
+    (tmp_path / "a-s0" / "run.json").write_text("{}")
+    (tmp_path / ".claims").mkdir()  # hidden: ignored
+    SweepDir.check_new_or_ours(tmp_path, ["a-s0", "a-s1"])
+    (tmp_path / "b-s0").mkdir()
+    with pytest.raises(UserError, match="is not a sweep directory"):
+        SweepDir.check_new_or_ours(tmp_path, ["a-s0", "a-s1"])
+    (tmp_path / "b-s0").rmdir()
+    (tmp_path / "a-s1").mkdir()
+    (tmp_path / "a-s1" / "notes.txt").write_text("mine")
+    with pytest.raises(UserError, match="a-s1 is not a gaitforge run"):
+        SweepDir.check_new_or_ours(tmp_path, ["a-s0", "a-s1"])

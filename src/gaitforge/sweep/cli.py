@@ -9,7 +9,7 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
-from ..errors import UserError
+from ..errors import UserError, seed_arg
 
 
 def _positive(flag: str, v: int | None) -> None:
@@ -19,7 +19,7 @@ def _positive(flag: str, v: int | None) -> None:
 
 def _sweep(args: argparse.Namespace) -> int:
     from .runner import check_address, node_cpus, plan, run_sweep, start_ray
-    from .spec import check_runs, load_spec, spec_from_dict
+    from .spec import check_runs, load_spec, spec_from_dict, with_overrides
     from .store import SweepDir
 
     for flag, v in (("--jobs", args.jobs), ("--threads-per-run", args.threads_per_run), ("--steps", args.steps)):
@@ -34,19 +34,17 @@ def _sweep(args: argparse.Namespace) -> int:
         meta = sweep.meta()
         source = meta.get("source")
         d = {k: v for k, v in meta["spec"].items() if v is not None}
-        if args.steps is not None:
-            d["steps"] = args.steps
-        spec = spec_from_dict(d, f"{sweep.path}/sweep.json")
+        spec = spec_from_dict(with_overrides(d, args.steps, args.seeds), f"{sweep.path}/sweep.json")
         where = f"{sweep.path}/sweep.json"
     else:
         if not args.file:
             raise UserError("give a sweep file (gaitforge sweep SWEEP.yaml) or --resume DIR")
-        spec = load_spec(args.file, args.steps)
+        spec = load_spec(args.file, args.steps, args.seeds)
         source, where = str(Path(args.file).resolve()), args.file
-        out = Path(args.out) if args.out else Path("runs") / Path(args.file).stem
-        SweepDir.check_new_or_ours(out)  # UserError unless absent, empty or a sweep
-        sweep = SweepDir(out)
+        sweep = SweepDir(Path(args.out) if args.out else Path("runs") / Path(args.file).stem)
     runs = check_runs(spec, where)
+    if not args.resume:  # UserError unless absent, empty, a sweep, or only this sweep's runs
+        SweepDir.check_new_or_ours(sweep.path, [r.name for r, _ in runs])
     if args.address is not None:
         check_address(args.address)
     threads = args.threads_per_run or 1
@@ -62,8 +60,9 @@ def _sweep(args: argparse.Namespace) -> int:
         return 0
 
     # 2. Write the sweep's files, hold it, start Ray.
+    sweep.path.mkdir(parents=True, exist_ok=True)
+    sweep.lock()  # (before sweep.json is written: a second driver changes nothing)
     sweep.write_meta(source, spec.to_dict(), [{"name": r.name, "setting": r.setting, "seed": r.seed} for r, _ in runs])
-    sweep.lock()
     states, jobs = plan(sweep, runs, threads)
     if not jobs:  # nothing to train: no Ray
         sweep.write_status([s.row() for s in states])
@@ -135,6 +134,7 @@ def add_sweep_commands(sub) -> None:
                    help="CPUs (physics and PPO threads) of each run (default: cores / --jobs on a local Ray, "
                         "else 1); results do not depend on it")
     s.add_argument("--steps", type=int, metavar="N", help="total env steps of every run (replaces the file's)")
+    s.add_argument("--seeds", type=seed_arg, nargs="+", metavar="S", help="the seeds (replace the file's)")
     s.add_argument("--retries", type=int, default=3, metavar="R",
                    help="times a run whose worker or training process died is started again (default 3)")
     s.add_argument("--dry-run", action="store_true", help="check everything and print each run's train command")

@@ -104,7 +104,11 @@ def train_job(job: Job) -> dict[str, Any]:
         args = list(job.create_args)
     args += ["--threads", str(job.threads), "--no-progress"]
     env = {**os.environ, "PYTHONUNBUFFERED": "1"}
-    with open(log, "a") as f:
+    with open(log, "a+") as f:
+        if f.tell() > 0:  # a killed attempt may have left half a line
+            f.seek(f.tell() - 1)
+            if f.read(1) != "\n":
+                f.write("\n")
         f.write(f"{ATTEMPT_MARK} {time.strftime('%Y-%m-%dT%H:%M:%S')} on {socket.gethostname()} "
                 f"pid {os.getpid()}: gaitforge train {' '.join(args)}\n")
         f.flush()
@@ -145,6 +149,9 @@ def start_ray(address: str | None, cpus: int | None):
         ray.init(address="local", num_cpus=cpus or os.cpu_count() or 1, **kw)
     else:
         kw.pop("include_dashboard")
+        host = address.rpartition(":")[0]
+        if host == "localhost" or host.startswith("127."):  # a head on this machine's loopback: so is this node
+            kw["_node_ip_address"] = host
         ray.init(address=address, **kw)
     return ray
 

@@ -255,8 +255,8 @@ def spec_from_dict(d: Any, where: str, base_dir: Path | None = None) -> SweepSpe
     return spec
 
 
-def load_spec(path: str | Path, steps: int | None = None) -> SweepSpec:
-    """Read and check a sweep file; `steps` (``--steps``) replaces its ``steps``."""
+def load_spec(path: str | Path, steps: int | None = None, seeds: list[int] | None = None) -> SweepSpec:
+    """Read and check a sweep file; `steps` and `seeds` (``--steps``, ``--seeds``) replace its own."""
     from ..run.config import ConfigError, load_yaml
 
     p = Path(path)
@@ -266,9 +266,16 @@ def load_spec(path: str | Path, steps: int | None = None) -> SweepSpec:
         d = load_yaml(p)
     except ConfigError as e:
         raise UserError(str(e).replace("config file", "sweep file")) from None
+    return spec_from_dict(with_overrides(d, steps, seeds), str(p), p.parent)
+
+
+def with_overrides(d: dict[str, Any], steps: int | None, seeds: list[int] | None) -> dict[str, Any]:
+    """A sweep file's mapping with ``--steps`` / ``--seeds`` in place of its own."""
     if steps is not None:
         d = {**d, "steps": steps}
-    return spec_from_dict(d, str(p), p.parent)
+    if seeds is not None:
+        d = {**d, "seeds": seeds}
+    return d
 
 
 def check_runs(spec: SweepSpec, where: str) -> list[tuple[RunSpec, dict[str, Any]]]:

@@ -44,16 +44,24 @@ class SweepDir:
         self._lock = None
 
     @classmethod
-    def check_new_or_ours(cls, path: str | Path) -> bool:
-        """True if `path` holds a sweep already, False if it is absent or empty; UserError if it is
-        anything else (a file, or a folder without sweep.json): it is never written into."""
+    def check_new_or_ours(cls, path: str | Path, run_names: list[str]) -> None:
+        """UserError unless `path` is absent, empty, a sweep, or a folder of nothing but runs of this
+        sweep (as ``scripts/reproduce_seed.sh`` left them before it ran a sweep): a file, or a folder of
+        anything else, is never written into."""
         p = Path(path)
         if p.exists() and not p.is_dir():
             raise UserError(f"{p} exists and is not a directory")
-        if not p.exists() or not any(p.iterdir()):
-            return False
-        cls.open(p)
-        return True
+        if not p.exists():
+            return
+        if (p / "sweep.json").exists():
+            cls.open(p)
+            return
+        entries = [e for e in p.iterdir() if not e.name.startswith(".")]
+        if not all(e.is_dir() and e.name in run_names for e in entries):
+            cls.open(p)  # raises: not a sweep directory
+        for e in entries:  # only this sweep's run names: adopted if they are runs (configs are checked later)
+            if any(e.iterdir()) and not (e / "run.json").is_file():
+                raise UserError(f"{e} is not a gaitforge run (no run.json); a sweep puts its runs there: move it away")
 
     @classmethod
     def open(cls, path: str | Path) -> "SweepDir":

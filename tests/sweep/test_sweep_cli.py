@@ -1,0 +1,88 @@
+"""Bad input to gaitforge sweep / sweep-report: one line, exit 2, nothing written or started.
+And: Ray is imported by the sweep command only."""
+
+import os
+import subprocess
+import sys
+import time
+
+import pytest
+
+from sweep_helpers import ROOT, free_port
+
+
+def _cli(*args, cwd=None):
+    env = {**os.environ, "PYTHONUNBUFFERED": "1"}
+    return subprocess.run([sys.executable, "-m", "gaitforge.cli", *args], capture_output=True, text=True,
+                          timeout=120, env=env, cwd=cwd or ROOT)
+
+
+def _one_line_2(p, needle):
+    assert p.returncode == 2, (p.stdout, p.stderr)
+    lines = p.stderr.strip().splitlines()
+    assert len(lines) == 1 and lines[0].startswith("gaitforge: error: ") and needle in lines[0], p.stderr
+
+
+@pytest.mark.parametrize("text, needle", [
+    ("preset: tiny\nseeds: [0]\ncolour: blue\n", "unknown key 'colour'"),
+    ("preset: nope\nseeds: [0]\n", "unknown preset 'nope'"),
+    ("preset: tiny\nseeds: [0]\ngrid: {}\n", "the grid is empty"),
+    ("preset: tiny\nseeds: [0]\ngrid:\n  ppo.n_epochs: []\n", "grid key 'ppo.n_epochs' has no values"),
+    ("preset: tiny\nseeds: [0]\ngrid:\n  ppo.bogus: [1]\n", "unknown config key 'ppo.bogus'"),
+    ("seeds: [0]\n  bad: [yaml\n", "is not valid YAML"),
+])
+def test_bad_sweep_file(tmp_path, text, needle):
+    f = tmp_path / "s.yaml"
+    f.write_text(text)
+    p = _cli("sweep", str(f), "--out", str(tmp_path / "out"))
+    _one_line_2(p, needle)
+    assert not (tmp_path / "out").exists()
+
+
+def test_missing_sweep_file_and_bad_flags(tmp_path):
+    _one_line_2(_cli("sweep", str(tmp_path / "none.yaml"), "--out", str(tmp_path / "o")), "cannot read sweep file")
+    _one_line_2(_cli("sweep", "sweeps/tiny.yaml", "--jobs", "0", "--out", str(tmp_path / "o")), "--jobs 0: must be >= 1")
+    _one_line_2(_cli("sweep", "--out", str(tmp_path / "o")), "give a sweep file")
+    assert not (tmp_path / "o").exists()
+
+
+def test_unreachable_address_fails_in_seconds_and_starts_nothing(tmp_path):
+    port = free_port()  # nothing listens there
+    t0 = time.time()
+    p = _cli("sweep", "sweeps/tiny.yaml", "--out", str(tmp_path / "o"), "--address", f"127.0.0.1:{port}")
+    _one_line_2(p, f"--address 127.0.0.1:{port}: no Ray head answers there")
+    assert time.time() - t0 < 60 and not (tmp_path / "o").exists()
+    _one_line_2(_cli("sweep", "sweeps/tiny.yaml", "--out", str(tmp_path / "o"), "--address", "nohost"),
+                "must be HOST:PORT")
+
+
+def test_a_directory_that_is_not_a_sweep_is_refused_and_kept(tmp_path):
+    d = tmp_path / "mine"
+    d.mkdir()
+    (d / "notes.txt").write_text("keep")
+    _one_line_2(_cli("sweep", "--resume", str(d)), "is not a sweep directory (no sweep.json)")
+    _one_line_2(_cli("sweep", "sweeps/tiny.yaml", "--out", str(d)), "is not a sweep directory (no sweep.json)")
+    _one_line_2(_cli("sweep-report", str(d)), "is not a sweep directory")
+    _one_line_2(_cli("sweep", "--resume", str(tmp_path / "absent")), "is not a directory")
+    assert sorted(x.name for x in d.iterdir()) == ["notes.txt"] and (d / "notes.txt").read_text() == "keep"
+
+
+def test_something_else_where_a_run_goes_is_refused_before_anything_starts(tmp_path):
+    """Where a run goes, something that is not a run: refused before anything starts."""
+    out = tmp_path / "sw"
+    p = _cli("sweep", "sweeps/tiny.yaml", "--out", str(out), "--dry-run")
+    assert p.returncode == 0 and p.stdout.count("gaitforge train --preset tiny") == 4
+    assert not out.exists()  # a dry run writes nothing
+    (out / "n_epochs1-s0").mkdir(parents=True)
+    (out / "n_epochs1-s0" / "x").write_text("")
+    _one_line_2(_cli("sweep", "sweeps/tiny.yaml", "--out", str(out)), "n_epochs1-s0 is not a gaitforge run (no run.json)")
+
+
+def test_ray_is_imported_by_the_sweep_command_only():
+    code = ("import sys\n"
+            "from gaitforge.cli import build_parser\n"
+            "import gaitforge.run.trainer, gaitforge.sweep.cli, gaitforge.sweep.runner, gaitforge.sweep.summary\n"
+            "build_parser()\n"
+            "print('ray' in sys.modules)\n")
+    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert p.returncode == 0 and p.stdout.strip() == "False", p.stderr
