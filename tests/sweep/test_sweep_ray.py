@@ -133,7 +133,8 @@ def test_sigkill_of_the_driver_and_a_dead_worker_lose_nothing_and_run_nothing_tw
     name, pid = _wait_for(victim, what="a training run with a checkpoint")
     assert name, "the sweep ended before a worker could be killed"
     worker = int(open(f"/proc/{pid}/stat").read().rsplit(")", 1)[1].split()[1])
-    assert "python" in open(f"/proc/{worker}/cmdline", "rb").read().decode(errors="replace")
+    cmd = open(f"/proc/{worker}/cmdline", "rb").read().decode(errors="replace")
+    assert "ray::" in cmd or "default_worker" in cmd, cmd  # a Ray worker (its title: ray::train_job)
     os.kill(worker, signal.SIGKILL)
     try:
         text, _ = p.communicate(timeout=600)

@@ -25,7 +25,7 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import UserError
-from .store import ATTEMPT_MARK, SweepDir, last_metrics_row
+from .store import ATTEMPT_MARK, SweepDir, last_metrics_row, run_slot
 
 #: Runs ``gaitforge train`` in a process that the kernel kills when its parent (the Ray worker) dies.
 _TRAIN_CHILD = (
@@ -77,17 +77,6 @@ def _wait_unlocked(run_dir: Path, timeout: float = LOCK_WAIT_S) -> None:
                 return
 
 
-def _is_our_run_or_empty(run_dir: Path) -> bool:
-    if not any(run_dir.iterdir()):
-        return True
-    import json
-
-    try:
-        return json.loads((run_dir / "run.json").read_text()).get("format") == "gaitforge.run"
-    except (OSError, ValueError, AttributeError):
-        return False
-
-
 def train_job(job: Job) -> dict[str, Any]:
     """The body of a Ray task: train (or resume) one run to its end; returns its exit code and last line."""
     run_dir, log = Path(job.run_dir), Path(job.log)
@@ -98,7 +87,7 @@ def train_job(job: Job) -> dict[str, Any]:
         args = ["--resume", str(run_dir)] + (["--steps", str(job.extend_steps)] if job.extend_steps else [])
     else:
         if run_dir.exists():
-            if not _is_our_run_or_empty(run_dir):
+            if run_slot(run_dir) == "other":
                 return {"name": job.name, "rc": 2, "tail": f"{run_dir} is not a gaitforge run; move it away"}
             shutil.rmtree(run_dir)  # killed before its first checkpoint: nothing to keep
         args = list(job.create_args)
@@ -142,6 +131,8 @@ def start_ray(address: str | None, cpus: int | None):
     import logging
 
     os.environ.setdefault("RAY_USAGE_STATS_ENABLED", "0")
+    # Ray waits 30 s for its GCS to come up; a machine busy with other training (or a nice'd sweep) needs longer.
+    os.environ.setdefault("RAY_gcs_server_port_wait_time_s", "300")
     import ray
 
     kw = dict(include_dashboard=False, log_to_driver=False, logging_level=logging.ERROR)
@@ -206,7 +197,7 @@ def existing_state(run_dir: Path, want: dict[str, Any]) -> tuple[str, int | None
     of config `want`; UserError if it holds something else (another config, not a run)."""
     from ..run.store import RunDir, RunDirError
 
-    if not run_dir.exists() or (run_dir.is_dir() and not any(run_dir.iterdir())):
+    if run_slot(run_dir) == "empty":
         return "new", None
     try:
         run = RunDir.open(run_dir)

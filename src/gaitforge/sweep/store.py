@@ -8,7 +8,7 @@ Layout::
     runs.csv          one row per run: name, setting, seed, status, steps, total_steps, generations,
                       lesson, fitness_max, attempts (rewritten as runs progress)
     runs.md           the same table for a person
-    sweep.lock        the driver's pid; its flock keeps a second driver out of the sweep
+    train.lock        the driver's pid; its flock (``RunDir.lock``) keeps a second driver out of the sweep
     <run name>/       an ordinary run directory (``gaitforge train``; ``run.store``)
     .logs/<run>.log   every attempt's ``gaitforge train`` output, each after a ``=== attempt`` line
     summary.md, summary.json, curves-<setting>.png   ``gaitforge sweep-report``
@@ -58,9 +58,10 @@ class SweepDir:
             return
         entries = [e for e in p.iterdir() if not e.name.startswith(".")]
         if not all(e.is_dir() and e.name in run_names for e in entries):
-            cls.open(p)  # raises: not a sweep directory
+            raise UserError(f"{p} is not a sweep directory (no sweep.json) and holds other things: "
+                            "give a new or empty --out")
         for e in entries:  # only this sweep's run names: adopted if they are runs (configs are checked later)
-            if any(e.iterdir()) and not (e / "run.json").is_file():
+            if run_slot(e) == "other":
                 raise UserError(f"{e} is not a gaitforge run (no run.json); a sweep puts its runs there: move it away")
 
     @classmethod
@@ -71,7 +72,7 @@ class SweepDir:
             raise UserError(f"{p} is not a directory")
         meta = p / "sweep.json"
         if not meta.is_file():
-            raise UserError(f"{p} is not a sweep directory (no sweep.json); give a new or empty --out")
+            raise UserError(f"{p} is not a sweep directory (no sweep.json)")
         try:
             d = json.loads(meta.read_text())
         except (OSError, UnicodeDecodeError, json.JSONDecodeError) as e:
@@ -92,26 +93,15 @@ class SweepDir:
             indent=2) + "\n")
 
     def lock(self) -> None:
-        """Hold the sweep for this driver (flock on sweep.lock, released when the process ends)."""
-        import fcntl
+        """Hold the sweep for this driver: ``RunDir.lock``'s flock on DIR/train.lock (released when the
+        process ends, a kill included); a second driver on the same sweep is a one-line error."""
+        from ..run.store import RunDir, RunDirError
 
-        f = open(self.path / "sweep.lock", "a+")
+        self._lock = RunDir(self.path)
         try:
-            fcntl.flock(f, fcntl.LOCK_EX | fcntl.LOCK_NB)
-        except BlockingIOError:
-            f.seek(0)
-            holder = f.read().strip()
-            f.close()
-            raise UserError(f"{self.path} is being run by another gaitforge sweep (pid {holder or '?'}); "
-                            "let it finish or stop it first") from None
-        except OSError:  # no locks on this filesystem: go on unguarded
-            f.close()
-            return
-        f.seek(0)
-        f.truncate()
-        f.write(f"{os.getpid()}\n")
-        f.flush()
-        self._lock = f
+            self._lock.lock()
+        except RunDirError as e:
+            raise UserError(str(e)) from None
 
     def run_path(self, name: str) -> Path:
         return self.path / name
@@ -144,6 +134,26 @@ class SweepDir:
         if not p.is_file():
             return []
         return list(csv.DictReader(io.StringIO(p.read_text())))
+
+
+#: What ``RunDir.create`` writes before run.json: a folder of only these was cut short while being created.
+_CREATE_FILES = {"train.lock", "best", "checkpoints", "config.yaml", ".config.yaml.tmp", "metrics.csv",
+                 "population.jsonl", ".run.json.tmp"}
+
+
+def run_slot(run_dir: Path) -> str:
+    """What is where a sweep's run goes: 'empty' (nothing, an empty folder, or a run cut short while
+    ``gaitforge train`` created it), 'run' (a gaitforge run) or 'other' (never touched)."""
+    if not run_dir.exists():
+        return "empty"
+    if not run_dir.is_dir():
+        return "other"
+    if (run_dir / "run.json").is_file():
+        try:
+            return "run" if json.loads((run_dir / "run.json").read_text()).get("format") == "gaitforge.run" else "other"
+        except (OSError, ValueError, AttributeError):
+            return "other"
+    return "empty" if {e.name for e in run_dir.iterdir()} <= _CREATE_FILES else "other"
 
 
 def last_metrics_row(run_dir: Path) -> dict[str, str] | None:
