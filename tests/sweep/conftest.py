@@ -27,7 +27,8 @@ def ray_head(procs, tmp_path):
     port = free_port()
     ray = Path(sys.executable).with_name("ray")
     p = procs.start([str(ray), "start", "--head", f"--port={port}", "--node-ip-address=127.0.0.1",
-                     "--num-cpus=2", "--include-dashboard=false", "--disable-usage-stats", "--block"],
+                     "--num-cpus=2", "--object-store-memory=134217728", "--include-dashboard=false",
+                     "--disable-usage-stats", "--block"],
                     stdout=open(tmp_path / "ray-head.log", "w"), stderr=subprocess.STDOUT)
     deadline = time.time() + 180
     while time.time() < deadline:

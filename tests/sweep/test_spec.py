@@ -118,7 +118,7 @@ def test_a_folder_of_only_this_sweeps_runs_is_adopted_anything_else_refused(tmp_
     from gaitforge.sweep.store import SweepDir
 
     (tmp_path / "a-s0").mkdir()
-    (tmp_path / "a-s0" / "run.json").write_text("{}")
+    (tmp_path / "a-s0" / "run.json").write_text('{"format": "gaitforge.run"}')
     (tmp_path / ".claims").mkdir()  # hidden: ignored
     SweepDir.check_new_or_ours(tmp_path, ["a-s0", "a-s1"])
     (tmp_path / "b-s0").mkdir()

@@ -75,7 +75,7 @@ def test_something_else_where_a_run_goes_is_refused_before_anything_starts(tmp_p
     assert not out.exists()  # a dry run writes nothing
     (out / "n_epochs1-s0").mkdir(parents=True)
     (out / "n_epochs1-s0" / "x").write_text("")
-    _one_line_2(_cli("sweep", "sweeps/tiny.yaml", "--out", str(out)), "n_epochs1-s0 is not a gaitforge run (no run.json)")
+    _one_line_2(_cli("sweep", "sweeps/tiny.yaml", "--out", str(out)), "n_epochs1-s0 is not a gaitforge run; a sweep puts its runs there")
 
 
 def test_ray_is_imported_by_the_sweep_command_only():

@@ -137,7 +137,8 @@ def start_ray(address: str | None, cpus: int | None):
 
     kw = dict(include_dashboard=False, log_to_driver=False, logging_level=logging.ERROR)
     if address is None:
-        ray.init(address="local", num_cpus=cpus or os.cpu_count() or 1, **kw)
+        # (tasks pass a few hundred bytes: a small object store, not Ray's default of 30 % of the memory)
+        ray.init(address="local", num_cpus=cpus or os.cpu_count() or 1, object_store_memory=128 * 2**20, **kw)
     else:
         kw.pop("include_dashboard")
         host = address.rpartition(":")[0]

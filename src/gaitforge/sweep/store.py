@@ -62,7 +62,7 @@ class SweepDir:
                             "give a new or empty --out")
         for e in entries:  # only this sweep's run names: adopted if they are runs (configs are checked later)
             if run_slot(e) == "other":
-                raise UserError(f"{e} is not a gaitforge run (no run.json); a sweep puts its runs there: move it away")
+                raise UserError(f"{e} is not a gaitforge run; a sweep puts its runs there: move it away")
 
     @classmethod
     def open(cls, path: str | Path) -> "SweepDir":
