@@ -86,3 +86,22 @@ def test_ray_is_imported_by_the_sweep_command_only():
             "print('ray' in sys.modules)\n")
     p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert p.returncode == 0 and p.stdout.strip() == "False", p.stderr
+
+
+def test_report_on_a_sweep_directory_writes_its_summary(tmp_path):
+    """gaitforge report DIR --out OUT on a sweep (here: two committed runs of one setting) is sweep-report."""
+    import json
+
+    sweep = tmp_path / "sw"
+    sweep.mkdir()
+    for s in (0, 1):
+        (sweep / f"seed-model3-joint_motor-s{s}").symlink_to(ROOT / "results" / "seed-reproduction" / f"seed-model3-joint_motor-s{s}")
+    (sweep / "sweep.json").write_text(json.dumps({
+        "format": "gaitforge.sweep", "version": 1, "source": None, "spec": {"seeds": [0, 1]},
+        "runs": [{"name": f"seed-model3-joint_motor-s{s}", "setting": "seed-model3-joint_motor", "seed": s} for s in (0, 1)]}))
+    p = _cli("report", str(sweep), "--out", str(tmp_path / "out"))
+    assert p.returncode == 0, p.stderr
+    table = (tmp_path / "out" / "summary.md").read_text()
+    # lesson 2 at 215,000 and 355,000 (their lessons.json): median 285,000
+    assert "| seed-model3-joint_motor | 2 (2) | 285,000 (215,000–355,000), 2/2 |" in table
+    assert (tmp_path / "out" / "curves-seed-model3-joint_motor.png").stat().st_size > 5000
