@@ -196,18 +196,22 @@ def _flat(d: dict, prefix: str = "") -> dict:
 def existing_state(run_dir: Path, want: dict[str, Any]) -> tuple[str, int | None]:
     """('new' | 'resume' | 'finished', --steps to extend to) of a run directory that should hold a run
     of config `want`; UserError if it holds something else (another config, not a run)."""
+    from ..run.config import ConfigError, RunConfig
     from ..run.store import RunDir, RunDirError
 
     if run_slot(run_dir) == "empty":
         return "new", None
     try:
         run = RunDir.open(run_dir)
-        have = run.config()
+        # read as train --resume reads it: older keys (ga:) mapped, later defaults filled in
+        have = RunConfig.from_dict(run.config()).to_dict()
         meta = run.meta()
         ckpt = run.latest_checkpoint()
         rows = run.metrics() if ckpt else []
     except RunDirError as e:
         raise UserError(f"{e}; a sweep puts its runs there: move it away") from None
+    except ConfigError as e:
+        raise UserError(f"{run_dir}/config.yaml: {e}; a sweep puts its runs there: move it away") from None
     fw, fh = _flat(want), _flat(have)
     for k in sorted(set(fw) | set(fh)):
         if k != "total_steps" and fw.get(k) != fh.get(k):
