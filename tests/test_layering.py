@@ -16,11 +16,13 @@ ALLOWED = {
     "learn": set(),
     "render": {"body", "world"},
     "run": {"body", "evolve", "learn", "sim", "task", "world"},
-    "report": {"body", "learn", "render", "run", "sim", "task", "world"},
+    "report": {"body", "learn", "render", "run", "sim", "task", "world", "sweep"},  # report DIR of a sweep: its summary
     "studies": {"body", "learn", "report", "run"},
+    # many runs on Ray: each an ordinary gaitforge train of a resolved run config
+    "sweep": {"run"},
     # the command line: it composes everything
     "bench": {"body", "run", "sim", "task", "world"},
-    "commands": {"bench", "report", "run", "studies"},
+    "commands": {"bench", "report", "run", "studies", "sweep"},
     "cli": {"body", "commands", "world"},
     # gym.make's factory: an env from a preset or a run directory
     "envs": {"body", "report", "run", "sim"},

@@ -97,12 +97,9 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--torque", type=float, default=250.0, help="torque multiplier T (default 250)")
     b.set_defaults(func=_body)
 
-    from .commands import add_commands  # train, report, play, bench
+    from .commands import add_commands  # train, report, play, bench, sweep
 
     add_commands(sub)
-    from .sweep.cli import add_sweep_commands  # sweep, sweep-report (issue 17; Ray is imported only by a sweep)
-
-    add_sweep_commands(sub)
     return p
 
 

@@ -1,4 +1,5 @@
-"""Registers the subcommands that live beside their rooms (train, bench, report, play, gait, eval, results, walking-results)."""
+"""Registers the subcommands that live beside their rooms (train, bench, sweep, sweep-report, report, play, gait, eval,
+results, walking-results)."""
 
 from __future__ import annotations
 
@@ -11,6 +12,9 @@ def add_commands(sub) -> None:
     from .bench import add_bench_commands
 
     add_bench_commands(sub)
+    from .sweep.cli import add_sweep_commands  # Ray is imported only when a sweep starts
+
+    add_sweep_commands(sub)
     try:
         from .report.cli import add_report_commands
     except ImportError:  # the report room may be absent in a partial install
