@@ -4,7 +4,7 @@ import pytest
 import yaml
 
 from gaitforge.errors import UserError
-from gaitforge.run.config import resolve
+from gaitforge.run.config import legacy_keys, resolve
 from gaitforge.sweep.spec import check_runs, load_spec, spec_from_dict
 
 from sweep_helpers import ROOT
@@ -27,6 +27,15 @@ def test_tiny_sweep_is_two_settings_by_two_seeds_of_the_tiny_preset():
     assert {cfg["total_steps"] for _, cfg in check_runs(load_spec(ROOT / "sweeps" / "tiny.yaml", 800), "t")} == {800}
 
 
+def _same_where_both_have(want, have, path=""):
+    """Every key of a committed config.yaml (`have`) has the sweep's value (checkpoint_every aside)."""
+    for k, v in have.items():
+        if isinstance(v, dict):
+            _same_where_both_have(want[k], v, f"{path}{k}.")
+        elif f"{path}{k}" != "checkpoint_every":
+            assert want[k] == v, (path + k, want[k], v)
+
+
 def test_seed_reproduction_sweep_is_the_sixteen_runs_of_results_seed_reproduction():
     """Same names as the committed runs, the train arguments reproduce_seed.sh gave, and every key of
     their config.yaml the same (checkpoint_every aside: 1 then, 5 now; it does not change results)."""
@@ -39,21 +48,29 @@ def test_seed_reproduction_sweep_is_the_sixteen_runs_of_results_seed_reproductio
                                             "seed-model2-joint_motor-s0", "seed-model1-joint_motor-s0",
                                             "seed-model3-limb_torque-s0"]
 
-    def common(a, b, path=""):
-        for k, v in b.items():
-            if isinstance(v, dict):
-                common(a[k], v, f"{path}{k}.")
-            elif f"{path}{k}" != "checkpoint_every":
-                assert a[k] == v, (path + k, a[k], v)
-
     for r, cfg in runs:
         model, mode, seed = r.name.rsplit("-", 2)
         assert r.train_args("OUT") == ["--preset", model, "--set", f"body.actuation={mode}", "--seed", seed[1:],
                                        "--out", "OUT"]
         have = yaml.safe_load((ROOT / "results" / "seed-reproduction" / r.name / "config.yaml").read_text())
-        common(cfg, have)
+        _same_where_both_have(cfg, legacy_keys(have))  # (their ga: section is today's search.ga)
         run_json = (ROOT / "results" / "seed-reproduction" / r.name / "run.json").read_text()
         assert f'"preset": "{model}"' in run_json
+
+
+def test_walking_sweep_is_the_walking_study_of_results_walking():
+    """coevo and default-body (no mutation) over seeds 0-2 at 3 M steps on the default preset: the committed
+    runs of results/walking (seeds 0 and 1) under the same names, with every key of their config.yaml."""
+    runs = check_runs(load_spec(ROOT / "sweeps" / "walking.yaml"), "walking.yaml")
+    assert [r.name for r, _ in runs] == [f"{s}-s{k}" for k in (0, 1, 2) for s in ("coevo", "default-body")]
+    committed = [d for d in sorted((ROOT / "results" / "walking").iterdir()) if d.name[:-1].endswith("-s")
+                 and d.name in {r.name for r, _ in runs}]
+    assert {d.name for d in committed} == {"coevo-s0", "coevo-s1", "default-body-s0", "default-body-s1"}
+    by_name = dict((r.name, cfg) for r, cfg in runs)
+    for d in committed:
+        cfg = by_name[d.name]
+        assert cfg["task"]["kind"] == "walk" and cfg["search"]["ga"]["mutate"] == d.name.startswith("coevo")
+        _same_where_both_have(cfg, legacy_keys(yaml.safe_load((d / "config.yaml").read_text())))
 
 
 def test_settings_list_grid_templates_and_value_names():
@@ -65,7 +82,7 @@ def test_settings_list_grid_templates_and_value_names():
         ("base-s3", "tiny", ["ga.mutation_rate=0.2"]),
         ("lt-s3", "tiny", ["ga.mutation_rate=0.2", "body.actuation=limb_torque"]),
         ("m4-s3", "seed-model4", ["ga.mutation_rate=0.2", "ppo.net_arch=[64, 64]"])]
-    assert runs[2].resolve().ppo.net_arch == [64, 64] and runs[2].resolve().ga.mutate is False
+    assert runs[2].resolve().ppo.net_arch == [64, 64] and runs[2].resolve().search.ga.mutate is False
     g = _spec({"seeds": [0], "grid": {"ppo.net_arch": [[128, 128]], "ppo.learning_rate": [3e-4, 1e-3],
                                       "body.actuation": ["joint_motor"]}})
     assert [r.name for r in g.runs()] == ["net_arch128x128-learning_rate0.0003-joint_motor-s0",
