@@ -131,8 +131,8 @@ def add_sweep_commands(sub) -> None:
     s.add_argument("--jobs", type=int, metavar="N",
                    help="runs at a time (default: as many as fit the CPUs Ray sees)")
     s.add_argument("--threads-per-run", type=int, metavar="K",
-                   help="CPUs (physics and PPO threads) of each run (default: cores / --jobs on a local Ray, "
-                        "else 1); results do not depend on it")
+                   help="CPUs (physics and PPO threads) of each run (default: this machine's cores / --jobs when "
+                        "--jobs is given on a local Ray, else 1); results do not depend on it")
     s.add_argument("--steps", type=int, metavar="N", help="total env steps of every run (replaces the file's)")
     s.add_argument("--seeds", type=seed_arg, nargs="+", metavar="S", help="the seeds (replace the file's)")
     s.add_argument("--retries", type=int, default=3, metavar="R",
