@@ -36,6 +36,7 @@ _TRAIN_CHILD = (
     "sys.exit(main(sys.argv[2:]))\n"
 )
 LOCK_WAIT_S = 60.0
+LOCAL_RAY_STARTS = 3  #: tries to start a local Ray whose daemons missed Ray's start-up deadlines
 
 
 class TrainKilled(RuntimeError):
@@ -137,8 +138,19 @@ def start_ray(address: str | None, cpus: int | None):
 
     kw = dict(include_dashboard=False, log_to_driver=False, logging_level=logging.ERROR)
     if address is None:
-        # (tasks pass a few hundred bytes: a small object store, not Ray's default of 30 % of the memory)
-        ray.init(address="local", num_cpus=cpus or os.cpu_count() or 1, object_store_memory=128 * 2**20, **kw)
+        for attempt in range(1, LOCAL_RAY_STARTS + 1):
+            try:
+                # (tasks pass a few hundred bytes: a small object store, not Ray's default of 30 % of the memory)
+                ray.init(address="local", num_cpus=cpus or os.cpu_count() or 1, object_store_memory=128 * 2**20,
+                         **kw)
+                break
+            except Exception as e:
+                if "timed out during startup" not in str(e) or attempt == LOCAL_RAY_STARTS:
+                    raise
+                # Ray 2.61's fixed start-up deadlines (15 s for its agent, 30 s for its raylet) can pass on a
+                # starved machine: end what this attempt started (this driver's children) and start again.
+                ray.shutdown()
+                _kill_children()
     else:
         kw.pop("include_dashboard")
         host = address.rpartition(":")[0]
@@ -146,6 +158,19 @@ def start_ray(address: str | None, cpus: int | None):
             kw["_node_ip_address"] = host
         ray.init(address=address, **kw)
     return ray
+
+
+def _kill_children() -> None:
+    """SIGKILL this process's child processes (a failed local Ray start's daemons: the driver has no others yet)."""
+    import signal
+
+    me = str(os.getpid())
+    for d in Path("/proc").iterdir():
+        try:
+            if d.name.isdigit() and (d / "stat").read_text().rsplit(")", 1)[1].split()[1] == me:
+                os.kill(int(d.name), signal.SIGKILL)
+        except (OSError, IndexError):
+            continue
 
 
 def node_cpus(ray) -> list[int]:
