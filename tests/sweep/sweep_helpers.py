@@ -109,7 +109,7 @@ def sweep_cmd(*args: str) -> list[str]:
     return [sys.executable, "-m", "gaitforge.cli", "sweep", *args]
 
 
-def run_sweep(procs: Procs, *args: str, timeout: float = 600) -> subprocess.CompletedProcess:
+def run_sweep(procs: Procs, *args: str, timeout: float = 1800) -> subprocess.CompletedProcess:
     """``gaitforge sweep ARGS`` to its end (in its own process group, killed after)."""
     p = procs.start(sweep_cmd(*args), stdout=subprocess.PIPE, stderr=subprocess.PIPE)
     try:

@@ -14,7 +14,7 @@ from sweep_helpers import ROOT, free_port
 def _cli(*args, cwd=None):
     env = {**os.environ, "PYTHONUNBUFFERED": "1"}
     return subprocess.run([sys.executable, "-m", "gaitforge.cli", *args], capture_output=True, text=True,
-                          timeout=120, env=env, cwd=cwd or ROOT)
+                          timeout=900, env=env, cwd=cwd or ROOT)  # (a CLI start takes a minute on a starved machine)
 
 
 def _one_line_2(p, needle):
@@ -47,11 +47,17 @@ def test_missing_sweep_file_and_bad_flags(tmp_path):
 
 
 def test_unreachable_address_fails_in_seconds_and_starts_nothing(tmp_path):
+    from gaitforge.errors import UserError
+    from gaitforge.sweep.runner import check_address
+
     port = free_port()  # nothing listens there
-    t0 = time.time()
+    t0 = time.monotonic()  # the check itself (in this process: a CLI's own start-up is not what is timed)
+    with pytest.raises(UserError, match="no Ray head answers there"):
+        check_address(f"127.0.0.1:{port}")
+    assert time.monotonic() - t0 < 10
     p = _cli("sweep", "sweeps/tiny.yaml", "--out", str(tmp_path / "o"), "--address", f"127.0.0.1:{port}")
     _one_line_2(p, f"--address 127.0.0.1:{port}: no Ray head answers there")
-    assert time.time() - t0 < 60 and not (tmp_path / "o").exists()
+    assert not (tmp_path / "o").exists()
     _one_line_2(_cli("sweep", "sweeps/tiny.yaml", "--out", str(tmp_path / "o"), "--address", "nohost"),
                 "must be HOST:PORT")
 
@@ -84,7 +90,7 @@ def test_ray_is_imported_by_the_sweep_command_only():
             "import gaitforge.run.trainer, gaitforge.sweep.cli, gaitforge.sweep.runner, gaitforge.sweep.summary\n"
             "build_parser()\n"
             "print('ray' in sys.modules)\n")
-    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    p = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=900)
     assert p.returncode == 0 and p.stdout.strip() == "False", p.stderr
 
 

@@ -8,10 +8,15 @@ import subprocess
 import sys
 import time
 
+import yaml
+
+from gaitforge.run.config import resolve
 from sweep_helpers import ROOT, _alive, numbers, run_sweep, status_rows, sweep_cmd
 
 TINY = ROOT / "sweeps" / "tiny.yaml"
 NAMES = ["n_epochs3-s0", "n_epochs1-s0", "n_epochs3-s1", "n_epochs1-s1"]
+STEPS = 800
+GENERATIONS = -(-STEPS // resolve("tiny").round_steps)  # whole rounds of the tiny preset
 
 
 def _finished_once(sweep_dir, names, generations):
@@ -21,10 +26,11 @@ def _finished_once(sweep_dir, names, generations):
     for name in names:
         run = sweep_dir / name
         assert json.loads((run / "run.json").read_text())["status"] == "finished"
+        population = yaml.safe_load((run / "config.yaml").read_text())["population"]
         metrics, pop = numbers(run)
         assert [int(r["generation"]) for r in metrics] == list(range(generations))
         gens = [x["generation"] for x in pop]
-        assert gens == sorted(gens) and all(gens.count(g) == 4 for g in range(generations)), name
+        assert gens == sorted(gens) and all(gens.count(g) == population for g in range(generations)), name
         hist = [json.loads(x)["generation"] for x in (run / "best" / "history.jsonl").read_text().splitlines()]
         assert hist == list(range(generations))
         log = (sweep_dir / ".logs" / f"{name}.log").read_text()
@@ -35,25 +41,25 @@ def _finished_once(sweep_dir, names, generations):
 def test_local_and_cluster_sweeps_give_the_numbers_of_a_plain_run(tmp_path, procs, ray_head):
     local, cluster, alone = tmp_path / "local", tmp_path / "cluster", tmp_path / "alone"
     # A local Ray, 2 runs at a time.
-    p = run_sweep(procs, str(TINY), "--out", str(local), "--steps", "800", "--jobs", "2", "--threads-per-run", "1")
+    p = run_sweep(procs, str(TINY), "--out", str(local), "--steps", str(STEPS), "--jobs", "2", "--threads-per-run", "1")
     assert p.returncode == 0, p.stdout + p.stderr[-3000:]
     assert "4 runs (0 finished, 4 to train), 2 at a time, 1 thread(s) each, on a local Ray" in p.stdout
-    _finished_once(local, NAMES, 2)
+    _finished_once(local, NAMES, GENERATIONS)
     summary = json.loads((local / "summary.json").read_text())
     assert set(summary["settings"]) == {"n_epochs3", "n_epochs1"}
     for name, s in summary["settings"].items():
-        assert s["seeds_with_data"] == 2 and s["finished"] == 2 and s["steps"]["median"] == 800
+        assert s["seeds_with_data"] == 2 and s["finished"] == 2 and s["steps"]["median"] == GENERATIONS * resolve("tiny").round_steps
         finals = sorted(float(numbers(local / f"{name}-s{k}")[0][-1]["fitness_max"]) for k in (0, 1))
         assert s["final_fitness_max"]["min"] == finals[0] and s["final_fitness_max"]["max"] == finals[1]
         assert (local / f"curves-{name}.png").stat().st_size > 5000
     assert "| n_epochs3 | 2 (2) |" in (local / "summary.md").read_text()
 
     # The same sweep on the Ray head at 127.0.0.1:PORT, one run at a time.
-    p = run_sweep(procs, str(TINY), "--out", str(cluster), "--steps", "800", "--jobs", "1",
+    p = run_sweep(procs, str(TINY), "--out", str(cluster), "--steps", str(STEPS), "--jobs", "1",
                   "--address", ray_head)
     assert p.returncode == 0, p.stdout + p.stderr[-3000:]
     assert f"1 at a time, 1 thread(s) each, on the Ray cluster at {ray_head}" in p.stdout
-    _finished_once(cluster, NAMES, 2)
+    _finished_once(cluster, NAMES, GENERATIONS)
     for name in NAMES:
         assert numbers(cluster / name) == numbers(local / name), name
     assert numbers(local / "n_epochs3-s0") != numbers(local / "n_epochs3-s1")  # seeds differ
@@ -63,20 +69,20 @@ def test_local_and_cluster_sweeps_give_the_numbers_of_a_plain_run(tmp_path, proc
     code = ("import sys\nfrom gaitforge.cli import main\nrc = main(sys.argv[1:])\n"
             "print('ray imported:', 'ray' in sys.modules)\nsys.exit(rc)\n")
     p = subprocess.run([sys.executable, "-c", code, "train", "--preset", "tiny", "--set", "ppo.n_epochs=1",
-                        "--seed", "1", "--steps", "800", "--out", str(alone), "--no-progress"],
+                        "--seed", "1", "--steps", str(STEPS), "--out", str(alone), "--no-progress"],
                        capture_output=True, text=True, timeout=600, cwd=ROOT)
     assert p.returncode == 0 and "ray imported: False" in p.stdout, p.stderr
     assert numbers(alone) == numbers(local / "n_epochs1-s1")
 
     # The same command again: everything finished, nothing trained, no Ray started.
     before = (local / "n_epochs3-s0" / "population.jsonl").read_bytes()
-    p = run_sweep(procs, str(TINY), "--out", str(local), "--steps", "800")
+    p = run_sweep(procs, str(TINY), "--out", str(local), "--steps", str(STEPS))
     assert p.returncode == 0 and "all 4 runs finished" in p.stdout and "Ray" not in p.stdout, p.stdout + p.stderr
     assert (local / "n_epochs3-s0" / "population.jsonl").read_bytes() == before
-    _finished_once(local, NAMES, 2)
+    _finished_once(local, NAMES, GENERATIONS)
 
 
-def _wait_for(cond, timeout=600, what="", step=0.05):
+def _wait_for(cond, timeout=1800, what="", step=0.05):
     deadline = time.time() + timeout
     while time.time() < deadline:
         got = cond()
@@ -137,12 +143,13 @@ def test_sigkill_of_the_driver_and_a_dead_worker_lose_nothing_and_run_nothing_tw
     assert "ray::" in cmd or "default_worker" in cmd, cmd  # a Ray worker (its title: ray::train_job)
     os.kill(worker, signal.SIGKILL)
     try:
-        text, _ = p.communicate(timeout=600)
+        text, _ = p.communicate(timeout=1800)
     finally:
         procs.kill(p)
     assert p.returncode == 0, text[-3000:]
     assert f"2 runs ({2 - len(unfinished)} finished, {len(unfinished)} to train)" in text
-    _finished_once(out, names, 5)
+    cfg = yaml.safe_load((out / names[0] / "config.yaml").read_text())
+    _finished_once(out, names, -(-cfg["total_steps"] // cfg["round_steps"]))
     rows = status_rows(out)
     assert int(rows[name]["attempts"]) >= 2  # (the first sweep's,) the second sweep's, the retry's
     attempts = [x for x in (out / ".logs" / f"{name}.log").read_text().splitlines() if x.startswith("=== attempt")]
