@@ -53,7 +53,8 @@ class Procs:
         self.seen: set[int] = set()
 
     def start(self, args: list[str], **kw) -> subprocess.Popen:
-        env = {**os.environ, "PYTHONUNBUFFERED": "1", "RAY_USAGE_STATS_ENABLED": "0"}
+        # (RAY_worker_niceness=0: a head's runs train at this process's priority, as a local sweep's do)
+        env = {**os.environ, "PYTHONUNBUFFERED": "1", "RAY_USAGE_STATS_ENABLED": "0", "RAY_worker_niceness": "0"}
         p = subprocess.Popen(args, start_new_session=True, env=env, text=True, cwd=kw.pop("cwd", ROOT), **kw)
         self.roots.append(p)
         return p

@@ -134,6 +134,8 @@ def start_ray(address: str | None, cpus: int | None):
     os.environ.setdefault("RAY_USAGE_STATS_ENABLED", "0")
     # Ray waits 30 s for its GCS to come up; a machine busy with other training (or a nice'd sweep) needs longer.
     os.environ.setdefault("RAY_gcs_server_port_wait_time_s", "300")
+    # Ray runs its workers 15 nice levels below the driver by default; a run trains at the sweep's own priority.
+    os.environ.setdefault("RAY_worker_niceness", "0")
     import ray
 
     kw = dict(include_dashboard=False, log_to_driver=False, logging_level=logging.ERROR)
