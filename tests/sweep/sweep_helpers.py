@@ -54,7 +54,8 @@ class Procs:
 
     def start(self, args: list[str], **kw) -> subprocess.Popen:
         # (RAY_worker_niceness=0: a head's runs train at this process's priority, as a local sweep's do)
-        env = {**os.environ, "PYTHONUNBUFFERED": "1", "RAY_USAGE_STATS_ENABLED": "0", "RAY_worker_niceness": "0"}
+        env = {**os.environ, "PYTHONUNBUFFERED": "1", "RAY_USAGE_STATS_ENABLED": "0", "RAY_worker_niceness": "0",
+               "RAY_prestart_worker_first_driver": "0", "RAY_worker_register_timeout_seconds": "600"}
         p = subprocess.Popen(args, start_new_session=True, env=env, text=True, cwd=kw.pop("cwd", ROOT), **kw)
         self.roots.append(p)
         return p

@@ -136,6 +136,10 @@ def start_ray(address: str | None, cpus: int | None):
     os.environ.setdefault("RAY_gcs_server_port_wait_time_s", "300")
     # Ray runs its workers 15 nice levels below the driver by default; a run trains at the sweep's own priority.
     os.environ.setdefault("RAY_worker_niceness", "0")
+    # No idle workers started with the driver (a task starts its own), and a worker slow to register on a
+    # starved machine is waited for, not killed after Ray's 60 s.
+    os.environ.setdefault("RAY_prestart_worker_first_driver", "0")
+    os.environ.setdefault("RAY_worker_register_timeout_seconds", "600")
     import ray
 
     kw = dict(include_dashboard=False, log_to_driver=False, logging_level=logging.ERROR)
