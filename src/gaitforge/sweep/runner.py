@@ -36,7 +36,7 @@ _TRAIN_CHILD = (
     "sys.exit(main(sys.argv[2:]))\n"
 )
 LOCK_WAIT_S = 60.0
-LOCAL_RAY_STARTS = 3  #: tries to start a local Ray whose daemons missed Ray's start-up deadlines
+LOCAL_RAY_STARTS = 5  #: tries to start a local Ray whose daemons missed Ray's start-up deadlines
 
 
 class TrainKilled(RuntimeError):
