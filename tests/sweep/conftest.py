@@ -1,7 +1,6 @@
 """Fixtures of the sweep tests: ``procs`` (every process a test starts, killed by id at its end, even on
 failure) and ``ray_head`` (a ``ray start --head`` on a loopback port)."""
 
-import socket
 import subprocess
 import sys
 import time
@@ -23,23 +22,22 @@ def procs():
 
 @pytest.fixture
 def ray_head(procs, tmp_path):
-    """A Ray head on this machine's loopback (``ray start --head --block``), 2 CPUs; its address."""
-    port = free_port()
+    """A Ray head on this machine's loopback (``ray start --head --block``), 2 CPUs; its address.
+    A head that dies at start (Ray 2.61's fixed start-up deadlines, on a starved machine) is started again."""
     ray = Path(sys.executable).with_name("ray")
-    p = procs.start([str(ray), "start", "--head", f"--port={port}", "--node-ip-address=127.0.0.1",
-                     "--num-cpus=2", "--object-store-memory=134217728", "--include-dashboard=false",
-                     "--disable-usage-stats", "--block"],
-                    stdout=open(tmp_path / "ray-head.log", "w"), stderr=subprocess.STDOUT)
-    deadline = time.time() + 180
-    while time.time() < deadline:
-        assert p.poll() is None, (tmp_path / "ray-head.log").read_text()[-2000:]
-        try:
-            socket.create_connection(("127.0.0.1", port), timeout=1).close()
-            break
-        except OSError:
+    for attempt in range(5):
+        port = free_port()
+        log = tmp_path / f"ray-head-{attempt}.log"
+        p = procs.start([str(ray), "start", "--head", f"--port={port}", "--node-ip-address=127.0.0.1",
+                         "--num-cpus=2", "--object-store-memory=134217728", "--include-dashboard=false",
+                         "--disable-usage-stats", "--block"], stdout=open(log, "w"), stderr=subprocess.STDOUT)
+        deadline = time.time() + 600
+        while p.poll() is None and "Ray runtime started" not in log.read_text() and time.time() < deadline:
             time.sleep(0.5)
+        if p.poll() is None and "Ray runtime started" in log.read_text():
+            break
+        procs.kill(p)
     else:
-        pytest.fail("the Ray head did not come up in 180 s")
-    time.sleep(2.0)  # the GCS answers before the head's raylet has registered
+        pytest.fail(f"no Ray head came up in 5 tries: {log.read_text()[-2000:]}")
     yield f"127.0.0.1:{port}"
     procs.kill(p)
