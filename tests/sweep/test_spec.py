@@ -60,12 +60,12 @@ def test_seed_reproduction_sweep_is_the_sixteen_runs_of_results_seed_reproductio
 
 def test_walking_sweep_is_the_walking_study_of_results_walking():
     """coevo and default-body (no mutation) over seeds 0-2 at 3 M steps on the default preset: the committed
-    runs of results/walking (seeds 0 and 1) under the same names, with every key of their config.yaml."""
+    runs of results/walking under the same names, with every key of their config.yaml."""
     runs = check_runs(load_spec(ROOT / "sweeps" / "walking.yaml"), "walking.yaml")
     assert [r.name for r, _ in runs] == [f"{s}-s{k}" for k in (0, 1, 2) for s in ("coevo", "default-body")]
-    committed = [d for d in sorted((ROOT / "results" / "walking").iterdir()) if d.name[:-1].endswith("-s")
-                 and d.name in {r.name for r, _ in runs}]
-    assert {d.name for d in committed} == {"coevo-s0", "coevo-s1", "default-body-s0", "default-body-s1"}
+    arms = [d for d in sorted((ROOT / "results" / "walking").iterdir()) if d.name.startswith(("coevo-", "default-body-"))]
+    committed = [d for d in arms if d.name in {r.name for r, _ in runs}]
+    assert arms and committed == arms  # every committed run of the study's two arms is one of the sweep's
     by_name = dict((r.name, cfg) for r, cfg in runs)
     for d in committed:
         cfg = by_name[d.name]
