@@ -79,7 +79,7 @@ def env_single(env, actions):
 def env_breakdown(env, actions):
     """(us per env.step in all, us of it in the physics call ``GoalReachBatch._advance``), from one extra
     run with that call clocked."""
-    batch = env.batch
+    batch = env.backend
     real = batch._advance
     clock = {"s": 0.0, "n": 0}
 

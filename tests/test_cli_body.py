@@ -10,7 +10,7 @@ import mujoco
 import numpy as np
 import pytest
 
-from gaitforge.body import parts
+from gaitforge.body.plans import quadruped
 from gaitforge.body.genome import Genome, repair, violations
 
 
@@ -29,7 +29,7 @@ def _one_error_line(res):
 
 
 def _creature(m):
-    ids = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, p) for p in parts.PARTS]
+    ids = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, p) for p in quadruped.PARTS]
     assert min(ids) >= 0
     return ids
 
@@ -62,8 +62,8 @@ def test_export_honours_actuation_and_torque(tmp_path):
 
 def test_invalid_genome_exits_2_naming_the_constraints_and_repair_fixes_it(tmp_path):
     s = np.ones((8, 3))
-    s[parts.SECTION_INDEX["front_upper_leg"], 1] = 1.5  # legs of unequal length
-    s[parts.SECTION_INDEX["head"]] = [2, 1, 2]  # head wider than the torso
+    s[quadruped.SECTION_INDEX["front_upper_leg"], 1] = 1.5  # legs of unequal length
+    s[quadruped.SECTION_INDEX["head"]] = [2, 1, 2]  # head wider than the torso
     g = Genome(s)
     assert violations(g) == ["equal_leg_length", "head_neck_tail_within_torso_width"]
     g.save(tmp_path / "bad.json")
@@ -86,7 +86,7 @@ def test_repair_does_not_overwrite_the_input_genome(tmp_path):
     """The CLI promises that nothing already saved is touched: --repair with --out G.xml next to G.json
     must not replace the user's G.json by the repaired genome."""
     s = np.ones((8, 3))
-    s[parts.SECTION_INDEX["front_upper_leg"], 1] = 1.5
+    s[quadruped.SECTION_INDEX["front_upper_leg"], 1] = 1.5
     g = Genome(s)
     g.save(tmp_path / "body.json")
     before = (tmp_path / "body.json").read_text()

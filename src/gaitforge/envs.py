@@ -21,13 +21,14 @@ from pathlib import Path
 from typing import Any
 
 from .body.genome import Genome, GenomeError, violations
+from .body.plan import BodyPlan, get_plan
 from .errors import UserError
 
 
-def _genome(genome: Any) -> Genome:
-    """A Genome from a Genome, a genome JSON path, a genome dict (``Genome.to_dict``) or None (the default)."""
+def _genome(genome: Any, plan: BodyPlan) -> Genome:
+    """A Genome from a Genome, a genome JSON path, a genome dict (``Genome.to_dict``) or None (the plan's default)."""
     if genome is None:
-        return Genome.default()
+        return Genome.default(plan)
     if isinstance(genome, Genome):
         g = genome
     elif isinstance(genome, (str, Path)):
@@ -90,5 +91,5 @@ def make_goal_reach(genome: Any = None, preset: str | None = None, run: str | Pa
     over = {k: v for k, v in (("goal_distance", goal_distance), ("max_goal_angle", max_goal_angle),
                               ("goal_radius", goal_radius), ("max_episode_steps", max_episode_steps)) if v is not None}
     task = replace(task, **over)
-    return GoalReachEnv(genome=_genome(genome), task=task, body=cfg.body_config(), seed=seed,
+    return GoalReachEnv(genome=_genome(genome, get_plan(cfg.body.plan)), task=task, body=cfg.body_config(), seed=seed,
                         render_mode=render_mode, width=width, height=height)

@@ -92,7 +92,7 @@ class Renderer:
         self._opt = mujoco.MjvOption()
         self._scene_flags = {mujoco.mjtRndFlag.mjRND_SHADOW: self.shadows,
                              mujoco.mjtRndFlag.mjRND_REFLECTION: self.reflections}
-        self._torso = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, "torso")
+        self._root = creature_root(model)
         self.height, self.width = height, width
 
     def _camera(self, camera):
@@ -108,7 +108,7 @@ class Renderer:
         for flag, on in self._scene_flags.items():
             scn.flags[flag] = on
         if self.shadows:
-            centre = np.array(data.xpos[self._torso] if self._torso >= 0 else scn.camera[0].pos, dtype=float)
+            centre = np.array(data.xpos[self._root] if self._root >= 0 else scn.camera[0].pos, dtype=float)
             for i in range(scn.nlight):
                 light = scn.lights[i]
                 if not light.headlight and light.castshadow:
@@ -128,16 +128,24 @@ class Renderer:
 
 # --------------------------------------------------------------------------- bodies
 
+def creature_root(model) -> int:
+    """Body id of the creature's root part (the body of the free joint), or -1 without one."""
+    import mujoco
+
+    free = np.flatnonzero(model.jnt_type == mujoco.mjtJoint.mjJNT_FREE)
+    return int(model.jnt_bodyid[free[0]]) if free.size else -1
+
+
 def creature_spheres(model, data) -> tuple[np.ndarray, np.ndarray]:
     """Spheres covering every creature geom at `data`'s pose: (centres (K, 3), radii (K,)).
 
-    A capsule gives its two end spheres (tight); any other geom its bounding sphere.
+    The creature is the root part's tree (any body plan).  A capsule gives its two end spheres
+    (tight); any other geom its bounding sphere.
     """
     import mujoco
 
-    from .body import parts
-
-    ids = {mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, p) for p in parts.PARTS} - {-1}
+    root = creature_root(model)
+    ids = set(np.flatnonzero(model.body_rootid == root).tolist()) if root >= 0 else set()
     centres, radii = [], []
     for g in range(model.ngeom):
         if model.geom_bodyid[g] not in ids:

@@ -12,10 +12,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 
-from gaitforge.body import geometry
-from gaitforge.body import parts
+from gaitforge.body.plans import quadruped
 from gaitforge.body.builder import (
-    PARENT,
     BodyConfig,
     geom_name,
     peak_torques,
@@ -25,13 +23,13 @@ from gaitforge.body.genome import Genome, GenomeError, repair, sample_mutated_de
 from gaitforge.world.arena import FLOOR
 from gaitforge.world.scene import build_model, build_spec, export_mjcf
 
-S = parts.SECTION_INDEX
-LO, HI = parts.SCALE_MIN, parts.SCALE_MAX
+S = quadruped.SECTION_INDEX
+LO, HI = quadruped.SCALE_MIN, quadruped.SCALE_MAX
 
 
 def _extreme(kind: str) -> Genome:
     a = np.ones((8, 3))
-    legs = [S[s] for s in parts.SECTIONS if s.endswith("leg")]
+    legs = [S[s] for s in quadruped.SECTIONS if s.endswith("leg")]
     if kind == "all_min":
         a[:] = LO
     elif kind == "all_max":
@@ -73,8 +71,8 @@ def _ids(m, kind, names):
 def _check_rest_pose(m):
     d = mujoco.MjData(m)
     mujoco.mj_forward(m, d)
-    gid = _ids(m, mujoco.mjtObj.mjOBJ_GEOM, [geom_name(p) for p in parts.PARTS])
-    bid = _ids(m, mujoco.mjtObj.mjOBJ_BODY, parts.PARTS)
+    gid = _ids(m, mujoco.mjtObj.mjOBJ_GEOM, [geom_name(p) for p in quadruped.PARTS])
+    bid = _ids(m, mujoco.mjtObj.mjOBJ_BODY, quadruped.PARTS)
     floor = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, FLOOR)
     assert floor >= 0 and min(gid.values()) >= 0
 
@@ -83,11 +81,11 @@ def _check_rest_pose(m):
         return mujoco.mj_geomDistance(m, d, g1, g2, 10.0, ft), ft
 
     closest = math.inf
-    for a, b in itertools.combinations(parts.PARTS, 2):
+    for a, b in itertools.combinations(quadruped.PARTS, 2):
         dd, ft = dist(gid[geom_name(a)], gid[geom_name(b)])
-        if PARENT.get(a) == b or PARENT.get(b) == a:
+        if quadruped.PARENT.get(a) == b or quadruped.PARENT.get(b) == a:
             # jointed pair: may touch or overlap, but only around their joint
-            child = a if PARENT.get(a) == b else b
+            child = a if quadruped.PARENT.get(a) == b else b
             joint = d.xpos[bid[child]]
             reach = max(m.geom_size[gid[geom_name(a)], 0], m.geom_size[gid[geom_name(b)], 0]) + 1e-6
             assert np.linalg.norm(ft[:3] - joint) <= reach, (a, b)
@@ -95,15 +93,15 @@ def _check_rest_pose(m):
             assert dd <= 1e-6, (a, b, dd)  # and they do touch: nothing floats apart from its parent
         else:
             assert dd > 0, (a, b, dd)
-            if PARENT.get(PARENT.get(a)) != b and PARENT.get(PARENT.get(b)) != a:
+            if quadruped.PARENT.get(quadruped.PARENT.get(a)) != b and quadruped.PARENT.get(quadruped.PARENT.get(b)) != a:
                 closest = min(closest, dd)
     # the constraints keep CLEARANCE between parts that are not jointed together (a lower leg
     # and the torso are only kept apart by the upper leg between them: > 0 above)
-    assert closest >= parts.CLEARANCE - 1e-6
+    assert closest >= quadruped.CLEARANCE - 1e-6
 
-    for p in parts.PARTS:
+    for p in quadruped.PARTS:
         dd, _ = dist(gid[geom_name(p)], floor)
-        if p in parts.FEET:
+        if p in quadruped.FEET:
             assert -1e-3 <= dd <= 0.01, (p, dd)
         else:
             assert dd > 0.01, (p, dd)
@@ -129,16 +127,16 @@ def test_rest_pose_of_any_repaired_genome(a):
 @pytest.mark.parametrize("name", list(BODIES))
 def test_mass_is_density_times_capsule_volume(models, name):
     m = models[name]
-    caps = geometry.capsules(BODIES[name].scales)
-    vols = {p: caps[parts.PART_SECTION[p]].volume for p in parts.PARTS}
-    assert total_mass(m) == pytest.approx(parts.DENSITY * sum(vols.values()), rel=1e-6)
-    for p in parts.PARTS:
+    caps = quadruped.capsules(BODIES[name].scales)
+    vols = {p: caps[quadruped.PART_SECTION[p]].volume for p in quadruped.PARTS}
+    assert total_mass(m) == pytest.approx(quadruped.DENSITY * sum(vols.values()), rel=1e-6)
+    for p in quadruped.PARTS:
         b = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, p)
-        assert m.body_mass[b] == pytest.approx(parts.DENSITY * vols[p], rel=1e-6), p
-    # geoms are the capsules of geometry.capsules
-    for p in parts.PARTS:
+        assert m.body_mass[b] == pytest.approx(quadruped.DENSITY * vols[p], rel=1e-6), p
+    # geoms are the capsules of quadruped.capsules
+    for p in quadruped.PARTS:
         g = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_GEOM, geom_name(p))
-        c = caps[parts.PART_SECTION[p]]
+        c = caps[quadruped.PART_SECTION[p]]
         assert m.geom_type[g] == mujoco.mjtGeom.mjGEOM_CAPSULE
         assert m.geom_size[g, 0] == pytest.approx(c.r, rel=1e-9)
         assert m.geom_size[g, 1] == pytest.approx(c.h, rel=1e-9)
@@ -146,8 +144,8 @@ def test_mass_is_density_times_capsule_volume(models, name):
 
 def test_default_body_figures():
     m = build_model(Genome.default())
-    assert total_mass(m) == pytest.approx(172.19, abs=0.01)  # parts.py: "about 170 kg"
-    pl = geometry.placement(np.ones((8, 3)))
+    assert total_mass(m) == pytest.approx(172.19, abs=0.01)  # quadruped.py: "about 170 kg"
+    pl = quadruped.placement(np.ones((8, 3)))
     nose = pl.fromto["head"][1][0] + pl.radius["head"]
     tail = pl.fromto["tail"][1][0] - pl.radius["tail"]
     assert 2.0 < nose - tail < 2.6
@@ -162,14 +160,14 @@ def test_mass_grows_by_density_times_added_volume():
         s = base.scales.copy()
         s[[S["front_upper_leg"], S["back_upper_leg"]], 1] += dsy
         m1 = total_mass(build_model(Genome(s)))
-        r = parts.DEFAULT_RADIUS["front_upper_leg"]
-        dv = 4 * math.pi * r**2 * 2 * parts.DEFAULT_HALF_LENGTH["front_upper_leg"] * dsy
-        assert m1 - m0 == pytest.approx(parts.DENSITY * dv, rel=1e-6)
+        r = quadruped.DEFAULT_RADIUS["front_upper_leg"]
+        dv = 4 * math.pi * r**2 * 2 * quadruped.DEFAULT_HALF_LENGTH["front_upper_leg"] * dsy
+        assert m1 - m0 == pytest.approx(quadruped.DENSITY * dv, rel=1e-6)
     # a longer torso
     s = base.scales.copy()
     s[S["torso"], 1] = 2.0
     dv = math.pi * 0.15**2 * 2 * 0.45 * 1.0
-    assert total_mass(build_model(Genome(s))) - m0 == pytest.approx(parts.DENSITY * dv, rel=1e-6)
+    assert total_mass(build_model(Genome(s))) - m0 == pytest.approx(quadruped.DENSITY * dv, rel=1e-6)
     # double every length and width: mass x 8
     assert total_mass(build_model(Genome(np.full((8, 3), 2.0)))) == pytest.approx(8 * m0, rel=1e-6)
     # density is a parameter
@@ -182,13 +180,13 @@ def test_model_structure_joints_and_actuators():
         cfg = BodyConfig(actuation=act, torque_multiplier=125.0)
         m = build_model(g, cfg)
         assert m.nq == 7 + 33 and m.nv == 6 + 33 and m.nu == 33
-        for p in parts.PARTS:
+        for p in quadruped.PARTS:
             assert mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, p) >= 0
         assert m.jnt_type[0] == mujoco.mjtJoint.mjJNT_FREE
         peaks = peak_torques(g, cfg)
-        for part in parts.ACTUATED_PARTS:
-            rng = np.radians(parts.JOINT_RANGE_DEG[parts.joint_kind(part)])
-            for k, jn in enumerate(parts.joint_names(part)):
+        for part in quadruped.ACTUATED_PARTS:
+            rng = np.radians(quadruped.JOINT_RANGE_DEG[quadruped.joint_kind(part)])
+            for k, jn in enumerate(quadruped.PLAN.joint_names(part)):
                 j = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, jn)
                 assert m.jnt_type[j] == mujoco.mjtJoint.mjJNT_HINGE
                 np.testing.assert_allclose(m.jnt_range[j], rng[k], rtol=1e-12)  # radians, not degrees
@@ -196,7 +194,7 @@ def test_model_structure_joints_and_actuators():
                 np.testing.assert_allclose(m.jnt_axis[j], np.eye(3)[k])
                 assert m.dof_armature[m.jnt_dofadr[j]] == pytest.approx(cfg.armature)
                 a = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_ACTUATOR, f"{jn}_act")
-                assert a == 3 * parts.ACTUATED_PARTS.index(part) + k  # action order
+                assert a == 3 * quadruped.ACTUATED_PARTS.index(part) + k  # action order
                 np.testing.assert_allclose(m.actuator_ctrlrange[a], [-1, 1])
                 if act == "joint_motor":
                     assert m.actuator_trntype[a] == mujoco.mjtTrn.mjTRN_JOINT
@@ -245,7 +243,7 @@ def test_exported_mjcf_loads_and_matches(tmp_path, actuation):
     d1, d2 = mujoco.MjData(m1), mujoco.MjData(m2)
     mujoco.mj_forward(m1, d1)
     mujoco.mj_forward(m2, d2)
-    for p in parts.PARTS:
+    for p in quadruped.PARTS:
         g1 = mujoco.mj_name2id(m1, mujoco.mjtObj.mjOBJ_GEOM, geom_name(p))
         g2 = mujoco.mj_name2id(m2, mujoco.mjtObj.mjOBJ_GEOM, geom_name(p))
         np.testing.assert_allclose(d2.geom_xpos[g2], d1.geom_xpos[g1], atol=1e-5)

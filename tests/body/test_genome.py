@@ -10,10 +10,8 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from hypothesis.extra import numpy as hnp
 
-from gaitforge.body import geometry
-from gaitforge.body import parts
+from gaitforge.body.plans import quadruped
 from gaitforge.body.genome import (
-    CONSTRAINTS,
     Genome,
     GenomeError,
     is_valid,
@@ -24,8 +22,8 @@ from gaitforge.body.genome import (
     violations,
 )
 
-S = parts.SECTION_INDEX
-LO, HI = parts.SCALE_MIN, parts.SCALE_MAX
+S = quadruped.SECTION_INDEX
+LO, HI = quadruped.SCALE_MIN, quadruped.SCALE_MAX
 
 # Scales from everywhere: inside the bounds, on them, just past them, and any finite float
 # (negative, zero, subnormal, 1e308).
@@ -58,8 +56,8 @@ def test_repair_gives_a_valid_genome_in_bounds(a):
     assert np.all(r.scales >= LO) and np.all(r.scales <= HI)
     assert np.all(np.isfinite(r.scales))
     # the quantities the constraints are about, checked directly in metres
-    caps = geometry.capsules(r.scales)
-    assert abs(geometry.leg_height(caps, "front") - geometry.leg_height(caps, "back")) <= 1e-6
+    caps = quadruped.capsules(r.scales)
+    assert abs(quadruped.leg_height(caps, "front") - quadruped.leg_height(caps, "back")) <= 1e-6
     for pair in ("front", "back"):
         np.testing.assert_allclose(r.section(f"{pair}_upper_leg")[[0, 2]], r.section(f"{pair}_lower_leg")[[0, 2]],
                                    rtol=0, atol=1e-9)
@@ -86,9 +84,9 @@ def test_repair_leaves_narrow_head_neck_tail_alone(a):
     """Repair changes as little as it can: head/neck/tail already narrower than the torso keep their scales."""
     g = Genome(a)
     r = repair(g)
-    rt = geometry.capsules(r.scales)["torso"].r
+    rt = quadruped.capsules(r.scales)["torso"].r
     for p in ("head", "neck", "tail"):
-        if parts.DEFAULT_RADIUS[p] * np.sqrt(a[S[p], 0] * a[S[p], 2]) <= rt:
+        if quadruped.DEFAULT_RADIUS[p] * np.sqrt(a[S[p], 0] * a[S[p], 2]) <= rt:
             assert np.array_equal(r.section(p), a[S[p]]), p
 
 
@@ -97,9 +95,9 @@ def test_repair_of_a_valid_genome_is_the_identity_on_hand_built_bodies():
                   "back_upper_leg": (1, 2, 1), "back_lower_leg": (1, 2, 1)})
     # thick front legs (r 0.12) on a wider torso (r 0.18), back legs lengthened to match the height
     s = _with({"torso": (1.2, 1, 1.2), "front_upper_leg": (1.5, 1, 1.5), "front_lower_leg": (1.5, 1, 1.5)}).scales.copy()
-    caps = geometry.capsules(s)
-    need = geometry.leg_height(caps, "front") - geometry.leg_height(caps, "back")  # m of cylinder the back legs lack
-    k = 1 + need / (2 * (parts.DEFAULT_HALF_LENGTH["back_upper_leg"] + parts.DEFAULT_HALF_LENGTH["back_lower_leg"]))
+    caps = quadruped.capsules(s)
+    need = quadruped.leg_height(caps, "front") - quadruped.leg_height(caps, "back")  # m of cylinder the back legs lack
+    k = 1 + need / (2 * (quadruped.DEFAULT_HALF_LENGTH["back_upper_leg"] + quadruped.DEFAULT_HALF_LENGTH["back_lower_leg"]))
     s[S["back_upper_leg"], 1] = s[S["back_lower_leg"], 1] = k
     uneven = Genome(s)
     assert k > 1.05
@@ -159,7 +157,7 @@ def test_each_constraint_is_named_when_broken_alone(case):
     with pytest.raises(GenomeError) as e:
         validate(g)
     assert name in str(e.value)
-    for other in set(CONSTRAINTS) - {name}:
+    for other in set(quadruped.CONSTRAINTS) - {name}:
         assert other not in str(e.value)
     assert violations(repair(g)) == []
 
@@ -168,7 +166,7 @@ def test_every_broken_constraint_is_named_at_once():
     g = _with({"front_upper_leg": (2, 1.5, 0.5), "head": (2, 1, 2), "torso": (1, 0.15, 1), "neck": (1, 4.0, 1)})
     bad = violations(g)
     assert bad[0] == "bounds"
-    assert set(bad) == {"bounds", *CONSTRAINTS}
+    assert set(bad) == {"bounds", *quadruped.CONSTRAINTS}
     with pytest.raises(GenomeError) as e:
         validate(g)
     for name in bad:
@@ -247,7 +245,7 @@ def test_json_round_trip_is_exact(tmp_path):
     assert Genome.load(p) == g
     d = json.loads(p.read_text())
     assert d["format"] == "gaitforge.genome" and d["version"] == 1
-    assert list(d["sections"]) == list(parts.SECTIONS)
+    assert list(d["sections"]) == list(quadruped.SECTIONS)
 
 
 @pytest.mark.parametrize("text, words", [

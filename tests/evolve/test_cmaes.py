@@ -11,7 +11,10 @@ from gaitforge.evolve.base import ALGORITHMS, Problem
 from gaitforge.evolve.cmaes import CMAES, CMAESConfig
 from gaitforge.evolve.ga import GA
 from gaitforge.evolve.search import SearchConfig
-from gaitforge.run.design import GENOME_PROBLEM
+from gaitforge.body.plan import get_plan
+from gaitforge.run.design import genome_problem
+
+GENOME_PROBLEM = genome_problem(get_plan("quadruped"))
 
 TARGET = np.array([[0.5, 2.0, 1.0], [1.5, 0.3, 2.5]])
 # A problem of plain arrays (no body): maximise closeness to TARGET in log space; repair is the identity.

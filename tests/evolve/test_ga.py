@@ -5,7 +5,10 @@ import pytest
 
 from gaitforge.body.genome import Genome, is_valid, sample_mutated_default
 from gaitforge.evolve.ga import GA, GAConfig, mutate, tournament, uniform_crossover
-from gaitforge.run.design import GENOME_PROBLEM
+from gaitforge.body.plan import get_plan
+from gaitforge.run.design import genome_problem
+
+GENOME_PROBLEM = genome_problem(get_plan("quadruped"))
 
 
 def start(population=10, seed=0, **kw) -> GA:

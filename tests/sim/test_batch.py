@@ -10,6 +10,9 @@ from gaitforge.body.builder import BodyConfig
 from gaitforge.body.genome import Genome, sample_mutated_default
 from gaitforge.sim.batch import GoalReachBatch
 from gaitforge.task import goal_reach
+from gaitforge.body.plan import get_plan
+
+QUADRUPED = get_plan("quadruped")
 
 GENOMES = [Genome.default()] + [sample_mutated_default(np.random.default_rng(s)) for s in range(4)]
 FULL = mujoco.mjtState.mjSTATE_FULLPHYSICS
@@ -65,7 +68,7 @@ def test_reset_observation_is_the_batch_observation_of_that_env():
         batch.reset_env(i)
     batch.step(np.zeros((batch.n, batch.nu)))
     o2 = batch.reset_env(2)
-    assert o2.shape == (goal_reach.OBS_SIZE,) and o2.dtype == np.float32
+    assert o2.shape == (goal_reach.observation_size(QUADRUPED),) and o2.dtype == np.float32
     assert np.array_equal(o2, batch.observe()[2])
 
 
@@ -112,10 +115,10 @@ def test_a_torso_tilted_past_max_tilt_is_a_fall(max_tilt, pitch, falls):
 
 def _outcome(qpos, task, sens=None, action=None, unstable=None, dist=None, goal=None):
     """goal_reach.step_outcome on synthetic inputs (no physics): N envs of the default topology."""
-    n, nu = len(qpos), goal_reach.ACTION_SIZE
+    n, nu = len(qpos), QUADRUPED.action_size
     qvel = np.zeros((n, qpos.shape[1] - 1))
     sens = np.zeros((n, 6)) if sens is None else sens
-    out = dict(feet=np.zeros((n, 4)), obs=np.zeros((n, goal_reach.OBS_SIZE), np.float32), reward=np.zeros(n),
+    out = dict(feet=np.zeros((n, 4)), obs=np.zeros((n, goal_reach.observation_size(QUADRUPED)), np.float32), reward=np.zeros(n),
                terms=np.zeros((n, 4)), flags=np.zeros((n, 4), bool))
     dist = np.full(n, 20.0) if dist is None else dist
     cos_tilt = float(np.cos(np.radians(task.max_tilt_deg))) if task.max_tilt_deg < 180 else -2.0
@@ -131,7 +134,7 @@ def test_tilt_is_the_angle_between_up_axes():
     angles = np.array([0.0, 30.0, 59.0, 61.0, 120.0, 180.0])
     axis = np.array([0.6, 0.8, 0.0])  # any horizontal axis
     h = np.radians(angles)[:, None] / 2
-    qpos = np.zeros((len(angles), 7 + goal_reach.N_JOINTS))
+    qpos = np.zeros((len(angles), 7 + QUADRUPED.n_joints))
     qpos[:, 2] = 1.0
     qpos[:, 3:7] = np.hstack([np.cos(h), np.sin(h) * axis])
     out, _ = _outcome(qpos, goal_reach.TaskConfig(max_tilt_deg=60.0))
@@ -145,7 +148,7 @@ def test_tilt_is_the_angle_between_up_axes():
 def test_step_outcome_terms_flags_and_distance():
     """Progress, arrival bonus, torque cost and the fall penalty as the task module's docstring states them."""
     task = goal_reach.TaskConfig(goal_radius=6.0, max_episode_steps=3)
-    qpos = np.zeros((4, 7 + goal_reach.N_JOINTS))
+    qpos = np.zeros((4, 7 + QUADRUPED.n_joints))
     qpos[:, 3] = 1.0
     qpos[:, 0] = [0.0, 95.0, 95.0, 50.0]  # goal at (100, 100): distances sqrt(100^2 + 100^2), then within 6 m
     qpos[:, 1] = [0.0, 99.0, 99.0, 50.0]
@@ -153,7 +156,7 @@ def test_step_outcome_terms_flags_and_distance():
     sens = np.zeros((4, 6))
     sens[2, 4] = 1.0  # env 2's torso touches the floor as it arrives: a fall, no bonus
     sens[0, 0] = sens[0, 3] = 1.0  # env 0's FL and BR feet on the floor
-    action = np.zeros((4, goal_reach.ACTION_SIZE))
+    action = np.zeros((4, QUADRUPED.action_size))
     action[0, :3] = [1.0, -1.0, 0.5]
     action[3] = 0.5
     unstable = np.array([False, False, False, True])
@@ -168,7 +171,7 @@ def test_step_outcome_terms_flags_and_distance():
     assert out["terms"][:, 1].tolist() == [0.0, 100.0, 0.0, 0.0]
     assert out["terms"][:, 3].tolist() == [0.0, 0.0, -100.0, 0.0]
     assert out["terms"][3, 2] == 0.0  # unstable: earns nothing
-    assert out["terms"][0, 2] == pytest.approx(-task.torque_cost * 2.25 / goal_reach.ACTION_SIZE)  # -cost x mean(a^2)
+    assert out["terms"][0, 2] == pytest.approx(-task.torque_cost * 2.25 / QUADRUPED.action_size)  # -cost x mean(a^2)
     np.testing.assert_allclose(out["reward"], out["terms"].sum(axis=1))
     assert out["feet"][0].tolist() == [1.0, 0.0, 0.0, 1.0]
     np.testing.assert_allclose(out["obs"][:, 21], dist.astype(np.float32))

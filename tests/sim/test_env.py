@@ -14,6 +14,9 @@ from gaitforge.body.builder import BodyConfig, peak_torques
 from gaitforge.body.genome import Genome, sample_mutated_default
 from gaitforge.sim.gym_env import GoalReachEnv
 from gaitforge.task import goal_reach
+from gaitforge.body.plan import get_plan
+
+QUADRUPED = get_plan("quadruped")
 
 IQ = 1  # full-physics state layout: time, qpos, qvel, ...
 MUTANT = sample_mutated_default(np.random.default_rng(42))
@@ -25,12 +28,12 @@ def _scratch_cwd(tmp_path, monkeypatch):
 
 
 def _qpos(env):
-    b = env.batch
+    b = env.backend
     return b.state[0, IQ:IQ + b.nq]
 
 
 def _qvel(env):
-    b = env.batch
+    b = env.backend
     return b.state[0, IQ + b.nq:IQ + b.nq + b.nv]
 
 
@@ -84,18 +87,18 @@ def test_render_rgb_array_frame():
 # --------------------------------------------------------------------------- observation layout
 
 def test_observation_structure_tiles_the_observation():
-    assert goal_reach.OBS_SIZE == 92 and goal_reach.ACTION_SIZE == 33
+    assert goal_reach.observation_size(QUADRUPED) == 92 and QUADRUPED.action_size == 33
     env = GoalReachEnv()
     assert env.observation_space.shape == (92,) and env.action_space.shape == (33,)
     assert np.all(env.action_space.low == -1) and np.all(env.action_space.high == 1)
     covered = np.zeros(92, dtype=int)
     stop = 0
-    for name, sl in goal_reach.OBSERVATION_STRUCTURE.items():
+    for name, sl in goal_reach.observation_structure(QUADRUPED).items():
         assert sl.start == stop, name  # contiguous, in order
         covered[sl] += 1
         stop = sl.stop
     assert stop == 92 and np.all(covered == 1)
-    assert goal_reach.OBSERVATION_STRUCTURE["joint_pos"].stop - goal_reach.OBSERVATION_STRUCTURE["joint_pos"].start == 33
+    assert goal_reach.observation_structure(QUADRUPED)["joint_pos"].stop - goal_reach.observation_structure(QUADRUPED)["joint_pos"].start == 33
     env.close()
 
 
@@ -103,12 +106,12 @@ def test_observation_contents_match_the_physics_state():
     env = GoalReachEnv(genome=MUTANT, seed=3, max_goal_angle=30.0)
     obs, info = env.reset()
     rng = np.random.default_rng(0)
-    O = goal_reach.OBSERVATION_STRUCTURE
+    O = goal_reach.observation_structure(QUADRUPED)
     for _ in range(30):
         obs, _, term, trunc, info = env.step(rng.uniform(-1, 1, 33).astype(np.float32))
         if term or trunc:
             obs, info = env.reset()
-        d = env.batch.data(0)
+        d = env.backend.data(0)
         torso = mujoco.mj_name2id(env.model, mujoco.mjtObj.mjOBJ_BODY, "torso")
         np.testing.assert_allclose(obs[O["torso_pos"]], d.qpos[0:3], rtol=1e-6, atol=1e-6)
         np.testing.assert_allclose(obs[O["torso_pos"]], d.xpos[torso], rtol=1e-5, atol=1e-5)
@@ -118,7 +121,7 @@ def test_observation_contents_match_the_physics_state():
         np.testing.assert_allclose(obs[O["torso_angvel"]], d.qvel[3:6], rtol=1e-5, atol=1e-5)
         np.testing.assert_allclose(obs[O["joint_pos"]], d.qpos[7:], rtol=1e-5, atol=1e-6)
         np.testing.assert_allclose(obs[O["joint_vel"]], d.qvel[6:], rtol=1e-5, atol=1e-5)
-        goal = env.batch.goal[0]
+        goal = env.backend.goal[0]
         np.testing.assert_allclose(obs[O["goal_pos"]], [goal[0], goal[1], 0.0], rtol=1e-6)
         delta = goal - d.qpos[0:2]
         assert obs[O["goal_dist"]][0] == pytest.approx(np.linalg.norm(delta), rel=1e-5)
@@ -148,7 +151,7 @@ def test_first_observation_reports_the_feet_on_the_floor(genome):
     observation must say so, like every later one."""
     env = GoalReachEnv(genome=genome, seed=0)
     obs, _ = env.reset()
-    np.testing.assert_array_equal(obs[goal_reach.OBSERVATION_STRUCTURE["foot_contact"]], [1, 1, 1, 1])
+    np.testing.assert_array_equal(obs[goal_reach.observation_structure(QUADRUPED)["foot_contact"]], [1, 1, 1, 1])
     env.close()
 
 
@@ -156,11 +159,11 @@ def test_feet_touch_the_floor_when_standing():
     env = GoalReachEnv(seed=0)
     env.reset()
     obs, *_ = env.step(np.zeros(33))
-    np.testing.assert_array_equal(obs[goal_reach.OBSERVATION_STRUCTURE["foot_contact"]], [1, 1, 1, 1])
+    np.testing.assert_array_equal(obs[goal_reach.observation_structure(QUADRUPED)["foot_contact"]], [1, 1, 1, 1])
     # on its back, high in the air: no foot touches
     _flip(env, 5.0)
     obs, *_ = env.step(np.zeros(33))
-    np.testing.assert_array_equal(obs[goal_reach.OBSERVATION_STRUCTURE["foot_contact"]], [0, 0, 0, 0])
+    np.testing.assert_array_equal(obs[goal_reach.observation_structure(QUADRUPED)["foot_contact"]], [0, 0, 0, 0])
     env.close()
 
 
@@ -242,11 +245,11 @@ def test_reset_noise_is_what_makes_seeds_differ():
     o1, _ = e.reset(seed=1)
     o2, _ = e.reset(seed=2)
     assert np.array_equal(o1, o2)
-    np.testing.assert_array_equal(o1[goal_reach.OBSERVATION_STRUCTURE["joint_pos"]], 0.0)
+    np.testing.assert_array_equal(o1[goal_reach.observation_structure(QUADRUPED)["joint_pos"]], 0.0)
     e.close()
     e = GoalReachEnv()  # reset_noise 0.02 by default
     o1, _ = e.reset(seed=1)
-    q = o1[goal_reach.OBSERVATION_STRUCTURE["joint_pos"]]
+    q = o1[goal_reach.observation_structure(QUADRUPED)["joint_pos"]]
     assert 0 < np.abs(q).max() <= 0.02 + 1e-7
     e.close()
 
@@ -325,7 +328,7 @@ def test_actions_move_the_joints(actuation):
         for _ in range(10):
             obs, *_ = env.step(action)
         env.close()
-        return obs[goal_reach.OBSERVATION_STRUCTURE["joint_pos"]]
+        return obs[goal_reach.observation_structure(QUADRUPED)["joint_pos"]]
 
     still = run(np.zeros(33))
     pushed = run(np.full(33, 0.3))
@@ -336,7 +339,7 @@ def test_actions_move_the_joints(actuation):
 
 
 def _angular_momentum(env):
-    d = env.batch.data(0)
+    d = env.backend.data(0)
     mujoco.mj_subtreeVel(env.model, d)
     return d.subtree_angmom[mujoco.mj_name2id(env.model, mujoco.mjtObj.mjOBJ_BODY, "torso")].copy()
 
@@ -407,7 +410,7 @@ def test_an_action_of_the_wrong_size_is_refused_by_name():
         with pytest.raises(ValueError, match=r"action must hold 33 numbers \(shape \(33,\)\), got shape"):
             env.step(bad)
     o, *_ = env.step(np.zeros((1, 33)))  # 33 numbers in another shape are the action
-    assert o.shape == (goal_reach.OBS_SIZE,)
+    assert o.shape == (goal_reach.observation_size(QUADRUPED),)
     env.close()
 
 
@@ -436,7 +439,7 @@ def test_absurd_velocity_is_caught_and_the_last_good_state_held():
     env = GoalReachEnv(seed=0)
     env.reset()
     _qvel(env)[:] = 1e6
-    before = env.batch.observe()[0].copy()
+    before = env.backend.observe()[0].copy()
     obs, r, term, trunc, info = env.step(np.zeros(33))
     assert info["unstable"] and trunc and not term and r == 0.0
     assert np.all(np.isfinite(obs))

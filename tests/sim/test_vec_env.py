@@ -9,6 +9,9 @@ from gaitforge.body.genome import Genome, sample_mutated_default
 from gaitforge.sim.gym_env import GoalReachEnv
 from gaitforge.sim.vec_env import PopulationVecEnv
 from gaitforge.task import goal_reach
+from gaitforge.body.plan import get_plan
+
+QUADRUPED = get_plan("quadruped")
 
 GENOMES = [Genome.default()] + [sample_mutated_default(np.random.default_rng(s)) for s in range(3)]
 
@@ -85,7 +88,7 @@ def test_auto_reset_gives_terminal_observation_and_episode_info():
         assert np.abs(term[0:2] - before[i, 0:2]).max() < 0.2
         assert not np.array_equal(obs[i], term)
         np.testing.assert_allclose(obs[i][0:2], 0.0, atol=1e-9)  # back at the start
-        assert np.abs(obs[i][goal_reach.OBSERVATION_STRUCTURE["joint_pos"]]).max() <= 0.02 + 1e-7
+        assert np.abs(obs[i][goal_reach.observation_structure(QUADRUPED)["joint_pos"]]).max() <= 0.02 + 1e-7
     venv.close()
 
 
@@ -142,27 +145,26 @@ def test_fitness_is_last_completed_return_else_partial():
 def test_set_bodies_keeps_models_of_unchanged_genomes():
     venv = PopulationVecEnv(GENOMES, nthread=2, seed=0)
     venv.reset()
-    old = list(venv.batch.models)
+    old = list(venv.backend.models)
     venv.step(np.zeros((4, 33)))
     new_g = sample_mutated_default(np.random.default_rng(99))
     nxt = [GENOMES[0], new_g, GENOMES[2], Genome(GENOMES[3].scales.copy())]  # equal by value counts as unchanged
     venv.set_bodies(nxt)
     obs = venv.reset()
     assert obs.shape == (4, 92)
-    models = venv.batch.models
+    models = venv.backend.models
     assert models[0] is old[0] and models[2] is old[2] and models[3] is old[3]
     assert models[1] is not old[1] and models[1] is not None
-    assert venv.batch.genomes == nxt
+    assert venv.backend.genomes == nxt
     assert all(len(c) == 0 for c in venv.stats.completed)  # a new round
     # swapped genomes move with their model
     venv.set_bodies([nxt[2], nxt[0], nxt[1], nxt[3]])
     obs = venv.reset()
-    assert venv.batch.models[0] is old[2] and venv.batch.models[1] is old[0]
+    assert venv.backend.models[0] is old[2] and venv.backend.models[1] is old[0]
     with pytest.raises(ValueError):
         venv.set_bodies(GENOMES[:3])
     # the new body is really simulated: its rest height is its own
-    from gaitforge.body import geometry
-    np.testing.assert_allclose(obs[2][2], geometry.placement(new_g.scales).torso_height, atol=1e-9)
+    np.testing.assert_allclose(obs[2][2], new_g.plan.placement(new_g.scales).torso_height, atol=1e-9)
     venv.close()
 
 

@@ -20,7 +20,7 @@ import yaml
 
 from gaitforge import commands
 from gaitforge.body.genome import Genome
-from gaitforge.body.geometry import placement
+from gaitforge.body.plans.quadruped import placement
 from gaitforge.cli import main
 from gaitforge.errors import UserError
 from gaitforge.studies import seed_reproduction

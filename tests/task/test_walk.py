@@ -11,6 +11,9 @@ from gaitforge.body.genome import Genome, repair
 from gaitforge.run.config import resolve
 from gaitforge.sim.batch import GoalReachBatch
 from gaitforge.task import walk
+from gaitforge.body.plan import get_plan
+
+QUADRUPED = get_plan("quadruped")
 
 CFG = resolve("default")
 BODY = CFG.body_config()
@@ -22,8 +25,8 @@ def _batch(genomes, task=LESSON0, seed=0):
 
 
 def test_observation_structure_tiles_the_vector():
-    spans = sorted((s.start, s.stop) for s in walk.OBSERVATION_STRUCTURE.values())
-    assert spans[0][0] == 0 and spans[-1][1] == walk.OBS_SIZE == 140
+    spans = sorted((s.start, s.stop) for s in walk.observation_structure(QUADRUPED).values())
+    assert spans[0][0] == 0 and spans[-1][1] == walk.observation_size(QUADRUPED) == 140
     assert all(a[1] == b[0] for a, b in zip(spans, spans[1:]))
 
 
@@ -33,7 +36,7 @@ def test_reset_observation_is_egocentric():
     task = replace(LESSON0, max_goal_angle=90.0, reset_noise=0.0)
     b = _batch([Genome.default()], task, seed=4)
     obs = b.reset_env(0)
-    S = walk.OBSERVATION_STRUCTURE
+    S = walk.observation_structure(QUADRUPED)
     assert obs.shape == (140,) and obs.dtype == np.float32
     assert obs[S["height"]][0] == pytest.approx(1.0)
     np.testing.assert_allclose(obs[S["gravity"]], [0, 0, -1], atol=1e-6)

@@ -1,12 +1,13 @@
 """The creature from a genome: its bodies, joints, geoms and actuators, added to a given MjSpec.
 
 Only the creature: the scene (arena, contact sensors against its floor), compiling and MJCF
-export are ``world.scene``'s.  The creature's 12 parts are bodies in a tree rooted at the torso (free joint
-``root``).  Every other part hangs on its parent by three limited hinges about the
+export are ``world.scene``'s.  The genome's body plan (``body.plan``) gives the parts: bodies in a tree
+rooted at its root part (free joint ``root``; the quadruped's 12 parts, rooted at the torso).  Every other part hangs on its parent by three limited hinges about the
 part's x, y, z axes (world-aligned at rest), the MuJoCo counterpart of Unity's
 CharacterJoint.  Mass and inertia come from the capsule geoms at fixed density.
 
-Actuation, 33 controls in [-1, 1] either way, in ``parts.ACTUATED_PARTS`` x (x, y, z) order:
+Actuation, 3 controls per actuated part (33 for the quadruped) in [-1, 1] either way, in the plan's
+``actuated_parts`` x (x, y, z) order:
 
 - ``joint_motor`` (default): a motor on each hinge, equal and opposite torques on the
   part and its parent;
@@ -31,33 +32,25 @@ import mujoco
 import numpy as np
 
 from ..config import ConfigError, need
-from . import geometry as G
-from . import parts as P
 from .genome import Genome
+from .plan import BodyPlan, get_plan
 
 ACTUATIONS = ("joint_motor", "limb_torque", "pd_target")
-PARENT = {"neck": "torso", "head": "neck", "tail": "torso"}
-for _leg, _, _, _ in P.LEGS:
-    PARENT[f"{_leg}_upper_leg"] = "torso"
-    PARENT[f"{_leg}_lower_leg"] = f"{_leg}_upper_leg"
-
 ROOT_JOINT = "root"
 TRACK_CAMERA = "track"
 SIDE_CAMERA = "side"
-PART_COLOR = {
-    "torso": [0.85, 0.45, 0.25, 1], "neck": [0.9, 0.6, 0.3, 1], "head": [0.95, 0.7, 0.35, 1],
-    "tail": [0.7, 0.4, 0.3, 1], "upper_leg": [0.35, 0.55, 0.8, 1], "lower_leg": [0.25, 0.4, 0.65, 1],
-}
 
 
 @dataclass(frozen=True)
 class BodyConfig:
     """How a genome becomes a creature (everything but the genome itself); run config section ``body``."""
 
+    #: the body plan: a name in body/plans/ ('quadruped') or module:attribute of a BodyPlan outside the package
+    plan: str = "quadruped"
     actuation: str = "joint_motor"  #: 'joint_motor', 'limb_torque' or 'pd_target'
     torque_multiplier: float = 250.0  #: the seed's T (N m per ref_area of cross-section)
     ref_area: float = 0.05  #: m^2; a part of this cross-section gets peak torque T
-    density: float = P.DENSITY  #: kg/m^3
+    density: float = 1000.0  #: kg/m^3, water: bodies are near neutrally buoyant, as animals are
     armature: float = 0.1  #: kg m^2 on every hinge; 0.02 blew up at dt 0.01, 0.1 held
     damping: float = 1.0  #: N m s/rad on every hinge
     stiffness: float = 0.0  #: passive spring to the rest pose, N m/rad per ref_area of cross-section
@@ -69,6 +62,11 @@ class BodyConfig:
 
     def validate(self, key: str = "body") -> None:
         """ConfigError (a ValueError) naming ``key.field`` for a value the builder cannot use."""
+        need(isinstance(self.plan, str), f"{key}.plan", self.plan, "must be a plan's name")
+        try:
+            get_plan(self.plan)
+        except KeyError as e:
+            raise ConfigError(f"{key}.plan={self.plan!r}: {e.args[0]}") from None
         need(self.actuation in ACTUATIONS, f"{key}.actuation", self.actuation, f"must be one of {list(ACTUATIONS)}")
         for name in ("torque_multiplier", "ref_area", "density", "armature", "damping", "stiffness", "pd_kp", "pd_kv"):
             v = getattr(self, name)
@@ -84,16 +82,17 @@ def geom_name(part: str) -> str:
 
 def peak_torques(genome: Genome, cfg: BodyConfig) -> dict[str, float]:
     """Peak torque (N m) of every actuated part: T * A / ref_area."""
-    caps = G.capsules(genome.scales)
-    return {p: cfg.torque_multiplier * caps[P.PART_SECTION[p]].area / cfg.ref_area for p in P.ACTUATED_PARTS}
+    plan = genome.plan
+    caps = plan.capsules(genome.scales)
+    return {p: cfg.torque_multiplier * caps[plan.part_section[p]].area / cfg.ref_area for p in plan.actuated_parts}
 
 
-def add_creature(spec: mujoco.MjSpec, cfg: BodyConfig) -> None:
-    """Add the creature to ``spec``'s world body, with every element the genome does not change;
+def add_creature(spec: mujoco.MjSpec, cfg: BodyConfig, plan: BodyPlan) -> None:
+    """Add a creature of ``plan`` to ``spec``'s world body, with every element the genome does not change;
     ``set_genome`` fills in the rest (part positions, capsule sizes, joint stiffness, actuator gears)."""
     bodies: dict[str, mujoco.MjsBody] = {}
-    for part in P.PARTS:
-        parent = PARENT.get(part)
+    for part in plan.parts:
+        parent = plan.parent.get(part)
         if parent is None:
             body = spec.worldbody.add_body(name=part)
             body.add_freejoint(name=ROOT_JOINT)
@@ -103,19 +102,18 @@ def add_creature(spec: mujoco.MjSpec, cfg: BodyConfig) -> None:
                             pos=[0.3, -4.2, 0.4], xyaxes=[1, 0, 0, 0, 0.1, 1])
         else:
             body = bodies[parent].add_body(name=part)
-            kind = P.joint_kind(part)
-            for axis, jname, rng in zip(np.eye(3), P.joint_names(part), P.JOINT_RANGE_DEG[kind]):
+            for axis, jname, rng in zip(np.eye(3), plan.joint_names(part), plan.joint_range_deg[part]):
                 body.add_joint(name=jname, type=mujoco.mjtJoint.mjJNT_HINGE, axis=axis,
                                range=np.radians(rng), limited=mujoco.mjtLimited.mjLIMITED_TRUE,
                                armature=cfg.armature, damping=cfg.damping)
-        color = PART_COLOR.get(P.joint_kind(part), PART_COLOR["torso"])
-        body.add_geom(name=geom_name(part), type=mujoco.mjtGeom.mjGEOM_CAPSULE, density=cfg.density, rgba=color,
+        body.add_geom(name=geom_name(part), type=mujoco.mjtGeom.mjGEOM_CAPSULE, density=cfg.density,
+                      rgba=plan.colors[part],
                       condim=3)
         body.add_site(name=f"{part}_site")
         bodies[part] = body
 
-    for part in P.ACTUATED_PARTS:
-        for k, jname in enumerate(P.joint_names(part)):
+    for part in plan.actuated_parts:
+        for k, jname in enumerate(plan.joint_names(part)):
             act = spec.add_actuator(name=f"{jname}_act", ctrlrange=[-1, 1], ctrllimited=mujoco.mjtLimited.mjLIMITED_TRUE)
             if cfg.actuation in ("joint_motor", "pd_target"):
                 act.trntype = mujoco.mjtTrn.mjTRN_JOINT
@@ -130,25 +128,26 @@ def add_creature(spec: mujoco.MjSpec, cfg: BodyConfig) -> None:
 
 def set_genome(spec: mujoco.MjSpec, genome: Genome, cfg: BodyConfig) -> None:
     """Write every genome-dependent attribute of an ``add_creature`` spec (all of them, so a spec can be reused)."""
-    pl = G.placement(genome.scales)
-    caps = G.capsules(genome.scales)
+    plan = genome.plan
+    pl = plan.placement(genome.scales)
+    caps = plan.capsules(genome.scales)
     torques = peak_torques(genome, cfg)
-    for part in P.PARTS:
-        parent = PARENT.get(part)
+    for part in plan.parts:
+        parent = plan.parent.get(part)
         origin = pl.origin[part]
         spec.body(part).pos = origin if parent is None else origin - pl.origin[parent]
         if parent is not None:
-            stiffness = [cfg.stiffness * caps[P.PART_SECTION[part]].area / cfg.ref_area, 0, 0]
-            for jname in P.joint_names(part):
+            stiffness = [cfg.stiffness * caps[plan.part_section[part]].area / cfg.ref_area, 0, 0]
+            for jname in plan.joint_names(part):
                 spec.joint(jname).stiffness = stiffness
         a, b = (np.asarray(x) - origin for x in pl.fromto[part])
         geom = spec.geom(geom_name(part))
         geom.fromto = np.concatenate([a, b])
         geom.size = [pl.radius[part], 0, 0]
         spec.site(f"{part}_site").pos = (a + b) / 2
-    for part in P.ACTUATED_PARTS:
-        size = caps[P.PART_SECTION[part]].area / cfg.ref_area
-        for k, (jname, (_, hi)) in enumerate(zip(P.joint_names(part), P.JOINT_RANGE_DEG[P.joint_kind(part)])):
+    for part in plan.actuated_parts:
+        size = caps[plan.part_section[part]].area / cfg.ref_area
+        for k, (jname, (_, hi)) in enumerate(zip(plan.joint_names(part), plan.joint_range_deg[part])):
             act = spec.actuator(f"{jname}_act")
             g = np.zeros(6)
             if cfg.actuation == "pd_target":  # target angle ctrl * hi (rad), torque within +-peak
@@ -162,7 +161,8 @@ def set_genome(spec: mujoco.MjSpec, genome: Genome, cfg: BodyConfig) -> None:
             act.gear = g
 
 
-def total_mass(model: mujoco.MjModel) -> float:
-    """Mass (kg) of the creature: all bodies but the world and the goal marker."""
-    ids = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, p) for p in P.PARTS]
+def total_mass(model: mujoco.MjModel, plan: BodyPlan | None = None) -> float:
+    """Mass (kg) of the creature (the plan's parts; default the quadruped's): not the world or the goal marker."""
+    plan = plan if plan is not None else get_plan("quadruped")
+    ids = [mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, p) for p in plan.parts]
     return float(model.body_mass[ids].sum())

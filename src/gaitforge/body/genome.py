@@ -1,45 +1,29 @@
-"""The genome: 8 sections x 3 scales, its bounds and constraints, repair, sampling, JSON.
+"""The genome: a body plan's sections x 3 scales, its bounds and constraints, repair, sampling, JSON.
 
-A genome is an (8, 3) float array, rows in ``parts.SECTIONS`` order, columns the
-section's (x, y, z) scales (y = the capsule's long axis, see ``parts``), each in
-[1/9, 3].  Left and right legs share their section, so they stay mirrored.
+A genome is a (len(plan.sections), 3) float array, rows in the plan's section order, columns the
+section's (x, y, z) scales (y = the capsule's long axis), each within the plan's ``scale_bounds``.
+The quadruped's (``body/plans/quadruped.py``) is (8, 3) in [1/9, 3]; its left and right legs
+share their section, so they stay mirrored.
 
-Constraints (SPEC 2), each by name; a genome that breaks one is repaired or
-rejected, never simulated:
-
-- ``equal_leg_length``: the front and back legs hold the torso at the same height
-  (their lengths from the torso's axis down to the floor agree within 1e-6 m);
-- ``matching_leg_cross_section``: an upper leg has the same x and z scales as the
-  lower leg below it (front and back);
-- ``head_neck_tail_within_torso_width``: head, neck and tail are no wider than the torso;
-- ``torso_holds_legs``: the torso is wide enough that left and right legs keep
-  CLEARANCE between them, long enough that front and back legs do too, and the
-  legs hold it at least CLEARANCE off the floor.
+A genome that breaks a bound or one of its plan's named constraints is repaired or rejected,
+never simulated.
 """
 
 from __future__ import annotations
 
 import json
-import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from . import geometry
-from . import parts
+from .plan import BodyPlan, get_plan
 
 FORMAT = "gaitforge.genome"
 FORMAT_VERSION = 1
-CONSTRAINTS = (
-    "equal_leg_length",
-    "matching_leg_cross_section",
-    "head_neck_tail_within_torso_width",
-    "torso_holds_legs",
-)
-_TOL = 1e-6
-_S = parts.SECTION_INDEX
+#: The plan of a genome file that names none (every genome before plans had names).
+DEFAULT_PLAN = "quadruped"
 
 
 class GenomeError(ValueError):
@@ -48,41 +32,47 @@ class GenomeError(ValueError):
 
 @dataclass(frozen=True, eq=False)
 class Genome:
-    """Immutable (8, 3) array of scales; build with ``Genome(array)`` or the helpers below."""
+    """Immutable (sections, 3) array of scales of a plan (default: the quadruped); ``Genome(array, plan)``."""
 
     scales: np.ndarray
+    plan: BodyPlan = field(default=None, compare=False, repr=False)  # type: ignore[assignment]
 
     def __post_init__(self) -> None:
+        plan = self.plan if self.plan is not None else get_plan(DEFAULT_PLAN)
+        object.__setattr__(self, "plan", plan)
         a = np.array(self.scales, dtype=np.float64)
-        if a.shape != (len(parts.SECTIONS), 3):
-            raise GenomeError(f"genome must be {len(parts.SECTIONS)}x3 scales, got shape {a.shape}")
+        if a.shape != plan.genome_shape:
+            raise GenomeError(f"genome must be {len(plan.sections)}x3 scales, got shape {a.shape}")
         if not np.all(np.isfinite(a)):
             raise GenomeError("genome has a non-finite scale")
         a.setflags(write=False)
         object.__setattr__(self, "scales", a)
 
     @classmethod
-    def default(cls) -> "Genome":
-        """Every section at scale 1 (the seed's Figure 1 body)."""
-        return cls(np.ones((len(parts.SECTIONS), 3)))
+    def default(cls, plan: BodyPlan | None = None) -> "Genome":
+        """Every section at scale 1 (the quadruped's: the seed's Figure 1 body)."""
+        plan = plan if plan is not None else get_plan(DEFAULT_PLAN)
+        return cls(np.ones(plan.genome_shape), plan)
 
     def __eq__(self, other: object) -> bool:
-        return isinstance(other, Genome) and bool(np.array_equal(self.scales, other.scales))
+        return (isinstance(other, Genome) and other.plan is self.plan
+                and bool(np.array_equal(self.scales, other.scales)))
 
     def __hash__(self) -> int:
         return hash(self.scales.tobytes())
 
     def section(self, name: str) -> np.ndarray:
         """The (x, y, z) scales of one section."""
-        return self.scales[_S[name]]
+        return self.scales[self.plan.section_index[name]]
 
     def to_dict(self) -> dict[str, Any]:
-        return {
-            "format": FORMAT,
-            "version": FORMAT_VERSION,
-            "axes": ["x", "y", "z"],
-            "sections": {sec: [float(v) for v in self.scales[i]] for i, sec in enumerate(parts.SECTIONS)},
-        }
+        """Plain values; ``plan`` only for a plan other than the quadruped (whose files predate the key)."""
+        d: dict[str, Any] = {"format": FORMAT, "version": FORMAT_VERSION}
+        if self.plan.name != DEFAULT_PLAN:
+            d["plan"] = self.plan.name
+        d["axes"] = ["x", "y", "z"]
+        d["sections"] = {sec: [float(v) for v in self.scales[i]] for i, sec in enumerate(self.plan.sections)}
+        return d
 
     @classmethod
     def from_dict(cls, d: Any) -> "Genome":
@@ -90,15 +80,22 @@ class Genome:
             raise GenomeError(f"not a genome file (expected format '{FORMAT}')")
         if d.get("version") != FORMAT_VERSION:
             raise GenomeError(f"unsupported genome version {d.get('version')!r} (this build reads {FORMAT_VERSION})")
+        name = d.get("plan", DEFAULT_PLAN)
+        try:
+            plan = get_plan(name) if isinstance(name, str) else None
+        except KeyError as e:
+            raise GenomeError(f"genome of body plan {name!r}: {e.args[0]}") from None
+        if plan is None:
+            raise GenomeError(f"genome 'plan' must be a plan's name, got {name!r}")
         secs = d.get("sections")
         if not isinstance(secs, dict):
             raise GenomeError("genome has no 'sections' table")
-        missing = [s for s in parts.SECTIONS if s not in secs]
-        extra = sorted(set(secs) - set(parts.SECTIONS))
+        missing = [s for s in plan.sections if s not in secs]
+        extra = sorted(set(secs) - set(plan.sections))
         if missing or extra:
             raise GenomeError(f"genome sections wrong: missing {missing}, unknown {extra}")
         rows = []
-        for s in parts.SECTIONS:
+        for s in plan.sections:
             v = secs[s]
             if (not isinstance(v, list) or len(v) != 3
                     or not all(isinstance(x, (int, float)) and not isinstance(x, bool) for x in v)):
@@ -107,7 +104,7 @@ class Genome:
                 rows.append([float(x) for x in v])
             except OverflowError:
                 raise GenomeError(f"section '{s}' has a number too large for a float") from None
-        return cls(np.array(rows))
+        return cls(np.array(rows), plan)
 
     def to_json(self) -> str:
         return json.dumps(self.to_dict(), indent=2)
@@ -137,37 +134,15 @@ class Genome:
 # --------------------------------------------------------------------------- checks
 
 def violations(genome: Genome) -> list[str]:
-    """Names of every violated constraint ('bounds' first if any scale is out of [1/9, 3])."""
-    s = genome.scales
+    """Names of every violated constraint ('bounds' first if a scale is outside its plan's bounds)."""
+    s, plan = genome.scales, genome.plan
+    low, high = plan.scale_bounds
     out = []
-    if np.any(s < parts.SCALE_MIN - 1e-12) or np.any(s > parts.SCALE_MAX + 1e-12):
+    if np.any(s < low - 1e-12) or np.any(s > high + 1e-12):
         out.append("bounds")
     if np.any(s <= 0):  # no capsule to measure: the geometric constraints cannot be checked
         return out
-    caps = geometry.capsules(s)
-    if abs(geometry.leg_height(caps, "front") - geometry.leg_height(caps, "back")) > _TOL:
-        out.append("equal_leg_length")
-    for pair in ("front", "back"):
-        up, lo = s[_S[f"{pair}_upper_leg"]], s[_S[f"{pair}_lower_leg"]]
-        if abs(up[0] - lo[0]) > 1e-9 or abs(up[2] - lo[2]) > 1e-9:
-            out.append("matching_leg_cross_section")
-            break
-    rt = caps["torso"].r
-    if any(caps[p].r > rt + 1e-9 for p in ("head", "neck", "tail")):
-        out.append("head_neck_tail_within_torso_width")
-    if not _torso_holds_legs(caps):
-        out.append("torso_holds_legs")
-    return out
-
-
-def _torso_holds_legs(caps: dict[str, geometry.Capsule]) -> bool:
-    t = caps["torso"]
-    rf, rb = caps["front_upper_leg"].r, caps["back_upper_leg"].r
-    wide = t.r + 1e-9 >= max(rf, rb, caps["front_lower_leg"].r, caps["back_lower_leg"].r) + parts.CLEARANCE / 2
-    long = 2 * t.h + 1e-9 >= rf + rb + parts.CLEARANCE
-    lowest = min(geometry.leg_height(caps, "front"), geometry.leg_height(caps, "back"))
-    off_floor = lowest - t.r + 1e-9 >= parts.CLEARANCE
-    return wide and long and off_floor
+    return out + plan.violations(s)
 
 
 def is_valid(genome: Genome) -> bool:
@@ -182,93 +157,29 @@ def validate(genome: Genome) -> Genome:
     return genome
 
 
-# --------------------------------------------------------------------------- repair
-
-def _scale_radius(row: np.ndarray, factor: float) -> None:
-    """Scale a capsule's radius by `factor` through its x and z scales, in place, within bounds."""
-    target = row[0] * row[2] * factor**2  # r ~ sqrt(sx * sz)
-    row[0] = np.clip(row[0] * factor, parts.SCALE_MIN, parts.SCALE_MAX)
-    row[2] = np.clip(target / row[0], parts.SCALE_MIN, parts.SCALE_MAX)
-    row[0] = np.clip(target / row[2], parts.SCALE_MIN, parts.SCALE_MAX)
-
-
-def _set_leg_length(s: np.ndarray, pair: str, length: float) -> None:
-    """Give a leg pair the total cylinder length `length` (m), keeping the upper:lower ratio."""
-    iu, il = _S[f"{pair}_upper_leg"], _S[f"{pair}_lower_leg"]
-    hu, hl = parts.DEFAULT_HALF_LENGTH[f"{pair}_upper_leg"], parts.DEFAULT_HALF_LENGTH[f"{pair}_lower_leg"]
-    cur = 2 * (hu * s[iu, 1] + hl * s[il, 1])
-    f = length / cur
-    s[iu, 1] = np.clip(s[iu, 1] * f, parts.SCALE_MIN, parts.SCALE_MAX)
-    s[il, 1] = np.clip((length / 2 - hu * s[iu, 1]) / hl, parts.SCALE_MIN, parts.SCALE_MAX)
-    s[iu, 1] = np.clip((length / 2 - hl * s[il, 1]) / hu, parts.SCALE_MIN, parts.SCALE_MAX)
-
-
 def repair(genome: Genome) -> Genome:
-    """Map any genome to a valid one, deterministically, changing as little as it can.
-
-    Steps, in order (each keeps what the earlier ones fixed):
-    1. clip every scale into [1/9, 3];
-    2. upper and lower leg of a pair take the geometric mean of their x and of their z scales;
-    3. grow the torso's radius (x, z) and length (y) until it holds the legs;
-    4. shrink head, neck and tail radii (x, z) to at most the torso's;
-    5. set both leg pairs' lengths (y) so they hold the torso at the same height, the
-       mean of their two heights, raised if needed to keep the torso off the floor.
-    """
-    s = np.clip(np.array(genome.scales, dtype=np.float64), parts.SCALE_MIN, parts.SCALE_MAX)
-    for pair in ("front", "back"):
-        iu, il = _S[f"{pair}_upper_leg"], _S[f"{pair}_lower_leg"]
-        for ax in (0, 2):
-            g = math.sqrt(s[iu, ax] * s[il, ax])
-            s[iu, ax] = s[il, ax] = g
-
-    caps = geometry.capsules(s)
-    it = _S["torso"]
-    r_need = max(caps["front_upper_leg"].r, caps["back_upper_leg"].r) + parts.CLEARANCE / 2 + 1e-9
-    if caps["torso"].r < r_need:
-        _scale_radius(s[it], r_need / caps["torso"].r)
-    h_need = (caps["front_upper_leg"].r + caps["back_upper_leg"].r + parts.CLEARANCE) / 2 + 1e-9
-    if caps["torso"].h < h_need:
-        s[it, 1] = min(parts.SCALE_MAX, h_need / parts.DEFAULT_HALF_LENGTH["torso"])
-
-    caps = geometry.capsules(s)
-    for part in ("head", "neck", "tail"):
-        if caps[part].r > caps["torso"].r:
-            _scale_radius(s[_S[part]], caps["torso"].r / caps[part].r * (1 - 1e-12))
-
-    caps = geometry.capsules(s)
-    rt = caps["torso"].r
-
-    def offset(pair: str) -> float:  # height that is not cylinder length
-        return caps[f"{pair}_lower_leg"].r + geometry.hip_drop(rt, caps[f"{pair}_upper_leg"].r)
-
-    def length_range(pair: str) -> tuple[float, float]:
-        h = parts.DEFAULT_HALF_LENGTH[f"{pair}_upper_leg"] + parts.DEFAULT_HALF_LENGTH[f"{pair}_lower_leg"]
-        return 2 * h * parts.SCALE_MIN, 2 * h * parts.SCALE_MAX
-
-    heights = [geometry.leg_height(caps, p) for p in ("front", "back")]
-    target = max(sum(heights) / 2, rt + parts.CLEARANCE + 1e-6)
-    lo = max(offset(p) + length_range(p)[0] for p in ("front", "back"))
-    hi = min(offset(p) + length_range(p)[1] for p in ("front", "back"))
-    target = float(np.clip(target, lo, hi))
-    for pair in ("front", "back"):
-        _set_leg_length(s, pair, target - offset(pair))
-    return Genome(s)
+    """A valid genome of the same plan, as near as its plan's ``repair`` makes it (deterministic)."""
+    return Genome(genome.plan.repair(genome.scales), genome.plan)
 
 
 # --------------------------------------------------------------------------- sampling
 
-def mutate(scales: np.ndarray, rng: np.random.Generator, rate: float, sigma: float) -> np.ndarray:
-    """Each scale, with probability `rate`, is multiplied by exp(sigma * N(0, 1)), then clipped.
+def mutate(scales: np.ndarray, rng: np.random.Generator, rate: float, sigma: float,
+           plan: BodyPlan | None = None) -> np.ndarray:
+    """Each scale, with probability `rate`, is multiplied by exp(sigma * N(0, 1)), then clipped to the plan's bounds.
 
     Log-normal steps treat shrinking and growing alike (x2 and x0.5 are equally likely),
-    which suits scales that live on [1/9, 3].  Returns a new (8, 3) array; does not repair.
+    which suits scales that live on [1/9, 3].  Returns a new array of the same shape; does not repair.
     """
+    low, high = (plan if plan is not None else get_plan(DEFAULT_PLAN)).scale_bounds
     s = np.array(scales, dtype=np.float64)
     mask = rng.random(s.shape) < rate
     s = np.where(mask, s * np.exp(sigma * rng.standard_normal(s.shape)), s)
-    return np.clip(s, parts.SCALE_MIN, parts.SCALE_MAX)
+    return np.clip(s, low, high)
 
 
-def sample_mutated_default(rng: np.random.Generator, rate: float = 1.0, sigma: float = 0.35) -> Genome:
-    """A mutation of the default body (every scale mutated by default), repaired to validity."""
-    return repair(Genome(mutate(np.ones((len(parts.SECTIONS), 3)), rng, rate, sigma)))
+def sample_mutated_default(rng: np.random.Generator, rate: float = 1.0, sigma: float = 0.35,
+                           plan: BodyPlan | None = None) -> Genome:
+    """A mutation of the plan's default body (every scale mutated by default), repaired to validity."""
+    plan = plan if plan is not None else get_plan(DEFAULT_PLAN)
+    return repair(Genome(mutate(np.ones(plan.genome_shape), rng, rate, sigma, plan), plan))

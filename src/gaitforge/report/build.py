@@ -20,8 +20,6 @@ from pathlib import Path
 
 import numpy as np
 
-from ..body import geometry
-from ..body import parts
 from ..body.genome import Genome
 from ..errors import UserError
 from . import plots
@@ -86,7 +84,8 @@ def render_stills(bodies: list[tuple[Body, str]], body_cfg, out: Path, progress:
         view.distance = dist
         with Renderer(model, STILL_H, STILL_W, camera=view, nice=True) as r:
             _imwrite(out / name, r.frame(data))
-        stills[name] = Still(body, name, total_mass(model), geometry.placement(body.genome.scales).torso_height)
+        stills[name] = Still(body, name, total_mass(model, body.genome.plan),
+                              body.genome.plan.placement(body.genome.scales).torso_height)
     return stills
 
 
@@ -115,9 +114,9 @@ def _num(x, fmt: str = "{:,.1f}", none: str = "–") -> str:
 
 
 def genome_table(genome: Genome) -> str:
-    """The 8 x 3 scales as a compact table; cells tinted red above 1 and blue below."""
+    """The sections x 3 scales as a compact table; cells tinted red above 1 and blue below."""
     rows = []
-    for i, sec in enumerate(parts.SECTIONS):
+    for i, sec in enumerate(genome.plan.sections):
         cells = []
         for v in genome.scales[i]:
             t = math.log(v) / math.log(3.0)  # -2 .. 1

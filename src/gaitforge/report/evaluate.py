@@ -44,6 +44,7 @@ def _time_limit_steps(cfg, distance: float, time_limit: float | None) -> int:
 def load_body(run, body: str):
     """The genome named by ``--body``: 'best', 'default' or a genome JSON file; UserError if unusable."""
     from ..body.genome import Genome, GenomeError, violations
+    from ..body.plan import get_plan
 
     if body == "best":
         b = run.best_genome()
@@ -51,7 +52,7 @@ def load_body(run, body: str):
             raise UserError(f"{run.path} has no best body yet (no generation finished)")
         return b.genome
     if body == "default":
-        return Genome.default()
+        return Genome.default(get_plan(run.cfg.body.plan))
     try:
         g = Genome.load(body)
     except GenomeError as e:
@@ -116,20 +117,20 @@ def evaluate(run, *, body: str = "best", goal_distance: float = 15.0, goal_angle
 
 def _check_policy_fits(run, genome, task, act) -> None:
     """UserError unless the policy takes this body's observation (a foreign genome shape or task)."""
-    from ..sim.batch import GoalReachBatch
+    from ..sim.backend import make_backend
 
-    batch = GoalReachBatch([genome], run.cfg.body_config(), task, nthread=0, seed=0)
+    sim = make_backend([genome], run.cfg.body_config(), task, nthread=0, seed=0)
     try:
-        obs = batch.reset_env(0)
+        obs = sim.reset_env(0)
         try:
             a = np.asarray(act(obs))
         except Exception as e:
             raise UserError(f"the policy of {run.path} does not take this body's observation "
                             f"({obs.shape[0]} numbers): {type(e).__name__}: {e}") from None
-        if a.size != batch.nu:
-            raise UserError(f"the policy of {run.path} gives {a.size} actions, the body has {batch.nu}")
+        if a.size != sim.nu:
+            raise UserError(f"the policy of {run.path} gives {a.size} actions, the body has {sim.nu}")
     finally:
-        batch.close()
+        sim.close()
 
 
 def describe(doc: dict[str, Any]) -> str:

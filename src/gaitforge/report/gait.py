@@ -3,13 +3,13 @@
 ``gaitforge gait RUN`` replays E deterministic episodes of the run's best body
 (``best/genome.json``) under its final policy (``best/policy.zip`` + ``best/vecnormalize.pkl``),
 built with the run's body config (actuation, T) on the task at one lesson, on the same
-``GoalReachBatch`` (N = 1) the trainer and ``play`` use.  Episode i draws its goal and reset
+backend (``sim.backend``, N = 1) the trainer and ``play`` use.  Episode i draws its goal and reset
 noise from the generator ``SeedSequence(seed, spawn_key=(i,))`` (episode 0 is therefore the
 episode ``play --seed S`` shows).  It writes RUN/gait.json (schema below) and prints a summary.
 
 Recording (one sample at reset, then one after every control step; S steps give S + 1 samples):
-torso position (qpos[0:3]), the torso's forward (x) and up (z) axes, the 4 foot contacts the task
-observes (``GoalReachBatch.feet``: FL, FR, BL, BR), the goal, and how the
+torso position, the torso's forward (x) and up (z) axes (``Backend.root_pose``), the foot contacts the
+task observes (``Backend.foot_contacts``; the quadruped's FL, FR, BL, BR), the goal, and how the
 episode ended (``video.outcome_of``: 'reached goal', 'fell', 'time out', 'unstable simulation').
 The rest torso height is the torso z at reset.  dt is the control step,
 ``frame_skip * model.opt.timestep`` (0.04 s by default).
@@ -328,38 +328,37 @@ def replay(genome, body_cfg, task_cfg, act: Callable[[np.ndarray], np.ndarray], 
     Episode i is seeded from (seed, i) (``episode_rng_state``); every episode runs to its end
     (goal, fall, time limit or unstable simulation).
     """
-    from ..sim.batch import GoalReachBatch
+    from ..sim.backend import make_backend
     from ..task import goal_reach
     from .video import outcome_of
 
     if episodes < 1:
         raise ValueError(f"episodes must be >= 1, got {episodes}")
-    batch = GoalReachBatch([genome], body_cfg, task_cfg, nthread=0, seed=seed)
+    sim = make_backend([genome], body_cfg, task_cfg, nthread=0, seed=seed)
     try:
-        dt = task_cfg.frame_skip * float(batch.models[0].opt.timestep)
-        nq = batch.nq
+        dt = sim.control_dt
         out = []
         for i in range(episodes):
-            batch.set_rng_states([episode_rng_state(seed, i)])
-            obs = batch.reset_env(0)
-            goal = batch.goal[0].copy()
-            qpos = [batch.state[0, 1:1 + nq].copy()]  # mjSTATE_FULLPHYSICS: time, qpos, qvel, ...
-            feet = [batch.feet[0].copy()]
+            sim.set_rng_states([episode_rng_state(seed, i)])
+            obs = sim.reset_env(0)
+            goal = sim.goal_position(0)
+            pose = [sim.root_pose(0)]  # (7,) torso position and quaternion
+            feet = [sim.foot_contacts(0)]
             outcome = None
             while outcome is None:
-                r = batch.step(np.asarray(act(obs), dtype=np.float64)[None, :])
+                r = sim.step(np.asarray(act(obs), dtype=np.float64)[None, :])
                 obs = r.obs[0]
-                qpos.append(batch.state[0, 1:1 + nq].copy())
-                feet.append(batch.feet[0].copy())
+                pose.append(sim.root_pose(0))
+                feet.append(sim.foot_contacts(0))
                 outcome = outcome_of(bool(r.reached[0]), bool(r.fell[0]), bool(r.unstable[0]),
                                      bool(r.truncated[0]))
-            q = np.asarray(qpos)
+            q = np.asarray(pose)
             fwd, up = goal_reach.quat_axes(q[:, 3:7])
             out.append(Trajectory(q[:, 0:3], fwd, up, np.asarray(feet), goal, outcome, dt,
                                   int(task_cfg.max_episode_steps)))
         return out
     finally:
-        batch.close()
+        sim.close()
 
 
 def measure_run(run, *, episodes: int = 5, seed: int = 0, lesson: int | None = None) -> dict[str, Any]:

@@ -6,7 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
-from ..body import parts
+from ..body.plan import get_plan
 from .runs import SEED_TABLE2, RunData
 
 AXIS_COLORS = ("#d62728", "#2ca02c", "#1f77b4")  # x, y (long axis), z
@@ -111,7 +111,8 @@ def genome_evolution(run: RunData, path: Path) -> Path:
 
     pop = run.population
     gens = sorted({r["generation"] for r in pop})
-    fig, axes = plt.subplots(2, 4, figsize=(12, 5.6), sharex=True, sharey=True)
+    plan = get_plan(run.cfg.body.plan)
+    fig, axes = plt.subplots(-(-len(plan.sections) // 4), 4, figsize=(12, 5.6), sharex=True, sharey=True)
     if gens:
         arr = {g: np.stack([r["_genome"].scales for r in pop if r["generation"] == g]) for g in gens}
         mean = np.stack([arr[g].mean(axis=0) for g in gens])  # (G, 8, 3)
@@ -120,7 +121,7 @@ def genome_evolution(run: RunData, path: Path) -> Path:
         best = {r["generation"]: r["_genome"].scales for r in run.history}
         bg = [g for g in gens if g in best]
         bs = np.stack([best[g] for g in bg]) if bg else None
-    for s, sec in enumerate(parts.SECTIONS):
+    for s, sec in enumerate(plan.sections):
         ax = axes.flat[s]
         if gens:
             for a, (axis, c) in enumerate(zip("xyz", AXIS_COLORS)):
@@ -129,7 +130,7 @@ def genome_evolution(run: RunData, path: Path) -> Path:
                 if bs is not None:
                     ax.plot(bg, bs[:, s, a], color=c, lw=1.0, ls="--", label=f"{axis} best")
         ax.set_yscale("log")
-        ax.set_ylim(parts.SCALE_MIN * 0.9, parts.SCALE_MAX * 1.1)
+        ax.set_ylim(plan.scale_bounds[0] * 0.9, plan.scale_bounds[1] * 1.1)
         ax.set_yticks([1 / 9, 1 / 3, 1, 3])
         ax.set_yticklabels(["1/9", "1/3", "1", "3"])
         ax.minorticks_off()

@@ -1,6 +1,6 @@
 """One episode of a body walking to a goal with a trained policy: to MP4 (H.264), GIF, or the live viewer.
 
-The episode runs on the same ``GoalReachBatch`` (N = 1) the trainer uses, so physics,
+The episode runs on the same backend (``sim.backend``, N = 1) the trainer uses, so physics,
 goal sampling and episode ends are those of training.  The video has one frame at
 the start and one per control step (25 fps at the default 0.01 s x frame skip 4,
 real time), so an episode of S steps gives S + 1 frames.
@@ -136,7 +136,7 @@ def record_episode(genome, body_cfg, task_cfg, act: Callable[[np.ndarray], np.nd
         progress: tqdm progress bar on stderr (shown when stderr is a terminal).
         viewer: show the episode in MuJoCo's interactive viewer (needs a display) instead of writing a file.
     """
-    from ..sim.batch import GoalReachBatch
+    from ..sim.backend import make_backend
     from ..render import annotate
 
     limit = int(steps) if steps is not None else int(task_cfg.max_episode_steps)
@@ -146,26 +146,26 @@ def record_episode(genome, body_cfg, task_cfg, act: Callable[[np.ndarray], np.nd
         from dataclasses import replace
 
         task_cfg = replace(task_cfg, max_episode_steps=limit)
-    batch = GoalReachBatch([genome], body_cfg, task_cfg, nthread=0, seed=seed)
+    sim = make_backend([genome], body_cfg, task_cfg, nthread=0, seed=seed)
     try:
-        obs = batch.reset_env(0)
-        model = batch.models[0]
-        fps = 1.0 / (task_cfg.frame_skip * float(model.opt.timestep))
-        start = float(batch.dist[0])
-        data = batch.data(0)
-        goal_dir = batch.goal[0] - data.qpos[0:2]
+        obs = sim.reset_env(0)
+        model = sim.model(0)
+        fps = 1.0 / sim.control_dt
+        start = sim.goal_distance(0)
+        data = sim.data(0)
+        goal_dir = sim.goal_position(0) - sim.root_position(0)[0:2]
         heading = math.atan2(goal_dir[1], goal_dir[0])
         frame_dist = FOLLOW_ZOOM * still_view(model, data, height, width, math.degrees(heading) + FOLLOW_AZIMUTH,
                                               FOLLOW_ELEVATION).distance
         if viewer:
-            return _watch(batch, act, obs, limit, fps, start)
+            return _watch(sim, act, obs, limit, fps, start, genome.plan.root)
 
         writer = _Writer(Path(path), fps)
         renderer = Renderer(model, height, width, nice=False)
         stride = max(1, limit // (4 * STRIP_FRAMES))
         kept: list[np.ndarray] = []
         ret, outcome, n = 0.0, None, 0
-        look = np.array(data.xpos[renderer._torso], dtype=float)
+        look = sim.root_position(0)
         poster = None
         bar = None
         if progress and limit >= 50:
@@ -176,11 +176,11 @@ def record_episode(genome, body_cfg, task_cfg, act: Callable[[np.ndarray], np.nd
 
         def shoot(k: int) -> None:
             nonlocal look, poster
-            d = batch.data(0)
-            look = 0.85 * look + 0.15 * np.array(d.xpos[renderer._torso], dtype=float)  # smooth the bounce
+            d = sim.data(0)
+            look = 0.85 * look + 0.15 * sim.root_position(0)  # smooth the bounce
             img = renderer.frame(d, camera=follow_view(look, heading, frame_dist))
             lines = [label] if label else []
-            lines.append(f"t {k / fps:5.1f} s   {float(batch.dist[0]):5.1f} m to goal   return {ret:7.1f}")
+            lines.append(f"t {k / fps:5.1f} s   {sim.goal_distance(0):5.1f} m to goal   return {ret:7.1f}")
             if outcome:
                 lines.append(outcome)
             img = annotate(img, lines)
@@ -195,7 +195,7 @@ def record_episode(genome, body_cfg, task_cfg, act: Callable[[np.ndarray], np.nd
         try:
             shoot(0)
             while n < limit and outcome is None:
-                r = batch.step(np.asarray(act(obs), dtype=np.float64)[None, :])
+                r = sim.step(np.asarray(act(obs), dtype=np.float64)[None, :])
                 n += 1
                 ret += float(r.reward[0])
                 obs = r.obs[0]
@@ -209,37 +209,37 @@ def record_episode(genome, body_cfg, task_cfg, act: Callable[[np.ndarray], np.nd
         if outcome is None:
             outcome = "time out"
         pick = np.unique(np.linspace(0, len(kept) - 1, min(STRIP_FRAMES, len(kept))).round().astype(int))
-        return EpisodeResult(writer.path, writer.format, n + 1, n, outcome, ret, start, float(batch.dist[0]), fps,
+        return EpisodeResult(writer.path, writer.format, n + 1, n, outcome, ret, start, sim.goal_distance(0), fps,
                              writer.note, poster, [kept[i] for i in pick])
     finally:
-        batch.close()
+        sim.close()
 
 
-def _watch(batch, act, obs, limit: int, fps: float, start: float) -> EpisodeResult:
+def _watch(sim, act, obs, limit: int, fps: float, start: float, root: str) -> EpisodeResult:
     """Play episodes in MuJoCo's passive viewer in real time until it is closed (or `limit` steps in one)."""
     import mujoco.viewer
 
-    model = batch.models[0]
-    data = batch.data(0)
+    model = sim.model(0)
+    data = sim.data(0)
     ret, n, outcome = 0.0, 0, "stopped"
     with mujoco.viewer.launch_passive(model, data) as v:
         v.cam.type = mujoco.mjtCamera.mjCAMERA_TRACKING
-        v.cam.trackbodyid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, "torso")
+        v.cam.trackbodyid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, root)
         v.cam.distance = 6.0
         while v.is_running():
             t0 = time.perf_counter()
-            r = batch.step(np.asarray(act(obs), dtype=np.float64)[None, :])
+            r = sim.step(np.asarray(act(obs), dtype=np.float64)[None, :])
             n += 1
             ret += float(r.reward[0])
             obs = r.obs[0]
             done = outcome_of(bool(r.reached[0]), bool(r.fell[0]), bool(r.unstable[0]),
                               bool(r.truncated[0]) or n >= limit)
             with v.lock():
-                batch.data(0)  # copies the new state into `data`
+                sim.data(0)  # copies the new state into `data`
             v.sync()
             if done:
                 outcome = done
                 print(f"episode: {outcome} after {n} steps, return {ret:.1f}; starting another (close the window to stop)")
-                obs, ret, n = batch.reset_env(0), 0.0, 0
+                obs, ret, n = sim.reset_env(0), 0.0, 0
             time.sleep(max(0.0, 1.0 / fps - (time.perf_counter() - t0)))
-    return EpisodeResult(None, "viewer", 0, n, outcome, ret, start, float(batch.dist[0]), fps)
+    return EpisodeResult(None, "viewer", 0, n, outcome, ret, start, sim.goal_distance(0), fps)

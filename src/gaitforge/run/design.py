@@ -1,8 +1,8 @@
-"""The body search as the trainer runs it: body's genome functions composed with an ``evolve`` search.
+"""The body search as the trainer runs it: a body plan's genome functions composed with an ``evolve`` search.
 
-evolve sees (8, 3) arrays of scales in [1/9, 3]; this module tells it how to repair one
-(``body.genome.repair``) and how to draw the first population (``sample_mutated_default``),
-and turns its candidates back into genomes.
+evolve sees arrays of the plan's genome shape within its bounds ((8, 3) in [1/9, 3] for the quadruped);
+this module tells it how to repair one (``body.genome.repair``) and how to draw the first population
+(``sample_mutated_default``), and turns its candidates back into genomes of the plan.
 """
 
 from __future__ import annotations
@@ -12,31 +12,31 @@ from typing import Any
 
 import numpy as np
 
-from ..body import parts
 from ..body.genome import Genome, repair, sample_mutated_default
+from ..body.plan import BodyPlan
 from ..evolve import search
 from ..evolve.base import Problem, Search
 from ..evolve.search import SearchConfig
 
 
-def _repair(x: np.ndarray) -> np.ndarray:
-    return repair(Genome(x)).scales
+def genome_problem(plan: BodyPlan) -> Problem:
+    """The search problem of a plan's genomes: its default body, bounds, repair and initial sampler."""
+    def repair_scales(x: np.ndarray) -> np.ndarray:
+        return repair(Genome(x, plan)).scales
+
+    def sample(rng: np.random.Generator, rate: float, sigma: float) -> np.ndarray:
+        return sample_mutated_default(rng, rate, sigma, plan).scales
+
+    low, high = plan.scale_bounds
+    return Problem(center=Genome.default(plan).scales, low=low, high=high, repair=repair_scales, sample=sample)
 
 
-def _sample(rng: np.random.Generator, rate: float, sigma: float) -> np.ndarray:
-    return sample_mutated_default(rng, rate, sigma).scales
+def start_search(cfg: SearchConfig, population: int, seed: int, plan: BodyPlan) -> Search:
+    return search.start(cfg, genome_problem(plan), population, seed)
 
 
-GENOME_PROBLEM = Problem(center=Genome.default().scales, low=parts.SCALE_MIN, high=parts.SCALE_MAX,
-                         repair=_repair, sample=_sample)
-
-
-def start_search(cfg: SearchConfig, population: int, seed: int) -> Search:
-    return search.start(cfg, GENOME_PROBLEM, population, seed)
-
-
-def restore_search(cfg: SearchConfig, population: int, state: dict[str, Any]) -> Search:
-    return search.restore(cfg, GENOME_PROBLEM, population, state)
+def restore_search(cfg: SearchConfig, population: int, state: dict[str, Any], plan: BodyPlan) -> Search:
+    return search.restore(cfg, genome_problem(plan), population, state)
 
 
 @dataclass(frozen=True)
@@ -49,6 +49,6 @@ class Individual:
     elite: bool = False
 
 
-def individuals(s: Search) -> list[Individual]:
-    """The search's current population (``ask``) as genomes."""
-    return [Individual(c.id, Genome(c.x), c.parents, c.elite) for c in s.ask()]
+def individuals(s: Search, plan: BodyPlan) -> list[Individual]:
+    """The search's current population (``ask``) as genomes of ``plan``."""
+    return [Individual(c.id, Genome(c.x, plan), c.parents, c.elite) for c in s.ask()]

@@ -21,22 +21,48 @@ import random
 import shutil
 import sys
 import time
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import torch
 
+from ..body.plan import get_plan
 from ..evolve import search
 from ..learn.ppo import Learner, make_vec_normalize
-from ..sim.vec_env import PopulationVecEnv
+from ..sim.vec_env import EpisodeRecord, PopulationVecEnv, RoundStats
 from ..task.curriculum import Curriculum
 from ..world.scene import export_mjcf
 from .config import RunConfig
-from .design import individuals, restore_search, start_search
+from .design import Individual, individuals, restore_search, start_search
 from .store import RunDir, RunDirError
 
 STATE_VERSION = 1
+
+
+@dataclass
+class RoundResult:
+    """One generation's round as the record and checkpoint steps take it."""
+
+    generation: int
+    population: list[Individual]
+    stats: RoundStats  #: what each body did in the round
+    episodes: list[EpisodeRecord]  #: every episode completed in the round
+    fitness: np.ndarray  #: (P,) each body's fitness
+    lesson: int  #: the lesson the round was played in
+    advanced: bool  #: the curriculum moved on after it
+    seconds: float = 0.0  #: wall time of the round, its scoring and breeding
+
+    def share(self, what: str) -> float:
+        """The share of the round's episodes with flag ``what`` ('reached', 'fell', 'unstable'); 0 if none."""
+        n = len(self.episodes)
+        return sum(getattr(e, what) for e in self.episodes) / n if n else 0.0
+
+    @property
+    def best(self) -> int:
+        """Index of the fittest body."""
+        return int(np.argmax(self.fitness))
 
 
 class Trainer:
@@ -47,11 +73,13 @@ class Trainer:
         self.run = run
         c = cfg.curriculum
         self.curriculum = Curriculum(cfg.lesson_list(), c.start_lesson, c.min_lesson_length, c.window, c.metric)
-        self.search = start_search(cfg.search, cfg.population, cfg.seed)
+        self.plan = get_plan(cfg.body.plan)
+        self.search = start_search(cfg.search, cfg.population, cfg.seed, self.plan)
         self.steps = 0
         self.wall_time = 0.0
         self._best_exported = None  # the genome whose MJCF best/body.xml holds
-        genomes = [i.genome for i in individuals(self.search)]
+        self._warned_unstable = False
+        genomes = [i.genome for i in individuals(self.search, self.plan)]
         self.venv = PopulationVecEnv(genomes, cfg.body_config(), cfg.task_config(self.curriculum.lesson),
                                      nthread=cfg.nthread, seed=cfg.seed)
         self.env = make_vec_normalize(self.venv, cfg.ppo, cfg.ppo.gamma)
@@ -83,7 +111,8 @@ class Trainer:
             raise RunDirError(f"checkpoint {path} is unreadable: policy.zip / vecnormalize.pkl: "
                               f"{type(e).__name__}: {str(e).splitlines()[0] if str(e) else ''}") from None
         try:  # runs of before the search had a name saved the GA's state as "ga"
-            self.search = restore_search(self.cfg.search, self.cfg.population, st.get("search", st.get("ga")))
+            self.search = restore_search(self.cfg.search, self.cfg.population, st.get("search", st.get("ga")),
+                                         self.plan)
         except (ValueError, KeyError, TypeError) as e:
             raise RunDirError(f"checkpoint {path}: the search state does not fit the config: {e}") from None
         self.curriculum.load_state(st["curriculum"])
@@ -91,7 +120,7 @@ class Trainer:
         random.setstate(st["random"]["python"])
         np.random.set_state(st["random"]["numpy"])
         torch.set_rng_state(st["random"]["torch"])
-        self.venv.batch.set_rng_states(st["random"]["envs"])
+        self.venv.set_rng_states(st["random"]["envs"])
         self.run.truncate_to(gen)
         self.lessons = self.run.lessons()
         return gen
@@ -106,7 +135,7 @@ class Trainer:
             "steps": self.steps, "wall_time": self.wall_time,
             "random": {"python": random.getstate(), "numpy": np.random.get_state(),
                        "torch": torch.get_rng_state(),
-                       "envs": self.venv.batch.rng_states()},
+                       "envs": self.venv.rng_states()},
         }
         tmp = d / "state.pkl.tmp"
         with open(tmp, "wb") as f:
@@ -134,88 +163,27 @@ class Trainer:
 
     # ------------------------------------------------------------------ loop
     def train(self, progress: bool = True) -> dict[str, Any]:
+        """Rounds until total_steps: play, score and breed, record, checkpoint when due; then mark the run finished."""
         cfg = self.cfg
-        body_cfg = cfg.body_config()
-        bar = None
-        if progress:
-            from tqdm import tqdm
-            bar = tqdm(total=cfg.total_steps, initial=self.steps, unit="step", unit_scale=True,
-                       dynamic_ncols=True, desc="train", smoothing=0.3)
+        bar = self._progress_bar() if progress else None
         last_best = None
-        warned_unstable = False
-        # What exists now (torch, SB3, the models: ~350-400 k objects) stays out of the garbage collector's
-        # passes: a full pass over it took ~150-200 ms, about one every 20 rounds (0.7 % of training).  No
-        # collection first: it would cost such a pass on every call, to free ~200 objects (measured).
+        # What exists now (torch, SB3, the models) stays out of the garbage collector's passes; no collection
+        # first (docs/DECISIONS.md).
         gc.freeze()
         try:
             while self.steps < cfg.total_steps:
-                gen = self.search.generation
                 t0 = time.perf_counter()
-                pop = individuals(self.search)
-                self.venv.set_task(cfg.task_config(self.curriculum.lesson))
-                self.venv.set_bodies([i.genome for i in pop])
-                self.learner.restart_episodes(self.env.reset())
-                self.learner.learn_round()  # SB3 records its train/ scalars in the shared logger
-                stats = self.venv.stats
-                fitness = stats.fitness(cfg.fitness)
-                episodes = stats.episodes()
-                lesson_run = self.curriculum.lesson
-                advanced = self.curriculum.update([e.ret for e in episodes], [e.reached for e in episodes])
-                n_ep = len(episodes)
-                goal_rate = sum(e.reached for e in episodes) / n_ep if n_ep else 0.0
-                fall_rate = sum(e.fell for e in episodes) / n_ep if n_ep else 0.0
-                unstable = sum(e.unstable for e in episodes) / n_ep if n_ep else 0.0
-                if unstable >= 0.5 and not warned_unstable:
-                    warned_unstable = True
-                    msg = (f"warning: in generation {gen} the physics diverged in {unstable:.0%} of the episodes "
-                           f"(such an episode ends there); the bodies may be too strong for the physics "
-                           f"(body.torque_multiplier={cfg.body.torque_multiplier:g})")
-                    (bar.write(msg) if bar else print(msg, file=sys.stderr))
-                ib = int(np.argmax(fitness))
-                best = pop[ib]
-                records = [{
-                    "generation": gen, "id": ind.id, "parents": list(ind.parents), "genome": ind.genome.to_dict(),
-                    "fitness": float(fitness[k]), "elite": ind.elite, "episodes": len(stats.completed[k]),
-                    "reached_goal": sum(e.reached for e in stats.completed[k]),
-                } for k, ind in enumerate(pop)]
-                self.search.tell(fitness)
-                self.steps += cfg.round_steps
-                dt = time.perf_counter() - t0
-                self.wall_time += dt
-                les = self.curriculum.lessons[lesson_run]
-                row = {
-                    "generation": gen, "steps": self.steps, "lesson": lesson_run,
-                    "goal_distance": les.distance, "max_goal_angle": les.angle,
-                    "fitness_mean": float(fitness.mean()), "fitness_max": float(fitness.max()),
-                    "fitness_min": float(fitness.min()), "episodes": n_ep, "goal_rate": goal_rate,
-                    "fall_rate": fall_rate,
-                    "episode_length_mean": float(np.mean([e.length for e in episodes])) if n_ep else 0.0,
-                    "episode_return_mean": float(np.mean([e.ret for e in episodes])) if n_ep else 0.0,
-                    "steps_per_s": cfg.round_steps / dt, "wall_time": self.wall_time,
-                }
-                self.run.append_generation(row, records, {"generation": gen, "id": best.id,
-                                                          "genome": best.genome.to_dict(),
-                                                          "fitness": float(fitness[ib])})
-                if advanced:
-                    self.lessons.append({"lesson": self.curriculum.lesson, "step": self.steps,
-                                         "generation": gen + 1, "goal_rate": goal_rate})
-                    self.run.write_lessons(self.lessons)
-                    msg = (f"lesson {lesson_run} -> {self.curriculum.lesson} at step {self.steps:,} "
-                           f"(generation {gen}, goal-reach rate {goal_rate:.2f})")
-                    (bar.write(msg) if bar else print(msg))
-                lg = self.learner.logger
-                for k in ("fitness_mean", "fitness_max", "goal_rate", "fall_rate", "episode_length_mean",
-                          "steps_per_s", "lesson"):
-                    lg.record(f"gaitforge/{k}", row[k])
-                lg.dump(self.steps)
-                last_best = best.genome
-                done = self.steps >= cfg.total_steps
-                if done or (gen + 1) % cfg.checkpoint_every == 0:
-                    self._save_best(best.genome, body_cfg, self._save_checkpoint(gen))
+                pop = individuals(self.search, self.plan)
+                result = self._score(pop, self._play_round(pop))
+                result.seconds = time.perf_counter() - t0
+                self.wall_time += result.seconds
+                row = self._record(result, bar)
+                last_best = result.population[result.best].genome
+                self._checkpoint_if_due(result)
                 if bar:
                     bar.update(cfg.round_steps)
-                    bar.set_postfix_str(f"gen {gen} lesson {lesson_run} best {row['fitness_max']:.1f} "
-                                        f"goal {goal_rate:.2f} {row['steps_per_s']:.0f} steps/s")
+                    bar.set_postfix_str(f"gen {result.generation} lesson {result.lesson} best {row['fitness_max']:.1f} "
+                                        f"goal {row['goal_rate']:.2f} {row['steps_per_s']:.0f} steps/s")
         finally:
             gc.unfreeze()
             if bar:
@@ -225,6 +193,85 @@ class Trainer:
         self.run.write_meta(meta)
         return {"steps": self.steps, "generations": self.search.generation, "lesson": self.curriculum.lesson,
                 "wall_time": self.wall_time, "best": last_best}
+
+    def _progress_bar(self):
+        from tqdm import tqdm
+        return tqdm(total=self.cfg.total_steps, initial=self.steps, unit="step", unit_scale=True,
+                    dynamic_ncols=True, desc="train", smoothing=0.3)
+
+    def _play_round(self, pop: list[Individual]) -> RoundStats:
+        """The population's bodies in the sim at the current lesson; PPO collects a round and updates once."""
+        self.venv.set_task(self.cfg.task_config(self.curriculum.lesson))
+        self.venv.set_bodies([i.genome for i in pop])
+        self.learner.restart_episodes(self.env.reset())
+        self.learner.learn_round()  # SB3 records its train/ scalars in the shared logger
+        return self.venv.stats
+
+    def _score(self, pop: list[Individual], stats: RoundStats) -> RoundResult:
+        """Fitness of each body; the curriculum sees the episodes; the search breeds the next generation."""
+        gen = self.search.generation
+        fitness = stats.fitness(self.cfg.fitness)
+        episodes = stats.episodes()
+        lesson = self.curriculum.lesson
+        advanced = self.curriculum.update([e.ret for e in episodes], [e.reached for e in episodes])
+        self.search.tell(fitness)
+        self.steps += self.cfg.round_steps
+        return RoundResult(gen, pop, stats, episodes, fitness, lesson, advanced)
+
+    def _record(self, r: RoundResult, bar) -> dict[str, Any]:
+        """Append the generation's metrics row and population records, lessons and TensorBoard scalars; the row."""
+        cfg = self.cfg
+        unstable = r.share("unstable")
+        if unstable >= 0.5 and not self._warned_unstable:
+            self._warned_unstable = True
+            self._say(f"warning: in generation {r.generation} the physics diverged in {unstable:.0%} of the episodes "
+                      f"(such an episode ends there); the bodies may be too strong for the physics "
+                      f"(body.torque_multiplier={cfg.body.torque_multiplier:g})", bar, sys.stderr)
+        fitness, n_ep, goal_rate = r.fitness, len(r.episodes), r.share("reached")
+        records = [{
+            "generation": r.generation, "id": ind.id, "parents": list(ind.parents), "genome": ind.genome.to_dict(),
+            "fitness": float(fitness[k]), "elite": ind.elite, "episodes": len(r.stats.completed[k]),
+            "reached_goal": sum(e.reached for e in r.stats.completed[k]),
+        } for k, ind in enumerate(r.population)]
+        les = self.curriculum.lessons[r.lesson]
+        row = {
+            "generation": r.generation, "steps": self.steps, "lesson": r.lesson,
+            "goal_distance": les.distance, "max_goal_angle": les.angle,
+            "fitness_mean": float(fitness.mean()), "fitness_max": float(fitness.max()),
+            "fitness_min": float(fitness.min()), "episodes": n_ep, "goal_rate": goal_rate,
+            "fall_rate": r.share("fell"),
+            "episode_length_mean": float(np.mean([e.length for e in r.episodes])) if n_ep else 0.0,
+            "episode_return_mean": float(np.mean([e.ret for e in r.episodes])) if n_ep else 0.0,
+            "steps_per_s": cfg.round_steps / r.seconds, "wall_time": self.wall_time,
+        }
+        best = r.population[r.best]
+        self.run.append_generation(row, records, {"generation": r.generation, "id": best.id,
+                                                  "genome": best.genome.to_dict(), "fitness": float(fitness[r.best])})
+        if r.advanced:
+            self.lessons.append({"lesson": self.curriculum.lesson, "step": self.steps,
+                                 "generation": r.generation + 1, "goal_rate": goal_rate})
+            self.run.write_lessons(self.lessons)
+            self._say(f"lesson {r.lesson} -> {self.curriculum.lesson} at step {self.steps:,} "
+                      f"(generation {r.generation}, goal-reach rate {goal_rate:.2f})", bar, sys.stdout)
+        lg = self.learner.logger
+        for k in ("fitness_mean", "fitness_max", "goal_rate", "fall_rate", "episode_length_mean",
+                  "steps_per_s", "lesson"):
+            lg.record(f"gaitforge/{k}", row[k])
+        lg.dump(self.steps)
+        return row
+
+    def _checkpoint_if_due(self, r: RoundResult) -> None:
+        """Every checkpoint_every generations and at the end: the checkpoint, then best/ from it."""
+        if self.steps >= self.cfg.total_steps or (r.generation + 1) % self.cfg.checkpoint_every == 0:
+            self._save_best(r.population[r.best].genome, self.cfg.body_config(), self._save_checkpoint(r.generation))
+
+    @staticmethod
+    def _say(msg: str, bar, stream) -> None:
+        """A line above the progress bar, or on ``stream`` without one."""
+        if bar:
+            bar.write(msg)
+        else:
+            print(msg, file=stream)
 
     def close(self) -> None:
         self.env.close()

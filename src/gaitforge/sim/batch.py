@@ -16,27 +16,26 @@ writing it is what the next step starts from.
 Observations come from the physics state (exact, end of the control step) and from
 contact sensors, which MuJoCo evaluates at the start of the last physics step, 10 ms earlier.
 
-A future distributed backend (e.g. Ray actors, each holding one GoalReachBatch) only
-has to offer the same ``reset_env`` / ``step`` / ``set_bodies`` methods.
+It is the MuJoCo implementation of ``sim.backend.Backend``; callers use only that interface.
+The body plan (feet, fall parts, sizes) comes from the genomes: every body of a batch shares one plan.
 """
 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
 
 import mujoco
 import numpy as np
 from mujoco.batch import Batch, SimulationError
 from numba import njit
 
-from ..body import parts as P
 from ..body.builder import BodyConfig, geom_name
 from ..body.genome import Genome
-from ..task import goal_reach as T
+from ..task import goal_reach
 from ..task import walk
 from ..world.arena import FLOOR, GOAL_BODY, GOAL_DISC
 from ..world.scene import build_model
+from .backend import Backend, StepResult
 
 _FULL = mujoco.mjtState.mjSTATE_FULLPHYSICS
 _MAX_QVEL = 1e3  # rad/s or m/s: beyond this the simulation has blown up
@@ -104,7 +103,7 @@ def _finish_step(state, before, failed, sens, iq: int, iv: int, nv: int, nu: int
         for i in range(sens.shape[0]):
             if unstable[i]:
                 sens[i, :] = 0.0  # an unstable env's contacts are void
-    T.step_outcome(state[:, iq:iv], state[:, iv:iv + nv], sens, feet_adr, fall_adr, goal, dist, action_sq, unstable,
+    goal_reach.step_outcome(state[:, iq:iv], state[:, iv:iv + nv], sens, feet_adr, fall_adr, goal, dist, action_sq, unstable,
                    steps, start_z, params[_P_COS_TILT], params[_P_MIN_H], int(params[_P_MAX_STEPS]),
                    params[_P_PROGRESS], params[_P_RADIUS], params[_P_BONUS], params[_P_FALL], params[_P_TORQUE] / nu,
                    feet, obs, values[:, 0], values[:, 1:], flags[:, :4])
@@ -128,52 +127,11 @@ def _finish_walk(state, before, failed, sens, iq: int, iv: int, nv: int, dt: flo
                       values, flags[:, :4])
 
 
-@dataclass
-class StepResult:
-    """Outcome of one batched step; every array has leading axis N (the properties are views)."""
-
-    obs: np.ndarray  # (N, obs_size) float32
-    values: np.ndarray  # (N, 1 + terms): reward, then the reward terms in term_names order
-    flags: np.ndarray  # (N, 5) bool: reached, fell, terminated, truncated, unstable
-    term_names: tuple[str, ...] = T.REWARD_TERMS
-
-    @property
-    def reward(self) -> np.ndarray:
-        return self.values[:, 0]
-
-    @property
-    def terms(self) -> dict[str, np.ndarray]:
-        """Reward terms by name, each (N,)."""
-        return dict(zip(self.term_names, self.values[:, 1:].T))
-
-    @property
-    def reached(self) -> np.ndarray:
-        return self.flags[:, 0]
-
-    @property
-    def fell(self) -> np.ndarray:
-        return self.flags[:, 1]
-
-    @property
-    def terminated(self) -> np.ndarray:
-        """Goal reached or fell."""
-        return self.flags[:, 2]
-
-    @property
-    def truncated(self) -> np.ndarray:
-        """Time limit or unstable simulation."""
-        return self.flags[:, 3]
-
-    @property
-    def unstable(self) -> np.ndarray:
-        return self.flags[:, 4]
-
-
-class GoalReachBatch:
-    """N goal-reaching episodes, one body each, stepped together.
+class GoalReachBatch(Backend):
+    """N goal-reaching episodes, one body each, stepped together (the MuJoCo ``Backend``).
 
     Args:
-        genomes: N valid genomes (built into N models).
+        genomes: N valid genomes of one body plan (built into N models).
         body: how genomes become models (actuation, T).
         task: the lesson, reward weights and limits (shared by all N).
         nthread: physics threads, the calling one included; 0 or 1 steps in the calling thread only.
@@ -182,7 +140,8 @@ class GoalReachBatch:
             with the same physics.
     """
 
-    def __init__(self, genomes: list[Genome], body: BodyConfig = BodyConfig(), task: T.TaskConfig = T.TaskConfig(),
+    def __init__(self, genomes: list[Genome], body: BodyConfig = BodyConfig(),
+                 task: goal_reach.TaskConfig = goal_reach.TaskConfig(),
                  nthread: int = 0, seed: int | None = None, textures: bool = True):
         self.body = body
         self.textures = textures
@@ -221,6 +180,10 @@ class GoalReachBatch:
         Models for genomes that did not change are kept, not rebuilt.
         """
         old = dict(zip(getattr(self, "genomes", []), getattr(self, "models", [])))
+        plan = genomes[0].plan
+        if any(g.plan is not plan for g in genomes):
+            raise ValueError("all bodies in a batch must share one body plan")
+        self.plan = plan
         self.genomes = list(genomes)
         if models is None:
             models = [old[g] if g in old else build_model(g, self.body, self.textures) for g in self.genomes]
@@ -264,31 +227,34 @@ class GoalReachBatch:
         self._jnt_hi = np.array([m.jnt_range[1:, 1] for m in models])
         self.goal = np.zeros((self.n, 2))
         self.dist = np.zeros(self.n)
-        self.feet = np.zeros((self.n, len(P.FEET)))
+        self.feet = np.zeros((self.n, len(plan.feet)))
         self.steps = np.zeros(self.n, dtype=np.int64)
         self.start_z = np.ones(self.n)  # m, each env's torso height at its last reset
         self.last_action = np.zeros((self.n, self.nu))  # walk: the previous control, observed
-        self.features = np.array([walk.genome_features(g) for g in self.genomes])  # walk: (N, 24) observed genome
-        sid = [mujoco.mj_name2id(m0, mujoco.mjtObj.mjOBJ_SENSOR, f"{f}_floor") for f in P.FEET]
+        self.features = np.array([walk.genome_features(g) for g in self.genomes])  # walk: (N, genome_size) observed
+        sid = [mujoco.mj_name2id(m0, mujoco.mjtObj.mjOBJ_SENSOR, f"{f}_floor") for f in plan.feet]
         self._feet_idx = np.array([m0.sensor_adr[i] for i in sid], dtype=np.int64)
         self._fall_idx = np.array([m0.sensor_adr[mujoco.mj_name2id(m0, mujoco.mjtObj.mjOBJ_SENSOR, f"{p}_floor")]
-                                   for p in ("torso", "head")], dtype=np.int64)
-        self._foot_geoms = [mujoco.mj_name2id(m0, mujoco.mjtObj.mjOBJ_GEOM, geom_name(f)) for f in P.FEET]
+                                   for p in plan.fall_parts], dtype=np.int64)
+        self._foot_geoms = [mujoco.mj_name2id(m0, mujoco.mjtObj.mjOBJ_GEOM, geom_name(f)) for f in plan.feet]
         self._floor_geom = mujoco.mj_name2id(m0, mujoco.mjtObj.mjOBJ_GEOM, FLOOR)
 
     @property
-    def task(self) -> T.TaskConfig:
+    def task(self) -> goal_reach.TaskConfig:
         return self._task
 
     @task.setter
-    def task(self, task: T.TaskConfig) -> None:
+    def task(self, task: goal_reach.TaskConfig) -> None:
         self._task = task
         self.kind = task.kind
-        self.obs_size = walk.OBS_SIZE if task.kind == "walk" else T.OBS_SIZE
-        self.reward_terms = walk.REWARD_TERMS if task.kind == "walk" else T.REWARD_TERMS
+        plan = getattr(self, "plan", None)  # None until set_bodies: it sets the task again
+        if plan is not None:
+            self.obs_size = (walk.observation_size if task.kind == "walk" else goal_reach.observation_size)(plan)
+        self.reward_terms = walk.reward_terms() if task.kind == "walk" else goal_reach.REWARD_TERMS
         if task.kind == "walk":
             dt = getattr(self, "_dt", None)
             self._params = walk.make_params(task, task.frame_skip * (dt if dt is not None else 0.01))
+            self._plugin_weights = walk.plugin_weights(task)
             return
         # What _finish_step takes from the task, once per task; the tilt rule as the cos of its limit (-2: no rule).
         cos_tilt = float(np.cos(np.radians(task.max_tilt_deg))) if task.max_tilt_deg < 180.0 else -2.0
@@ -296,7 +262,7 @@ class GoalReachBatch:
                                  task.goal_radius, task.goal_bonus, task.fall_penalty, task.torque_cost,
                                  task.frame_skip], dtype=np.float64)
 
-    def set_task(self, task: T.TaskConfig) -> None:
+    def set_task(self, task: goal_reach.TaskConfig) -> None:
         """Change the lesson: goals move at each env's next reset; reward weights, radius and time
         limit apply from the next step (the trainer changes it only between rounds, before resets).
         frame_skip must not change."""
@@ -308,7 +274,7 @@ class GoalReachBatch:
 
     # ------------------------------------------------------------------ episodes
     def reset_env(self, i: int) -> np.ndarray:
-        """Start a new episode for env i; returns its observation (OBS_SIZE,)."""
+        """Start a new episode for env i; returns its observation (obs_size,)."""
         m, d, rng = self.models[i], self._scratch, self._rng(i)
         # The state mj_resetData gives, with noise on the hinges.  The physics clock starts at 1 s
         # (nothing depends on time): MuJoCo's own divergence reset sets it to 0, so a reset inside a
@@ -328,7 +294,7 @@ class GoalReachBatch:
         mujoco.mj_setState(m, d, st, _FULL)
         mujoco.mj_kinematics(m, d)
         self.start_z[i] = st[self._iq + 2]
-        self.goal[i] = T.sample_goal(self.task, d.qpos[0:2].copy(), rng)
+        self.goal[i] = goal_reach.sample_goal(self.task, d.qpos[0:2].copy(), rng)
         self.dist[i] = float(np.linalg.norm(self.goal[i] - d.qpos[0:2]))
         # The rest pose puts the feet exactly on the floor (distance 0, lifted or sunk a fraction of a
         # mm by the reset noise), where MuJoCo makes no contact and the contact sensors read 0:
@@ -344,11 +310,11 @@ class GoalReachBatch:
         st = self.state[envs]
         if self.kind == "walk":
             q, v = st[:, self._iq:self._iv], st[:, self._iv:self._iv + self.nv]
-            out = np.empty((q.shape[0], walk.OBS_SIZE), dtype=np.float32)
+            out = np.empty((q.shape[0], self.obs_size), dtype=np.float32)
             walk.observe_rows(q, v, self.feet[envs], self.last_action[envs], self.features[envs], self.goal[envs],
                               self.start_z[envs], out)
             return out
-        return T.observe(st[:, self._iq:self._iv], st[:, self._iv:self._iv + self.nv], self.feet[envs], self.goal[envs])
+        return goal_reach.observe(st[:, self._iq:self._iv], st[:, self._iv:self._iv + self.nv], self.feet[envs], self.goal[envs])
 
     def _advance(self) -> np.ndarray:
         """Step every env frame_skip physics steps from self.state under the controls in self._ctrl, in one call.
@@ -379,13 +345,36 @@ class GoalReachBatch:
             _finish_walk(self.state, self._before, failed, self._sens, self._iq, self._iv, self.nv, self._dt,
                          self._feet_idx, self._fall_idx, self.goal, self.dist, a, self._action_sq, self.steps,
                          self.start_z, self.last_action, self.features, self._params, self.feet, obs, values, flags)
-            return StepResult(obs, values, flags, walk.REWARD_TERMS)
+            if len(self.reward_terms) > len(walk.REWARD_TERMS):
+                ctx = walk.StepContext(self.state[:, self._iq:self._iv], self.state[:, self._iv:self._iv + self.nv],
+                                       a, self.feet, flags[:, 0], flags[:, 1], flags[:, 4], self.control_dt)
+                walk.add_plugin_terms(ctx, self._plugin_weights, values)
+            return StepResult(obs, values, flags, self.reward_terms)
         _finish_step(self.state, self._before, failed, self._sens, self._iq, self._iv, self.nv, self.nu, self._dt,
                      self._feet_idx, self._fall_idx, self.goal, self.dist, self._action_sq, self.steps, self.start_z,
                      self._params, self.feet, obs, values, flags)
-        return StepResult(obs, values, flags)
+        return StepResult(obs, values, flags, self.reward_terms)
 
     # ------------------------------------------------------------------ views
+    @property
+    def control_dt(self) -> float:
+        return self.task.frame_skip * self._dt
+
+    def root_pose(self, i: int) -> np.ndarray:
+        return self.state[i, self._iq:self._iq + 7].copy()
+
+    def foot_contacts(self, i: int) -> np.ndarray:
+        return self.feet[i].copy()
+
+    def goal_position(self, i: int) -> np.ndarray:
+        return self.goal[i].copy()
+
+    def goal_distance(self, i: int) -> float:
+        return float(self.dist[i])
+
+    def model(self, i: int) -> mujoco.MjModel:
+        return self.models[i]
+
     def data(self, i: int) -> mujoco.MjData:
         """MjData of env i at its current state (forward kinematics done, goal marker placed), for rendering."""
         m = self.models[i]

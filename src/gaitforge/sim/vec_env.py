@@ -17,8 +17,8 @@ from stable_baselines3.common.vec_env import VecEnv
 
 from ..body.builder import BodyConfig
 from ..body.genome import Genome
-from ..task import goal_reach as T
-from .batch import GoalReachBatch
+from ..task.goal_reach import TaskConfig
+from .backend import make_backend
 
 
 @njit(cache=True)
@@ -72,13 +72,13 @@ class RoundStats:
 class PopulationVecEnv(VecEnv):
     """P bodies, one SB3 env each, stepped as one batch over ``nthread`` physics threads."""
 
-    def __init__(self, genomes: list[Genome], body: BodyConfig = BodyConfig(), task: T.TaskConfig = T.TaskConfig(),
+    def __init__(self, genomes: list[Genome], body: BodyConfig = BodyConfig(), task: TaskConfig = TaskConfig(),
                  nthread: int = 2, seed: int | None = None):
         # Never drawn (training only), so its models skip the arena's textures: bodies build 2-3x faster.
-        self.batch = GoalReachBatch(genomes, body, task, nthread=nthread, seed=seed, textures=False)
+        self.backend = make_backend(genomes, body, task, nthread=nthread, seed=seed, textures=False)
         self.render_mode = None
-        obs_space = gym.spaces.Box(-np.inf, np.inf, (self.batch.obs_size,), np.float32)
-        act_space = gym.spaces.Box(-1.0, 1.0, (self.batch.nu,), np.float32)
+        obs_space = gym.spaces.Box(-np.inf, np.inf, (self.backend.obs_size,), np.float32)
+        act_space = gym.spaces.Box(-1.0, 1.0, (self.backend.nu,), np.float32)
         super().__init__(len(genomes), obs_space, act_space)
         self._actions: np.ndarray | None = None
         self._new_round()
@@ -88,10 +88,17 @@ class PopulationVecEnv(VecEnv):
         """Swap in the next generation's bodies (unchanged genomes keep their models); call ``reset`` next."""
         if len(genomes) != self.num_envs:
             raise ValueError(f"expected {self.num_envs} genomes, got {len(genomes)}")
-        self.batch.set_bodies(genomes)
+        self.backend.set_bodies(genomes)
 
-    def set_task(self, task: T.TaskConfig) -> None:
-        self.batch.set_task(task)
+    def set_task(self, task: TaskConfig) -> None:
+        self.backend.set_task(task)
+
+    def rng_states(self) -> list[dict]:
+        """The envs' reset generators' states (for checkpoints)."""
+        return self.backend.rng_states()
+
+    def set_rng_states(self, states: list[dict]) -> None:
+        self.backend.set_rng_states(states)
 
     def _new_round(self) -> None:
         self.stats = RoundStats([[] for _ in range(self.num_envs)], np.zeros(self.num_envs),
@@ -100,11 +107,11 @@ class PopulationVecEnv(VecEnv):
     # ------------------------------------------------------------------ VecEnv API
     def seed(self, seed: int | None = None) -> list[int | None]:
         """Reseed every env's reset generator now (env i draws from (seed, i)), not at the next reset."""
-        self.batch.seed(seed)
+        self.backend.seed(seed)
         return [seed] * self.num_envs
 
     def reset(self) -> np.ndarray:
-        obs = np.stack([self.batch.reset_env(i) for i in range(self.num_envs)])
+        obs = np.stack([self.backend.reset_env(i) for i in range(self.num_envs)])
         self._new_round()
         self.reset_infos = [{} for _ in range(self.num_envs)]
         return obs
@@ -113,7 +120,7 @@ class PopulationVecEnv(VecEnv):
         self._actions = actions
 
     def step_wait(self):
-        r = self.batch.step(self._actions)
+        r = self.backend.step(self._actions)
         st = self.stats
         n = self.num_envs
         done = np.empty(n, dtype=bool)
@@ -131,13 +138,13 @@ class PopulationVecEnv(VecEnv):
                 "episode": {"r": rec.ret, "l": rec.length},
                 "reached_goal": rec.reached, "fell": rec.fell, "unstable": rec.unstable,
             }
-            obs[i] = self.batch.reset_env(i)
+            obs[i] = self.backend.reset_env(i)
             st.partial_return[i] = 0.0
             st.partial_length[i] = 0
         return obs, reward, done, infos
 
     def close(self) -> None:
-        self.batch.close()
+        self.backend.close()
 
     def get_attr(self, attr_name: str, indices=None) -> list[Any]:
         if attr_name == "render_mode":

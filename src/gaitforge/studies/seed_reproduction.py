@@ -29,8 +29,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from ..body import geometry
-from ..body import parts
+from ..body.plans import quadruped
 from ..body.genome import Genome
 from ..errors import UserError
 
@@ -279,14 +278,14 @@ class BodyFacts:
 
     @classmethod
     def of(cls, g: Genome) -> BodyFacts:
-        caps = geometry.capsules(g.scales)
+        caps = quadruped.capsules(g.scales)
         tail = g.section("tail")
-        mass = sum(caps[sec].volume for sec in parts.PART_SECTION.values()) * parts.DENSITY
+        mass = sum(caps[sec].volume for sec in quadruped.PART_SECTION.values()) * quadruped.DENSITY
         return cls(caps["front_upper_leg"].r, caps["back_upper_leg"].r,
                    2.0 * (caps["front_upper_leg"].h + caps["front_lower_leg"].h),
                    2.0 * (caps["back_upper_leg"].h + caps["back_lower_leg"].h),
                    math.sqrt(float(tail[0]) * float(tail[2])), float(tail[1]),
-                   geometry.placement(g.scales).torso_height, mass)
+                   quadruped.placement(g.scales).torso_height, mass)
 
     @classmethod
     def mean(cls, facts: list[BodyFacts]) -> MeanFacts:
@@ -669,7 +668,7 @@ def claim_c(runs: list[Run], models: list[str], modes: list[str]) -> str:
 def genome_table(bodies: list[tuple[str, Genome]]) -> str:
     head = ["section (x / y / z)"] + [name for name, _ in bodies]
     rows = []
-    for i, sec in enumerate(parts.SECTIONS):
+    for i, sec in enumerate(quadruped.SECTIONS):
         rows.append([sec.replace("_", " ")] + [" / ".join(f"{v:.2f}" for v in g.scales[i]) for _, g in bodies])
     return _table(head, rows)
 
@@ -1028,10 +1027,10 @@ def build_results(src: str | Path, out: str | Path = "docs/RESULTS.md", *, log=p
     L.append("Verdict:\n")
     L.append(verdict_b(runs, modes))
     L.append("### (c) Evolved bodies: \"one large pair of legs\", vestigial tail, taller as T grows\n")
-    L.append("Measurement, from the genomes (capsule sizes as `gaitforge.body.geometry` builds them): leg "
+    L.append("Measurement, from the genomes (capsule sizes as `gaitforge.body.plans.quadruped` builds them): leg "
              "radius r and length (hip to foot, 2 × (upper + lower half-lengths)) of the front and back pair and "
              "their ratios; the tail's radius and length relative to the default tail; the torso's height at rest "
-             "(`geometry.placement(scales).torso_height`); the mass at the density of water. The legs of a pair "
+             "(`quadruped.placement(scales).torso_height`); the mass at the density of water. The legs of a pair "
              "share a cross-section (a genome constraint), and front and back legs hold the torso level, so "
              "lengths differ only as much as the hip offsets allow. Model 4 has no mutation: its bodies are the "
              "default.\n")

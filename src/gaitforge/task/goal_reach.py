@@ -7,7 +7,8 @@ compiled with numba (``step_outcome``: one pass over the N envs, where numpy too
 calls on small arrays, ~0.1 ms a step at N = 10); its numbers are those of the numpy
 code it replaced, bit for bit on a 60 k-step training run.
 
-Observation layout (92 floats, world frame x forward / y left / z up unless said):
+Observation layout (``observation_structure(plan)``; the quadruped's 92 floats below), world frame
+x forward / y left / z up unless said:
 
 | index  | meaning                                            | unit     |
 |--------|----------------------------------------------------|----------|
@@ -19,7 +20,7 @@ Observation layout (92 floats, world frame x forward / y left / z up unless said
 | 15-17  | up vector (torso z axis)                           | unit     |
 | 18-20  | horizontal direction from torso to goal            | unit     |
 | 21     | horizontal distance to goal                        | m        |
-| 22-54  | hinge angles, 11 parts x (x, y, z), parts.ACTUATED_PARTS order | rad |
+| 22-54  | hinge angles, 11 parts x (x, y, z), the plan's actuated_parts order | rad |
 | 55-87  | hinge velocities, same order                       | rad/s    |
 | 88-91  | lower leg touches floor: FL, FR, BL, BR            | 0 or 1   |
 
@@ -50,27 +51,32 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-from ..body import parts as P
+from ..body.plan import BodyPlan
 
-N_JOINTS = 3 * len(P.ACTUATED_PARTS)
-OBS_SIZE = 22 + 2 * N_JOINTS + len(P.FEET)
-ACTION_SIZE = N_JOINTS
 REWARD_TERMS = ("progress", "goal", "torque", "fall")
 
-#: name -> slice of the observation vector (the Gymnasium ``observation_structure`` idea)
-OBSERVATION_STRUCTURE: dict[str, slice] = {
-    "torso_pos": slice(0, 3),
-    "torso_vel": slice(3, 6),
-    "torso_angvel": slice(6, 9),
-    "goal_pos": slice(9, 12),
-    "forward": slice(12, 15),
-    "up": slice(15, 18),
-    "goal_dir": slice(18, 21),
-    "goal_dist": slice(21, 22),
-    "joint_pos": slice(22, 22 + N_JOINTS),
-    "joint_vel": slice(22 + N_JOINTS, 22 + 2 * N_JOINTS),
-    "foot_contact": slice(22 + 2 * N_JOINTS, OBS_SIZE),
-}
+
+def observation_size(plan: BodyPlan) -> int:
+    """Length of the observation of a body of ``plan`` (92 for the quadruped)."""
+    return 22 + 2 * plan.n_joints + len(plan.feet)
+
+
+def observation_structure(plan: BodyPlan) -> dict[str, slice]:
+    """name -> slice of the observation vector (the Gymnasium ``observation_structure`` idea)."""
+    nj = plan.n_joints
+    return {
+        "torso_pos": slice(0, 3),
+        "torso_vel": slice(3, 6),
+        "torso_angvel": slice(6, 9),
+        "goal_pos": slice(9, 12),
+        "forward": slice(12, 15),
+        "up": slice(15, 18),
+        "goal_dir": slice(18, 21),
+        "goal_dist": slice(21, 22),
+        "joint_pos": slice(22, 22 + nj),
+        "joint_vel": slice(22 + nj, 22 + 2 * nj),
+        "foot_contact": slice(22 + 2 * nj, observation_size(plan)),
+    }
 
 
 TASK_KINDS = ("walk", "seed")
@@ -155,7 +161,7 @@ def quat_axes(quat: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 @njit(cache=True)
 def _observe_row(qpos, qvel, feet, gx: float, gy: float, dist: float, out) -> None:
-    """One observation row (see the module table) into out (OBS_SIZE,) float32; dist = horizontal goal distance."""
+    """One observation row (see the module table) into out (observation_size,) float32; dist = horizontal goal distance."""
     out[0] = qpos[0]
     out[1] = qpos[1]
     out[2] = qpos[2]
@@ -201,9 +207,9 @@ def _observe(qpos, qvel, feet, goal, out) -> None:
 
 
 def observe(qpos: np.ndarray, qvel: np.ndarray, feet: np.ndarray, goal: np.ndarray) -> np.ndarray:
-    """Observations (N, OBS_SIZE) float32; see the module table.  qpos (N, 7+33), qvel (N, 6+33),
-    feet (N, 4) 0/1, goal (N, 2)."""
-    out = np.empty((qpos.shape[0], OBS_SIZE), dtype=np.float32)
+    """Observations (N, observation_size) float32; see the module table.  qpos (N, 7 + hinges), qvel
+    (N, 6 + hinges), feet (N, feet) 0/1, goal (N, 2)."""
+    out = np.empty((qpos.shape[0], 22 + 2 * (qpos.shape[1] - 7) + feet.shape[1]), dtype=np.float32)
     _observe(qpos, qvel, feet, goal, out)
     return out
 
@@ -235,7 +241,7 @@ def step_outcome(qpos, qvel, sens, feet_adr, fall_adr, goal, dist, action_sq, un
     height at reset.  cos_max_tilt > -1 and min_height_frac > 0 switch the posture rules on;
     torque_cost is per action dimension (the task's torque_cost / nu).
     In and out: dist (N,), the goal distance (previous in, new out); steps (N,) += 1.
-    Out: feet (N, 4) 0/1; obs (N, OBS_SIZE) float32; reward (N,); terms (N, 4) in REWARD_TERMS
+    Out: feet (N, feet) 0/1; obs (N, observation_size) float32; reward (N,); terms (N, 4) in REWARD_TERMS
     order; flags (N, 4) bool: reached, fell, terminated, truncated.
     One compiled pass instead of ~70 numpy calls on (N, ~90) arrays (~0.1 ms a step at N = 10).
     """

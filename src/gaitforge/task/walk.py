@@ -6,7 +6,8 @@ only, so a tall body could bank a 1-2 m lunge, topple onto its legs and lie ther
 every lesson's pass mark.  Here the reward per step is bounded, standing earns nothing,
 and an unhealthy body ends its episode.
 
-Observation (egocentric: no world x or y; ``observation_structure`` gives the slices):
+Observation (egocentric: no world x or y; ``observation_structure(plan)`` gives the slices of any
+body plan; the indices below are the quadruped's, 140 in all):
 
 | index   | meaning                                                             | unit   |
 |---------|---------------------------------------------------------------------|--------|
@@ -38,54 +39,132 @@ in ``task.rewards`` (``WEIGHTS`` gives the defaults):
   height at reset.  Small: that the episode ends is the loss.
 - ``healthy`` = 1 on every step that ends healthy.  Weight 0 by default: a per-step bonus makes
   standing still pay more than walking once episodes are long enough.
+
+These five are computed in the compiled kernel (``step_outcome``).  A term added with
+``@reward_term(name, weight)`` is a numpy function of the step (``StepContext`` -> (N,) raw values)
+evaluated after it, with its weight under ``task.rewards.<name>``; its weighted value goes into
+``info["reward_terms"]`` and the reward, after the five.
 """
 
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
+from typing import Callable
 
 import numpy as np
 from numba import njit
 
-from ..body import parts
 from ..body.genome import Genome
+from ..body.plan import BodyPlan
 from .goal_reach import floor_contacts
 
-N_JOINTS = 3 * len(parts.ACTUATED_PARTS)
-N_FEET = len(parts.FEET)
-GENOME_SIZE = 3 * len(parts.SECTIONS)
-OBS_SIZE = 13 + 3 * N_JOINTS + N_FEET + GENOME_SIZE
+#: The compiled terms, in the kernel's column order.
 REWARD_TERMS = ("walk", "arrival", "action", "fall", "healthy")
-#: Default weight of every reward term (``task.rewards`` overrides any of them).
+#: Default weight of every reward term, plug-in ones included (``task.rewards`` overrides any of them).
 WEIGHTS: dict[str, float] = {"walk": 1.0, "arrival": 10.0, "action": 0.01, "fall": 10.0, "healthy": 0.0}
 
 _J0 = 13
-OBSERVATION_STRUCTURE: dict[str, slice] = {
-    "height": slice(0, 1),
-    "velocity": slice(1, 4),
-    "angular_velocity": slice(4, 7),
-    "gravity": slice(7, 10),
-    "goal_distance": slice(10, 11),
-    "goal_bearing": slice(11, 13),
-    "joint_pos": slice(_J0, _J0 + N_JOINTS),
-    "joint_vel": slice(_J0 + N_JOINTS, _J0 + 2 * N_JOINTS),
-    "last_action": slice(_J0 + 2 * N_JOINTS, _J0 + 3 * N_JOINTS),
-    "foot_contact": slice(_J0 + 3 * N_JOINTS, _J0 + 3 * N_JOINTS + N_FEET),
-    "genome": slice(_J0 + 3 * N_JOINTS + N_FEET, OBS_SIZE),
-}
+
+
+def observation_structure(plan: BodyPlan) -> dict[str, slice]:
+    """name -> slice of the observation of a body of ``plan`` (the Gymnasium ``observation_structure`` idea)."""
+    nj, nf = plan.n_joints, len(plan.feet)
+    return {
+        "height": slice(0, 1),
+        "velocity": slice(1, 4),
+        "angular_velocity": slice(4, 7),
+        "gravity": slice(7, 10),
+        "goal_distance": slice(10, 11),
+        "goal_bearing": slice(11, 13),
+        "joint_pos": slice(_J0, _J0 + nj),
+        "joint_vel": slice(_J0 + nj, _J0 + 2 * nj),
+        "last_action": slice(_J0 + 2 * nj, _J0 + 3 * nj),
+        "foot_contact": slice(_J0 + 3 * nj, _J0 + 3 * nj + nf),
+        "genome": slice(_J0 + 3 * nj + nf, observation_size(plan)),
+    }
+
+
+def observation_size(plan: BodyPlan) -> int:
+    """Length of the observation of a body of ``plan`` (140 for the quadruped)."""
+    return _J0 + 3 * plan.n_joints + len(plan.feet) + plan.genome_size
+
+
+# --------------------------------------------------------------------------- plug-in reward terms
+
+@dataclass(frozen=True)
+class StepContext:
+    """What a plug-in term sees of one control step of N envs, after the compiled kernel (views, do not write)."""
+
+    qpos: np.ndarray  #: (N, nq) at the end of the step (free joint first: torso x, y, z, quaternion w, x, y, z)
+    qvel: np.ndarray  #: (N, nv)
+    action: np.ndarray  #: (N, nu) the clipped action applied
+    feet: np.ndarray  #: (N, feet) 0/1 floor contact
+    reached: np.ndarray  #: (N,) bool
+    fell: np.ndarray  #: (N,) bool
+    unstable: np.ndarray  #: (N,) bool (the term is set to 0 there)
+    control_dt: float  #: s per control step
+
+
+#: Plug-in terms by name, evaluated after the compiled ones in this order: StepContext -> (N,) raw values.
+PLUGIN_TERMS: dict[str, Callable[[StepContext], np.ndarray]] = {}
+
+
+def reward_term(name: str, weight: float):
+    """Decorator: add a reward term ``name`` (its raw value per env, signed) with default weight ``weight``.
+
+    The term is then a key of ``task.rewards`` (``--set task.rewards.<name>=w``) and of ``info["reward_terms"]``.
+    """
+    if name in REWARD_TERMS or not name.isidentifier():
+        raise ValueError(f"reward term name {name!r} is taken or not an identifier")
+
+    def add(fn: Callable[[StepContext], np.ndarray]) -> Callable[[StepContext], np.ndarray]:
+        PLUGIN_TERMS[name] = fn
+        WEIGHTS[name] = float(weight)
+        return fn
+    return add
+
+
+def remove_reward_term(name: str) -> None:
+    """Forget a plug-in term (the compiled ones stay)."""
+    if name in PLUGIN_TERMS:
+        del PLUGIN_TERMS[name]
+        del WEIGHTS[name]
+
+
+def reward_terms() -> tuple[str, ...]:
+    """Every term's name, in ``info["reward_terms"]`` order: the compiled ones, then the plug-ins."""
+    return REWARD_TERMS + tuple(PLUGIN_TERMS)
+
+
+def plugin_weights(task) -> np.ndarray:
+    """The weight of every plug-in term (``PLUGIN_TERMS`` order) under a ``TaskConfig``'s ``rewards``."""
+    w = {**WEIGHTS, **dict(task.rewards)}
+    return np.array([float(w[t]) for t in PLUGIN_TERMS], dtype=np.float64)
+
+
+def add_plugin_terms(ctx: StepContext, weights: np.ndarray, values: np.ndarray) -> None:
+    """values (N, 1 + len(reward_terms())): write each plug-in term's weighted value after the compiled
+    ones and add it to the reward (column 0); 0 for unstable envs."""
+    base = 1 + len(REWARD_TERMS)
+    for k, fn in enumerate(PLUGIN_TERMS.values()):
+        v = weights[k] * np.asarray(fn(ctx), dtype=np.float64)
+        v = np.where(ctx.unstable, 0.0, v)
+        values[:, base + k] = v
+        values[:, 0] += v
 
 # The numbers the outcome kernel takes, in this order (``params``).
 PARAMS = ("cos_max_tilt", "min_height_frac", "max_steps", "goal_radius", "target_speed", "control_dt",
           "frame_skip") + tuple(f"w_{t}" for t in REWARD_TERMS)
 _COS, _MINH, _MAXS, _RAD, _VSTAR, _CDT, _FSKIP, _WWALK, _WARR, _WACT, _WFALL, _WHEALTHY = range(len(PARAMS))
 
-_LOG_LO, _LOG_HI = math.log(parts.SCALE_MIN), math.log(parts.SCALE_MAX)
-
-
 def genome_features(genome: Genome) -> np.ndarray:
-    """(GENOME_SIZE,) the genome's scales on a log scale, bounds mapped to -1 and +1 (scale 1 -> 1/3)."""
+    """(genome_size,) the genome's scales on a log scale, its plan's bounds mapped to -1 and +1
+    (the quadruped's scale 1 -> 1/3)."""
+    low, high = genome.plan.scale_bounds
+    log_lo, log_hi = math.log(low), math.log(high)
     x = np.log(np.asarray(genome.scales, dtype=np.float64).ravel())
-    return (2.0 * (x - _LOG_LO) / (_LOG_HI - _LOG_LO) - 1.0).astype(np.float64)
+    return (2.0 * (x - log_lo) / (log_hi - log_lo) - 1.0).astype(np.float64)
 
 
 def make_params(task, control_dt: float) -> np.ndarray:
@@ -98,7 +177,7 @@ def make_params(task, control_dt: float) -> np.ndarray:
 
 @njit(cache=True)
 def _observe_row(qpos, qvel, feet, last_action, features, gx: float, gy: float, start_z: float, out) -> None:
-    """One observation row (module table) into out (OBS_SIZE,) float32."""
+    """One observation row (module table) into out (observation_size,) float32."""
     w, x, y, z = qpos[3], qpos[4], qpos[5], qpos[6]
     # Torso rotation matrix R (columns: the torso's x, y, z axes in world frame).
     r00 = 1.0 - 2.0 * (y * y + z * z)
@@ -148,7 +227,7 @@ def _observe_row(qpos, qvel, feet, last_action, features, gx: float, gy: float, 
 
 @njit(cache=True)
 def observe_rows(qpos, qvel, feet, last_action, features, goal, start_z, out) -> None:
-    """Observations of N envs into out (N, OBS_SIZE) float32."""
+    """Observations of N envs into out (N, observation_size) float32."""
     for i in range(qpos.shape[0]):
         _observe_row(qpos[i], qvel[i], feet[i], last_action[i], features[i], goal[i, 0], goal[i, 1], start_z[i], out[i])
 
@@ -160,10 +239,11 @@ def step_outcome(qpos, qvel, xy_before, sens, feet_adr, fall_adr, goal, dist, ct
 
     In: qpos (N, nq), qvel (N, nv) at the end of the step; xy_before (N, 2) torso position at its
     start; sens (N, nsensordata); ctrl (N, nu) the clipped action; action_sq (N,) its sum of
-    squares; unstable (N,) bool; start_z (N,) torso height at reset; features (N, GENOME_SIZE);
+    squares; unstable (N,) bool; start_z (N,) torso height at reset; features (N, genome_size);
     params (``PARAMS``).  In and out: dist (N,) goal distance; steps (N,) += 1; last_action (N, nu)
-    = ctrl.  Out: feet (N, 4); obs (N, OBS_SIZE) float32; values (N, 1 + len(REWARD_TERMS)): reward,
-    then the weighted terms; flags (N, 4) bool: reached, fell, terminated, truncated.
+    = ctrl.  Out: feet (N, feet); obs (N, observation_size) float32; values (N, >= 1 + len(REWARD_TERMS)):
+    reward, then the weighted terms (columns after them are the plug-ins'); flags (N, 4) bool: reached,
+    fell, terminated, truncated.
     """
     vstar = params[_VSTAR]
     nu = ctrl.shape[1]

@@ -2,8 +2,9 @@
 
 ``world`` assembles it: the arena (``arena.make_arena``) comes first, then the creature
 (``body.builder.add_creature``: its bodies and actuators, in the arena's world body), then the
-contact sensors between the floor and the feet, torso and head, in that order (the order of a
-model's elements is part of its numbers).
+contact sensors between the floor and the plan's feet, then its fall parts (the quadruped's torso and
+head), in that order (the order of a model's elements is part of its numbers).  The genome's plan
+says which creature.
 """
 
 from __future__ import annotations
@@ -13,30 +14,30 @@ from pathlib import Path
 
 import mujoco
 
-from ..body import parts
 from ..body.builder import BodyConfig, add_creature, geom_name, set_genome
 from ..body.genome import Genome, validate
+from ..body.plan import BodyPlan
 from .arena import FLOOR, ArenaConfig, make_arena
 
 
-def _add_contact_sensors(spec: mujoco.MjSpec) -> None:
-    """``<foot>_floor`` for every foot, then ``torso_floor`` and ``head_floor``: 1.0 while the part touches the floor."""
+def _add_contact_sensors(spec: mujoco.MjSpec, plan: BodyPlan) -> None:
+    """``<foot>_floor`` for every foot, then ``<part>_floor`` for every fall part: 1.0 while the part touches the floor."""
     def contact_sensor(name: str, part: str) -> None:
         spec.add_sensor(name=name, type=mujoco.mjtSensor.mjSENS_CONTACT, objtype=mujoco.mjtObj.mjOBJ_GEOM,
                         objname=FLOOR, reftype=mujoco.mjtObj.mjOBJ_GEOM, refname=geom_name(part),
                         intprm=[1, 0, 1])  # data="found", no reduction, 1 slot: 1.0 if touching
 
-    for foot in parts.FEET:
+    for foot in plan.feet:
         contact_sensor(f"{foot}_floor", foot)
-    for part in ("torso", "head"):
+    for part in plan.fall_parts:
         contact_sensor(f"{part}_floor", part)
 
 
-def _scene(body: BodyConfig, arena: ArenaConfig, textures: bool) -> mujoco.MjSpec:
+def _scene(body: BodyConfig, arena: ArenaConfig, textures: bool, plan: BodyPlan) -> mujoco.MjSpec:
     """Arena, creature and sensors, with every element the genome does not change."""
     spec = make_arena(arena, textures=textures)
-    add_creature(spec, body)
-    _add_contact_sensors(spec)
+    add_creature(spec, body, plan)
+    _add_contact_sensors(spec, plan)
     return spec
 
 
@@ -45,12 +46,12 @@ def build_spec(genome: Genome, body: BodyConfig = BodyConfig(), textures: bool =
     """The whole scene (arena + creature) as an MjSpec.  Raises GenomeError if invalid.
     ``textures=False``: the same physics without the arena's textures (see ``make_arena``)."""
     validate(genome)
-    spec = _scene(body, arena, textures)
+    spec = _scene(body, arena, textures, genome.plan)
     set_genome(spec, genome, body)
     return spec
 
 
-_TEMPLATES: dict[tuple[BodyConfig, ArenaConfig, bool], mujoco.MjSpec] = {}
+_TEMPLATES: dict[tuple[BodyConfig, ArenaConfig, bool, BodyPlan], mujoco.MjSpec] = {}
 _TEMPLATE_LOCK = threading.Lock()
 
 
@@ -58,16 +59,16 @@ def build_model(genome: Genome, body: BodyConfig = BodyConfig(), textures: bool 
                 arena: ArenaConfig = ArenaConfig()) -> mujoco.MjModel:
     """Compile the scene for a genome (``textures=False`` for models that are never drawn: faster).
 
-    The scene's elements are made once per (body config, arena, textures) and kept; each call rewrites
+    The scene's elements are made once per (body config, arena, textures, plan) and kept; each call rewrites
     the genome's values and compiles: ~1 ms against ~2.3 ms for a fresh ``build_spec``, and the
     same model byte for byte (tested).
     """
     validate(genome)
     with _TEMPLATE_LOCK:
-        key = (body, arena, textures)
+        key = (body, arena, textures, genome.plan)
         spec = _TEMPLATES.get(key)
         if spec is None:
-            spec = _TEMPLATES[key] = _scene(body, arena, textures)
+            spec = _TEMPLATES[key] = _scene(body, arena, textures, genome.plan)
         set_genome(spec, genome, body)
         return spec.compile()
 

@@ -1,0 +1,144 @@
+"""A body plan as a value: a creature's parts, its genome and the rules on it, and the registry of plans.
+
+A plan is everything that differs between a quadruped, a biped or a hexapod; the builder, the genome,
+the tasks (observation and action sizes), the batched simulation and the search read it from the plan
+a run names (``body.plan``), never from module constants.  Every part is a capsule hanging from its
+parent by three hinges (about x, y, z); the root part (``parts[0]``) carries the free joint.
+
+Adding a plan is one module: ``body/plans/<name>.py`` that builds a ``BodyPlan`` and calls ``register``
+(found by name, ``body.plan: <name>``), or any importable module named as ``module:attribute``
+(``body.plan: mypkg.bodies:BIPED``), which is how a plan from outside the package is given.
+"""
+
+from __future__ import annotations
+
+import importlib
+import math
+from dataclasses import dataclass
+from typing import Callable, Mapping
+
+import numpy as np
+
+from .geometry import Capsule, Placement
+
+JOINT_AXES = ("x", "y", "z")
+
+
+@dataclass(frozen=True, eq=False)
+class BodyPlan:
+    """One body plan; compared and hashed by identity (a plan is made once, at import).
+
+    A genome of the plan is a (len(sections), 3) array of (x, y, z) scales within ``scale_bounds``
+    (y: the capsule's long axis); ``capsules`` and ``placement`` turn one into metres.
+    """
+
+    name: str  #: the key it is registered under (``body.plan``)
+    parts: tuple[str, ...]  #: every part, the root first, each after its parent
+    parent: Mapping[str, str]  #: part -> its parent, for every part but the root
+    part_section: Mapping[str, str]  #: part -> the genome section (row) that sizes it
+    sections: tuple[str, ...]  #: genome rows, in order
+    scale_bounds: tuple[float, float]  #: (low, high) of every scale
+    feet: tuple[str, ...]  #: parts whose floor contact is observed (in this order)
+    fall_parts: tuple[str, ...]  #: parts whose floor contact is a fall
+    joint_range_deg: Mapping[str, tuple[tuple[float, float], ...]]  #: actuated part -> 3 (lo, hi) limits, deg
+    capsules: Callable[[np.ndarray], dict[str, Capsule]]  #: scales -> capsule per section (m)
+    placement: Callable[[np.ndarray], Placement]  #: scales -> rest pose of every part (world frame)
+    constraints: tuple[str, ...]  #: names of the rules a valid genome keeps (besides 'bounds')
+    violations: Callable[[np.ndarray], list[str]]  #: scales within bounds -> names of broken constraints
+    repair: Callable[[np.ndarray], np.ndarray]  #: any scales -> valid ones, deterministically
+    colors: Mapping[str, list[float]]  #: part -> RGBA
+    density: float = 1000.0  #: kg/m^3, the default of ``body.density``
+
+    def __reduce__(self):  # pickles as its name: unpickling finds the one registered plan
+        return (get_plan, (self.name,))
+
+    @property
+    def root(self) -> str:
+        return self.parts[0]
+
+    @property
+    def actuated_parts(self) -> tuple[str, ...]:
+        """Every part but the root, in action order (3 actions each: x, y, z)."""
+        return self.parts[1:]
+
+    @property
+    def action_size(self) -> int:
+        return 3 * len(self.actuated_parts)
+
+    @property
+    def n_joints(self) -> int:
+        """Hinges (3 per actuated part): the length of the joint angle and velocity observations."""
+        return 3 * len(self.actuated_parts)
+
+    @property
+    def genome_shape(self) -> tuple[int, int]:
+        return (len(self.sections), 3)
+
+    @property
+    def genome_size(self) -> int:
+        return 3 * len(self.sections)
+
+    @property
+    def section_index(self) -> dict[str, int]:
+        return {name: i for i, name in enumerate(self.sections)}
+
+    def joint_names(self, part: str) -> tuple[str, str, str]:
+        """The three hinge names of a part, about its x, y and z axes."""
+        return tuple(f"{part}_j{a}" for a in JOINT_AXES)  # type: ignore[return-value]
+
+
+PLANS: dict[str, BodyPlan] = {}
+
+
+def register(plan: BodyPlan) -> BodyPlan:
+    """Make a plan known by its name (a plan module calls this when imported)."""
+    PLANS[plan.name] = plan
+    return plan
+
+
+def get_plan(name: str) -> BodyPlan:
+    """The plan called ``name``: a registered one, ``gaitforge.body.plans.<name>``, or ``module:attribute``.
+
+    Raises KeyError (one line naming the known plans) if none is found.
+    """
+    if name in PLANS:
+        return PLANS[name]
+    if ":" in name:
+        module, _, attr = name.partition(":")
+        try:
+            plan = getattr(importlib.import_module(module), attr)
+        except Exception as e:  # a module that fails to import raises anything: one line naming it
+            raise KeyError(f"cannot load body plan '{name}': {type(e).__name__}: {e}") from None
+        if not isinstance(plan, BodyPlan):
+            raise KeyError(f"'{name}' is a {type(plan).__name__}, not a BodyPlan")
+        PLANS.setdefault(plan.name, plan)
+        PLANS[name] = plan
+        return plan
+    if name.isidentifier():
+        try:
+            importlib.import_module(f"{__package__}.plans.{name}")
+        except ModuleNotFoundError:
+            pass
+    if name in PLANS:
+        return PLANS[name]
+    raise KeyError(f"unknown body plan '{name}' (known: {', '.join(known_plans())}; "
+                   f"or module:attribute for a plan outside the package)")
+
+
+def known_plans() -> list[str]:
+    """The plans in ``body/plans/`` and any registered since."""
+    from importlib.resources import files
+
+    here = {p.name[:-3] for p in files(f"{__package__}.plans").iterdir()
+            if p.name.endswith(".py") and not p.name.startswith("_")}
+    return sorted(here | {k for k in PLANS if ":" not in k})
+
+
+def capsules_from(scales: np.ndarray, sections: tuple[str, ...], radius: Mapping[str, float],
+                  half_length: Mapping[str, float]) -> dict[str, Capsule]:
+    """Capsule per section from scales (rows in ``sections`` order): r = r0 sqrt(sx sz), h = h0 sy."""
+    out = {}
+    for i, sec in enumerate(sections):
+        sx, sy, sz = (float(v) for v in scales[i])
+        out[sec] = Capsule(radius[sec] * math.sqrt(sx * sz), half_length[sec] * sy)
+    return out
