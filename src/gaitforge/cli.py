@@ -97,7 +97,7 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--torque", type=float, default=250.0, help="torque multiplier T (default 250)")
     b.set_defaults(func=_body)
 
-    from .commands import add_commands  # train, report, play, bench
+    from .commands import add_commands  # train, report, play, bench, sweep
 
     add_commands(sub)
     return p

@@ -14,6 +14,12 @@ from ..errors import UserError, seed_arg
 
 
 def _report(args: argparse.Namespace) -> int:
+    if len(args.runs) == 1 and (Path(args.runs[0]) / "sweep.json").is_file():  # a sweep: its summary (issue 17)
+        from ..sweep.summary import write_summary
+
+        for p in write_summary(args.runs[0], args.out, print_table=True):
+            print(f"wrote {p}")
+        return 0
     from .build import build_report
 
     index = build_report(args.runs, args.out, video=not args.no_video, video_steps=args.video_steps,
@@ -66,7 +72,7 @@ def _play(args: argparse.Namespace) -> int:
         print(f"{what}; opening MuJoCo's viewer (close the window to stop)")
         try:
             res = record_episode(body.genome, run.cfg.body_config(), task, act, None, seed=args.seed,
-                                 steps=args.steps, viewer=True)
+                                 steps=args.steps, viewer=True, world=run.cfg.world_model())
         except Exception as e:  # no usable GL display, viewer failed to start
             raise UserError(f"cannot open the viewer ({type(e).__name__}: {e}); use --video FILE") from None
         print(f"episode: {res.describe()}")
@@ -74,7 +80,7 @@ def _play(args: argparse.Namespace) -> int:
 
     print(what)
     res = record_episode(body.genome, run.cfg.body_config(), task, act, out, seed=args.seed, steps=args.steps,
-                         label=f"{run.name} · {gen} · lesson {lesson}", progress=not args.no_progress)
+                         world=run.cfg.world_model(), label=f"{run.name} · {gen} · lesson {lesson}", progress=not args.no_progress)
     if res.note:
         print(res.note)
     print(f"wrote {res.path} ({res.frames} frames, {res.seconds:.1f} s at {res.fps:g} fps)")

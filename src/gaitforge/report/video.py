@@ -123,7 +123,7 @@ def follow_view(centre: np.ndarray, heading: float, distance: float) -> View:
 
 def record_episode(genome, body_cfg, task_cfg, act: Callable[[np.ndarray], np.ndarray], path: str | Path | None, *,
                    seed: int = 0, steps: int | None = None, height: int = VIDEO_HEIGHT, width: int = VIDEO_WIDTH,
-                   label: str = "", progress: bool = True, viewer: bool = False) -> EpisodeResult:
+                   label: str = "", progress: bool = True, viewer: bool = False, world=None) -> EpisodeResult:
     """Run one deterministic episode of `genome` under policy `act` and render it.
 
     Args:
@@ -135,6 +135,7 @@ def record_episode(genome, body_cfg, task_cfg, act: Callable[[np.ndarray], np.nd
         label: text for the top-left caption (e.g. 'run tiny, generation 4').
         progress: tqdm progress bar on stderr (shown when stderr is a terminal).
         viewer: show the episode in MuJoCo's interactive viewer (needs a display) instead of writing a file.
+        world: the world (``world.kinds``; None: flat), its terrain drawn as the episode made it.
     """
     from ..sim.backend import make_backend
     from ..render import annotate
@@ -146,7 +147,7 @@ def record_episode(genome, body_cfg, task_cfg, act: Callable[[np.ndarray], np.nd
         from dataclasses import replace
 
         task_cfg = replace(task_cfg, max_episode_steps=limit)
-    sim = make_backend([genome], body_cfg, task_cfg, nthread=0, seed=seed)
+    sim = make_backend([genome], body_cfg, task_cfg, nthread=0, seed=seed, world=world)
     try:
         obs = sim.reset_env(0)
         model = sim.model(0)
@@ -243,3 +244,31 @@ def _watch(sim, act, obs, limit: int, fps: float, start: float, root: str) -> Ep
                 obs, ret, n = sim.reset_env(0), 0.0, 0
             time.sleep(max(0.0, 1.0 / fps - (time.perf_counter() - t0)))
     return EpisodeResult(None, "viewer", 0, n, outcome, ret, start, sim.goal_distance(0), fps)
+
+
+def world_still(genome, body_cfg, task_cfg, world, path: str | Path, *, seed: int = 0, height: int = 360,
+                width: int = 640) -> Path:
+    """A PNG of `genome` standing at its start in `world`, seen from behind and above, looking toward its goal
+    (the episode's terrain as the reset of seed `seed` drew it)."""
+    from ..sim.backend import make_backend
+    from .build import _imwrite
+
+    sim = make_backend([genome], body_cfg, task_cfg, nthread=0, seed=seed, world=world)
+    try:
+        sim.reset_env(0)
+        data = sim.data(0)
+        start_xy = sim.root_position(0)[0:2]
+        to_goal = sim.goal_position(0) - start_xy
+        heading = math.atan2(to_goal[1], to_goal[0])
+        ahead = start_xy + 4.0 * np.array([math.cos(heading), math.sin(heading)])
+        look = (float(ahead[0]), float(ahead[1]), sim.terrain_height(0, float(ahead[0]), float(ahead[1])))
+        view = View(look, 10.0, math.degrees(heading) + 25.0, -18.0)  # from behind the body, toward the goal
+        with Renderer(sim.model(0), height, width, camera=view, nice=True) as r:
+            img = r.frame(data)
+        label = f"world: {sim.world.kind}"
+        from ..render import annotate
+
+        _imwrite(Path(path), annotate(img, [label]))
+        return Path(path)
+    finally:
+        sim.close()

@@ -13,6 +13,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..world.base import World
+
 
 @dataclass
 class StepResult:
@@ -62,6 +64,7 @@ class Backend(abc.ABC):
     obs_size: int  #: length of one observation
     nu: int  #: length of one action (the plan's action_size)
     reward_terms: tuple[str, ...]  #: the names of StepResult.terms
+    world: "World"  #: the world the bodies are in (``world.kinds``; flat unless configured)
 
     # ------------------------------------------------------------------ set-up
     @abc.abstractmethod
@@ -119,6 +122,10 @@ class Backend(abc.ABC):
     def goal_distance(self, i: int) -> float:
         """Env i's horizontal torso-to-goal distance (m) after its last reset or step."""
 
+    @abc.abstractmethod
+    def terrain_height(self, i: int, x: float, y: float) -> float:
+        """Height (m) of env i's terrain, as its last reset made it, at (x, y) m (0 on the flat floor)."""
+
     # ------------------------------------------------------------------ drawing
     @abc.abstractmethod
     def model(self, i: int):
@@ -134,8 +141,9 @@ class Backend(abc.ABC):
 
 
 def make_backend(genomes: list, body, task, nthread: int = 0, seed: int | None = None,
-                 textures: bool = True) -> Backend:
-    """The backend for ``genomes`` built as ``body`` on ``task``: MuJoCo's batch (``GoalReachBatch``)."""
+                 textures: bool = True, world: World | None = None) -> Backend:
+    """The backend for ``genomes`` built as ``body`` on ``task`` in ``world`` (None: flat): MuJoCo's batch
+    (``GoalReachBatch``)."""
     from .batch import GoalReachBatch
 
-    return GoalReachBatch(genomes, body, task, nthread=nthread, seed=seed, textures=textures)
+    return GoalReachBatch(genomes, body, task, nthread=nthread, seed=seed, textures=textures, world=world)

@@ -1,0 +1,178 @@
+"""The sweep directory: ordinary run directories side by side, and the sweep's own files.
+
+Layout::
+
+    sweep.json        {"format": "gaitforge.sweep", "version": 1, "source": the sweep file,
+                       "spec": the checked sweep spec (``SweepSpec.to_dict``),
+                       "runs": [{"name", "setting", "seed"}, ...] in run order}
+    runs.csv          one row per run: name, setting, seed, status, steps, total_steps, generations,
+                      lesson, fitness_max, attempts (rewritten as runs progress)
+    runs.md           the same table for a person
+    train.lock        the driver's pid; its flock (``RunDir.lock``) keeps a second driver out of the sweep
+    <run name>/       an ordinary run directory (``gaitforge train``; ``run.store``)
+    .logs/<run>.log   every attempt's ``gaitforge train`` output, each after a ``=== attempt`` line
+    summary.md, summary.json, curves-<setting>.png   ``gaitforge sweep-report``
+
+Only files and hidden folders sit beside the runs, so ``gaitforge results`` and
+``scripts/collect_results.sh`` read a sweep directory as a folder of runs.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import json
+import os
+from pathlib import Path
+from typing import Any
+
+from ..errors import UserError
+from ..run.store import atomic_write
+
+FORMAT = "gaitforge.sweep"
+FORMAT_VERSION = 1
+STATUS_COLUMNS = ("name", "setting", "seed", "status", "steps", "total_steps", "generations", "lesson",
+                  "fitness_max", "attempts")
+ATTEMPT_MARK = "=== attempt"
+
+
+class SweepDir:
+    """One sweep directory; see the module docstring."""
+
+    def __init__(self, path: str | Path):
+        self.path = Path(path)
+        self._lock = None
+
+    @classmethod
+    def check_new_or_ours(cls, path: str | Path, run_names: list[str]) -> None:
+        """UserError unless `path` is absent, empty, a sweep, or a folder of nothing but runs of this
+        sweep (as ``scripts/reproduce_seed.sh`` left them before it ran a sweep): a file, or a folder of
+        anything else, is never written into."""
+        p = Path(path)
+        if p.exists() and not p.is_dir():
+            raise UserError(f"{p} exists and is not a directory")
+        if not p.exists():
+            return
+        if (p / "sweep.json").exists():
+            cls.open(p)
+            return
+        entries = [e for e in p.iterdir() if not e.name.startswith(".")]
+        if not all(e.is_dir() and e.name in run_names for e in entries):
+            raise UserError(f"{p} is not a sweep directory (no sweep.json) and holds other things: "
+                            "give a new or empty --out")
+        for e in entries:  # only this sweep's run names: adopted if they are runs (configs are checked later)
+            if run_slot(e) == "other":
+                raise UserError(f"{e} is not a gaitforge run; a sweep puts its runs there: move it away")
+
+    @classmethod
+    def open(cls, path: str | Path) -> "SweepDir":
+        """An existing sweep directory, or UserError (one line) saying why `path` is not one."""
+        p = Path(path)
+        if not p.is_dir():
+            raise UserError(f"{p} is not a directory")
+        meta = p / "sweep.json"
+        if not meta.is_file():
+            raise UserError(f"{p} is not a sweep directory (no sweep.json)")
+        try:
+            d = json.loads(meta.read_text())
+        except (OSError, UnicodeDecodeError, json.JSONDecodeError) as e:
+            raise UserError(f"{meta} is unreadable: {e}") from None
+        if not isinstance(d, dict) or d.get("format") != FORMAT or not isinstance(d.get("spec"), dict):
+            raise UserError(f"{p} is not a sweep directory (sweep.json has another format)")
+        if d.get("version") != FORMAT_VERSION:
+            raise UserError(f"{p}: sweep format version {d.get('version')!r} is not supported")
+        return cls(p)
+
+    def meta(self) -> dict[str, Any]:
+        return json.loads((self.path / "sweep.json").read_text())
+
+    def write_meta(self, source: str | None, spec: dict[str, Any], runs: list[dict[str, Any]]) -> None:
+        self.path.mkdir(parents=True, exist_ok=True)
+        atomic_write(self.path / "sweep.json", json.dumps(
+            {"format": FORMAT, "version": FORMAT_VERSION, "source": source, "spec": spec, "runs": runs},
+            indent=2) + "\n")
+
+    def lock(self) -> None:
+        """Hold the sweep for this driver: ``RunDir.lock``'s flock on DIR/train.lock (released when the
+        process ends, a kill included); a second driver on the same sweep is a one-line error."""
+        from ..run.store import RunDir, RunDirError
+
+        self._lock = RunDir(self.path)
+        try:
+            self._lock.lock()
+        except RunDirError as e:
+            raise UserError(str(e)) from None
+
+    def run_path(self, name: str) -> Path:
+        return self.path / name
+
+    def log_path(self, name: str) -> Path:
+        return self.path / ".logs" / f"{name}.log"
+
+    def attempts(self, name: str) -> int:
+        """How many times the run's training was started (all sweeps on this directory)."""
+        p = self.log_path(name)
+        if not p.is_file():
+            return 0
+        return sum(line.startswith(ATTEMPT_MARK) for line in p.read_text(errors="replace").splitlines())
+
+    def write_status(self, rows: list[dict[str, Any]]) -> None:
+        """runs.csv and runs.md, each replaced at once."""
+        buf = io.StringIO()
+        w = csv.DictWriter(buf, STATUS_COLUMNS, lineterminator="\n")
+        w.writeheader()
+        w.writerows(rows)
+        atomic_write(self.path / "runs.csv", buf.getvalue())
+        done = sum(r["status"] == "finished" for r in rows)
+        lines = [f"# Sweep {self.path.name}: {done} of {len(rows)} runs finished", "",
+                 "| " + " | ".join(STATUS_COLUMNS) + " |", "|" + "---|" * len(STATUS_COLUMNS)]
+        lines += ["| " + " | ".join(str(r[c]) for c in STATUS_COLUMNS) + " |" for r in rows]
+        atomic_write(self.path / "runs.md", "\n".join(lines) + "\n")
+
+    def status(self) -> list[dict[str, str]]:
+        p = self.path / "runs.csv"
+        if not p.is_file():
+            return []
+        return list(csv.DictReader(io.StringIO(p.read_text())))
+
+
+#: What ``RunDir.create`` writes before run.json: a folder of only these was cut short while being created.
+_CREATE_FILES = {"train.lock", "best", "checkpoints", "config.yaml", ".config.yaml.tmp", "metrics.csv",
+                 "population.jsonl", ".run.json.tmp"}
+
+
+def run_slot(run_dir: Path) -> str:
+    """What is where a sweep's run goes: 'empty' (nothing, an empty folder, or a run cut short while
+    ``gaitforge train`` created it), 'run' (a gaitforge run) or 'other' (never touched)."""
+    if not run_dir.exists():
+        return "empty"
+    if not run_dir.is_dir():
+        return "other"
+    if (run_dir / "run.json").is_file():
+        try:
+            return "run" if json.loads((run_dir / "run.json").read_text()).get("format") == "gaitforge.run" else "other"
+        except (OSError, ValueError, AttributeError):
+            return "other"
+    return "empty" if {e.name for e in run_dir.iterdir()} <= _CREATE_FILES else "other"
+
+
+def last_metrics_row(run_dir: Path) -> dict[str, str] | None:
+    """The last complete row of a run's metrics.csv (read from its end: cheap for long runs), or None."""
+    p = run_dir / "metrics.csv"
+    try:
+        with open(p, "rb") as f:
+            header = f.readline().decode().strip().split(",")
+            f.seek(0, os.SEEK_END)
+            size = f.tell()
+            f.seek(max(0, size - 4096))
+            tail = f.read().decode(errors="replace")
+    except OSError:
+        return None
+    lines = tail.split("\n")
+    complete = [x.strip() for x in lines[:-1] if x.strip()]  # the piece after the last newline is unfinished
+    if not complete:
+        return None
+    values = complete[-1].split(",")
+    if len(values) != len(header) or not values[0].isdigit():  # the header, or a row cut by the 4 kB window
+        return None
+    return dict(zip(header, values))
