@@ -43,7 +43,7 @@ def test_feet_on_the_terrain_and_no_interpenetration_at_reset(kind):
         clear = [foot_clearance(m, d, b.world, g) for g in b._foot_geoms] if b.world.terrain else [
             mujoco.mj_geomDistance(m, d, g, b._floor_geom, 1e-2, None) for g in b._foot_geoms]
         assert np.all(np.abs(clear) <= FOOT_TOL), (kind, i, clear)
-        assert b.feet[i].tolist() == [1.0, 1.0, 1.0, 1.0]
+        assert b.feet[i].tolist() == [1.0] * len(b.plan.feet)
         # no contact deeper than 5 mm anywhere (the reset noise moves the feet a fraction of a mm)
         depth = [d.contact[k].dist for k in range(d.ncon)]
         assert min(depth, default=0.0) > -5e-3, (kind, i, depth)

@@ -18,6 +18,7 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
+from ..body.plan import BodyPlan
 from ..config import need
 from .arena import FLOOR, ArenaConfig
 
@@ -64,8 +65,8 @@ class World:
     def edit_arena(self, spec: mujoco.MjSpec, arena: ArenaConfig, textures: bool) -> None:
         """Change the arena before the creature goes in (flat: nothing)."""
 
-    def edit_scene(self, spec: mujoco.MjSpec) -> None:
-        """Change the whole scene once the creature and sensors are in (flat: nothing)."""
+    def edit_scene(self, spec: mujoco.MjSpec, plan: BodyPlan) -> None:
+        """Change the whole scene once the creature (of body plan ``plan``) and sensors are in (flat: nothing)."""
 
     def new_episode(self, model: mujoco.MjModel, rng: np.random.Generator, start_xy: np.ndarray,
                     goal_xy: np.ndarray) -> None:

@@ -15,7 +15,9 @@ from dataclasses import dataclass
 import mujoco
 import numpy as np
 
-from .arena import GOAL_BODY, ArenaConfig
+from ..body.builder import geom_name
+from ..body.plan import BodyPlan
+from .arena import ArenaConfig
 from .base import Params, TerrainWorld, along, need_range
 
 RAMP = 2.0  #: m, run of the pool's banks
@@ -64,11 +66,9 @@ class Water(TerrainWorld):
         spec.worldbody.add_geom(name=WATER_SURFACE, type=mujoco.mjtGeom.mjGEOM_BOX, size=[32.0, 32.0, 0.005],
                                 pos=[0, 0, -0.02], rgba=[0.2, 0.45, 0.8, 0.45], contype=0, conaffinity=0)
 
-    def edit_scene(self, spec: mujoco.MjSpec) -> None:
-        for g in spec.geoms:
-            body = g.parent
-            if body.name not in ("world", GOAL_BODY):
-                g.fluid_ellipsoid = 1.0
+    def edit_scene(self, spec: mujoco.MjSpec, plan: BodyPlan) -> None:
+        for part in plan.parts:  # every geom of the body (the plan's parts), none of the arena's
+            spec.geom(geom_name(part)).fluid_ellipsoid = 1.0
 
     def new_episode(self, model, rng, start_xy, goal_xy) -> None:
         super().new_episode(model, rng, start_xy, goal_xy)
