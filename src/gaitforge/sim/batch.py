@@ -39,6 +39,10 @@ from ..world.base import FOOT_TOL, World, foot_clearance
 from ..world.scene import FLAT, build_model
 from .backend import Backend, StepResult
 
+#: A foot sunk deeper than this (m) into the ground at reset lifts the body out (legs that hang straight never
+#: sink: their hinge noise raises the feet; a horizontal foot at the end of a chain of noisy hinges can).
+SINK_TOL = 1e-3
+
 _FULL = mujoco.mjtState.mjSTATE_FULLPHYSICS
 _MAX_QVEL = 1e3  # rad/s or m/s: beyond this the simulation has blown up
 _CLOCK0 = 1.0  # s, physics time at the start of an episode
@@ -315,9 +319,14 @@ class GoalReachBatch(Backend):
         # a foot within 5 mm of the floor stands on it.
         if self.world.terrain:
             self._set_on_terrain(i, rng)
-        else:
-            self.feet[i] = [mujoco.mj_geomDistance(m, d, g, self._floor_geom, 1e-2, None) <= 5e-3
-                            for g in self._foot_geoms]
+        clear = self._foot_clearance(i)
+        if min(clear) < -SINK_TOL:  # noise on a chain of hinges tipped a long foot into the ground: lift the body
+            st[self._iq + 2] -= min(clear)
+            self.start_z[i] -= min(clear)
+            mujoco.mj_setState(m, d, st, _FULL)
+            mujoco.mj_kinematics(m, d)
+            clear = self._foot_clearance(i)
+        self.feet[i] = [c <= FOOT_TOL for c in clear]
         self.steps[i] = 0
         self.last_action[i] = 0.0
         return self.observe(slice(i, i + 1))[0]
@@ -331,7 +340,13 @@ class GoalReachBatch(Backend):
         st[self._iq + 2] += self.ground[i]
         mujoco.mj_setState(m, d, st, _FULL)
         mujoco.mj_kinematics(m, d)
-        self.feet[i] = [foot_clearance(m, d, self.world, g) <= FOOT_TOL for g in self._foot_geoms]
+
+    def _foot_clearance(self, i: int) -> list[float]:
+        """Each foot's distance (m) to the ground in the scratch data (env i's state); < 0: sunk into it."""
+        m, d = self.models[i], self._scratch
+        if self.world.terrain:
+            return [foot_clearance(m, d, self.world, g) for g in self._foot_geoms]
+        return [mujoco.mj_geomDistance(m, d, g, self._floor_geom, 1e-2, None) for g in self._foot_geoms]
 
     def _after_physics(self) -> None:
         """The terrain height under each torso, and the world's per-env changes for the next step."""

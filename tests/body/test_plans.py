@@ -1,0 +1,156 @@
+"""Every body plan passes the quadruped's body checks: valid default and repaired genomes, feet on the floor and
+no interpenetration at reset, standing at zero action, 1000 stable random steps, an out-of-bounds genome refused
+with exit 2, and a tiny run that trains, evaluates and renders."""
+
+from __future__ import annotations
+
+import json
+
+import mujoco
+import numpy as np
+import pytest
+
+from gaitforge.body import genome as genome_mod
+from gaitforge.body.genome import Genome, sample_mutated_default
+from gaitforge.body.plan import get_plan, known_plans
+from gaitforge.run.config import resolve
+from gaitforge.sim.batch import SINK_TOL, GoalReachBatch
+from gaitforge.world.base import FOOT_TOL
+
+PLANS = ["quadruped", "hexapod", "biped"]
+
+
+@pytest.fixture(autouse=True)
+def _scratch_cwd(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)  # MuJoCo writes MUJOCO_LOG.TXT into the cwd on instability warnings
+
+
+def genomes(plan_name: str) -> list[Genome]:
+    plan = get_plan(plan_name)
+    return [Genome.default(plan)] + [sample_mutated_default(np.random.default_rng(s), plan=plan) for s in (1, 2)]
+
+
+def make_batch(plan_name: str, seed: int = 0) -> GoalReachBatch:
+    cfg = resolve(sets=[f"body.plan={plan_name}"])
+    return GoalReachBatch(genomes(plan_name), cfg.body_config(), cfg.task_config(0), nthread=0, seed=seed,
+                          textures=False, world=cfg.world_model())
+
+
+def test_the_plans_are_found():
+    assert set(PLANS) <= set(known_plans())
+
+
+@pytest.mark.parametrize("name, sections, parts, actions", [
+    ("quadruped", 8, 12, 33), ("hexapod", 10, 16, 45), ("biped", 5, 8, 21)])
+def test_plan_sizes(name, sections, parts, actions):
+    plan = get_plan(name)
+    assert plan.genome_shape == (sections, 3) and len(plan.parts) == parts and plan.action_size == actions
+    assert set(plan.feet) <= set(plan.parts) and set(plan.fall_parts) <= set(plan.parts)
+    assert all(plan.parent[p] in plan.parts[:plan.parts.index(p)] for p in plan.parts[1:])  # parents first
+
+
+@pytest.mark.parametrize("name", PLANS)
+def test_default_is_valid_and_repair_makes_any_genome_valid(name):
+    plan = get_plan(name)
+    assert genome_mod.violations(Genome.default(plan)) == []
+    rng = np.random.default_rng(0)
+    low, high = plan.scale_bounds
+    for _ in range(200):
+        wild = Genome(np.exp(rng.uniform(np.log(low / 3), np.log(high * 3), plan.genome_shape)), plan)
+        fixed = genome_mod.repair(wild)
+        assert genome_mod.violations(fixed) == [], (name, wild.scales)
+        # repair changes a valid genome by rounding at most
+        assert np.allclose(genome_mod.repair(fixed).scales, fixed.scales, rtol=0, atol=1e-9)
+    # each named constraint can be broken: a genome with a scale out of bounds names 'bounds'
+    bad = np.ones(plan.genome_shape)
+    bad[0, 0] = high * 2
+    assert genome_mod.violations(Genome(bad, plan))[0] == "bounds"
+
+
+@pytest.mark.parametrize("name", PLANS)
+def test_feet_on_the_floor_and_no_interpenetration_at_reset(name):
+    b = make_batch(name)
+    for i in range(b.n):
+        b.reset_env(i)
+        m, d = b.models[i], b.data(i)
+        clear = [mujoco.mj_geomDistance(m, d, g, b._floor_geom, 1e-2, None) for g in b._foot_geoms]
+        # no foot sunk into the floor, the lowest on it; the reset noise (+-0.02 rad on every hinge) lifts the
+        # others a few mm: up to ~1.5 cm for the biped's long horizontal feet at the end of three hinges
+        assert min(clear) >= -SINK_TOL and min(clear) <= FOOT_TOL, (name, i, clear)
+        assert max(clear) <= (FOOT_TOL if name != "biped" else 0.015), (name, i, clear)
+        if name != "biped":
+            assert b.feet[i].tolist() == [1.0] * len(b.plan.feet)
+        depth = [d.contact[k].dist for k in range(d.ncon)]
+        assert min(depth, default=0.0) > -5e-3, (name, i, depth)
+        # only feet touch the floor
+        floor_touch = {m.geom_bodyid[c.geom[1] if c.geom[0] == b._floor_geom else c.geom[0]]
+                       for c in d.contact[:d.ncon] if b._floor_geom in (c.geom[0], c.geom[1])}
+        names = {mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_BODY, k) for k in floor_touch}
+        assert names <= set(b.plan.feet), (name, names)
+    b.close()
+
+
+@pytest.mark.parametrize("name", PLANS)
+def test_stands_at_zero_action(name):
+    """PD targets about the rest pose hold every plan's default body up for 10 s with no action, and the mutants
+    of the plans that stand on four legs or more (a biped balances on two feet: some mutants fall)."""
+    b = make_batch(name)
+    if name == "biped":
+        b.close()
+        cfg = resolve(sets=[f"body.plan={name}"])
+        b = GoalReachBatch(genomes(name)[:1], cfg.body_config(), cfg.task_config(0), nthread=0, seed=0,
+                           textures=False, world=cfg.world_model())
+    for i in range(b.n):
+        b.reset_env(i)
+    z0 = np.array([b.data(i).qpos[2] for i in range(b.n)])
+    for _ in range(250):
+        r = b.step(np.zeros((b.n, b.nu)))
+        assert not (r.terminated.any() or r.unstable.any()), name
+    z = np.array([b.data(i).qpos[2] for i in range(b.n)])
+    assert np.all(z > 0.9 * z0), (name, z / z0)
+    b.close()
+
+
+@pytest.mark.parametrize("name", PLANS)
+def test_1000_random_steps_stay_finite(name):
+    b = make_batch(name, seed=2)
+    for i in range(b.n):
+        b.reset_env(i)
+    rng = np.random.default_rng(0)
+    ends = 0
+    for _ in range(1000):
+        r = b.step(rng.uniform(-1, 1, (b.n, b.nu)))
+        assert not r.unstable.any()
+        assert np.isfinite(b.state).all() and np.abs(b.state[:, b._iv:b._iv + b.nv]).max() < 1e3
+        for i in np.flatnonzero(r.terminated | r.truncated):
+            ends += 1
+            b.reset_env(i)
+    assert ends >= 1
+    b.close()
+
+
+@pytest.mark.parametrize("name", ["hexapod", "biped"])
+def test_a_plan_trains_evaluates_and_refuses_a_bad_genome(run_cli, tmp_path, name):
+    out = tmp_path / name
+    run_cli("train", "--preset", "tiny", "--set", f"body.plan={name}", "--out", out, "--no-progress", check=True,
+            timeout=900)
+    best = Genome.load(out / "best" / "genome.json")
+    assert best.plan is get_plan(name) and genome_mod.violations(best) == []
+    p = run_cli("eval", out, "--episodes", "2", "--json", tmp_path / "e.json", check=True, timeout=600)
+    doc = json.loads((tmp_path / "e.json").read_text())
+    assert doc["episodes"] == 2 and 0.0 <= doc["arrivals"] <= 1.0 and "arrivals" in p.stdout
+
+    bad = Genome.default(get_plan(name)).to_dict()
+    first = next(iter(bad["sections"]))
+    bad["sections"][first] = [10.0, 1.0, 1.0]
+    (tmp_path / "bad.json").write_text(json.dumps(bad))
+    for args in (("eval", out, "--body", tmp_path / "bad.json", "--episodes", "1"),
+                 ("body", "--genome", tmp_path / "bad.json", "--out", tmp_path / "bad.xml")):
+        p = run_cli(*args, timeout=300)
+        assert p.returncode == 2 and "bounds" in p.stderr, (args, p.stderr)
+        assert len(p.stderr.strip().splitlines()) == 1 and "Traceback" not in p.stderr
+    assert not (tmp_path / "bad.xml").exists()
+    # a genome of another plan does not fit this run's policy
+    (tmp_path / "quad.json").write_text(Genome.default().to_json())
+    p = run_cli("eval", out, "--body", tmp_path / "quad.json", "--episodes", "1", timeout=300)
+    assert p.returncode == 2 and len(p.stderr.strip().splitlines()) == 1, p.stderr
