@@ -79,6 +79,44 @@ def test_state_roundtrip_resumes_bit_for_bit():
         b.tell(f)
 
 
+_CONTINUE = """
+import pickle, sys
+import numpy as np
+from gaitforge.evolve import search
+from gaitforge.evolve.search import SearchConfig
+from test_cmaes import PLAIN, towards_the_upper_bound
+s = search.restore(SearchConfig(algorithm="cmaes"), PLAIN, 6, pickle.load(open(sys.argv[1], "rb")))
+np.save(sys.argv[2], towards_the_upper_bound(s, 3))
+"""
+
+
+def towards_the_upper_bound(s, n):
+    """n generations of a fitness that pushes every entry to the bound (samples in cma's bound transform)."""
+    out = []
+    for _ in range(n):
+        s.tell(np.array([float(np.log(c.x).sum()) for c in s.ask()]))
+        out.append(np.stack([c.x for c in s.ask()]))
+    return np.stack(out)
+
+
+def test_a_state_resumed_in_another_process_goes_on_bit_for_bit(tmp_path):
+    """cma keys the solutions it handed out by Python's hash, salted per process: a resume is another
+    process (another PYTHONHASHSEED), where the state must still find them."""
+    import os
+    import subprocess
+    import sys
+
+    a = CMAES.start(CMAESConfig(), PLAIN, 6, seed=0)
+    towards_the_upper_bound(a, 2)
+    (tmp_path / "state.pkl").write_bytes(pickle.dumps(search.save(a)))
+    ref = towards_the_upper_bound(a, 3)
+    env = {**os.environ, "PYTHONHASHSEED": "2" if os.environ.get("PYTHONHASHSEED") == "1" else "1",
+           "PYTHONPATH": os.pathsep.join(filter(None, [os.path.dirname(__file__), os.environ.get("PYTHONPATH")]))}
+    subprocess.run([sys.executable, "-c", _CONTINUE, str(tmp_path / "state.pkl"), str(tmp_path / "got.npy")],
+                   env=env, check=True, timeout=120)
+    assert np.array_equal(np.load(tmp_path / "got.npy"), ref)
+
+
 def test_same_seed_same_samples_and_no_global_numpy_draws():
     before = np.random.get_state()[1].copy()
     a, b = CMAES.start(CMAESConfig(), GENOME_PROBLEM, 6, 3), CMAES.start(CMAESConfig(), GENOME_PROBLEM, 6, 3)
@@ -134,9 +172,6 @@ def _train(*args, wait_rows=None):
     proc.wait()
 
 
-@pytest.mark.xfail(strict=True, reason="known: after a resume CMA-ES's second generation differs from the "
-                   "uninterrupted run's in the 8th digit (fitness 5.1701724 against 5.1701726, 2026-12-16); "
-                   "the GA resumes bit for bit")
 def test_a_cmaes_run_killed_and_resumed_writes_what_an_uninterrupted_one_does(tmp_path):
     from gaitforge.run.store import RunDir
 

@@ -15,7 +15,14 @@ Bounds and repair, and what is told back:
 
 The whole ``cma.CMAEvolutionStrategy`` is the state (pickled into ``state()``); its normal draws
 come from a generator of our own (seeded like the GA's), never numpy's global one, so a resumed
-run samples exactly what an uninterrupted one does.
+run samples exactly what an uninterrupted one does.  cma's archives of the solutions it handed out
+(``SolutionDict``: ``tell`` takes each sample's exact genotype from there) are keyed by
+``hash(x.tobytes())``, which Python salts per process (``PYTHONHASHSEED``): unpickled in another
+process their keys would match nothing and ``tell`` would take the samples for foreign ones: it
+would recompute their genotypes from the phenotypes (the inverse bound transform: the last bit may
+differ, and a genotype the transform folded back into the bounds comes back as another one) and
+clip their steps, and the run would drift.  ``from_state`` re-keys them with this process's hash
+(``_rekey``).
 """
 
 from __future__ import annotations
@@ -52,6 +59,25 @@ class _Normals:
 
     def __call__(self, *shape: int) -> np.ndarray:
         return self.rng.standard_normal(shape)
+
+
+def _rekey(es: Any) -> None:
+    """Re-key, in place, every cma ``SolutionDict`` of ``es`` (its attributes and theirs) with this process's hash.
+
+    A ``SolutionDict`` keeps each entry under ``key(x)`` (for an array, ``hash(x.tobytes())``) and the
+    solution x itself in ``_unhashed_keys``; the key is computed again from x, order kept.
+    """
+    from cma.utilities.utils import SolutionDict
+
+    seen: set[int] = set()
+    for obj in (es, *vars(es).values()):
+        for d in list(getattr(obj, "__dict__", {}).values()):
+            if isinstance(d, SolutionDict) and id(d) not in seen:
+                seen.add(id(d))
+                new = {k: d.key(x) for k, x in d._unhashed_keys.items()}
+                d.data = {new.get(k, k): v for k, v in d.data.items()}
+                d.data_with_same_key = {new.get(k, k): v for k, v in d.data_with_same_key.items()}
+                d._unhashed_keys = {new[k]: x for k, x in d._unhashed_keys.items()}
 
 
 @register
@@ -101,5 +127,7 @@ class CMAES(Search):
 
     @classmethod
     def from_state(cls, cfg: CMAESConfig, problem: Problem, population: int, st: dict[str, Any]) -> "CMAES":
-        return cls(cfg, problem, pickle.loads(st["es"]), int(st["generation"]), candidates_from_state(st["population"]),
+        es = pickle.loads(st["es"])
+        _rekey(es)  # its solution archives were keyed by the hash of the process that saved it
+        return cls(cfg, problem, es, int(st["generation"]), candidates_from_state(st["population"]),
                    [np.array(y, dtype=np.float64) for y in st["asked"]], int(st["next_id"]))
