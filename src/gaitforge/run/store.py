@@ -36,7 +36,7 @@ import os
 import shutil
 import time
 from pathlib import Path
-from typing import Any
+from typing import Any, Mapping
 
 import yaml
 
@@ -66,6 +66,32 @@ def atomic_write(path: Path, text: str) -> None:
     except BaseException:
         tmp.unlink(missing_ok=True)
         raise
+
+
+def read_meta(directory: str | Path, filename: str, fmt: str, version: int, error: type[Exception],
+              what: str, required: Mapping[str, type] | None = None) -> dict[str, Any]:
+    """The JSON object in ``directory/filename`` (a run's run.json, a sweep's sweep.json), checked: the
+    directory is one, the file is a file, it reads as UTF-8 JSON, it is an object whose "format" is `fmt`
+    (and whose `required` keys hold values of their types), and its "version" is `version`.  Anything else
+    (absent, a folder, binary, invalid UTF-8, not JSON, a list, another format or version) raises `error`
+    with one line; `what` names the directory's kind in it ("a gaitforge run")."""
+    p = Path(directory)
+    if not p.is_dir():
+        raise error(f"{p} is not a directory")
+    path = p / filename
+    if not path.is_file():
+        raise error(f"{p} is not {what} ({filename} is not a file)" if path.exists()
+                    else f"{p} is not {what} (no {filename})")
+    try:
+        meta = json.loads(path.read_text())
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError, RecursionError) as e:
+        raise error(f"{path} is unreadable: {e}") from None
+    if (not isinstance(meta, dict) or meta.get("format") != fmt
+            or not all(isinstance(meta.get(k), t) for k, t in (required or {}).items())):
+        raise error(f"{p} is not {what} ({filename} has another format)")
+    if meta.get("version") != version:
+        raise error(f"{p}: {Path(filename).stem} format version {meta.get('version')!r} is not supported")
+    return meta
 
 
 class RunDir:
@@ -141,19 +167,7 @@ class RunDir:
     def open(cls, path: str | Path) -> "RunDir":
         """Open an existing run, or raise RunDirError saying why it is not one."""
         p = Path(path)
-        if not p.is_dir():
-            raise RunDirError(f"{p} is not a directory")
-        meta_path = p / "run.json"
-        if not meta_path.is_file():
-            raise RunDirError(f"{p} is not a gaitforge run (no run.json)")
-        try:
-            meta = json.loads(meta_path.read_text())
-        except (OSError, json.JSONDecodeError) as e:
-            raise RunDirError(f"{meta_path} is unreadable: {e}") from None
-        if not isinstance(meta, dict) or meta.get("format") != FORMAT:
-            raise RunDirError(f"{p} is not a gaitforge run (run.json has another format)")
-        if meta.get("version") != FORMAT_VERSION:
-            raise RunDirError(f"{p}: run format version {meta.get('version')!r} is not supported")
+        read_meta(p, "run.json", FORMAT, FORMAT_VERSION, RunDirError, "a gaitforge run")
         for name in ("config.yaml", "metrics.csv", "population.jsonl"):
             if not (p / name).is_file():
                 raise RunDirError(f"{p} is missing {name}")

@@ -27,7 +27,7 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import UserError
-from ..run.store import atomic_write
+from ..run.store import atomic_write, read_meta
 
 FORMAT = "gaitforge.sweep"
 FORMAT_VERSION = 1
@@ -68,19 +68,7 @@ class SweepDir:
     def open(cls, path: str | Path) -> "SweepDir":
         """An existing sweep directory, or UserError (one line) saying why `path` is not one."""
         p = Path(path)
-        if not p.is_dir():
-            raise UserError(f"{p} is not a directory")
-        meta = p / "sweep.json"
-        if not meta.is_file():
-            raise UserError(f"{p} is not a sweep directory (no sweep.json)")
-        try:
-            d = json.loads(meta.read_text())
-        except (OSError, UnicodeDecodeError, json.JSONDecodeError) as e:
-            raise UserError(f"{meta} is unreadable: {e}") from None
-        if not isinstance(d, dict) or d.get("format") != FORMAT or not isinstance(d.get("spec"), dict):
-            raise UserError(f"{p} is not a sweep directory (sweep.json has another format)")
-        if d.get("version") != FORMAT_VERSION:
-            raise UserError(f"{p}: sweep format version {d.get('version')!r} is not supported")
+        read_meta(p, "sweep.json", FORMAT, FORMAT_VERSION, UserError, "a sweep directory", {"spec": dict})
         return cls(p)
 
     def meta(self) -> dict[str, Any]:
