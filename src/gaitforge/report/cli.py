@@ -14,7 +14,7 @@ from ..errors import UserError, seed_arg
 
 
 def _report(args: argparse.Namespace) -> int:
-    if len(args.runs) == 1 and (Path(args.runs[0]) / "sweep.json").is_file():  # a sweep: its summary (issue 17)
+    if len(args.runs) == 1 and (Path(args.runs[0]) / "sweep.json").exists():  # a sweep: its summary (issue 17)
         from ..sweep.summary import write_summary
 
         for p in write_summary(args.runs[0], args.out, print_table=True):
