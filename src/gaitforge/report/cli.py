@@ -14,12 +14,12 @@ from ..errors import UserError, seed_arg
 
 
 def _report(args: argparse.Namespace) -> int:
-    if len(args.runs) == 1 and (Path(args.runs[0]) / "sweep.json").exists():  # a sweep: its summary (issue 17)
-        from ..sweep.summary import write_summary
+    from ..sweep.store import is_sweep
 
-        for p in write_summary(args.runs[0], args.out, print_table=True):
-            print(f"wrote {p}")
-        return 0
+    if len(args.runs) == 1 and is_sweep(args.runs[0]):  # a sweep: its summary (issue 17)
+        from ..sweep.cli import sweep_report
+
+        return sweep_report(args.runs[0], args.out)
     from .build import build_report
 
     index = build_report(args.runs, args.out, video=not args.no_video, video_steps=args.video_steps,

@@ -106,13 +106,18 @@ def _finish(sweep, states) -> int:
     return 0
 
 
-def _sweep_report(args: argparse.Namespace) -> int:
+def sweep_report(path: str | Path, out: str | Path | None = None) -> int:
+    """``gaitforge sweep-report DIR`` (and ``gaitforge report DIR --out OUT`` of a sweep): the summary written
+    into `out` (default DIR), its table and files printed."""
     from .summary import write_summary
 
-    paths = write_summary(args.dir, print_table=True)
-    for p in paths:
+    for p in write_summary(path, out, print_table=True):
         print(f"wrote {p}")
     return 0
+
+
+def _sweep_report(args: argparse.Namespace) -> int:
+    return sweep_report(args.dir)
 
 
 def add_sweep_commands(sub) -> None:

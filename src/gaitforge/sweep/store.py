@@ -53,7 +53,7 @@ class SweepDir:
             raise UserError(f"{p} exists and is not a directory")
         if not p.exists():
             return
-        if (p / "sweep.json").exists():
+        if is_sweep(p):
             cls.open(p)
             return
         entries = [e for e in p.iterdir() if not e.name.startswith(".")]
@@ -122,6 +122,12 @@ class SweepDir:
         if not p.is_file():
             return []
         return list(csv.DictReader(io.StringIO(p.read_text())))
+
+
+def is_sweep(path: str | Path) -> bool:
+    """Whether `path` is meant as a sweep directory: a sweep.json is there (a file or anything else in its
+    place; ``SweepDir.open`` says what is wrong with it)."""
+    return (Path(path) / "sweep.json").exists()
 
 
 #: What ``RunDir.create`` writes before run.json: a folder of only these was cut short while being created.
