@@ -258,6 +258,16 @@ def test_resume_of_a_directory_that_is_not_a_run(tmp_path, cli):
     assert p.returncode == 2 and "not a directory" in p.stderr
 
 
+def test_resume_of_a_run_whose_config_is_binary_is_a_one_line_error(tmp_path, cli):
+    (tmp_path / "run.json").write_text(json.dumps({"format": "gaitforge.run", "version": 1, "status": "running"}))
+    (tmp_path / "config.yaml").write_bytes(bytes(range(256)))
+    for name in ("metrics.csv", "population.jsonl"):
+        (tmp_path / name).touch()
+    p = cli("train", "--resume", str(tmp_path))
+    assert p.returncode == 2 and "Traceback" not in p.stderr and p.stderr.count("\n") == 1, p.stderr
+    assert "config.yaml is unreadable" in p.stderr
+
+
 def test_existing_run_is_never_overwritten(tmp_path, cli):
     out = tmp_path / "run"
     cli("train", "--preset", "tiny", "--steps", "400", "--out", str(out), "--no-progress", check=True)

@@ -188,6 +188,8 @@ class RunDir:
             from .config import yaml_load
 
             cfg = yaml_load((self.path / "config.yaml").read_text())
+        except (OSError, UnicodeDecodeError) as e:
+            raise RunDirError(f"{self.path}/config.yaml is unreadable: {getattr(e, 'strerror', None) or e}") from None
         except yaml.YAMLError as e:
             raise RunDirError(f"{self.path}/config.yaml is not valid YAML: {e}") from None
         if not isinstance(cfg, dict):
