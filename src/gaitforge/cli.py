@@ -20,11 +20,13 @@ def _body(args: argparse.Namespace) -> int:
     from .body.builder import BodyConfig
     from .world.scene import export_mjcf
     from .body.genome import Genome, GenomeError, repair, sample_mutated_default, violations
+    from .body.plan import get_plan
 
     try:
         cfg = BodyConfig(actuation=args.actuation, torque_multiplier=args.torque)
-    except ValueError as e:
-        raise UserError(str(e)) from None
+        plan = get_plan(args.plan) if args.plan is not None else None
+    except (ValueError, KeyError) as e:
+        raise UserError(str(e.args[0] if isinstance(e, KeyError) else e)) from None
     if (args.genome is None) == (args.random is None):
         raise UserError("give exactly one of --genome G.json or --random N")
     out = Path(args.out)
@@ -33,6 +35,8 @@ def _body(args: argparse.Namespace) -> int:
             g = Genome.load(args.genome)
         except GenomeError as e:
             raise UserError(str(e)) from None
+        if plan is not None and g.plan is not plan:
+            raise UserError(f"{args.genome} is a genome of body plan '{g.plan.name}', not '{plan.name}'")
         if args.repair:
             g = repair(g)
         bad = violations(g)
@@ -64,7 +68,7 @@ def _body(args: argparse.Namespace) -> int:
         raise UserError(f"cannot create --out {out}: {e.strerror}") from None
     rng = np.random.default_rng(args.seed)
     for i in range(args.random):
-        g = sample_mutated_default(rng)
+        g = sample_mutated_default(rng, plan=plan)
         g.save(out / f"body_{i:03d}.json")
         export_mjcf(g, out / f"body_{i:03d}.xml", cfg)
     print(f"wrote {args.random} genomes and their MJCF to {out}")
@@ -91,9 +95,12 @@ def build_parser() -> argparse.ArgumentParser:
                    help="repair the genome first; the repaired genome goes beside --out as .json "
                         "(.repaired.json if that would overwrite the input)")
     b.add_argument("--random", type=int, metavar="N", help="sample N mutated default bodies")
+    b.add_argument("--plan", metavar="PLAN", help="body plan of --random (default quadruped; a genome file names "
+                                                  "its own: --plan then only checks it)")
     b.add_argument("--seed", type=seed_arg, default=0, help="seed for --random (default 0)")
     b.add_argument("--out", required=True, help="output .xml (with --genome) or directory (with --random)")
-    b.add_argument("--actuation", default="joint_motor", choices=["joint_motor", "limb_torque"])
+    b.add_argument("--actuation", default="joint_motor", metavar="MODE",
+                   help="actuation mode, as the config's body.actuation (default joint_motor)")
     b.add_argument("--torque", type=float, default=250.0, help="torque multiplier T (default 250)")
     b.set_defaults(func=_body)
 
