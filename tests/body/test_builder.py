@@ -305,7 +305,8 @@ def _model_bytes(m: mujoco.MjModel) -> bytes:
 
 
 @pytest.mark.parametrize("cfg", [BodyConfig(), BodyConfig(actuation="limb_torque", torque_multiplier=500.0,
-                                                          stiffness=3.0)])
+                                                          stiffness=3.0),
+                                 BodyConfig(actuation="muscle", stiffness=2000.0)])
 @pytest.mark.parametrize("textures", [False, True])
 def test_build_model_reuses_its_scene_and_gives_the_fresh_spec_model_byte_for_byte(cfg, textures):
     """build_model rewrites one kept spec per (config, textures): every genome, in any order, must

@@ -109,7 +109,7 @@ def test_ppo_learns_a_return_well_above_a_random_policys(tmp_path, cli):
 def test_reward_config_errors_are_one_line_and_touch_nothing(tmp_path, cli):
     for sets, needle in ((["task.rewards.speed=1"], "unknown reward term 'task.rewards.speed'"),
                          (["task.rewards.fall=-1"], "task.rewards.fall=-1: a weight must be a finite number >= 0"),
-                         (["body.actuation=muscle"], "body.actuation='muscle': must be one of"),
+                         (["body.actuation=muscles"], "body.actuation='muscles': must be one of"),
                          (["task.kind=swim"], "task.kind='swim': must be one of"),
                          (["curriculum.metric=fun"], "curriculum.metric='fun'"),
                          (["fitness=best"], "fitness='best'"),

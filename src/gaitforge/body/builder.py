@@ -6,7 +6,7 @@ rooted at its root part (free joint ``root``; the quadruped's 12 parts, rooted a
 part's x, y, z axes (world-aligned at rest), the MuJoCo counterpart of Unity's
 CharacterJoint.  Mass and inertia come from the capsule geoms at fixed density.
 
-Actuation, 3 controls per actuated part (33 for the quadruped) in [-1, 1] either way, in the plan's
+Actuation, 3 actions per actuated part (33 for the quadruped) in [-1, 1] in every mode, in the plan's
 ``actuated_parts`` x (x, y, z) order:
 
 - ``joint_motor`` (default): a motor on each hinge, equal and opposite torques on the
@@ -15,7 +15,16 @@ Actuation, 3 controls per actuated part (33 for the quadruped) in [-1, 1] either
   (a site-transmission motor: the reaction goes to the world, so the body can spin);
 - ``pd_target``: a PD servo on each hinge towards a target angle, ``ctrl * (hinge limit)`` about
   the rest pose (0 = stand as built), with gains ``pd_kp`` / ``pd_kv`` per ref_area of the part's
-  cross-section, its torque clipped to the same peak torque as the motors.
+  cross-section, its torque clipped to the same peak torque as the motors;
+- ``muscle``: two MuJoCo muscles on each hinge, pulling only, an antagonist pair: ``<joint>_agonist``
+  (gear -1: its pull turns the joint positive) and ``<joint>_antagonist`` (gear +1: negative), each
+  with control in [0, 1] (the model has 2 actuators per action, agonist first).  Action a drives the
+  pair as (max(a, 0), max(-a, 0)) (``muscle_controls``; the batch does it in its step kernel).  Peak
+  active force F0 = the part's peak torque (N m, the gear is unit); MuJoCo's force-length-velocity
+  curves scale it (0.5 F0 at the ends of the hinge's range, F0 mid-range), activation follows the
+  control with time constants ``MUSCLE_TIMECONST``.  Each muscle's length range is its hinge's range
+  times its gear, set explicitly (``muscle_lengthrange``).  At zero action the muscles are slack
+  (no force at the rest pose): only the springs (``stiffness``) hold the body up.
 
 Peak torque of a part (N m) = T * A / ``ref_area``, with A its cross-section (m^2):
 T is the torque multiplier of the seed and ``ref_area`` (0.05 m^2 by default) makes
@@ -35,7 +44,13 @@ from ..config import ConfigError, need
 from .genome import Genome
 from .plan import BodyPlan, get_plan
 
-ACTUATIONS = ("joint_motor", "limb_torque", "pd_target")
+ACTUATIONS = ("joint_motor", "limb_torque", "pd_target", "muscle")
+MUSCLE_GEARS = (-1.0, 1.0)  #: muscle mode, per hinge: the agonist's gear, then the antagonist's
+#: muscle mode: activation and deactivation time constants (s).  MuJoCo's defaults (0.01, 0.04) are for
+#: 2 ms steps; at the arena's 10 ms the explicit activation update overshoots to twice the control
+#: (act 2.0 after one step at ctrl 1).  Twice them keeps its 1:4 ratio and makes every update monotone
+#: (dt / tau <= 1): activation never leaves [0, 1].
+MUSCLE_TIMECONST = (0.02, 0.08)
 ROOT_JOINT = "root"
 TRACK_CAMERA = "track"
 SIDE_CAMERA = "side"
@@ -47,7 +62,9 @@ class BodyConfig:
 
     #: the body plan: a name in body/plans/ ('quadruped') or module:attribute of a BodyPlan outside the package
     plan: str = "quadruped"
-    actuation: str = "joint_motor"  #: 'joint_motor', 'limb_torque' or 'pd_target'
+    #: 'joint_motor', 'limb_torque', 'pd_target' or 'muscle' (an antagonist pair of pulling MuJoCo muscles per
+    #: hinge, strength T * A / ref_area; the module docstring says how each one reads its action)
+    actuation: str = "joint_motor"
     torque_multiplier: float = 250.0  #: the seed's T (N m per ref_area of cross-section)
     ref_area: float = 0.05  #: m^2; a part of this cross-section gets peak torque T
     density: float = 1000.0  #: kg/m^3, water: bodies are near neutrally buoyant, as animals are
@@ -87,6 +104,31 @@ def peak_torques(genome: Genome, cfg: BodyConfig) -> dict[str, float]:
     return {p: cfg.torque_multiplier * caps[plan.part_section[p]].area / cfg.ref_area for p in plan.actuated_parts}
 
 
+def muscle_lengthrange(joint_range_rad, gear: float) -> list[float]:
+    """The length range of a muscle on a hinge of ``joint_range_rad`` (lo, hi): its length is gear * angle."""
+    a, b = gear * joint_range_rad[0], gear * joint_range_rad[1]
+    return [min(a, b), max(a, b)]
+
+
+def muscle_controls(action: np.ndarray) -> np.ndarray:
+    """The muscle mode's controls (..., 2 nu) for actions (..., nu) in [-1, 1]: per hinge (max(a, 0), max(-a, 0)),
+    agonist then antagonist.  The reference for the batch's compiled step (``sim.batch``), and for callers
+    that drive a muscle model's ``MjData`` themselves."""
+    a = np.asarray(action, dtype=np.float64)
+    out = np.empty(a.shape[:-1] + (2 * a.shape[-1],))
+    out[..., 0::2] = np.maximum(a, 0.0)
+    out[..., 1::2] = np.maximum(-a, 0.0)
+    return out
+
+
+def actuator_names(plan: BodyPlan, actuation: str) -> list[str]:
+    """The model's actuator names in order: one per action (``<joint>_act``), or for 'muscle' two per action."""
+    joints = [j for p in plan.actuated_parts for j in plan.joint_names(p)]
+    if actuation == "muscle":
+        return [f"{j}_{side}" for j in joints for side in ("agonist", "antagonist")]
+    return [f"{j}_act" for j in joints]
+
+
 def add_creature(spec: mujoco.MjSpec, cfg: BodyConfig, plan: BodyPlan) -> None:
     """Add a creature of ``plan`` to ``spec``'s world body, with every element the genome does not change;
     ``set_genome`` fills in the rest (part positions, capsule sizes, joint stiffness, actuator gears)."""
@@ -113,7 +155,17 @@ def add_creature(spec: mujoco.MjSpec, cfg: BodyConfig, plan: BodyPlan) -> None:
         bodies[part] = body
 
     for part in plan.actuated_parts:
-        for k, jname in enumerate(plan.joint_names(part)):
+        for k, (jname, rng) in enumerate(zip(plan.joint_names(part), plan.joint_range_deg[part])):
+            if cfg.actuation == "muscle":
+                for side, gear in zip(("agonist", "antagonist"), MUSCLE_GEARS):
+                    act = spec.add_actuator(name=f"{jname}_{side}", trntype=mujoco.mjtTrn.mjTRN_JOINT, target=jname,
+                                            ctrlrange=[0, 1], ctrllimited=mujoco.mjtLimited.mjLIMITED_TRUE)
+                    act.set_to_muscle(timeconst=list(MUSCLE_TIMECONST), tausmooth=0.0)
+                    act.gear = [gear, 0, 0, 0, 0, 0]
+                    # Explicit, so compiling never runs MuJoCo's simulated length-range search (per actuator,
+                    # per genome) and an exported MJCF loads with the same ranges.
+                    act.lengthrange = muscle_lengthrange(np.radians(rng), gear)
+                continue
             act = spec.add_actuator(name=f"{jname}_act", ctrlrange=[-1, 1], ctrllimited=mujoco.mjtLimited.mjLIMITED_TRUE)
             if cfg.actuation in ("joint_motor", "pd_target"):
                 act.trntype = mujoco.mjtTrn.mjTRN_JOINT
@@ -148,6 +200,11 @@ def set_genome(spec: mujoco.MjSpec, genome: Genome, cfg: BodyConfig) -> None:
     for part in plan.actuated_parts:
         size = caps[plan.part_section[part]].area / cfg.ref_area
         for k, (jname, (_, hi)) in enumerate(zip(plan.joint_names(part), plan.joint_range_deg[part])):
+            if cfg.actuation == "muscle":  # peak active force F0 (gainprm and biasprm both hold the muscle's numbers)
+                for side in ("agonist", "antagonist"):
+                    act = spec.actuator(f"{jname}_{side}")
+                    act.gainprm[2] = act.biasprm[2] = torques[part]
+                continue
             act = spec.actuator(f"{jname}_act")
             g = np.zeros(6)
             if cfg.actuation == "pd_target":  # target angle ctrl * hi (rad), torque within +-peak
