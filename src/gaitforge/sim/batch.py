@@ -55,6 +55,20 @@ def _prepare_step(action, ctrl, state, before) -> None:
 
 
 @njit(cache=True)
+def _prepare_muscle_step(action, clipped, ctrl, state, before) -> None:
+    """``_prepare_step`` for muscle bodies: clipped (N, nu) = the action clipped as there, and ctrl (N, 2 nu) = per
+    action its hinge's muscle pair, agonist then antagonist: (max(a, 0), max(-a, 0)) (``body.builder.muscle_controls``)."""
+    for i in range(action.shape[0]):
+        for k in range(action.shape[1]):
+            x = np.float64(action[i, k])
+            x = 0.0 if x != x else min(max(x, -1.0), 1.0)
+            clipped[i, k] = x
+            ctrl[i, 2 * k] = x if x > 0.0 else 0.0
+            ctrl[i, 2 * k + 1] = -x if x < 0.0 else 0.0
+    before[:] = state
+
+
+@njit(cache=True)
 def _check_unstable(state, before, iv: int, nv: int, min_dt: float, failed, unstable) -> bool:
     """Flag (unstable, (N,) out) and repair envs whose step went wrong; True if any did.
 
@@ -148,6 +162,8 @@ class GoalReachBatch(Backend):
                  task: goal_reach.TaskConfig = goal_reach.TaskConfig(),
                  nthread: int = 0, seed: int | None = None, textures: bool = True, world: World | None = None):
         self.body = body
+        # Muscle bodies have two actuators (controls) per action: the step maps one to the other.
+        self._muscle = body.actuation == "muscle"
         self.world = FLAT if world is None else world
         if self.world.terrain and task.kind != "walk":
             raise ValueError(f"world {self.world.kind!r} needs the walking task (task.kind: walk)")
@@ -207,6 +223,10 @@ class GoalReachBatch(Backend):
             if (m.nq, m.nv, m.nu, m.nsensordata) != (m0.nq, m0.nv, m0.nu, m0.nsensordata):
                 raise ValueError("all bodies in a batch must share one topology")
         self.nq, self.nv, self.nu = m0.nq, m0.nv, m0.nu
+        if self._muscle:  # the action is the plan's; the model has a muscle pair per action
+            self.nu = plan.action_size
+            if m0.nu != 2 * self.nu:
+                raise ValueError(f"a muscle body needs 2 actuators per action, got {m0.nu} for {self.nu}")
         self._dt = float(m0.opt.timestep)
         self.task = self._task  # the walking task's parameters hold the control period
         self._iq = 1  # state layout: time, qpos, qvel, act, ...
@@ -223,7 +243,9 @@ class GoalReachBatch(Backend):
         self._sim.set_models(models)
         # mjSTATE_INTEGRATION rows begin with the mjSTATE_FULLPHYSICS components (time, qpos, qvel, act).
         self.state = self._sim.state[:, :self.nstate]
-        self._ctrl = self._sim.bind("ctrl")
+        self._ctrl = self._sim.bind("ctrl")  # (N, model nu): the physics' controls
+        # muscle bodies: the clipped action (N, nu), what the task sees (action cost, last action) in place of ctrl
+        self._action = np.zeros((self.n, self.nu)) if self._muscle else None
         self._warm = self._sim.bind("qacc_warmstart")
         self._sens = self._sim.bind("sensordata")  # read-only, refreshed after every step call
         # What mj_resetData leaves in each env's physics state (clock at _CLOCK0, qpos0, zero velocities and
@@ -363,12 +385,18 @@ class GoalReachBatch(Backend):
         return failed
 
     def step(self, action: np.ndarray) -> StepResult:
-        """Advance all N envs one control step with actions (N, nu), clipped to [-1, 1] (NaN -> 0).
+        """Advance all N envs one control step with actions (N, nu), clipped to [-1, 1] (NaN -> 0); a muscle
+        body's controls are each action's muscle pair, (max(a, 0), max(-a, 0)).
 
         Envs that end here are not reset: call ``reset_env`` for them.
         """
-        n, a = self.n, self._ctrl  # the same control on each of the frame_skip physics steps
-        _prepare_step(np.asarray(action).reshape(n, self.nu), a, self.state, self._before)
+        n = self.n  # the same control on each of the frame_skip physics steps
+        if self._muscle:  # a: the clipped action; the muscle pairs' controls go to self._ctrl
+            a = self._action
+            _prepare_muscle_step(np.asarray(action).reshape(n, self.nu), a, self._ctrl, self.state, self._before)
+        else:
+            a = self._ctrl
+            _prepare_step(np.asarray(action).reshape(n, self.nu), a, self.state, self._before)
         # The torque term's sum of squares, before the physics call (numpy's einsum: its sum order is its own).
         np.einsum("ij,ij->i", a, a, out=self._action_sq)
         failed = self._advance()

@@ -1,0 +1,175 @@
+"""``body.actuation: muscle``: an antagonist pair of pulling MuJoCo muscles per hinge, driven by the same actions."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+
+import mujoco
+import numpy as np
+import pytest
+
+from gaitforge.body.builder import (MUSCLE_GEARS, BodyConfig, actuator_names, muscle_controls, muscle_lengthrange,
+                                    peak_torques)
+from gaitforge.body.genome import Genome, sample_mutated_default
+from gaitforge.body.plans import quadruped
+from gaitforge.run.config import RunConfig
+from gaitforge.sim.batch import GoalReachBatch
+from gaitforge.task import goal_reach
+from gaitforge.world.scene import build_model, export_mjcf
+
+MUSCLE = BodyConfig(actuation="muscle")
+PLAN = quadruped.PLAN
+JOINTS = [j for p in PLAN.actuated_parts for j in PLAN.joint_names(p)]
+
+
+def test_two_muscles_per_hinge_pulling_with_control_in_0_1_and_size_scaled_strength():
+    g = sample_mutated_default(np.random.default_rng(5))
+    cfg = dataclasses.replace(MUSCLE, torque_multiplier=125.0)
+    m = build_model(g, cfg)
+    assert m.nu == 2 * 33 and m.na == 2 * 33  # one activation state per muscle
+    assert [mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_ACTUATOR, a) for a in range(m.nu)] == actuator_names(PLAN, "muscle")
+    peaks = peak_torques(g, cfg)
+    assert len(set(peaks.values())) > 3  # the mutated body's parts differ in size
+    for part in PLAN.actuated_parts:
+        for jn, rng in zip(PLAN.joint_names(part), np.radians(PLAN.joint_range_deg[part])):
+            j = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_JOINT, jn)
+            for side, gear in zip(("agonist", "antagonist"), MUSCLE_GEARS):
+                a = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_ACTUATOR, f"{jn}_{side}")
+                assert a == 2 * JOINTS.index(jn) + (side == "antagonist")  # action k drives actuators 2k, 2k + 1
+                assert m.actuator_dyntype[a] == mujoco.mjtDyn.mjDYN_MUSCLE
+                assert m.actuator_gaintype[a] == mujoco.mjtGain.mjGAIN_MUSCLE
+                assert m.actuator_biastype[a] == mujoco.mjtBias.mjBIAS_MUSCLE
+                assert m.actuator_trntype[a] == mujoco.mjtTrn.mjTRN_JOINT and m.actuator_trnid[a, 0] == j
+                np.testing.assert_array_equal(m.actuator_gear[a], [gear, 0, 0, 0, 0, 0])
+                assert m.actuator_ctrllimited[a]
+                np.testing.assert_array_equal(m.actuator_ctrlrange[a], [0, 1])
+                # length = gear * angle: the length range is the hinge's range times the gear
+                np.testing.assert_allclose(m.actuator_lengthrange[a], sorted(gear * rng), rtol=1e-12)
+                np.testing.assert_allclose(m.actuator_lengthrange[a], muscle_lengthrange(rng, gear), rtol=1e-12)
+                # peak active force F0 = the part's peak torque (T * A / ref_area), in gain and bias alike
+                assert m.actuator_gainprm[a, 2] == pytest.approx(peaks[part], rel=1e-12)
+                assert m.actuator_biasprm[a, 2] == pytest.approx(peaks[part], rel=1e-12)
+    assert sorted(MUSCLE_GEARS) == [-1.0, 1.0]
+
+
+def test_an_exported_muscle_body_loads_with_the_same_muscles(tmp_path):
+    g = sample_mutated_default(np.random.default_rng(11))
+    export_mjcf(g, tmp_path / "b.xml", MUSCLE)
+    m1, m2 = build_model(g, MUSCLE), mujoco.MjModel.from_xml_path(str(tmp_path / "b.xml"))
+    assert m2.nu == m1.nu == 66
+    np.testing.assert_array_equal(m2.actuator_dyntype, m1.actuator_dyntype)
+    np.testing.assert_allclose(m2.actuator_lengthrange, m1.actuator_lengthrange, rtol=1e-5)
+    np.testing.assert_allclose(m2.actuator_gainprm, m1.actuator_gainprm, rtol=1e-5)
+    np.testing.assert_allclose(m2.actuator_gear, m1.actuator_gear)
+
+
+def test_muscle_controls_split_each_action_into_its_pair():
+    a = np.array([[0.5, -0.25, 0.0, 1.0, -1.0]])
+    np.testing.assert_array_equal(muscle_controls(a), [[0.5, 0, 0, 0.25, 0, 0, 1, 0, 0, 1]])
+
+
+def test_the_batch_drives_each_pair_and_the_task_sees_the_action():
+    """The batch's compiled step gives the muscles muscle_controls(clipped action); the task (action cost, last action
+    observed) sees the clipped action itself, as in the other modes."""
+    g = [Genome.default(), sample_mutated_default(np.random.default_rng(0))]
+    task = RunConfig().task_config(0)
+    b = GoalReachBatch(g, MUSCLE, task, seed=0, textures=False)
+    assert b.nu == 33 and b.models[0].nu == 66
+    for i in range(2):
+        b.reset_env(i)
+    act = np.random.default_rng(1).uniform(-1.5, 1.5, (2, 33))
+    act[0, 3], act[1, 7] = np.nan, np.inf
+    r = b.step(act)
+    clipped = np.clip(np.nan_to_num(act, nan=0.0), -1, 1)
+    np.testing.assert_array_equal(b._ctrl, muscle_controls(clipped))
+    np.testing.assert_array_equal(b.last_action, clipped)
+    w = dict(task.rewards)["action"]
+    np.testing.assert_allclose(r.terms["action"], -w * (clipped**2).sum(1) / 33, rtol=1e-12)
+    b.close()
+
+
+def _in_the_air(n: int) -> GoalReachBatch:
+    """n default bodies 100 m up, at rest (free fall: gravity turns no hinge)."""
+    b = GoalReachBatch([Genome.default()] * n, MUSCLE, goal_reach.TaskConfig(reset_noise=0.0), seed=0, textures=False)
+    for i in range(n):
+        b.reset_env(i)
+        b.state[i, 1 + 2] = 100.0
+    return b
+
+
+def test_a_positive_action_turns_its_hinge_positive_and_a_negative_one_negative():
+    """Env k pushes hinge k at +0.5, env 33 + k at -0.5, the last env nothing: 0.3 s of real physics each."""
+    b = _in_the_air(67)
+    a = np.zeros((67, 33))
+    a[np.arange(33), np.arange(33)] = 0.5
+    a[33 + np.arange(33), np.arange(33)] = -0.5
+    for _ in range(8):
+        r = b.step(a)
+        assert not r.unstable.any()
+    hinge = b.state[:, 1 + 7:1 + b.nq]
+    still = hinge[66]
+    assert np.abs(still).max() < 1e-6  # no action: the muscles are slack and the body keeps its pose
+    up, down = hinge[np.arange(33), np.arange(33)], hinge[33 + np.arange(33), np.arange(33)]
+    assert (up > 0.05).all(), up  # rad
+    assert (down < -0.05).all(), down
+    b.close()
+
+
+def test_muscles_only_pull():
+    """Under random actions on the floor, every muscle's force keeps one sign (MuJoCo's: pulling is negative), so
+    the agonist's torque on its hinge is never negative and the antagonist's never positive; activations stay in
+    [0, 1]."""
+    m = build_model(sample_mutated_default(np.random.default_rng(3)), MUSCLE, textures=False)
+    d = mujoco.MjData(m)
+    mujoco.mj_forward(m, d)
+    rng = np.random.default_rng(0)
+    gear = m.actuator_gear[:, 0]
+    pulled = np.zeros(m.nu, bool)
+    for k in range(150):
+        if k % 4 == 0:
+            d.ctrl[:] = muscle_controls(rng.uniform(-1, 1, 33))
+        mujoco.mj_step(m, d)
+        f = d.actuator_force
+        assert (f <= 0).all(), f.max()
+        torque = gear * f  # joint transmission: the hinge's torque from this muscle
+        assert (torque[gear < 0] >= 0).all() and (torque[gear > 0] <= 0).all()
+        assert (d.act >= 0).all() and (d.act <= 1 + 1e-12).all()
+        pulled |= f < -1.0
+    assert pulled.all()  # every muscle pulled, with more than 1 N m
+
+
+def test_the_walking_bodies_stand_at_zero_action_on_their_springs():
+    """The default run's body (springs of 2000 N m/rad per ref_area) with muscles: 250 control steps (10 s) at zero
+    action leave the torso where it was at reset (without springs it sinks and falls)."""
+    body = dataclasses.replace(RunConfig().body, actuation="muscle")
+    task = dataclasses.replace(RunConfig().task_config(0), max_episode_steps=1000)
+    for b_cfg, stands in ((body, True), (dataclasses.replace(body, stiffness=0.0), False)):
+        b = GoalReachBatch([Genome.default()], b_cfg, task, seed=0, textures=False)
+        b.reset_env(0)
+        z0 = b.root_pose(0)[2]
+        for _ in range(250):
+            r = b.step(np.zeros((1, 33)))
+        z = b.root_pose(0)[2]
+        if stands:
+            assert z > 0.99 * z0 and not r.fell[0], (z, z0)
+        else:
+            assert z < 0.6 * z0, (z, z0)
+        b.close()
+
+
+def test_a_tiny_muscle_run_trains_and_evaluates(tmp_path, run_cli):
+    out = tmp_path / "run"
+    p = run_cli("train", "--preset", "tiny", "--set", "body.actuation=muscle", "--out", out, "--no-progress",
+                check=True, timeout=600)
+    assert "done: 2,000 steps, 5 generations" in p.stdout and "muscle" in p.stdout and "diverged" not in p.stderr
+    m = mujoco.MjModel.from_xml_path(str(out / "best" / "body.xml"))
+    assert m.nu == 66 and (m.actuator_dyntype == mujoco.mjtDyn.mjDYN_MUSCLE).all()
+    p = run_cli("eval", out, "--episodes", "2", "--json", tmp_path / "e.json", check=True, timeout=600)
+    doc = json.loads((tmp_path / "e.json").read_text())
+    assert doc["episodes"] == 2 and "arrivals" in p.stdout
+    bad = run_cli("train", "--preset", "tiny", "--set", "body.actuation=muscles", "--out", tmp_path / "x",
+                  "--no-progress")
+    assert bad.returncode == 2 and bad.stderr.count("\n") == 1 and "Traceback" not in bad.stderr
+    assert "body.actuation='muscles': must be one of" in bad.stderr and "'muscle'" in bad.stderr
+    assert not (tmp_path / "x").exists()
