@@ -60,6 +60,20 @@ def test_export_honours_actuation_and_torque(tmp_path):
     assert m.actuator_gear[head, 3] == pytest.approx(125 * np.pi * 0.1**2 / 0.05, rel=1e-5)
 
 
+def test_export_knows_every_actuation_mode(tmp_path):
+    from gaitforge.body.builder import ACTUATIONS
+    from gaitforge.cli import build_parser
+
+    action = next(a for a in build_parser()._subparsers._group_actions[0].choices["body"]._actions
+                  if a.dest == "actuation")
+    assert list(action.choices) == list(ACTUATIONS)
+    Genome.default().save(tmp_path / "g.json")
+    res = _cli("--genome", tmp_path / "g.json", "--out", tmp_path / "b.xml", "--actuation", "muscle")
+    assert res.returncode == 0, res.stderr
+    m = mujoco.MjModel.from_xml_path(str(tmp_path / "b.xml"))
+    assert m.nu == 66 and (m.actuator_dyntype == mujoco.mjtDyn.mjDYN_MUSCLE).all()
+
+
 def test_invalid_genome_exits_2_naming_the_constraints_and_repair_fixes_it(tmp_path):
     s = np.ones((8, 3))
     s[quadruped.SECTION_INDEX["front_upper_leg"], 1] = 1.5  # legs of unequal length

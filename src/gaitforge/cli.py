@@ -93,7 +93,8 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--random", type=int, metavar="N", help="sample N mutated default bodies")
     b.add_argument("--seed", type=seed_arg, default=0, help="seed for --random (default 0)")
     b.add_argument("--out", required=True, help="output .xml (with --genome) or directory (with --random)")
-    b.add_argument("--actuation", default="joint_motor", choices=["joint_motor", "limb_torque"])
+    # body.builder.ACTUATIONS (not imported here: it loads MuJoCo; a test checks the two agree)
+    b.add_argument("--actuation", default="joint_motor", choices=["joint_motor", "limb_torque", "pd_target", "muscle"])
     b.add_argument("--torque", type=float, default=250.0, help="torque multiplier T (default 250)")
     b.set_defaults(func=_body)
 

@@ -148,7 +148,7 @@ class GoalReachBatch(Backend):
 
     Args:
         genomes: N valid genomes of one body plan (built into N models).
-        body: how genomes become models (actuation, T).
+        body: how genomes become models (actuation, T); 'muscle' bodies have two controls per action.
         task: the lesson, reward weights and limits (shared by all N).
         nthread: physics threads, the calling one included; 0 or 1 steps in the calling thread only.
         seed: base seed; env i draws its resets from its own generator (seed, i).

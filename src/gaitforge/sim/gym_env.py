@@ -30,8 +30,9 @@ class GoalReachEnv(gym.Env):
 
     Action: Box(plan.action_size,) in [-1, 1] (33 for the quadruped): per actuated part (head, neck,
     tail, 8 leg parts) and axis, a
-    torque (``joint_motor``, ``limb_torque``: times T * area / ref_area, N m) or a target angle
-    (``pd_target``); see ``body.builder``.
+    torque (``joint_motor``, ``limb_torque``: times T * area / ref_area, N m), a target angle
+    (``pd_target``) or the pull of the hinge's agonist (a > 0) or antagonist (a < 0) muscle
+    (``muscle``); see ``body.builder``.
 
     Reward: the sum of ``info["reward_terms"]`` (the task module lists them and their weights).
 
@@ -43,7 +44,7 @@ class GoalReachEnv(gym.Env):
     Args:
         genome: body proportions (the default body of ``body.plan`` if None); must be valid.
         torque_multiplier: the seed's T.
-        actuation: 'joint_motor' or 'limb_torque'.
+        actuation: one of ``body.builder.ACTUATIONS`` ('joint_motor', 'limb_torque', 'pd_target', 'muscle').
         goal_distance, max_goal_angle, goal_radius: the lesson (m, deg, m).
         max_episode_steps, frame_skip: episode length and control period (x 0.01 s).
         seed: seeds resets (also via ``reset(seed=...)``).
