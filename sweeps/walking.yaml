@@ -1,7 +1,7 @@
 # The walking study (docs/WALKING.md; results/walking holds the committed runs' small files):
 # co-evolution against the default body alone, on the walking task (the default preset), 3 seeds of 3 M steps.
 #   gaitforge sweep sweeps/walking.yaml --out runs/walking --jobs 2
-# then bash scripts/collect_walking.sh RUN ... and gaitforge walking-results.
+# then bash scripts/collect.sh --dest results/walking --far RUN ... and gaitforge walking-results.
 preset: default
 seeds: [0, 1, 2]
 steps: 3000000

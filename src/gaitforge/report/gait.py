@@ -8,10 +8,11 @@ noise from the generator ``SeedSequence(seed, spawn_key=(i,))`` (episode 0 is th
 episode ``play --seed S`` shows).  It writes RUN/gait.json (schema below) and prints a summary.
 
 Recording (one sample at reset, then one after every control step; S steps give S + 1 samples):
-torso position, the torso's forward (x) and up (z) axes (``Backend.root_pose``), the foot contacts the
+torso position (its z over the terrain under it, ``Backend.ground_height``), the torso's forward (x) and up
+(z) axes (``Backend.root_pose``), the foot contacts the
 task observes (``Backend.foot_contacts``; the quadruped's FL, FR, BL, BR), the goal, and how the
 episode ended (``video.outcome_of``: 'reached goal', 'fell', 'time out', 'unstable simulation').
-The rest torso height is the torso z at reset.  dt is the control step,
+The rest torso height is the torso's height over the terrain at reset.  dt is the control step,
 ``frame_skip * model.opt.timestep`` (0.04 s by default).
 
 Metrics of one episode (``episode_metrics``; pure numpy over a ``Trajectory``):
@@ -25,8 +26,8 @@ Metrics of one episode (``episode_metrics``; pure numpy over a ``Trajectory``):
   progress made in the second half of the steps (0 when the progress is under ``LUNGE_MIN_PROGRESS``)
 - heading yaw = atan2(fwd_y, fwd_x), unwrapped; ``yaw_rate_dps`` = sum |dyaw| / duration (deg/s);
   ``net_turn_deg`` = yaw_end - yaw_start; ``turns_per_metre`` = (sum |dyaw| / 360) / max(path, 0.1 m)
-- ``torso_height_rel`` = mean torso z / rest z; ``tilt_deg`` = mean angle between the up axis and
-  world z (both means over the S samples after each step)
+- ``torso_height_rel`` = mean torso height over the terrain / its height at reset; ``tilt_deg`` = mean
+  angle between the up axis and world z (both means over the S samples after each step)
 - per foot: ``duty_factor`` = fraction of the S steps in contact, ``touchdown_hz`` = landings per
   second, a landing being a 0 -> 1 contact transition after at least ``MIN_AIR_STEPS`` samples off the
   floor (contact chatter of one 40 ms sample is not a step); ``duty_factor`` / ``touchdown_hz`` are the
@@ -128,7 +129,7 @@ DECIMALS = 6
 class Trajectory:
     """One recorded episode: S control steps, S + 1 samples (the reset first)."""
 
-    pos: np.ndarray  #: (S+1, 3) torso position, m
+    pos: np.ndarray  #: (S+1, 3) torso position, m: x, y in the world, z over the terrain under it
     forward: np.ndarray  #: (S+1, 3) torso x axis in world frame
     up: np.ndarray  #: (S+1, 3) torso z axis in world frame
     contacts: np.ndarray  #: (S+1, 4) foot on the floor (0/1 or bool): FL, FR, BL, BR
@@ -342,13 +343,13 @@ def replay(genome, body_cfg, task_cfg, act: Callable[[np.ndarray], np.ndarray], 
             sim.set_rng_states([episode_rng_state(seed, i)])
             obs = sim.reset_env(0)
             goal = sim.goal_position(0)
-            pose = [sim.root_pose(0)]  # (7,) torso position and quaternion
+            pose = [over_ground(sim)]  # (7,) torso position (z over the terrain) and quaternion
             feet = [sim.foot_contacts(0)]
             outcome = None
             while outcome is None:
                 r = sim.step(np.asarray(act(obs), dtype=np.float64)[None, :])
                 obs = r.obs[0]
-                pose.append(sim.root_pose(0))
+                pose.append(over_ground(sim))
                 feet.append(sim.foot_contacts(0))
                 outcome = outcome_of(bool(r.reached[0]), bool(r.fell[0]), bool(r.unstable[0]),
                                      bool(r.truncated[0]))
@@ -359,6 +360,13 @@ def replay(genome, body_cfg, task_cfg, act: Callable[[np.ndarray], np.ndarray], 
         return out
     finally:
         sim.close()
+
+
+def over_ground(sim) -> np.ndarray:
+    """Env 0's root pose (7,) with z the height over the terrain under it (on flat ground: its z)."""
+    pose = sim.root_pose(0)
+    pose[2] -= sim.ground_height(0)
+    return pose
 
 
 def measure_run(run, *, episodes: int = 5, seed: int = 0, lesson: int | None = None) -> dict[str, Any]:

@@ -110,6 +110,10 @@ class Backend(abc.ABC):
         """Env i's root part position (3,), m, world frame."""
         return self.root_pose(i)[0:3]
 
+    def ground_height(self, i: int) -> float:
+        """Terrain height (m) under env i's root part after its last reset or step (0 on flat ground)."""
+        return 0.0
+
     @abc.abstractmethod
     def foot_contacts(self, i: int) -> np.ndarray:
         """Env i's feet on the floor (feet,) 0/1, as the task observes them, a copy."""

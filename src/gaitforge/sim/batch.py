@@ -443,6 +443,9 @@ class GoalReachBatch(Backend):
     def root_pose(self, i: int) -> np.ndarray:
         return self.state[i, self._iq:self._iq + 7].copy()
 
+    def ground_height(self, i: int) -> float:
+        return float(self.ground[i])
+
     def foot_contacts(self, i: int) -> np.ndarray:
         return self.feet[i].copy()
 

@@ -19,7 +19,6 @@ videos go in a marked block that a rebuild keeps.
 
 from __future__ import annotations
 
-import argparse
 import math
 import warnings
 from collections.abc import Callable, Iterable
@@ -32,6 +31,7 @@ import numpy as np
 from ..body.plans import quadruped
 from ..body.genome import Genome
 from ..errors import UserError
+from . import add_study_command
 
 if TYPE_CHECKING:  # run.config and report.runs import mujoco: imported where used, so `gaitforge` starts fast
     from ..report.runs import Body, RunData
@@ -1069,22 +1069,12 @@ def build_results(src: str | Path, out: str | Path = "docs/RESULTS.md", *, log=p
 
 # --------------------------------------------------------------------------- command
 
-def _results(args: argparse.Namespace) -> int:
-    out = build_results(args.dir, args.out)
-    print(f"wrote {out} and its figures in {out.parent / out.stem.lower()}/")
-    return 0
-
-
 def add_results_commands(sub) -> None:
     """Add ``results`` to an argparse subparsers object."""
-    r = sub.add_parser(
-        "results", help="rebuild docs/RESULTS.md: the seed's experiments reproduced, side by side",
+    add_study_command(
+        sub, "results", build_results, default_dir=None, default_out="docs/RESULTS.md",
+        help="rebuild docs/RESULTS.md: the seed's experiments reproduced, side by side",
         description="Read the run folders in DIR (the small files that scripts/collect_results.sh copies) and "
                     "write a Markdown page with its PNG figures beside it: steps per lesson per model and "
                     "actuation mode beside the seed's Table 2, learning curves (mean and spread over seeds), the "
                     "best body of each run with its genome, and measurements for each of the seed's claims.")
-    r.add_argument("dir", metavar="DIR", help="folder of run folders (e.g. results/seed-reproduction)")
-    r.add_argument("--out", default="docs/RESULTS.md", metavar="FILE.md",
-                   help="the page to write (default docs/RESULTS.md); figures go to a folder beside it named "
-                        "after it in lower case (docs/results/)")
-    r.set_defaults(func=_results)

@@ -2,7 +2,7 @@
 
 For every world kind, a render of the default body at its start (the terrain of one seeded
 reset).  DIR (``results/worlds``) holds one folder per training run in a world, with its small
-files (``scripts/collect_worlds.sh`` copies them and evaluates the run): run.json, config.yaml,
+files (``scripts/collect.sh --dest results/worlds`` copies them and evaluates the run): run.json, config.yaml,
 metrics.csv, lessons.json, population.jsonl, best/genome.json and ``eval-near.json`` (``gaitforge
 eval``: 30 deterministic goals 15 m away within +-30 deg).  A run that keeps ``best/policy.zip``
 and ``best/vecnormalize.pkl`` also gets a video.  Every figure on the page comes from those files.
@@ -10,7 +10,6 @@ and ``best/vecnormalize.pkl`` also gets a video.  Every figure on the page comes
 
 from __future__ import annotations
 
-import argparse
 import csv
 import json
 from pathlib import Path
@@ -18,7 +17,9 @@ from typing import Any
 
 import yaml
 
+from ..body.plan import known_plans
 from ..errors import UserError
+from . import add_study_command
 from ..run.config import RunConfig, resolve
 
 #: What each world is, for the page (its parameters come from the config).
@@ -54,7 +55,7 @@ def _run_row(path: Path) -> tuple[list[str], dict[str, Any]]:
     last = rows[-1] if rows else {}
     med = ev.get("median_time_to_goal_s")
     steps = f"{int(float(last.get('steps', 0))):,} of {int(cfg['total_steps']):,}"
-    cells = [f"`{path.name}`", cfg["world"]["kind"], steps,
+    cells = [f"`{path.name}`", cfg["world"]["kind"], cfg["body"].get("plan", "quadruped"), steps,
              f"{float(last.get('wall_time', 0)) / 60:.0f} min", str(max(int(x["lesson"]) for x in lessons)),
              f"{ev.get('episodes', '–')}", _pct(ev.get("arrivals")), _pct(ev.get("falls")),
              "–" if med is None else f"{med:.1f} s", str(ev.get("label", "–")),
@@ -93,8 +94,9 @@ def build_worlds(results: str | Path, out: str | Path, video: bool = True, log=p
         rows.append([f"![{kind}]({figs.name}/{png.name})", f"`{kind}`", about, _params(section, kind)])
     L.append(_table(["render (default body, seed 0, a lesson-1 goal)", "kind", "what", "default parameters"],
                     rows) + "\n")
+    L += _plans_section(figs, log)
 
-    L.append("## Trained worlds\n")
+    L.append("## Trained worlds and plans\n")
     if not runs:
         L.append("No run in `results/worlds/` yet.\n")
     else:
@@ -102,25 +104,58 @@ def build_worlds(results: str | Path, out: str | Path, video: bool = True, log=p
         for p in runs:
             cells, _ = _run_row(p)
             trows.append(cells)
-        L.append(_table(["run", "world", "steps", "training time", "last lesson", "eval episodes", "arrivals",
+        L.append(_table(["run", "world", "plan", "steps", "training time", "last lesson", "eval episodes", "arrivals",
                          "falls", "median time to goal", "gait", "torso height"], trows) + "\n")
         L.append("Steps: those trained, of the run's budget (its config's `total_steps`; co-evolution). Eval: `gaitforge eval RUN --episodes 30` "
                  "(the final policy on the best body, deterministic, goals 15 m away within ±30°, in the run's "
                  "world with fresh seeded terrain per episode). Training time is the run's own wall time "
                  "beside other runs on 2 cores.\n")
-        trained = {yaml.safe_load((p / "config.yaml").read_text())["world"]["kind"] for p in runs}
-        rest = [k for k in ABOUT if k not in trained and k != "flat"]
+        configs = [yaml.safe_load((p / "config.yaml").read_text()) for p in runs]
+        trained = {c["world"]["kind"] for c in configs} | {c["body"].get("plan", "quadruped") for c in configs}
+        rest = [k for k in [*ABOUT, *known_plans()] if k not in trained and k not in ("flat", "quadruped")]
         if rest:
             L.append(f"No training run here yet for: {', '.join(f'`{k}`' for k in rest)} (each passes the same "
-                     "world tests: feet on the terrain and no interpenetration at reset, 1000 stable random "
-                     "steps, a render unlike flat; `tests/world/`). The flat world's runs are in "
-                     "`docs/WALKING.md`.\n")
+                     "checks: feet on the ground and no interpenetration at reset, 1000 stable random "
+                     "steps, a render unlike flat; `tests/world/`, `tests/body/test_plans.py`). The quadruped's "
+                     "runs on flat ground are in `docs/WALKING.md`.\n")
+    notes = results / "NOTES.md"
+    if notes.is_file():
+        L.append("## What was tried\n")
+        L.append(notes.read_text().strip() + "\n")
+    if runs:
         if video:
             for p in runs:
                 if (p / "best" / "policy.zip").exists():
                     L.append(_video(p, figs, log) + "\n")
     out.write_text("\n".join(L))
     return out
+
+
+def _plans_section(figs: Path, log) -> list[str]:
+    """A render and the sizes of every body plan's default body."""
+    from ..body.genome import Genome
+    from ..body.plan import get_plan
+    from ..report.video import world_still
+
+    rows = []
+    for name in known_plans():
+        plan = get_plan(name)
+        cfg = resolve(sets=[f"body.plan={name}"])
+        genome = Genome.default(plan)
+        png = figs / f"plan_{name}.png"
+        log(f"rendering {name} ...")
+        world_still(genome, cfg.body_config(), cfg.task_config(1), cfg.world_model(), png, seed=0)
+        caps = plan.capsules(genome.scales)
+        mass = cfg.body.density * sum(caps[plan.part_section[p]].volume for p in plan.parts)  # kg, as MuJoCo's
+        height = plan.placement(genome.scales).torso_height
+        rows.append([f"![{name}]({figs.name}/{png.name})", f"`{name}`", str(len(plan.parts)),
+                     f"{len(plan.sections)} × 3", str(plan.action_size), f"{mass:.0f} kg", f"{height:.2f} m"])
+    return ["## The body plans\n",
+            "A body plan is one module of `src/gaitforge/body/plans/` (`--set body.plan=NAME`): its parts, genome "
+            "sections, constraints and repair; the same GA or CMA-ES searches its genomes and the policy observes "
+            "its own genome. Each run trains one plan.\n",
+            _table(["render (default body, flat, seed 0)", "plan", "parts", "genome", "actions", "mass",
+                    "root height"], rows) + "\n"]
 
 
 def _video(path: Path, figs: Path, log) -> str:
@@ -144,20 +179,11 @@ def _video(path: Path, figs: Path, log) -> str:
             "(click for the video)")
 
 
-def _worlds_results(args: argparse.Namespace) -> int:
-    out = build_worlds(args.dir, args.out, video=not args.no_video)
-    print(f"wrote {out} and its figures in {out.parent / out.stem.lower()}/")
-    return 0
-
-
 def add_worlds_commands(sub) -> None:
     """Add ``worlds-results`` to an argparse subparsers object."""
-    r = sub.add_parser("worlds-results", help="rebuild docs/WORLDS.md: a render of every world and its trained runs",
-                       description="Render every world kind and read the run folders in DIR "
-                                   "(scripts/collect_worlds.sh copies their small files and evaluation) into the "
-                                   "worlds page: eval figures per trained world and a video where the policy is kept.")
-    r.add_argument("dir", nargs="?", default="results/worlds", metavar="DIR",
-                   help="folder of run folders (default results/worlds)")
-    r.add_argument("--out", default="docs/WORLDS.md", metavar="FILE.md", help="the page (default docs/WORLDS.md)")
-    r.add_argument("--no-video", action="store_true", help="skip the videos")
-    r.set_defaults(func=_worlds_results)
+    add_study_command(
+        sub, "worlds-results", build_worlds, default_dir="results/worlds", default_out="docs/WORLDS.md",
+        help="rebuild docs/WORLDS.md: a render of every world and body plan, and their trained runs",
+        description="Render every world kind and body plan and read the run folders in DIR (scripts/collect.sh "
+                    "--dest results/worlds copies their small files and evaluation) into the worlds page: eval "
+                    "figures per trained world or plan and a video where the policy is kept.", video="skip the videos")
