@@ -15,6 +15,8 @@ from .errors import OneLineParser, UserError, seed_arg  # noqa: F401  (UserError
 
 
 def _body(args: argparse.Namespace) -> int:
+    from dataclasses import replace
+
     import numpy as np
 
     from .body.builder import BodyConfig
@@ -37,6 +39,7 @@ def _body(args: argparse.Namespace) -> int:
             raise UserError(str(e)) from None
         if plan is not None and g.plan is not plan:
             raise UserError(f"{args.genome} is a genome of body plan '{g.plan.name}', not '{plan.name}'")
+        cfg = replace(cfg, tapered=g.plan.tapered)  # a tapered genome's file says so
         if args.repair:
             g = repair(g)
         bad = violations(g)

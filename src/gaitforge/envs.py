@@ -20,8 +20,8 @@ from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
-from .body.genome import Genome, GenomeError, violations
-from .body.plan import BodyPlan, get_plan
+from .body.genome import Genome, GenomeError, as_plan, violations
+from .body.plan import BodyPlan
 from .errors import UserError
 
 
@@ -37,6 +37,7 @@ def _genome(genome: Any, plan: BodyPlan) -> Genome:
         g = Genome.from_dict(genome)
     else:
         raise GenomeError(f"genome must be a Genome, a genome file or a dict, not {type(genome).__name__}")
+    g = as_plan(g, plan)  # a genome file read into a config whose body.tapered differs
     bad = violations(g)
     if bad:
         raise GenomeError(f"invalid genome, violates: {', '.join(bad)}")
@@ -91,5 +92,5 @@ def make_goal_reach(genome: Any = None, preset: str | None = None, run: str | Pa
     over = {k: v for k, v in (("goal_distance", goal_distance), ("max_goal_angle", max_goal_angle),
                               ("goal_radius", goal_radius), ("max_episode_steps", max_episode_steps)) if v is not None}
     task = replace(task, **over)
-    return GoalReachEnv(genome=_genome(genome, get_plan(cfg.body.plan)), task=task, body=cfg.body_config(), seed=seed,
+    return GoalReachEnv(genome=_genome(genome, cfg.body.body_plan()), task=task, body=cfg.body_config(), seed=seed,
                         render_mode=render_mode, width=width, height=height, world=cfg.world_model())

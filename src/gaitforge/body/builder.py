@@ -6,6 +6,12 @@ rooted at its root part (free joint ``root``; the quadruped's 12 parts, rooted a
 part's x, y, z axes (world-aligned at rest), the MuJoCo counterpart of Unity's
 CharacterJoint.  Mass and inertia come from the capsule geoms at fixed density.
 
+Tapered limbs (``body.tapered``, the plan's ``variant(tapered=True)``): each part's geom is instead a mesh
+``<part>_mesh`` of points on its two end spheres (``geometry.round_cone_vertices``: radius r0 sx at the
+joint end, r0 sz at the other), given without faces, so MuJoCo makes it their convex hull: the collision
+shape, the drawn shape, and the mass and inertia (at the same density).  The points are in the part's
+body frame; the compiler moves the geom's frame to the mesh's centre of mass.
+
 Actuation, 3 actions per actuated part (33 for the quadruped) in [-1, 1] in every mode, in the plan's
 ``actuated_parts`` x (x, y, z) order:
 
@@ -42,6 +48,7 @@ import numpy as np
 
 from ..config import ConfigError, need
 from .genome import Genome
+from .geometry import round_cone_vertices
 from .plan import BodyPlan, get_plan
 
 ACTUATIONS = ("joint_motor", "limb_torque", "pd_target", "muscle")
@@ -73,6 +80,10 @@ class BodyConfig:
     stiffness: float = 0.0  #: passive spring to the rest pose, N m/rad per ref_area of cross-section
     pd_kp: float = 2000.0  #: pd_target only: servo stiffness, N m/rad per ref_area of cross-section
     pd_kv: float = 20.0  #: pd_target only: servo damping, N m s/rad per ref_area of cross-section
+    #: tapered limbs: a capsule's two ends scale apart, the same genes meaning radius r0 sx at the part's joint
+    #: end and r0 sz at its far end (false: r0 sqrt(sx sz) at both; sx == sz is the same body either way); the
+    #: capsule becomes the convex hull of its two end spheres, a mesh geom (docs/SYSTEM.md, "Tapered limbs")
+    tapered: bool = False
 
     def __post_init__(self) -> None:
         self.validate()
@@ -85,6 +96,12 @@ class BodyConfig:
         except KeyError as e:
             raise ConfigError(f"{key}.plan={self.plan!r}: {e.args[0]}") from None
         need(self.actuation in ACTUATIONS, f"{key}.actuation", self.actuation, f"must be one of {list(ACTUATIONS)}")
+        need(isinstance(self.tapered, bool), f"{key}.tapered", self.tapered, "must be true or false")
+        if self.tapered:
+            try:
+                get_plan(self.plan).variant(True)
+            except ValueError as e:
+                raise ConfigError(f"{key}.tapered=True: {e}") from None
         for name in ("torque_multiplier", "ref_area", "density", "armature", "damping", "stiffness", "pd_kp", "pd_kv"):
             v = getattr(self, name)
             strict = name in ("torque_multiplier", "ref_area", "density")
@@ -93,8 +110,18 @@ class BodyConfig:
                 raise ConfigError(f"{key}.{name}={v!r}: must be a finite number {'>' if strict else '>='} 0")
 
 
+    def body_plan(self) -> BodyPlan:
+        """The plan of ``plan``, its tapered variant if ``tapered``: the plan of this config's genomes."""
+        return get_plan(self.plan).variant(self.tapered)
+
+
 def geom_name(part: str) -> str:
     return f"{part}_geom"
+
+
+def mesh_name(part: str) -> str:
+    """A tapered part's mesh."""
+    return f"{part}_mesh"
 
 
 def peak_torques(genome: Genome, cfg: BodyConfig) -> dict[str, float]:
@@ -131,7 +158,12 @@ def actuator_names(plan: BodyPlan, actuation: str) -> list[str]:
 
 def add_creature(spec: mujoco.MjSpec, cfg: BodyConfig, plan: BodyPlan) -> None:
     """Add a creature of ``plan`` to ``spec``'s world body, with every element the genome does not change;
-    ``set_genome`` fills in the rest (part positions, capsule sizes, joint stiffness, actuator gears)."""
+    ``set_genome`` fills in the rest (part positions, capsule sizes, joint stiffness, actuator gears).
+
+    ``cfg.tapered`` must be ``plan.tapered`` (ValueError otherwise: the genome would say one shape, the config
+    another)."""
+    if plan.tapered != cfg.tapered:
+        raise ValueError(f"body.tapered={cfg.tapered} but the genomes' plan is {'' if plan.tapered else 'not '}tapered")
     bodies: dict[str, mujoco.MjsBody] = {}
     for part in plan.parts:
         parent = plan.parent.get(part)
@@ -148,9 +180,15 @@ def add_creature(spec: mujoco.MjSpec, cfg: BodyConfig, plan: BodyPlan) -> None:
                 body.add_joint(name=jname, type=mujoco.mjtJoint.mjJNT_HINGE, axis=axis,
                                range=np.radians(rng), limited=mujoco.mjtLimited.mjLIMITED_TRUE,
                                armature=cfg.armature, damping=cfg.damping)
-        body.add_geom(name=geom_name(part), type=mujoco.mjtGeom.mjGEOM_CAPSULE, density=cfg.density,
-                      rgba=plan.colors[part],
-                      condim=3)
+        if plan.tapered:
+            mesh = spec.add_mesh(name=mesh_name(part))
+            mesh.inertia = mujoco.mjtMeshInertia.mjMESH_INERTIA_CONVEX
+            body.add_geom(name=geom_name(part), type=mujoco.mjtGeom.mjGEOM_MESH, meshname=mesh_name(part),
+                          density=cfg.density, rgba=plan.colors[part], condim=3)
+        else:
+            body.add_geom(name=geom_name(part), type=mujoco.mjtGeom.mjGEOM_CAPSULE, density=cfg.density,
+                          rgba=plan.colors[part],
+                          condim=3)
         body.add_site(name=f"{part}_site")
         bodies[part] = body
 
@@ -193,9 +231,13 @@ def set_genome(spec: mujoco.MjSpec, genome: Genome, cfg: BodyConfig) -> None:
             for jname in plan.joint_names(part):
                 spec.joint(jname).stiffness = stiffness
         a, b = (np.asarray(x) - origin for x in pl.fromto[part])
-        geom = spec.geom(geom_name(part))
-        geom.fromto = np.concatenate([a, b])
-        geom.size = [pl.radius[part], 0, 0]
+        if plan.tapered:
+            spec.mesh(mesh_name(part)).uservert = round_cone_vertices(a, b, pl.radius[part],
+                                                                      pl.far_radius[part]).ravel()
+        else:
+            geom = spec.geom(geom_name(part))
+            geom.fromto = np.concatenate([a, b])
+            geom.size = [pl.radius[part], 0, 0]
         spec.site(f"{part}_site").pos = (a + b) / 2
     for part in plan.actuated_parts:
         size = caps[plan.part_section[part]].area / cfg.ref_area

@@ -66,10 +66,13 @@ class Genome:
         return self.scales[self.plan.section_index[name]]
 
     def to_dict(self) -> dict[str, Any]:
-        """Plain values; ``plan`` only for a plan other than the quadruped (whose files predate the key)."""
+        """Plain values; ``plan`` only for a plan other than the quadruped (whose files predate the key),
+        ``tapered`` only for a tapered plan's genome (``BodyPlan.variant``)."""
         d: dict[str, Any] = {"format": FORMAT, "version": FORMAT_VERSION}
         if self.plan.name != DEFAULT_PLAN:
             d["plan"] = self.plan.name
+        if self.plan.tapered:
+            d["tapered"] = True
         d["axes"] = ["x", "y", "z"]
         d["sections"] = {sec: [float(v) for v in self.scales[i]] for i, sec in enumerate(self.plan.sections)}
         return d
@@ -87,6 +90,13 @@ class Genome:
             raise GenomeError(f"genome of body plan {name!r}: {e.args[0]}") from None
         if plan is None:
             raise GenomeError(f"genome 'plan' must be a plan's name, got {name!r}")
+        tapered = d.get("tapered", False)
+        if not isinstance(tapered, bool):
+            raise GenomeError(f"genome 'tapered' must be true or false, got {tapered!r}")
+        try:
+            plan = plan.variant(tapered)
+        except ValueError as e:
+            raise GenomeError(str(e)) from None
         secs = d.get("sections")
         if not isinstance(secs, dict):
             raise GenomeError("genome has no 'sections' table")
@@ -154,6 +164,14 @@ def validate(genome: Genome) -> Genome:
     bad = violations(genome)
     if bad:
         raise GenomeError("invalid genome, violates: " + ", ".join(bad))
+    return genome
+
+
+def as_plan(genome: Genome, plan: BodyPlan) -> Genome:
+    """The genome's scales as a genome of ``plan`` when that is its own plan, tapered or not (a genome file
+    read into a run whose ``body.tapered`` differs); otherwise the genome itself (callers check the plan)."""
+    if genome.plan is not plan and genome.plan.variant(False) is plan.variant(False):
+        return Genome(genome.scales, plan)
     return genome
 
 

@@ -18,6 +18,14 @@ hang straight down, the lower leg's bottom sphere on the floor.  The neck leaves
 ``neck_angle_deg``, tangent to it; the head continues along it and lies horizontal; the tail leaves the
 rear cap at ``tail_angle_deg``, pointing back and up.
 
+Tapered (``body.tapered``, ``BodyPlan.variant``): every callable takes ``tapered=True``; a capsule's near end
+(the torso's rear, a leg's top, the neck's and tail's torso end, the head's neck end) has radius r0 sx and its
+far end r0 sz.  The placement and the constraints then use the radius each one touches: the lower leg's far
+(bottom) radius stands on the floor, the upper leg's near (top) one hangs from the torso, the neck from the
+torso's front (far) sphere, the tail from its rear (near) one, the head from the neck's far one; the hips and
+every clearance and width use the torso's and the legs' larger radius (``Capsule.r_max``).  Untapered, each
+of these is the one radius: the same numbers as before tapering existed.
+
 Constraints, by name (a genome that breaks one is repaired or rejected, never simulated):
 - ``equal_leg_length``: every leg pair holds the torso at the same height (within 1e-6 m);
 - ``matching_leg_cross_section``: an upper leg has the same x and z scales as the lower leg below it;
@@ -122,57 +130,58 @@ class Legged:
         return self.sections.index(section)
 
     # ----------------------------------------------------------------------- geometry
-    def capsules(self, scales: np.ndarray) -> dict[str, Capsule]:
+    def capsules(self, scales: np.ndarray, tapered: bool = False) -> dict[str, Capsule]:
         """Capsule dimensions per section from a (sections, 3) scale array (x, y, z per row)."""
-        return capsules_from(scales, self.sections, self.radius, self.half_length)
+        return capsules_from(scales, self.sections, self.radius, self.half_length, tapered)
 
     def leg_height(self, caps: dict[str, Capsule], pair: str) -> float:
         """Height (m) of the torso axis that a leg pair holds standing straight."""
         up, lo, torso = caps[f"{pair}_upper_leg"], caps[f"{pair}_lower_leg"], caps["torso"]
-        return lo.r + 2.0 * lo.h + 2.0 * up.h + hip_drop(torso.r, up.r)
+        return lo.r_far + 2.0 * lo.h + 2.0 * up.h + hip_drop(torso.r_max, up.r)
 
-    def placement(self, scales: np.ndarray) -> Placement:
+    def placement(self, scales: np.ndarray, tapered: bool = False) -> Placement:
         """Where every part sits at rest for a (valid) genome; see the module docstring."""
-        caps = self.capsules(scales)
+        caps = self.capsules(scales, tapered)
         t = caps["torso"]
         height = max(self.leg_height(caps, p) for p in self.pairs)
         origin: dict[str, np.ndarray] = {}
         fromto: dict[str, tuple[np.ndarray, np.ndarray]] = {}
         radius: dict[str, float] = {}
+        far: dict[str, float] = {}
 
         c = np.array([0.0, 0.0, height])
         origin["torso"] = c
         fromto["torso"] = (c + [-t.h, 0, 0], c + [t.h, 0, 0])
-        radius["torso"] = t.r
+        radius["torso"], far["torso"] = t.r, t.r_far
 
         for leg, pair, fx, sy in self.legs:
             up, lo = caps[f"{pair}_upper_leg"], caps[f"{pair}_lower_leg"]
-            hip = np.array([fx * t.h, sy * t.r, height - hip_drop(t.r, up.r)])
+            hip = np.array([fx * t.h, sy * t.r_max, height - hip_drop(t.r_max, up.r)])
             knee = hip - [0, 0, 2.0 * up.h]
             foot = knee - [0, 0, 2.0 * lo.h]
             origin[f"{leg}_upper_leg"], fromto[f"{leg}_upper_leg"] = hip, (hip, knee)
             origin[f"{leg}_lower_leg"], fromto[f"{leg}_lower_leg"] = knee, (knee, foot)
             radius[f"{leg}_upper_leg"], radius[f"{leg}_lower_leg"] = up.r, lo.r
+            far[f"{leg}_upper_leg"], far[f"{leg}_lower_leg"] = up.r_far, lo.r_far
 
         n, hd, tl = caps["neck"], caps["head"], caps["tail"]
         u = unit_direction(self.neck_angle_deg)
-        neck0 = c + [t.h, 0, 0] + (t.r + n.r) * u
+        neck0 = c + [t.h, 0, 0] + (t.r_far + n.r) * u
         neck1 = neck0 + 2.0 * n.h * u
-        head0 = neck1 + (n.r + hd.r) * u
+        head0 = neck1 + (n.r_far + hd.r) * u
         head1 = head0 + [2.0 * hd.h, 0, 0]
         v = unit_direction(self.tail_angle_deg, backward=True)
         tail0 = c + [-t.h, 0, 0] + (t.r + tl.r) * v
         tail1 = tail0 + 2.0 * tl.h * v
-        for name, a, b, r in (("neck", neck0, neck1, n.r), ("head", head0, head1, hd.r),
-                              ("tail", tail0, tail1, tl.r)):
-            origin[name], fromto[name], radius[name] = a, (a, b), r
-        return Placement(height, origin, fromto, radius)
+        for name, a, b, cap in (("neck", neck0, neck1, n), ("head", head0, head1, hd), ("tail", tail0, tail1, tl)):
+            origin[name], fromto[name], radius[name], far[name] = a, (a, b), cap.r, cap.r_far
+        return Placement(height, origin, fromto, radius, far)
 
     # ----------------------------------------------------------------------- constraints
-    def violations(self, s: np.ndarray) -> list[str]:
+    def violations(self, s: np.ndarray, tapered: bool = False) -> list[str]:
         """Names of the constraints that scales s (all > 0) break, in CONSTRAINTS order."""
         out = []
-        caps = self.capsules(s)
+        caps = self.capsules(s, tapered)
         heights = [self.leg_height(caps, p) for p in self.pairs]
         if max(heights) - min(heights) > _TOL:
             out.append("equal_leg_length")
@@ -181,8 +190,8 @@ class Legged:
             if abs(up[0] - lo[0]) > 1e-9 or abs(up[2] - lo[2]) > 1e-9:
                 out.append("matching_leg_cross_section")
                 break
-        rt = caps["torso"].r
-        if any(caps[p].r > rt + 1e-9 for p in ("head", "neck", "tail")):
+        rt = caps["torso"].r_max
+        if any(caps[p].r_max > rt + 1e-9 for p in ("head", "neck", "tail")):
             out.append("head_neck_tail_within_torso_width")
         if not self._torso_holds_legs(caps):
             out.append("torso_holds_legs")
@@ -190,22 +199,26 @@ class Legged:
 
     def _hip_spacing_need(self, caps: dict[str, Capsule]) -> float:
         """The widest neighbouring pair of upper legs: r_i + r_(i+1) (m)."""
-        r = [caps[f"{p}_upper_leg"].r for p in self.pairs]
+        r = [caps[f"{p}_upper_leg"].r_max for p in self.pairs]
         return max(a + b for a, b in zip(r, r[1:]))
 
     def _torso_holds_legs(self, caps: dict[str, Capsule]) -> bool:
         t = caps["torso"]
-        legs = [caps[f"{p}_{seg}"].r for seg in ("upper_leg", "lower_leg") for p in self.pairs]
-        wide = t.r + 1e-9 >= max(legs) + CLEARANCE / 2
+        legs = [caps[f"{p}_{seg}"].r_max for seg in ("upper_leg", "lower_leg") for p in self.pairs]
+        wide = t.r_max + 1e-9 >= max(legs) + CLEARANCE / 2
         long = 2 * t.h / (len(self.pairs) - 1) + 1e-9 >= self._hip_spacing_need(caps) + CLEARANCE
         lowest = min(self.leg_height(caps, p) for p in self.pairs)
-        off_floor = lowest - t.r + 1e-9 >= CLEARANCE
+        off_floor = lowest - t.r_max + 1e-9 >= CLEARANCE
         return wide and long and off_floor
 
     # ----------------------------------------------------------------------- repair
-    def _scale_radius(self, row: np.ndarray, factor: float) -> None:
-        """Scale a capsule's radius by `factor` through its x and z scales, in place, within bounds."""
+    def _scale_radius(self, row: np.ndarray, factor: float, tapered: bool = False) -> None:
+        """Scale a capsule's radius by `factor` through its x and z scales, in place, within bounds
+        (tapered: each end's radius, x and z each times `factor`)."""
         lo, hi = self.scale_min, self.scale_max
+        if tapered:
+            row[0], row[2] = np.clip(row[0] * factor, lo, hi), np.clip(row[2] * factor, lo, hi)
+            return
         target = row[0] * row[2] * factor**2  # r ~ sqrt(sx * sz)
         row[0] = np.clip(row[0] * factor, lo, hi)
         row[2] = np.clip(target / row[0], lo, hi)
@@ -222,7 +235,7 @@ class Legged:
         s[il, 1] = np.clip((length / 2 - hu * s[iu, 1]) / hl, lo, hi)
         s[iu, 1] = np.clip((length / 2 - hl * s[il, 1]) / hu, lo, hi)
 
-    def repair(self, scales: np.ndarray) -> np.ndarray:
+    def repair(self, scales: np.ndarray, tapered: bool = False) -> np.ndarray:
         """Map any scales to valid ones, deterministically, changing as little as it can.
 
         Steps, in order (each keeps what the earlier ones fixed):
@@ -232,6 +245,7 @@ class Legged:
         4. shrink head, neck and tail radii (x, z) to at most the torso's;
         5. set every leg pair's length (y) so they hold the torso at the same height, the mean of their
            heights, raised if needed to keep the torso off the floor.
+        Tapered, the radii in these steps are the larger end's (the lower leg's height its far end's).
         """
         s = np.clip(np.array(scales, dtype=np.float64), self.scale_min, self.scale_max)
         for pair in self.pairs:
@@ -240,25 +254,25 @@ class Legged:
                 g = math.sqrt(s[iu, ax] * s[il, ax])
                 s[iu, ax] = s[il, ax] = g
 
-        caps = self.capsules(s)
+        caps = self.capsules(s, tapered)
         it = self.index("torso")
-        r_need = max(caps[f"{p}_upper_leg"].r for p in self.pairs) + CLEARANCE / 2 + 1e-9
-        if caps["torso"].r < r_need:
-            self._scale_radius(s[it], r_need / caps["torso"].r)
+        r_need = max(caps[f"{p}_upper_leg"].r_max for p in self.pairs) + CLEARANCE / 2 + 1e-9
+        if caps["torso"].r_max < r_need:
+            self._scale_radius(s[it], r_need / caps["torso"].r_max, tapered)
         h_need = (self._hip_spacing_need(caps) + CLEARANCE) * (len(self.pairs) - 1) / 2 + 1e-9
         if caps["torso"].h < h_need:
             s[it, 1] = min(self.scale_max, h_need / self.half_length["torso"])
 
-        caps = self.capsules(s)
+        caps = self.capsules(s, tapered)
         for part in ("head", "neck", "tail"):
-            if caps[part].r > caps["torso"].r:
-                self._scale_radius(s[self.index(part)], caps["torso"].r / caps[part].r * (1 - 1e-12))
+            if caps[part].r_max > caps["torso"].r_max:
+                self._scale_radius(s[self.index(part)], caps["torso"].r_max / caps[part].r_max * (1 - 1e-12), tapered)
 
-        caps = self.capsules(s)
-        rt = caps["torso"].r
+        caps = self.capsules(s, tapered)
+        rt = caps["torso"].r_max
 
         def offset(pair: str) -> float:  # height that is not cylinder length
-            return caps[f"{pair}_lower_leg"].r + hip_drop(rt, caps[f"{pair}_upper_leg"].r)
+            return caps[f"{pair}_lower_leg"].r_far + hip_drop(rt, caps[f"{pair}_upper_leg"].r)
 
         def length_range(pair: str) -> tuple[float, float]:
             h = self.half_length[f"{pair}_upper_leg"] + self.half_length[f"{pair}_lower_leg"]

@@ -12,9 +12,11 @@ Adding a plan is one module: ``body/plans/<name>.py`` that builds a ``BodyPlan``
 
 from __future__ import annotations
 
+import functools
 import importlib
+import inspect
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import Callable, Mapping
 
 import numpy as np
@@ -30,6 +32,12 @@ class BodyPlan:
 
     A genome of the plan is a (len(sections), 3) array of (x, y, z) scales within ``scale_bounds``
     (y: the capsule's long axis); ``capsules`` and ``placement`` turn one into metres.
+
+    Tapered limbs (``body.tapered``): ``plan.variant(tapered=True)`` is the same plan whose capsules have
+    near-end radius r0 sx and far-end radius r0 sz (``capsules_from``); its four callables are the plan's
+    own, called with ``tapered=True`` (a plan supports tapering when they take that keyword; the package's
+    plans do).  The genome's shape and bounds are the plan's; a genome of the tapered variant is another
+    plan's genome (``genome.plan is plan.variant(True)``), and says so in its file (``"tapered": true``).
     """
 
     name: str  #: the key it is registered under (``body.plan``)
@@ -48,9 +56,32 @@ class BodyPlan:
     repair: Callable[[np.ndarray], np.ndarray]  #: any scales -> valid ones, deterministically
     colors: Mapping[str, list[float]]  #: part -> RGBA
     density: float = 1000.0  #: kg/m^3, the default of ``body.density``
+    tapered: bool = False  #: the tapered variant (``variant``): capsules are two-radius hulls, built as meshes
+    untapered: "BodyPlan | None" = None  #: the tapered variant's plain plan (None on a plain plan)
 
     def __reduce__(self):  # pickles as its name: unpickling finds the one registered plan
+        if self.tapered:
+            return (_tapered_plan, (self.untapered.name,))
         return (get_plan, (self.name,))
+
+    def variant(self, tapered: bool) -> "BodyPlan":
+        """This plan with (``tapered=True``) or without tapered capsules; made once, then the same object.
+
+        Raises ValueError if the plan's callables take no ``tapered`` keyword.
+        """
+        base = self.untapered if self.tapered else self
+        if not tapered:
+            return base
+        if base in _TAPERED:
+            return _TAPERED[base]
+        fns = {k: getattr(base, k) for k in ("capsules", "placement", "violations", "repair")}
+        for k, fn in fns.items():
+            params = inspect.signature(fn).parameters
+            if "tapered" not in params and not any(p.kind is p.VAR_KEYWORD for p in params.values()):
+                raise ValueError(f"body plan '{base.name}' has no tapered variant (its {k} takes no 'tapered' keyword)")
+        plan = replace(base, tapered=True, untapered=base,
+                       **{k: functools.partial(fn, tapered=True) for k, fn in fns.items()})
+        return _TAPERED.setdefault(base, plan)
 
     @property
     def root(self) -> str:
@@ -88,6 +119,12 @@ class BodyPlan:
 
 
 PLANS: dict[str, BodyPlan] = {}
+_TAPERED: dict[BodyPlan, BodyPlan] = {}  # plan -> its tapered variant
+
+
+def _tapered_plan(name: str) -> BodyPlan:
+    """The tapered variant of plan ``name`` (how a tapered plan unpickles)."""
+    return get_plan(name).variant(True)
 
 
 def register(plan: BodyPlan) -> BodyPlan:
@@ -135,10 +172,17 @@ def known_plans() -> list[str]:
 
 
 def capsules_from(scales: np.ndarray, sections: tuple[str, ...], radius: Mapping[str, float],
-                  half_length: Mapping[str, float]) -> dict[str, Capsule]:
-    """Capsule per section from scales (rows in ``sections`` order): r = r0 sqrt(sx sz), h = h0 sy."""
+                  half_length: Mapping[str, float], tapered: bool = False) -> dict[str, Capsule]:
+    """Capsule per section from scales (rows in ``sections`` order): r = r0 sqrt(sx sz), h = h0 sy.
+
+    ``tapered``: the near end's radius r0 sx, the far end's r0 sz (the same cross-section area,
+    pi r0^2 sx sz; sx == sz is the plain capsule).
+    """
     out = {}
     for i, sec in enumerate(sections):
         sx, sy, sz = (float(v) for v in scales[i])
-        out[sec] = Capsule(radius[sec] * math.sqrt(sx * sz), half_length[sec] * sy)
+        if tapered:
+            out[sec] = Capsule(radius[sec] * sx, half_length[sec] * sy, radius[sec] * sz)
+        else:
+            out[sec] = Capsule(radius[sec] * math.sqrt(sx * sz), half_length[sec] * sy)
     return out

@@ -43,8 +43,7 @@ def _time_limit_steps(cfg, distance: float, time_limit: float | None) -> int:
 
 def load_body(run, body: str):
     """The genome named by ``--body``: 'best', 'default' or a genome JSON file; UserError if unusable."""
-    from ..body.genome import Genome, GenomeError, violations
-    from ..body.plan import get_plan
+    from ..body.genome import Genome, GenomeError, as_plan, violations
 
     if body == "best":
         b = run.best_genome()
@@ -52,13 +51,14 @@ def load_body(run, body: str):
             raise UserError(f"{run.path} has no best body yet (no generation finished)")
         return b.genome
     if body == "default":
-        return Genome.default(get_plan(run.cfg.body.plan))
+        return Genome.default(run.cfg.body.body_plan())
     try:
         g = Genome.load(body)
     except GenomeError as e:
         raise UserError(f"--body {body}: {e}") from None
     except OSError as e:
         raise UserError(f"--body {body}: cannot read it: {e.strerror or e}") from None
+    g = as_plan(g, run.cfg.body.body_plan())  # the run's body.tapered decides the shape
     bad = violations(g)
     if bad:
         raise UserError(f"--body {body}: invalid genome, violates: {', '.join(bad)} "

@@ -6,7 +6,6 @@ from pathlib import Path
 
 import numpy as np
 
-from ..body.plan import get_plan
 from .runs import SEED_TABLE2, RunData
 
 AXIS_COLORS = ("#d62728", "#2ca02c", "#1f77b4")  # x, y (long axis), z
@@ -111,7 +110,7 @@ def genome_evolution(run: RunData, path: Path) -> Path:
 
     pop = run.population
     gens = sorted({r["generation"] for r in pop})
-    plan = get_plan(run.cfg.body.plan)
+    plan = run.cfg.body.body_plan()
     fig, axes = plt.subplots(-(-len(plan.sections) // 4), 4, figsize=(12, 5.6), sharex=True, sharey=True)
     if gens:
         arr = {g: np.stack([r["_genome"].scales for r in pop if r["generation"] == g]) for g in gens}

@@ -28,7 +28,6 @@ from typing import Any
 import numpy as np
 import torch
 
-from ..body.plan import get_plan
 from ..evolve import search
 from ..learn.ppo import Learner, make_vec_normalize
 from ..sim.vec_env import EpisodeRecord, PopulationVecEnv, RoundStats
@@ -73,7 +72,7 @@ class Trainer:
         self.run = run
         c = cfg.curriculum
         self.curriculum = Curriculum(cfg.lesson_list(), c.start_lesson, c.min_lesson_length, c.window, c.metric)
-        self.plan = get_plan(cfg.body.plan)
+        self.plan = cfg.body.body_plan()
         self.search = start_search(cfg.search, cfg.population, cfg.seed, self.plan)
         self.steps = 0
         self.wall_time = 0.0

@@ -15,7 +15,6 @@ import numpy as np
 
 from ..body.builder import BodyConfig
 from ..body.genome import Genome
-from ..body.plan import get_plan
 from ..task import goal_reach
 from .backend import make_backend
 
@@ -60,7 +59,7 @@ class GoalReachEnv(gym.Env):
                  seed: int | None = None, render_mode: str | None = None, width: int = 640, height: int = 480,
                  task: goal_reach.TaskConfig | None = None, body: BodyConfig | None = None, world=None):
         self.body_cfg = body or BodyConfig(actuation=actuation, torque_multiplier=torque_multiplier)
-        self.genome = genome or Genome.default(get_plan(self.body_cfg.plan))
+        self.genome = genome or Genome.default(self.body_cfg.body_plan())
         self.task_cfg = task or goal_reach.TaskConfig(goal_distance=goal_distance, max_goal_angle=max_goal_angle,
                                              goal_radius=goal_radius, max_episode_steps=max_episode_steps,
                                              frame_skip=frame_skip)

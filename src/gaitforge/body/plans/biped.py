@@ -10,6 +10,13 @@ plus half of ``CLEARANCE`` (so left and right legs never touch) but at least hal
 legs hang straight down; each foot lies along x on the floor, its axis at height r_foot, the ankle a
 quarter of the way along it.  Default body: 1.7 m tall, about 40 kg.
 
+Tapered (``body.tapered``: every function below takes ``tapered=True``): near ends (radius r0 sx) are the
+torso's bottom, the head's neck end, the legs' tops and the foot's heel; far ends (r0 sz) the others.  The hips
+hang from the torso's bottom (near) sphere, the head sits on its top (far) one; the foot's heel and toe spheres
+both rest on the floor (its axis rises from heel to toe by their difference in radius, still 2 h long) and the
+ankle lies a quarter of the way along it; widths use the larger radius (``Capsule.r_max``), and
+``leg_within_foot`` compares the lower leg's far (ankle) radius with the ankle's height.
+
 Constraints: ``head_within_torso_width`` (the head no wider than the torso) and ``leg_within_foot``
 (the lower leg no wider than its foot, whose axis carries the ankle, so the shin never reaches the floor).
 """
@@ -52,69 +59,88 @@ COLOR = {"torso": [0.85, 0.45, 0.25, 1], "head": [0.95, 0.7, 0.35, 1], "upper_le
 CONSTRAINTS = ("head_within_torso_width", "leg_within_foot")
 
 
-def capsules(scales: np.ndarray) -> dict[str, Capsule]:
+def capsules(scales: np.ndarray, tapered: bool = False) -> dict[str, Capsule]:
     """Capsule dimensions per section from a (5, 3) scale array."""
-    return capsules_from(scales, SECTIONS, DEFAULT_RADIUS, DEFAULT_HALF_LENGTH)
+    return capsules_from(scales, SECTIONS, DEFAULT_RADIUS, DEFAULT_HALF_LENGTH, tapered)
+
+
+def ankle_height(ft: Capsule) -> float:
+    """Height (m) of the ankle above the floor: on the foot's axis, a quarter of the way from heel to toe."""
+    return ft.r + ANKLE_AT * (ft.r_far - ft.r) if ft.tapered else ft.r
 
 
 def hip_width(caps: dict[str, Capsule]) -> float:
     """|y| (m) of each hip: the legs keep CLEARANCE between them, at least half the torso's radius out."""
-    widest = max(caps[s].r for s in ("upper_leg", "lower_leg", "foot"))
-    return max(widest + CLEARANCE / 2, caps["torso"].r / 2)
+    widest = max(caps[s].r_max for s in ("upper_leg", "lower_leg", "foot"))
+    return max(widest + CLEARANCE / 2, caps["torso"].r_max / 2)
 
 
-def placement(scales: np.ndarray) -> Placement:
+def placement(scales: np.ndarray, tapered: bool = False) -> Placement:
     """Where every part sits at rest; see the module docstring."""
-    caps = capsules(scales)
+    caps = capsules(scales, tapered)
     t, hd, up, lo, ft = (caps[s] for s in SECTIONS)
-    height = ft.r + 2 * lo.h + 2 * up.h + t.r + t.h  # torso centre above the floor
+    height = ankle_height(ft) + 2 * lo.h + 2 * up.h + t.r + t.h  # torso centre above the floor
     c = np.array([0.0, 0.0, height])
     origin = {"torso": c}
     fromto = {"torso": (c - [0, 0, t.h], c + [0, 0, t.h])}
-    radius = {"torso": t.r}
-    head0 = c + [0, 0, t.h + t.r + hd.r]
+    radius, far = {"torso": t.r}, {"torso": t.r_far}
+    head0 = c + [0, 0, t.h + t.r_far + hd.r]
     origin["head"], fromto["head"], radius["head"] = head0, (head0, head0 + [0, 0, 2 * hd.h]), hd.r
+    far["head"] = hd.r_far
     w = hip_width(caps)
+    if ft.tapered:  # heel and toe spheres on the floor: the axis rises by their difference, still 2 h long
+        rise = ft.r_far - ft.r
+        run = math.sqrt(max((2 * ft.h) ** 2 - rise**2, 0.0))
     for side, sy in SIDES:
         hip = np.array([0.0, sy * w, height - t.h - t.r])
         knee = hip - [0, 0, 2 * up.h]
         ankle = knee - [0, 0, 2 * lo.h]
-        heel, toe = ankle - [ANKLE_AT * 2 * ft.h, 0, 0], ankle + [(1 - ANKLE_AT) * 2 * ft.h, 0, 0]
-        for seg, o, ends, r in (("upper_leg", hip, (hip, knee), up.r), ("lower_leg", knee, (knee, ankle), lo.r),
-                                ("foot", ankle, (heel, toe), ft.r)):
-            origin[f"{side}_{seg}"], fromto[f"{side}_{seg}"], radius[f"{side}_{seg}"] = o, ends, r
-    return Placement(height, origin, fromto, radius)
+        if ft.tapered:
+            heel, toe = ankle - [ANKLE_AT * run, 0, ANKLE_AT * rise], ankle + [(1 - ANKLE_AT) * run, 0, (1 - ANKLE_AT) * rise]
+        else:
+            heel, toe = ankle - [ANKLE_AT * 2 * ft.h, 0, 0], ankle + [(1 - ANKLE_AT) * 2 * ft.h, 0, 0]
+        for seg, o, ends, cap in (("upper_leg", hip, (hip, knee), up), ("lower_leg", knee, (knee, ankle), lo),
+                                  ("foot", ankle, (heel, toe), ft)):
+            origin[f"{side}_{seg}"], fromto[f"{side}_{seg}"], radius[f"{side}_{seg}"] = o, ends, cap.r
+            far[f"{side}_{seg}"] = cap.r_far
+    return Placement(height, origin, fromto, radius, far)
 
 
-def violations(s: np.ndarray) -> list[str]:
+def violations(s: np.ndarray, tapered: bool = False) -> list[str]:
     """Names of the constraints that (5, 3) scales s break, in CONSTRAINTS order."""
-    caps = capsules(s)
+    caps = capsules(s, tapered)
     out = []
-    if caps["head"].r > caps["torso"].r + 1e-9:
+    if caps["head"].r_max > caps["torso"].r_max + 1e-9:
         out.append("head_within_torso_width")
-    if caps["lower_leg"].r > caps["foot"].r + 1e-9:
+    if caps["lower_leg"].r_far > ankle_height(caps["foot"]) + 1e-9:
         out.append("leg_within_foot")
     return out
 
 
-def _shrink_radius(s: np.ndarray, section: str, to: float) -> None:
-    """Scale a section's x and z scales so its radius is at most `to` (m), in place, within bounds."""
+def _shrink_radius(s: np.ndarray, section: str, to: float, tapered: bool = False) -> None:
+    """Scale a section's x and z scales so its radius is at most `to` (m), in place, within bounds (tapered: the
+    head's larger radius, the lower leg's far one, both ends' radii scaled alike)."""
     i = SECTION_INDEX[section]
-    r = capsules(s)[section].r
+    cap = capsules(s, tapered)[section]
+    r = cap.r if not tapered else cap.r_max if section == "head" else cap.r_far
     if r <= to:
         return
     f = (to / r) * (1 - 1e-12)
+    if tapered:
+        s[i, 0], s[i, 2] = np.clip(s[i, 0] * f, SCALE_MIN, SCALE_MAX), np.clip(s[i, 2] * f, SCALE_MIN, SCALE_MAX)
+        return
     target = s[i, 0] * s[i, 2] * f * f
     s[i, 0] = np.clip(s[i, 0] * f, SCALE_MIN, SCALE_MAX)
     s[i, 2] = np.clip(target / s[i, 0], SCALE_MIN, SCALE_MAX)
     s[i, 0] = np.clip(target / s[i, 2], SCALE_MIN, SCALE_MAX)
 
 
-def repair(scales: np.ndarray) -> np.ndarray:
-    """Clip into bounds, then shrink the head to the torso's radius and the lower leg to the foot's."""
+def repair(scales: np.ndarray, tapered: bool = False) -> np.ndarray:
+    """Clip into bounds, then shrink the head to the torso's radius and the lower leg to the foot's
+    (tapered: to the ankle's height)."""
     s = np.clip(np.array(scales, dtype=np.float64), SCALE_MIN, SCALE_MAX)
-    _shrink_radius(s, "head", capsules(s)["torso"].r)
-    _shrink_radius(s, "lower_leg", capsules(s)["foot"].r)
+    _shrink_radius(s, "head", capsules(s, tapered)["torso"].r_max, tapered)
+    _shrink_radius(s, "lower_leg", ankle_height(capsules(s, tapered)["foot"]), tapered)
     return s
 
 
