@@ -180,9 +180,7 @@ def add_creature(spec: mujoco.MjSpec, cfg: BodyConfig, plan: BodyPlan) -> None:
                 body.add_joint(name=jname, type=mujoco.mjtJoint.mjJNT_HINGE, axis=axis,
                                range=np.radians(rng), limited=mujoco.mjtLimited.mjLIMITED_TRUE,
                                armature=cfg.armature, damping=cfg.damping)
-        if plan.tapered:
-            mesh = spec.add_mesh(name=mesh_name(part))
-            mesh.inertia = mujoco.mjtMeshInertia.mjMESH_INERTIA_CONVEX
+        if plan.tapered:  # the mesh itself is added by set_genome
             body.add_geom(name=geom_name(part), type=mujoco.mjtGeom.mjGEOM_MESH, meshname=mesh_name(part),
                           density=cfg.density, rgba=plan.colors[part], condim=3)
         else:
@@ -222,6 +220,14 @@ def set_genome(spec: mujoco.MjSpec, genome: Genome, cfg: BodyConfig) -> None:
     pl = plan.placement(genome.scales)
     caps = plan.capsules(genome.scales)
     torques = peak_torques(genome, cfg)
+    if plan.tapered:  # fresh meshes each time: a compiled mesh keeps its hull's faces, which new points would not fit
+        for part in plan.parts:
+            old = spec.mesh(mesh_name(part))
+            if old is not None:
+                spec.delete(old)
+        for part in plan.parts:
+            mesh = spec.add_mesh(name=mesh_name(part))
+            mesh.inertia = mujoco.mjtMeshInertia.mjMESH_INERTIA_CONVEX
     for part in plan.parts:
         parent = plan.parent.get(part)
         origin = pl.origin[part]

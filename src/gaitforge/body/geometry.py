@@ -70,10 +70,11 @@ def round_cone_vertices(a: np.ndarray, b: np.ndarray, ra: float, rb: float, ring
                         segments: int = 32) -> np.ndarray:
     """Points whose convex hull is (nearly) the convex hull of the spheres (a, ra) and (b, rb): (n, 3).
 
-    Each sphere contributes its exposed cap, the part of it outside the tangent cone: ``rings`` circles of
-    ``segments`` points from the cap's rim (the tangent circle, where the cone meets it) to its pole, plus
-    the pole; 2 (rings segments + 1) points in all (514 by default).  The hull is inscribed in the exact
-    shape (every point lies on a sphere): its volume is ~0.7 % less.
+    Each sphere contributes its exposed cap, the part of it outside the tangent cone: circles of ``segments``
+    points from the cap's rim (the tangent circle, where the cone meets it) to its pole, ``rings`` of them per
+    90 degrees of cap (at least 2), plus the pole: 2 (rings segments + 1) = 514 points for a plain capsule by
+    default.  The hull is inscribed in the exact shape (every point lies on a sphere): its volume is 0.7-1.5 %
+    less.
     """
     a, b = np.asarray(a, dtype=np.float64), np.asarray(b, dtype=np.float64)
     axis = b - a
@@ -89,8 +90,9 @@ def round_cone_vertices(a: np.ndarray, b: np.ndarray, ra: float, rb: float, ring
     out = []
     for centre, r, pole, rim in ((a, ra, -w, math.pi / 2 + theta), (b, rb, w, math.pi / 2 - theta)):
         # polar angle from the cap's pole: 0 at the pole, `rim` at the tangent circle
-        for k in range(rings, 0, -1):
-            t = rim * k / rings
+        n = max(2, math.ceil(rings * rim / (math.pi / 2) - 1e-9))
+        for k in range(n, 0, -1):
+            t = rim * k / n
             out.append(centre + r * (math.cos(t) * pole + math.sin(t) * ring))
         out.append((centre + r * pole)[None, :])
     return np.concatenate(out)
