@@ -239,7 +239,7 @@ def _frame(on: bool) -> np.ndarray:
 def test_a_tapered_body_renders_and_looks_tapered():
     plain, tap = _frame(False), _frame(True)
     assert plain.std() > 5.0 and tap.std() > 5.0  # real images
-    assert np.abs(tap - plain).mean() > 1.0  # the shapes differ on screen
+    assert np.abs(tap - plain).mean() > 2.0  # the shapes differ on screen (3.9 measured)
 
 
 # --------------------------------------------------------------------------- the CLI
