@@ -162,3 +162,24 @@ def test_usage_errors_exit_2_with_one_line(tmp_path):
 def test_binary_genome_file_exits_2_with_one_line(tmp_path):
     (tmp_path / "g.json").write_bytes(b"\xff\xfe\x00\x80\x00garbage")
     _one_error_line(_cli("--genome", tmp_path / "g.json", "--out", tmp_path / "b.xml"))
+
+
+@pytest.mark.parametrize("plan, parts, actions", [("hexapod", 16, 45), ("biped", 8, 21)])
+def test_random_bodies_of_another_plan(tmp_path, plan, parts, actions):
+    from gaitforge.body.plan import get_plan
+
+    res = _cli("--random", 2, "--plan", plan, "--out", tmp_path / "a")
+    assert res.returncode == 0, res.stderr
+    for j in sorted((tmp_path / "a").glob("*.json")):
+        g = Genome.load(j)
+        assert g.plan is get_plan(plan) and violations(g) == []
+        m = mujoco.MjModel.from_xml_path(str(j.with_suffix(".xml")))
+        ids = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, p) for p in g.plan.parts]
+        assert len(ids) == parts and min(ids) >= 0 and m.nu == actions
+    # a genome file names its plan; --plan only checks it
+    j = tmp_path / "a" / "body_000.json"
+    assert _cli("--genome", j, "--plan", plan, "--out", tmp_path / "ok.xml").returncode == 0
+    line = _one_error_line(_cli("--genome", j, "--plan", "quadruped", "--out", tmp_path / "no.xml"))
+    assert f"body plan '{plan}', not 'quadruped'" in line and not (tmp_path / "no.xml").exists()
+    line = _one_error_line(_cli("--random", 1, "--plan", "dragon", "--out", tmp_path / "d"))
+    assert "unknown body plan 'dragon'" in line and not (tmp_path / "d").exists()

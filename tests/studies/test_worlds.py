@@ -1,0 +1,56 @@
+"""``scripts/collect.sh`` then ``gaitforge worlds-results``: the worlds and plans page from collected small files."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+from pathlib import Path
+
+import pytest
+
+from gaitforge.body.plan import known_plans
+from gaitforge.world.kinds import WORLD_KINDS
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+@pytest.fixture(scope="module")
+def collected(tiny_run, tmp_path_factory):
+    dest = tmp_path_factory.mktemp("worlds")
+    p = subprocess.run(["bash", str(ROOT / "scripts" / "collect.sh"), "--dest", str(dest), "--best", tiny_run.name,
+                        str(tiny_run)], capture_output=True, text=True, timeout=600, cwd=ROOT)
+    assert p.returncode == 0, p.stderr
+    return dest
+
+
+def test_collect_copies_the_small_files_and_evaluates(collected, tiny_run):
+    run = collected / tiny_run.name
+    for name in ("run.json", "config.yaml", "metrics.csv", "lessons.json", "population.jsonl", "best/genome.json",
+                 "best/history.jsonl", "best/policy.zip", "best/vecnormalize.pkl"):
+        assert (run / name).is_file(), name
+    doc = json.loads((run / "eval-near.json").read_text())
+    assert doc["episodes"] == 30 and doc["goal_distance_m"] == 15.0 and 0.0 <= doc["arrivals"] <= 1.0
+    assert not (run / "eval-far.json").exists()  # only with --far
+
+
+def test_collect_refuses_what_is_not_a_run(tmp_path):
+    p = subprocess.run(["bash", str(ROOT / "scripts" / "collect.sh"), "--dest", str(tmp_path / "d"), str(tmp_path)],
+                       capture_output=True, text=True, timeout=60, cwd=ROOT)
+    assert p.returncode == 2 and "is not a run directory" in p.stderr and not (tmp_path / "d").exists()
+
+
+def test_the_page_shows_every_world_and_plan_and_the_runs(run_cli, collected, tiny_run, tmp_path):
+    (collected / "NOTES.md").write_text("The biped stood but did not walk.\n")
+    out = tmp_path / "docs" / "WORLDS.md"
+    run_cli("worlds-results", collected, "--out", out, check=True, timeout=900)
+    page = out.read_text()
+    figs = out.parent / "worlds"
+    for kind in WORLD_KINDS:
+        assert f"| `{kind}` |" in page and (figs / f"{kind}.png").stat().st_size > 1000
+    for plan in known_plans():
+        assert f"| `{plan}` |" in page and (figs / f"plan_{plan}.png").stat().st_size > 1000
+    doc = json.loads((collected / tiny_run.name / "eval-near.json").read_text())
+    row = next(line for line in page.splitlines() if line.startswith(f"| `{tiny_run.name}` |"))
+    assert "| flat | quadruped |" in row and f"{100 * doc['arrivals']:.0f} %" in row
+    assert "## What was tried" in page and "The biped stood but did not walk." in page
+    assert (figs / f"{tiny_run.name}.mp4").stat().st_size > 1000  # the kept policy's video
