@@ -27,7 +27,7 @@ for run in "$@"; do
   name=$(basename "$run")
   out="$dest/$name"
   mkdir -p "$out/best"
-  cp "$run"/run.json "$run"/config.yaml "$run"/metrics.csv "$run"/lessons.json "$run"/population.jsonl "$out/"
+  cp "$run"/run.json "$run"/config.yaml "$run"/metrics.csv "$run"/lessons.json "$out/"  # population.jsonl: MBs, no page reads it
   cp "$run"/best/genome.json "$run"/best/history.jsonl "$out/best/"
   "$gf" eval "$run" --goal-distance 15 --goal-angle 30 --episodes 30 --json "$out/eval-near.json" >/dev/null
   if [ "$far" = 1 ]; then

@@ -55,3 +55,4 @@ def one_line_error(capsys):
         return lines[0]
 
     return check
+

@@ -6,7 +6,6 @@ from __future__ import annotations
 
 import json
 
-import mujoco
 import numpy as np
 import pytest
 
@@ -14,8 +13,8 @@ from gaitforge.body import genome as genome_mod
 from gaitforge.body.genome import Genome, sample_mutated_default
 from gaitforge.body.plan import get_plan, known_plans
 from gaitforge.run.config import resolve
-from gaitforge.sim.batch import SINK_TOL, GoalReachBatch
-from gaitforge.world.base import FOOT_TOL
+from gaitforge.sim.batch import GoalReachBatch
+from body_checks import check_random_steps, check_standing_at_reset
 
 PLANS = ["quadruped", "hexapod", "biped"]
 
@@ -70,23 +69,9 @@ def test_default_is_valid_and_repair_makes_any_genome_valid(name):
 @pytest.mark.parametrize("name", PLANS)
 def test_feet_on_the_floor_and_no_interpenetration_at_reset(name):
     b = make_batch(name)
-    for i in range(b.n):
-        b.reset_env(i)
-        m, d = b.models[i], b.data(i)
-        clear = [mujoco.mj_geomDistance(m, d, g, b._floor_geom, 1e-2, None) for g in b._foot_geoms]
-        # no foot sunk into the floor, the lowest on it; the reset noise (+-0.02 rad on every hinge) lifts the
-        # others a few mm: up to ~1.5 cm for the biped's long horizontal feet at the end of three hinges
-        assert min(clear) >= -SINK_TOL and min(clear) <= FOOT_TOL, (name, i, clear)
-        assert max(clear) <= (FOOT_TOL if name != "biped" else 0.015), (name, i, clear)
-        if name != "biped":
-            assert b.feet[i].tolist() == [1.0] * len(b.plan.feet)
-        depth = [d.contact[k].dist for k in range(d.ncon)]
-        assert min(depth, default=0.0) > -5e-3, (name, i, depth)
-        # only feet touch the floor
-        floor_touch = {m.geom_bodyid[c.geom[1] if c.geom[0] == b._floor_geom else c.geom[0]]
-                       for c in d.contact[:d.ncon] if b._floor_geom in (c.geom[0], c.geom[1])}
-        names = {mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_BODY, k) for k in floor_touch}
-        assert names <= set(b.plan.feet), (name, names)
+    # the reset noise (+-0.02 rad on every hinge) lifts some feet a few mm: up to ~1.5 cm for the biped's long
+    # horizontal feet at the end of three hinges
+    check_standing_at_reset(b, feet_up_to=0.015 if name == "biped" else None)
     b.close()
 
 
@@ -114,18 +99,7 @@ def test_stands_at_zero_action(name):
 @pytest.mark.parametrize("name", PLANS)
 def test_1000_random_steps_stay_finite(name):
     b = make_batch(name, seed=2)
-    for i in range(b.n):
-        b.reset_env(i)
-    rng = np.random.default_rng(0)
-    ends = 0
-    for _ in range(1000):
-        r = b.step(rng.uniform(-1, 1, (b.n, b.nu)))
-        assert not r.unstable.any()
-        assert np.isfinite(b.state).all() and np.abs(b.state[:, b._iv:b._iv + b.nv]).max() < 1e3
-        for i in np.flatnonzero(r.terminated | r.truncated):
-            ends += 1
-            b.reset_env(i)
-    assert ends >= 1
+    check_random_steps(b)
     b.close()
 
 

@@ -16,9 +16,9 @@ from gaitforge.body.builder import BodyConfig, geom_name
 from gaitforge.body.genome import Genome, sample_mutated_default
 from gaitforge.body.plan import get_plan
 from gaitforge.run.config import resolve
-from gaitforge.sim.batch import SINK_TOL, GoalReachBatch
-from gaitforge.world.base import FOOT_TOL
+from gaitforge.sim.batch import GoalReachBatch
 from gaitforge.world.scene import build_model
+from body_checks import check_random_steps, check_standing_at_reset
 
 PLANS = ["quadruped", "hexapod", "biped"]
 
@@ -191,35 +191,14 @@ def make_batch(name: str, seed: int = 0) -> GoalReachBatch:
 @pytest.mark.parametrize("name", ["quadruped", "biped"])
 def test_feet_on_the_floor_and_no_interpenetration_at_reset(name):
     b = make_batch(name)
-    for i in range(b.n):
-        b.reset_env(i)
-        m, d = b.models[i], b.data(i)
-        clear = [mujoco.mj_geomDistance(m, d, g, b._floor_geom, 1e-2, None) for g in b._foot_geoms]
-        assert min(clear) >= -SINK_TOL and min(clear) <= FOOT_TOL, (name, i, clear)
-        assert max(clear) <= (FOOT_TOL if name != "biped" else 0.015), (name, i, clear)
-        if name != "biped":
-            assert b.feet[i].tolist() == [1.0] * len(b.plan.feet)
-        depth = [d.contact[k].dist for k in range(d.ncon)]
-        assert min(depth, default=0.0) > -5e-3, (name, i, depth)
-        floor_touch = {m.geom_bodyid[c.geom[1] if c.geom[0] == b._floor_geom else c.geom[0]]
-                       for c in d.contact[:d.ncon] if b._floor_geom in (c.geom[0], c.geom[1])}
-        names = {mujoco.mj_id2name(m, mujoco.mjtObj.mjOBJ_BODY, k) for k in floor_touch}
-        assert names <= set(b.plan.feet), (name, names)
+    check_standing_at_reset(b, feet_up_to=0.015 if name == "biped" else None)  # see tests/body/test_plans.py
     b.close()
 
 
 @pytest.mark.parametrize("name", ["quadruped", "biped"])
 def test_1000_random_steps_stay_finite(name):
     b = make_batch(name, seed=2)
-    for i in range(b.n):
-        b.reset_env(i)
-    rng = np.random.default_rng(0)
-    for _ in range(1000):
-        r = b.step(rng.uniform(-1, 1, (b.n, b.nu)))
-        assert not r.unstable.any()
-        assert np.isfinite(b.state).all() and np.abs(b.state[:, b._iv:b._iv + b.nv]).max() < 1e3
-        for i in np.flatnonzero(r.terminated | r.truncated):
-            b.reset_env(i)
+    check_random_steps(b, min_ends=0)
     b.close()
 
 
@@ -263,3 +242,22 @@ def test_a_tapered_run_trains_and_evaluates(run_cli, tmp_path):
     p = run_cli("eval", out, "--episodes", "2", "--json", tmp_path / "e.json", check=True, timeout=600)
     doc = json.loads((tmp_path / "e.json").read_text())
     assert doc["episodes"] == 2 and "arrivals" in p.stdout
+
+
+@pytest.mark.parametrize("name", ["quadruped", "biped"])
+def test_a_batch_takes_any_tapered_genomes(name):
+    """Every tapered genome compiles to one mjData layout (the meshes' face count is fixed), so a run's batch
+    takes any generation's bodies: a torso whose one end sphere swallows the other used to change it."""
+    cfg = resolve(sets=["body.tapered=true", f"body.plan={name}"])
+    plan = cfg.body_config().body_plan()
+    genomes = [sample_mutated_default(np.random.default_rng(s), plan=plan, sigma=0.6) for s in range(40)]
+    sizes = {(m.nbvh, m.nmeshvert, m.nmeshface) for m in
+             (build_model(g, cfg.body_config(), textures=False, world=cfg.world_model()) for g in genomes[:12])}
+    assert len(sizes) == 1, sizes
+    b = GoalReachBatch(genomes[:10], cfg.body_config(), cfg.task_config(0), nthread=0, seed=0, textures=False,
+                       world=cfg.world_model())
+    for k in range(1, 4):
+        b.set_bodies(genomes[10 * k:10 * k + 10])
+        b.reset_env(0)
+        assert np.isfinite(b.step(np.zeros((b.n, b.nu))).obs).all()
+    b.close()

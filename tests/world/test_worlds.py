@@ -11,8 +11,9 @@ import pytest
 from gaitforge.body.genome import Genome, sample_mutated_default
 from gaitforge.run.config import resolve
 from gaitforge.sim.batch import GoalReachBatch
-from gaitforge.world.base import FOOT_TOL, PAD_RADIUS, foot_clearance
+from gaitforge.world.base import PAD_RADIUS
 from gaitforge.world.kinds import WORLD_KINDS
+from body_checks import check_random_steps, check_standing_at_reset
 from gaitforge.world.water import WET_BELOW
 
 GENOMES = [Genome.default(), sample_mutated_default(np.random.default_rng(1))]
@@ -37,37 +38,14 @@ def test_every_world_module_is_found():
 @pytest.mark.parametrize("kind", WORLD_KINDS)
 def test_feet_on_the_terrain_and_no_interpenetration_at_reset(kind):
     b = make_batch(kind)
-    for i in range(b.n):
-        b.reset_env(i)
-        m, d = b.models[i], b.data(i)
-        clear = [foot_clearance(m, d, b.world, g) for g in b._foot_geoms] if b.world.terrain else [
-            mujoco.mj_geomDistance(m, d, g, b._floor_geom, 1e-2, None) for g in b._foot_geoms]
-        assert np.all(np.abs(clear) <= FOOT_TOL), (kind, i, clear)
-        assert b.feet[i].tolist() == [1.0] * len(b.plan.feet)
-        # no contact deeper than 5 mm anywhere (the reset noise moves the feet a fraction of a mm)
-        depth = [d.contact[k].dist for k in range(d.ncon)]
-        assert min(depth, default=0.0) > -5e-3, (kind, i, depth)
-        # the torso stands at its standing height over the terrain under it
-        over = d.qpos[2] - b.world.height(m, d.qpos[0], d.qpos[1])
-        assert over == pytest.approx(b.start_z[i], abs=1e-9)
+    check_standing_at_reset(b)
     b.close()
 
 
 @pytest.mark.parametrize("kind", WORLD_KINDS)
 def test_1000_random_steps_stay_finite(kind):
     b = make_batch(kind, seed=2)
-    for i in range(b.n):
-        b.reset_env(i)
-    rng = np.random.default_rng(0)
-    ends = 0
-    for _ in range(1000):
-        r = b.step(rng.uniform(-1, 1, (b.n, b.nu)))
-        assert not r.unstable.any()
-        assert np.isfinite(b.state).all() and np.abs(b.state[:, b._iv:b._iv + b.nv]).max() < 1e3
-        for i in np.flatnonzero(r.terminated | r.truncated):
-            ends += 1
-            b.reset_env(i)
-    assert ends >= 2  # random actions fall over: episodes ended and restarted on fresh terrain
+    check_random_steps(b, min_ends=2)  # random actions fall over: episodes end and restart on fresh terrain
     b.close()
 
 

@@ -48,7 +48,7 @@ import numpy as np
 
 from ..config import ConfigError, need
 from .genome import Genome
-from .geometry import round_cone_vertices
+from .geometry import round_cone_faces, round_cone_vertices
 from .plan import BodyPlan, get_plan
 
 ACTUATIONS = ("joint_motor", "limb_torque", "pd_target", "muscle")
@@ -114,6 +114,8 @@ class BodyConfig:
         """The plan of ``plan``, its tapered variant if ``tapered``: the plan of this config's genomes."""
         return get_plan(self.plan).variant(self.tapered)
 
+
+ROUND_CONE_FACES = round_cone_faces().ravel()  #: one triangulation for every tapered part (fixed mjData layout)
 
 def geom_name(part: str) -> str:
     return f"{part}_geom"
@@ -238,8 +240,9 @@ def set_genome(spec: mujoco.MjSpec, genome: Genome, cfg: BodyConfig) -> None:
                 spec.joint(jname).stiffness = stiffness
         a, b = (np.asarray(x) - origin for x in pl.fromto[part])
         if plan.tapered:
-            spec.mesh(mesh_name(part)).uservert = round_cone_vertices(a, b, pl.radius[part],
-                                                                      pl.far_radius[part]).ravel()
+            mesh = spec.mesh(mesh_name(part))
+            mesh.uservert = round_cone_vertices(a, b, pl.radius[part], pl.far_radius[part]).ravel()
+            mesh.userface = ROUND_CONE_FACES
         else:
             geom = spec.geom(geom_name(part))
             geom.fromto = np.concatenate([a, b])

@@ -66,15 +66,15 @@ def round_cone_volume(r1: float, r2: float, length: float) -> float:
     return caps + frustum
 
 
-def round_cone_vertices(a: np.ndarray, b: np.ndarray, ra: float, rb: float, rings: int = 8,
+def round_cone_vertices(a: np.ndarray, b: np.ndarray, ra: float, rb: float, rings: int = 12,
                         segments: int = 32) -> np.ndarray:
     """Points whose convex hull is (nearly) the convex hull of the spheres (a, ra) and (b, rb): (n, 3).
 
-    Each sphere contributes its exposed cap, the part of it outside the tangent cone: circles of ``segments``
-    points from the cap's rim (the tangent circle, where the cone meets it) to its pole, ``rings`` of them per
-    90 degrees of cap (at least 2), plus the pole: 2 (rings segments + 1) = 514 points for a plain capsule by
-    default.  The hull is inscribed in the exact shape (every point lies on a sphere): its volume is 0.7-1.5 %
-    less.
+    Each sphere contributes its exposed cap, the part of it outside the tangent cone: ``rings`` circles of
+    ``segments`` points from the cap's rim (the tangent circle, where the cone meets it) towards its pole, plus
+    the pole: 2 (rings segments + 1) = 770 points by default, whatever the taper.  The count is fixed so that
+    every genome's mesh, hull and collision tree have one size: a batch steps only models of one mjData layout.
+    The hull is inscribed in the exact shape (every point lies on a sphere): its volume is ~1-2 % less.
     """
     a, b = np.asarray(a, dtype=np.float64), np.asarray(b, dtype=np.float64)
     axis = b - a
@@ -90,12 +90,37 @@ def round_cone_vertices(a: np.ndarray, b: np.ndarray, ra: float, rb: float, ring
     out = []
     for centre, r, pole, rim in ((a, ra, -w, math.pi / 2 + theta), (b, rb, w, math.pi / 2 - theta)):
         # polar angle from the cap's pole: 0 at the pole, `rim` at the tangent circle
-        n = max(2, math.ceil(rings * rim / (math.pi / 2) - 1e-9))
-        for k in range(n, 0, -1):
-            t = rim * k / n
+        for k in range(rings, 0, -1):
+            t = rim * k / rings
             out.append(centre + r * (math.cos(t) * pole + math.sin(t) * ring))
         out.append((centre + r * pole)[None, :])
     return np.concatenate(out)
+
+
+def round_cone_faces(rings: int = 12, segments: int = 32) -> np.ndarray:
+    """The triangles (F, 3) over ``round_cone_vertices``' points, outward, F = 4 rings segments whatever the shape.
+
+    Cap a's rings (rim first) and pole, then cap b's; strips between rings, fans at the poles, a band between
+    the two rims.  Given explicitly so that every genome's mesh has one face count, hence one collision tree
+    (MuJoCo sizes mjData's ``bvh_active`` by it); collisions and mass use the points' convex hull.
+    """
+    s, r = segments, rings
+    i = np.arange(s)
+    j = (i + 1) % s
+    pole_a, off_b = r * s, r * s + 1
+    pole_b = off_b + r * s
+    tris = []
+    for k in range(r - 1):  # cap a: ring k (nearer the rim, towards b) and k + 1 (towards a's pole)
+        lo, hi = k * s, (k + 1) * s
+        tris += [np.stack([lo + i, hi + i, lo + j], 1), np.stack([hi + i, hi + j, lo + j], 1)]
+    tris.append(np.stack([np.full(s, pole_a), (r - 1) * s + j, (r - 1) * s + i], 1))
+    a_rim, b_rim = i, off_b + i
+    tris += [np.stack([a_rim, j, b_rim], 1), np.stack([j, off_b + j, b_rim], 1)]
+    for k in range(r - 1):  # cap b: ring k and k + 1 (towards b's pole)
+        lo, hi = off_b + k * s, off_b + (k + 1) * s
+        tris += [np.stack([lo + i, lo + j, hi + i], 1), np.stack([lo + j, hi + j, hi + i], 1)]
+    tris.append(np.stack([np.full(s, pole_b), off_b + (r - 1) * s + i, off_b + (r - 1) * s + j], 1))
+    return np.concatenate(tris).astype(np.int32)
 
 
 @dataclass(frozen=True)

@@ -3,7 +3,7 @@
 For every world kind, a render of the default body at its start (the terrain of one seeded
 reset).  DIR (``results/worlds``) holds one folder per training run in a world, with its small
 files (``scripts/collect.sh --dest results/worlds`` copies them and evaluates the run): run.json, config.yaml,
-metrics.csv, lessons.json, population.jsonl, best/genome.json and ``eval-near.json`` (``gaitforge
+metrics.csv, lessons.json, best/genome.json and ``eval-near.json`` (``gaitforge
 eval``: 30 deterministic goals 15 m away within +-30 deg).  A run that keeps ``best/policy.zip``
 and ``best/vecnormalize.pkl`` also gets a video.  Every figure on the page comes from those files.
 """

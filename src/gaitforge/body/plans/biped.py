@@ -23,6 +23,7 @@ Constraints: ``head_within_torso_width`` (the head no wider than the torso) and 
 
 from __future__ import annotations
 
+import math
 
 import numpy as np
 

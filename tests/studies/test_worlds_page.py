@@ -25,7 +25,7 @@ def collected(tiny_run, tmp_path_factory):
 
 def test_collect_copies_the_small_files_and_evaluates(collected, tiny_run):
     run = collected / tiny_run.name
-    for name in ("run.json", "config.yaml", "metrics.csv", "lessons.json", "population.jsonl", "best/genome.json",
+    for name in ("run.json", "config.yaml", "metrics.csv", "lessons.json", "best/genome.json",
                  "best/history.jsonl", "best/policy.zip", "best/vecnormalize.pkl"):
         assert (run / name).is_file(), name
     doc = json.loads((run / "eval-near.json").read_text())
