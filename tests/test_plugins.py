@@ -91,8 +91,8 @@ def test_toy_plan_trains_a_few_rounds_through_the_cli(plugins_on_path, tmp_path,
 
 
 def test_an_unknown_body_plan_is_a_one_line_error(one_line_error, tmp_path):
-    line = one_line_error(["train", "--preset", "tiny", "--set", "body.plan=hexapod", "--out", tmp_path / "x"])
-    assert "body.plan='hexapod'" in line and "quadruped" in line
+    line = one_line_error(["train", "--preset", "tiny", "--set", "body.plan=dragon", "--out", tmp_path / "x"])
+    assert "body.plan='dragon'" in line and "quadruped" in line and "hexapod" in line
     line = one_line_error(["train", "--preset", "tiny", "--set", "body.plan=no_such_module:PLAN", "--out",
                            tmp_path / "y"])
     assert "body.plan='no_such_module:PLAN'" in line

@@ -8,10 +8,10 @@ from pathlib import Path
 
 import pytest
 
-from gaitforge.body.plan import known_plans
 from gaitforge.world.kinds import WORLD_KINDS
 
 ROOT = Path(__file__).resolve().parents[2]
+PACKAGE_PLANS = sorted(p.stem for p in (ROOT / "src" / "gaitforge" / "body" / "plans").glob("[!_]*.py"))
 
 
 @pytest.fixture(scope="module")
@@ -47,7 +47,7 @@ def test_the_page_shows_every_world_and_plan_and_the_runs(run_cli, collected, ti
     figs = out.parent / "worlds"
     for kind in WORLD_KINDS:
         assert f"| `{kind}` |" in page and (figs / f"{kind}.png").stat().st_size > 1000
-    for plan in known_plans():
+    for plan in PACKAGE_PLANS:  # known_plans() of this process may hold the plug-in tests' toy plans
         assert f"| `{plan}` |" in page and (figs / f"plan_{plan}.png").stat().st_size > 1000
     doc = json.loads((collected / tiny_run.name / "eval-near.json").read_text())
     row = next(line for line in page.splitlines() if line.startswith(f"| `{tiny_run.name}` |"))
