@@ -481,6 +481,18 @@ def _scale_steps(rewards, var_after, eps: float, clip: float, out) -> None:
             out[k, i] = np.float32(min(max(np.float64(rewards[k, i]) / s, -clip), clip))
 
 
+def deterministic_actions(policy, normalizer: VecNormalize) -> Callable[[np.ndarray], np.ndarray]:
+    """``act(obs (N, obs)) -> actions (N, nu)`` float64: the policy's mean on normalised observations, clipped to
+    [-1, 1] (SB3's deterministic action), from the live policy and normaliser; neither is changed."""
+    net = _NumpyPolicy(policy)
+
+    def act(obs: np.ndarray) -> np.ndarray:
+        o = normalizer.normalize_obs(np.asarray(obs, dtype=np.float32))
+        return np.clip(net.mean(o), -1.0, 1.0).astype(np.float64)
+
+    return act
+
+
 def load_policy(policy_zip: str | Path, vecnorm_pkl: str | Path | None) -> Callable[[np.ndarray], np.ndarray]:
     """A deterministic policy ``act(obs (92,) or (N, 92)) -> action (33,) or (N, 33)`` from saved files."""
     model = PPO.load(str(policy_zip), device="cpu")

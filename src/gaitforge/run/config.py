@@ -69,6 +69,12 @@ class CurriculumSection:
     #: 'arrivals': the share of the window's episodes that reached the goal is >= the threshold;
     #: 'return' (the seed's): their mean return is above it
     metric: str = "arrivals"
+    #: 'arrivals' only; 0: off.  Deterministic episodes of the policy (the population's bodies in turn, fresh
+    #: goals of the lesson) that may pass a lesson its training episodes do not: if their share of arrivals meets
+    #: the threshold.  Taken every ``exam_every`` generations while the window's share is >= ``exam_from``
+    exam_episodes: int = 0
+    exam_every: int = 5  #: generations between exams
+    exam_from: float = 0.5  #: the window's share of arrivals from which exams are taken
 
 
 @dataclass
@@ -195,6 +201,13 @@ class RunConfig:
              f"must index the {len(c.lessons)} lessons")
         need(c.min_lesson_length >= 0, "curriculum.min_lesson_length", c.min_lesson_length, "must be >= 0")
         need(c.window >= 1, "curriculum.window", c.window, "must be >= 1")
+        need(isinstance(c.exam_episodes, int) and c.exam_episodes >= 0, "curriculum.exam_episodes",
+             c.exam_episodes, "must be a whole number >= 0 (0: no exams)")
+        need(c.exam_episodes == 0 or c.metric == "arrivals", "curriculum.exam_episodes", c.exam_episodes,
+             "exams count arrivals: needs curriculum.metric 'arrivals'")
+        need(isinstance(c.exam_every, int) and c.exam_every >= 1, "curriculum.exam_every", c.exam_every,
+             "must be a whole number >= 1")
+        need(0 <= c.exam_from <= 1, "curriculum.exam_from", c.exam_from, "is a share of arrivals, must be in [0, 1]")
         validate_section(self.world, "world")
         need(self.world.kind == "flat" or t.kind == "walk", "world.kind", self.world.kind,
              "needs the walking task (task.kind: walk): the seed's task measures height from a flat floor")

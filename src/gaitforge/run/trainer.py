@@ -52,6 +52,7 @@ class RoundResult:
     lesson: int  #: the lesson the round was played in
     advanced: bool  #: the curriculum moved on after it
     seconds: float = 0.0  #: wall time of the round, its scoring and breeding
+    exam: float | None = None  #: the share of arrivals of the exam taken after the round (None: none taken)
 
     def share(self, what: str) -> float:
         """The share of the round's episodes with flag ``what`` ('reached', 'fell', 'unstable'); 0 if none."""
@@ -213,9 +214,39 @@ class Trainer:
         episodes = stats.episodes()
         lesson = self.curriculum.lesson
         advanced = self.curriculum.update([e.ret for e in episodes], [e.reached for e in episodes])
+        c, exam = self.cfg.curriculum, None
+        if not advanced and c.exam_episodes > 0 and gen % c.exam_every == 0 and self.curriculum.exam_due(c.exam_from):
+            exam = self._exam(pop, gen)
+            advanced = self.curriculum.pass_exam(exam)
         self.search.tell(fitness)
         self.steps += self.cfg.round_steps
-        return RoundResult(gen, pop, stats, episodes, fitness, lesson, advanced)
+        return RoundResult(gen, pop, stats, episodes, fitness, lesson, advanced, exam=exam)
+
+    def _exam(self, pop: list[Individual], gen: int) -> float:
+        """The share of ``curriculum.exam_episodes`` deterministic episodes of the current policy that arrive: the
+        population's bodies in turn, on fresh goals of the current lesson (seeded by the run's seed and the
+        generation, so a resumed run takes the same exam), in a simulation of their own; nothing of training's
+        state is touched."""
+        from ..learn.ppo import deterministic_actions
+        from ..sim.backend import make_backend
+
+        n = self.cfg.curriculum.exam_episodes
+        genomes = [pop[k % len(pop)].genome for k in range(n)]
+        seed = int(np.random.SeedSequence([self.cfg.seed, gen, 0x6578616D]).generate_state(1)[0])  # 'exam'
+        sim = make_backend(genomes, self.cfg.body_config(), self.cfg.task_config(self.curriculum.lesson),
+                           nthread=self.cfg.nthread, seed=seed, textures=False, world=self.cfg.world_model())
+        act = deterministic_actions(self.learner.model.policy, self.env)
+        try:
+            obs = np.stack([sim.reset_env(i) for i in range(sim.n)])
+            done, arrived = np.zeros(n, bool), np.zeros(n, bool)
+            while not done.all():  # an ended env steps on unread until every episode has ended
+                r = sim.step(act(obs))
+                arrived |= r.reached & ~done
+                done |= r.terminated | r.truncated
+                obs = r.obs
+        finally:
+            sim.close()
+        return float(arrived.mean())
 
     def _record(self, r: RoundResult, bar) -> dict[str, Any]:
         """Append the generation's metrics row and population records, lessons and TensorBoard scalars; the row."""
@@ -246,12 +277,19 @@ class Trainer:
         best = r.population[r.best]
         self.run.append_generation(row, records, {"generation": r.generation, "id": best.id,
                                                   "genome": best.genome.to_dict(), "fitness": float(fitness[r.best])})
+        if r.exam is not None and not r.advanced:
+            self._say(f"generation {r.generation}: exam of lesson {r.lesson}, {r.exam:.0%} arrived (not passed)",
+                      bar, sys.stdout)
         if r.advanced:
-            self.lessons.append({"lesson": self.curriculum.lesson, "step": self.steps,
-                                 "generation": r.generation + 1, "goal_rate": goal_rate})
+            entry = {"lesson": self.curriculum.lesson, "step": self.steps, "generation": r.generation + 1,
+                     "goal_rate": goal_rate}
+            if r.exam is not None:
+                entry["exam"] = r.exam  # passed on the exam's arrivals, not the training episodes'
+            self.lessons.append(entry)
             self.run.write_lessons(self.lessons)
+            how = f", exam {r.exam:.0%} arrived" if r.exam is not None else ""
             self._say(f"lesson {r.lesson} -> {self.curriculum.lesson} at step {self.steps:,} "
-                      f"(generation {r.generation}, goal-reach rate {goal_rate:.2f})", bar, sys.stdout)
+                      f"(generation {r.generation}, goal-reach rate {goal_rate:.2f}{how})", bar, sys.stdout)
         lg = self.learner.logger
         for k in ("fitness_mean", "fitness_max", "goal_rate", "fall_rate", "episode_length_mean",
                   "steps_per_s", "lesson"):

@@ -5,7 +5,9 @@ Lesson i's ``threshold`` is the pass mark of lesson i, on the curriculum's ``met
 episodes must be above it) or 'arrivals' (the walking task's: the share of the last
 ``window`` completed episodes that reached the goal must be at least it).  The population
 advances when it has completed at least ``min_lesson_length`` episodes in the current
-lesson (ML-Agents' idea) and passes.  It never goes back.
+lesson (ML-Agents' idea) and passes.  It never goes back.  Optionally (``curriculum.exam_episodes``)
+an 'arrivals' lesson also passes on a deterministic exam of the policy: training episodes carry the
+policy's exploration noise, which can hold a walker that arrives every time without it under the mark.
 """
 
 from __future__ import annotations
@@ -89,6 +91,22 @@ class Curriculum:
             self.returns = []
             return True
         return False
+
+    def exam_due(self, exam_from: float) -> bool:
+        """An 'arrivals' lesson not passed on its training episodes, with a full window whose share of
+        arrivals is at least ``exam_from``: a deterministic exam may pass it (``pass_exam``)."""
+        if self.metric != "arrivals" or self.is_last or len(self.returns) < max(self.min_lesson_length, 1):
+            return False
+        s = self.score()
+        return s is not None and exam_from <= s < self.current.threshold
+
+    def pass_exam(self, share: float) -> bool:
+        """Advance one lesson if an exam's share of arrivals meets the pass mark.  True if advanced."""
+        if self.is_last or share < self.current.threshold:
+            return False
+        self.lesson += 1
+        self.returns = []
+        return True
 
     def state(self) -> dict:
         return {"lesson": self.lesson, "returns": list(self.returns)}
