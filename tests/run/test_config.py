@@ -119,6 +119,11 @@ def test_exponent_numbers_are_numbers_in_files_and_sets(tmp_path):
     (["body.stiffness=-1"], "body.stiffness=-1"),
     (["body.density=0"], "body.density=0"),
     (["curriculum.lessons=[{distance: 10, angle: 0, radius: -1, threshold: 0}]"], "curriculum.lessons[0].radius=-1"),
+    (["curriculum.exam_episodes=-3"], "curriculum.exam_episodes=-3"),
+    (["curriculum.exam_episodes=2.5"], "curriculum.exam_episodes=2.5"),
+    (["curriculum.exam_every=0"], "curriculum.exam_every=0"),
+    (["curriculum.exam_from=1.5"], "curriculum.exam_from=1.5"),
+    (["curriculum.metric=return", "curriculum.exam_episodes=10"], "needs curriculum.metric 'arrivals'"),
 ])
 def test_bad_values_name_key_and_value(sets, needle):
     with pytest.raises(ConfigError) as e:

@@ -128,3 +128,45 @@ def test_lessons_json_and_config_record_the_walking_defaults(tmp_path, cli):
     assert cfg["curriculum"]["metric"] == "arrivals" and cfg["fitness"] == "mean_return"
     assert set(cfg["task"]["rewards"]) == {"walk", "arrival", "action", "fall", "healthy"}
     assert RunDir.open(out).lessons()[0]["lesson"] == 0
+
+
+#: Two far lessons that training cannot pass in a few rounds; an exam after every generation.
+FAR_WITH_EXAMS = {
+    "total_steps": 1200, "population": 4, "round_steps": 400, "checkpoint_every": 1,
+    "curriculum": {"lessons": [{"distance": 30.0, "angle": 0.0, "radius": 6.0, "threshold": 0.8, "time_limit": 0.0},
+                               {"distance": 30.0, "angle": 90.0, "radius": 6.0, "threshold": 0.8, "time_limit": 0.0}],
+                   "min_lesson_length": 4, "window": 4, "exam_episodes": 4, "exam_every": 1, "exam_from": 0.0},
+    "task": {"max_episode_steps": 100},
+}
+
+
+def test_exams_that_fail_change_nothing_of_training(tmp_path, cli):
+    """Exams are taken (each generation here) and fail (the goals are 30 m away): every table is the run's without
+    exams, bit for bit, so an exam touches none of training's state or random streams."""
+    with_exams, without = tmp_path / "exam.yaml", tmp_path / "plain.yaml"
+    with_exams.write_text(yaml.safe_dump(FAR_WITH_EXAMS))
+    plain = {**FAR_WITH_EXAMS, "curriculum": {**FAR_WITH_EXAMS["curriculum"], "exam_episodes": 0}}
+    without.write_text(yaml.safe_dump(plain))
+    a, b = tmp_path / "a", tmp_path / "b"
+    p = cli("train", "--config", str(with_exams), "--out", str(a), "--no-progress", check=True)
+    assert p.stdout.count("exam of lesson 0, 0% arrived (not passed)") == 3
+    cli("train", "--config", str(without), "--out", str(b), "--no-progress", check=True)
+    assert _table(a) == _table(b)
+    for f in ("population.jsonl", "lessons.json", "best/history.jsonl"):
+        assert (a / f).read_bytes() == (b / f).read_bytes(), f
+
+
+def test_a_lesson_passed_on_its_exam_is_recorded(tmp_path, monkeypatch, capsys):
+    """The trainer's side of an exam that passes (the exam stubbed at 100 %): the lesson advances after the
+    generation, lessons.json records the exam's share, and the next rounds play the next lesson."""
+    from gaitforge.cli import main
+    from gaitforge.run.trainer import Trainer
+
+    monkeypatch.setattr(Trainer, "_exam", lambda self, pop, gen: 1.0)
+    cfg = tmp_path / "exam.yaml"
+    cfg.write_text(yaml.safe_dump(FAR_WITH_EXAMS))
+    assert main(["train", "--config", str(cfg), "--out", str(tmp_path / "r"), "--no-progress"]) == 0
+    assert "lesson 0 -> 1 at step 400 (generation 0, goal-reach rate 0.00, exam 100% arrived)" in capsys.readouterr().out
+    run = RunDir.open(tmp_path / "r")
+    assert run.lessons()[1] == {"lesson": 1, "step": 400, "generation": 1, "goal_rate": 0.0, "exam": 1.0}
+    assert [r["lesson"] for r in run.metrics()] == [0, 1, 1]

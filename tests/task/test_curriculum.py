@@ -54,3 +54,31 @@ def test_state_roundtrip():
     d = make()
     d.load_state(c.state())
     assert d.lesson == c.lesson and d.returns == c.returns and d.score() == c.score()
+
+
+def arrivals(**kw):
+    from gaitforge.task.curriculum import WALK_LESSONS
+
+    return Curriculum(list(WALK_LESSONS), **{"lesson": 0, "min_lesson_length": 10, "window": 10,
+                                              "metric": "arrivals", **kw})
+
+
+def test_an_exam_is_due_only_below_the_mark_from_exam_from_with_a_full_window():
+    c = arrivals()
+    assert not c.exam_due(0.5)  # no episode yet
+    c.update([0.0] * 9, [True] * 5 + [False] * 4)
+    assert not c.exam_due(0.5)  # 9 < min_lesson_length
+    c.update([0.0], [False])
+    assert c.score() == 0.5 and c.exam_due(0.5) and not c.exam_due(0.6)
+    c.update([0.0] * 10, [True] * 7 + [False] * 3)
+    assert c.lesson == 0 and c.exam_due(0.5)  # 0.7 < 0.8: not passed on training
+    assert not arrivals(metric="return").exam_due(0.0)  # the seed's metric has no exams
+
+
+def test_an_exam_passes_at_the_mark_and_starts_the_next_lesson_afresh():
+    c = arrivals()
+    c.update([0.0] * 10, [True] * 6 + [False] * 4)
+    assert not c.pass_exam(0.75) and c.lesson == 0 and len(c.returns) == 10
+    assert c.pass_exam(0.8) and c.lesson == 1 and c.returns == []
+    c.lesson = len(c.lessons) - 1
+    assert not c.pass_exam(1.0) and not c.exam_due(0.0)  # the last lesson has no mark
