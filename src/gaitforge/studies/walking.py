@@ -9,7 +9,8 @@ that also keeps ``best/policy.zip`` and ``best/vecnormalize.pkl`` gets a video.
 
 Runs are grouped into arms by ``ga.mutate``: *co-evolution* (mutation on: bodies evolve) and
 *default body* (mutation off: every body the default, as the seed's model 4), under the same
-budget.  Every figure on the page is computed from those files by this module.
+budget; a run whose curriculum also passes lessons on deterministic exams (``curriculum.exam_episodes``
+> 0) is in the arm of that name with *, exams*.  Every figure on the page is computed from those files by this module.
 """
 
 from __future__ import annotations
@@ -26,8 +27,9 @@ import numpy as np
 from ..errors import UserError
 from . import add_study_command
 
-ARMS = ("co-evolution", "default body")
-ARM_COLORS = {"co-evolution": "#2ca02c", "default body": "#d62728"}
+ARMS = ("co-evolution", "default body", "co-evolution, exams", "default body, exams")
+ARM_COLORS = {"co-evolution": "#2ca02c", "default body": "#d62728", "co-evolution, exams": "#1f77b4",
+              "default body, exams": "#ff7f0e"}
 EVALS = {"eval-near.json": "near", "eval-far.json": "far"}
 #: Generations at a run's end over which its training arrival rate is averaged.
 LAST_GENERATIONS = 10
@@ -53,7 +55,8 @@ class StudyRun:
     @property
     def arm(self) -> str:
         ga = self.config.get("search", {}).get("ga") or self.config.get("ga", {})  # (runs before 'search:')
-        return ARMS[0] if ga.get("mutate", True) else ARMS[1]
+        exams = 2 if self.config.get("curriculum", {}).get("exam_episodes", 0) > 0 else 0
+        return ARMS[exams + (0 if ga.get("mutate", True) else 1)]
 
     @property
     def seed(self) -> int:
@@ -213,7 +216,10 @@ def best_walker(runs: list[StudyRun]) -> StudyRun | None:
 
 def _verdict(runs: list[StudyRun]) -> str:
     """Does evolution help?  Compared on the last lesson reached and the far-goal arrivals, per seed."""
-    by = {a: [r for r in runs if r.arm == a and r.steps == max(x.steps for x in runs if x.arm == a)] for a in ARMS}
+    by = {a: [r for r in runs if r.arm == a and r.steps == max(x.steps for x in runs if x.arm == a)]
+          for a in ARMS[:2] if any(x.arm == a for x in runs)}
+    if ARMS[0] not in by or ARMS[1] not in by:
+        return "Only one arm has runs, so nothing can be said yet of whether evolution helps."
     if not by[ARMS[0]] or not by[ARMS[1]]:
         return "Only one arm has runs, so nothing can be said yet of whether evolution helps."
     def last(rs):
@@ -269,6 +275,13 @@ def build_walking(src: str | Path, out: str | Path = "docs/WALKING.md", *, video
              f"(T = {cfg0['body']['torque_multiplier']:g}), population {cfg0['population']}, "
              f"{cfg0['round_steps']:,} steps a generation, GA fitness `{cfg0['fitness']}`. The curriculum moves on "
              f"when {_pct(lessons[0]['threshold'])} of the last {cfg0['curriculum']['window']} episodes arrived:\n")
+    exam = next((r.config["curriculum"] for r in study if r.config["curriculum"].get("exam_episodes", 0) > 0), None)
+    if exam:
+        L.append(f"In the arms *with exams* a lesson also passes when {_pct(lessons[0]['threshold'])} of "
+                 f"{exam['exam_episodes']} deterministic episodes of the policy arrive (the population's bodies, "
+                 f"fresh goals of the lesson: `curriculum.exam_episodes`), taken every {exam['exam_every']} "
+                 f"generations once {_pct(exam['exam_from'])} of the window arrived: training episodes carry the "
+                 "policy's exploration noise.\n")
     L.append(_table(["lesson", "goal distance", "bearing within", "radius", "time limit"],
                     [[str(i), f"{x['distance']:g} m", f"±{x['angle']:g}°", f"{x['radius']:g} m",
                       f"{x.get('time_limit', 0):g} s"] for i, x in enumerate(lessons)]) + "\n")
@@ -342,7 +355,7 @@ def build_walking(src: str | Path, out: str | Path = "docs/WALKING.md", *, video
     todo = [(Body(Genome.default(), "default body"), "body_default.png")]
     for r in study:
         g = r.genome()
-        if g is not None and r.arm == ARMS[0]:
+        if g is not None and r.arm in (ARMS[0], ARMS[2]):
             todo.append((Body(g, r.name), f"body_{r.name}.png"))
     log(f"rendering {len(todo)} bodies ...")
     render_stills(todo, body_cfg, figs, progress=False)

@@ -8,7 +8,7 @@ left and right legs share theirs) x (x, y, z) scales in [0.5, 2], sized as the q
 Placement at rest: the hips hang from the torso's bottom pole at y = +-w, w the widest leg part's radius
 plus half of ``CLEARANCE`` (so left and right legs never touch) but at least half the torso's radius; the
 legs hang straight down; each foot lies along x on the floor, its axis at height r_foot, the ankle a
-quarter of the way along it.  Default body: 1.7 m tall, about 40 kg.
+quarter of the way along it.  Default body: 1.7 m tall, about 65 kg at the density of water.
 
 Tapered (``body.tapered``: every function below takes ``tapered=True``): near ends (radius r0 sx) are the
 torso's bottom, the head's neck end, the legs' tops and the foot's heel; far ends (r0 sz) the others.  The hips
