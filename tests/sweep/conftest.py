@@ -25,6 +25,9 @@ def ray_head(procs, tmp_path):
     """A Ray head on this machine's loopback (``ray start --head --block``), 2 CPUs; its address.
     A head that dies at start (Ray 2.61's fixed start-up deadlines, on a starved machine) is started again."""
     ray = Path(sys.executable).with_name("ray")
+    # Ray 2.61 authenticates with a token by default and `ray start --head` refuses to make one (a cluster's
+    # nodes must share it): make ~/.ray/auth_token if missing, as docs/SWEEPS.md tells a cluster's user to
+    subprocess.run([str(ray), "get-auth-token", "--generate"], check=True, capture_output=True, timeout=120)
     for attempt in range(5):
         port = free_port()
         log = tmp_path / f"ray-head-{attempt}.log"
