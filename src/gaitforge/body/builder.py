@@ -8,9 +8,10 @@ CharacterJoint.  Mass and inertia come from the capsule geoms at fixed density.
 
 Tapered limbs (``body.tapered``, the plan's ``variant(tapered=True)``): each part's geom is instead a mesh
 ``<part>_mesh`` of points on its two end spheres (``geometry.round_cone_vertices``: radius r0 sx at the
-joint end, r0 sz at the other), given without faces, so MuJoCo makes it their convex hull: the collision
-shape, the drawn shape, and the mass and inertia (at the same density).  The points are in the part's
-body frame; the compiler moves the geom's frame to the mesh's centre of mass.
+joint end, r0 sz at the other) with one fixed triangulation of them (``round_cone_faces``, so every genome's
+model has one size).  MuJoCo collides with their convex hull and takes mass and inertia from it (at the same
+density).  The points are in the part's body frame; the compiler moves the geom's frame to the mesh's centre
+of mass.
 
 Actuation, 3 actions per actuated part (33 for the quadruped) in [-1, 1] in every mode, in the plan's
 ``actuated_parts`` x (x, y, z) order:
@@ -109,13 +110,14 @@ class BodyConfig:
                     v > 0 if strict else v >= 0):
                 raise ConfigError(f"{key}.{name}={v!r}: must be a finite number {'>' if strict else '>='} 0")
 
-
     def body_plan(self) -> BodyPlan:
         """The plan of ``plan``, its tapered variant if ``tapered``: the plan of this config's genomes."""
         return get_plan(self.plan).variant(self.tapered)
 
 
-ROUND_CONE_FACES = round_cone_faces().ravel()  #: one triangulation for every tapered part (fixed mjData layout)
+#: one triangulation for every tapered part's points (a fixed mjData layout across genomes)
+ROUND_CONE_FACES = round_cone_faces().ravel()
+
 
 def geom_name(part: str) -> str:
     return f"{part}_geom"

@@ -342,9 +342,10 @@ class GoalReachBatch(Backend):
         if self.world.terrain:
             self._set_on_terrain(i, rng)
         clear = self._foot_clearance(i)
-        if min(clear) < -SINK_TOL:  # noise on a chain of hinges tipped a long foot into the ground: lift the body
-            st[self._iq + 2] -= min(clear)
-            self.start_z[i] -= min(clear)
+        deepest = min(clear)
+        if deepest < -SINK_TOL:  # noise on a chain of hinges tipped a long foot into the ground: lift the body
+            st[self._iq + 2] -= deepest
+            self.start_z[i] -= deepest
             mujoco.mj_setState(m, d, st, _FULL)
             mujoco.mj_kinematics(m, d)
             clear = self._foot_clearance(i)
