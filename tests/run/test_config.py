@@ -123,7 +123,6 @@ def test_exponent_numbers_are_numbers_in_files_and_sets(tmp_path):
     (["curriculum.exam_episodes=2.5"], "curriculum.exam_episodes=2.5"),
     (["curriculum.exam_every=0"], "curriculum.exam_every=0"),
     (["curriculum.exam_from=1.5"], "curriculum.exam_from=1.5"),
-    (["curriculum.metric=return", "curriculum.exam_episodes=10"], "needs curriculum.metric 'arrivals'"),
 ])
 def test_bad_values_name_key_and_value(sets, needle):
     with pytest.raises(ConfigError) as e:

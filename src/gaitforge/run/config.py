@@ -69,10 +69,10 @@ class CurriculumSection:
     #: 'arrivals': the share of the window's episodes that reached the goal is >= the threshold;
     #: 'return' (the seed's): their mean return is above it
     metric: str = "arrivals"
-    #: 'arrivals' only; 0: off.  Deterministic episodes of the policy (the population's bodies in turn, fresh
+    #: 0: off; ignored under metric 'return' (exams count arrivals).  Deterministic episodes of the policy (the population's bodies in turn, fresh
     #: goals of the lesson) that may pass a lesson its training episodes do not: if their share of arrivals meets
     #: the threshold.  Taken every ``exam_every`` generations while the window's share is >= ``exam_from``
-    exam_episodes: int = 0
+    exam_episodes: int = 20
     exam_every: int = 5  #: generations between exams
     exam_from: float = 0.5  #: the window's share of arrivals from which exams are taken
 
@@ -143,7 +143,7 @@ class RunConfig:
             # A config.yaml written before the walking task (every key of the seed's system, none of the
             # new ones): the keys it lacks take the seed's values, so it trains and reports as it did.
             d = deep_merge(_SEED_SYSTEM, d)
-        cfg = build(cls, legacy_keys(d), "")
+        cfg = build(cls, legacy_keys(_with_later_keys(d)), "")
         cfg.validate()
         return cfg
 
@@ -203,8 +203,6 @@ class RunConfig:
         need(c.window >= 1, "curriculum.window", c.window, "must be >= 1")
         need(isinstance(c.exam_episodes, int) and c.exam_episodes >= 0, "curriculum.exam_episodes",
              c.exam_episodes, "must be a whole number >= 0 (0: no exams)")
-        need(c.exam_episodes == 0 or c.metric == "arrivals", "curriculum.exam_episodes", c.exam_episodes,
-             "exams count arrivals: needs curriculum.metric 'arrivals'")
         need(isinstance(c.exam_every, int) and c.exam_every >= 1, "curriculum.exam_every", c.exam_every,
              "must be a whole number >= 1")
         need(0 <= c.exam_from <= 1, "curriculum.exam_from", c.exam_from, "is a share of arrivals, must be in [0, 1]")
@@ -213,6 +211,31 @@ class RunConfig:
              "needs the walking task (task.kind: walk): the seed's task measures height from a flat floor")
         self.search.validate("search", self.population)
         self.ppo.validate("ppo", self.round_steps)
+
+
+#: Keys added to the walking task after runs were saved with it, at the value that reproduces those runs.
+#: A saved config lists every key of its day, so one missing under a present parent predates the key.
+_LATER_KEYS: dict[tuple[str, ...], Any] = {
+    ("task", "rewards", "retreat"): 0.0,  # the retreat term
+    ("curriculum", "exam_episodes"): 0,  # exams, before they were on by default
+}
+
+
+def _with_later_keys(d: Any) -> Any:
+    """A saved run config with each of ``_LATER_KEYS`` it predates set to its old value."""
+    if not isinstance(d, dict):
+        return d
+    out = d
+    for path, old in _LATER_KEYS.items():
+        node = out
+        for part in path[:-1]:
+            node = node.get(part) if isinstance(node, dict) else None
+        if isinstance(node, dict) and node and path[-1] not in node:
+            patch: dict[str, Any] = {path[-1]: old}
+            for part in reversed(path[:-1]):
+                patch = {part: patch}
+            out = deep_merge(out, patch)
+    return out
 
 
 def legacy_keys(d: Any) -> Any:
@@ -251,7 +274,8 @@ _SEED_SYSTEM: dict[str, Any] = {
     "task": {"kind": "seed", "max_episode_steps": 500, "max_tilt_deg": 180.0, "min_height_frac": 0.0},
     "curriculum": {"lessons": [{k: v for k, v in dataclasses.asdict(x).items() if k != "time_limit"}
                                for x in SEED_LESSONS],
-                   "start_lesson": 1, "min_lesson_length": 50, "window": 50, "metric": "return"},
+                   "start_lesson": 1, "min_lesson_length": 50, "window": 50, "metric": "return",
+                   "exam_episodes": 0},
     "ppo": {"n_epochs": 3, "minibatches": 4, "log_std_init": -2.0},
 }
 

@@ -39,11 +39,15 @@ in ``task.rewards`` (``WEIGHTS`` gives the defaults):
   ``min_height_frac`` of that at reset.  Small: that the episode ends is the loss.
 - ``healthy`` = 1 on every step that ends healthy.  Weight 0 by default: a per-step bonus makes
   standing still pay more than walking once episodes are long enough.
+- ``retreat`` = -max(0, -v . g) / v*: moving away from the goal costs in proportion.  ``walk`` pays at most
+  32/27 (1.185) v . g / v* for approach, so with weight >= 1.185 (the default 1.2) no motion pays more than
+  the net distance walked: a torso rocking to and fro on the spot (the biped's exploit, docs/WALKING.md)
+  earns nothing.  A run saved before this term existed reads it as weight 0.
 
-These five are computed in the compiled kernel (``step_outcome``).  A term added with
+These six are computed in the compiled kernel (``step_outcome``).  A term added with
 ``@reward_term(name, weight)`` is a numpy function of the step (``StepContext`` -> (N,) raw values)
 evaluated after it, with its weight under ``task.rewards.<name>``; its weighted value goes into
-``info["reward_terms"]`` and the reward, after the five.
+``info["reward_terms"]`` and the reward, after the six.
 """
 
 from __future__ import annotations
@@ -60,9 +64,10 @@ from ..body.plan import BodyPlan
 from .goal_reach import floor_contacts
 
 #: The compiled terms, in the kernel's column order.
-REWARD_TERMS = ("walk", "arrival", "action", "fall", "healthy")
+REWARD_TERMS = ("walk", "arrival", "action", "fall", "healthy", "retreat")
 #: Default weight of every reward term, plug-in ones included (``task.rewards`` overrides any of them).
-WEIGHTS: dict[str, float] = {"walk": 1.0, "arrival": 10.0, "action": 0.01, "fall": 10.0, "healthy": 0.0}
+WEIGHTS: dict[str, float] = {"walk": 1.0, "arrival": 10.0, "action": 0.01, "fall": 10.0, "healthy": 0.0,
+                             "retreat": 1.2}
 
 _J0 = 13
 
@@ -156,7 +161,8 @@ def add_plugin_terms(ctx: StepContext, weights: np.ndarray, values: np.ndarray) 
 # The numbers the outcome kernel takes, in this order (``params``).
 PARAMS = ("cos_max_tilt", "min_height_frac", "max_steps", "goal_radius", "target_speed", "control_dt",
           "frame_skip") + tuple(f"w_{t}" for t in REWARD_TERMS)
-_COS, _MINH, _MAXS, _RAD, _VSTAR, _CDT, _FSKIP, _WWALK, _WARR, _WACT, _WFALL, _WHEALTHY = range(len(PARAMS))
+(_COS, _MINH, _MAXS, _RAD, _VSTAR, _CDT, _FSKIP, _WWALK, _WARR, _WACT, _WFALL, _WHEALTHY,
+ _WRETREAT) = range(len(PARAMS))
 
 def genome_features(genome: Genome) -> np.ndarray:
     """(genome_size,) the genome's scales on a log scale, its plan's bounds mapped to -1 and +1
@@ -265,6 +271,7 @@ def step_outcome(qpos, qvel, xy_before, sens, feet_adr, fall_adr, goal, dist, ct
         if not ok:
             fell = False
         walk = 0.0
+        retreat = 0.0
         if ok and d > 1e-9:
             ux, uy = dx / d, dy / d
             vx = (qpos[i, 0] - xy_before[i, 0]) / params[_CDT]
@@ -277,6 +284,7 @@ def step_outcome(qpos, qvel, xy_before, sens, feet_adr, fall_adr, goal, dist, ct
             fn = math.sqrt(fx * fx + fy * fy)
             facing = 0.5 * ((fx * ux + fy * uy) / fn + 1.0) if fn > 1e-9 else 0.0
             walk = match * facing
+            retreat = max(0.0, -(vx * ux + vy * uy)) / vstar
         dist[i] = d
         reached = ok and not fell and d <= params[_RAD]
         t_walk = params[_WWALK] * walk
@@ -284,12 +292,14 @@ def step_outcome(qpos, qvel, xy_before, sens, feet_adr, fall_adr, goal, dist, ct
         t_act = -params[_WACT] * action_sq[i] / nu if ok else 0.0
         t_fall = -params[_WFALL] if fell else 0.0
         t_healthy = params[_WHEALTHY] if (ok and not fell) else 0.0
+        t_retreat = -params[_WRETREAT] * retreat
         values[i, 1] = t_walk
         values[i, 2] = t_arr
         values[i, 3] = t_act
         values[i, 4] = t_fall
         values[i, 5] = t_healthy
-        values[i, 0] = t_walk + t_arr + t_act + t_fall + t_healthy
+        values[i, 6] = t_retreat
+        values[i, 0] = t_walk + t_arr + t_act + t_fall + t_healthy + t_retreat
         steps[i] += 1
         terminated = reached or fell
         flags[i, 0] = reached
