@@ -59,10 +59,10 @@ def test_seed_reproduction_sweep_is_the_sixteen_runs_of_results_seed_reproductio
 
 
 def test_walking_sweep_is_the_walking_study_of_results_walking():
-    """coevo, default-body (no mutation) and coevo-exam (exams) over seeds 0-2 at 3 M steps on the default preset:
+    """coevo and default-body (no mutation) over seeds 0-2 at 3 M steps on the default preset (exams on):
     the committed runs of results/walking under the same names, with every key of their config.yaml."""
     runs = check_runs(load_spec(ROOT / "sweeps" / "walking.yaml"), "walking.yaml")
-    assert [r.name for r, _ in runs] == [f"{s}-s{k}" for k in (0, 1, 2) for s in ("coevo", "default-body", "coevo-exam")]
+    assert [r.name for r, _ in runs] == [f"{s}-s{k}" for k in (0, 1, 2) for s in ("coevo", "default-body")]
     arms = [d for d in sorted((ROOT / "results" / "walking").iterdir()) if d.name.startswith(("coevo-", "default-body-"))]
     committed = [d for d in arms if d.name in {r.name for r, _ in runs}]
     assert arms and committed == arms  # every committed run of the study's two arms is one of the sweep's
@@ -70,7 +70,7 @@ def test_walking_sweep_is_the_walking_study_of_results_walking():
     for d in committed:
         cfg = by_name[d.name]
         assert cfg["task"]["kind"] == "walk" and cfg["search"]["ga"]["mutate"] == d.name.startswith("coevo")
-        assert (cfg["curriculum"]["exam_episodes"] > 0) == d.name.startswith("coevo-exam")
+        assert cfg["curriculum"]["exam_episodes"] > 0 and cfg["task"]["rewards"]["retreat"] > 0
         _same_where_both_have(cfg, legacy_keys(yaml.safe_load((d / "config.yaml").read_text())))
 
 

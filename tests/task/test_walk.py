@@ -59,6 +59,7 @@ def test_genome_features_span_the_bounds():
 
 
 def test_reward_is_the_sum_of_its_weighted_terms_and_the_walk_term_is_crawlers():
+    """Every term by its formula (module docstring), under random actions."""
     rng = np.random.default_rng(0)
     b = _batch([Genome.default()] * 3)
     for i in range(3):
@@ -83,6 +84,8 @@ def test_reward_is_the_sum_of_its_weighted_terms_and_the_walk_term_is_crawlers()
             fwd = np.array([1 - 2 * (y * y + z * z), 2 * (x * y + w * z)])
             facing = (fwd @ u / np.linalg.norm(fwd) + 1) / 2
             assert r.terms["walk"][i] == pytest.approx(weights["walk"] * (1 - err ** 2) ** 2 * facing, abs=1e-9)
+            away = max(0.0, -float(v @ u)) / LESSON0.target_speed
+            assert r.terms["retreat"][i] == pytest.approx(-weights["retreat"] * away, abs=1e-9)
             assert r.terms["action"][i] == pytest.approx(-weights["action"] * np.mean(np.clip(a[i], -1, 1) ** 2))
             assert r.terms["fall"][i] == (-weights["fall"] if r.fell[i] else 0.0)
             assert 0.0 <= r.terms["walk"][i] <= weights["walk"]
@@ -118,6 +121,59 @@ def test_zero_action_stands():
 
 
 # --------------------------------------------------------------------------- exploits
+
+def _path_terms(path, task=LESSON0, goal=(15.0, 0.0), yaw=0.0):
+    """The walk and retreat terms (weighted, per control step) of an upright torso moved along ``path``
+    ((T + 1, 2) m, one point per control step), through the task's compiled kernel."""
+    n = len(path) - 1
+    qpos = np.zeros((n, 7))
+    qpos[:, :2], qpos[:, 2] = path[1:], 0.5
+    qpos[:, 3], qpos[:, 6] = math.cos(yaw / 2), math.sin(yaw / 2)
+    values, flags = np.zeros((n, 1 + len(walk.REWARD_TERMS))), np.zeros((n, 4), bool)
+    none = np.zeros(0, dtype=np.int64)
+    walk.step_outcome(qpos, np.zeros((n, 6)), np.ascontiguousarray(path[:-1]), np.zeros((n, 1)), none, none,
+                      np.tile(np.asarray(goal, float), (n, 1)), np.zeros(n), np.zeros((n, 1)), np.zeros(n),
+                      np.zeros(n, bool), np.zeros(n, np.int64), np.full(n, 0.5), np.zeros(n), np.zeros((n, 1)),
+                      np.zeros((n, 0)), walk.make_params(task, task.frame_skip * 0.01), np.zeros((n, 0)),
+                      np.zeros((n, 13), np.float32), values, flags)
+    col = {t: 1 + k for k, t in enumerate(walk.REWARD_TERMS)}
+    return values[:, col["walk"]], values[:, col["retreat"]]
+
+
+def test_rocking_on_the_spot_does_not_pay():
+    """A torso swinging to and fro at up to 1.9 m/s for 20 s (what a biped learned under the walk term alone):
+    with the retreat term at 0 the walk term pays for every forward swing; with the default weights the
+    swings cancel."""
+    from dataclasses import replace
+
+    t = np.arange(501) * LESSON0.frame_skip * 0.01
+    path = np.stack([0.25 * np.sin(2 * np.pi * 1.2 * t), np.zeros_like(t)], axis=1)
+    no_retreat = replace(LESSON0, rewards=tuple((k, 0.0 if k == "retreat" else w) for k, w in LESSON0.rewards))
+    walked, _ = _path_terms(path, no_retreat)
+    assert walked.sum() > 60  # the exploit, without the retreat term
+    walked, retreat = _path_terms(path)
+    assert walked.sum() + retreat.sum() < 1.0
+    assert walked.sum() + retreat.sum() < 0.1 * ideal_walk_return(LESSON0)
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_walk_and_retreat_never_pay_more_than_the_distance_walked(seed):
+    """For any torso path, the walk and retreat terms sum to at most 32/27 of the approach to the goal in units
+    of v* dt (walk <= 32/27 v.g / v* per step; retreat costs 1.2 |v.g| / v*; and v.g dt never exceeds the
+    step's decrease of the distance, the norm being convex)."""
+    rng = np.random.default_rng(seed)
+    dt = LESSON0.frame_skip * 0.01
+    speed = rng.uniform(0.2, 3.0)
+    velocity = rng.normal(0, speed, (400, 2)) + rng.uniform(-1, 1, 2) * speed  # jitter about a drift
+    path = np.concatenate([np.zeros((1, 2)), np.cumsum(velocity * dt, axis=0)])
+    goal = np.array([rng.uniform(3, 15), rng.uniform(-5, 5)])
+    walked, retreat = _path_terms(path, goal=goal, yaw=rng.uniform(-np.pi, np.pi))
+    approach = np.linalg.norm(goal - path[0]) - np.linalg.norm(goal - path[-1])
+    bound = 32 / 27 * approach / (LESSON0.target_speed * dt)
+    assert walked.sum() + retreat.sum() <= bound + 1e-9
+    assert (walked >= 0).all() and (retreat <= 0).all()
+
+
 
 def ideal_walk_return(task) -> float:
     """The return of walking straight in at the target speed, facing the goal: the task's best."""

@@ -9,8 +9,8 @@ that also keeps ``best/policy.zip`` and ``best/vecnormalize.pkl`` gets a video.
 
 Runs are grouped into arms by ``ga.mutate``: *co-evolution* (mutation on: bodies evolve) and
 *default body* (mutation off: every body the default, as the seed's model 4), under the same
-budget; a run whose curriculum also passes lessons on deterministic exams (``curriculum.exam_episodes``
-> 0) is in the arm of that name with *, exams*.  Every figure on the page is computed from those files by this module.
+budget.  Lessons also pass on deterministic exams (``curriculum.exam_episodes`` > 0, the default); a run
+without them is in the arm of that name with *, no exams*.  Every figure on the page is computed from those files by this module.
 """
 
 from __future__ import annotations
@@ -27,9 +27,9 @@ import numpy as np
 from ..errors import UserError
 from . import add_study_command
 
-ARMS = ("co-evolution", "default body", "co-evolution, exams", "default body, exams")
-ARM_COLORS = {"co-evolution": "#2ca02c", "default body": "#d62728", "co-evolution, exams": "#1f77b4",
-              "default body, exams": "#ff7f0e"}
+ARMS = ("co-evolution", "default body", "co-evolution, no exams", "default body, no exams")
+ARM_COLORS = {"co-evolution": "#2ca02c", "default body": "#d62728", "co-evolution, no exams": "#1f77b4",
+              "default body, no exams": "#ff7f0e"}
 EVALS = {"eval-near.json": "near", "eval-far.json": "far"}
 #: Generations at a run's end over which its training arrival rate is averaged.
 LAST_GENERATIONS = 10
@@ -55,7 +55,7 @@ class StudyRun:
     @property
     def arm(self) -> str:
         ga = self.config.get("search", {}).get("ga") or self.config.get("ga", {})  # (runs before 'search:')
-        exams = 2 if self.config.get("curriculum", {}).get("exam_episodes", 0) > 0 else 0
+        exams = 0 if self.config.get("curriculum", {}).get("exam_episodes", 0) > 0 else 2
         return ARMS[exams + (0 if ga.get("mutate", True) else 1)]
 
     @property
@@ -275,9 +275,12 @@ def build_walking(src: str | Path, out: str | Path = "docs/WALKING.md", *, video
              f"(T = {cfg0['body']['torque_multiplier']:g}), population {cfg0['population']}, "
              f"{cfg0['round_steps']:,} steps a generation, GA fitness `{cfg0['fitness']}`. The curriculum moves on "
              f"when {_pct(lessons[0]['threshold'])} of the last {cfg0['curriculum']['window']} episodes arrived:\n")
+    weights = ", ".join(f"{k} {w:g}" for k, w in cfg0["task"].get("rewards", {}).items())
+    if weights:
+        L.append(f"Reward weights (`task.rewards`, each term's sign its own): {weights}.\n")
     exam = next((r.config["curriculum"] for r in study if r.config["curriculum"].get("exam_episodes", 0) > 0), None)
     if exam:
-        L.append(f"In the arms *with exams* a lesson also passes when {_pct(lessons[0]['threshold'])} of "
+        L.append(f"Unless its arm says *no exams*, a lesson also passes when {_pct(lessons[0]['threshold'])} of "
                  f"{exam['exam_episodes']} deterministic episodes of the policy arrive (the population's bodies, "
                  f"fresh goals of the lesson: `curriculum.exam_episodes`), taken every {exam['exam_every']} "
                  f"generations once {_pct(exam['exam_from'])} of the window arrived: training episodes carry the "
