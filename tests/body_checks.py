@@ -18,10 +18,14 @@ def check_standing_at_reset(batch, feet_up_to: float | None = None) -> None:
     for i in range(b.n):
         b.reset_env(i)
         m, d = b.models[i], b.data(i)
+        # a foot its genome folds away (plans/segmented.py) is no foot: it sits inside the body, observed off the floor
+        folded = b.plan.placement(b.genomes[i].scales).folded
+        active = np.array([f not in folded for f in b.plan.feet])
         clear = np.array([foot_clearance(m, d, b.world, g) if b.world.terrain else
                           mujoco.mj_geomDistance(m, d, g, b._floor_geom, 1e-2, None) for g in b._foot_geoms])
-        assert -SINK_TOL <= clear.min() <= FOOT_TOL and clear.max() <= up_to, (i, clear)
-        assert b.feet[i].tolist() == (clear <= FOOT_TOL).astype(float).tolist(), (i, clear, b.feet[i])
+        assert -SINK_TOL <= clear[active].min() <= FOOT_TOL and clear[active].max() <= up_to, (i, clear)
+        assert b.feet[i].tolist() == ((clear <= FOOT_TOL) & active).astype(float).tolist(), (i, clear, b.feet[i])
+        assert np.all(clear[~active] > FOOT_TOL), (i, clear)
         depth = [d.contact[k].dist for k in range(d.ncon)]
         assert min(depth, default=0.0) > -5e-3, (i, depth)
         on_ground = {m.geom_bodyid[c.geom[1] if c.geom[0] == b._floor_geom else c.geom[0]]

@@ -13,6 +13,13 @@ model has one size).  MuJoCo collides with their convex hull and takes mass and 
 density).  The points are in the part's body frame; the compiler moves the geom's frame to the mesh's centre
 of mass.
 
+Folded parts (a plan whose part count is a gene, ``plans/segmented.py``): every genome's model has every part of
+the plan, so all share one layout (nq, nv, nu, nbody, ngeom, sensors), and a part the genome's placement lists in
+``folded`` is folded away: its geom (the placement's ``FOLDED_RADIUS`` capsule) has no contacts (contype and
+conaffinity 0), alpha 0 and mass ``FOLDED_MASS``, its hinges are locked (range +-``FOLDED_RANGE_RAD``) and its
+actuators' gear is 0.  ``set_genome`` rewrites these for the plan's ``foldable`` parts only (others keep what
+``add_creature`` gave them, so plans without folding build exactly the models they built before folding existed).
+
 Actuation, 3 actions per actuated part (33 for the quadruped) in [-1, 1] in every mode, in the plan's
 ``actuated_parts`` x (x, y, z) order:
 
@@ -59,6 +66,10 @@ MUSCLE_GEARS = (-1.0, 1.0)  #: muscle mode, per hinge: the agonist's gear, then 
 #: (act 2.0 after one step at ctrl 1).  Twice them keeps its 1:4 ratio and makes every update monotone
 #: (dt / tau <= 1): activation never leaves [0, 1].
 MUSCLE_TIMECONST = (0.02, 0.08)
+#: a folded part (``Placement.folded``): its mass (kg; MuJoCo needs a body with joints to have some), and the
+#: half-width (rad) of the range its hinges are locked in (MuJoCo refuses a range of zero width)
+FOLDED_MASS = 1e-3
+FOLDED_RANGE_RAD = 1e-6
 ROOT_JOINT = "root"
 TRACK_CAMERA = "track"
 SIDE_CAMERA = "side"
@@ -224,6 +235,8 @@ def set_genome(spec: mujoco.MjSpec, genome: Genome, cfg: BodyConfig) -> None:
     pl = plan.placement(genome.scales)
     caps = plan.capsules(genome.scales)
     torques = peak_torques(genome, cfg)
+    if not pl.folded <= set(plan.foldable):
+        raise ValueError(f"body plan '{plan.name}' folds {sorted(pl.folded - set(plan.foldable))}, not in its foldable")
     if plan.tapered:  # fresh meshes each time: a compiled mesh keeps its hull's faces, which new points would not fit
         for part in plan.parts:
             old = spec.mesh(mesh_name(part))
@@ -250,13 +263,17 @@ def set_genome(spec: mujoco.MjSpec, genome: Genome, cfg: BodyConfig) -> None:
             geom.fromto = np.concatenate([a, b])
             geom.size = [pl.radius[part], 0, 0]
         spec.site(f"{part}_site").pos = (a + b) / 2
+        if part in plan.foldable:
+            _set_folded(spec, plan, part, part in pl.folded)
     for part in plan.actuated_parts:
         size = caps[plan.part_section[part]].area / cfg.ref_area
         for k, (jname, (_, hi)) in enumerate(zip(plan.joint_names(part), plan.joint_range_deg[part])):
             if cfg.actuation == "muscle":  # peak active force F0 (gainprm and biasprm both hold the muscle's numbers)
-                for side in ("agonist", "antagonist"):
+                for side, gear in zip(("agonist", "antagonist"), MUSCLE_GEARS):
                     act = spec.actuator(f"{jname}_{side}")
                     act.gainprm[2] = act.biasprm[2] = torques[part]
+                    if part in plan.foldable:  # a folded part's muscles pull on nothing
+                        act.gear = [0.0 if part in pl.folded else gear, 0, 0, 0, 0, 0]
                 continue
             act = spec.actuator(f"{jname}_act")
             g = np.zeros(6)
@@ -268,7 +285,18 @@ def set_genome(spec: mujoco.MjSpec, genome: Genome, cfg: BodyConfig) -> None:
                 act.forcerange = [-torques[part], torques[part]]
             else:
                 g[0 if cfg.actuation == "joint_motor" else 3 + k] = torques[part]
-            act.gear = g
+            act.gear = np.zeros(6) if part in pl.folded else g
+
+
+def _set_folded(spec: mujoco.MjSpec, plan: BodyPlan, part: str, folded: bool) -> None:
+    """A foldable part as this genome has it: folded (no contact, invisible, ``FOLDED_MASS``, hinges locked within
+    +-``FOLDED_RANGE_RAD``), or as ``add_creature`` made it (the plan's colour, mass from density, its limits)."""
+    geom = spec.geom(geom_name(part))
+    geom.contype = geom.conaffinity = 0 if folded else 1
+    geom.mass = FOLDED_MASS if folded else math.nan  # NaN: from the density
+    geom.rgba = [*plan.colors[part][:3], 0.0] if folded else plan.colors[part]
+    for jname, rng in zip(plan.joint_names(part), plan.joint_range_deg.get(part, ())):
+        spec.joint(jname).range = [-FOLDED_RANGE_RAD, FOLDED_RANGE_RAD] if folded else np.radians(rng)
 
 
 def total_mass(model: mujoco.MjModel, plan: BodyPlan | None = None) -> float:

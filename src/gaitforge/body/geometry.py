@@ -11,6 +11,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
+#: m, the radius (and half the length) of a folded part's capsule (``Placement.folded``)
+FOLDED_RADIUS = 1e-3
+
 
 @dataclass(frozen=True)
 class Capsule:
@@ -133,6 +136,10 @@ class Placement:
     radius: dict[str, float]  # capsule radius per part: at its near end (its joint, fromto's first point)
     #: tapered bodies: the radius at the far end (fromto's second point); None: ``radius`` (plain capsules)
     far_radius: dict[str, float] | None = None
+    #: parts this genome folds away (a plan whose part count is a gene, ``BodyPlan.foldable``): each is given a
+    #: ``FOLDED_RADIUS`` capsule inside an unfolded part, and the builder makes it contact-free, invisible, nearly
+    #: massless, its hinges locked and its actuators without effect
+    folded: frozenset[str] = frozenset()
 
     def __post_init__(self) -> None:
         if self.far_radius is None:

@@ -58,6 +58,9 @@ class BodyPlan:
     density: float = 1000.0  #: kg/m^3, the default of ``body.density``
     tapered: bool = False  #: the tapered variant (``variant``): capsules are two-radius hulls, built as meshes
     untapered: "BodyPlan | None" = None  #: the tapered variant's plain plan (None on a plain plan)
+    #: parts some genome folds away (its ``placement(...).folded``): every genome's model keeps them, so all of a
+    #: plan's models share one layout, and the builder rewrites their folding for each genome (``plans/segmented.py``)
+    foldable: tuple[str, ...] = ()
 
     def __reduce__(self):  # pickles as its name: unpickling finds the one registered plan
         if self.tapered:

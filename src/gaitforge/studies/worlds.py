@@ -146,8 +146,10 @@ def _plans_section(figs: Path, log) -> list[str]:
         log(f"rendering {name} ...")
         world_still(genome, cfg.body_config(), cfg.task_config(1), cfg.world_model(), png, seed=0)
         caps = plan.capsules(genome.scales)
-        mass = cfg.body.density * sum(caps[plan.part_section[p]].volume for p in plan.parts)  # kg, as MuJoCo's
-        height = plan.placement(genome.scales).torso_height
+        rest = plan.placement(genome.scales)
+        # kg, as MuJoCo's (parts the default genome folds away weigh a gram: left out)
+        mass = cfg.body.density * sum(caps[plan.part_section[p]].volume for p in plan.parts if p not in rest.folded)
+        height = rest.torso_height
         rows.append([f"![{name}]({figs.name}/{png.name})", f"`{name}`", str(len(plan.parts)),
                      f"{len(plan.sections)} × 3", str(plan.action_size), f"{mass:.0f} kg", f"{height:.2f} m"])
     return ["## The body plans\n",
