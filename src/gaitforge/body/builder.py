@@ -14,11 +14,12 @@ density).  The points are in the part's body frame; the compiler moves the geom'
 of mass.
 
 Folded parts (a plan whose part count is a gene, ``plans/segmented.py``): every genome's model has every part of
-the plan, so all share one layout (nq, nv, nu, nbody, ngeom, sensors), and a part the genome's placement lists in
-``folded`` is folded away: its geom (the placement's ``FOLDED_RADIUS`` capsule) has no contacts (contype and
-conaffinity 0), alpha 0 and mass ``FOLDED_MASS``, its hinges are locked (range +-``FOLDED_RANGE_RAD``) and its
-actuators' gear is 0.  ``set_genome`` rewrites these for the plan's ``foldable`` parts only (others keep what
-``add_creature`` gave them, so plans without folding build exactly the models they built before folding existed).
+the plan, so all share one layout (nq, nv, nu, nbody, ngeom, sensors, bounding volumes: mjData's size), and a part
+the genome's placement lists in ``folded`` is folded away: its geom (the placement's ``FOLDED_RADIUS`` capsule)
+touches nothing (contype 0, conaffinity ``FOLDED_CONAFFINITY``: not 0, which would drop it from its body's bounding
+volume tree and change mjData's size), has alpha 0 and mass ``FOLDED_MASS``; its hinges are locked (range
++-``FOLDED_RANGE_RAD``) and its actuators' gear is 0.  ``set_genome`` rewrites these for the plan's ``foldable``
+parts only (others keep what ``add_creature`` gave them: plans without folding build the models they built before).
 
 Actuation, 3 actions per actuated part (33 for the quadruped) in [-1, 1] in every mode, in the plan's
 ``actuated_parts`` x (x, y, z) order:
@@ -69,6 +70,7 @@ MUSCLE_TIMECONST = (0.02, 0.08)
 #: a folded part (``Placement.folded``): its mass (kg; MuJoCo needs a body with joints to have some), and the
 #: half-width (rad) of the range its hinges are locked in (MuJoCo refuses a range of zero width)
 FOLDED_MASS = 1e-3
+FOLDED_CONAFFINITY = 1 << 7  #: a folded geom's conaffinity: a bit no geom's contype has (theirs: 0 or 1)
 FOLDED_RANGE_RAD = 1e-6
 ROOT_JOINT = "root"
 TRACK_CAMERA = "track"
@@ -292,7 +294,9 @@ def _set_folded(spec: mujoco.MjSpec, plan: BodyPlan, part: str, folded: bool) ->
     """A foldable part as this genome has it: folded (no contact, invisible, ``FOLDED_MASS``, hinges locked within
     +-``FOLDED_RANGE_RAD``), or as ``add_creature`` made it (the plan's colour, mass from density, its limits)."""
     geom = spec.geom(geom_name(part))
-    geom.contype = geom.conaffinity = 0 if folded else 1
+    # contype 0 and an affinity bit no geom's contype has: no contact, yet the geom stays in its body's bounding
+    # volume tree (MuJoCo leaves geoms of contype and conaffinity 0 out of it, which would change mjData's size)
+    geom.contype, geom.conaffinity = (0, FOLDED_CONAFFINITY) if folded else (1, 1)
     geom.mass = FOLDED_MASS if folded else math.nan  # NaN: from the density
     geom.rgba = [*plan.colors[part][:3], 0.0] if folded else plan.colors[part]
     for jname, rng in zip(plan.joint_names(part), plan.joint_range_deg.get(part, ())):
