@@ -167,6 +167,25 @@ def test_feet_on_the_floor_and_no_interpenetration_at_reset_at_every_count(n):
     b.close()
 
 
+def test_two_and_three_segments_stand_at_zero_action_and_one_falls():
+    """PD targets about the rest pose hold the 2- and 3-segment bodies up for 10 s with no action; a body on one pair
+    of legs pitches over within ~1 s (a legal genome that selection removes)."""
+    genomes = population()
+    b = make_batch(genomes)
+    for i in range(b.n):
+        b.reset_env(i)
+    z0 = b.state[:, 1 + 2].copy()
+    fell = np.zeros(b.n, dtype=bool)
+    for _ in range(250):
+        r = b.step(np.zeros((b.n, b.nu)))
+        assert not r.unstable.any()
+        fell |= r.terminated
+    counts = np.array([segmented.segment_count(g.scales) for g in genomes])
+    assert fell.tolist() == (counts == 1).tolist()
+    assert np.all(b.state[counts > 1, 3] > 0.9 * z0[counts > 1]), b.state[:, 3] / z0
+    b.close()
+
+
 def test_1000_random_steps_stay_finite_at_every_count():
     b = make_batch(population(), seed=2)
     check_random_steps(b)

@@ -6,7 +6,8 @@ neck and head at its front; ``segment2`` hinged to segment1's rear and ``segment
 the spine: roll +-15, pitch +-20, yaw +-30 deg); each segment k has a pair of legs, ``segment<k>_left_upper_leg``,
 ``..._left_lower_leg``, ``..._right_upper_leg``, ``..._right_lower_leg``, hanging from its centre.  One segment is a
 body on one pair of legs (it cannot stand still: the GA may try it and select it away), two a quadruped with a
-flexible spine (the default body: ~2.0 m nose to tail, ~1.0 m tall, ~175 kg), three a hexapod.
+flexible spine (the default body: ~2.1 m nose to tail, its segments' axis 0.95 m up, ~175 kg; one segment ~96 kg,
+three ~254 kg), three a hexapod.
 
 Genome, 6 sections x (x, y, z) scales in [1/9, 3] (the quadruped's bounds): ``head``, ``neck``, ``segment`` (every
 torso segment), ``upper_leg``, ``lower_leg`` (every leg: pairs share their sections, so all pairs are one length and
@@ -35,7 +36,9 @@ Placement at rest: the segments lie along -x at the height H that straight legs 
 H = r_lower + 2 h_lower + 2 h_upper + hip drop); neighbouring segments' caps are ``SPINE_GAP`` apart (their centres
 2 h + 2 r + SPINE_GAP apart) and the spine hinge between them sits in the gap's middle; segment k's legs hang
 straight down from (x_k, +-r, H - hip drop), feet on the floor; the neck and head leave segment1's front cap as the
-quadruped's.  There is no tail (it would hang from the last unfolded segment, which differs by genome).  No tapered
+quadruped's.  The reset noise on the spine's pitch hinges tips the segments behind them, so at reset some feet
+stand up to noise x spacing x (n - 1)^2 / 2 above the floor (~3 cm for three default segments; the deepest foot sets
+the height, as for every plan).  There is no tail (it would hang from the last unfolded segment, which differs by genome).  No tapered
 variant (``body.tapered=true`` is refused).
 
 Constraints, by name (a genome that breaks one is repaired or rejected, never simulated):
