@@ -46,7 +46,8 @@ def population() -> list[Genome]:
     """The default body at 1, 2 and 3 segments and a mutant of each (repaired)."""
     out = [with_count(n) for n in (1, 2, 3)]
     for n, seed in zip((1, 2, 3), (11, 12, 13)):
-        out.append(genome_mod.repair(with_count(n, sample_mutated_default(np.random.default_rng(seed), plan=PLAN).scales)))
+        mutant = sample_mutated_default(np.random.default_rng(seed), plan=PLAN)
+        out.append(genome_mod.repair(with_count(n, mutant.scales)))
     assert [segmented.segment_count(g.scales) for g in out] == [1, 2, 3, 1, 2, 3]
     return out
 

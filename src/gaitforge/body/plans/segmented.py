@@ -36,10 +36,10 @@ Placement at rest: the segments lie along -x at the height H that straight legs 
 H = r_lower + 2 h_lower + 2 h_upper + hip drop); neighbouring segments' caps are ``SPINE_GAP`` apart (their centres
 2 h + 2 r + SPINE_GAP apart) and the spine hinge between them sits in the gap's middle; segment k's legs hang
 straight down from (x_k, +-r, H - hip drop), feet on the floor; the neck and head leave segment1's front cap as the
-quadruped's.  The reset noise on the spine's pitch hinges tips the segments behind them, so at reset some feet
-stand up to noise x spacing x (n - 1)^2 / 2 above the floor (~3 cm for three default segments; the deepest foot sets
-the height, as for every plan).  There is no tail (it would hang from the last unfolded segment, which differs by genome).  No tapered
-variant (``body.tapered=true`` is refused).
+quadruped's. The reset noise on the spine's pitch hinges tips the segments behind them, so at reset some feet stand
+up to noise x spacing x (n - 1)^2 / 2 above the floor (~3 cm for three default segments; the deepest foot sets the
+height, as for every plan). There is no tail (it would hang from the last unfolded segment, which differs by
+genome). No tapered variant (``body.tapered=true`` is refused).
 
 Constraints, by name (a genome that breaks one is repaired or rejected, never simulated):
 - ``matching_leg_cross_section``: the upper leg has the lower leg's x and z scales;
