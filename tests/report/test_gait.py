@@ -158,6 +158,32 @@ def test_two_feet_stepping_is_other_and_tilt_is_measured():
     assert m["tilt_deg"] == pytest.approx(30.0)
 
 
+def test_a_two_footed_body_steps_when_both_feet_step():
+    """A biped (or a one-segment body) has two feet: both stepping is a walk; one is not."""
+    both = _trot()[:, :2]  # FL and FR: in antiphase
+    m, label = _measure(_traj(xy=_straight(1.0), contacts=both))
+    assert label == "steps" and len(m["duty_factor_feet"]) == 2
+    one = both.copy()
+    one[:, 1] = 1.0  # the other foot planted throughout
+    assert _measure(_traj(xy=_straight(1.0), contacts=one))[1] == "other"
+
+
+def test_folded_feet_are_not_measured():
+    """A one-segment body of the segmented plan has two feet; its four folded ones are left out."""
+    from gaitforge.body.genome import Genome
+    from gaitforge.body.plan import get_plan
+    from gaitforge.run.config import resolve
+
+    plan = get_plan("segmented")
+    scales = np.array(Genome.default(plan).scales, dtype=float)
+    scales[plan.sections.index("segment_count"), 0] = 0.5  # one segment
+    genome = Genome(scales, plan)
+    cfg = resolve("default", sets=["body.plan=segmented"])
+    assert len(plan.placement(genome.scales).folded & set(plan.feet)) == 4
+    (traj,) = gait.replay(genome, cfg.body_config(), cfg.task_config(0), lambda obs: np.zeros(48), episodes=1)
+    assert traj.contacts.shape[1] == 2
+
+
 def test_reached_goal_rate_and_run_label_ties():
     m, _ = _measure(_traj(xy=_straight(1.0), contacts=_trot(), outcome="reached goal"))
     assert m["reach_rate"] == 1.0 and m["fall_rate"] == 0.0

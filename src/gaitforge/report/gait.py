@@ -31,7 +31,7 @@ Metrics of one episode (``episode_metrics``; pure numpy over a ``Trajectory``):
 - per foot: ``duty_factor`` = fraction of the S steps in contact, ``touchdown_hz`` = landings per
   second, a landing being a 0 -> 1 contact transition after at least ``MIN_AIR_STEPS`` samples off the
   floor (contact chatter of one 40 ms sample is not a step); ``duty_factor`` / ``touchdown_hz`` are the
-  means over the 4 feet, ``duty_factor_feet`` / ``touchdown_hz_feet`` the lists
+  means over the body's feet (a folded foot, ``plans/segmented.py``, is none), ``duty_factor_feet`` / ``touchdown_hz_feet`` the lists
 - ``fall_rate`` / ``reach_rate``: 1.0 if the episode ended in a fall / at the goal, else 0.0
 
 Labels (``classify``), first match wins, in ``LABELS`` order:
@@ -54,8 +54,8 @@ Labels (``classify``), first match wins, in ``LABELS`` order:
   moves without lifting its feet.  (Not torso height: a torso on the floor ends the episode as a
   fall, and a tall evolved body that crouches while stepping is not slithering; the height is
   reported as ``torso_height_rel``.)
-- ``steps``: at least ``STEP_FEET`` feet with touchdown rate >= ``STEP_TOUCHDOWN_HZ`` and duty
-  within ``STEP_DUTY_RANGE``
+- ``steps``: at least ``STEP_FEET`` feet (or every foot, if it has fewer) with touchdown rate >=
+  ``STEP_TOUCHDOWN_HZ`` and duty within ``STEP_DUTY_RANGE``
 - ``other``: none of these
 
 The run's ``label`` is the most common episode label (ties: the one earlier in ``LABELS``).
@@ -104,7 +104,8 @@ SLITHER_DUTY = 0.8
 #: ... with fewer than 0.5 touchdowns per second (one every 2 s): feet drag, they do not step.
 #: Also the least touchdown rate of a stepping foot.
 STEP_TOUCHDOWN_HZ = 0.5
-#: A walk needs at least 3 of the 4 feet stepping (a 3-legged limp still steps).
+#: A walk needs at least 3 feet stepping (a quadruped's 3-legged limp still steps), or every foot of a body with
+#: fewer (a biped, a one-segment body).
 STEP_FEET = 3
 #: A stepping foot is on the ground between 10 % (not a foot held up) and 95 % (not a dragged one) of the time.
 STEP_DUTY_RANGE = (0.1, 0.95)
@@ -132,7 +133,7 @@ class Trajectory:
     pos: np.ndarray  #: (S+1, 3) torso position, m: x, y in the world, z over the terrain under it
     forward: np.ndarray  #: (S+1, 3) torso x axis in world frame
     up: np.ndarray  #: (S+1, 3) torso z axis in world frame
-    contacts: np.ndarray  #: (S+1, 4) foot on the floor (0/1 or bool): FL, FR, BL, BR
+    contacts: np.ndarray  #: (S+1, feet) foot on the floor (0/1 or bool), the plan's feet (quadruped: FL, FR, BL, BR)
     goal: np.ndarray  #: (2,) goal position, m
     outcome: str  #: 'reached goal', 'fell', 'time out' or 'unstable simulation'
     dt: float  #: s per control step
@@ -241,7 +242,7 @@ def classify(m: dict[str, Any]) -> str:
     lo, hi = STEP_DUTY_RANGE
     stepping = sum(1 for d, hz in zip(m["duty_factor_feet"], m["touchdown_hz_feet"])
                    if hz >= STEP_TOUCHDOWN_HZ and lo <= d <= hi)
-    if stepping >= STEP_FEET:
+    if stepping >= min(STEP_FEET, len(m["duty_factor_feet"])):
         return "steps"
     return "other"
 
@@ -336,6 +337,8 @@ def replay(genome, body_cfg, task_cfg, act: Callable[[np.ndarray], np.ndarray], 
     if episodes < 1:
         raise ValueError(f"episodes must be >= 1, got {episodes}")
     sim = make_backend([genome], body_cfg, task_cfg, nthread=0, seed=seed, world=world)
+    folded = genome.plan.placement(genome.scales).folded  # feet folded away (plans/segmented.py) are not feet
+    active = [k for k, foot in enumerate(genome.plan.feet) if foot not in folded]
     try:
         dt = sim.control_dt
         out = []
@@ -344,13 +347,13 @@ def replay(genome, body_cfg, task_cfg, act: Callable[[np.ndarray], np.ndarray], 
             obs = sim.reset_env(0)
             goal = sim.goal_position(0)
             pose = [over_ground(sim)]  # (7,) torso position (z over the terrain) and quaternion
-            feet = [sim.foot_contacts(0)]
+            feet = [sim.foot_contacts(0)[active]]
             outcome = None
             while outcome is None:
                 r = sim.step(np.asarray(act(obs), dtype=np.float64)[None, :])
                 obs = r.obs[0]
                 pose.append(over_ground(sim))
-                feet.append(sim.foot_contacts(0))
+                feet.append(sim.foot_contacts(0)[active])
                 outcome = outcome_of(bool(r.reached[0]), bool(r.fell[0]), bool(r.unstable[0]),
                                      bool(r.truncated[0]))
             q = np.asarray(pose)
