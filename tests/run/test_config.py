@@ -184,3 +184,20 @@ def test_fall_posture_limits_reach_the_task_and_old_configs_keep_the_seed_rule()
     assert RunConfig.from_dict(old).task_config(0).min_height_frac == 0.0
     with pytest.raises(ConfigError, match="task.min_height_frac"):
         resolve(None, sets=["task.min_height_frac=1"])
+
+
+def test_saved_walking_configs_from_before_retreat_and_exams_keep_their_values():
+    """The default has the retreat term and exams; a committed run saved before them (results/walking's first
+    study, in git history: a config with no 'retreat' weight and no 'exam_episodes') reads them as 0, and one
+    saved since keeps what it saved."""
+    now = resolve(None)
+    assert now.task.rewards["retreat"] == 1.2 and now.curriculum.exam_episodes == 20
+    assert resolve("seed").curriculum.exam_episodes == 0 and resolve("seed-model2").curriculum.exam_episodes == 0
+    old = now.to_dict()
+    del old["task"]["rewards"]["retreat"], old["curriculum"]["exam_episodes"]
+    read = RunConfig.from_dict(old)
+    assert read.task.rewards["retreat"] == 0.0 and read.curriculum.exam_episodes == 0
+    assert dict(read.task_config(0).rewards)["retreat"] == 0.0
+    assert RunConfig.from_dict(now.to_dict()) == now  # saved today: unchanged
+    # exams are ignored, not refused, under the seed's metric
+    assert resolve(None, sets=["curriculum.metric=return"]).curriculum.exam_episodes == 20
