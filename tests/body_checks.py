@@ -54,3 +54,20 @@ def check_random_steps(batch, steps: int = 1000, min_ends: int = 1, seed: int = 
             ends += 1
             b.reset_env(i)
     assert ends >= min_ends, ends
+
+
+def check_evaluates_and_refuses(run_cli, out, bad_genome: dict, tmp_path) -> None:
+    """A trained run ``out`` evaluates (2 episodes, JSON written), and ``bad_genome`` (a genome document out of
+    its plan's bounds) is refused by ``eval --body`` and ``body --genome`` with exit 2, one line, nothing written."""
+    import json
+
+    p = run_cli("eval", out, "--episodes", "2", "--json", tmp_path / "e.json", check=True, timeout=600)
+    doc = json.loads((tmp_path / "e.json").read_text())
+    assert doc["episodes"] == 2 and 0.0 <= doc["arrivals"] <= 1.0 and "arrivals" in p.stdout
+    (tmp_path / "bad.json").write_text(json.dumps(bad_genome))
+    for args in (("eval", out, "--body", tmp_path / "bad.json", "--episodes", "1"),
+                 ("body", "--genome", tmp_path / "bad.json", "--out", tmp_path / "bad.xml")):
+        p = run_cli(*args, timeout=300)
+        assert p.returncode == 2 and "bounds" in p.stderr, (args, p.stderr)
+        assert len(p.stderr.strip().splitlines()) == 1 and "Traceback" not in p.stderr
+    assert not (tmp_path / "bad.xml").exists()

@@ -4,7 +4,6 @@ with exit 2, and a tiny run that trains, evaluates and renders."""
 
 from __future__ import annotations
 
-import json
 
 import numpy as np
 import pytest
@@ -14,7 +13,7 @@ from gaitforge.body.genome import Genome, sample_mutated_default
 from gaitforge.body.plan import get_plan, known_plans
 from gaitforge.run.config import resolve
 from gaitforge.sim.batch import GoalReachBatch
-from body_checks import check_random_steps, check_standing_at_reset
+from body_checks import check_evaluates_and_refuses, check_random_steps, check_standing_at_reset
 
 PLANS = ["quadruped", "hexapod", "biped"]
 
@@ -110,20 +109,10 @@ def test_a_plan_trains_evaluates_and_refuses_a_bad_genome(run_cli, tmp_path, nam
             timeout=900)
     best = Genome.load(out / "best" / "genome.json")
     assert best.plan is get_plan(name) and genome_mod.violations(best) == []
-    p = run_cli("eval", out, "--episodes", "2", "--json", tmp_path / "e.json", check=True, timeout=600)
-    doc = json.loads((tmp_path / "e.json").read_text())
-    assert doc["episodes"] == 2 and 0.0 <= doc["arrivals"] <= 1.0 and "arrivals" in p.stdout
-
     bad = Genome.default(get_plan(name)).to_dict()
     first = next(iter(bad["sections"]))
     bad["sections"][first] = [10.0, 1.0, 1.0]
-    (tmp_path / "bad.json").write_text(json.dumps(bad))
-    for args in (("eval", out, "--body", tmp_path / "bad.json", "--episodes", "1"),
-                 ("body", "--genome", tmp_path / "bad.json", "--out", tmp_path / "bad.xml")):
-        p = run_cli(*args, timeout=300)
-        assert p.returncode == 2 and "bounds" in p.stderr, (args, p.stderr)
-        assert len(p.stderr.strip().splitlines()) == 1 and "Traceback" not in p.stderr
-    assert not (tmp_path / "bad.xml").exists()
+    check_evaluates_and_refuses(run_cli, out, bad, tmp_path)
     # a genome of another plan does not fit this run's policy
     (tmp_path / "quad.json").write_text(Genome.default().to_json())
     p = run_cli("eval", out, "--body", tmp_path / "quad.json", "--episodes", "1", timeout=300)

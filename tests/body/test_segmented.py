@@ -23,7 +23,7 @@ from gaitforge.run.design import genome_problem
 from gaitforge.sim.batch import GoalReachBatch
 from gaitforge.world.base import FOOT_TOL
 from gaitforge.world.scene import build_model
-from body_checks import check_random_steps, check_standing_at_reset
+from body_checks import check_evaluates_and_refuses, check_random_steps, check_standing_at_reset
 
 PLAN = get_plan("segmented")
 COUNT_ROW = segmented.SECTION_INDEX[segmented.COUNT_SECTION]
@@ -269,16 +269,6 @@ def test_a_segmented_run_trains_with_cmaes_evaluates_and_refuses_a_bad_genome(ru
     assert all(genome_mod.violations(Genome.from_dict(r["genome"])) == [] for r in rows)
     best = Genome.load(out / "best" / "genome.json")
     assert best.plan is PLAN and genome_mod.violations(best) == []
-    p = run_cli("eval", out, "--episodes", "2", "--json", tmp_path / "e.json", check=True, timeout=600)
-    doc = json.loads((tmp_path / "e.json").read_text())
-    assert doc["episodes"] == 2 and 0.0 <= doc["arrivals"] <= 1.0 and "arrivals" in p.stdout
-
     bad = Genome.default(PLAN).to_dict()
     bad["sections"]["segment_count"] = [4.0, 1.0, 1.0]  # out of bounds: would be 4 segments
-    (tmp_path / "bad.json").write_text(json.dumps(bad))
-    for args in (("eval", out, "--body", tmp_path / "bad.json", "--episodes", "1"),
-                 ("body", "--genome", tmp_path / "bad.json", "--out", tmp_path / "bad.xml")):
-        p = run_cli(*args, timeout=300)
-        assert p.returncode == 2 and "bounds" in p.stderr, (args, p.stderr)
-        assert len(p.stderr.strip().splitlines()) == 1 and "Traceback" not in p.stderr
-    assert not (tmp_path / "bad.xml").exists()
+    check_evaluates_and_refuses(run_cli, out, bad, tmp_path)

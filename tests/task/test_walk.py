@@ -6,7 +6,6 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from gaitforge.body.builder import BodyConfig
 from gaitforge.body.genome import Genome, repair
 from gaitforge.run.config import resolve
 from gaitforge.sim.batch import GoalReachBatch
