@@ -6,14 +6,17 @@ fitness: mean_return
 nthread: 2
 checkpoint_every: 5
 body:
+  plan: quadruped
   actuation: pd_target
   torque_multiplier: 250.0
   ref_area: 0.05
+  density: 1000.0
   armature: 0.1
   damping: 1.0
   stiffness: 2000.0
   pd_kp: 2000.0
   pd_kv: 20.0
+  tapered: false
 task:
   kind: walk
   max_episode_steps: 1000
@@ -32,6 +35,7 @@ task:
     action: 0.01
     fall: 10.0
     healthy: 0.0
+    retreat: 1.2
 curriculum:
   lessons:
   - distance: 15.0
@@ -63,14 +67,22 @@ curriculum:
   min_lesson_length: 100
   window: 100
   metric: arrivals
-ga:
-  tournament_size: 3
-  crossover_p: 0.5
-  mutation_rate: 0.1
-  mutation_sigma: 0.35
-  init_mutation_rate: 1.0
-  mutate: true
-  elitism: true
+  exam_episodes: 20
+  exam_every: 5
+  exam_from: 0.5
+search:
+  algorithm: ga
+  ga:
+    tournament_size: 3
+    crossover_p: 0.5
+    mutation_rate: 0.1
+    mutation_sigma: 0.35
+    init_mutation_rate: 1.0
+    mutate: true
+    elitism: true
+  cmaes:
+    sigma0: 0.35
+    repair_penalty: 10.0
 ppo:
   learning_rate: 0.0003
   n_epochs: 5
@@ -89,3 +101,25 @@ ppo:
   normalize_reward: true
   torch_threads: 1
   train_threads: 2
+world:
+  kind: flat
+  flat: {}
+  amphibious:
+    density: 1000.0
+    viscosity: 0.0009
+    depth: 0.8
+    shore: 2.5
+    width: 6.0
+  rough:
+    amplitude: 0.08
+    scale: 1.0
+  slope:
+    grade: 0.1
+  steps:
+    height: 0.05
+    tread: 1.5
+  water:
+    density: 1000.0
+    viscosity: 0.0009
+    depth: 0.8
+    shore: 2.5

@@ -6,6 +6,7 @@ fitness: mean_return
 nthread: 2
 checkpoint_every: 5
 body:
+  plan: quadruped
   actuation: pd_target
   torque_multiplier: 250.0
   ref_area: 0.05
@@ -15,6 +16,7 @@ body:
   stiffness: 2000.0
   pd_kp: 2000.0
   pd_kv: 20.0
+  tapered: false
 task:
   kind: walk
   max_episode_steps: 1000
@@ -33,6 +35,7 @@ task:
     action: 0.01
     fall: 10.0
     healthy: 0.0
+    retreat: 1.2
 curriculum:
   lessons:
   - distance: 15.0
@@ -64,6 +67,9 @@ curriculum:
   min_lesson_length: 100
   window: 100
   metric: arrivals
+  exam_episodes: 20
+  exam_every: 5
+  exam_from: 0.5
 search:
   algorithm: ga
   ga:
@@ -95,3 +101,25 @@ ppo:
   normalize_reward: true
   torch_threads: 1
   train_threads: 2
+world:
+  kind: flat
+  flat: {}
+  amphibious:
+    density: 1000.0
+    viscosity: 0.0009
+    depth: 0.8
+    shore: 2.5
+    width: 6.0
+  rough:
+    amplitude: 0.08
+    scale: 1.0
+  slope:
+    grade: 0.1
+  steps:
+    height: 0.05
+    tread: 1.5
+  water:
+    density: 1000.0
+    viscosity: 0.0009
+    depth: 0.8
+    shore: 2.5

@@ -235,10 +235,27 @@ def _verdict(runs: list[StudyRun]) -> str:
     if fc and fd:
         parts.append(f"; on far goals at any bearing they arrived in {_spread(fc, _pct)} and {_spread(fd, _pct)} "
                      "of the episodes")
+    top = min(lc + ld)  # the furthest lesson every run entered: who entered it sooner?
+    sc = [r.entered(top)[0] for r in by[ARMS[0]]]
+    sd = [r.entered(top)[0] for r in by[ARMS[1]]]
+    if top > 0:
+        parts.append(f"; they entered lesson {top} at {_spread(sc, _k)} and {_spread(sd, _k)} steps")
     better = (mc > md) or (mc == md and fc and fd and np.median(fc) > np.median(fd) + 0.1)
     worse = (mc < md) or (mc == md and fc and fd and np.median(fc) + 0.1 < np.median(fd))
     if better and min(lc) >= max(ld):
         verdict = "**Evolution helped**: every co-evolving seed got at least as far as every default-body seed."
+    elif top > 0 and not worse and max(sc) < min(sd):
+        verdict = (f"**Evolution helped: it learned faster.** Every co-evolving seed entered lesson {top} before every "
+                   f"default-body seed (at {np.median(sc) / np.median(sd):.2f} of the default body's median steps; "
+                   f"with {len(sc)} and {len(sd)} seeds, a split this clean arises by chance once in "
+                   f"{math.comb(len(sc) + len(sd), len(sc))})")
+        if fc and fd and np.median(fd) + 0.1 < np.median(fc):
+            verdict += ", and it arrives more often on far goals."
+        else:
+            verdict += "; once there, both arms' final policies arrive about as often on far goals."
+    elif top > 0 and not better and max(sd) < min(sc):
+        verdict = (f"**Evolution did not help here: the default body learned faster.** Every default-body seed entered "
+                   f"lesson {top} before every co-evolving seed.")
     elif better:
         verdict = "**Evolution helped on the median**, but the seeds overlap."
     elif worse:

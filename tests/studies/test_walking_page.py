@@ -1,0 +1,73 @@
+"""``gaitforge walking-results``: the walking study's page from the committed small files of results/walking."""
+
+from __future__ import annotations
+
+import json
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from gaitforge.studies.walking import build_walking, load_study
+
+ROOT = Path(__file__).resolve().parents[2]
+STUDY = ROOT / "results" / "walking"
+
+
+@pytest.fixture()
+def study(tmp_path):
+    """A copy of results/walking without the policy files (no video is made here)."""
+    dest = tmp_path / "walking"
+    shutil.copytree(STUDY, dest, ignore=shutil.ignore_patterns("*.zip", "*.pkl"))
+    return dest
+
+
+def _page(src, tmp_path) -> str:
+    out = build_walking(src, tmp_path / "docs" / "WALKING.md", video=False, log=lambda *a: None)
+    return out.read_text()
+
+
+def _verdict(page: str) -> str:
+    return page.split("## Does evolution help?", 1)[1].split("\n##", 1)[0]
+
+
+def _shift_lessons(run: Path, factor: float) -> None:
+    """Scale the steps at which `run` entered each lesson (as if it had learned faster or slower)."""
+    doc = json.loads((run / "lessons.json").read_text())
+    for les in doc["lessons"]:
+        les["step"] = int(les["step"] * factor)
+    (run / "lessons.json").write_text(json.dumps(doc))
+
+
+def test_every_run_has_its_row_and_the_medians_are_those_of_its_files(study, tmp_path):
+    page = _page(study, tmp_path)
+    runs = load_study(study)
+    assert {r.arm for r in runs} >= {"co-evolution", "default body"}
+    for r in runs:
+        assert f"| `{r.name}` |" in page
+        near = r.evals["near"]
+        row = next(line for line in page.splitlines() if line.startswith(f"| `{r.name}` |"))
+        assert f"{100 * near['arrivals']:.0f} % / {100 * near['falls']:.0f} %" in row
+    budget = max(r.config["total_steps"] for r in runs)  # the study's runs; the default run (1.5 M) has its own table
+    for arm in ("co-evolution", "default body"):
+        steps = [r.entered(4)[0] for r in runs if r.arm == arm and r.entered(4) and r.config["total_steps"] == budget]
+        row = next(line for line in page.splitlines() if line.startswith(f"| {arm} |"))
+        assert f"{np.median(steps) / 1000:,.0f} k" in row.split("|")[6]  # the lesson 4 column
+
+
+def test_the_verdict_follows_the_lesson_steps(study, tmp_path):
+    verdict = _verdict(_page(study, tmp_path))
+    budget = max(r.config["total_steps"] for r in load_study(study))
+    runs = [r for r in load_study(study) if r.config["total_steps"] == budget]
+    coevo = [r.entered(4)[0] for r in runs if r.arm == "co-evolution"]
+    default = [r.entered(4)[0] for r in runs if r.arm == "default body"]
+    if max(coevo) < min(default):
+        assert "**Evolution helped: it learned faster.**" in verdict and "once in 20" in verdict
+    # the default body made to learn faster than every co-evolving seed: no longer a win for evolution
+    for r in runs:
+        if r.arm == "default body":
+            _shift_lessons(r.path, 0.9 * min(coevo) / max(default))
+    verdict = _verdict(_page(study, tmp_path))
+    assert "**Evolution did not help here: the default body learned faster.**" in verdict
+    assert "Evolution helped" not in verdict
