@@ -6,6 +6,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from gaitforge.body.builder import BodyConfig
 from gaitforge.body.genome import Genome, repair
 from gaitforge.run.config import resolve
 from gaitforge.sim.batch import GoalReachBatch
@@ -102,6 +103,22 @@ def test_a_tilted_or_sunken_torso_is_unhealthy():
     r = b.step(np.zeros((3, 33)))
     assert list(r.fell) == [False, True, True] and list(r.terminated) == [False, True, True]
     assert r.terms["fall"][1] == -dict(LESSON0.rewards)["fall"]
+
+
+def test_a_diverged_simulation_costs_a_fall_and_pays_nothing_else():
+    """Breaking the physics must not beat trying: the step that diverges (truncating the episode) costs the fall
+    weight, every other term 0 (a segmented population once bred bodies that diverged at once, scoring 0)."""
+    b = GoalReachBatch([Genome.default()], BodyConfig(actuation="joint_motor", torque_multiplier=1e7), LESSON0,
+                       nthread=0, seed=0)
+    b.reset_env(0)
+    rng = np.random.default_rng(0)
+    for _ in range(50):
+        r = b.step(rng.uniform(-1, 1, (1, 33)))
+        if r.unstable[0]:
+            break
+    assert r.unstable[0] and r.truncated[0] and not r.terminated[0] and not r.fell[0]
+    assert r.terms["fall"][0] == -dict(LESSON0.rewards)["fall"] == r.reward[0]
+    assert all(v[0] == 0.0 for k, v in r.terms.items() if k != "fall")
 
 
 def test_zero_action_stands():

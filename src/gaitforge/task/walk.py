@@ -36,7 +36,9 @@ in ``task.rewards`` (``WEIGHTS`` gives the defaults):
 - ``action`` = -mean(a^2) over the 33 action components.
 - ``fall`` = -1 on the step the body becomes unhealthy (ends the episode): head or torso on
   the floor, the torso tilted beyond ``max_tilt_deg``, or lower over the terrain under it than
-  ``min_height_frac`` of that at reset.  Small: that the episode ends is the loss.
+  ``min_height_frac`` of that at reset.  Small: that the episode ends is the loss.  A step whose
+  simulation diverged (it truncates the episode; every other term is 0) costs the same: else a body
+  that breaks the physics at once scores 0, above every early walker, and the search breeds for it.
 - ``healthy`` = 1 on every step that ends healthy.  Weight 0 by default: a per-step bonus makes
   standing still pay more than walking once episodes are long enough.
 - ``retreat`` = -max(0, -v . g) / v*: moving away from the goal costs in proportion.  ``walk`` pays at most
@@ -290,7 +292,7 @@ def step_outcome(qpos, qvel, xy_before, sens, feet_adr, fall_adr, goal, dist, ct
         t_walk = params[_WWALK] * walk
         t_arr = params[_WARR] if reached else 0.0
         t_act = -params[_WACT] * action_sq[i] / nu if ok else 0.0
-        t_fall = -params[_WFALL] if fell else 0.0
+        t_fall = -params[_WFALL] if (fell or not ok) else 0.0  # a diverged simulation costs what a fall does
         t_healthy = params[_WHEALTHY] if (ok and not fell) else 0.0
         t_retreat = -params[_WRETREAT] * retreat
         values[i, 1] = t_walk
