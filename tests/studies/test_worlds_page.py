@@ -51,6 +51,6 @@ def test_the_page_shows_every_world_and_plan_and_the_runs(run_cli, collected, ti
         assert f"| `{plan}` |" in page and (figs / f"plan_{plan}.png").stat().st_size > 1000
     doc = json.loads((collected / tiny_run.name / "eval-near.json").read_text())
     row = next(line for line in page.splitlines() if line.startswith(f"| `{tiny_run.name}` |"))
-    assert "| flat | quadruped |" in row and f"{100 * doc['arrivals']:.0f} %" in row
+    assert "| flat | quadruped | today's |" in row and f"{100 * doc['arrivals']:.0f} %" in row
     assert "## What was tried" in page and "The biped stood but did not walk." in page
     assert (figs / f"{tiny_run.name}.mp4").stat().st_size > 1000  # the kept policy's video

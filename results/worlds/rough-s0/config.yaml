@@ -1,11 +1,12 @@
 seed: 0
-total_steps: 2000000
+total_steps: 1500000
 population: 10
 round_steps: 10000
 fitness: mean_return
 nthread: 2
 checkpoint_every: 5
 body:
+  plan: quadruped
   actuation: pd_target
   torque_multiplier: 250.0
   ref_area: 0.05
@@ -15,6 +16,7 @@ body:
   stiffness: 2000.0
   pd_kp: 2000.0
   pd_kv: 20.0
+  tapered: false
 task:
   kind: walk
   max_episode_steps: 1000
@@ -33,6 +35,7 @@ task:
     action: 0.01
     fall: 10.0
     healthy: 0.0
+    retreat: 1.2
 curriculum:
   lessons:
   - distance: 15.0
@@ -64,6 +67,9 @@ curriculum:
   min_lesson_length: 100
   window: 100
   metric: arrivals
+  exam_episodes: 20
+  exam_every: 5
+  exam_from: 0.5
 search:
   algorithm: ga
   ga:

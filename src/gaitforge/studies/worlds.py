@@ -55,7 +55,10 @@ def _run_row(path: Path) -> tuple[list[str], dict[str, Any]]:
     last = rows[-1] if rows else {}
     med = ev.get("median_time_to_goal_s")
     steps = f"{int(float(last.get('steps', 0))):,} of {int(cfg['total_steps']):,}"
-    cells = [f"`{path.name}`", cfg["world"]["kind"], cfg["body"].get("plan", "quadruped"), steps,
+    # the walking task of its day: the retreat term and exams came on 2026-12-18 (docs/DECISIONS.md)
+    task = ("today's" if cfg["task"].get("rewards", {}).get("retreat", 0) > 0 and
+            cfg["curriculum"].get("exam_episodes", 0) > 0 else "before retreat and exams")
+    cells = [f"`{path.name}`", cfg["world"]["kind"], cfg["body"].get("plan", "quadruped"), task, steps,
              f"{float(last.get('wall_time', 0)) / 60:.0f} min", str(max(int(x["lesson"]) for x in lessons)),
              f"{ev.get('episodes', '–')}", _pct(ev.get("arrivals")), _pct(ev.get("falls")),
              "–" if med is None else f"{med:.1f} s", str(ev.get("label", "–")),
@@ -104,9 +107,10 @@ def build_worlds(results: str | Path, out: str | Path, video: bool = True, log=p
         for p in runs:
             cells, _ = _run_row(p)
             trows.append(cells)
-        L.append(_table(["run", "world", "plan", "steps", "training time", "last lesson", "eval episodes", "arrivals",
+        L.append(_table(["run", "world", "plan", "task", "steps", "training time", "last lesson", "eval episodes", "arrivals",
                          "falls", "median time to goal", "gait", "torso height"], trows) + "\n")
-        L.append("Steps: those trained, of the run's budget (its config's `total_steps`; co-evolution). Eval: `gaitforge eval RUN --episodes 30` "
+        L.append("Task: the walking task as the run was trained, today's (with the `retreat` term and exams) or the "
+                 "one before them. Steps: those trained, of the run's budget (its config's `total_steps`; co-evolution). Eval: `gaitforge eval RUN --episodes 30` "
                  "(the final policy on the best body, deterministic, goals 15 m away within ±30°, in the run's "
                  "world with fresh seeded terrain per episode). Training time is the run's own wall time "
                  "beside other runs on 2 cores.\n")
