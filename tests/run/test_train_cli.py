@@ -64,7 +64,8 @@ def test_tiny_run_writes_a_complete_run_directory(tmp_path, cli):
 
 def test_bodies_too_strong_for_the_physics_train_and_say_so_once(tmp_path, cli):
     """At T = 1e9 (a YAML 1.2 float) every step of joint motors diverges: the run finishes, every episode
-    lasts one step with reward 0, and one warning on stderr names the cause."""
+    lasts one step and costs what a fall does (the walking task's fall weight, 10), and one warning on stderr
+    names the cause."""
     out = tmp_path / "run"
     p = cli("train", "--preset", "tiny", "--steps", "800", "--set", "body.torque_multiplier=1e9",
             "--set", "body.actuation=joint_motor", "--out", str(out), "--no-progress", check=True)
@@ -72,7 +73,7 @@ def test_bodies_too_strong_for_the_physics_train_and_say_so_once(tmp_path, cli):
     assert "body.torque_multiplier=1e+09" in p.stderr and "Traceback" not in p.stderr
     rows = RunDir.open(out).metrics()
     assert [r["episodes"] for r in rows] == [400, 400] and all(r["episode_length_mean"] == 1 for r in rows)
-    assert all(r["fitness_max"] == 0 for r in rows)
+    assert all(r["fitness_max"] == r["fitness_min"] == -10.0 for r in rows)
 
 
 def test_steps_between_generations_say_where_the_run_ends(tmp_path, cli):

@@ -70,14 +70,14 @@ def test_a_resume_across_a_lesson_change_repeats_the_whole_run(tmp_path, cli, ea
 
 
 def test_ppo_learns_a_return_well_above_a_random_policys(tmp_path, cli):
-    """40 k steps of the default task on 4 bodies: the final policy, deterministic on the best body, earns
-    clearly more on lesson 0 than uniform random actions do (measured: ~14 against ~-5; what 40 k steps
-    learn is mostly to stay up: both gain well under a metre towards the goal)."""
+    """80 k steps of the default task on 4 bodies: the final policy, deterministic on the best body, earns
+    clearly more on lesson 0 than uniform random actions do (measured: 7.2 against -5.9; at 40 k steps, with the
+    retreat term, 6.7 against -1.3 was too close to call; what these steps learn is mostly to stay up)."""
     from gaitforge.report.runs import RunData
     from gaitforge.sim.batch import GoalReachBatch
 
     out = tmp_path / "run"
-    cli("train", "--steps", "40000", "--set", "population=4", "--set", "round_steps=4000",
+    cli("train", "--steps", "80000", "--set", "population=4", "--set", "round_steps=4000",
         "--seed", "1", "--out", str(out), "--no-progress", check=True, timeout=900)
     run = RunData(out)
     act, _ = run.load_policy()
@@ -126,7 +126,8 @@ def test_lessons_json_and_config_record_the_walking_defaults(tmp_path, cli):
     cfg = RunDir.open(out).config()
     assert cfg["task"]["kind"] == "walk" and cfg["body"]["actuation"] == "pd_target"
     assert cfg["curriculum"]["metric"] == "arrivals" and cfg["fitness"] == "mean_return"
-    assert set(cfg["task"]["rewards"]) == {"walk", "arrival", "action", "fall", "healthy"}
+    assert set(cfg["task"]["rewards"]) == {"walk", "arrival", "action", "fall", "healthy", "retreat"}
+    assert cfg["curriculum"]["exam_episodes"] == 20
     assert RunDir.open(out).lessons()[0]["lesson"] == 0
 
 
