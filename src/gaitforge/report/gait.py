@@ -31,7 +31,8 @@ Metrics of one episode (``episode_metrics``; pure numpy over a ``Trajectory``):
 - per foot: ``duty_factor`` = fraction of the S steps in contact, ``touchdown_hz`` = landings per
   second, a landing being a 0 -> 1 contact transition after at least ``MIN_AIR_STEPS`` samples off the
   floor (contact chatter of one 40 ms sample is not a step); ``duty_factor`` / ``touchdown_hz`` are the
-  means over the body's feet (a folded foot, ``plans/segmented.py``, is none), ``duty_factor_feet`` / ``touchdown_hz_feet`` the lists
+  means over the body's feet (a folded foot, ``plans/segmented.py``, is none), ``duty_factor_feet`` /
+  ``touchdown_hz_feet`` the lists
 - ``fall_rate`` / ``reach_rate``: 1.0 if the episode ended in a fall / at the goal, else 0.0
 
 Labels (``classify``), first match wins, in ``LABELS`` order:

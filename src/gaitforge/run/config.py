@@ -69,8 +69,8 @@ class CurriculumSection:
     #: 'arrivals': the share of the window's episodes that reached the goal is >= the threshold;
     #: 'return' (the seed's): their mean return is above it
     metric: str = "arrivals"
-    #: 0: off; ignored under metric 'return' (exams count arrivals).  Deterministic episodes of the policy (the population's bodies in turn, fresh
-    #: goals of the lesson) that may pass a lesson its training episodes do not: if their share of arrivals meets
+    #: 0: off; ignored under metric 'return' (exams count arrivals).  Deterministic episodes of the policy (the
+    #: population's bodies in turn, fresh goals of the lesson) that may pass a lesson its training episodes do not: if their share of arrivals meets
     #: the threshold.  Taken every ``exam_every`` generations while the window's share is >= ``exam_from``
     exam_episodes: int = 20
     exam_every: int = 5  #: generations between exams

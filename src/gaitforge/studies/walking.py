@@ -10,7 +10,8 @@ that also keeps ``best/policy.zip`` and ``best/vecnormalize.pkl`` gets a video.
 Runs are grouped into arms by ``ga.mutate``: *co-evolution* (mutation on: bodies evolve) and
 *default body* (mutation off: every body the default, as the seed's model 4), under the same
 budget.  Lessons also pass on deterministic exams (``curriculum.exam_episodes`` > 0, the default); a run
-without them is in the arm of that name with *, no exams*.  Every figure on the page is computed from those files by this module.
+without them is in the arm of that name with *, no exams*.  Every figure on the page is computed from those files
+by this module.
 """
 
 from __future__ import annotations

@@ -110,7 +110,8 @@ def build_worlds(results: str | Path, out: str | Path, video: bool = True, log=p
         L.append(_table(["run", "world", "plan", "task", "steps", "training time", "last lesson", "eval episodes", "arrivals",
                          "falls", "median time to goal", "gait", "torso height"], trows) + "\n")
         L.append("Task: the walking task as the run was trained, today's (with the `retreat` term and exams) or the "
-                 "one before them. Steps: those trained, of the run's budget (its config's `total_steps`; co-evolution). Eval: `gaitforge eval RUN --episodes 30` "
+                 "one before them. Steps: those trained, of the run's budget (its config's `total_steps`; "
+                 "co-evolution). Eval: `gaitforge eval RUN --episodes 30` "
                  "(the final policy on the best body, deterministic, goals 15 m away within ±30°, in the run's "
                  "world with fresh seeded terrain per episode). Training time is the run's own wall time "
                  "beside other runs on 2 cores.\n")
