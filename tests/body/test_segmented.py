@@ -236,6 +236,27 @@ def test_folded_parts_touch_nothing_and_their_actions_change_nothing():
     assert np.array_equal(runs[0], runs[1])
 
 
+def test_a_first_generation_does_not_diverge():
+    """40 bodies as a run's first generation draws them, under random actions for 300 steps: no step diverges.  (A
+    folded hinge kept its segment's spring, k up to ~7,000 N m/rad on the armature's 0.1 kg m^2 alone: 6 of these 40
+    bodies, those of the widest segments, diverged within two steps, every episode.)"""
+    rng = np.random.default_rng(0)
+    genomes = [sample_mutated_default(rng, plan=PLAN) for _ in range(40)]
+    b = make_batch(genomes, seed=1)
+    for i in range(b.n):
+        b.reset_env(i)
+        m = b.models[i]
+        folded = [mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, p) for p in PLAN.placement(genomes[i].scales).folded]
+        assert not m.jnt_stiffness[np.isin(m.jnt_bodyid, folded)].any()
+    arng = np.random.default_rng(2)
+    for _ in range(300):
+        r = b.step(arng.uniform(-1, 1, (b.n, b.nu)))
+        assert not r.unstable.any(), np.flatnonzero(r.unstable)
+        for i in np.flatnonzero(r.terminated | r.truncated):
+            b.reset_env(i)
+    b.close()
+
+
 def test_tapered_segmented_is_refused_in_one_line():
     with pytest.raises(ConfigError, match="body.tapered=True: body plan 'segmented' has no tapered variant"):
         BodyConfig(plan="segmented", tapered=True)

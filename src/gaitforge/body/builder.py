@@ -18,8 +18,9 @@ the plan, so all share one layout (nq, nv, nu, nbody, ngeom, sensors, bounding v
 the genome's placement lists in ``folded`` is folded away: its geom (the placement's ``FOLDED_RADIUS`` capsule)
 touches nothing (contype 0, conaffinity ``FOLDED_CONAFFINITY``: not 0, which would drop it from its body's bounding
 volume tree and change mjData's size), has alpha 0 and mass ``FOLDED_MASS``; its hinges are locked (range
-+-``FOLDED_RANGE_RAD``) and its actuators' gear is 0.  ``set_genome`` rewrites these for the plan's ``foldable``
-parts only (others keep what ``add_creature`` gave them: plans without folding build the models they built before).
++-``FOLDED_RANGE_RAD``, no spring) and its actuators' gear is 0.  ``set_genome`` rewrites these for the plan's
+``foldable`` parts only (others keep what ``add_creature`` gave them: plans without folding build the models they
+built before).
 
 Actuation, 3 actions per actuated part (33 for the quadruped) in [-1, 1] in every mode, in the plan's
 ``actuated_parts`` x (x, y, z) order:
@@ -292,7 +293,8 @@ def set_genome(spec: mujoco.MjSpec, genome: Genome, cfg: BodyConfig) -> None:
 
 def _set_folded(spec: mujoco.MjSpec, plan: BodyPlan, part: str, folded: bool) -> None:
     """A foldable part as this genome has it: folded (no contact, invisible, ``FOLDED_MASS``, hinges locked within
-    +-``FOLDED_RANGE_RAD``), or as ``add_creature`` made it (the plan's colour, mass from density, its limits)."""
+    +-``FOLDED_RANGE_RAD`` without springs), or as ``add_creature`` made it (the plan's colour, mass from density,
+    its limits)."""
     geom = spec.geom(geom_name(part))
     # contype 0 and an affinity bit no geom's contype has: no contact, yet the geom stays in its body's bounding
     # volume tree (MuJoCo leaves geoms of contype and conaffinity 0 out of it, which would change mjData's size)
@@ -301,6 +303,9 @@ def _set_folded(spec: mujoco.MjSpec, plan: BodyPlan, part: str, folded: bool) ->
     geom.rgba = [*plan.colors[part][:3], 0.0] if folded else plan.colors[part]
     for jname, rng in zip(plan.joint_names(part), plan.joint_range_deg.get(part, ())):
         spec.joint(jname).range = [-FOLDED_RANGE_RAD, FOLDED_RANGE_RAD] if folded else np.radians(rng)
+        if folded:  # no spring: the limit locks the hinge, and a section-sized spring on a 1 g part (inertia: the
+            # armature alone) is an explicit oscillator past its stable step, sqrt(k / armature) dt > 2: it diverged
+            spec.joint(jname).stiffness = [0.0, 0.0, 0.0]
 
 
 def total_mass(model: mujoco.MjModel, plan: BodyPlan | None = None) -> float:
