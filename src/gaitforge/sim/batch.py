@@ -62,14 +62,12 @@ def _prepare_step(action, ctrl, state, before) -> None:
 def _prepare_muscle_step(action, clipped, ctrl, state, before) -> None:
     """``_prepare_step`` for muscle bodies: clipped (N, nu) = the action clipped as there, and ctrl (N, 2 nu) = per
     action its hinge's muscle pair, agonist then antagonist: (max(a, 0), max(-a, 0)) (``body.builder.muscle_controls``)."""
-    for i in range(action.shape[0]):
-        for k in range(action.shape[1]):
-            x = np.float64(action[i, k])
-            x = 0.0 if x != x else min(max(x, -1.0), 1.0)
-            clipped[i, k] = x
+    _prepare_step(action, clipped, state, before)
+    for i in range(clipped.shape[0]):
+        for k in range(clipped.shape[1]):
+            x = clipped[i, k]
             ctrl[i, 2 * k] = x if x > 0.0 else 0.0
             ctrl[i, 2 * k + 1] = -x if x < 0.0 else 0.0
-    before[:] = state
 
 
 @njit(cache=True)
