@@ -119,6 +119,10 @@ def test_exponent_numbers_are_numbers_in_files_and_sets(tmp_path):
     (["body.stiffness=-1"], "body.stiffness=-1"),
     (["body.density=0"], "body.density=0"),
     (["curriculum.lessons=[{distance: 10, angle: 0, radius: -1, threshold: 0}]"], "curriculum.lessons[0].radius=-1"),
+    (["curriculum.lessons=[{distance: 10, angle: 0, radius: 6, threshold: 0, relief: 1.5}]"],
+     "curriculum.lessons[0].relief=1.5: must be in [0, 1]"),
+    (["curriculum.lessons=[{distance: 10, angle: 0, radius: 6, threshold: 0, slope: 1}]"],
+     "optionally time_limit and relief"),
     (["curriculum.exam_episodes=-3"], "curriculum.exam_episodes=-3"),
     (["curriculum.exam_episodes=2.5"], "curriculum.exam_episodes=2.5"),
     (["curriculum.exam_every=0"], "curriculum.exam_every=0"),
@@ -166,6 +170,7 @@ def test_the_default_is_the_walking_task():
     assert (c.task.kind, c.body.actuation, c.curriculum.metric, c.fitness) == ("walk", "pd_target", "arrivals",
                                                                              "mean_return")
     assert c.curriculum.lessons[-1]["angle"] == 180
+    assert [c.task_config(i).relief for i in range(5)] == [0.5, 0.75, 1.0, 1.0, 1.0]  # a graded world's, by lesson
     assert all(c.episode_steps(i) <= c.steps_per_individual for i in range(len(c.curriculum.lessons)))
     assert c.task_config(0).max_episode_steps == 500 and c.task_config(4).max_episode_steps == 1000
 
@@ -201,3 +206,13 @@ def test_saved_walking_configs_from_before_retreat_and_exams_keep_their_values()
     assert RunConfig.from_dict(now.to_dict()) == now  # saved today: unchanged
     # exams are ignored, not refused, under the seed's metric
     assert resolve(None, sets=["curriculum.metric=return"]).curriculum.exam_episodes == 20
+
+
+def test_a_lessons_relief_reaches_its_task_and_a_saved_lesson_without_one_has_full_relief():
+    ramp = [{"distance": 15.0, "angle": 0.0, "radius": 6.0, "threshold": 0.8, "relief": r} for r in (0.0, 0.5)]
+    c = resolve(None, overrides={"curriculum": {"lessons": ramp}})
+    assert [c.task_config(i).relief for i in range(2)] == [0.0, 0.5]
+    old = resolve(None).to_dict()
+    for les in old["curriculum"]["lessons"]:
+        les.pop("relief")
+    assert {RunConfig.from_dict(old).task_config(i).relief for i in range(5)} == {1.0}

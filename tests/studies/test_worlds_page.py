@@ -51,6 +51,16 @@ def test_the_page_shows_every_world_and_plan_and_the_runs(run_cli, collected, ti
         assert f"| `{plan}` |" in page and (figs / f"plan_{plan}.png").stat().st_size > 1000
     doc = json.loads((collected / tiny_run.name / "eval-near.json").read_text())
     row = next(line for line in page.splitlines() if line.startswith(f"| `{tiny_run.name}` |"))
-    assert "| flat | quadruped | today's |" in row and f"{100 * doc['arrivals']:.0f} %" in row
+    assert "| flat | quadruped | today's | – |" in row and f"{100 * doc['arrivals']:.0f} %" in row  # flat: no relief
     assert "## What was tried" in page and "The biped stood but did not walk." in page
     assert (figs / f"{tiny_run.name}.mp4").stat().st_size > 1000  # the kept policy's video
+
+
+def test_the_relief_column_reads_each_runs_lessons():
+    """Committed rough runs: today's lessons ramp the relief; a run saved before the key has 1 in every lesson; a
+    flat run has none."""
+    from gaitforge.studies.worlds import _run_row
+
+    worlds = ROOT / "results" / "worlds"
+    relief = {name: _run_row(worlds / name)[0][4] for name in ("rough-s0", "rough-relief1-s0", "hexapod-s1")}
+    assert relief == {"rough-s0": "0.5-0.75-1-1-1", "rough-relief1-s0": "1-1-1-1-1", "hexapod-s1": "–"}

@@ -4,6 +4,8 @@ config is refused with one line and exit 2."""
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import mujoco
 import numpy as np
 import pytest
@@ -24,10 +26,12 @@ def _scratch_cwd(tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)  # MuJoCo writes MUJOCO_LOG.TXT into the cwd on instability warnings
 
 
-def make_batch(kind: str, seed: int = 0, textures: bool = False, sets: tuple[str, ...] = (), lesson: int = 0):
+def make_batch(kind: str, seed: int = 0, textures: bool = False, sets: tuple[str, ...] = (), lesson: int = 0,
+               relief: float = 1.0):
+    """A batch in world `kind` on lesson `lesson`'s goals, at `relief` (default: the world as configured)."""
     cfg = resolve(sets=[f"world.kind={kind}", *sets])
-    return GoalReachBatch(GENOMES, cfg.body_config(), cfg.task_config(lesson), nthread=0, seed=seed,
-                          textures=textures, world=cfg.world_model())
+    return GoalReachBatch(GENOMES, cfg.body_config(), replace(cfg.task_config(lesson), relief=relief), nthread=0,
+                          seed=seed, textures=textures, world=cfg.world_model())
 
 
 def test_every_world_module_is_found():
@@ -78,6 +82,33 @@ def test_two_bodies_with_one_genome_get_their_own_terrain():
     b.reset_env(1)
     assert not np.array_equal(b.models[0].hfield_data, b.models[1].hfield_data)
     b.close()
+
+
+def _ground_heights(kind: str, sets: tuple[str, ...], relief: float, seed: int = 4) -> np.ndarray:
+    """Heights (m) of env 0's first episode on a 2 m grid around the start, in a lesson of this relief."""
+    cfg = resolve(sets=[f"world.kind={kind}", *sets])
+    b = GoalReachBatch(GENOMES[:1], cfg.body_config(), replace(cfg.task_config(1), relief=relief), nthread=0,
+                       seed=seed, textures=False, world=cfg.world_model())
+    b.reset_env(0)
+    g = np.linspace(-12.0, 12.0, 13)
+    out = np.array([[b.world.height(b.models[0], x, y) for x in g] for y in g])
+    b.close()
+    return out
+
+
+@pytest.mark.parametrize("kind, sets", [("rough", ()), ("slope", ("world.slope.grade=0.2",)),
+                                        ("steps", ("world.steps.height=0.1",))])
+def test_a_lessons_relief_scales_a_graded_world(kind, sets):
+    full = _ground_heights(kind, sets, 1.0)
+    assert np.abs(full).max() > 0.05
+    for relief in (0.0, 0.25, 0.5):  # the same draws, so the same terrain, lower
+        assert _ground_heights(kind, sets, relief) == pytest.approx(relief * full, abs=2e-3)
+
+
+@pytest.mark.parametrize("kind", ["water", "amphibious"])
+def test_a_lessons_relief_leaves_the_pool_as_it_is(kind):
+    assert np.array_equal(_ground_heights(kind, (), 0.25), _ground_heights(kind, (), 1.0))
+    assert _ground_heights(kind, (), 1.0).min() < -0.2
 
 
 @pytest.mark.parametrize("kind, sets, rise", [("slope", ("world.slope.grade=0.2",), lambda s: 0.2 * (s - PAD_RADIUS)),
@@ -215,11 +246,22 @@ def test_flat_is_the_default_and_adds_nothing_to_the_model():
     b.close()
 
 
-def test_a_rough_run_trains_and_evaluates(run_cli, tmp_path):
+def test_a_rough_run_trains_and_evaluates(run_cli, tmp_path, monkeypatch):
+    """A run whose lessons ramp the relief trains, and is evaluated in the world as configured (relief 1)."""
     out = tmp_path / "rough"
-    run_cli("train", "--preset", "tiny", "--set", "world.kind=rough", "--out", out, "--no-progress", check=True,
-            timeout=900)
-    assert "kind: rough" in (out / "config.yaml").read_text()
+    ramp = "".join(f"  - {{distance: 15, angle: 0, radius: 6, threshold: 0.8, relief: {r}}}\n" for r in (0.25, 0.5))
+    (tmp_path / "ramp.yaml").write_text("curriculum:\n  lessons:\n" + ramp)
+    run_cli("train", "--preset", "tiny", "--config", tmp_path / "ramp.yaml", "--set", "world.kind=rough",
+            "--out", out, "--no-progress", check=True, timeout=900)
+    assert "kind: rough" in (out / "config.yaml").read_text() and "relief: 0.25" in (out / "config.yaml").read_text()
+    from gaitforge.report import gait
+    from gaitforge.report.evaluate import evaluate
+
+    seen = []
+    monkeypatch.setattr(gait, "replay", lambda genome, body, task, *a, **k: seen.append(task) or [][0])
+    with pytest.raises(IndexError):  # the eval's task, caught on its way into the replay
+        evaluate(out, episodes=1)
+    assert seen[0].relief == 1.0
     p = run_cli("eval", out, "--episodes", "2", "--json", tmp_path / "e.json", check=True, timeout=600)
     import json
 

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import csv
 import json
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -31,6 +32,11 @@ ABOUT = {
     "water": "a pool between the start and the goal, with MuJoCo's fluid forces",
     "amphibious": "the pool, with land again on the far side where the goal is",
 }
+
+
+def _page_task(cfg: RunConfig):
+    """The task of the page's renders and videos: lesson 1's goals in the world as configured (relief 1)."""
+    return replace(cfg.task_config(1), relief=1.0)
 
 
 def _pct(x: float | None) -> str:
@@ -58,7 +64,10 @@ def _run_row(path: Path) -> tuple[list[str], dict[str, Any]]:
     # the walking task of its day: the retreat term and exams came on 2026-12-18 (docs/DECISIONS.md)
     task = ("today's" if cfg["task"].get("rewards", {}).get("retreat", 0) > 0 and
             cfg["curriculum"].get("exam_episodes", 0) > 0 else "before retreat and exams")
-    cells = [f"`{path.name}`", cfg["world"]["kind"], cfg["body"].get("plan", "quadruped"), task, steps,
+    # the lessons' share of a graded world's relief (curriculum.Lesson.relief; before it existed: 1 throughout)
+    relief = "-".join(f"{float(les.get('relief', 1.0)):g}" for les in cfg["curriculum"]["lessons"])
+    relief = relief if RunConfig.from_dict(cfg).world_model().graded else "–"
+    cells = [f"`{path.name}`", cfg["world"]["kind"], cfg["body"].get("plan", "quadruped"), task, relief, steps,
              f"{float(last.get('wall_time', 0)) / 60:.0f} min", str(max(int(x["lesson"]) for x in lessons)),
              f"{ev.get('episodes', '–')}", _pct(ev.get("arrivals")), _pct(ev.get("falls")),
              "–" if med is None else f"{med:.1f} s", str(ev.get("label", "–")),
@@ -93,7 +102,7 @@ def build_worlds(results: str | Path, out: str | Path, video: bool = True, log=p
         png = figs / f"{kind}.png"
         cfg = resolve(sets=[f"world.kind={kind}"])
         log(f"rendering {kind} ...")
-        world_still(Genome.default(), cfg.body_config(), cfg.task_config(1), cfg.world_model(), png, seed=0)
+        world_still(Genome.default(), cfg.body_config(), _page_task(cfg), cfg.world_model(), png, seed=0)
         rows.append([f"![{kind}]({figs.name}/{png.name})", f"`{kind}`", about, _params(section, kind)])
     L.append(_table(["render (default body, seed 0, a lesson-1 goal)", "kind", "what", "default parameters"],
                     rows) + "\n")
@@ -107,10 +116,13 @@ def build_worlds(results: str | Path, out: str | Path, video: bool = True, log=p
         for p in runs:
             cells, _ = _run_row(p)
             trows.append(cells)
-        L.append(_table(["run", "world", "plan", "task", "steps", "training time", "last lesson", "eval episodes", "arrivals",
-                         "falls", "median time to goal", "gait", "torso height"], trows) + "\n")
+        L.append(_table(["run", "world", "plan", "task", "relief by lesson", "steps", "training time", "last lesson",
+                         "eval episodes", "arrivals", "falls", "median time to goal", "gait", "torso height"], trows)
+                 + "\n")
         L.append("Task: the walking task as the run was trained, today's (with the `retreat` term and exams) or the "
-                 "one before them. Steps: those trained, of the run's budget (its config's `total_steps`; "
+                 "one before them. Relief by lesson: each lesson's share of the world's relief (`relief` in "
+                 "`curriculum.lessons`; graded worlds only: rough, slope, steps), the evaluation's always 1. "
+                 "Steps: those trained, of the run's budget (its config's `total_steps`; "
                  "co-evolution). Eval: `gaitforge eval RUN --episodes 30` "
                  "(the final policy on the best body, deterministic, goals 15 m away within ±30°, in the run's "
                  "world with fresh seeded terrain per episode). Training time is the run's own wall time "
@@ -149,7 +161,7 @@ def _plans_section(figs: Path, log) -> list[str]:
         genome = Genome.default(plan)
         png = figs / f"plan_{name}.png"
         log(f"rendering {name} ...")
-        world_still(genome, cfg.body_config(), cfg.task_config(1), cfg.world_model(), png, seed=0)
+        world_still(genome, cfg.body_config(), _page_task(cfg), cfg.world_model(), png, seed=0)
         caps = plan.capsules(genome.scales)
         rest = plan.placement(genome.scales)
         # kg, as MuJoCo's (parts the default genome folds away weigh a gram: left out)
@@ -172,7 +184,7 @@ def _video(path: Path, figs: Path, log) -> str:
     from ..report.video import record_episode
 
     cfg = RunConfig.from_dict(yaml.safe_load((path / "config.yaml").read_text()))
-    task = cfg.task_config(1)
+    task = _page_task(cfg)
     act = load_policy(path / "best" / "policy.zip", path / "best" / "vecnormalize.pkl")
     genome = Genome.load(path / "best" / "genome.json")
     mp4 = figs / f"{path.name}.mp4"

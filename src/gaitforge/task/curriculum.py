@@ -22,6 +22,9 @@ class Lesson:
     radius: float  #: m, acceptance radius
     threshold: float  #: pass mark on the curriculum's metric (ignored on the last lesson)
     time_limit: float = 0.0  #: s, this lesson's episode limit (0: the task's max_episode_steps)
+    #: share of a graded world's relief in this lesson (``World.graded``: rough bumps, slope grade, step
+    #: height scale by it; 1: the world as configured; evaluation always uses 1)
+    relief: float = 1.0
 
 
 #: Seed Table 1; index 0 is its 'default' column, 1-5 its lessons.
@@ -35,10 +38,12 @@ SEED_LESSONS: tuple[Lesson, ...] = (
 )
 
 #: The walking task's lessons: the bearing widens to any direction; each limit leaves time to
-#: walk the distance (less the radius) at ~0.45-0.6 m/s, turning included.
+#: walk the distance (less the radius) at ~0.45-0.6 m/s, turning included.  A graded world's relief
+#: rises from half to full by lesson 2 (docs/DECISIONS.md: rough ground learned in 3 of 3 seeds so,
+#: 1 of 3 at full relief throughout); flat ground has none.
 WALK_LESSONS: tuple[Lesson, ...] = (
-    Lesson(15.0, 0.0, 6.0, 0.8, 20.0),
-    Lesson(15.0, 30.0, 6.0, 0.8, 20.0),
+    Lesson(15.0, 0.0, 6.0, 0.8, 20.0, 0.5),
+    Lesson(15.0, 30.0, 6.0, 0.8, 20.0, 0.75),
     Lesson(20.0, 60.0, 6.0, 0.8, 30.0),
     Lesson(20.0, 120.0, 6.0, 0.8, 36.0),
     Lesson(25.0, 180.0, 6.0, 0.8, 40.0),

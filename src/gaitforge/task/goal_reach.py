@@ -112,6 +112,7 @@ class TaskConfig:
     kind: str = "seed"  #: 'walk' or 'seed'
     target_speed: float = 1.0  #: walk: m/s, the speed the walk term pays most for
     rewards: tuple[tuple[str, float], ...] = ()  #: walk: (term, weight) pairs over walk.WEIGHTS
+    relief: float = 1.0  #: the lesson's share of a graded world's relief (curriculum.Lesson.relief)
 
     def __post_init__(self) -> None:
         checks = {
@@ -120,7 +121,7 @@ class TaskConfig:
             "frame_skip": self.frame_skip >= 1, "torque_cost": self.torque_cost >= 0,
             "goal_bonus": self.goal_bonus >= 0, "fall_penalty": self.fall_penalty >= 0,
             "reset_noise": self.reset_noise >= 0, "max_tilt_deg": 0 < self.max_tilt_deg <= 180,
-            "min_height_frac": 0 <= self.min_height_frac < 1,
+            "min_height_frac": 0 <= self.min_height_frac < 1, "relief": 0 <= self.relief <= 1,
         }
         for k, ok in checks.items():
             if not ok:

@@ -53,6 +53,7 @@ class World:
     Params = Params
     terrain = False  #: the floor is a heightfield rewritten per episode (the batch then asks for heights)
     medium = False  #: a fluid acts somewhere: ``after_step`` switches it per env
+    graded = False  #: a lesson's ``relief`` (curriculum.Lesson) scales this world's heights
 
     def __init__(self, params: Params | None = None):
         self.params = params if params is not None else self.Params()
@@ -69,8 +70,9 @@ class World:
         """Change the whole scene once the creature (of body plan ``plan``) and sensors are in (flat: nothing)."""
 
     def new_episode(self, model: mujoco.MjModel, rng: np.random.Generator, start_xy: np.ndarray,
-                    goal_xy: np.ndarray) -> None:
-        """Rewrite this episode's terrain in ``model`` (flat: nothing, no draws)."""
+                    goal_xy: np.ndarray, relief: float = 1.0) -> None:
+        """Rewrite this episode's terrain in ``model`` (flat: nothing, no draws); ``relief``: the lesson's share
+        of the heights, where the world is ``graded``."""
 
     def height(self, model: mujoco.MjModel, x: float, y: float) -> float:
         """Terrain height (m) at (x, y)."""
@@ -85,6 +87,7 @@ class TerrainWorld(World):
 
     terrain = True
     cell = 0.2  #: m between heightfield samples
+    graded = True  # relief scales the heights: the same draws, so the same terrain, lower
     _hid: int | None = None
 
     def z_range(self) -> tuple[float, float]:
@@ -129,11 +132,13 @@ class TerrainWorld(World):
                                 friction=[arena.friction, 0.005, 0.0001])
 
     # ------------------------------------------------------------------ episodes
-    def new_episode(self, model, rng, start_xy, goal_xy) -> None:
+    def new_episode(self, model, rng, start_xy, goal_xy, relief: float = 1.0) -> None:
         lo, hi = self.z_range()
         span = max(hi - lo, 1e-3)
         x, y = self.grid()
         h = self.heights(x, y, rng, np.asarray(start_xy, float), np.asarray(goal_xy, float))
+        if self.graded and relief != 1.0:
+            h = relief * h
         hid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_HFIELD, TERRAIN_HFIELD)
         adr = model.hfield_adr[hid]
         # Written in place: the physics batch reads this model's memory.

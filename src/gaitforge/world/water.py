@@ -49,6 +49,7 @@ class Water(TerrainWorld):
     Params = WaterParams
     cell = 0.25
     medium = True
+    graded = False  # the pool's depth is the world (a shallower pool wets less of the body), not its difficulty
 
     def z_range(self) -> tuple[float, float]:
         return -self.params.depth, 0.0
@@ -70,8 +71,8 @@ class Water(TerrainWorld):
         for part in plan.parts:  # every geom of the body (the plan's parts), none of the arena's
             spec.geom(geom_name(part)).fluid_ellipsoid = 1.0
 
-    def new_episode(self, model, rng, start_xy, goal_xy) -> None:
-        super().new_episode(model, rng, start_xy, goal_xy)
+    def new_episode(self, model, rng, start_xy, goal_xy, relief: float = 1.0) -> None:
+        super().new_episode(model, rng, start_xy, goal_xy, relief)
         model.opt.density, model.opt.viscosity = 0.0, 0.0  # every episode starts on the shore
 
     def after_step(self, models, ground: np.ndarray) -> None:
