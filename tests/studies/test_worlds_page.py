@@ -64,3 +64,6 @@ def test_the_relief_column_reads_each_runs_lessons():
     worlds = ROOT / "results" / "worlds"
     relief = {name: _run_row(worlds / name)[0][4] for name in ("rough-s0", "rough-relief1-s0", "hexapod-s1")}
     assert relief == {"rough-s0": "0.5-0.75-1-1-1", "rough-relief1-s0": "1-1-1-1-1", "hexapod-s1": "–"}
+    task = {name: _run_row(worlds / name)[0][3] for name in ("rough-s0", "rough-retreat0-s0", "muscle-s0")}
+    assert task == {"rough-s0": "today's", "rough-retreat0-s0": "today's, no retreat term",
+                    "muscle-s0": "before retreat and exams"}

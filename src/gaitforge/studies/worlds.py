@@ -62,8 +62,10 @@ def _run_row(path: Path) -> tuple[list[str], dict[str, Any]]:
     med = ev.get("median_time_to_goal_s")
     steps = f"{int(float(last.get('steps', 0))):,} of {int(cfg['total_steps']):,}"
     # the walking task of its day: the retreat term and exams came on 2026-12-18 (docs/DECISIONS.md)
-    task = ("today's" if cfg["task"].get("rewards", {}).get("retreat", 0) > 0 and
-            cfg["curriculum"].get("exam_episodes", 0) > 0 else "before retreat and exams")
+    retreat = cfg["task"].get("rewards", {}).get("retreat", 0) > 0
+    exams = cfg["curriculum"].get("exam_episodes", 0) > 0
+    task = {(True, True): "today's", (False, True): "today's, no retreat term", (True, False): "today's, no exams",
+            (False, False): "before retreat and exams"}[retreat, exams]
     # the lessons' share of a graded world's relief (curriculum.Lesson.relief; before it existed: 1 throughout)
     relief = "-".join(f"{float(les.get('relief', 1.0)):g}" for les in cfg["curriculum"]["lessons"])
     relief = relief if RunConfig.from_dict(cfg).world_model().graded else "–"
@@ -119,8 +121,8 @@ def build_worlds(results: str | Path, out: str | Path, video: bool = True, log=p
         L.append(_table(["run", "world", "plan", "task", "relief by lesson", "steps", "training time", "last lesson",
                          "eval episodes", "arrivals", "falls", "median time to goal", "gait", "torso height"], trows)
                  + "\n")
-        L.append("Task: the walking task as the run was trained, today's (with the `retreat` term and exams) or the "
-                 "one before them. Relief by lesson: each lesson's share of the world's relief (`relief` in "
+        L.append("Task: the walking task as the run was trained: today's (with the `retreat` term and exams), "
+                 "today's without one of them, or the one before them. Relief by lesson: each lesson's share of the world's relief (`relief` in "
                  "`curriculum.lessons`; graded worlds only: rough, slope, steps), the evaluation's always 1. "
                  "Steps: those trained, of the run's budget (its config's `total_steps`; "
                  "co-evolution). Eval: `gaitforge eval RUN --episodes 30` "
