@@ -39,8 +39,8 @@ SEED_LESSONS: tuple[Lesson, ...] = (
 
 #: The walking task's lessons: the bearing widens to any direction; each limit leaves time to
 #: walk the distance (less the radius) at ~0.45-0.6 m/s, turning included.  A graded world's relief
-#: rises from half to full by lesson 2 (docs/DECISIONS.md: on rough ground at 1.5 M steps, 3 of 4 seeds
-#: walked so, 2 of 4 at full relief throughout); flat ground has none.
+#: rises from half to full by lesson 2 (why, with the rough-ground runs: docs/DECISIONS.md); flat ground
+#: has none.
 WALK_LESSONS: tuple[Lesson, ...] = (
     Lesson(15.0, 0.0, 6.0, 0.8, 20.0, 0.5),
     Lesson(15.0, 30.0, 6.0, 0.8, 20.0, 0.75),
