@@ -170,7 +170,7 @@ def test_the_default_is_the_walking_task():
     assert (c.task.kind, c.body.actuation, c.curriculum.metric, c.fitness) == ("walk", "pd_target", "arrivals",
                                                                              "mean_return")
     assert c.curriculum.lessons[-1]["angle"] == 180
-    assert [c.task_config(i).relief for i in range(5)] == [0.5, 0.75, 1.0, 1.0, 1.0]  # a graded world's, by lesson
+    assert [c.task_config(i).relief for i in range(5)] == [1.0] * 5  # every lesson in the world as configured
     assert all(c.episode_steps(i) <= c.steps_per_individual for i in range(len(c.curriculum.lessons)))
     assert c.task_config(0).max_episode_steps == 500 and c.task_config(4).max_episode_steps == 1000
 

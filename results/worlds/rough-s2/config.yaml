@@ -43,31 +43,26 @@ curriculum:
     radius: 6.0
     threshold: 0.8
     time_limit: 20.0
-    relief: 0.5
   - distance: 15.0
     angle: 30.0
     radius: 6.0
     threshold: 0.8
     time_limit: 20.0
-    relief: 0.75
   - distance: 20.0
     angle: 60.0
     radius: 6.0
     threshold: 0.8
     time_limit: 30.0
-    relief: 1.0
   - distance: 20.0
     angle: 120.0
     radius: 6.0
     threshold: 0.8
     time_limit: 36.0
-    relief: 1.0
   - distance: 25.0
     angle: 180.0
     radius: 6.0
     threshold: 0.8
     time_limit: 40.0
-    relief: 1.0
   start_lesson: 0
   min_lesson_length: 100
   window: 100

@@ -43,13 +43,13 @@ curriculum:
     radius: 6.0
     threshold: 0.8
     time_limit: 20.0
-    relief: 0.5
+    relief: 1.0
   - distance: 15.0
     angle: 30.0
     radius: 6.0
     threshold: 0.8
     time_limit: 20.0
-    relief: 0.75
+    relief: 1.0
   - distance: 20.0
     angle: 60.0
     radius: 6.0

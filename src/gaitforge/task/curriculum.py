@@ -38,12 +38,11 @@ SEED_LESSONS: tuple[Lesson, ...] = (
 )
 
 #: The walking task's lessons: the bearing widens to any direction; each limit leaves time to
-#: walk the distance (less the radius) at ~0.45-0.6 m/s, turning included.  A graded world's relief
-#: rises from half to full by lesson 2 (why, with the rough-ground runs: docs/DECISIONS.md); flat ground
-#: has none.
+#: walk the distance (less the radius) at ~0.45-0.6 m/s, turning included.  Every lesson has the world's
+#: full relief: ramps of it were tried on rough ground and did not help (docs/DECISIONS.md).
 WALK_LESSONS: tuple[Lesson, ...] = (
-    Lesson(15.0, 0.0, 6.0, 0.8, 20.0, 0.5),
-    Lesson(15.0, 30.0, 6.0, 0.8, 20.0, 0.75),
+    Lesson(15.0, 0.0, 6.0, 0.8, 20.0),
+    Lesson(15.0, 30.0, 6.0, 0.8, 20.0),
     Lesson(20.0, 60.0, 6.0, 0.8, 30.0),
     Lesson(20.0, 120.0, 6.0, 0.8, 36.0),
     Lesson(25.0, 180.0, 6.0, 0.8, 40.0),
