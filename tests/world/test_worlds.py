@@ -86,9 +86,7 @@ def test_two_bodies_with_one_genome_get_their_own_terrain():
 
 def _ground_heights(kind: str, sets: tuple[str, ...], relief: float, seed: int = 4) -> np.ndarray:
     """Heights (m) of env 0's first episode on a 2 m grid around the start, in a lesson of this relief."""
-    cfg = resolve(sets=[f"world.kind={kind}", *sets])
-    b = GoalReachBatch(GENOMES[:1], cfg.body_config(), replace(cfg.task_config(1), relief=relief), nthread=0,
-                       seed=seed, textures=False, world=cfg.world_model())
+    b = make_batch(kind, seed=seed, sets=sets, lesson=1, relief=relief)
     b.reset_env(0)
     g = np.linspace(-12.0, 12.0, 13)
     out = np.array([[b.world.height(b.models[0], x, y) for x in g] for y in g])
