@@ -122,7 +122,9 @@ def test_exponent_numbers_are_numbers_in_files_and_sets(tmp_path):
     (["curriculum.lessons=[{distance: 10, angle: 0, radius: 6, threshold: 0, relief: 1.5}]"],
      "curriculum.lessons[0].relief=1.5: must be in [0, 1]"),
     (["curriculum.lessons=[{distance: 10, angle: 0, radius: 6, threshold: 0, slope: 1}]"],
-     "optionally time_limit and relief"),
+     "optionally time_limit, relief and relief_spread"),
+    (["curriculum.lessons=[{distance: 10, angle: 0, radius: 6, threshold: 0, relief: 0.5, relief_spread: 0.7}]"],
+     "curriculum.lessons[0].relief_spread=0.7: must be in [0, relief]"),
     (["curriculum.exam_episodes=-3"], "curriculum.exam_episodes=-3"),
     (["curriculum.exam_episodes=2.5"], "curriculum.exam_episodes=2.5"),
     (["curriculum.exam_every=0"], "curriculum.exam_every=0"),
@@ -210,9 +212,12 @@ def test_saved_walking_configs_from_before_retreat_and_exams_keep_their_values()
 
 def test_a_lessons_relief_reaches_its_task_and_a_saved_lesson_without_one_has_full_relief():
     ramp = [{"distance": 15.0, "angle": 0.0, "radius": 6.0, "threshold": 0.8, "relief": r} for r in (0.0, 0.5)]
+    ramp[1]["relief_spread"] = 0.25
     c = resolve(None, overrides={"curriculum": {"lessons": ramp}})
-    assert [c.task_config(i).relief for i in range(2)] == [0.0, 0.5]
+    assert [(c.task_config(i).relief, c.task_config(i).relief_spread) for i in range(2)] == [(0.0, 0.0), (0.5, 0.25)]
     old = resolve(None).to_dict()
     for les in old["curriculum"]["lessons"]:
         les.pop("relief")
-    assert {RunConfig.from_dict(old).task_config(i).relief for i in range(5)} == {1.0}
+        les.pop("relief_spread")
+    assert {(RunConfig.from_dict(old).task_config(i).relief, RunConfig.from_dict(old).task_config(i).relief_spread)
+            for i in range(5)} == {(1.0, 0.0)}

@@ -71,9 +71,10 @@ def test_walking_sweep_is_the_walking_study_of_results_walking():
         cfg = by_name[d.name]
         assert cfg["task"]["kind"] == "walk" and cfg["search"]["ga"]["mutate"] == d.name.startswith("coevo")
         assert cfg["curriculum"]["exam_episodes"] > 0 and cfg["task"]["rewards"]["retreat"] > 0
-        # the lessons' relief came later (read as 1 by saved configs without it); flat ground has none to scale
+        # the lessons' relief and its spread came later (saved configs without them read 1 and 0); flat ground
+        # has none to scale
         assert cfg["world"]["kind"] == "flat"
-        cfg["curriculum"]["lessons"] = [{k: v for k, v in les.items() if k != "relief"}
+        cfg["curriculum"]["lessons"] = [{k: v for k, v in les.items() if k not in ("relief", "relief_spread")}
                                         for les in cfg["curriculum"]["lessons"]]
         _same_where_both_have(cfg, legacy_keys(yaml.safe_load((d / "config.yaml").read_text())))
 

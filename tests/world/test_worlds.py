@@ -27,11 +27,13 @@ def _scratch_cwd(tmp_path, monkeypatch):
 
 
 def make_batch(kind: str, seed: int = 0, textures: bool = False, sets: tuple[str, ...] = (), lesson: int = 0,
-               relief: float = 1.0):
-    """A batch in world `kind` on lesson `lesson`'s goals, at `relief` (default: the world as configured)."""
+               relief: float = 1.0, relief_spread: float = 0.0):
+    """A batch in world `kind` on lesson `lesson`'s goals, at `relief` less a draw of up to `relief_spread`
+    (default: the world as configured)."""
     cfg = resolve(sets=[f"world.kind={kind}", *sets])
-    return GoalReachBatch(GENOMES, cfg.body_config(), replace(cfg.task_config(lesson), relief=relief), nthread=0,
-                          seed=seed, textures=textures, world=cfg.world_model())
+    task = replace(cfg.task_config(lesson), relief=relief, relief_spread=relief_spread)
+    return GoalReachBatch(GENOMES, cfg.body_config(), task, nthread=0, seed=seed, textures=textures,
+                          world=cfg.world_model())
 
 
 def test_every_world_module_is_found():
@@ -84,9 +86,10 @@ def test_two_bodies_with_one_genome_get_their_own_terrain():
     b.close()
 
 
-def _ground_heights(kind: str, sets: tuple[str, ...], relief: float, seed: int = 4) -> np.ndarray:
+def _ground_heights(kind: str, sets: tuple[str, ...], relief: float, seed: int = 4,
+                    relief_spread: float = 0.0) -> np.ndarray:
     """Heights (m) of env 0's first episode on a 2 m grid around the start, in a lesson of this relief."""
-    b = make_batch(kind, seed=seed, sets=sets, lesson=1, relief=relief)
+    b = make_batch(kind, seed=seed, sets=sets, lesson=1, relief=relief, relief_spread=relief_spread)
     b.reset_env(0)
     g = np.linspace(-12.0, 12.0, 13)
     out = np.array([[b.world.height(b.models[0], x, y) for x in g] for y in g])
@@ -103,9 +106,26 @@ def test_a_lessons_relief_scales_a_graded_world(kind, sets):
         assert _ground_heights(kind, sets, relief) == pytest.approx(relief * full, abs=2e-3)
 
 
+@pytest.mark.parametrize("kind, sets", [("rough", ()), ("steps", ("world.steps.height=0.1",))])
+def test_a_relief_spread_draws_each_episodes_relief_in_its_range(kind, sets):
+    """relief 0.8, spread 0.6: every episode is its fixed-relief terrain (the same draws) at a share in [0.2, 0.8],
+    a different share by seed."""
+    shares = []
+    for seed in range(6):
+        fixed = _ground_heights(kind, sets, 1.0, seed=seed)
+        spread = _ground_heights(kind, sets, 0.8, seed=seed, relief_spread=0.6)
+        peak = int(np.argmax(np.abs(fixed)))
+        share = spread.flat[peak] / fixed.flat[peak]
+        assert spread == pytest.approx(share * fixed, abs=2e-3)
+        shares.append(share)
+    assert 0.2 - 1e-3 <= min(shares) and max(shares) <= 0.8 + 1e-3
+    assert max(shares) - min(shares) > 0.15
+
+
 @pytest.mark.parametrize("kind", ["water", "amphibious"])
 def test_a_lessons_relief_leaves_the_pool_as_it_is(kind):
     assert np.array_equal(_ground_heights(kind, (), 0.25), _ground_heights(kind, (), 1.0))
+    assert np.array_equal(_ground_heights(kind, (), 1.0, relief_spread=1.0), _ground_heights(kind, (), 1.0))
     assert _ground_heights(kind, (), 1.0).min() < -0.2
 
 
@@ -245,9 +265,11 @@ def test_flat_is_the_default_and_adds_nothing_to_the_model():
 
 
 def test_a_rough_run_trains_and_evaluates(run_cli, tmp_path, monkeypatch):
-    """A run whose lessons ramp the relief trains, and is evaluated in the world as configured (relief 1)."""
+    """A run whose lessons ramp the relief (the second drawn in a range) trains, and is evaluated in the world as
+    configured (relief 1, no spread)."""
     out = tmp_path / "rough"
-    ramp = "".join(f"  - {{distance: 15, angle: 0, radius: 6, threshold: 0.8, relief: {r}}}\n" for r in (0.25, 0.5))
+    ramp = "".join(f"  - {{distance: 15, angle: 0, radius: 6, threshold: 0.8, relief: {r}, relief_spread: {s}}}\n"
+                   for r, s in ((0.25, 0), (0.5, 0.5)))
     (tmp_path / "ramp.yaml").write_text("curriculum:\n  lessons:\n" + ramp)
     run_cli("train", "--preset", "tiny", "--config", tmp_path / "ramp.yaml", "--set", "world.kind=rough",
             "--out", out, "--no-progress", check=True, timeout=900)
@@ -259,7 +281,7 @@ def test_a_rough_run_trains_and_evaluates(run_cli, tmp_path, monkeypatch):
     monkeypatch.setattr(gait, "replay", lambda genome, body, task, *a, **k: seen.append(task) or [][0])
     with pytest.raises(IndexError):  # the eval's task, caught on its way into the replay
         evaluate(out, episodes=1)
-    assert seen[0].relief == 1.0
+    assert (seen[0].relief, seen[0].relief_spread) == (1.0, 0.0)
     p = run_cli("eval", out, "--episodes", "2", "--json", tmp_path / "e.json", check=True, timeout=600)
     import json
 

@@ -61,8 +61,9 @@ class TaskSection:
 
 @dataclass
 class CurriculumSection:
-    #: distance (m), angle (deg), radius (m), threshold (pass mark) and optionally time_limit (s) and relief
-    #: (share of a graded world's relief, 0-1) of each lesson
+    #: distance (m), angle (deg), radius (m), threshold (pass mark) and optionally time_limit (s), relief
+    #: (share of a graded world's relief, 0-1) and relief_spread (episodes draw relief uniformly in
+    #: [relief - relief_spread, relief]) of each lesson
     lessons: list[dict[str, float]] = field(default_factory=lambda: [dataclasses.asdict(x) for x in WALK_LESSONS])
     start_lesson: int = 0  #: index into lessons (the seed starts at 1: its index 0 is Table 1's 'default')
     min_lesson_length: int = 100  #: completed episodes in a lesson before it may advance
@@ -132,7 +133,8 @@ class RunConfig:
                           progress_scale=t.progress_scale, goal_bonus=t.goal_bonus, fall_penalty=t.fall_penalty,
                           torque_cost=t.torque_cost, reset_noise=t.reset_noise, max_tilt_deg=t.max_tilt_deg,
                           min_height_frac=t.min_height_frac, kind=t.kind, target_speed=t.target_speed,
-                          rewards=tuple(sorted(t.rewards.items())), relief=les.relief)
+                          rewards=tuple(sorted(t.rewards.items())), relief=les.relief,
+                          relief_spread=les.relief_spread)
 
     def to_dict(self) -> dict[str, Any]:
         return dataclasses.asdict(self)
@@ -179,9 +181,9 @@ class RunConfig:
         need(c.metric in METRICS, "curriculum.metric", c.metric, f"must be one of {list(METRICS)}")
         for i, les in enumerate(c.lessons):
             if (not isinstance(les, dict) or not {"distance", "angle", "radius", "threshold"} <= set(les)
-                    or not set(les) <= {"distance", "angle", "radius", "threshold", "time_limit", "relief"}):
+                    or not set(les) <= {f.name for f in dataclasses.fields(Lesson)}):
                 raise ConfigError(f"curriculum.lessons[{i}]={les!r}: needs distance, angle, radius, threshold "
-                                  f"and optionally time_limit and relief")
+                                  f"and optionally time_limit, relief and relief_spread")
             for k, v in les.items():
                 need(isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v),
                      f"curriculum.lessons[{i}].{k}", v, "must be a finite number")
@@ -192,6 +194,8 @@ class RunConfig:
                  "must be >= 0 (s; 0: task.max_episode_steps)")
             need(0 <= les.get("relief", 1) <= 1, f"curriculum.lessons[{i}].relief", les.get("relief"),
                  "must be in [0, 1] (a share of the world's relief)")
+            need(0 <= les.get("relief_spread", 0) <= les.get("relief", 1), f"curriculum.lessons[{i}].relief_spread",
+                 les.get("relief_spread"), "must be in [0, relief] (episodes draw relief in [relief - spread, relief])")
             if c.metric == "arrivals":
                 need(0 <= les["threshold"] <= 1, f"curriculum.lessons[{i}].threshold", les["threshold"],
                      "is a share of arrivals, must be in [0, 1]")
@@ -275,7 +279,8 @@ _SEED_SYSTEM: dict[str, Any] = {
     "total_steps": 1_000_000, "round_steps": 5000, "fitness": "last_return",
     "body": {"actuation": "joint_motor", "stiffness": 0.0},
     "task": {"kind": "seed", "max_episode_steps": 500, "max_tilt_deg": 180.0, "min_height_frac": 0.0},
-    "curriculum": {"lessons": [{k: v for k, v in dataclasses.asdict(x).items() if k not in ("time_limit", "relief")}
+    "curriculum": {"lessons": [{k: v for k, v in dataclasses.asdict(x).items()
+                                if k not in ("time_limit", "relief", "relief_spread")}
                                for x in SEED_LESSONS],  # no relief: the seed's task has no terrain worlds
                    "start_lesson": 1, "min_lesson_length": 50, "window": 50, "metric": "return",
                    "exam_episodes": 0},

@@ -356,7 +356,8 @@ class GoalReachBatch(Backend):
         """Env i's episode terrain from its generator, and its body lifted by the terrain height under the torso
         (its feet then stand on the terrain as they stood on the flat floor); start_z stays the height over it."""
         m, d, st = self.models[i], self._scratch, self.state[i]
-        self.world.new_episode(m, rng, st[self._iq:self._iq + 2].copy(), self.goal[i], self.task.relief)
+        self.world.new_episode(m, rng, st[self._iq:self._iq + 2].copy(), self.goal[i], self.task.relief,
+                               self.task.relief_spread)
         self.ground[i] = self.world.height(m, st[self._iq], st[self._iq + 1])
         st[self._iq + 2] += self.ground[i]
         mujoco.mj_setState(m, d, st, _FULL)

@@ -36,7 +36,14 @@ ABOUT = {
 
 def _page_task(cfg: RunConfig):
     """The task of the page's renders and videos: lesson 1's goals in the world as configured (relief 1)."""
-    return replace(cfg.task_config(1), relief=1.0)
+    return replace(cfg.task_config(1), relief=1.0, relief_spread=0.0)
+
+
+def _relief(lesson: dict) -> str:
+    """A saved lesson's relief: '1', or 'lo…hi' where its episodes draw it in a range (relief_spread)."""
+    hi = float(lesson.get("relief", 1.0))
+    lo = hi - float(lesson.get("relief_spread", 0.0))
+    return f"{hi:g}" if lo == hi else f"{lo:g}…{hi:g}"
 
 
 def _pct(x: float | None) -> str:
@@ -67,7 +74,7 @@ def _run_row(path: Path) -> tuple[list[str], dict[str, Any]]:
     task = {(True, True): "today's", (False, True): "today's, no retreat term", (True, False): "today's, no exams",
             (False, False): "before retreat and exams"}[retreat, exams]
     # the lessons' share of a graded world's relief (curriculum.Lesson.relief; before it existed: 1 throughout)
-    relief = "-".join(f"{float(les.get('relief', 1.0)):g}" for les in cfg["curriculum"]["lessons"])
+    relief = "-".join(_relief(les) for les in cfg["curriculum"]["lessons"])
     relief = relief if RunConfig.from_dict(cfg).world_model().graded else "–"
     cells = [f"`{path.name}`", cfg["world"]["kind"], cfg["body"].get("plan", "quadruped"), task, relief, steps,
              f"{float(last.get('wall_time', 0)) / 60:.0f} min", str(max(int(x["lesson"]) for x in lessons)),

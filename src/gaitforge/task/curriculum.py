@@ -25,6 +25,8 @@ class Lesson:
     #: share of a graded world's relief in this lesson (``World.graded``: rough bumps, slope grade, step
     #: height scale by it; 1: the world as configured; evaluation always uses 1)
     relief: float = 1.0
+    #: each episode's relief is drawn uniformly in [relief - relief_spread, relief] (0: every episode at relief)
+    relief_spread: float = 0.0
 
 
 #: Seed Table 1; index 0 is its 'default' column, 1-5 its lessons.

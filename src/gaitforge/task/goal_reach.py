@@ -113,6 +113,7 @@ class TaskConfig:
     target_speed: float = 1.0  #: walk: m/s, the speed the walk term pays most for
     rewards: tuple[tuple[str, float], ...] = ()  #: walk: (term, weight) pairs over walk.WEIGHTS
     relief: float = 1.0  #: the lesson's share of a graded world's relief (curriculum.Lesson.relief)
+    relief_spread: float = 0.0  #: each episode's relief is uniform in [relief - relief_spread, relief]
 
     def __post_init__(self) -> None:
         checks = {
@@ -122,6 +123,7 @@ class TaskConfig:
             "goal_bonus": self.goal_bonus >= 0, "fall_penalty": self.fall_penalty >= 0,
             "reset_noise": self.reset_noise >= 0, "max_tilt_deg": 0 < self.max_tilt_deg <= 180,
             "min_height_frac": 0 <= self.min_height_frac < 1, "relief": 0 <= self.relief <= 1,
+            "relief_spread": 0 <= self.relief_spread <= self.relief,
         }
         for k, ok in checks.items():
             if not ok:

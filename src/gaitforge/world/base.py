@@ -70,9 +70,9 @@ class World:
         """Change the whole scene once the creature (of body plan ``plan``) and sensors are in (flat: nothing)."""
 
     def new_episode(self, model: mujoco.MjModel, rng: np.random.Generator, start_xy: np.ndarray,
-                    goal_xy: np.ndarray, relief: float = 1.0) -> None:
+                    goal_xy: np.ndarray, relief: float = 1.0, relief_spread: float = 0.0) -> None:
         """Rewrite this episode's terrain in ``model`` (flat: nothing, no draws); ``relief``: the lesson's share
-        of the heights, where the world is ``graded``."""
+        of the heights, where the world is ``graded``, less a uniform draw of up to ``relief_spread``."""
 
     def height(self, model: mujoco.MjModel, x: float, y: float) -> float:
         """Terrain height (m) at (x, y)."""
@@ -132,11 +132,13 @@ class TerrainWorld(World):
                                 friction=[arena.friction, 0.005, 0.0001])
 
     # ------------------------------------------------------------------ episodes
-    def new_episode(self, model, rng, start_xy, goal_xy, relief: float = 1.0) -> None:
+    def new_episode(self, model, rng, start_xy, goal_xy, relief: float = 1.0, relief_spread: float = 0.0) -> None:
         lo, hi = self.z_range()
         span = max(hi - lo, 1e-3)
         x, y = self.grid()
         h = self.heights(x, y, rng, np.asarray(start_xy, float), np.asarray(goal_xy, float))
+        if self.graded and relief_spread > 0:  # drawn after the heights, and only with a spread: the same terrain
+            relief -= relief_spread * rng.random()
         if self.graded and relief != 1.0:
             h = relief * h
         hid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_HFIELD, TERRAIN_HFIELD)

@@ -71,8 +71,8 @@ class Water(TerrainWorld):
         for part in plan.parts:  # every geom of the body (the plan's parts), none of the arena's
             spec.geom(geom_name(part)).fluid_ellipsoid = 1.0
 
-    def new_episode(self, model, rng, start_xy, goal_xy, relief: float = 1.0) -> None:
-        super().new_episode(model, rng, start_xy, goal_xy, relief)
+    def new_episode(self, model, rng, start_xy, goal_xy, relief: float = 1.0, relief_spread: float = 0.0) -> None:
+        super().new_episode(model, rng, start_xy, goal_xy, relief, relief_spread)
         model.opt.density, model.opt.viscosity = 0.0, 0.0  # every episode starts on the shore
 
     def after_step(self, models, ground: np.ndarray) -> None:
