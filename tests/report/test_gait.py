@@ -76,6 +76,17 @@ def test_turning_in_place_spins():
     assert label == "spins" and m["speed_mps"] == 0.0 and m["yaw_rate_dps"] == pytest.approx(90.0, rel=0.01)
 
 
+def test_a_torso_wobbling_side_to_side_while_it_walks_does_not_spin():
+    """A trot straight ahead at 1 m/s whose torso yaws +-20 deg at the gait's 1.5 Hz (a segmented body's spine):
+    the raw heading turns 120 deg/s, its 1 s mean under a quarter of that, so the walk steps."""
+    yaw = np.radians(20.0) * np.sin(2 * np.pi * 1.5 * _t())
+    m, label = _measure(_traj(xy=_straight(1.0), yaw=yaw, contacts=_trot()))
+    raw = np.degrees(np.abs(np.diff(yaw)).sum()) / 20.0
+    assert raw == pytest.approx(120.0, rel=0.02) and raw >= gait.SPIN_YAW_RATE
+    assert m["yaw_rate_dps"] < raw / 4 and m["turns_per_metre"] < gait.SPIN_TURNS_PER_METRE
+    assert label == "steps"
+
+
 def test_contact_chatter_is_not_a_landing():
     """One-sample lifts (40 ms chatter) do not count; a lift of 2 samples or more does."""
     c = np.ones((501, 4))

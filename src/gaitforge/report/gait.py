@@ -24,8 +24,10 @@ Metrics of one episode (``episode_metrics``; pure numpy over a ``Trajectory``):
   the first ``EARLY_FRACTION`` of the steps (0 when the path is under ``MIN_PATH``);
   ``late_speed_mps``: the mean speed over the rest; ``late_progress_share``: the share of the
   progress made in the second half of the steps (0 when the progress is under ``LUNGE_MIN_PROGRESS``)
-- heading yaw = atan2(fwd_y, fwd_x), unwrapped; ``yaw_rate_dps`` = sum |dyaw| / duration (deg/s);
-  ``net_turn_deg`` = yaw_end - yaw_start; ``turns_per_metre`` = (sum |dyaw| / 360) / max(path, 0.1 m)
+- heading yaw = atan2(fwd_y, fwd_x), unwrapped, and its moving mean over ``HEADING_WINDOW_S``;
+  ``yaw_rate_dps`` = sum |d mean yaw| / the span of the means (deg/s: a gait's side-to-side wobble of the torso,
+  as on a segmented body's flexing spine, averages out, a turn does not); ``net_turn_deg`` = yaw_end - yaw_start;
+  ``turns_per_metre`` = (yaw_rate * duration / 360) / max(path, 0.1 m)
 - ``torso_height_rel`` = mean torso height over the terrain / its height at reset; ``tilt_deg`` = mean
   angle between the up axis and world z (both means over the S samples after each step)
 - per foot: ``duty_factor`` = fraction of the S steps in contact, ``touchdown_hz`` = landings per
@@ -98,6 +100,8 @@ TOPPLE_TILT_DEG = 45.0
 STILL_SPEED = 0.1
 #: deg/s: 45 deg/s is a full turn every 8 s, far beyond the steering a 30 deg goal needs.
 SPIN_YAW_RATE = 45.0
+#: s: the window of the heading's moving mean for the turn rate: wobbles at 1 Hz and faster average out.
+HEADING_WINDOW_S = 1.0
 #: A quarter turn of heading change per metre travelled: more rotation than travel.
 SPIN_TURNS_PER_METRE = 0.25
 #: Feet in contact 80 % of the time or more ...
@@ -172,7 +176,10 @@ def episode_metrics(t: Trajectory) -> dict[str, Any]:
     late_share = late_progress / progress if progress >= LUNGE_MIN_PROGRESS else 0.0
 
     yaw = np.unwrap(np.arctan2(fwd[:, 1], fwd[:, 0]))
-    turned = float(np.degrees(np.abs(np.diff(yaw)).sum()))
+    w = int(round(HEADING_WINDOW_S / float(t.dt)))
+    w = w if 1 < w < n + 1 else 1  # an episode shorter than the window: the raw heading
+    mean_yaw = np.convolve(yaw, np.full(w, 1.0 / w), mode="valid")  # (S + 2 - w,)
+    yaw_rate = float(np.degrees(np.abs(np.diff(mean_yaw)).sum())) / ((len(mean_yaw) - 1) * float(t.dt))
     net_turn = float(np.degrees(yaw[-1] - yaw[0]))
 
     rest_z = float(pos[0, 2])
@@ -195,9 +202,9 @@ def episode_metrics(t: Trajectory) -> dict[str, Any]:
         "early_path_fraction": early,
         "late_speed_mps": late_speed,
         "late_progress_share": late_share,
-        "yaw_rate_dps": turned / duration,
+        "yaw_rate_dps": yaw_rate,
         "net_turn_deg": net_turn,
-        "turns_per_metre": (turned / 360.0) / max(path, MIN_PATH),
+        "turns_per_metre": (yaw_rate * duration / 360.0) / max(path, MIN_PATH),
         "torso_height_rel": height_rel,
         "tilt_deg": tilt,
         "duty_factor": float(duty.mean()),
