@@ -27,8 +27,8 @@ ALLOWED = {
     # gym.make's factory: an env from a preset or a run directory
     "envs": {"body", "report", "run", "sim"},
 }
-#: Imported by anyone, importing no other part of gaitforge.
-NEUTRAL = {"errors", "config", "__init__"}
+#: Imported by anyone, importing no other part of gaitforge but errors and numerics (the standard library's only).
+NEUTRAL = {"errors", "config", "numerics", "__init__"}
 
 
 def _room(module: str) -> str:
@@ -72,7 +72,8 @@ def test_every_room_imports_only_what_it_may():
     graph = _graph()
     assert set(graph) == set(ALLOWED) | NEUTRAL, sorted(set(graph) ^ (set(ALLOWED) | NEUTRAL))
     for room in NEUTRAL:
-        assert graph[room] <= {"errors"}, (room, graph[room])
+        assert graph[room] <= {"errors", "numerics"}, (room, graph[room])
+    assert graph["numerics"] == set()
     bad = {r: sorted(deps - ALLOWED[r] - NEUTRAL) for r, deps in graph.items() if r in ALLOWED}
     assert not any(bad.values()), {r: d for r, d in bad.items() if d}
 

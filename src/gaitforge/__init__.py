@@ -11,9 +11,11 @@ if "MUJOCO_GL" not in _os.environ and not _os.environ.get("DISPLAY"):
     _os.environ["MUJOCO_GL"] = "egl"
     _os.environ.setdefault("PYOPENGL_PLATFORM", "egl")
 
-# Same result on any thread count: MKL's strict reproducible mode fixes how a matrix product's sum is split
-# across threads (read at MKL's first call, so in time even when torch is already imported); docs/DECISIONS.md.
-_os.environ.setdefault("MKL_CBWR", "AUTO,STRICT")
+# The numerical libraries' kernels (GAITFORGE_NUMERICS, numerics.py): set before numpy and torch load.  Either
+# mode fixes MKL's split of a sum across threads, so a thread count never changes a result (docs/DECISIONS.md).
+from . import numerics as _numerics  # noqa: E402  (imports only the standard library)
+
+_numerics.apply()
 
 __version__ = "0.1.0"
 

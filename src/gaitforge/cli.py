@@ -10,7 +10,7 @@ import argparse
 import sys
 from pathlib import Path
 
-
+from . import numerics
 from .errors import OneLineParser, UserError, seed_arg  # noqa: F401  (UserError re-exported: gaitforge.cli.UserError)
 
 
@@ -117,6 +117,10 @@ def main(argv: list[str] | None = None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
+        try:
+            numerics.check()
+        except ValueError as e:
+            raise UserError(str(e)) from None
         return int(args.func(args) or 0)
     except UserError as e:
         print(f"gaitforge: error: {e}", file=sys.stderr)

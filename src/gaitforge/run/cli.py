@@ -3,9 +3,11 @@
 from __future__ import annotations
 
 import argparse
+import sys
 import time
 from pathlib import Path
 
+from .. import numerics
 from ..errors import seed_arg
 from .config import PRESET_HELP, PRESETS, ConfigError, RunConfig, resolve
 from .store import RunDir, RunDirError
@@ -42,6 +44,9 @@ def _train_held(args: argparse.Namespace, held: list[RunDir]) -> int:
                 cfg.total_steps = args.steps
                 cfg.validate()
                 extended = cfg.to_dict()
+            why = numerics.resume_warning(run.meta().get("numerics"))
+            if why:
+                print(f"gaitforge: warning: {run.path}: {why}", file=sys.stderr)
             done = run.latest_checkpoint()
             steps_done = int(run.metrics()[-1]["steps"]) if (done and run.metrics()) else 0
             if run.meta().get("status") == "finished" and steps_done >= cfg.total_steps:

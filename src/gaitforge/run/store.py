@@ -3,7 +3,8 @@
 Layout (all paths relative to the run directory)::
 
     run.json              {"format": "gaitforge.run", "version": 1, "status": "running"|"finished",
-                           "preset", "created", "finished_at"}
+                           "preset", "created", "finished_at", "numerics": {"mode", "cpu", ...}}
+                          (numerics: the kernels' mode and the CPU it was created on, numerics.describe)
     config.yaml           the resolved config (every key, after preset, file and --set)
     metrics.csv           one row per generation, columns METRIC_COLUMNS
     population.jsonl      one JSON record per individual per generation:
@@ -37,6 +38,8 @@ import shutil
 import time
 from pathlib import Path
 from typing import Any, Mapping
+
+from .. import numerics
 
 import yaml
 
@@ -122,7 +125,7 @@ class RunDir:
         (p / "population.jsonl").touch()
         (p / "best" / "history.jsonl").touch()
         rd.write_meta({"format": FORMAT, "version": FORMAT_VERSION, "status": "running", "preset": preset,
-                       "created": time.strftime("%Y-%m-%dT%H:%M:%S")})
+                       "created": time.strftime("%Y-%m-%dT%H:%M:%S"), "numerics": numerics.describe()})
         rd.write_lessons([])
         return rd
 
