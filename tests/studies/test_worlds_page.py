@@ -57,13 +57,15 @@ def test_the_page_shows_every_world_and_plan_and_the_runs(run_cli, collected, ti
 
 
 def test_the_relief_column_reads_each_runs_lessons():
-    """Committed rough runs: a ramp arm's lessons ramp the relief; a run saved before the key has 1 in every lesson;
-    a flat run has none."""
+    """Committed rough runs: a ramp arm's lessons ramp the relief, a spread arm's draw it in a range; a run saved
+    before the keys has 1 in every lesson; a flat run has none."""
     from gaitforge.studies.worlds import _run_row
 
     worlds = ROOT / "results" / "worlds"
-    relief = {name: _run_row(worlds / name)[0][4] for name in ("rough-ramp50-s0", "rough-s0", "hexapod-s1")}
-    assert relief == {"rough-ramp50-s0": "0.5-0.75-1-1-1", "rough-s0": "1-1-1-1-1", "hexapod-s1": "–"}
+    names = ("rough-ramp50-s0", "rough-spread05-s0", "rough-s0", "hexapod-s1")
+    relief = {name: _run_row(worlds / name)[0][4] for name in names}
+    assert relief == {"rough-ramp50-s0": "0.5-0.75-1-1-1", "rough-spread05-s0": "-".join(["0.5…1"] * 5),
+                      "rough-s0": "1-1-1-1-1", "hexapod-s1": "–"}
     task = {name: _run_row(worlds / name)[0][3] for name in ("rough-s0", "rough-retreat0-s0", "muscle-s0")}
     assert task == {"rough-s0": "today's", "rough-retreat0-s0": "today's, no retreat term",
                     "muscle-s0": "before retreat and exams"}

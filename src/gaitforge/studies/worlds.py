@@ -131,7 +131,7 @@ def build_worlds(results: str | Path, out: str | Path, video: bool = True, log=p
         L.append("Task: the walking task as the run was trained: today's (with the `retreat` term and exams), "
                  "today's without one of them, or the one before them. Relief by lesson: each lesson's share of "
                  "the world's relief (`relief` in `curriculum.lessons`; graded worlds only: rough, slope, steps), "
-                 "the evaluation's always 1. "
+                 "'lo…hi' where each episode draws it in that range (`relief_spread`); the evaluation's always 1. "
                  "Steps: those trained, of the run's budget (its config's `total_steps`; "
                  "co-evolution). Eval: `gaitforge eval RUN --episodes 30` "
                  "(the final policy on the best body, deterministic, goals 15 m away within ±30°, in the run's "

@@ -41,7 +41,8 @@ SEED_LESSONS: tuple[Lesson, ...] = (
 
 #: The walking task's lessons: the bearing widens to any direction; each limit leaves time to
 #: walk the distance (less the radius) at ~0.45-0.6 m/s, turning included.  Every lesson has the world's
-#: full relief: ramps of it were tried on rough ground and did not help (docs/DECISIONS.md).
+#: full relief: ramps of it, and a random share per episode, were tried on rough ground and did not help
+#: (docs/DECISIONS.md).
 WALK_LESSONS: tuple[Lesson, ...] = (
     Lesson(15.0, 0.0, 6.0, 0.8, 20.0),
     Lesson(15.0, 30.0, 6.0, 0.8, 20.0),
