@@ -88,9 +88,8 @@ def evaluate(run, *, body: str = "best", goal_distance: float = 15.0, goal_angle
     act, which = run.load_policy()
     cfg = run.cfg
     last = cfg.task_config(len(cfg.lesson_list()) - 1)
-    task = replace(last, goal_distance=float(goal_distance), max_goal_angle=float(goal_angle),
-                   max_episode_steps=_time_limit_steps(cfg, goal_distance, time_limit), relief=1.0,
-                   relief_spread=0.0)
+    task = replace(last.at_full_relief(), goal_distance=float(goal_distance), max_goal_angle=float(goal_angle),
+                   max_episode_steps=_time_limit_steps(cfg, goal_distance, time_limit))
     _check_policy_fits(run, genome, task, act)
     trajs = replay(genome, cfg.body_config(), task, act, episodes, seed, world=cfg.world_model())
     per = [episode_metrics(t) for t in trajs]

@@ -39,9 +39,9 @@ import time
 from pathlib import Path
 from typing import Any, Mapping
 
-from .. import numerics
-
 import yaml
+
+from .. import numerics
 
 FORMAT = "gaitforge.run"
 FORMAT_VERSION = 1

@@ -12,7 +12,6 @@ from __future__ import annotations
 
 import csv
 import json
-from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
@@ -36,7 +35,7 @@ ABOUT = {
 
 def _page_task(cfg: RunConfig):
     """The task of the page's renders and videos: lesson 1's goals in the world as configured (relief 1)."""
-    return replace(cfg.task_config(1), relief=1.0, relief_spread=0.0)
+    return cfg.task_config(1).at_full_relief()
 
 
 def _relief(lesson: dict) -> str:

@@ -46,7 +46,7 @@ With a 50 penalty a 2 m lunge-and-fall scored about 0 and passed lesson 1 at 100
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from numba import njit
@@ -114,6 +114,10 @@ class TaskConfig:
     rewards: tuple[tuple[str, float], ...] = ()  #: walk: (term, weight) pairs over walk.WEIGHTS
     relief: float = 1.0  #: the lesson's share of a graded world's relief (curriculum.Lesson.relief)
     relief_spread: float = 0.0  #: each episode's relief is uniform in [relief - relief_spread, relief]
+
+    def at_full_relief(self) -> "TaskConfig":
+        """This task in the world as configured: relief 1, no spread (what eval and the worlds page show)."""
+        return replace(self, relief=1.0, relief_spread=0.0)
 
     def __post_init__(self) -> None:
         checks = {
