@@ -265,15 +265,16 @@ def test_flat_is_the_default_and_adds_nothing_to_the_model():
 
 
 def test_a_rough_run_trains_and_evaluates(run_cli, tmp_path, monkeypatch):
-    """A run whose lessons ramp the relief (the second drawn in a range) trains, and is evaluated in the world as
-    configured (relief 1, no spread)."""
+    """A run whose lessons ramp the relief (the second drawn in a range), with the height scan, trains, and is
+    evaluated in the world as configured (relief 1, no spread) with the scan it trained with."""
     out = tmp_path / "rough"
     ramp = "".join(f"  - {{distance: 15, angle: 0, radius: 6, threshold: 0.8, relief: {r}, relief_spread: {s}}}\n"
                    for r, s in ((0.25, 0), (0.5, 0.5)))
     (tmp_path / "ramp.yaml").write_text("curriculum:\n  lessons:\n" + ramp)
     run_cli("train", "--preset", "tiny", "--config", tmp_path / "ramp.yaml", "--set", "world.kind=rough",
-            "--out", out, "--no-progress", check=True, timeout=900)
-    assert "kind: rough" in (out / "config.yaml").read_text() and "relief: 0.25" in (out / "config.yaml").read_text()
+            "--set", "task.height_scan=true", "--out", out, "--no-progress", check=True, timeout=900)
+    saved = (out / "config.yaml").read_text()
+    assert "kind: rough" in saved and "relief: 0.25" in saved and "height_scan: true" in saved
     from gaitforge.report import gait
     from gaitforge.report.evaluate import evaluate
 
@@ -281,10 +282,87 @@ def test_a_rough_run_trains_and_evaluates(run_cli, tmp_path, monkeypatch):
     monkeypatch.setattr(gait, "replay", lambda genome, body, task, *a, **k: seen.append(task) or [][0])
     with pytest.raises(IndexError):  # the eval's task, caught on its way into the replay
         evaluate(out, episodes=1)
-    assert (seen[0].relief, seen[0].relief_spread) == (1.0, 0.0)
+    assert (seen[0].relief, seen[0].relief_spread, seen[0].height_scan) == (1.0, 0.0, True)
     p = run_cli("eval", out, "--episodes", "2", "--json", tmp_path / "e.json", check=True, timeout=600)
     import json
 
     doc = json.loads((tmp_path / "e.json").read_text())
     assert doc["world"] == "rough" and doc["episodes"] == 2 and 0.0 <= doc["arrivals"] <= 1.0
     assert "arrivals" in p.stdout
+
+
+def _scan_reference(b, i: int) -> np.ndarray:
+    """Env i's height scan from the scalar ``World.height``: SCAN_POINTS turned by the heading, less the ground."""
+    from gaitforge.task.walk import SCAN_POINTS
+
+    x, y, w, qx, qy, qz = b.state[i, b._iq], b.state[i, b._iq + 1], *b.state[i, b._iq + 3:b._iq + 7]
+    heading = np.arctan2(2 * (qx * qy + w * qz), 1 - 2 * (qy * qy + qz * qz))
+    c, s = np.cos(heading), np.sin(heading)
+    return np.array([b.world.height(b.models[i], x + c * px - s * py, y + s * px + c * py) - b.ground[i]
+                     for px, py in SCAN_POINTS])
+
+
+@pytest.mark.parametrize("kind", ["rough", "slope", "steps"])
+def test_the_height_scan_reads_the_terrain_around_the_torso(kind):
+    """Set down 8 m out and turned 60 deg, a body's scan is the terrain's height at the scan points in its heading
+    frame, less that under it: relief there, and it turns with the body.  Each episode's own terrain (a rough one
+    is fresh per episode)."""
+    b = make_batch(kind, sets=("task.height_scan=true",))
+    b.reset_env(1)
+    at = b._scan_at
+    assert b.obs_size == at + 12
+    for yaw in (0.0, np.radians(60.0)):
+        b.reset_env(0)
+        ux, uy = b.goal[0] / np.hypot(*b.goal[0])
+        x, y = 8.0 * ux, 8.0 * uy
+        b.state[0, b._iq:b._iq + 3] = [x, y, b.start_z[0] + b.world.height(b.models[0], x, y) + 0.02]
+        b.state[0, b._iq + 3:b._iq + 7] = [np.cos(yaw / 2), 0.0, 0.0, np.sin(yaw / 2)]
+        r = b.step(np.zeros((b.n, b.nu)))
+        scan = r.obs[0, at:]
+        np.testing.assert_allclose(scan, _scan_reference(b, 0), atol=1e-6)
+        assert np.abs(scan).max() > 0.005  # 8 m out every one of these worlds has relief
+        np.testing.assert_array_equal(b.observe(slice(0, 1))[0, at:], scan)
+    b.close()
+
+
+def test_the_height_scan_only_adds_columns():
+    """With the scan, the observation is the one without it plus 12 columns (zeros on flat ground), step for step."""
+    plain, scanned = make_batch("flat"), make_batch("flat", sets=("task.height_scan=true",))
+    for b in (plain, scanned):
+        b.reset_env(0)
+        b.reset_env(1)
+    rng = np.random.default_rng(3)
+    for _ in range(20):
+        a = rng.uniform(-1, 1, (plain.n, plain.nu))
+        r0, r1 = plain.step(a), scanned.step(a)
+        np.testing.assert_array_equal(r1.obs[:, :plain.obs_size], r0.obs)
+        np.testing.assert_array_equal(r1.obs[:, plain.obs_size:], 0.0)
+        np.testing.assert_array_equal(r1.values, r0.values)
+    with pytest.raises(ValueError, match="height scan cannot change"):
+        plain.set_task(scanned.task)
+    plain.close()
+    scanned.close()
+
+
+@pytest.mark.parametrize("kind", ["rough", "slope", "steps", "water", "amphibious"])
+def test_heights_rows_is_height_at_many_points(kind):
+    b = make_batch(kind)
+    b.reset_env(0)
+    xy = np.random.default_rng(0).uniform(-40.0, 40.0, (200, 2))  # past the edges too
+    got = b.world.heights_rows(b.world.terrain_data(b.models[0])[None], xy[None, :, 0], xy[None, :, 1])[0]
+    np.testing.assert_allclose(got, [b.world.height(b.models[0], x, y) for x, y in xy], rtol=1e-6, atol=1e-7)
+    b.close()
+
+
+@pytest.mark.parametrize("setting, message", [
+    ("task.height_scan=3", "task.height_scan=3: must be a bool"),
+])
+def test_bad_height_scan_is_one_line_and_exit_2(run_cli, tmp_path, setting, message):
+    p = run_cli("train", "--preset", "tiny", "--set", setting, "--out", tmp_path / "r", "--no-progress", timeout=120)
+    assert p.returncode == 2 and len(p.stderr.strip().splitlines()) == 1 and "Traceback" not in p.stderr, p.stderr
+    assert "task.height_scan" in p.stderr
+
+
+def test_the_seed_task_refuses_the_height_scan(run_cli, tmp_path):
+    p = run_cli("train", "--preset", "seed", "--set", "task.height_scan=true", "--out", tmp_path / "r", timeout=120)
+    assert p.returncode == 2 and "task.height_scan" in p.stderr and "Traceback" not in p.stderr, p.stderr

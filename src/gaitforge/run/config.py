@@ -55,6 +55,9 @@ class TaskSection:
     #: a torso below this fraction of its height at reset counts as a fall (0: never, as in the seed)
     min_height_frac: float = 0.5
     target_speed: float = 1.0  #: walk: m/s towards the goal that the walk term pays most for
+    #: walk: observe the terrain's height at 12 points around the torso (task/walk.py SCAN_POINTS), less that
+    #: under it (zeros on flat ground)
+    height_scan: bool = False
     #: walk: weight of each reward term (task/walk.py): walk, arrival, action, fall, healthy
     rewards: dict[str, float] = field(default_factory=lambda: dict(WEIGHTS))
 
@@ -134,7 +137,7 @@ class RunConfig:
                           torque_cost=t.torque_cost, reset_noise=t.reset_noise, max_tilt_deg=t.max_tilt_deg,
                           min_height_frac=t.min_height_frac, kind=t.kind, target_speed=t.target_speed,
                           rewards=tuple(sorted(t.rewards.items())), relief=les.relief,
-                          relief_spread=les.relief_spread)
+                          relief_spread=les.relief_spread, height_scan=t.height_scan)
 
     def to_dict(self) -> dict[str, Any]:
         return dataclasses.asdict(self)
@@ -163,6 +166,8 @@ class RunConfig:
         t = self.task
         need(t.kind in TASK_KINDS, "task.kind", t.kind, f"must be one of {list(TASK_KINDS)}")
         need(t.target_speed > 0, "task.target_speed", t.target_speed, "must be > 0")
+        need(not t.height_scan or t.kind == "walk", "task.height_scan", t.height_scan,
+             "needs task.kind 'walk' (the seed's observation has no scan)")
         need(isinstance(t.rewards, dict), "task.rewards", t.rewards, "must be a mapping of term: weight")
         for k, w in t.rewards.items():
             if k not in WEIGHTS:

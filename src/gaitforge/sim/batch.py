@@ -231,6 +231,9 @@ class GoalReachBatch(Backend):
                 raise ValueError(f"a muscle body needs 2 actuators per action, got {m0.nu} for {self.nu}")
         self._dt = float(m0.opt.timestep)
         self.task = self._task  # the walking task's parameters hold the control period
+        # The height scan's copy of each model's terrain, one row per env, refreshed at each reset (which rewrites it).
+        self._terrain = (np.stack([self.world.terrain_data(m) for m in models])
+                         if self._scan_at is not None and self.world.terrain else None)
         self._iq = 1  # state layout: time, qpos, qvel, act, ...
         self._iv = 1 + self.nq
         # One scratch MjData serves every env's reset (the bodies share its layout); env i's data for
@@ -286,8 +289,11 @@ class GoalReachBatch(Backend):
         self._task = task
         self.kind = task.kind
         plan = getattr(self, "plan", None)  # None until set_bodies: it sets the task again
+        self._scan_at = None
         if plan is not None:
-            self.obs_size = (walk.observation_size if task.kind == "walk" else goal_reach.observation_size)(plan)
+            self.obs_size = (walk.observation_size(plan, task.height_scan) if task.kind == "walk"
+                             else goal_reach.observation_size(plan))
+            self._scan_at = walk.observation_size(plan) if task.height_scan else None  # the scan's first column
         self.reward_terms = walk.reward_terms() if task.kind == "walk" else goal_reach.REWARD_TERMS
         if task.kind == "walk":
             dt = getattr(self, "_dt", None)
@@ -308,6 +314,8 @@ class GoalReachBatch(Backend):
             raise ValueError("frame_skip cannot change on a live batch")
         if task.kind != self.task.kind:
             raise ValueError("the task's kind cannot change on a live batch")
+        if task.height_scan != self.task.height_scan:
+            raise ValueError("the height scan cannot change on a live batch (it sizes the observation)")
         self.task = task
 
     # ------------------------------------------------------------------ episodes
@@ -358,6 +366,8 @@ class GoalReachBatch(Backend):
         m, d, st = self.models[i], self._scratch, self.state[i]
         self.world.new_episode(m, rng, st[self._iq:self._iq + 2].copy(), self.goal[i], self.task.relief,
                                self.task.relief_spread)
+        if self._terrain is not None:
+            self._terrain[i] = self.world.terrain_data(m)
         self.ground[i] = self.world.height(m, st[self._iq], st[self._iq + 1])
         st[self._iq + 2] += self.ground[i]
         mujoco.mj_setState(m, d, st, _FULL)
@@ -384,8 +394,17 @@ class GoalReachBatch(Backend):
             out = np.empty((q.shape[0], self.obs_size), dtype=np.float32)
             walk.observe_rows(q, v, self.feet[envs], self.last_action[envs], self.features[envs], self.goal[envs],
                               self.start_z[envs], self.ground[envs], out)
+            if self._scan_at is not None:
+                self._scan(envs, out)
             return out
         return goal_reach.observe(st[:, self._iq:self._iv], st[:, self._iv:self._iv + self.nv], self.feet[envs], self.goal[envs])
+
+    def _scan(self, envs: slice, obs: np.ndarray) -> None:
+        """The height scans of the envs in ``envs`` into obs (n, obs_size), after the kernel's columns."""
+        scan = np.empty((obs.shape[0], len(walk.SCAN_POINTS)))
+        walk.scan_heights(self.world, None if self._terrain is None else self._terrain[envs],
+                          self.state[envs, self._iq:self._iq + 7], self.ground[envs], scan)
+        obs[:, self._scan_at:] = scan
 
     def _advance(self) -> np.ndarray:
         """Step every env frame_skip physics steps from self.state under the controls in self._ctrl, in one call.
@@ -425,6 +444,8 @@ class GoalReachBatch(Backend):
                          self._feet_idx, self._fall_idx, self.goal, self.dist, a, self._action_sq, self.steps,
                          self.start_z, self.ground, self.last_action, self.features, self._params, self.feet, obs, values,
                          flags)
+            if self._scan_at is not None:
+                self._scan(slice(None), obs)
             if len(self.reward_terms) > len(walk.REWARD_TERMS):
                 ctx = walk.StepContext(self.state[:, self._iq:self._iv], self.state[:, self._iv:self._iv + self.nv],
                                        a, self.feet, flags[:, 0], flags[:, 1], flags[:, 4], self.control_dt)

@@ -114,6 +114,7 @@ class TaskConfig:
     rewards: tuple[tuple[str, float], ...] = ()  #: walk: (term, weight) pairs over walk.WEIGHTS
     relief: float = 1.0  #: the lesson's share of a graded world's relief (curriculum.Lesson.relief)
     relief_spread: float = 0.0  #: each episode's relief is uniform in [relief - relief_spread, relief]
+    height_scan: bool = False  #: walk: observe the terrain's heights around the torso (walk.SCAN_POINTS)
 
     def at_full_relief(self) -> "TaskConfig":
         """This task in the world as configured: relief 1, no spread (what eval and the worlds page show)."""
@@ -134,6 +135,8 @@ class TaskConfig:
                 raise ValueError(f"task.{k} out of range: {getattr(self, k)!r}")
         if self.kind not in TASK_KINDS:
             raise ValueError(f"task.kind must be one of {list(TASK_KINDS)}, got {self.kind!r}")
+        if self.height_scan and self.kind != "walk":
+            raise ValueError("task.height_scan needs task.kind 'walk' (the seed's observation has no scan)")
         if not (self.target_speed > 0 and math.isfinite(self.target_speed)):
             raise ValueError(f"task.target_speed out of range: {self.target_speed!r}")
         from .walk import WEIGHTS

@@ -22,6 +22,9 @@ body plan; the indices below are the quadruped's, 140 in all):
 | 79-111  | the previous action                                                 | [-1, 1]|
 | 112-115 | lower leg touches floor: FL, FR, BL, BR                             | 0 or 1 |
 | 116-139 | the body's genome, log-scale normalised to [-1, 1] (8 sections x 3) | 1      |
+| 140-151 | only with ``task.height_scan``: terrain height at ``SCAN_POINTS``   | m      |
+|         | (heading frame: x forward, y left, about the torso), less that      |        |
+|         | under the torso                                                     |        |
 
 Reward per step = the sum of ``info["reward_terms"]``, each a raw term times its weight
 in ``task.rewards`` (``WEIGHTS`` gives the defaults):
@@ -73,10 +76,15 @@ WEIGHTS: dict[str, float] = {"walk": 1.0, "arrival": 10.0, "action": 0.01, "fall
 
 _J0 = 13
 
+#: m, the height scan's points (``task.height_scan``) in the heading frame about the torso: x forward, y left.
+#: 4 x 3 at 0.5 m, from half a metre behind to a metre ahead: about a stride of the default legs either way.
+SCAN_POINTS = np.array([(x, y) for x in (-0.5, 0.0, 0.5, 1.0) for y in (-0.5, 0.0, 0.5)])
 
-def observation_structure(plan: BodyPlan) -> dict[str, slice]:
+
+def observation_structure(plan: BodyPlan, height_scan: bool = False) -> dict[str, slice]:
     """name -> slice of the observation of a body of ``plan`` (the Gymnasium ``observation_structure`` idea)."""
     nj, nf = plan.n_joints, len(plan.feet)
+    scan = {"height_scan": slice(observation_size(plan), observation_size(plan, True))} if height_scan else {}
     return {
         "height": slice(0, 1),
         "velocity": slice(1, 4),
@@ -89,12 +97,27 @@ def observation_structure(plan: BodyPlan) -> dict[str, slice]:
         "last_action": slice(_J0 + 2 * nj, _J0 + 3 * nj),
         "foot_contact": slice(_J0 + 3 * nj, _J0 + 3 * nj + nf),
         "genome": slice(_J0 + 3 * nj + nf, observation_size(plan)),
+        **scan,
     }
 
 
-def observation_size(plan: BodyPlan) -> int:
-    """Length of the observation of a body of ``plan`` (140 for the quadruped)."""
-    return _J0 + 3 * plan.n_joints + len(plan.feet) + plan.genome_size
+def observation_size(plan: BodyPlan, height_scan: bool = False) -> int:
+    """Length of the observation of a body of ``plan`` (140 for the quadruped; 152 with the height scan)."""
+    return _J0 + 3 * plan.n_joints + len(plan.feet) + plan.genome_size + (len(SCAN_POINTS) if height_scan else 0)
+
+
+def scan_heights(world, data, qpos: np.ndarray, ground: np.ndarray, out: np.ndarray) -> None:
+    """The height scans of N envs into out (N, len(SCAN_POINTS)): the terrain height (m) at each of ``SCAN_POINTS``,
+    turned by the torso's heading and placed at its x, y, less ``ground`` (N,) (the height under the torso).
+    qpos: (N, >= 7) free joint first; data: the envs' ``world.terrain_data`` rows (None on flat ground)."""
+    w, x, y, z = qpos[:, 3:4], qpos[:, 4:5], qpos[:, 5:6], qpos[:, 6:7]
+    fx, fy = 1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y + w * z)  # the torso's x axis, horizontal part
+    hn = np.hypot(fx, fy)
+    up = hn < 1e-9  # the torso's x axis vertical: no heading, take the world's x
+    fx, fy = np.where(up, 1.0, fx / np.where(up, 1.0, hn)), np.where(up, 0.0, fy / np.where(up, 1.0, hn))
+    px = qpos[:, 0:1] + fx * SCAN_POINTS[:, 0] - fy * SCAN_POINTS[:, 1]
+    py = qpos[:, 1:2] + fy * SCAN_POINTS[:, 0] + fx * SCAN_POINTS[:, 1]
+    out[:] = world.heights_rows(data, px, py) - ground[:, None]
 
 
 # --------------------------------------------------------------------------- plug-in reward terms

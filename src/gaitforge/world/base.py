@@ -17,6 +17,7 @@ from dataclasses import dataclass
 
 import mujoco
 import numpy as np
+from numba import njit
 
 from ..body.plan import BodyPlan
 from ..config import need
@@ -77,6 +78,15 @@ class World:
     def height(self, model: mujoco.MjModel, x: float, y: float) -> float:
         """Terrain height (m) at (x, y)."""
         return 0.0
+
+    def terrain_data(self, model: mujoco.MjModel) -> np.ndarray | None:
+        """The model's terrain samples as ``heights_rows`` reads them (flat: None)."""
+        return None
+
+    def heights_rows(self, data: np.ndarray | None, x: np.ndarray, y: np.ndarray) -> np.ndarray:
+        """Terrain heights (m), as ``height`` gives them, at the points (x[i, k], y[i, k]) (N, K) of env i, whose
+        terrain is ``data[i]`` (rows of ``terrain_data``); flat: zeros."""
+        return np.zeros(np.shape(x))
 
     def after_step(self, models, qpos: np.ndarray) -> None:
         """Per-env changes for the next step from the bodies' qpos (N, nq) (flat: nothing)."""
@@ -162,6 +172,35 @@ class TerrainWorld(World):
         z = ((1 - fu) * (1 - fv) * d[k] + fu * (1 - fv) * d[k + 1] + (1 - fu) * fv * d[k + n] + fu * fv * d[k + n + 1])
         return float(lo + span * z)
 
+    def terrain_data(self, model) -> np.ndarray:
+        if self._hid is None:
+            self._hid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_HFIELD, TERRAIN_HFIELD)
+        adr = model.hfield_adr[self._hid]
+        return model.hfield_data[adr:adr + self.n * self.n]
+
+    def heights_rows(self, data, x, y) -> np.ndarray:
+        lo, hi = self.z_range()
+        out = np.empty(np.shape(x))
+        _bilinear_rows(data, lo, max(hi - lo, 1e-3), self.n, self.cell, np.asarray(x, float), np.asarray(y, float),
+                       out)
+        return out
+
+
+@njit(cache=True)
+def _bilinear_rows(data, lo: float, span: float, n: int, cell: float, x, y, out) -> None:
+    """``TerrainWorld.height`` at the points (x[i, k], y[i, k]) on env i's samples data[i] (n * n, float32) into
+    out (N, K); in float64 (``height`` rounds its products to float32): equal to float32 precision."""
+    for i in range(x.shape[0]):
+        for k in range(x.shape[1]):
+            u = (min(max(x[i, k], -TERRAIN_HALF), TERRAIN_HALF) + TERRAIN_HALF) / cell
+            v = (min(max(y[i, k], -TERRAIN_HALF), TERRAIN_HALF) + TERRAIN_HALF) / cell
+            c, r = min(int(u), n - 2), min(int(v), n - 2)
+            fu, fv = u - c, v - r
+            j = r * n + c  # row r is y, column c is x
+            d = data[i]
+            z = ((1 - fu) * (1 - fv) * d[j] + fu * (1 - fv) * d[j + 1] + (1 - fu) * fv * d[j + n]
+                 + fu * fv * d[j + n + 1])
+            out[i, k] = lo + span * z
 
 def along(x: np.ndarray, y: np.ndarray, start_xy: np.ndarray, goal_xy: np.ndarray) -> np.ndarray:
     """(nrow, ncol) distance (m) of each grid point from the start along the direction to the goal."""
