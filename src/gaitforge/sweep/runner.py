@@ -24,6 +24,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from .. import numerics
 from ..errors import UserError
 from .store import ATTEMPT_MARK, SweepDir, last_metrics_row, run_slot
 
@@ -53,6 +54,9 @@ class Job:
     extend_steps: int | None  #: with ``--resume``: ``--steps`` to extend a shorter run to
     threads: int
     log: str  #: absolute
+    #: the driver's ``GAITFORGE_NUMERICS`` (gaitforge/numerics.py): the run takes it on any machine, whatever its
+    #: worker's environment says, so a portable sweep is portable across a cluster
+    numerics: str = "native"
 
 
 def _wait_unlocked(run_dir: Path, timeout: float = LOCK_WAIT_S) -> None:
@@ -93,7 +97,7 @@ def train_job(job: Job) -> dict[str, Any]:
             shutil.rmtree(run_dir)  # killed before its first checkpoint: nothing to keep
         args = list(job.create_args)
     args += ["--threads", str(job.threads), "--no-progress"]
-    env = {**os.environ, "PYTHONUNBUFFERED": "1"}
+    env = {**os.environ, "PYTHONUNBUFFERED": "1", "GAITFORGE_NUMERICS": job.numerics}
     with open(log, "a+") as f:
         if f.tell() > 0:  # a killed attempt may have left half a line
             f.seek(f.tell() - 1)
@@ -272,7 +276,7 @@ def plan(sweep: SweepDir, runs: list[tuple[Any, dict[str, Any]]], threads: int) 
             st.status = "finished"
         else:
             jobs.append(Job(r.name, str(run_dir), r.train_args(run_dir), extend, threads,
-                            str(sweep.log_path(r.name).resolve())))
+                            str(sweep.log_path(r.name).resolve()), numerics.requested()))
         states.append(st)
     return states, jobs
 
