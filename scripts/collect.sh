@@ -29,6 +29,8 @@ for run in "$@"; do
   mkdir -p "$out/best"
   cp "$run"/run.json "$run"/config.yaml "$run"/metrics.csv "$run"/lessons.json "$out/"  # population.jsonl: MBs, no page reads it
   cp "$run"/best/genome.json "$run"/best/history.jsonl "$out/best/"
+  rm -f "$out/best/champion.json"
+  [ -f "$run/best/champion.json" ] && cp "$run/best/champion.json" "$out/best/"  # best/ is the champion (run/trainer.py)
   "$gf" eval "$run" --goal-distance 15 --goal-angle 30 --episodes 30 --json "$out/eval-near.json" >/dev/null
   if [ "$far" = 1 ]; then
     dist=$(.venv/bin/python -c "import yaml,sys; c=yaml.safe_load(open(sys.argv[1])); print(c['curriculum']['lessons'][-1]['distance'])" "$run/config.yaml")

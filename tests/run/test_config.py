@@ -206,6 +206,12 @@ def test_saved_walking_configs_from_before_retreat_and_exams_keep_their_values()
     assert read.task.rewards["retreat"] == 0.0 and read.curriculum.exam_episodes == 0
     assert dict(read.task_config(0).rewards)["retreat"] == 0.0
     assert RunConfig.from_dict(now.to_dict()) == now  # saved today: unchanged
+    assert now.champion_episodes == 4 and resolve("seed").champion_episodes == 0
+    before_champions = now.to_dict()
+    del before_champions["champion_episodes"]
+    assert RunConfig.from_dict(before_champions).champion_episodes == 0  # best/ stays the fittest body on resume
+    with pytest.raises(ConfigError, match="champion_episodes=-1"):
+        resolve(None, sets=["champion_episodes=-1"])
     # exams are ignored, not refused, under the seed's metric
     assert resolve(None, sets=["curriculum.metric=return"]).curriculum.exam_episodes == 20
 

@@ -51,7 +51,10 @@ def test_tiny_run_writes_a_complete_run_directory(tmp_path, cli):
     assert len(run.best_history()) == 5
     m = mujoco.MjModel.from_xml_path(str(out / "best" / "body.xml"))
     assert m.nu == 33
-    assert Genome.load(out / "best" / "genome.json") == Genome.from_dict(run.best_history()[-1]["genome"])
+    # best/ is the last generation's champion (the tiny preset has the walking task's champion_episodes: 4)
+    champion = json.loads((out / "best" / "champion.json").read_text())["champion"]
+    champ = next(x for x in pop if x["generation"] == 4 and x["id"] == champion)
+    assert Genome.load(out / "best" / "genome.json") == Genome.from_dict(champ["genome"])
     for f in ("best/policy.zip", "best/vecnormalize.pkl", "checkpoint.json"):
         assert (out / f).stat().st_size > 0
     assert any((out / "tb").rglob("events.out.tfevents.*"))

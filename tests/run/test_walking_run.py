@@ -171,3 +171,47 @@ def test_a_lesson_passed_on_its_exam_is_recorded(tmp_path, monkeypatch, capsys):
     run = RunDir.open(tmp_path / "r")
     assert run.lessons()[1] == {"lesson": 1, "step": 400, "generation": 1, "goal_rate": 0.0, "exam": 1.0}
     assert [r["lesson"] for r in run.metrics()] == [0, 1, 1]
+
+
+def test_best_is_the_champion_of_deterministic_episodes_at_the_end(tmp_path, cli):
+    """At the end best/ holds the body of the last generation that the final policy walks best in deterministic
+    episodes (most arrivals, then mean return), not the fittest of its stochastic round; champion.json says so, and
+    a second run of the seed picks the same."""
+    import json
+
+    runs = []
+    for name in ("a", "b"):
+        out = tmp_path / name
+        p = cli("train", "--preset", "tiny", "--out", str(out), "--no-progress", check=True)
+        runs.append(out)
+        assert "the champion of generation 4" in p.stdout
+    a, b = runs
+    doc = json.loads((a / "best" / "champion.json").read_text())
+    assert doc == json.loads((b / "best" / "champion.json").read_text())
+    last = [json.loads(x) for x in (a / "population.jsonl").read_text().splitlines()]
+    last = [r for r in last if r["generation"] == doc["generation"]]
+    assert doc["episodes_per_body"] == 4 and [x["id"] for x in doc["bodies"]] == [r["id"] for r in last]
+    assert [x["fitness"] for x in doc["bodies"]] == [round(r["fitness"], 6) for r in last]
+    assert all(0 <= x["arrivals"] <= 4 for x in doc["bodies"])
+    top = max(doc["bodies"], key=lambda x: (x["arrivals"], x["mean_return"]))
+    assert doc["champion"] == top["id"]
+    champ = next(r for r in last if r["id"] == doc["champion"])
+    assert json.loads((a / "best" / "genome.json").read_text())["sections"] == champ["genome"]["sections"]
+
+
+def test_the_champion_rule_ranks_arrivals_then_return(monkeypatch):
+    """A body with more deterministic arrivals wins over a fitter one; equal arrivals go to the higher return."""
+    from gaitforge.run import trainer
+    from gaitforge.run.config import resolve
+
+    cfg = resolve("tiny", sets=["champion_episodes=2"])
+    arrived = np.array([1, 1, 1, 0, 0, 1], bool)  # bodies 0, 1, 2: 2, 1 and 1 arrivals
+    returns = np.array([5.0, 5.0, 9.0, 1.0, 1.0, 8.0])
+    monkeypatch.setattr(trainer, "deterministic_episodes", lambda cfg, lesson, genomes, act, seed: (arrived, returns))
+    k, doc = trainer.pick_champion(cfg, None, ["g0", "g1", "g2"], [7, 8, 9], [1.0, 50.0, 2.0], 0, 3)
+    assert k == 0 and doc["champion"] == 7
+    assert [(b["arrivals"], b["mean_return"]) for b in doc["bodies"]] == [(2, 5.0), (1, 5.0), (1, 4.5)]
+    arrived[:2] = [True, False]  # 1 arrival each now: the highest mean return (5, 6, 4.5) wins
+    returns[3] = 3.0
+    k, doc = trainer.pick_champion(cfg, None, ["g0", "g1", "g2"], [7, 8, 9], [1.0, 50.0, 2.0], 0, 3)
+    assert k == 1 and [b["mean_return"] for b in doc["bodies"]] == [5.0, 6.0, 4.5]

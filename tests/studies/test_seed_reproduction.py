@@ -365,3 +365,12 @@ def test_body_verdicts_count_the_runs_from_their_populations(collected):
     assert "**joint_motor, taller as T grows**: not measured yet (one T only)." in c
     assert ("**limb_torque**: not measured yet (no finished mutated run) (1 unfinished run of this mode not "
             "counted)." in c)  # model 4, unfinished, only there
+
+
+def test_the_seed_presets_best_body_is_the_fittest_with_no_champion(seed_tiny_run):
+    """The seed's system keeps best/ as it was: the fittest body of the last generation, picked by no extra episodes."""
+    import json
+
+    assert not (seed_tiny_run / "best" / "champion.json").exists()
+    last = json.loads((seed_tiny_run / "best" / "history.jsonl").read_text().splitlines()[-1])
+    assert json.loads((seed_tiny_run / "best" / "genome.json").read_text())["sections"] == last["genome"]["sections"]

@@ -124,7 +124,8 @@ class RunData:
         return int(self.cfg.curriculum.start_lesson)
 
     def best_genome(self) -> Body | None:
-        """The fittest body of the last generation (best/genome.json), else the last history record."""
+        """best/genome.json: the last generation's champion (best/champion.json) or fittest body; else the last
+        history record."""
         b = self._best
         return None if b is None else Body(b.genome, b.title, b.generation, b.fitness, b.ident)
 
@@ -138,6 +139,8 @@ class RunData:
                 raise UserError(f"{p}: {e}") from None
             if last is not None and last["_genome"] == g:
                 return Body(g, "best, end of run", last["generation"], last["fitness"], last.get("id"))
+            if (self.path / "best" / "champion.json").is_file():  # picked by deterministic episodes (run/trainer.py)
+                return Body(g, "champion, end of run", last["generation"] if last else None)
             return Body(g, "best, end of run", last["generation"] if last else None)
         if last is not None:
             return Body(last["_genome"], "best, end of run", last["generation"], last["fitness"], last.get("id"))

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import json
 import sys
 import time
 from pathlib import Path
@@ -102,6 +103,13 @@ def _train_held(args: argparse.Namespace, held: list[RunDir]) -> int:
           f"{s['steps'] / max(s['wall_time'], 1e-9):.0f} steps/s; results in {run.path}")
     for les in run.lessons():
         print(f"  lesson {les['lesson']} entered at step {les['step']:,}")
+    champion = run.path / "best" / "champion.json"
+    if champion.is_file():
+        c = json.loads(champion.read_text())
+        me = next(b for b in c["bodies"] if b["id"] == c["champion"])
+        print(f"  best/: body {me['id']}, the champion of generation {c['generation']} "
+              f"({me['arrivals']} of {c['episodes_per_body']} deterministic arrivals in lesson {c['lesson']}, "
+              f"mean return {me['mean_return']:.1f})")
     return 0
 
 

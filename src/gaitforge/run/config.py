@@ -96,6 +96,9 @@ class RunConfig:
     fitness: str = "mean_return"
     nthread: int = 2  #: physics threads (mujoco.batch)
     checkpoint_every: int = 5  #: generations between checkpoints (and the last); a kill loses fewer rounds than this
+    #: deterministic episodes per body of the last generation, under the final policy, that pick best/ at the end
+    #: of training (the most arrivals, then return; best/champion.json); 0: best/ is the fittest body, as in the seed
+    champion_episodes: int = 4
     #: how a genome becomes a creature; the walking task's bodies: PD servos and springs that stand at zero action
     body: BodyConfig = field(default_factory=lambda: BodyConfig(actuation="pd_target", stiffness=2000.0))
     task: TaskSection = field(default_factory=TaskSection)  #: episode, reward and posture settings
@@ -162,6 +165,7 @@ class RunConfig:
         need(self.total_steps >= self.round_steps, "total_steps", self.total_steps, "must be >= round_steps")
         need(self.nthread >= 0, "nthread", self.nthread, "must be >= 0")
         need(self.checkpoint_every >= 1, "checkpoint_every", self.checkpoint_every, "must be >= 1")
+        need(self.champion_episodes >= 0, "champion_episodes", self.champion_episodes, "must be >= 0")
         need(self.fitness in FITNESS, "fitness", self.fitness, f"must be one of {list(FITNESS)}")
         t = self.task
         need(t.kind in TASK_KINDS, "task.kind", t.kind, f"must be one of {list(TASK_KINDS)}")
@@ -230,6 +234,7 @@ class RunConfig:
 _LATER_KEYS: dict[tuple[str, ...], Any] = {
     ("task", "rewards", "retreat"): 0.0,  # the retreat term
     ("curriculum", "exam_episodes"): 0,  # exams, before they were on by default
+    ("champion_episodes",): 0,  # best/ was the fittest body of the last generation
 }
 
 
@@ -281,7 +286,7 @@ def deep_merge(base: dict[str, Any], over: dict[str, Any]) -> dict[str, Any]:
 #: The seed presets start from it, and a run directory's config.yaml from before the walking task
 #: (no task.kind) is read over it.
 _SEED_SYSTEM: dict[str, Any] = {
-    "total_steps": 1_000_000, "round_steps": 5000, "fitness": "last_return",
+    "total_steps": 1_000_000, "round_steps": 5000, "fitness": "last_return", "champion_episodes": 0,
     "body": {"actuation": "joint_motor", "stiffness": 0.0},
     "task": {"kind": "seed", "max_episode_steps": 500, "max_tilt_deg": 180.0, "min_height_frac": 0.0},
     "curriculum": {"lessons": [{k: v for k, v in dataclasses.asdict(x).items()

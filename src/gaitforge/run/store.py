@@ -12,7 +12,12 @@ Layout (all paths relative to the run directory)::
                            "fitness", "elite": bool, "episodes", "reached_goal": int}
     lessons.json          {"lessons": [{"lesson", "step", "generation", "goal_rate"}, ...]}
                           the step at which each lesson was entered (the start lesson at step 0)
-    best/genome.json      the fittest body of the last generation, and its MJCF (best/body.xml)
+    best/genome.json      the body of the last checkpoint's generation: its fittest, and at the end of training
+                          its champion, the body the final policy walks best in ``champion_episodes``
+                          deterministic episodes each; and its MJCF (best/body.xml)
+    best/champion.json    {"format": "gaitforge.champion", "version", "generation", "lesson", "episodes_per_body",
+                           "champion": id, "bodies": [{"id", "fitness", "arrivals", "mean_return"}, ...]}
+                          (only when best/genome.json is the champion)
     best/policy.zip       the SB3 PPO policy at the end of the last generation (best/vecnormalize.pkl:
                           its observation-normalisation statistics)
     best/history.jsonl    one record per generation: the generation's fittest {"generation", "id", "genome", "fitness"}

@@ -15,6 +15,7 @@ Per generation g:
 from __future__ import annotations
 
 import gc
+import json
 import os
 import pickle
 import random
@@ -35,7 +36,7 @@ from ..task.curriculum import Curriculum
 from ..world.scene import export_mjcf
 from .config import RunConfig
 from .design import Individual, individuals, restore_search, start_search
-from .store import RunDir, RunDirError
+from .store import RunDir, RunDirError, atomic_write
 
 STATE_VERSION = 1
 
@@ -228,25 +229,22 @@ class Trainer:
         generation, so a resumed run takes the same exam), in a simulation of their own; nothing of training's
         state is touched."""
         from ..learn.ppo import deterministic_actions
-        from ..sim.backend import make_backend
 
         n = self.cfg.curriculum.exam_episodes
         genomes = [pop[k % len(pop)].genome for k in range(n)]
         seed = int(np.random.SeedSequence([self.cfg.seed, gen, 0x6578616D]).generate_state(1)[0])  # 'exam'
-        sim = make_backend(genomes, self.cfg.body_config(), self.cfg.task_config(self.curriculum.lesson),
-                           nthread=self.cfg.nthread, seed=seed, textures=False, world=self.cfg.world_model())
         act = deterministic_actions(self.learner.model.policy, self.env)
-        try:
-            obs = np.stack([sim.reset_env(i) for i in range(sim.n)])
-            done, arrived = np.zeros(n, bool), np.zeros(n, bool)
-            while not done.all():  # an ended env steps on unread until every episode has ended
-                r = sim.step(act(obs))
-                arrived |= r.reached & ~done
-                done |= r.terminated | r.truncated
-                obs = r.obs
-        finally:
-            sim.close()
+        arrived, _ = deterministic_episodes(self.cfg, self.curriculum.lesson, genomes, act, seed)
         return float(arrived.mean())
+
+    def _champion(self, r: RoundResult) -> tuple[Individual, dict[str, Any]]:
+        """The final generation's champion under the final policy (``pick_champion``) and its record."""
+        from ..learn.ppo import deterministic_actions
+
+        act = deterministic_actions(self.learner.model.policy, self.env)
+        k, doc = pick_champion(self.cfg, act, [i.genome for i in r.population], [i.id for i in r.population],
+                               [float(f) for f in r.fitness], r.lesson, r.generation)
+        return r.population[k], doc
 
     def _record(self, r: RoundResult, bar) -> dict[str, Any]:
         """Append the generation's metrics row and population records, lessons and TensorBoard scalars; the row."""
@@ -298,9 +296,19 @@ class Trainer:
         return row
 
     def _checkpoint_if_due(self, r: RoundResult) -> None:
-        """Every checkpoint_every generations and at the end: the checkpoint, then best/ from it."""
-        if self.steps >= self.cfg.total_steps or (r.generation + 1) % self.cfg.checkpoint_every == 0:
-            self._save_best(r.population[r.best].genome, self.cfg.body_config(), self._save_checkpoint(r.generation))
+        """Every checkpoint_every generations and at the end: the checkpoint, then best/ from it: the fittest body,
+        and at the end the champion (``champion_episodes`` > 0), with best/champion.json."""
+        last = self.steps >= self.cfg.total_steps
+        if last or (r.generation + 1) % self.cfg.checkpoint_every == 0:
+            best, doc = r.population[r.best], None
+            if last and self.cfg.champion_episodes > 0:
+                best, doc = self._champion(r)
+            self._save_best(best.genome, self.cfg.body_config(), self._save_checkpoint(r.generation))
+            champion = self.run.path / "best" / "champion.json"
+            if doc is not None:
+                atomic_write(champion, json.dumps(doc, indent=1) + "\n")
+            else:
+                champion.unlink(missing_ok=True)  # best/ holds a fittest body now (a run extended past its end)
 
     @staticmethod
     def _say(msg: str, bar, stream) -> None:
@@ -312,3 +320,44 @@ class Trainer:
 
     def close(self) -> None:
         self.env.close()
+
+
+def deterministic_episodes(cfg: RunConfig, lesson: int, genomes: list, act, seed: int) -> tuple[np.ndarray, np.ndarray]:
+    """One deterministic episode per genome (``act``: observations -> mean actions) on fresh goals of ``lesson``, all
+    in one simulation of their own seeded by ``seed``; (arrived (n,) bool, return (n,)) of each."""
+    from ..sim.backend import make_backend
+
+    n = len(genomes)
+    sim = make_backend(genomes, cfg.body_config(), cfg.task_config(lesson), nthread=cfg.nthread, seed=seed,
+                       textures=False, world=cfg.world_model())
+    try:
+        obs = np.stack([sim.reset_env(i) for i in range(sim.n)])
+        done, arrived, returns = np.zeros(n, bool), np.zeros(n, bool), np.zeros(n)
+        while not done.all():  # an ended env steps on unread until every episode has ended
+            r = sim.step(act(obs))
+            arrived |= r.reached & ~done
+            returns += np.where(done, 0.0, r.reward)
+            done |= r.terminated | r.truncated
+            obs = r.obs
+    finally:
+        sim.close()
+    return arrived, returns
+
+
+def pick_champion(cfg: RunConfig, act, genomes: list, ids: list[int], fitness: list[float], lesson: int,
+                  generation: int) -> tuple[int, dict[str, Any]]:
+    """The body of a generation that the policy ``act`` walks best: ``cfg.champion_episodes`` deterministic episodes
+    of each on fresh goals of ``lesson`` (seeded by the run's seed and the generation); the most arrivals, then the
+    highest mean return.  A fitness is one or two stochastic episodes, so the fittest may be a lucky one.
+    Returns its index and best/champion.json's record of every body's figures."""
+    k_eps = cfg.champion_episodes
+    seed = int(np.random.SeedSequence([cfg.seed, generation, 0x6368616D]).generate_state(1)[0])  # 'cham'
+    order = [g for g in genomes for _ in range(k_eps)]
+    arrived, returns = deterministic_episodes(cfg, lesson, order, act, seed)
+    arrivals = arrived.reshape(len(genomes), k_eps).sum(axis=1)
+    mean_ret = returns.reshape(len(genomes), k_eps).mean(axis=1)
+    k = max(range(len(genomes)), key=lambda j: (int(arrivals[j]), float(mean_ret[j]), -j))
+    bodies = [{"id": int(i), "fitness": round(f, 6), "arrivals": int(a), "mean_return": round(float(m), 6)}
+              for i, f, a, m in zip(ids, fitness, arrivals, mean_ret)]
+    return k, {"format": "gaitforge.champion", "version": 1, "generation": int(generation), "lesson": int(lesson),
+               "episodes_per_body": k_eps, "champion": int(ids[k]), "bodies": bodies}

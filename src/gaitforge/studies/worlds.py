@@ -72,11 +72,19 @@ def _run_row(path: Path) -> tuple[list[str], dict[str, Any]]:
     exams = cfg["curriculum"].get("exam_episodes", 0) > 0
     task = {(True, True): "today's", (False, True): "today's, no retreat term", (True, False): "today's, no exams",
             (False, False): "before retreat and exams"}[retreat, exams]
+    if cfg["task"].get("height_scan"):
+        task += ", height scan"
+    # best/: the champion of deterministic episodes (run/trainer.py pick_champion), or the fittest body
+    best = "fittest"
+    if (path / "best" / "champion.json").exists():
+        champ = json.loads((path / "best" / "champion.json").read_text())
+        me = next(b for b in champ["bodies"] if b["id"] == champ["champion"])
+        best = f"champion ({me['arrivals']}/{champ['episodes_per_body']})"
     # the lessons' share of a graded world's relief (curriculum.Lesson.relief; before it existed: 1 throughout)
     relief = "-".join(_relief(les) for les in cfg["curriculum"]["lessons"])
     relief = relief if RunConfig.from_dict(cfg).world_model().graded else "–"
     cells = [f"`{path.name}`", cfg["world"]["kind"], cfg["body"].get("plan", "quadruped"), task, relief, steps,
-             f"{float(last.get('wall_time', 0)) / 60:.0f} min", str(max(int(x["lesson"]) for x in lessons)),
+             f"{float(last.get('wall_time', 0)) / 60:.0f} min", str(max(int(x["lesson"]) for x in lessons)), best,
              f"{ev.get('episodes', '–')}", _pct(ev.get("arrivals")), _pct(ev.get("falls")),
              "–" if med is None else f"{med:.1f} s", str(ev.get("label", "–")),
              "–" if ev.get("torso_height_rel") is None else f"{ev['torso_height_rel']:.2f}"]
@@ -125,12 +133,15 @@ def build_worlds(results: str | Path, out: str | Path, video: bool = True, log=p
             cells, _ = _run_row(p)
             trows.append(cells)
         L.append(_table(["run", "world", "plan", "task", "relief by lesson", "steps", "training time", "last lesson",
-                         "eval episodes", "arrivals", "falls", "median time to goal", "gait", "torso height"], trows)
+                         "best body", "eval episodes", "arrivals", "falls", "median time to goal", "gait", "torso height"], trows)
                  + "\n")
         L.append("Task: the walking task as the run was trained: today's (with the `retreat` term and exams), "
                  "today's without one of them, or the one before them. Relief by lesson: each lesson's share of "
                  "the world's relief (`relief` in `curriculum.lessons`; graded worlds only: rough, slope, steps), "
                  "'lo…hi' where each episode draws it in that range (`relief_spread`); the evaluation's always 1. "
+                 "Best body: the one evaluated, best/ of the run: the champion of the last generation (the body "
+                 "the final policy walks best in deterministic episodes, with its arrivals of those; "
+                 "`best/champion.json`) or, for runs trained before champions, its fittest body. "
                  "Steps: those trained, of the run's budget (its config's `total_steps`; "
                  "co-evolution). Eval: `gaitforge eval RUN --episodes 30` "
                  "(the final policy on the best body, deterministic, goals 15 m away within ±30°, in the run's "
