@@ -207,7 +207,7 @@ def test_the_champion_rule_ranks_arrivals_then_return(monkeypatch):
     cfg = resolve("tiny", sets=["champion_episodes=2"])
     arrived = np.array([1, 1, 1, 0, 0, 1], bool)  # bodies 0, 1, 2: 2, 1 and 1 arrivals
     returns = np.array([5.0, 5.0, 9.0, 1.0, 1.0, 8.0])
-    monkeypatch.setattr(trainer, "deterministic_episodes", lambda cfg, lesson, genomes, act, seed: (arrived, returns))
+    monkeypatch.setattr(trainer, "deterministic_episodes", lambda cfg, task, genomes, act, seed: (arrived, returns))
     k, doc = trainer.pick_champion(cfg, None, ["g0", "g1", "g2"], [7, 8, 9], [1.0, 50.0, 2.0], 0, 3)
     assert k == 0 and doc["champion"] == 7
     assert [(b["arrivals"], b["mean_return"]) for b in doc["bodies"]] == [(2, 5.0), (1, 5.0), (1, 4.5)]

@@ -234,7 +234,7 @@ class Trainer:
         genomes = [pop[k % len(pop)].genome for k in range(n)]
         seed = int(np.random.SeedSequence([self.cfg.seed, gen, 0x6578616D]).generate_state(1)[0])  # 'exam'
         act = deterministic_actions(self.learner.model.policy, self.env)
-        arrived, _ = deterministic_episodes(self.cfg, self.curriculum.lesson, genomes, act, seed)
+        arrived, _ = deterministic_episodes(self.cfg, self.cfg.task_config(self.curriculum.lesson), genomes, act, seed)
         return float(arrived.mean())
 
     def _champion(self, r: RoundResult) -> tuple[Individual, dict[str, Any]]:
@@ -322,14 +322,14 @@ class Trainer:
         self.env.close()
 
 
-def deterministic_episodes(cfg: RunConfig, lesson: int, genomes: list, act, seed: int) -> tuple[np.ndarray, np.ndarray]:
-    """One deterministic episode per genome (``act``: observations -> mean actions) on fresh goals of ``lesson``, all
-    in one simulation of their own seeded by ``seed``; (arrived (n,) bool, return (n,)) of each."""
+def deterministic_episodes(cfg: RunConfig, task, genomes: list, act, seed: int) -> tuple[np.ndarray, np.ndarray]:
+    """One deterministic episode per genome (``act``: observations -> mean actions) on fresh goals of ``task`` (a
+    TaskConfig), all in one simulation of their own seeded by ``seed``; (arrived (n,) bool, return (n,)) of each."""
     from ..sim.backend import make_backend
 
     n = len(genomes)
-    sim = make_backend(genomes, cfg.body_config(), cfg.task_config(lesson), nthread=cfg.nthread, seed=seed,
-                       textures=False, world=cfg.world_model())
+    sim = make_backend(genomes, cfg.body_config(), task, nthread=cfg.nthread, seed=seed, textures=False,
+                       world=cfg.world_model())
     try:
         obs = np.stack([sim.reset_env(i) for i in range(sim.n)])
         done, arrived, returns = np.zeros(n, bool), np.zeros(n, bool), np.zeros(n)
@@ -347,13 +347,13 @@ def deterministic_episodes(cfg: RunConfig, lesson: int, genomes: list, act, seed
 def pick_champion(cfg: RunConfig, act, genomes: list, ids: list[int], fitness: list[float], lesson: int,
                   generation: int) -> tuple[int, dict[str, Any]]:
     """The body of a generation that the policy ``act`` walks best: ``cfg.champion_episodes`` deterministic episodes
-    of each on fresh goals of ``lesson`` (seeded by the run's seed and the generation); the most arrivals, then the
-    highest mean return.  A fitness is one or two stochastic episodes, so the fittest may be a lucky one.
-    Returns its index and best/champion.json's record of every body's figures."""
+    of each on fresh goals of ``lesson``, in the world as configured (full relief, as ``gaitforge eval``), seeded by
+    the run's seed and the generation; the most arrivals, then the highest mean return.  A fitness is one or two
+    stochastic episodes, so the fittest may be a lucky one.  Returns its index and best/champion.json's record."""
     k_eps = cfg.champion_episodes
     seed = int(np.random.SeedSequence([cfg.seed, generation, 0x6368616D]).generate_state(1)[0])  # 'cham'
     order = [g for g in genomes for _ in range(k_eps)]
-    arrived, returns = deterministic_episodes(cfg, lesson, order, act, seed)
+    arrived, returns = deterministic_episodes(cfg, cfg.task_config(lesson).at_full_relief(), order, act, seed)
     arrivals = arrived.reshape(len(genomes), k_eps).sum(axis=1)
     mean_ret = returns.reshape(len(genomes), k_eps).mean(axis=1)
     k = max(range(len(genomes)), key=lambda j: (int(arrivals[j]), float(mean_ret[j]), -j))
