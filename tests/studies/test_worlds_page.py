@@ -52,6 +52,9 @@ def test_the_page_shows_every_world_and_plan_and_the_runs(run_cli, collected, ti
     doc = json.loads((collected / tiny_run.name / "eval-near.json").read_text())
     row = next(line for line in page.splitlines() if line.startswith(f"| `{tiny_run.name}` |"))
     assert "| flat | quadruped | today's | – |" in row and f"{100 * doc['arrivals']:.0f} %" in row  # flat: no relief
+    champ = json.loads((collected / tiny_run.name / "best" / "champion.json").read_text())
+    arrivals = next(b["arrivals"] for b in champ["bodies"] if b["id"] == champ["champion"])
+    assert f"| champion ({arrivals}/4) |" in row  # best/ is the run's champion, and the page says so
     assert "## What was tried" in page and "The biped stood but did not walk." in page
     assert (figs / f"{tiny_run.name}.mp4").stat().st_size > 1000  # the kept policy's video
 
@@ -69,3 +72,6 @@ def test_the_relief_column_reads_each_runs_lessons():
     task = {name: _run_row(worlds / name)[0][3] for name in ("rough-s0", "rough-retreat0-s0", "muscle-s0")}
     assert task == {"rough-s0": "today's", "rough-retreat0-s0": "today's, no retreat term",
                     "muscle-s0": "before retreat and exams"}
+    assert _run_row(worlds / "rough-scan-s0")[0][3] == "today's, height scan"
+    best = {name: _run_row(worlds / name)[0][8] for name in ("rough-s0", "rough-ramp50-s0")}
+    assert best["rough-s0"].startswith("champion (") and best["rough-ramp50-s0"] == "fittest"

@@ -5,6 +5,7 @@ round_steps: 10000
 fitness: mean_return
 nthread: 2
 checkpoint_every: 5
+champion_episodes: 4
 body:
   plan: hexapod
   actuation: pd_target
@@ -29,6 +30,7 @@ task:
   max_tilt_deg: 50.0
   min_height_frac: 0.5
   target_speed: 1.0
+  height_scan: false
   rewards:
     walk: 1.0
     arrival: 10.0
@@ -43,26 +45,36 @@ curriculum:
     radius: 6.0
     threshold: 0.8
     time_limit: 20.0
+    relief: 1.0
+    relief_spread: 0.0
   - distance: 15.0
     angle: 30.0
     radius: 6.0
     threshold: 0.8
     time_limit: 20.0
+    relief: 1.0
+    relief_spread: 0.0
   - distance: 20.0
     angle: 60.0
     radius: 6.0
     threshold: 0.8
     time_limit: 30.0
+    relief: 1.0
+    relief_spread: 0.0
   - distance: 20.0
     angle: 120.0
     radius: 6.0
     threshold: 0.8
     time_limit: 36.0
+    relief: 1.0
+    relief_spread: 0.0
   - distance: 25.0
     angle: 180.0
     radius: 6.0
     threshold: 0.8
     time_limit: 40.0
+    relief: 1.0
+    relief_spread: 0.0
   start_lesson: 0
   min_lesson_length: 100
   window: 100

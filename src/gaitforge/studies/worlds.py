@@ -132,9 +132,9 @@ def build_worlds(results: str | Path, out: str | Path, video: bool = True, log=p
         for p in runs:
             cells, _ = _run_row(p)
             trows.append(cells)
-        L.append(_table(["run", "world", "plan", "task", "relief by lesson", "steps", "training time", "last lesson",
-                         "best body", "eval episodes", "arrivals", "falls", "median time to goal", "gait", "torso height"], trows)
-                 + "\n")
+        head = ["run", "world", "plan", "task", "relief by lesson", "steps", "training time", "last lesson",
+                "best body", "eval episodes", "arrivals", "falls", "median time to goal", "gait", "torso height"]
+        L.append(_table(head, trows) + "\n")
         L.append("Task: the walking task as the run was trained: today's (with the `retreat` term and exams), "
                  "today's without one of them, or the one before them. Relief by lesson: each lesson's share of "
                  "the world's relief (`relief` in `curriculum.lessons`; graded worlds only: rough, slope, steps), "

@@ -1,12 +1,12 @@
-seed: 0
-total_steps: 3000000
+seed: 4
+total_steps: 1500000
 population: 10
 round_steps: 10000
 fitness: mean_return
 nthread: 2
 checkpoint_every: 5
 body:
-  plan: hexapod
+  plan: quadruped
   actuation: pd_target
   torque_multiplier: 250.0
   ref_area: 0.05
@@ -43,26 +43,36 @@ curriculum:
     radius: 6.0
     threshold: 0.8
     time_limit: 20.0
+    relief: 1.0
+    relief_spread: 0.0
   - distance: 15.0
     angle: 30.0
     radius: 6.0
     threshold: 0.8
     time_limit: 20.0
+    relief: 1.0
+    relief_spread: 0.0
   - distance: 20.0
     angle: 60.0
     radius: 6.0
     threshold: 0.8
     time_limit: 30.0
+    relief: 1.0
+    relief_spread: 0.0
   - distance: 20.0
     angle: 120.0
     radius: 6.0
     threshold: 0.8
     time_limit: 36.0
+    relief: 1.0
+    relief_spread: 0.0
   - distance: 25.0
     angle: 180.0
     radius: 6.0
     threshold: 0.8
     time_limit: 40.0
+    relief: 1.0
+    relief_spread: 0.0
   start_lesson: 0
   min_lesson_length: 100
   window: 100
@@ -85,7 +95,7 @@ search:
     repair_penalty: 10.0
 ppo:
   learning_rate: 0.0003
-  n_epochs: 5
+  n_epochs: 3
   minibatches: 8
   gamma: 0.99
   gae_lambda: 0.95
@@ -102,7 +112,7 @@ ppo:
   torch_threads: 1
   train_threads: 2
 world:
-  kind: flat
+  kind: rough
   flat: {}
   amphibious:
     density: 1000.0
