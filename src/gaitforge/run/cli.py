@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import argparse
-import json
 import sys
 import time
 from pathlib import Path
@@ -11,7 +10,7 @@ from pathlib import Path
 from .. import numerics
 from ..errors import seed_arg
 from .config import PRESET_HELP, PRESETS, ConfigError, RunConfig, resolve
-from .store import RunDir, RunDirError
+from .store import RunDir, RunDirError, champion_body
 
 
 def _train(args: argparse.Namespace) -> int:
@@ -103,10 +102,9 @@ def _train_held(args: argparse.Namespace, held: list[RunDir]) -> int:
           f"{s['steps'] / max(s['wall_time'], 1e-9):.0f} steps/s; results in {run.path}")
     for les in run.lessons():
         print(f"  lesson {les['lesson']} entered at step {les['step']:,}")
-    champion = run.path / "best" / "champion.json"
-    if champion.is_file():
-        c = json.loads(champion.read_text())
-        me = next(b for b in c["bodies"] if b["id"] == c["champion"])
+    champion = champion_body(run.path)
+    if champion is not None:
+        c, me = champion
         print(f"  best/: body {me['id']}, the champion of generation {c['generation']} "
               f"({me['arrivals']} of {c['episodes_per_body']} deterministic arrivals in lesson {c['lesson']}, "
               f"mean return {me['mean_return']:.1f})")

@@ -57,6 +57,15 @@ METRIC_COLUMNS = (
 )
 
 
+def champion_body(run_path: str | Path) -> tuple[dict[str, Any], dict[str, Any]] | None:
+    """(best/champion.json, its champion's entry of ``bodies``) of a run or collected run folder; None without one."""
+    p = Path(run_path) / "best" / "champion.json"
+    if not p.is_file():
+        return None
+    doc = json.loads(p.read_text())
+    return doc, next(b for b in doc["bodies"] if b["id"] == doc["champion"])
+
+
 class RunDirError(Exception):
     """A directory that is not a (readable) gaitforge run."""
 

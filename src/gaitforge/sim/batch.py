@@ -401,10 +401,8 @@ class GoalReachBatch(Backend):
 
     def _scan(self, envs: slice, obs: np.ndarray) -> None:
         """The height scans of the envs in ``envs`` into obs (n, obs_size), after the kernel's columns."""
-        scan = np.empty((obs.shape[0], len(walk.SCAN_POINTS)))
         walk.scan_heights(self.world, None if self._terrain is None else self._terrain[envs],
-                          self.state[envs, self._iq:self._iq + 7], self.ground[envs], scan)
-        obs[:, self._scan_at:] = scan
+                          self.state[envs, self._iq:self._iq + 7], self.ground[envs], obs[:, self._scan_at:])
 
     def _advance(self) -> np.ndarray:
         """Step every env frame_skip physics steps from self.state under the controls in self._ctrl, in one call.

@@ -21,6 +21,7 @@ from ..body.plan import known_plans
 from ..errors import UserError
 from . import add_study_command
 from ..run.config import RunConfig, resolve
+from ..run.store import champion_body
 
 #: What each world is, for the page (its parameters come from the config).
 ABOUT = {
@@ -76,10 +77,9 @@ def _run_row(path: Path) -> tuple[list[str], dict[str, Any]]:
         task += ", height scan"
     # best/: the champion of deterministic episodes (run/trainer.py pick_champion), or the fittest body
     best = "fittest"
-    if (path / "best" / "champion.json").exists():
-        champ = json.loads((path / "best" / "champion.json").read_text())
-        me = next(b for b in champ["bodies"] if b["id"] == champ["champion"])
-        best = f"champion ({me['arrivals']}/{champ['episodes_per_body']})"
+    champion = champion_body(path)
+    if champion is not None:
+        best = f"champion ({champion[1]['arrivals']}/{champion[0]['episodes_per_body']})"
     # the lessons' share of a graded world's relief (curriculum.Lesson.relief; before it existed: 1 throughout)
     relief = "-".join(_relief(les) for les in cfg["curriculum"]["lessons"])
     relief = relief if RunConfig.from_dict(cfg).world_model().graded else "–"
