@@ -15,15 +15,18 @@ ALLOWED = {
     "sim": {"body", "task", "world", "render"},
     "learn": set(),
     "render": {"body", "world"},
+    # what draws or takes a creature out: the episode's poses as glTF, the policy as ONNX, the 3-D replay
+    "media": {"body", "learn", "render", "sim", "task", "world"},
     "run": {"body", "evolve", "learn", "sim", "task", "world"},
-    "report": {"body", "learn", "render", "run", "sim", "task", "world", "sweep"},  # report DIR of a sweep: its summary
+    "report": {"body", "learn", "media", "render", "run", "sim", "task", "world", "sweep"},  # report DIR of a sweep: its summary
     "studies": {"body", "learn", "report", "run"},
     # many runs on Ray: each an ordinary gaitforge train of a resolved run config
     "sweep": {"run"},
     # the command line: it composes everything
     "bench": {"body", "run", "sim", "task", "world"},
     "commands": {"bench", "report", "run", "studies", "sweep"},
-    "cli": {"body", "commands", "world"},
+    "cli": {"body", "commands", "export_cli", "world"},
+    "export_cli": {"body", "media", "report", "sim", "task", "world"},  # gaitforge export
     # gym.make's factory: an env from a preset or a run directory
     "envs": {"body", "report", "run", "sim"},
 }

@@ -110,6 +110,9 @@ def build_parser() -> argparse.ArgumentParser:
     from .commands import add_commands  # train, report, play, bench, sweep
 
     add_commands(sub)
+    from .export_cli import add_export_command  # export: glTF, ONNX, MJCF of a run's creature
+
+    add_export_command(sub)
     return p
 
 
