@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Set up gaitforge on a fresh Debian machine: system GL libraries for headless
 # rendering (and Chromium for the report tests with --test), then .venv with the
-# pinned CPU build of torch and the package.  Safe to run again.
+# pinned CPU build of torch and the package, then web/'s node packages (three.js,
+# bundled into the report's 3-D replay; the Khronos glTF validator).  Safe to run again.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -10,6 +11,7 @@ want_test=0
 
 pkgs="libegl1 libgl1-mesa-dri libosmesa6"
 [ "$want_test" = 1 ] && pkgs="$pkgs chromium"
+command -v npm >/dev/null || pkgs="$pkgs nodejs npm"  # web/: the replay's bundle, the glTF validator
 missing=""
 for p in $pkgs; do
   dpkg -s "$p" >/dev/null 2>&1 || missing="$missing $p"
@@ -35,4 +37,10 @@ if [ "$want_test" = 1 ]; then
 else
   .venv/bin/python -m pip install -q -e '.[sweep]'  # [sweep]: ray, for gaitforge sweep
 fi
-echo "setup: ready (.venv)" >&2
+# web/package-lock.json pins three, esbuild and gltf-validator.
+if command -v npm >/dev/null; then
+  (cd web && npm ci --no-audit --no-fund --loglevel=error)
+else
+  echo "setup: npm is missing: the report will have no 3-D replay and the glTF validator tests fail" >&2
+fi
+echo "setup: ready (.venv, web/node_modules)" >&2
