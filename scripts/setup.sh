@@ -37,9 +37,10 @@ if [ "$want_test" = 1 ]; then
 else
   .venv/bin/python -m pip install -q -e '.[sweep]'  # [sweep]: ray, for gaitforge sweep
 fi
-# web/package-lock.json pins three, esbuild and gltf-validator.
+# web/package-lock.json pins three, esbuild and gltf-validator; the build bundles web/replay.js and three.js into
+# the report's one offline player script, src/gaitforge/media/assets/replay.bundle.js (git-ignored).
 if command -v npm >/dev/null; then
-  (cd web && npm ci --no-audit --no-fund --loglevel=error)
+  (cd web && npm ci --no-audit --no-fund --loglevel=error && npm run --silent build)
 else
   echo "setup: npm is missing: the report will have no 3-D replay and the glTF validator tests fail" >&2
 fi

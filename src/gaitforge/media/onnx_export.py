@@ -19,6 +19,7 @@ import io
 import json
 import logging
 import pickle
+import warnings
 from pathlib import Path
 from typing import Any
 
@@ -94,7 +95,9 @@ def export_onnx(policy_zip: str | Path, vecnorm_pkl: str | Path | None, out: str
     level = log.level
     log.setLevel(logging.ERROR)  # the exporter's notes (missing torchvision ops, progress) are not for the user
     try:
-        with torch.no_grad(), contextlib.redirect_stdout(quiet), contextlib.redirect_stderr(quiet):
+        with torch.no_grad(), contextlib.redirect_stdout(quiet), contextlib.redirect_stderr(quiet), \
+                warnings.catch_warnings():
+            warnings.simplefilter("ignore")
             prog = torch.onnx.export(m, (dummy,), input_names=[INPUT], output_names=[OUTPUT], opset_version=OPSET,
                                      dynamo=True, external_data=False, verbose=False,
                                      dynamic_shapes=({0: torch.export.Dim("batch")},))

@@ -301,6 +301,9 @@ def build_report(paths: list[str | Path], out: str | Path, *, video: bool = True
         chunks.append(f"<h2 id='run-{_e(r.slug)}'>Run {_e(r.name)}</h2>")
         if video:
             chunks.append(walks[r.slug])
+            from ..media.replay import replay_section  # the glTF walk in three.js (issue 31)
+
+            chunks.append(replay_section(r, outdir, seed=seed, steps=video_steps, milestones=milestones, log=log))
         chunks.append("<h3>Bodies</h3><p class='note'>All stills share one camera distance, so sizes compare "
                      "(checker squares are 0.5 m). Genome tables: scales per section, x lateral, y along the "
                      "capsule, z; red above 1, blue below.</p><div class='gallery'>")
