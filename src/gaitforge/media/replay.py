@@ -53,7 +53,7 @@ def replay_section(run, outdir: Path, *, seed: int = 0, steps: int | None = None
 
     lesson = run.final_lesson
     task = run.cfg.task_config(lesson)
-    bodies = [(best, f"best body, end of run")] + [(b, f"best of generation {b.generation}")
+    bodies = [(best, "best body, end of run")] + [(b, f"best of generation {b.generation}")
                                                      for b in reversed(run.milestones(milestones))]
     log(f"recording {run.name}: {len(bodies)} glTF walk{'s' if len(bodies) > 1 else ''} for the 3-D replay ...")
     items, facts = [], []
