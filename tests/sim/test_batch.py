@@ -199,3 +199,60 @@ def test_a_torso_below_min_height_frac_of_its_start_height_is_a_fall(frac, drop,
     assert abs(batch.state[0, batch._iq + 2] - z0) < 0.02 * z0  # it did stand still
     assert bool(res.fell[0]) is falls
     batch.close()
+
+
+def _walk_batch(genomes, seed=0):
+    from gaitforge.run.config import resolve
+
+    cfg = resolve("default")
+    return GoalReachBatch(genomes, cfg.body_config(), cfg.task_config(0), nthread=0, seed=seed)
+
+
+def test_reshape_carries_the_state_over_and_the_torso_moves_on_without_a_jump():
+    """A body that grows its legs by 30 % over 50 control steps, reshaped after every step: the pose, velocities,
+    goal and step count are those before each change; the torso's height and velocity change per step no more
+    than a body of fixed shape's do, up to a few mm and cm/s; and the observed genome is the current one."""
+    from gaitforge.report.gait import morph_genome
+    from gaitforge.task import walk
+
+    a = Genome.default()
+    big = np.ones((8, 3))
+    for sec in ("front_upper_leg", "front_lower_leg", "back_upper_leg", "back_lower_leg"):
+        big[QUADRUPED.section_index[sec], 1] = 1.3
+    b = Genome(big)
+    still, morph = _walk_batch([a]), _walk_batch([a])
+    for sim in (still, morph):
+        sim.reset_env(0)
+    zero = np.zeros((1, morph.nu))
+    jumps = {"still": [], "morph": []}
+    for k in range(1, 51):
+        for name, sim in (("still", still), ("morph", morph)):
+            before = sim.state[0].copy()
+            sim.step(zero)
+            after = sim.state[0]
+            jumps[name].append((abs(after[3] - before[3]), np.abs(after[1 + morph.nq:4 + morph.nq] -
+                                                                  before[1 + morph.nq:4 + morph.nq]).max()))
+        st, goal, steps = morph.state[0].copy(), morph.goal[0].copy(), int(morph.steps[0])
+        g = morph_genome(a, b, k / 50)
+        morph.reshape([g])
+        np.testing.assert_array_equal(morph.state[0], st)
+        np.testing.assert_array_equal(morph.goal[0], goal)
+        assert int(morph.steps[0]) == steps
+        np.testing.assert_allclose(morph.observe()[0][walk.observation_structure(QUADRUPED)["genome"]],
+                                   walk.genome_features(g).astype(np.float32))
+    s, m = np.array(jumps["still"]), np.array(jumps["morph"])
+    assert m[:, 0].max() <= s[:, 0].max() + 0.005  # m per control step
+    assert m[:, 1].max() <= s[:, 1].max() + 0.1  # m/s per control step
+    assert morph.models[0].geom_size[:, 1].sum() > still.models[0].geom_size[:, 1].sum()  # it did grow
+
+
+def test_set_goal_moves_the_goal_mid_episode_and_restarts_the_step_count():
+    sim = _walk_batch([Genome.default()])
+    sim.reset_env(0)
+    for _ in range(5):
+        sim.step(np.zeros((1, sim.nu)))
+    st = sim.state[0].copy()
+    obs = sim.set_goal(0, np.array([-4.0, 3.0]))
+    assert int(sim.steps[0]) == 0 and sim.goal_distance(0) == pytest.approx(np.hypot(-4 - st[1], 3 - st[2]))
+    np.testing.assert_array_equal(sim.state[0], st)
+    np.testing.assert_allclose(obs, sim.observe()[0])

@@ -266,3 +266,38 @@ def test_an_optimised_stand_up_and_tip_over_does_not_pay(walking_return):
         elite = cand[np.argsort(ret)[-6:]]
         mean, std = elite.mean(0), elite.std(0) + 0.05
     assert best < 0.1 * walking_return
+
+
+@pytest.mark.parametrize("bearing_deg", [0.0, 75.0, -140.0, 180.0])
+def test_a_goal_200_m_away_reads_as_a_training_goal_and_keeps_its_bearing(bearing_deg):
+    """The observed distance of a far goal stays within what the training lessons' goals produce (their start
+    distance at most, plus the radius a body may back off before it ends), and the bearing is the true one."""
+    S = walk.observation_structure(QUADRUPED)
+    seen = []  # observed goal distances over training lessons' episodes
+    for lesson in range(len(CFG.lesson_list())):
+        b = _batch([Genome.default()] * 4, CFG.task_config(lesson), seed=lesson)
+        seen += [b.reset_env(i)[S["goal_distance"]][0] for i in range(b.n)]
+    b = _batch([Genome.default()], CFG.task_config(4), seed=1)
+    b.reset_env(0)
+    a = math.radians(bearing_deg)
+    obs = b.set_goal(0, b.state[0, 1:3] + 200.0 * np.array([math.cos(a), math.sin(a)]))
+    assert b.goal_distance(0) == pytest.approx(200.0)
+    assert min(seen) <= obs[S["goal_distance"]][0] <= max(seen)
+    np.testing.assert_allclose(obs[S["goal_bearing"]], [math.sin(a), math.cos(a)], atol=1e-5)
+    # walk-v1 (no bound) shows the raw 200 m: the policy never saw such a number
+    from dataclasses import replace
+    v1 = _batch([Genome.default()], replace(CFG.task_config(4), goal_obs_max=0.0), seed=1)
+    v1.reset_env(0)
+    assert v1.set_goal(0, v1.state[0, 1:3] + [200.0, 0.0])[S["goal_distance"]][0] == pytest.approx(200.0)
+
+
+def test_the_walk_v1_preset_is_the_first_walking_task_and_default_bounds_the_goal_distance():
+    v1 = resolve("walk-v1")
+    assert v1.task.goal_obs_max == 0.0 and v1.drawn_bodies.count == 0
+    assert CFG.task.goal_obs_max == max(les.distance for les in CFG.lesson_list())
+    # everything else of walk-v1 is the default's
+    a, b = v1.to_dict(), CFG.to_dict()
+    for d in (a, b):
+        d["task"].pop("goal_obs_max")
+        d.pop("drawn_bodies")
+    assert a == b

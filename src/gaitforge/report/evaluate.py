@@ -36,15 +36,20 @@ def _time_limit_steps(cfg, distance: float, time_limit: float | None) -> int:
     if time_limit is not None:
         return max(1, int(round(time_limit / dt)))
     lessons = cfg.lesson_list()
-    steps = [(les.distance, cfg.episode_steps(i)) for i, les in enumerate(lessons)]
-    far_enough = [s for d, s in sorted(steps) if d >= distance]
-    return far_enough[0] if far_enough else max(s for _, s in steps)
+    steps = sorted((les.distance, cfg.episode_steps(i)) for i, les in enumerate(lessons))
+    far_enough = [s for d, s in steps if d >= distance]
+    if far_enough:
+        return far_enough[0]
+    d_far, s_far = max(steps, key=lambda x: (x[0], x[1]))
+    return int(math.ceil(s_far * distance / d_far))  # beyond every lesson: the farthest one's time per metre
 
 
-def load_body(run, body: str):
-    """The genome named by ``--body``: 'best', 'default' or a genome JSON file; UserError if unusable."""
+def load_body(run, body):
+    """The genome named by ``--body``: 'best', 'default', a genome JSON file, or a Genome; UserError if unusable."""
     from ..body.genome import Genome, GenomeError, as_plan, violations
 
+    if isinstance(body, Genome):
+        return check_genome(run, body, "body")
     if body == "best":
         b = run.best_genome()
         if b is None:
@@ -58,22 +63,27 @@ def load_body(run, body: str):
         raise UserError(f"--body {body}: {e}") from None
     except OSError as e:
         raise UserError(f"--body {body}: cannot read it: {e.strerror or e}") from None
-    g = as_plan(g, run.cfg.body.body_plan())  # the run's body.tapered decides the shape
+    return check_genome(run, g, f"--body {body}", repair_hint=body)
+
+
+def check_genome(run, g, what: str, repair_hint: str | None = None):
+    """g as a genome of the run's plan; UserError naming ``what`` if it is another plan's or invalid."""
+    from ..body.genome import as_plan, violations
+
+    plan = run.cfg.body.body_plan()
+    g = as_plan(g, plan)  # the run's body.tapered decides the shape
+    if g.plan is not plan:
+        raise UserError(f"{what}: a genome of body plan {g.plan.name!r}, the run's bodies are {plan.name!r}")
     bad = violations(g)
     if bad:
-        raise UserError(f"--body {body}: invalid genome, violates: {', '.join(bad)} "
-                        f"(gaitforge body --genome {body} --repair makes a valid one)")
+        hint = f" (gaitforge body --genome {repair_hint} --repair makes a valid one)" if repair_hint else ""
+        raise UserError(f"{what}: invalid genome, violates: {', '.join(bad)}{hint}")
     return g
 
 
-def evaluate(run, *, body: str = "best", goal_distance: float = 15.0, goal_angle: float = 30.0,
-             episodes: int = 30, seed: int = 0, time_limit: float | None = None) -> dict[str, Any]:
-    """The evaluation document (module docstring) of run `run` (a path or ``runs.RunData``)."""
-    from dataclasses import replace
-
-    from .gait import classify, episode_metrics, replay, run_label
-    from .runs import RunData
-
+def check_episode_args(*, goal_distance: float, goal_angle: float, episodes: int, time_limit: float | None,
+                       course: int = 0, morph_seconds: float = 10.0) -> None:
+    """UserError (one line) for an evaluation argument out of range."""
     if episodes < 1:
         raise UserError(f"--episodes must be >= 1, got {episodes}")
     if not (goal_distance > 0 and math.isfinite(goal_distance)):
@@ -82,23 +92,55 @@ def evaluate(run, *, body: str = "best", goal_distance: float = 15.0, goal_angle
         raise UserError(f"--goal-angle must be in [0, 180] deg, got {goal_angle}")
     if time_limit is not None and not (time_limit > 0 and math.isfinite(time_limit)):
         raise UserError(f"--time-limit must be a finite number of seconds > 0, got {time_limit}")
+    if course < 0:
+        raise UserError(f"--course must be a whole number of goals >= 1, got {course}")
+    if not (morph_seconds > 0 and math.isfinite(morph_seconds)):
+        raise UserError(f"--morph-seconds must be a finite number of seconds > 0, got {morph_seconds}")
+
+
+def eval_task(cfg, goal_distance: float, goal_angle: float, time_limit: float | None):
+    """The evaluation's task: the run's last lesson in the world as configured, with these goals and time limit."""
+    from dataclasses import replace
+
+    last = cfg.task_config(len(cfg.lesson_list()) - 1)
+    return replace(last.at_full_relief(), goal_distance=float(goal_distance), max_goal_angle=float(goal_angle),
+                   max_episode_steps=_time_limit_steps(cfg, goal_distance, time_limit))
+
+
+def evaluate(run, *, body="best", goal_distance: float = 15.0, goal_angle: float = 30.0,
+             episodes: int = 30, seed: int = 0, time_limit: float | None = None, course: int = 0,
+             morph=None, morph_seconds: float = 10.0, policy=None) -> dict[str, Any]:
+    """The evaluation document (module docstring) of run `run` (a path or ``runs.RunData``).
+
+    course > 0: each episode is a course of that many goals (``run_courses``).  morph: a genome file or Genome
+    the body turns into, from ``body``, over ``morph_seconds``.  policy: (act, which) already loaded."""
+    from .gait import classify, episode_metrics, replay, run_label
+    from .runs import RunData
+
+    check_episode_args(goal_distance=goal_distance, goal_angle=goal_angle, episodes=episodes,
+                       time_limit=time_limit, course=course, morph_seconds=morph_seconds)
+    if course and morph is not None:
+        raise UserError("--course and --morph go one at a time")
     if not isinstance(run, RunData):
         run = RunData(run)
     genome = load_body(run, body)
-    act, which = run.load_policy()
+    target = None if morph is None else load_body(run, morph)
+    act, which = policy if policy is not None else run.load_policy()
     cfg = run.cfg
-    last = cfg.task_config(len(cfg.lesson_list()) - 1)
-    task = replace(last.at_full_relief(), goal_distance=float(goal_distance), max_goal_angle=float(goal_angle),
-                   max_episode_steps=_time_limit_steps(cfg, goal_distance, time_limit))
+    task = eval_task(cfg, goal_distance, goal_angle, time_limit)
     _check_policy_fits(run, genome, task, act)
-    trajs = replay(genome, cfg.body_config(), task, act, episodes, seed, world=cfg.world_model())
+    if course:
+        return run_courses(run, genome, act, which, task, course, episodes, seed, goal_distance, goal_angle)
+    trajs = replay(genome, cfg.body_config(), task, act, episodes, seed, world=cfg.world_model(),
+                   morph=None if target is None else (target, float(morph_seconds)))
     per = [episode_metrics(t) for t in trajs]
     labels = [classify(m) for m in per]
     arrived = [m for m in per if m["outcome"] == "reached goal"]
     r = lambda x: None if x is None else round(float(x), 6)  # noqa: E731
     return {
-        "version": FORMAT_VERSION, "run": run.name, "policy": which, "body": body, "world": cfg.world.kind,
-        "genome": genome.to_dict(), "episodes": episodes, "seed": int(seed),
+        "version": FORMAT_VERSION, "run": run.name, "policy": which, "body": body if isinstance(body, str) else "given",
+        "world": cfg.world.kind, "genome": genome.to_dict(), "episodes": episodes, "seed": int(seed),
+        **({} if target is None else {"morph_to": target.to_dict(), "morph_seconds": float(morph_seconds)}),
         "goal_distance_m": float(goal_distance), "goal_angle_deg": float(goal_angle),
         "goal_radius_m": float(task.goal_radius), "time_limit_s": r(task.max_episode_steps * trajs[0].dt),
         "arrivals": r(len(arrived) / episodes), "falls": r(np.mean([m["fall_rate"] for m in per])),
@@ -113,6 +155,75 @@ def evaluate(run, *, body: str = "best", goal_distance: float = 15.0, goal_angle
                          "torso_height_rel": r(m["torso_height_rel"]), "tilt_deg": r(m["tilt_deg"])}
                         for m, lab in zip(per, labels)],
     }
+
+
+def run_courses(run, genome, act, which: str, task, waypoints: int, courses: int, seed: int, goal_distance: float,
+                goal_angle: float) -> dict[str, Any]:
+    """Courses of ``waypoints`` goals in a row, as ML-Agents' Crawler's target moves: the first as a single
+    episode's (``goal_distance``, ``goal_angle``); when one is reached the next appears at a bearing uniform in
+    +-180 deg of the torso's heading and a distance uniform over the run's lessons' range, drawn from
+    ``SeedSequence([seed, course, 'cour'])``.  Each goal has the time limit of the farthest one; a fall ends the
+    course.  Course c's start is episode c's of a single-goal evaluation (``gait.episode_rng_state``)."""
+    from dataclasses import replace
+
+    from ..sim.backend import make_backend
+    from .gait import episode_rng_state
+
+    cfg = run.cfg
+    dists = [les.distance for les in cfg.lesson_list()]
+    lo, hi = min(dists), max(dists)
+    task = replace(task, max_episode_steps=max(task.max_episode_steps, _time_limit_steps(cfg, hi, None)))
+    sim = make_backend([genome], cfg.body_config(), task, nthread=0, seed=seed, textures=False,
+                       world=cfg.world_model())
+    per = []
+    try:
+        for c in range(courses):
+            sim.set_rng_states([episode_rng_state(seed, c)])
+            obs = sim.reset_env(0)
+            rng = np.random.default_rng(np.random.SeedSequence([seed, c, 0x636F7572]))  # 'cour'
+            reached, steps, end = 0, 0, None
+            while end is None:
+                r = sim.step(np.asarray(act(obs), dtype=np.float64)[None, :])
+                obs, steps = r.obs[0], steps + 1
+                if r.reached[0]:
+                    reached += 1
+                    if reached == waypoints:
+                        end = "completed"
+                        break
+                    w, x, y, z = sim.root_pose(0)[3:7]
+                    yaw = math.atan2(2.0 * (x * y + w * z), 1.0 - 2.0 * (y * y + z * z))
+                    d, b = rng.uniform(lo, hi), yaw + math.radians(rng.uniform(-180.0, 180.0))
+                    obs = sim.set_goal(0, sim.root_pose(0)[0:2] + d * np.array([math.cos(b), math.sin(b)]))
+                elif r.fell[0]:
+                    end = "fell"
+                elif r.unstable[0]:
+                    end = "unstable simulation"
+                elif r.truncated[0]:
+                    end = "time out"
+            per.append({"waypoints_reached": reached, "outcome": end, "duration_s": round(steps * sim.control_dt, 6)})
+    finally:
+        sim.close()
+    done = [p for p in per if p["outcome"] == "completed"]
+    return {
+        "version": FORMAT_VERSION, "run": run.name, "policy": which, "world": cfg.world.kind,
+        "genome": genome.to_dict(), "courses": courses, "waypoints": waypoints, "seed": int(seed),
+        "goal_distance_m": float(goal_distance), "goal_angle_deg": float(goal_angle),
+        "waypoint_distance_m": [float(lo), float(hi)], "goal_radius_m": float(task.goal_radius),
+        "time_limit_per_goal_s": round(task.max_episode_steps * sim.control_dt, 6),
+        "courses_completed": round(len(done) / courses, 6),
+        "waypoints_reached_mean": round(float(np.mean([p["waypoints_reached"] for p in per])), 6),
+        "falls": round(sum(p["outcome"] == "fell" for p in per) / courses, 6),
+        "per_course": per,
+    }
+
+
+def describe_courses(doc: dict[str, Any]) -> str:
+    lo, hi = doc["waypoint_distance_m"]
+    return (f"{doc['run']}: {doc['courses']} courses of {doc['waypoints']} goals (the first {doc['goal_distance_m']:g} m "
+            f"within +-{doc['goal_angle_deg']:g} deg, then {lo:g}-{hi:g} m at any bearing; radius "
+            f"{doc['goal_radius_m']:g} m, {doc['time_limit_per_goal_s']:g} s a goal), seed {doc['seed']}:\n"
+            f"  courses completed {100 * doc['courses_completed']:.0f} %, goals reached per course "
+            f"{doc['waypoints_reached_mean']:.1f} of {doc['waypoints']}, falls {100 * doc['falls']:.0f} %")
 
 
 def _check_policy_fits(run, genome, task, act) -> None:
@@ -168,6 +279,22 @@ def add_eval_commands(sub) -> None:
     e.add_argument("--time-limit", type=float, metavar="S",
                    help="episode limit in s (default: that of the run's first lesson at least this far)")
     e.add_argument("--json", metavar="FILE", help="also write the figures as JSON")
+    e.add_argument("--course", type=int, metavar="N",
+                   help="each episode a course of N goals in a row: when one is reached the next appears at any "
+                        "bearing, at a distance within the run's lessons' range; reports the share of courses "
+                        "completed (courses_completed) and the goals reached")
+    e.add_argument("--bodies", metavar="DIR|FILE.jsonl|random:N",
+                   help="evaluate every body of a set (genome files in a folder, a JSONL file, or the N bodies "
+                        "'gaitforge body --random N --seed S' draws, S from --seed): a table per body, the share of "
+                        "bodies walked (>= 80 %% arrivals) and each body's distance to the nearest trained body")
+    e.add_argument("--figure", metavar="FILE.png",
+                   help="with --bodies: the zero-shot curve, arrivals against that distance (default: beside --json)")
+    e.add_argument("--morph", metavar="A.json:B.json",
+                   help="the body changes shape while it walks, from genome A to genome B (the policy is told the "
+                        "current genome); 'best' and 'default' may stand for a genome file")
+    e.add_argument("--morph-seconds", type=float, default=10.0, metavar="T",
+                   help="seconds the --morph takes (default 10)")
+    e.add_argument("--no-progress", action="store_true", help="no progress bar (--bodies)")
     e.set_defaults(func=_eval)
 
 
@@ -179,9 +306,45 @@ def _eval(args) -> int:
     out = Path(args.json) if args.json else None
     if out is not None and out.is_dir():
         raise UserError(f"--json {out} is a directory")
-    doc = evaluate(args.run, body=args.body, goal_distance=args.goal_distance, goal_angle=args.goal_angle,
-                   episodes=args.episodes, seed=args.seed, time_limit=args.time_limit)
-    print(describe(doc))
+    if args.course is not None and args.course < 1:
+        raise UserError(f"--course must be a whole number of goals >= 1, got {args.course}")
+    given = [f for f, v in (("--course", args.course), ("--bodies", args.bodies), ("--morph", args.morph)) if v]
+    if len(given) > 1:
+        raise UserError(f"{' and '.join(given)} go one at a time")
+    if args.figure and not args.bodies:
+        raise UserError("--figure goes with --bodies")
+    if args.bodies:
+        from .bodies import describe_bodies, evaluate_bodies, plot_zero_shot
+
+        doc = evaluate_bodies(args.run, args.bodies, seed=args.seed, goal_distance=args.goal_distance,
+                              goal_angle=args.goal_angle, episodes=args.episodes, time_limit=args.time_limit,
+                              progress=not args.no_progress)
+        print(describe_bodies(doc))
+        fig = Path(args.figure) if args.figure else (out.with_suffix(".png") if out is not None else None)
+        if fig is not None:
+            try:
+                print(f"wrote {plot_zero_shot([doc], fig)}")
+            except OSError as e:
+                raise UserError(f"cannot write {fig}: {e.strerror or e}") from None
+    elif args.course:
+        from .evaluate import describe_courses
+
+        doc = evaluate(args.run, body=args.body, goal_distance=args.goal_distance, goal_angle=args.goal_angle,
+                       episodes=args.episodes, seed=args.seed, time_limit=args.time_limit, course=args.course)
+        print(describe_courses(doc))
+    else:
+        morph = None
+        if args.morph:
+            parts = args.morph.split(":")
+            if len(parts) != 2 or not all(parts):
+                raise UserError(f"--morph {args.morph}: expected A.json:B.json")
+            if args.body != "best":
+                raise UserError("--morph names its first body itself: leave --body out")
+            args.body, morph = parts
+        doc = evaluate(args.run, body=args.body, goal_distance=args.goal_distance, goal_angle=args.goal_angle,
+                       episodes=args.episodes, seed=args.seed, time_limit=args.time_limit, morph=morph,
+                       morph_seconds=args.morph_seconds)
+        print(describe(doc))
     if out is not None:
         try:
             out.parent.mkdir(parents=True, exist_ok=True)

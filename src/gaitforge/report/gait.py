@@ -331,12 +331,22 @@ def episode_rng_state(seed: int, episode: int) -> dict:
     return np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(episode,))).bit_generator.state
 
 
+def morph_genome(a, b, u: float):
+    """The body a share u in [0, 1] of the way from genome a to b: each scale's log moves linearly, then repaired."""
+    from ..body.genome import Genome, repair
+
+    u = min(max(float(u), 0.0), 1.0)
+    return repair(Genome(np.exp((1.0 - u) * np.log(a.scales) + u * np.log(b.scales)), a.plan))
+
+
 def replay(genome, body_cfg, task_cfg, act: Callable[[np.ndarray], np.ndarray], episodes: int,
-           seed: int = 0, world=None) -> list[Trajectory]:
+           seed: int = 0, world=None, morph=None) -> list[Trajectory]:
     """Run `episodes` deterministic episodes of `genome` under policy `act` and record them.
 
     Episode i is seeded from (seed, i) (``episode_rng_state``); every episode runs to its end
-    (goal, fall, time limit or unstable simulation).
+    (goal, fall, time limit or unstable simulation).  ``morph`` (B, seconds): the body changes shape while it
+    walks, from `genome` to genome B over that many seconds (``morph_genome`` after every control step,
+    ``Backend.reshape``); the policy sees the current genome.
     """
     from ..sim.backend import make_backend
     from ..task import goal_reach
@@ -351,15 +361,22 @@ def replay(genome, body_cfg, task_cfg, act: Callable[[np.ndarray], np.ndarray], 
         dt = sim.control_dt
         out = []
         for i in range(episodes):
+            if morph is not None and i > 0:
+                sim.set_bodies([genome])  # each episode starts from the first body
             sim.set_rng_states([episode_rng_state(seed, i)])
             obs = sim.reset_env(0)
             goal = sim.goal_position(0)
             pose = [over_ground(sim)]  # (7,) torso position (z over the terrain) and quaternion
             feet = [sim.foot_contacts(0)[active]]
             outcome = None
+            k = 0
             while outcome is None:
                 r = sim.step(np.asarray(act(obs), dtype=np.float64)[None, :])
                 obs = r.obs[0]
+                k += 1
+                if morph is not None and (k - 1) * dt < morph[1]:
+                    sim.reshape([morph_genome(genome, morph[0], k * dt / morph[1])])
+                    obs = sim.observe(slice(0, 1))[0]
                 pose.append(over_ground(sim))
                 feet.append(sim.foot_contacts(0)[active])
                 outcome = outcome_of(bool(r.reached[0]), bool(r.fell[0]), bool(r.unstable[0]),

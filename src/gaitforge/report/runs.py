@@ -81,6 +81,7 @@ class RunData:
             self.metrics = self.dir.metrics()
             self.population = self.dir.population()
             self.history = self.dir.best_history()
+            self.drawn = self.dir.drawn()  # the bodies drawn beside the population (drawn_bodies)
             self.lessons = sorted(self.dir.lessons(), key=lambda x: (int(x["step"]), int(x["lesson"])))
             for rec in self.population + self.history:
                 rec["_genome"] = Genome.from_dict(rec["genome"])

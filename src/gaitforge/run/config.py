@@ -35,6 +35,7 @@ from ..task.walk import WEIGHTS
 from ..world.arena import ArenaConfig
 from ..world.base import World
 from ..world.kinds import WorldSection, make_world, validate_section
+from .design import DrawnBodiesConfig
 
 __all__ = ["ConfigError", "PRESETS", "PRESET_HELP", "RunConfig", "parse_set", "load_yaml", "resolve", "yaml_load"]
 
@@ -58,6 +59,9 @@ class TaskSection:
     #: walk: observe the terrain's height at 12 points around the torso (task/walk.py SCAN_POINTS), less that
     #: under it (zeros on flat ground)
     height_scan: bool = False
+    #: walk: m, the largest goal distance the observation shows (0: no bound); a farther goal reads as this far
+    #: (the last lesson's distance), so a goal 200 m away looks like the goals the policy trained on
+    goal_obs_max: float = 25.0
     #: walk: weight of each reward term (task/walk.py): walk, arrival, action, fall, healthy
     rewards: dict[str, float] = field(default_factory=lambda: dict(WEIGHTS))
 
@@ -109,11 +113,18 @@ class RunConfig:
     #: the world the bodies walk in: kind 'flat' (the default), 'rough', 'slope', 'steps', 'water', 'amphibious',
     #: and each kind's parameters (world/<kind>.py)
     world: WorldSection = field(default_factory=WorldSection)
+    #: bodies drawn afresh each generation and trained beside the population (run/design.py)
+    drawn_bodies: DrawnBodiesConfig = field(default_factory=DrawnBodiesConfig)
 
     # ------------------------------------------------------------------ derived
     @property
+    def n_bodies(self) -> int:
+        """Bodies stepped together each generation: the population and the drawn bodies."""
+        return self.population + self.drawn_bodies.count
+
+    @property
     def steps_per_individual(self) -> int:
-        return self.round_steps // self.population
+        return self.round_steps // self.n_bodies
 
     def body_config(self) -> BodyConfig:
         return self.body
@@ -140,7 +151,8 @@ class RunConfig:
                           torque_cost=t.torque_cost, reset_noise=t.reset_noise, max_tilt_deg=t.max_tilt_deg,
                           min_height_frac=t.min_height_frac, kind=t.kind, target_speed=t.target_speed,
                           rewards=tuple(sorted(t.rewards.items())), relief=les.relief,
-                          relief_spread=les.relief_spread, height_scan=t.height_scan)
+                          relief_spread=les.relief_spread, height_scan=t.height_scan,
+                          goal_obs_max=float(t.goal_obs_max))
 
     def to_dict(self) -> dict[str, Any]:
         return dataclasses.asdict(self)
@@ -159,9 +171,11 @@ class RunConfig:
     def validate(self) -> None:
         need(0 <= self.seed <= SEED_MAX, "seed", self.seed, f"must be in [0, {SEED_MAX}]")
         need(self.population >= 2, "population", self.population, "must be >= 2")
-        need(self.round_steps >= self.population, "round_steps", self.round_steps, "must be >= population")
-        need(self.round_steps % self.population == 0, "round_steps", self.round_steps,
-             f"must be a multiple of population ({self.population})")
+        self.drawn_bodies.validate("drawn_bodies")
+        need(self.round_steps >= self.n_bodies, "round_steps", self.round_steps,
+             "must be >= population + drawn_bodies.count")
+        need(self.round_steps % self.n_bodies == 0, "round_steps", self.round_steps,
+             f"must be a multiple of population + drawn_bodies.count ({self.n_bodies})")
         need(self.total_steps >= self.round_steps, "total_steps", self.total_steps, "must be >= round_steps")
         need(self.nthread >= 0, "nthread", self.nthread, "must be >= 0")
         need(self.checkpoint_every >= 1, "checkpoint_every", self.checkpoint_every, "must be >= 1")
@@ -170,6 +184,9 @@ class RunConfig:
         t = self.task
         need(t.kind in TASK_KINDS, "task.kind", t.kind, f"must be one of {list(TASK_KINDS)}")
         need(t.target_speed > 0, "task.target_speed", t.target_speed, "must be > 0")
+        need(isinstance(t.goal_obs_max, (int, float)) and not isinstance(t.goal_obs_max, bool)
+             and math.isfinite(t.goal_obs_max) and t.goal_obs_max >= 0, "task.goal_obs_max", t.goal_obs_max,
+             "must be a distance in m >= 0 (0: the observed goal distance is not bounded)")
         need(not t.height_scan or t.kind == "walk", "task.height_scan", t.height_scan,
              "needs task.kind 'walk' (the seed's observation has no scan)")
         need(isinstance(t.rewards, dict), "task.rewards", t.rewards, "must be a mapping of term: weight")
@@ -212,7 +229,7 @@ class RunConfig:
                 steps = self.episode_steps(i)
                 need(steps <= self.steps_per_individual, f"curriculum.lessons[{i}]", les,
                      f"its episodes ({steps} control steps) do not fit in a round's {self.steps_per_individual} "
-                     f"steps per body (round_steps / population): no episode could end")
+                     f"steps per body (round_steps / (population + drawn_bodies.count)): no episode could end")
         need(0 <= c.start_lesson < len(c.lessons), "curriculum.start_lesson", c.start_lesson,
              f"must index the {len(c.lessons)} lessons")
         need(c.min_lesson_length >= 0, "curriculum.min_lesson_length", c.min_lesson_length, "must be >= 0")
@@ -235,6 +252,7 @@ _LATER_KEYS: dict[tuple[str, ...], Any] = {
     ("task", "rewards", "retreat"): 0.0,  # the retreat term
     ("curriculum", "exam_episodes"): 0,  # exams, before they were on by default
     ("champion_episodes",): 0,  # best/ was the fittest body of the last generation
+    ("task", "goal_obs_max"): 0.0,  # the observed goal distance was not bounded
 }
 
 
@@ -288,7 +306,8 @@ def deep_merge(base: dict[str, Any], over: dict[str, Any]) -> dict[str, Any]:
 _SEED_SYSTEM: dict[str, Any] = {
     "total_steps": 1_000_000, "round_steps": 5000, "fitness": "last_return", "champion_episodes": 0,
     "body": {"actuation": "joint_motor", "stiffness": 0.0},
-    "task": {"kind": "seed", "max_episode_steps": 500, "max_tilt_deg": 180.0, "min_height_frac": 0.0},
+    "task": {"kind": "seed", "max_episode_steps": 500, "max_tilt_deg": 180.0, "min_height_frac": 0.0,
+             "goal_obs_max": 0.0},  # the walking task's bound: not the seed's observation
     "curriculum": {"lessons": [{k: v for k, v in dataclasses.asdict(x).items()
                                 if k not in ("time_limit", "relief", "relief_spread")}
                                for x in SEED_LESSONS],  # no relief: the seed's task has no terrain worlds
@@ -306,8 +325,15 @@ def _seed_preset(torque: float, mutate: bool) -> dict[str, Any]:
                                      "ppo": {"n_epochs": 5, "net_arch": [256, 256]}})
 
 
+#: The walking task as first released (the default run until the observed goal distance was bounded and bodies
+#: were drawn beside the population): kept bit for bit, as Gymnasium keeps Ant-v4 beside Ant-v5.
+_WALK_V1: dict[str, Any] = {"task": {"goal_obs_max": 0.0}, "drawn_bodies": {"count": 0}}
+
 PRESETS: dict[str, dict[str, Any]] = {
     "default": {},
+    "walk-v1": _WALK_V1,
+    # One policy for any body: as many bodies drawn each generation as bred, over twice the steps.
+    "generalist": {"total_steps": 3_000_000, "round_steps": 20_000, "drawn_bodies": {"count": 10}},
     # The seed's system at the seed's 1 M-step default (the default preset before the walking task).
     "seed": _SEED_SYSTEM,
     "seed-model1": _seed_preset(125.0, True),
@@ -322,6 +348,8 @@ PRESETS: dict[str, dict[str, Any]] = {
 }
 PRESET_HELP = {
     "default": "the walking task: 1.5 M steps, T = 250, PD servos with springs, mutation on",
+    "walk-v1": "the walking task's first version (unbounded goal distance in the observation, no drawn bodies)",
+    "generalist": "one policy for any body: 10 bred and 10 freshly drawn bodies a generation, 3 M steps",
     "seed": "the seed's task and curriculum at 1 M steps (the default before the walking task)",
     "seed-model1": "seed model 1: T = 125, mutation, 3 M steps",
     "seed-model2": "seed model 2: T = 250, mutation, 3 M steps",

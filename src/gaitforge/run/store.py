@@ -215,13 +215,17 @@ class RunDir:
 
     # ------------------------------------------------------------------ tables
     def append_generation(self, metrics: dict[str, Any], individuals: list[dict[str, Any]],
-                          best: dict[str, Any]) -> None:
-        """Append one generation's metrics row, population records and best record (fsynced)."""
-        with open(self.path / "population.jsonl", "a") as f:
-            for rec in individuals:
-                f.write(json.dumps(rec) + "\n")
-            f.flush()
-            os.fsync(f.fileno())
+                          best: dict[str, Any], drawn: list[dict[str, Any]] = ()) -> None:
+        """Append one generation's metrics row, population records, drawn bodies' records (drawn.jsonl, only
+        when there are any) and best record (fsynced)."""
+        for name, recs in (("population.jsonl", individuals), ("drawn.jsonl", drawn)):
+            if name == "drawn.jsonl" and not recs:
+                continue
+            with open(self.path / name, "a") as f:
+                for rec in recs:
+                    f.write(json.dumps(rec) + "\n")
+                f.flush()
+                os.fsync(f.fileno())
         with open(self.path / "best" / "history.jsonl", "a") as f:
             f.write(json.dumps(best) + "\n")
             f.flush()
@@ -260,6 +264,11 @@ class RunDir:
     def population(self) -> list[dict[str, Any]]:
         return _read_jsonl(self.path / "population.jsonl")
 
+    def drawn(self) -> list[dict[str, Any]]:
+        """The drawn bodies' records (``drawn_bodies``; none in a run without them)."""
+        p = self.path / "drawn.jsonl"
+        return _read_jsonl(p) if p.exists() else []
+
     def best_history(self) -> list[dict[str, Any]]:
         p = self.path / "best" / "history.jsonl"
         return _read_jsonl(p) if p.exists() else []
@@ -283,7 +292,7 @@ class RunDir:
 
     def truncate_to(self, generation: int) -> None:
         """Drop every record of generations after `generation` (-1 drops all), atomically per file."""
-        for name in ("population.jsonl", "best/history.jsonl"):
+        for name in ("population.jsonl", "drawn.jsonl", "best/history.jsonl"):
             p = self.path / name
             if p.exists():
                 keep = [json.dumps(rec) for rec in _read_jsonl(p) if rec["generation"] <= generation]

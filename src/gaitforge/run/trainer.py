@@ -35,7 +35,7 @@ from ..sim.vec_env import EpisodeRecord, PopulationVecEnv, RoundStats
 from ..task.curriculum import Curriculum
 from ..world.scene import export_mjcf
 from .config import RunConfig
-from .design import Individual, individuals, restore_search, start_search
+from .design import Individual, draw_bodies, individuals, restore_search, start_search
 from .store import RunDir, RunDirError, atomic_write
 
 STATE_VERSION = 1
@@ -80,7 +80,7 @@ class Trainer:
         self.wall_time = 0.0
         self._best_exported = None  # the genome whose MJCF best/body.xml holds
         self._warned_unstable = False
-        genomes = [i.genome for i in individuals(self.search, self.plan)]
+        genomes = self._bodies(individuals(self.search, self.plan))
         self.venv = PopulationVecEnv(genomes, cfg.body_config(), cfg.task_config(self.curriculum.lesson),
                                      nthread=cfg.nthread, seed=cfg.seed, world=cfg.world_model())
         self.env = make_vec_normalize(self.venv, cfg.ppo, cfg.ppo.gamma)
@@ -200,10 +200,15 @@ class Trainer:
         return tqdm(total=self.cfg.total_steps, initial=self.steps, unit="step", unit_scale=True,
                     dynamic_ncols=True, desc="train", smoothing=0.3)
 
+    def _bodies(self, pop: list[Individual]) -> list:
+        """The genomes of a generation's round: the population's, then the generation's drawn bodies."""
+        genomes = [i.genome for i in pop]
+        return genomes + draw_bodies(self.cfg.drawn_bodies, self.plan, genomes, self.cfg.seed, self.search.generation)
+
     def _play_round(self, pop: list[Individual]) -> RoundStats:
-        """The population's bodies in the sim at the current lesson; PPO collects a round and updates once."""
+        """The round's bodies in the sim at the current lesson; PPO collects a round and updates once."""
         self.venv.set_task(self.cfg.task_config(self.curriculum.lesson))
-        self.venv.set_bodies([i.genome for i in pop])
+        self.venv.set_bodies(self._bodies(pop))
         self.learner.restart_episodes(self.env.reset())
         self.learner.learn_round()  # SB3 records its train/ scalars in the shared logger
         return self.venv.stats
@@ -211,7 +216,7 @@ class Trainer:
     def _score(self, pop: list[Individual], stats: RoundStats) -> RoundResult:
         """Fitness of each body; the curriculum sees the episodes; the search breeds the next generation."""
         gen = self.search.generation
-        fitness = stats.fitness(self.cfg.fitness)
+        fitness = stats.fitness(self.cfg.fitness)[:len(pop)]  # the drawn bodies' are not the search's
         episodes = stats.episodes()
         lesson = self.curriculum.lesson
         advanced = self.curriculum.update([e.ret for e in episodes], [e.reached for e in episodes])
@@ -261,6 +266,11 @@ class Trainer:
             "fitness": float(fitness[k]), "elite": ind.elite, "episodes": len(r.stats.completed[k]),
             "reached_goal": sum(e.reached for e in r.stats.completed[k]),
         } for k, ind in enumerate(r.population)]
+        n_pop = len(r.population)
+        drawn = [{"generation": r.generation, "genome": g.to_dict(), "episodes": len(eps),
+                  "reached_goal": sum(e.reached for e in eps),
+                  "mean_return": float(np.mean([e.ret for e in eps])) if eps else None}
+                 for g, eps in zip(self.venv.backend.genomes[n_pop:], r.stats.completed[n_pop:])]
         les = self.curriculum.lessons[r.lesson]
         row = {
             "generation": r.generation, "steps": self.steps, "lesson": r.lesson,
@@ -274,7 +284,8 @@ class Trainer:
         }
         best = r.population[r.best]
         self.run.append_generation(row, records, {"generation": r.generation, "id": best.id,
-                                                  "genome": best.genome.to_dict(), "fitness": float(fitness[r.best])})
+                                                  "genome": best.genome.to_dict(), "fitness": float(fitness[r.best])},
+                                  drawn)
         if r.exam is not None and not r.advanced:
             self._say(f"generation {r.generation}: exam of lesson {r.lesson}, {r.exam:.0%} arrived (not passed)",
                       bar, sys.stdout)

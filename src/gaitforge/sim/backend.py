@@ -96,6 +96,20 @@ class Backend(abc.ABC):
     def step(self, action: np.ndarray) -> StepResult:
         """Advance every env one control step under actions (N, nu); ended envs are not reset."""
 
+    @abc.abstractmethod
+    def observe(self, envs: slice = slice(None)) -> np.ndarray:
+        """Observations (n, obs_size) of the envs in ``envs`` (default all N) in their current state, a fresh array."""
+
+    @abc.abstractmethod
+    def set_goal(self, i: int, xy: np.ndarray) -> np.ndarray:
+        """Move env i's goal to xy (2,) m, world frame, mid-episode (a course's next waypoint): its step count
+        restarts, the body keeps its state; its observation (obs_size,) towards the new goal."""
+
+    @abc.abstractmethod
+    def reshape(self, genomes: list) -> None:
+        """Give every env a new body of the same plan mid-episode (a body that changes shape as it walks): the
+        state (pose, velocities, goal, step count) carries over; the observed genome is the new one."""
+
     @property
     @abc.abstractmethod
     def control_dt(self) -> float:

@@ -360,6 +360,27 @@ class GoalReachBatch(Backend):
         self.last_action[i] = 0.0
         return self.observe(slice(i, i + 1))[0]
 
+    def set_goal(self, i: int, xy: np.ndarray) -> np.ndarray:
+        self.goal[i] = np.asarray(xy, dtype=np.float64)
+        self.dist[i] = float(np.linalg.norm(self.goal[i] - self.state[i, self._iq:self._iq + 2]))
+        self.steps[i] = 0
+        return self.observe(slice(i, i + 1))[0]
+
+    def reshape(self, genomes: list[Genome]) -> None:
+        """The new bodies' models in place of the old, with each env's physics state copied over: the hinge angles
+        and the free joint's pose and velocities are the same numbers of the same joints.  Each env's reference height
+        (start_z) scales with its rest height, so the observed and judged height stays a share of the body's own."""
+        if len(genomes) != self.n:
+            raise ValueError(f"expected {self.n} genomes, got {len(genomes)}")
+        keep = {k: getattr(self, k).copy() for k in ("goal", "dist", "feet", "steps", "start_z", "ground",
+                                                     "last_action")}
+        state, rest_z = self.state.copy(), self._rest[:, self._iq + 2].copy()
+        self.set_bodies(genomes)
+        for k, v in keep.items():
+            getattr(self, k)[:] = v
+        self.start_z *= self._rest[:, self._iq + 2] / rest_z
+        self.state[:] = state
+
     def _set_on_terrain(self, i: int, rng: np.random.Generator) -> None:
         """Env i's episode terrain from its generator, and its body lifted by the terrain height under the torso
         (its feet then stand on the terrain as they stood on the flat floor); start_z stays the height over it."""
@@ -393,7 +414,7 @@ class GoalReachBatch(Backend):
             q, v = st[:, self._iq:self._iv], st[:, self._iv:self._iv + self.nv]
             out = np.empty((q.shape[0], self.obs_size), dtype=np.float32)
             walk.observe_rows(q, v, self.feet[envs], self.last_action[envs], self.features[envs], self.goal[envs],
-                              self.start_z[envs], self.ground[envs], out)
+                              self.start_z[envs], self.ground[envs], float(self.task.goal_obs_max), out)
             if self._scan_at is not None:
                 self._scan(envs, out)
             return out

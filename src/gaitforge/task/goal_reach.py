@@ -115,6 +115,8 @@ class TaskConfig:
     relief: float = 1.0  #: the lesson's share of a graded world's relief (curriculum.Lesson.relief)
     relief_spread: float = 0.0  #: each episode's relief is uniform in [relief - relief_spread, relief]
     height_scan: bool = False  #: walk: observe the terrain's heights around the torso (walk.SCAN_POINTS)
+    #: walk: m, the largest goal distance the observation shows (0: none); a farther goal reads as this far
+    goal_obs_max: float = 0.0
 
     def at_full_relief(self) -> "TaskConfig":
         """This task in the world as configured: relief 1, no spread (what eval and the worlds page show)."""
@@ -129,6 +131,7 @@ class TaskConfig:
             "reset_noise": self.reset_noise >= 0, "max_tilt_deg": 0 < self.max_tilt_deg <= 180,
             "min_height_frac": 0 <= self.min_height_frac < 1, "relief": 0 <= self.relief <= 1,
             "relief_spread": 0 <= self.relief_spread <= self.relief,
+            "goal_obs_max": self.goal_obs_max >= 0 and math.isfinite(self.goal_obs_max),
         }
         for k, ok in checks.items():
             if not ok:

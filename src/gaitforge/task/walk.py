@@ -15,7 +15,7 @@ body plan; the indices below are the quadruped's, 140 in all):
 | 1-3     | torso linear velocity, torso frame                                  | m/s    |
 | 4-6     | torso angular velocity, torso frame                                 | rad/s  |
 | 7-9     | gravity direction, torso frame (0, 0, -1 when level)                | unit   |
-| 10      | horizontal distance to the goal                                     | m      |
+| 10      | horizontal distance to the goal, at most ``goal_obs_max`` (if > 0)  | m      |
 | 11-12   | sin, cos of the goal's bearing from the heading (+ = to the left)   | 1      |
 | 13-45   | hinge angles from the rest pose, 11 parts x (x, y, z)               | rad    |
 | 46-78   | hinge velocities                                                    | rad/s  |
@@ -185,9 +185,9 @@ def add_plugin_terms(ctx: StepContext, weights: np.ndarray, values: np.ndarray) 
 
 # The numbers the outcome kernel takes, in this order (``params``).
 PARAMS = ("cos_max_tilt", "min_height_frac", "max_steps", "goal_radius", "target_speed", "control_dt",
-          "frame_skip") + tuple(f"w_{t}" for t in REWARD_TERMS)
+          "frame_skip") + tuple(f"w_{t}" for t in REWARD_TERMS) + ("goal_obs_max",)
 (_COS, _MINH, _MAXS, _RAD, _VSTAR, _CDT, _FSKIP, _WWALK, _WARR, _WACT, _WFALL, _WHEALTHY,
- _WRETREAT) = range(len(PARAMS))
+ _WRETREAT, _DMAX) = range(len(PARAMS))
 
 def genome_features(genome: Genome) -> np.ndarray:
     """(genome_size,) the genome's scales on a log scale, its plan's bounds mapped to -1 and +1
@@ -203,14 +203,15 @@ def make_params(task, control_dt: float) -> np.ndarray:
     w = {**WEIGHTS, **dict(task.rewards)}
     cos_tilt = math.cos(math.radians(task.max_tilt_deg)) if task.max_tilt_deg < 180.0 else -2.0
     return np.array([cos_tilt, task.min_height_frac, task.max_episode_steps, task.goal_radius, task.target_speed,
-                     control_dt, task.frame_skip] + [float(w[t]) for t in REWARD_TERMS], dtype=np.float64)
+                     control_dt, task.frame_skip] + [float(w[t]) for t in REWARD_TERMS] + [task.goal_obs_max],
+                    dtype=np.float64)
 
 
 @njit(cache=True)
 def _observe_row(qpos, qvel, feet, last_action, features, gx: float, gy: float, start_z: float, ground: float,
-                 out) -> None:
+                 dmax: float, out) -> None:
     """One observation row (module table) into out (observation_size,) float32; ground: terrain height (m) under
-    the torso."""
+    the torso; dmax: the largest goal distance observed (m; 0: no bound)."""
     w, x, y, z = qpos[3], qpos[4], qpos[5], qpos[6]
     # Torso rotation matrix R (columns: the torso's x, y, z axes in world frame).
     r00 = 1.0 - 2.0 * (y * y + z * z)
@@ -235,7 +236,7 @@ def _observe_row(qpos, qvel, feet, last_action, features, gx: float, gy: float, 
     out[9] = -r22
     dx, dy = gx - qpos[0], gy - qpos[1]
     d = math.sqrt(dx * dx + dy * dy)
-    out[10] = d
+    out[10] = min(d, dmax) if dmax > 0.0 else d  # a far goal reads as one at the edge of the training range
     hn = math.sqrt(r00 * r00 + r10 * r10)
     if hn > 1e-9 and d > 1e-9:
         fx, fy = r00 / hn, r10 / hn
@@ -259,12 +260,12 @@ def _observe_row(qpos, qvel, feet, last_action, features, gx: float, gy: float, 
 
 
 @njit(cache=True)
-def observe_rows(qpos, qvel, feet, last_action, features, goal, start_z, ground, out) -> None:
+def observe_rows(qpos, qvel, feet, last_action, features, goal, start_z, ground, dmax, out) -> None:
     """Observations of N envs into out (N, observation_size) float32; ground (N,) terrain heights (m) under the
-    torsos."""
+    torsos; dmax: the largest goal distance observed (``goal_obs_max``)."""
     for i in range(qpos.shape[0]):
         _observe_row(qpos[i], qvel[i], feet[i], last_action[i], features[i], goal[i, 0], goal[i, 1], start_z[i], ground[i],
-                     out[i])
+                     dmax, out[i])
 
 
 @njit(cache=True)
@@ -334,4 +335,4 @@ def step_outcome(qpos, qvel, xy_before, sens, feet_adr, fall_adr, goal, dist, ct
         for k in range(nu):
             last_action[i, k] = ctrl[i, k]
         _observe_row(qpos[i], qvel[i], feet[i], last_action[i], features[i], goal[i, 0], goal[i, 1], start_z[i], ground[i],
-                     obs[i])
+                     params[_DMAX], obs[i])

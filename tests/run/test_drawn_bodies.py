@@ -1,0 +1,103 @@
+"""drawn_bodies: bodies drawn afresh each generation train beside the population (the generalist mode)."""
+
+import json
+import signal
+import subprocess
+import sys
+import time
+
+import numpy as np
+import pytest
+
+from gaitforge.body.genome import Genome, is_valid
+from gaitforge.body.plan import get_plan
+from gaitforge.config import ConfigError
+from gaitforge.run.config import resolve
+from gaitforge.run.design import DrawnBodiesConfig, draw_bodies
+from gaitforge.run.store import RunDir
+
+TINY_DRAWN = ["--preset", "tiny", "--set", "drawn_bodies.count=4", "--set", "round_steps=800"]
+
+
+def _jsonl(path):
+    return [json.loads(x) for x in path.read_text().splitlines() if x.strip()]
+
+
+def test_a_tiny_generalist_run_trains_on_bodies_it_did_not_breed(tmp_path, run_cli):
+    out = tmp_path / "run"
+    run_cli("train", *TINY_DRAWN, "--out", out, "--no-progress", check=True)
+    pop, drawn = _jsonl(out / "population.jsonl"), _jsonl(out / "drawn.jsonl")
+    gens = sorted({r["generation"] for r in pop})
+    assert gens == [0, 1, 2] and len(pop) == 4 * 3 and len(drawn) == 4 * 3
+    bred = {Genome.from_dict(r["genome"]) for r in pop}
+    seen = [Genome.from_dict(r["genome"]) for r in drawn]
+    assert not bred & set(seen) and len(set(seen)) == len(seen)  # none bred, and fresh every generation
+    assert all(is_valid(g) for g in seen)
+    assert all(r["episodes"] >= 1 for r in drawn)  # each played whole episodes in the round
+    metrics = RunDir(out).metrics()
+    assert [m["steps"] for m in metrics] == [800, 1600, 2400]
+    # The round's episodes are every body's: more than the population's alone (8 bodies x 100-step rounds).
+    assert all(m["episodes"] == sum(r["episodes"] for r in pop + drawn if r["generation"] == m["generation"])
+               for m in metrics)
+
+
+def test_draws_depend_on_seed_and_generation_only_and_around_stays_near_the_population():
+    plan = get_plan("quadruped")
+    cfg = DrawnBodiesConfig(count=6)
+    pop = [Genome.default()] * 3
+    a = draw_bodies(cfg, plan, pop, 7, 3)
+    assert a == draw_bodies(cfg, plan, pop, 7, 3) and a != draw_bodies(cfg, plan, pop, 7, 4)
+    assert a != draw_bodies(cfg, plan, pop, 8, 3)
+    # 'random' is what gaitforge body --random draws: log-normal sigma 0.35 around the default
+    logs = np.log(np.array([g.scales for g in draw_bodies(DrawnBodiesConfig(count=200), plan, pop, 0, 0)]))
+    assert 0.25 < logs.std() < 0.45
+    far = np.array(pop[0].scales) * 2.0
+    near = draw_bodies(DrawnBodiesConfig(count=20, distribution="around", sigma=0.05), plan, [Genome(far)], 0, 0)
+    assert all(np.abs(np.log(g.scales / far)).max() < 0.3 for g in near)
+    assert draw_bodies(DrawnBodiesConfig(count=0), plan, pop, 0, 0) == []
+
+
+@pytest.mark.parametrize("sets, needle", [
+    (["drawn_bodies.count=-1"], "drawn_bodies.count=-1"),
+    (["drawn_bodies.distribution=everywhere"], "drawn_bodies.distribution='everywhere'"),
+    (["drawn_bodies.sigma=0"], "drawn_bodies.sigma=0"),
+    (["drawn_bodies.count=3"], "must be a multiple of population + drawn_bodies.count (13)"),
+    (["task.goal_obs_max=-5"], "task.goal_obs_max=-5"),
+])
+def test_bad_drawn_bodies_and_goal_bound_settings_are_named(sets, needle):
+    with pytest.raises(ConfigError, match=needle.replace("(", r"\(").replace(")", r"\)").replace("+", r"\+")):
+        resolve("default", sets=sets)
+
+
+def test_the_generalist_preset_is_saved_and_a_run_without_the_key_reads_no_drawn_bodies():
+    g = resolve("generalist")
+    assert g.drawn_bodies.count == 10 and g.n_bodies == 20 and g.steps_per_individual == 1000
+    d = g.to_dict()
+    del d["drawn_bodies"]
+    del d["task"]["goal_obs_max"]
+    from gaitforge.run.config import RunConfig
+    old = RunConfig.from_dict(d)  # a config.yaml of before the keys
+    assert old.drawn_bodies.count == 0 and old.task.goal_obs_max == 0.0
+
+
+def test_a_generalist_run_killed_between_checkpoints_resumes_bit_for_bit(tmp_path, run_cli):
+    out = tmp_path / "run"
+    args = [sys.executable, "-m", "gaitforge.cli", "train", *TINY_DRAWN, "--steps", "4000", "--set",
+            "checkpoint_every=2", "--out", str(out), "--no-progress"]
+    proc = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.time() + 180
+    while time.time() < deadline:
+        if (out / "metrics.csv").exists() and len((out / "metrics.csv").read_text().splitlines()) >= 1 + 3:
+            break
+        time.sleep(0.01)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+    assert RunDir.open(out).latest_checkpoint()[0] in (1, 3)
+    run_cli("train", "--resume", out, "--no-progress", check=True)
+    ref = tmp_path / "ref"
+    run_cli("train", *TINY_DRAWN, "--steps", "4000", "--set", "checkpoint_every=2", "--out", ref, "--no-progress",
+            check=True)
+    for name in ("population.jsonl", "drawn.jsonl"):
+        assert (ref / name).read_text() == (out / name).read_text()
+    strip = lambda rows: [{k: v for k, v in r.items() if k not in ("steps_per_s", "wall_time")} for r in rows]  # noqa
+    assert strip(RunDir(ref).metrics()) == strip(RunDir(out).metrics())
