@@ -39,17 +39,6 @@ def _out_path(flag: str, value: str | None, kind: str) -> Path | None:
     return p
 
 
-def time_limit_steps(cfg, distance: float, seconds: float | None) -> int:
-    """Control steps of the episode: ``seconds``, else the run's first lesson at least as far as the goal (its
-    longest if none is), as ``gaitforge eval`` picks."""
-    dt = cfg.task.frame_skip * 0.01
-    if seconds is not None:
-        return max(1, int(round(seconds / dt)))
-    steps = [(les.distance, cfg.episode_steps(i)) for i, les in enumerate(cfg.lesson_list())]
-    far = [s for d, s in sorted(steps) if d >= distance]
-    return far[0] if far else max(s for _, s in steps)
-
-
 def observation_table(cfg, plan) -> dict[str, slice]:
     """The observation's named slices for the run's task (``task.walk`` / ``task.goal_reach``)."""
     if cfg.task.kind == "walk":
@@ -64,7 +53,7 @@ def observation_table(cfg, plan) -> dict[str, slice]:
 def export(args) -> int:
     import numpy as np
 
-    from .report.evaluate import load_body
+    from .report.evaluate import check_policy_fits, eval_task, load_body
     from .report.runs import RunData
 
     outs = {"gltf": _out_path("gltf", args.gltf, "gltf"), "onnx": _out_path("onnx", args.onnx, "onnx"),
@@ -106,11 +95,8 @@ def export(args) -> int:
             from .media.episode import record
 
             act, which = run.load_policy()
-            last = cfg.task_config(len(cfg.lesson_list()) - 1)
-            task = replace(last.at_full_relief(), goal_distance=float(args.goal_distance),
-                           max_goal_angle=float(args.goal_angle),
-                           max_episode_steps=time_limit_steps(cfg, args.goal_distance, args.seconds))
-            _check_fits(run, genome, task, act, cfg)
+            task = eval_task(cfg, args.goal_distance, args.goal_angle, args.seconds)  # as gaitforge eval's
+            check_policy_fits(run, genome, task, act)
             rec = record(genome, cfg.body_config(), task, act, seed=args.seed, steps=task.max_episode_steps,
                          world=cfg.world_model())
             notes.append(f"episode ({which}, {args.body} body, goal {args.goal_distance:g} m within "
@@ -156,26 +142,6 @@ def export(args) -> int:
             tmp.unlink(missing_ok=True)
     print("\n".join(notes))
     return 0
-
-
-def _check_fits(run, genome, task, act, cfg) -> None:
-    """UserError unless the policy takes this body's observation and gives its actions."""
-    import numpy as np
-
-    from .sim.backend import make_backend
-
-    sim = make_backend([genome], cfg.body_config(), task, nthread=0, seed=0, world=cfg.world_model())
-    try:
-        obs = sim.reset_env(0)
-        try:
-            a = np.asarray(act(obs))
-        except Exception as e:
-            raise UserError(f"the policy of {run.path} does not take this body's observation "
-                            f"({obs.shape[0]} numbers): {type(e).__name__}: {e}") from None
-        if a.size != sim.nu:
-            raise UserError(f"the policy of {run.path} gives {a.size} actions, the body has {sim.nu}")
-    finally:
-        sim.close()
 
 
 def add_export_command(sub) -> None:

@@ -101,7 +101,7 @@ def train_distance(trained: np.ndarray | None, genome) -> float | None:
 def evaluate_bodies(run, spec: str, *, seed: int = 0, goal_distance: float = 15.0, goal_angle: float = 30.0,
                     episodes: int = 30, time_limit: float | None = None, progress: bool = True) -> dict[str, Any]:
     """The many-bodies document (module docstring)."""
-    from .evaluate import check_episode_args, check_genome, eval_task, evaluate, _check_policy_fits
+    from .evaluate import check_episode_args, check_genome, eval_task, evaluate, check_policy_fits
     from .runs import RunData
 
     check_episode_args(goal_distance=goal_distance, goal_angle=goal_angle, episodes=episodes, time_limit=time_limit)
@@ -110,7 +110,7 @@ def evaluate_bodies(run, spec: str, *, seed: int = 0, goal_distance: float = 15.
     names, genomes = read_body_set(spec, seed, run.cfg.body.body_plan())
     genomes = [check_genome(run, g, f"--bodies {spec}: {n}") for n, g in zip(names, genomes)]
     policy = run.load_policy()
-    _check_policy_fits(run, genomes[0], eval_task(run.cfg, goal_distance, goal_angle, time_limit), policy[0])
+    check_policy_fits(run, genomes[0], eval_task(run.cfg, goal_distance, goal_angle, time_limit), policy[0])
     trained = trained_genomes(run)
     rows = []
     bar = None

@@ -128,7 +128,7 @@ def evaluate(run, *, body="best", goal_distance: float = 15.0, goal_angle: float
     act, which = policy if policy is not None else run.load_policy()
     cfg = run.cfg
     task = eval_task(cfg, goal_distance, goal_angle, time_limit)
-    _check_policy_fits(run, genome, task, act)
+    check_policy_fits(run, genome, task, act)
     if course:
         return run_courses(run, genome, act, which, task, course, episodes, seed, goal_distance, goal_angle)
     trajs = replay(genome, cfg.body_config(), task, act, episodes, seed, world=cfg.world_model(),
@@ -226,7 +226,7 @@ def describe_courses(doc: dict[str, Any]) -> str:
             f"{doc['waypoints_reached_mean']:.1f} of {doc['waypoints']}, falls {100 * doc['falls']:.0f} %")
 
 
-def _check_policy_fits(run, genome, task, act) -> None:
+def check_policy_fits(run, genome, task, act) -> None:
     """UserError unless the policy takes this body's observation (a foreign genome shape or task)."""
     from ..sim.backend import make_backend
 
