@@ -142,3 +142,23 @@ def test_bad_bodies_course_and_morph_input_is_one_line_and_runs_nothing(tiny_run
         line = one_line_error(["eval", tiny_run, *args, "--json", tmp_path / "out.json"])
         assert needle in line, (args, line)
     assert not (tmp_path / "out.json").exists() and sorted(p.name for p in tiny_run.iterdir()) == before
+
+
+def test_the_genome_ablation_feeds_the_trained_mean_and_changes_only_those_columns(tiny_run):
+    from gaitforge.report.bodies import genome_blind
+    from gaitforge.task.walk import genome_features, observation_structure
+
+    run = RunData(tiny_run)
+    seen = []
+    blind, which = genome_blind(run, (lambda o: seen.append(o) or np.zeros(33), "final policy"))
+    obs = np.arange(140, dtype=np.float32)
+    blind(obs)
+    cols = observation_structure(run.cfg.body.body_plan())["genome"]
+    mean = np.mean([genome_features(Genome.from_dict(r["genome"])) for r in run.population], axis=0)
+    np.testing.assert_allclose(seen[0][cols], mean, rtol=1e-6)
+    keep = np.ones(140, bool)
+    keep[cols] = False
+    np.testing.assert_array_equal(seen[0][keep], obs[keep])
+    assert "mean" in which and obs[cols][0] == cols.start  # the caller's array is left alone
+    doc = evaluate_bodies(tiny_run, "random:2", episodes=1, genome_obs="mean", progress=False)
+    assert doc["genome_obs"] == "mean" and doc["n_bodies"] == 2

@@ -98,9 +98,32 @@ def train_distance(trained: np.ndarray | None, genome) -> float | None:
     return float(np.sqrt(((trained - x) ** 2).sum(axis=1)).min())
 
 
+def genome_blind(run, policy):
+    """The policy (act, which) with the observation's genome columns held at the mean of the trained bodies'
+    (the ablation: does the policy read the body?); UserError for a run that keeps no population."""
+    from ..body.genome import Genome
+    from ..task.walk import genome_features, observation_structure
+
+    if run.cfg.task.kind != "walk":
+        raise UserError("--genome-obs mean needs the walking task (the seed's observation has no genome)")
+    recs = run.population + run.drawn
+    if not recs:
+        raise UserError(f"{run.path} keeps no population.jsonl: --genome-obs mean needs the trained bodies")
+    mean = np.mean([genome_features(Genome.from_dict(r["genome"])) for r in recs], axis=0).astype(np.float32)
+    cols = observation_structure(run.cfg.body.body_plan(), run.cfg.task.height_scan)["genome"]
+    act, which = policy
+
+    def blind(obs: np.ndarray) -> np.ndarray:
+        o = np.array(obs, dtype=np.float32, copy=True)
+        o[..., cols] = mean
+        return act(o)
+    return blind, f"{which}, genome observed as the trained bodies' mean"
+
+
 def evaluate_bodies(run, spec: str, *, seed: int = 0, goal_distance: float = 15.0, goal_angle: float = 30.0,
-                    episodes: int = 30, time_limit: float | None = None, progress: bool = True) -> dict[str, Any]:
-    """The many-bodies document (module docstring)."""
+                    episodes: int = 30, time_limit: float | None = None, progress: bool = True,
+                    genome_obs: str = "actual") -> dict[str, Any]:
+    """The many-bodies document (module docstring); genome_obs 'mean': the ablation of ``genome_blind``."""
     from .evaluate import check_episode_args, check_genome, eval_task, evaluate, check_policy_fits
     from .runs import RunData
 
@@ -110,6 +133,8 @@ def evaluate_bodies(run, spec: str, *, seed: int = 0, goal_distance: float = 15.
     names, genomes = read_body_set(spec, seed, run.cfg.body.body_plan())
     genomes = [check_genome(run, g, f"--bodies {spec}: {n}") for n, g in zip(names, genomes)]
     policy = run.load_policy()
+    if genome_obs == "mean":
+        policy = genome_blind(run, policy)
     check_policy_fits(run, genomes[0], eval_task(run.cfg, goal_distance, goal_angle, time_limit), policy[0])
     trained = trained_genomes(run)
     rows = []
@@ -132,7 +157,7 @@ def evaluate_bodies(run, spec: str, *, seed: int = 0, goal_distance: float = 15.
             bar.close()
     arr = np.array([r["arrivals"] for r in rows])
     return {
-        "version": FORMAT_VERSION, "run": run.name, "policy": policy[1], "bodies_from": spec,
+        "version": FORMAT_VERSION, "run": run.name, "policy": policy[1], "bodies_from": spec, "genome_obs": genome_obs,
         "walked": round(float(np.mean(arr >= WALKED)), 6), "walked_threshold": WALKED, "n_bodies": len(rows),
         "median_arrivals": round(float(np.median(arr)), 6),
         "median_falls": round(float(np.median([r["falls"] for r in rows])), 6),

@@ -1,0 +1,171 @@
+"""``gaitforge generalisation-results DIR``: the generalisation page (docs/GENERALISATION.md), from small files.
+
+DIR (``results/generalisation``) holds one folder per run, named ``ARM-sSEED``: its small files (run.json,
+config.yaml, metrics.csv, lessons.json, best/, population.jsonl, drawn.jsonl), its final policy
+(best/policy.zip, best/vecnormalize.pkl, so anyone can judge it again) and ``eval/``, the JSON that
+``scripts/judge_generalisation.sh RUN`` writes with ``gaitforge eval``:
+
+| file | what | eval arguments |
+|---|---|---|
+| best.json | the run's best body, 15 m within +-30 deg | ``--episodes 30 --seed 101`` |
+| default.json | the plan's default body | ``--body default --episodes 20 --seed 102`` |
+| far100.json | the best body, 100 m at any bearing | ``--goal-distance 100 --goal-angle 180 --episodes 10 --seed 103`` |
+| course10.json | courses of 10 goals | ``--course 10 --episodes 10 --seed 104`` |
+| bodies.json | 100 random valid bodies | ``--bodies random:100 --seed 1000 --episodes 10`` |
+| bodies-blind.json | the same, genome columns at the trained mean | ``... --genome-obs mean`` |
+
+A hand-written ``NOTES.md`` in DIR (what was tried, what did not work) is printed on the page as it is.
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import re
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import yaml
+
+from ..errors import UserError
+from . import add_study_command
+
+EVALS = ("best", "default", "far100", "course10", "bodies", "bodies-blind")
+
+
+def _read(path: Path) -> dict[str, Any]:
+    """One run folder's figures (missing evaluations are None)."""
+    cfg = yaml.safe_load((path / "config.yaml").read_text())
+    rows = list(csv.DictReader(open(path / "metrics.csv")))
+    lessons = json.loads((path / "lessons.json").read_text())["lessons"]
+    ev = {k: json.loads((path / "eval" / f"{k}.json").read_text()) if (path / "eval" / f"{k}.json").exists()
+          else None for k in EVALS}
+    m = re.fullmatch(r"(.+)-s(\d+)", path.name)
+    last = max(int(x["lesson"]) for x in lessons)
+    return {"name": path.name, "arm": m.group(1) if m else path.name, "seed": int(m.group(2)) if m else None,
+            "cfg": cfg, "steps": int(float(rows[-1]["steps"])) if rows else 0, "last_lesson": last,
+            "last_lesson_step": next(int(x["step"]) for x in lessons if int(x["lesson"]) == last),
+            "wall_min": float(rows[-1]["wall_time"]) / 60 if rows else 0.0, "eval": ev}
+
+
+def _get(run: dict[str, Any], ev: str, key: str) -> float | None:
+    doc = run["eval"][ev]
+    return None if doc is None else doc.get(key)
+
+
+def _pct(x: float | None) -> str:
+    return "–" if x is None else f"{100 * x:.0f} %"
+
+
+def _median_range(xs: list[float | None], fmt=_pct) -> str:
+    xs = [x for x in xs if x is not None]
+    if not xs:
+        return "–"
+    if len(xs) == 1:
+        return fmt(xs[0])
+    return f"{fmt(float(np.median(xs)))} ({fmt(min(xs))}–{fmt(max(xs))})"
+
+
+def _table(head: list[str], rows: list[list[str]]) -> str:
+    return "\n".join(["| " + " | ".join(head) + " |", "|" + "---|" * len(head)] +
+                     ["| " + " | ".join(r) + " |" for r in rows])
+
+
+def _setting(cfg: dict[str, Any]) -> str:
+    d = cfg.get("drawn_bodies") or {}
+    obs = cfg["task"].get("goal_obs_max", 0)
+    bodies = (f"{cfg['population']} bred + {d['count']} drawn ({d.get('distribution')}, σ {d.get('sigma')})"
+              if d.get("count") else f"{cfg['population']} bred")
+    return (f"{bodies}; goal distance observed {'up to %g m' % obs if obs else 'unbounded'}; "
+            f"{cfg['ppo'].get('minibatches')} minibatches")
+
+
+def build_generalisation(results: str | Path, out: str | Path, log=print) -> Path:
+    from ..report.bodies import WALKED, plot_zero_shot
+
+    results, out = Path(results), Path(out)
+    if results.exists() and not results.is_dir():
+        raise UserError(f"{results} is not a folder of runs")
+    paths = sorted(p for p in results.iterdir() if (p / "run.json").exists()) if results.is_dir() else []
+    runs = [_read(p) for p in paths]
+    figs = out.parent / out.stem.lower()
+    figs.mkdir(parents=True, exist_ok=True)
+    arms: dict[str, list[dict[str, Any]]] = {}
+    for r in runs:
+        arms.setdefault(r["arm"], []).append(r)
+    src = results.as_posix()
+    L = ["# Generalisation: one policy for any body and any goal\n",
+         f"*Written by `gaitforge generalisation-results {src} --out {out.as_posix()}` from the small files in "
+         f"`{src}/`; do not edit.*\n",
+         "Every figure is a deterministic `gaitforge eval` of a run's final policy on goals or bodies it never "
+         "trained on (`scripts/judge_generalisation.sh` lists the arguments; each run folder keeps its policy, "
+         "so `gaitforge eval RUN ...` judges it again). A body *walks* when at least "
+         f"{100 * WALKED:.0f} % of its episodes arrive. Random bodies are `gaitforge body --random 100 --seed 1000`'s "
+         "(every scale of the default body times exp(0.35 N(0, 1)), repaired); none is a body any run trained on. "
+         "The distance of a body to the policy's training set is the Euclidean norm of the difference of the "
+         "natural logs of its scales from the nearest trained body's.\n"]
+    if not runs:
+        L.append(f"No run in `{src}/` yet.\n")
+    else:
+        L.append("## Arms (median and range over seeds)\n")
+        rows = []
+        for arm, rs in arms.items():
+            rows.append([f"`{arm}`", str(len(rs)), _setting(rs[0]["cfg"]),
+                         f"{np.median([r['steps'] for r in rs]) / 1e6:.1f} M",
+                         _median_range([r["last_lesson"] for r in rs], lambda x: f"{x:.0f}"),
+                         _median_range([_get(r, "best", "arrivals") for r in rs]),
+                         _median_range([_get(r, "best", "speed_to_goal_mps") for r in rs], lambda x: f"{x:.2f}"),
+                         _median_range([_get(r, "bodies", "walked") for r in rs]),
+                         _median_range([_get(r, "bodies-blind", "walked") for r in rs]),
+                         _median_range([_get(r, "default", "arrivals") for r in rs]),
+                         _median_range([_get(r, "far100", "arrivals") for r in rs]),
+                         _median_range([_get(r, "course10", "courses_completed") for r in rs])])
+        L.append(_table(["arm", "seeds", "training bodies and observation", "steps", "last lesson",
+                         "best body: arrivals 15 m ±30°", "its speed to goal (m/s)",
+                         "100 random bodies walked", "… genome held at the mean", "default body: arrivals",
+                         "best body: 100 m any bearing", "10-goal courses completed"], rows) + "\n")
+        docs = [(arm, [r["eval"]["bodies"] for r in rs if r["eval"]["bodies"]]) for arm, rs in arms.items()]
+        merged = [{"run": arm, "walked": float(np.mean([d["walked"] for d in ds])),
+                   "bodies": [b for d in ds for b in d["bodies"]]} for arm, ds in docs if ds]
+        if merged:
+            png = plot_zero_shot(merged, figs / "zero_shot.png")
+            L.append("## The zero-shot curve\n")
+            L.append("Each random body's arrivals against its distance to the nearest body the policy trained on, "
+                     "all seeds of an arm together (the legend gives the seeds' mean share walked); the line is a "
+                     f"running median.\n\n![zero-shot curve]({figs.name}/{png.name})\n")
+        L.append("## Runs\n")
+        rows = []
+        for r in runs:
+            rows.append([f"`{r['name']}`", f"{r['steps']:,}", f"{r['wall_min']:.0f} min",
+                         f"{r['last_lesson']} (at {r['last_lesson_step']:,})",
+                         _pct(_get(r, "best", "arrivals")), _pct(_get(r, "best", "falls")),
+                         str(_get(r, "best", "label") or "–"),
+                         _pct(_get(r, "bodies", "walked")), _pct(_get(r, "bodies", "median_arrivals")),
+                         _pct(_get(r, "bodies-blind", "walked")), _pct(_get(r, "default", "arrivals")),
+                         _pct(_get(r, "default", "falls")), _pct(_get(r, "far100", "arrivals")),
+                         _pct(_get(r, "course10", "courses_completed")),
+                         "–" if _get(r, "course10", "waypoints_reached_mean") is None
+                         else f"{_get(r, 'course10', 'waypoints_reached_mean'):.1f}"])
+        L.append(_table(["run", "steps", "training time", "last lesson", "best: arrivals", "best: falls",
+                         "best: gait", "random bodies walked", "their median arrivals", "… genome at the mean",
+                         "default body: arrivals", "default body: falls", "100 m", "courses", "goals per course"],
+                        rows) + "\n")
+    notes = results / "NOTES.md"
+    if notes.exists():
+        L.append(notes.read_text().rstrip() + "\n")
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text("\n".join(L))
+    return out
+
+
+def add_generalisation_commands(sub) -> None:
+    """Add ``generalisation-results`` to an argparse subparsers object."""
+    add_study_command(
+        sub, "generalisation-results", build_generalisation, default_dir="results/generalisation",
+        default_out="docs/GENERALISATION.md",
+        help="rebuild docs/GENERALISATION.md: held-out bodies and goals of the generalisation runs",
+        description="Read the run folders in DIR (each with eval/ from scripts/judge_generalisation.sh) into the "
+                    "generalisation page: per arm, median and range over seeds of the best body's arrivals, the "
+                    "share of 100 random bodies walked (and with the genome held at the mean), the default body, "
+                    "100 m goals and 10-goal courses; the zero-shot curve; a row per run.")

@@ -1,0 +1,52 @@
+"""``gaitforge generalisation-results``: the generalisation page from run folders and their eval/ JSON."""
+
+from __future__ import annotations
+
+import json
+import shutil
+
+import numpy as np
+
+from gaitforge.report.bodies import evaluate_bodies
+from gaitforge.report.evaluate import evaluate
+from gaitforge.studies.generalisation import build_generalisation
+
+
+def _judged(tiny_run, dest, name):
+    """A copy of the tiny run as results/generalisation/NAME with small evaluations in eval/."""
+    run = dest / name
+    shutil.copytree(tiny_run, run, ignore=shutil.ignore_patterns("checkpoints", "tb", "*.lock"))
+    e = run / "eval"
+    e.mkdir()
+    docs = {"best": evaluate(run, episodes=2, goal_distance=3.0), "default": evaluate(run, body="default", episodes=2),
+            "far100": evaluate(run, episodes=1, goal_distance=100, goal_angle=180),
+            "course10": evaluate(run, episodes=2, course=2),
+            "bodies": evaluate_bodies(run, "random:3", seed=1000, episodes=1, progress=False),
+            "bodies-blind": evaluate_bodies(run, "random:3", seed=1000, episodes=1, progress=False,
+                                            genome_obs="mean")}
+    for k, d in docs.items():
+        (e / f"{k}.json").write_text(json.dumps(d))
+    return docs
+
+
+def test_the_page_gives_each_arm_its_medians_and_each_run_its_row(tiny_run, tmp_path):
+    res = tmp_path / "results"
+    res.mkdir()
+    a = _judged(tiny_run, res, "armA-s0")
+    _judged(tiny_run, res, "armA-s1")
+    (res / "NOTES.md").write_text("## What did not work\n\nA hand-written note.\n")
+    out = build_generalisation(res, tmp_path / "docs" / "GENERALISATION.md", log=lambda *_: None)
+    text = out.read_text()
+    assert "| `armA` | 2 |" in text and "`armA-s0`" in text and "`armA-s1`" in text
+    assert "A hand-written note." in text
+    png = tmp_path / "docs" / "generalisation" / "zero_shot.png"
+    assert png.read_bytes()[:4] == b"\x89PNG" and "generalisation/zero_shot.png" in text
+    # the arm's best-body cell is the seeds' median (both seeds are the same run: that figure itself)
+    assert f"| {100 * a['best']['arrivals']:.0f} % |" in text or f"{100 * a['best']['arrivals']:.0f} % (" in text
+    again = build_generalisation(res, tmp_path / "docs" / "GENERALISATION.md", log=lambda *_: None).read_text()
+    assert again == text and np.isfinite(a["bodies"]["walked"])
+
+
+def test_an_empty_results_folder_gives_a_page_that_says_so(tmp_path):
+    out = build_generalisation(tmp_path / "none", tmp_path / "G.md", log=lambda *_: None)
+    assert "No run in" in out.read_text()
