@@ -1,4 +1,4 @@
-"""Registers the subcommands that live beside their rooms (train, bench, sweep, sweep-report, report, play, gait, eval,
+"""Registers the subcommands that live beside their rooms (train, collect, bench, sweep, sweep-report, report, play, gait, eval,
 results, walking-results, worlds-results)."""
 
 from __future__ import annotations
@@ -9,6 +9,9 @@ def add_commands(sub) -> None:
     from .run.cli import add_train_commands
 
     add_train_commands(sub)
+    from .run.collect import add_collect_command
+
+    add_collect_command(sub)
     from .bench import add_bench_commands
 
     add_bench_commands(sub)

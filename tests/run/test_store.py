@@ -49,3 +49,24 @@ def test_foreign_tables_are_one_line_errors(tmp_path, header, rows, needle):
         rd.metrics()
     msg = str(e.value)
     assert needle in msg and "\n" not in msg and len(msg) < 250
+
+
+def test_a_collected_run_opens_without_its_population_and_cannot_be_resumed(tmp_path):
+    """A collected run (no checkpoints/, maybe no population.jsonl) is a run to read; RunDir.open once refused it
+    ('missing population.jsonl'), and a resume of it would have started over inside it."""
+    rd = _run(tmp_path, [_row(0)])
+    assert not rd.collected and rd.has_population and rd.population() == []
+    (rd.path / "population.jsonl").unlink()
+    (rd.path / "checkpoints").rmdir()
+    opened = RunDir.open(rd.path)
+    assert opened.collected and not opened.has_population
+    assert [r["generation"] for r in opened.metrics()] == [0]
+    with pytest.raises(RunDirError, match=r"keeps no population \(population.jsonl\)"):
+        opened.population()
+    with pytest.raises(RunDirError, match="is a collected run .*cannot be resumed; retrain it with gaitforge train"):
+        opened.lock()
+    for name in ("config.yaml", "metrics.csv"):  # what every run keeps
+        (rd.path / name).rename(rd.path / f"{name}.away")
+        with pytest.raises(RunDirError, match=f"is missing {name}"):
+            RunDir.open(rd.path)
+        (rd.path / f"{name}.away").rename(rd.path / name)

@@ -79,7 +79,9 @@ class RunData:
             self.meta = self.dir.meta()
             self.cfg = RunConfig.from_dict(self.dir.config())
             self.metrics = self.dir.metrics()
-            self.population = self.dir.population()
+            # a collected run may keep no population (gaitforge collect): what needs it says so (generation_best)
+            self.has_population = self.dir.has_population
+            self.population = self.dir.population() if self.has_population else []
             self.history = self.dir.best_history()
             self.drawn = self.dir.drawn()  # the bodies drawn beside the population (drawn_bodies)
             self.lessons = sorted(self.dir.lessons(), key=lambda x: (int(x["step"]), int(x["lesson"])))
@@ -158,6 +160,9 @@ class RunData:
             return Body(rec["_genome"], f"best of generation {generation}", generation, rec["fitness"], rec.get("id"))
         gens = sorted({r["generation"] for r in self.history} | {r["generation"] for r in self.population})
         span = f"{gens[0]}..{gens[-1]}" if gens else "none yet"
+        if not self.has_population:
+            raise UserError(f"{self.path} has no generation {generation} in best/history.jsonl (generations: {span}) "
+                            "and keeps no population (population.jsonl) to find it in")
         raise UserError(f"{self.path} has no generation {generation} (generations: {span})")
 
     def first_generation(self) -> list[Body]:
@@ -186,6 +191,9 @@ class RunData:
                 return d / "policy.zip", vn if vn.is_file() else None, f"policy of generation {generation}'s checkpoint"
         z = self.path / "best" / "policy.zip"
         if not z.is_file():
+            if self.dir.collected or self.status == "finished":
+                raise UserError(f"{self.path} keeps no policy (best/policy.zip), so no trained policy to replay; "
+                                f"retrain it with gaitforge train --config {self.path}/config.yaml --out DIR")
             raise UserError(f"{self.path} has no trained policy yet (no best/policy.zip)")
         vn = self.path / "best" / "vecnormalize.pkl"
         return z, vn if vn.is_file() else None, "final policy"

@@ -7,7 +7,8 @@ Layout (all paths relative to the run directory)::
                           (numerics: the kernels' mode and the CPU it was created on, numerics.describe)
     config.yaml           the resolved config (every key, after preset, file and --set)
     metrics.csv           one row per generation, columns METRIC_COLUMNS
-    population.jsonl      one JSON record per individual per generation:
+    population.jsonl      (a collected run may keep none: ``RunDir.has_population``)
+                          one JSON record per individual per generation:
                           {"generation", "id", "parents": [id, id] or [], "genome": {genome JSON},
                            "fitness", "elite": bool, "episodes", "reached_goal": int}
     lessons.json          {"lessons": [{"lesson", "step", "generation", "goal_rate"}, ...]}
@@ -27,6 +28,10 @@ Layout (all paths relative to the run directory)::
     tb/                   TensorBoard scalars
     train.lock            the pid of the process training the run; its exclusive flock (released when
                           that process ends, a kill included) keeps a second ``train`` out
+
+A *collected* run (``gaitforge collect``, ``run/collect.py``: a run's small files copied for committing) has no
+checkpoints/ and no tb/, population.jsonl only when asked for, and best/policy.zip without the optimiser's
+state; it opens and reads as a run (eval, gait, play, export), and it cannot be resumed (``lock`` refuses).
 
 Appends to metrics.csv / population.jsonl happen before the checkpoint of the same
 generation; resuming first cuts both back to the checkpoint's generation, so a kill at
@@ -146,11 +151,15 @@ class RunDir:
     def lock(self) -> None:
         """Hold the run for this process: an exclusive, non-blocking flock on ``train.lock`` (which
         then holds our pid), kept until the process ends, a kill included.  A second process that
-        tries to train the run gets RunDirError naming the holder; nothing of the run is touched."""
+        tries to train the run gets RunDirError naming the holder; nothing of the run is touched.  So does a
+        collected run (``collected``): resuming it, with no checkpoint, would start over inside it."""
         import fcntl
 
         if getattr(self, "_lock", None) is not None:
             return
+        if self.collected and (self.path / "run.json").is_file():  # (create locks before it makes checkpoints/)
+            raise RunDirError(f"{self.path} is a collected run (no checkpoints/): it cannot be resumed; retrain it "
+                              f"with gaitforge train --config {self.path}/config.yaml --out DIR")
         try:
             f = open(self.path / "train.lock", "a+")
         except OSError as e:
@@ -185,10 +194,21 @@ class RunDir:
         """Open an existing run, or raise RunDirError saying why it is not one."""
         p = Path(path)
         read_meta(p, "run.json", FORMAT, FORMAT_VERSION, RunDirError, "a gaitforge run")
-        for name in ("config.yaml", "metrics.csv", "population.jsonl"):
+        for name in ("config.yaml", "metrics.csv"):  # population.jsonl: a collected run may keep none
             if not (p / name).is_file():
                 raise RunDirError(f"{p} is missing {name}")
         return cls(p)
+
+    @property
+    def collected(self) -> bool:
+        """A collected run (``gaitforge collect``: small files and the final policy, no checkpoints/), not a
+        training's own directory."""
+        return not (self.path / "checkpoints").is_dir()
+
+    @property
+    def has_population(self) -> bool:
+        """Whether the run keeps its population table (a collected run may not: ``gaitforge collect --population``)."""
+        return (self.path / "population.jsonl").is_file()
 
     # ------------------------------------------------------------------ meta, config
     def meta(self) -> dict[str, Any]:
@@ -262,6 +282,9 @@ class RunDir:
         return out
 
     def population(self) -> list[dict[str, Any]]:
+        """Every individual's record; RunDirError (one line) when the run keeps no population.jsonl."""
+        if not self.has_population:
+            raise RunDirError(f"{self.path} keeps no population (population.jsonl): a collected run without it")
         return _read_jsonl(self.path / "population.jsonl")
 
     def drawn(self) -> list[dict[str, Any]]:

@@ -1,0 +1,113 @@
+"""``gaitforge collect``: a collected run keeps what eval, gait, play and export need, and says what it lacks.
+
+On the session's real tiny run (conftest), copied by collect alone: the copy answers ``eval`` exactly as the
+run does, ``gait``, ``play`` and ``export`` work on it; without its policy or population the commands that need
+them say so in one line (exit 2).
+"""
+
+from __future__ import annotations
+
+import io
+import json
+import shutil
+import zipfile
+
+import numpy as np
+import pytest
+
+from gaitforge.cli import main
+from gaitforge.run.collect import SMALL_FILES, collect
+
+FULL = set(SMALL_FILES) - {"drawn.jsonl"}  # the tiny preset draws no bodies
+
+
+def _files(d):
+    return {str(p.relative_to(d)) for p in d.rglob("*") if p.is_file()}
+
+
+@pytest.fixture(scope="module")
+def collected(tiny_run, tmp_path_factory):
+    out = tmp_path_factory.mktemp("collected")
+    assert main(["collect", str(tiny_run), "--out", str(out)]) == 0
+    return out / tiny_run.name
+
+
+def test_collect_copies_the_small_files_and_the_policy_without_its_optimizer(collected, tiny_run):
+    from gaitforge.learn.ppo import load_policy
+
+    assert _files(collected) == FULL  # no population.jsonl, checkpoints, tb, train.lock
+    for rel in FULL - {"best/policy.zip"}:
+        assert (collected / rel).read_bytes() == (tiny_run / rel).read_bytes(), rel
+        assert (collected / rel).stat().st_mtime == (tiny_run / rel).stat().st_mtime, rel
+    full, kept = tiny_run / "best" / "policy.zip", collected / "best" / "policy.zip"
+    assert kept.stat().st_size < 0.5 * full.stat().st_size < 1e6  # ~0.3 MB of ~0.9 MB: Adam's moments gone
+    import torch
+
+    with zipfile.ZipFile(kept) as z, zipfile.ZipFile(full) as f:
+        assert z.namelist() == f.namelist() and z.read("policy.pth") == f.read("policy.pth")
+        opt = torch.load(io.BytesIO(z.read("policy.optimizer.pth")), weights_only=True)
+        assert opt["state"] == {} and opt["param_groups"]
+    import stable_baselines3 as sb3
+
+    n = sb3.PPO.load(str(full), device="cpu").observation_space.shape[0]
+    obs = np.random.default_rng(0).normal(size=(64, n)).astype(np.float32)
+    a = load_policy(full, tiny_run / "best" / "vecnormalize.pkl")
+    b = load_policy(kept, collected / "best" / "vecnormalize.pkl")
+    np.testing.assert_array_equal(a(obs), b(obs))  # the same policy, to the bit
+
+
+def test_eval_gait_play_and_export_work_on_the_collected_run(collected, tiny_run, tmp_path):
+    assert main(["eval", str(tiny_run), "--episodes", "2", "--json", str(tmp_path / "run.json")]) == 0
+    assert main(["eval", str(collected), "--episodes", "2", "--json", str(tmp_path / "copy.json")]) == 0
+    assert json.loads((tmp_path / "copy.json").read_text()) == json.loads((tmp_path / "run.json").read_text())
+    assert main(["gait", str(collected), "--episodes", "1", "--out", str(tmp_path / "gait.json")]) == 0
+    assert json.loads((tmp_path / "gait.json").read_text())["episodes"] == 1
+    for extra in ([], ["--generation", "2"]):  # generation 2's fittest: from best/history.jsonl
+        video = tmp_path / f"play{len(extra)}.mp4"
+        assert main(["play", str(collected), "--video", str(video), "--steps", "5", "--no-progress", *extra]) == 0
+        assert video.stat().st_size > 1000
+    assert main(["export", str(collected), "--onnx", str(tmp_path / "p.onnx")]) == 0
+    assert (tmp_path / "p.onnx").stat().st_size > 1000
+
+
+def test_what_a_collected_run_lacks_is_one_line(collected, tmp_path, one_line_error):
+    bare = tmp_path / "bare"
+    shutil.copytree(collected, bare)
+    line = one_line_error(["play", bare, "--generation", 99, "--video", tmp_path / "v.mp4"])
+    assert "no generation 99 in best/history.jsonl (generations: 0..4)" in line and "keeps no population" in line
+    assert "is a collected run" in one_line_error(["train", "--resume", bare])
+    assert _files(bare) == FULL  # the resume touched nothing
+    for rel in ("best/policy.zip", "best/vecnormalize.pkl"):
+        (bare / rel).unlink()
+    for argv in (["eval", bare, "--episodes", 1], ["gait", bare], ["play", bare, "--video", tmp_path / "v.mp4"],
+                 ["export", bare, "--onnx", tmp_path / "p.onnx"]):
+        line = one_line_error(argv)
+        assert f"{bare} keeps no policy (best/policy.zip)" in line and "retrain it with gaitforge train --config" in line
+    assert not (tmp_path / "v.mp4").exists() and not (tmp_path / "p.onnx").exists()
+
+
+def test_collect_again_is_idempotent_and_follows_the_run(tiny_run, tmp_path, capsys, one_line_error):
+    run = tmp_path / "runs" / "r"
+    shutil.copytree(tiny_run, run, ignore=shutil.ignore_patterns("tb", "checkpoints", "play.mp4"))
+    out = tmp_path / "out"
+    collect([run], out)
+    first = {f: (out / "r" / f).read_bytes() for f in _files(out / "r")}
+    (out / "r" / "eval-near.json").write_text("{}")  # a file of the copy's own: left alone
+    with open(run / "metrics.csv", "a") as f:
+        f.write("5,2400,0")  # a row being written right now
+    (run / "best" / "champion.json").unlink()  # vanished from the run
+    collect([run], out, population=True)
+    again = {f: (out / "r" / f).read_bytes() for f in _files(out / "r")}
+    assert set(again) == (set(first) - {"best/champion.json"}) | {"population.jsonl", "eval-near.json"}
+    assert all(again[f] == first[f] for f in first if f in again)  # the policy too, byte for byte; the cut row dropped
+    assert again["population.jsonl"] == (run / "population.jsonl").read_bytes()
+    collect([run], out)  # without --population the copy holds no stale table
+    assert not (out / "r" / "population.jsonl").exists()
+    capsys.readouterr()
+    # bad input: one line, exit 2, nothing written
+    assert "not a run directory (no run.json)" in one_line_error(["collect", run, tmp_path, "--out", tmp_path / "o"])
+    assert "the same name" in one_line_error(["collect", run, run, "--out", tmp_path / "o"])
+    assert "is its own copy" in one_line_error(["collect", out / "r", "--out", out])
+    (tmp_path / "a_file").write_text("x")
+    assert "not a directory" in one_line_error(["collect", run, "--out", tmp_path / "a_file"])
+    assert not (tmp_path / "o").exists()
