@@ -366,3 +366,42 @@ def test_bad_height_scan_is_one_line_and_exit_2(run_cli, tmp_path, setting, mess
 def test_the_seed_task_refuses_the_height_scan(run_cli, tmp_path):
     p = run_cli("train", "--preset", "seed", "--set", "task.height_scan=true", "--out", tmp_path / "r", timeout=120)
     assert p.returncode == 2 and "task.height_scan" in p.stderr and "Traceback" not in p.stderr, p.stderr
+
+
+def test_a_body_standing_still_on_the_slope_is_not_called_fallen_and_stays():
+    """The default body set down 6 m up the default slope (grade 0.1), facing the goal uphill and pitched with the
+    ground, holds itself on its PD servos at zero action for 10 s: the height and tilt rules, measured from the
+    ground under it and world vertical, never call it fallen, and it creeps < 10 cm (MuJoCo's soft friction:
+    5.4 cm measured, 8.6 cm after 20 s)."""
+    import math
+
+    from gaitforge.sim.batch import _FULL
+
+    cfg = resolve(sets=["world.kind=slope"])
+    task = replace(cfg.task_config(0), max_goal_angle=0.0, max_episode_steps=1000)
+    b = GoalReachBatch([Genome.default()], cfg.body_config(), task, nthread=0, seed=0, textures=False,
+                       world=cfg.world_model())
+    b.reset_env(0)
+    m, iq = b.models[0], b._iq
+    u = b.goal[0] / np.hypot(*b.goal[0])
+    x, y = 6.0 * u
+    ground = b.world.height(m, x, y)
+    assert ground == pytest.approx(0.1 * (6.0 - PAD_RADIUS), abs=0.01)
+    yaw, pitch = math.atan2(u[1], u[0]), math.atan(0.1)  # heading uphill, nose up by the grade
+    q = np.array([math.cos(yaw / 2) * math.cos(pitch / 2), math.sin(yaw / 2) * math.sin(pitch / 2),
+                  -math.cos(yaw / 2) * math.sin(pitch / 2), math.sin(yaw / 2) * math.cos(pitch / 2)])
+    b.state[0, iq:iq + 7] = [x, y, b.start_z[0] + ground, *q]
+    b.state[0, b._iv:b._iv + b.nv] = 0.0
+    mujoco.mj_setState(m, b._scratch, b.state[0], _FULL)
+    mujoco.mj_kinematics(m, b._scratch)
+    b.state[0, iq + 2] -= min(b._foot_clearance(0))  # the lowest foot on the slope
+    start = b.state[0, iq:iq + 3].copy()
+    for _ in range(250):
+        r = b.step(np.zeros((1, b.nu)))
+        assert not (r.fell[0] or r.terminated[0] or r.truncated[0])
+        assert 0.95 < r.obs[0, 0] < 1.05  # torso height over the ground under it, a share of that at reset
+    moved = b.state[0, iq:iq + 3] - start
+    assert np.hypot(*moved[:2]) < 0.10 and abs(moved[2]) < 0.02
+    qw, qx, qy, _ = b.state[0, iq + 3:iq + 7]
+    assert math.degrees(math.acos(1 - 2 * (qx * qx + qy * qy))) == pytest.approx(5.7, abs=0.5)  # the grade's pitch
+    b.close()
