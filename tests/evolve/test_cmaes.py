@@ -129,7 +129,7 @@ def test_same_seed_same_samples_and_no_global_numpy_draws():
 
 
 def test_registry_config_and_a_mismatched_state():
-    assert ALGORITHMS == {"ga": GA, "cmaes": CMAES}
+    assert set(ALGORITHMS) == {"ga", "cmaes", "map_elites"} and (ALGORITHMS["ga"], ALGORITHMS["cmaes"]) == (GA, CMAES)
     assert isinstance(search.start(SearchConfig(algorithm="cmaes"), GENOME_PROBLEM, 4, 0), CMAES)
     ga = search.start(SearchConfig(), GENOME_PROBLEM, 4, 0)
     assert isinstance(ga, GA)

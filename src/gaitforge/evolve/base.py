@@ -20,10 +20,22 @@ An algorithm is one module of this package that defines a ``Search`` subclass wi
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import Any, Callable, ClassVar
+from dataclasses import dataclass, field
+from typing import Any, Callable, ClassVar, Mapping
 
 import numpy as np
+
+
+@dataclass(frozen=True)
+class Descriptor:
+    """A named feature of a design (MAP-Elites keeps the best design of each cell of two of them).
+
+    The caller computes it (it may build the design: evolve sees arrays only)."""
+
+    value: Callable[[np.ndarray], float]  #: a valid design -> the feature (a finite number)
+    #: () -> (low, high): the default range of the map's axis, from the problem's bounds (may be slow: called once)
+    span: Callable[[], tuple[float, float]]
+    label: str = ""  #: the axis label, with its unit
 
 
 @dataclass(frozen=True)
@@ -38,6 +50,8 @@ class Problem:
     #: the initial sampler, (rng, rate, sigma) -> a valid design: the center, each entry mutated with probability
     #: rate (log-normal step sigma), repaired
     sample: Callable[[np.random.Generator, float, float], np.ndarray]
+    #: named features of a design, for searches that need them (MAP-Elites); the GA and CMA-ES never read them
+    descriptors: Mapping[str, Descriptor] = field(default_factory=dict)
 
 
 @dataclass

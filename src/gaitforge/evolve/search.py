@@ -1,7 +1,8 @@
 """The search config and the algorithms by name: ``search.algorithm`` picks one of ``ALGORITHMS``.
 
 An algorithm is a module of this package that registers a ``Search`` (``base.register``):
-``ga`` (the seed's genetic algorithm) and ``cmaes`` (CMA-ES through the ``cma`` library).
+``ga`` (the seed's genetic algorithm), ``cmaes`` (CMA-ES through the ``cma`` library) and ``map_elites``
+(MAP-Elites through ``ribs``: the fittest body of each cell of a grid of two descriptors, docs/MAP.md).
 Adding one is adding its module (the class and its config dataclass) and its config section
 below (one line, named as the algorithm).
 """
@@ -15,15 +16,18 @@ from ..config import need
 from .base import ALGORITHMS, Problem, Search
 from .cmaes import CMAESConfig  # importing an algorithm's module registers it
 from .ga import GAConfig
+from .map_elites import MapElitesConfig
 
 
 @dataclass
 class SearchConfig:
     """How bodies are searched (run config section ``search``)."""
 
-    algorithm: str = "ga"  #: one of ALGORITHMS: 'ga' (the seed's) or 'cmaes'
+    algorithm: str = "ga"  #: one of ALGORITHMS: 'ga' (the seed's), 'cmaes' or 'map_elites'
     ga: GAConfig = field(default_factory=GAConfig)  #: the GA's settings (used when algorithm is 'ga')
     cmaes: CMAESConfig = field(default_factory=CMAESConfig)  #: CMA-ES's settings (when algorithm is 'cmaes')
+    #: MAP-Elites' settings (when algorithm is 'map_elites')
+    map_elites: MapElitesConfig = field(default_factory=MapElitesConfig)
 
     def validate(self, key: str, population: int) -> None:
         need(self.algorithm in ALGORITHMS, f"{key}.algorithm", self.algorithm, f"must be one of {sorted(ALGORITHMS)}")

@@ -45,7 +45,8 @@ def _time_limit_steps(cfg, distance: float, time_limit: float | None) -> int:
 
 
 def load_body(run, body):
-    """The genome named by ``--body``: 'best', 'default', a genome JSON file, or a Genome; UserError if unusable."""
+    """The genome named by ``--body``: 'best', 'default', 'map:I,J' (a MAP-Elites cell), a genome JSON file, or a
+    Genome; UserError if unusable."""
     from ..body.genome import Genome, GenomeError, as_plan, violations
 
     if isinstance(body, Genome):
@@ -57,6 +58,10 @@ def load_body(run, body):
         return b.genome
     if body == "default":
         return Genome.default(run.cfg.body.body_plan())
+    if body.startswith("map:"):  # a cell of a MAP-Elites run's archive
+        from .map import cell_genome
+
+        return check_genome(run, cell_genome(run, body), f"--body {body}")
     try:
         g = Genome.load(body)
     except GenomeError as e:
@@ -258,7 +263,7 @@ def describe(doc: dict[str, Any]) -> str:
 
 
 def add_eval_commands(sub) -> None:
-    """Add ``eval`` to the ``gaitforge`` parser's subcommands."""
+    """Add ``eval`` (and ``map``, the evaluation of a MAP-Elites archive) to the ``gaitforge`` parser's subcommands."""
     from ..errors import seed_arg
 
     e = sub.add_parser(
@@ -269,8 +274,9 @@ def add_eval_commands(sub) -> None:
                     "towards the goal, the share of progress made in the second half (a lunge shows near 0), "
                     "torso height and tilt, and the gait label.")
     e.add_argument("run", metavar="RUN", help="run directory")
-    e.add_argument("--body", default="best", metavar="best|default|GENOME.json",
-                   help="the run's best body (default), the default body, or a genome file")
+    e.add_argument("--body", default="best", metavar="best|default|map:I,J|GENOME.json",
+                   help="the run's best body (default), the default body, cell (I, J) of a MAP-Elites run's archive, "
+                        "or a genome file")
     e.add_argument("--goal-distance", type=float, default=15.0, metavar="M", help="m from the start (default 15)")
     e.add_argument("--goal-angle", type=float, default=30.0, metavar="DEG",
                    help="goals drawn uniformly within +-DEG of the forward axis (default 30)")
@@ -299,6 +305,9 @@ def add_eval_commands(sub) -> None:
                         "(an ablation: does the policy read the body?)")
     e.add_argument("--no-progress", action="store_true", help="no progress bar (--bodies)")
     e.set_defaults(func=_eval)
+    from .map import add_map_command  # gaitforge map: a MAP-Elites run's archive judged by the final policy
+
+    add_map_command(sub)
 
 
 def _eval(args) -> int:

@@ -340,6 +340,8 @@ PRESETS: dict[str, dict[str, Any]] = {
     "seed-model2": _seed_preset(250.0, True),
     "seed-model3": _seed_preset(500.0, True),
     "seed-model4": _seed_preset(500.0, False),
+    # MAP-Elites (pyribs): the fittest body of each cell of leg length / torso length x mass, docs/MAP.md.
+    "map": {"total_steps": 3_000_000, "search": {"algorithm": "map_elites"}},
     # A few-second run for smoke tests and first looks.
     "tiny": {"total_steps": 2000, "population": 4, "round_steps": 400, "checkpoint_every": 1,
              "task": {"max_episode_steps": 100},
@@ -355,6 +357,7 @@ PRESET_HELP = {
     "seed-model2": "seed model 2: T = 250, mutation, 3 M steps",
     "seed-model3": "seed model 3: T = 500, mutation, 3 M steps",
     "seed-model4": "seed model 4: T = 500, no mutation (default bodies), 3 M steps",
+    "map": "MAP-Elites: the best body of each of 10 x 10 cells of leg length / torso length x mass, 3 M steps",
     "tiny": "2,000 steps, 4 bodies of the walking task: a smoke test",
 }
 

@@ -1,12 +1,31 @@
 """The body search as the trainer runs it: a body plan's genome functions composed with an ``evolve`` search.
 
 evolve sees arrays of the plan's genome shape within its bounds ((8, 3) in [1/9, 3] for the quadruped);
-this module tells it how to repair one (``body.genome.repair``) and how to draw the first population
-(``sample_mutated_default``), and turns its candidates back into genomes of the plan.
+this module tells it how to repair one (``body.genome.repair``), how to draw the first population
+(``sample_mutated_default``) and, for MAP-Elites, what a body's descriptors are (``DESCRIPTORS``), and turns
+its candidates back into genomes of the plan.
+
+The descriptors (``search.map_elites.descriptors``, docs/MAP.md), each a function of a valid genome of any plan,
+on its rest pose (``BodyPlan.placement``; parts a genome folds away do not count):
+
+- ``leg_torso_length``: log2(mean leg length / torso length).  A leg is a foot and the parts above it up to the
+  part it branches from (the quadruped: lower and upper leg); a part's length is tip to tip (its axis plus both end
+  radii); the torso is the plan's root part.  Default quadruped: log2(1.02 / 1.2) = -0.23.
+- ``mass``: log10(total mass in kg), the body_mass of the built MjModel's creature (at the plan's density, the
+  default ``body.density``; another density moves every body by the same log10 ratio).  Default quadruped: 2.24
+  (172 kg).
+- ``front_back_cross_section``: log2(front legs' mean cross-section area / back legs'), the legs whose top is
+  furthest forward and furthest back (area pi r r_far per part: its peak torque); 0 when those are the same legs.
+- ``height_length``: log2(the root's height at rest / the body's length along x, nose to tail).
+
+A descriptor's default range (``Descriptor.span``) is its span over 256 genomes drawn log-uniformly within the
+plan's scale bounds and repaired, and the default body, padded by 5 % of the span on each side (computed once
+per plan and descriptor, ~0.1-0.5 s, only when a MAP-Elites search starts).
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Any
 
@@ -15,7 +34,7 @@ import numpy as np
 from ..body.genome import Genome, repair, sample_mutated_default
 from ..body.plan import BodyPlan
 from ..evolve import search
-from ..evolve.base import Problem, Search
+from ..evolve.base import Descriptor, Problem, Search
 from ..evolve.search import SearchConfig
 
 
@@ -28,7 +47,107 @@ def genome_problem(plan: BodyPlan) -> Problem:
         return sample_mutated_default(rng, rate, sigma, plan).scales
 
     low, high = plan.scale_bounds
-    return Problem(center=Genome.default(plan).scales, low=low, high=high, repair=repair_scales, sample=sample)
+    return Problem(center=Genome.default(plan).scales, low=low, high=high, repair=repair_scales, sample=sample,
+                   descriptors=descriptors(plan))
+
+
+def _length(pl, part: str) -> float:
+    """A part's length at rest, tip to tip: its axis plus both end radii (m)."""
+    a, b = pl.fromto[part]
+    return float(np.linalg.norm(np.asarray(b) - np.asarray(a))) + pl.radius[part] + pl.far_radius[part]
+
+
+def _legs(plan: BodyPlan, pl) -> list[list[str]]:
+    """Each unfolded foot's leg: the foot, then the parts above it while each has that one child."""
+    children: dict[str, list[str]] = {}
+    for part, parent in plan.parent.items():
+        children.setdefault(parent, []).append(part)
+    legs = []
+    for foot in plan.feet:
+        if foot in pl.folded:
+            continue
+        leg, p = [foot], plan.parent.get(foot)
+        while p is not None and p != plan.root and len(children.get(p, ())) == 1:
+            leg.append(p)
+            p = plan.parent.get(p)
+        legs.append(leg)
+    return legs
+
+
+def leg_torso_length(plan: BodyPlan, scales: np.ndarray) -> float:
+    pl = plan.placement(scales)
+    legs = _legs(plan, pl)
+    return math.log2(float(np.mean([sum(_length(pl, q) for q in leg) for leg in legs])) / _length(pl, plan.root))
+
+
+def mass(plan: BodyPlan, scales: np.ndarray) -> float:
+    import mujoco
+
+    from ..body.builder import BodyConfig
+    from ..world.scene import build_model
+
+    m = build_model(Genome(scales, plan), BodyConfig(density=plan.density, tapered=plan.tapered), textures=False)
+    root = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, plan.root)
+    return math.log10(float(m.body_mass[m.body_rootid == m.body_rootid[root]].sum()))
+
+
+def front_back_cross_section(plan: BodyPlan, scales: np.ndarray) -> float:
+    pl = plan.placement(scales)
+    legs = _legs(plan, pl)
+    top_x = [float(pl.origin[leg[-1]][0]) for leg in legs]
+    area = [float(np.mean([math.pi * pl.radius[q] * pl.far_radius[q] for q in leg])) for leg in legs]
+    front = [a for a, x in zip(area, top_x) if x >= max(top_x) - 1e-3]
+    back = [a for a, x in zip(area, top_x) if x <= min(top_x) + 1e-3]
+    return 0.0 if max(top_x) - min(top_x) < 1e-3 else math.log2(float(np.mean(front)) / float(np.mean(back)))
+
+
+def height_length(plan: BodyPlan, scales: np.ndarray) -> float:
+    pl = plan.placement(scales)
+    lo, hi = math.inf, -math.inf
+    for part, (a, b) in pl.fromto.items():
+        if part in pl.folded:
+            continue
+        for end, r in ((a, pl.radius[part]), (b, pl.far_radius[part])):
+            lo, hi = min(lo, float(end[0]) - r), max(hi, float(end[0]) + r)
+    return math.log2(pl.torso_height / (hi - lo))
+
+
+#: name -> (value of a plan's valid genome scales, axis label); the names are evolve.map_elites.DESCRIPTORS
+DESCRIPTORS = {
+    "leg_torso_length": (leg_torso_length, "log2 leg length / torso length"),
+    "mass": (mass, "log10 mass (kg)"),
+    "front_back_cross_section": (front_back_cross_section, "log2 front / back leg cross-section"),
+    "height_length": (height_length, "log2 standing height / body length"),
+}
+_SPANS: dict[tuple[str, bool, str], tuple[float, float]] = {}
+SPAN_SAMPLES = 256
+
+
+def descriptor_span(plan: BodyPlan, name: str) -> tuple[float, float]:
+    """A descriptor's default range over the plan's genomes (module docstring); cached per plan."""
+    key = (plan.name, plan.tapered, name)
+    if key not in _SPANS:
+        fn = DESCRIPTORS[name][0]
+        low, high = plan.scale_bounds
+        rng = np.random.default_rng(np.random.SeedSequence(0x6D6170))  # 'map': the same draws for every run
+        shape = plan.genome_shape
+        designs = [Genome.default(plan).scales] + [
+            repair(Genome(np.exp(rng.uniform(math.log(low), math.log(high), shape)), plan)).scales
+            for _ in range(SPAN_SAMPLES)]
+        v = np.array([fn(plan, x) for x in designs])
+        lo, hi = float(v.min()), float(v.max())
+        pad = 0.05 * (hi - lo) if hi - lo > 1e-9 else 0.5
+        _SPANS[key] = (lo - pad, hi + pad)
+    return _SPANS[key]
+
+
+def descriptors(plan: BodyPlan) -> dict[str, Descriptor]:
+    """The plan's descriptors as the search sees them: functions of its arrays, with their default ranges."""
+    def one(name: str) -> Descriptor:
+        fn, label = DESCRIPTORS[name]
+        return Descriptor(value=lambda x: fn(plan, x), span=lambda: descriptor_span(plan, name), label=label)
+
+    return {name: one(name) for name in DESCRIPTORS}
 
 
 def start_search(cfg: SearchConfig, population: int, seed: int, plan: BodyPlan) -> Search:
@@ -62,13 +181,17 @@ DISTRIBUTIONS = ("random", "around")
 class DrawnBodiesConfig:
     """Bodies drawn afresh every generation and trained beside the search's population (run config section
     ``drawn_bodies``): the shared policy then meets bodies the search did not breed.  They play in the same round
-    and PPO update; the search never sees their fitness; the curriculum and exams count their episodes."""
+    and PPO update; the search never sees their fitness; the lessons' pass mark counts their episodes only with
+    ``curriculum`` (exams are the population's either way)."""
 
     count: int = 0  #: bodies drawn per generation (0: off, every body is the search's)
     #: 'random': what ``gaitforge body --random`` draws (every scale of the plan's default body times
     #: exp(sigma N(0, 1)), repaired); 'around': each a mutation (every scale, sigma) of a population member, in turn
     distribution: str = "random"
     sigma: float = 0.35  #: the log-normal step of every scale
+    #: the lessons' pass mark counts the drawn bodies' episodes too; off: the population's alone (drawn bodies
+    #: learn under exploration noise that topples them long after the policy walks them deterministically)
+    curriculum: bool = False
 
     def validate(self, key: str) -> None:
         from ..config import need
@@ -79,6 +202,7 @@ class DrawnBodiesConfig:
              f"must be one of {list(DISTRIBUTIONS)}")
         need(isinstance(self.sigma, (int, float)) and 0 < self.sigma <= 2, f"{key}.sigma", self.sigma,
              "must be in (0, 2]")
+        need(isinstance(self.curriculum, bool), f"{key}.curriculum", self.curriculum, "must be true or false")
 
 
 def draw_bodies(cfg: DrawnBodiesConfig, plan: BodyPlan, population: list[Genome], seed: int,
