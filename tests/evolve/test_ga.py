@@ -1,5 +1,8 @@
 """The GA's operators and its ask/tell loop (fitness is maximised), on the trainer's genome problem."""
 
+import json
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -148,17 +151,75 @@ def test_initial_population_is_mutated_defaults():
     assert sample_mutated_default(np.random.default_rng(0)) == sample_mutated_default(np.random.default_rng(0))
 
 
-def test_the_ga_draws_the_numbers_of_the_seeds_ga():
-    """Ids, parents, elite flags and genomes of 6 generations, hashed, as the GA before ask/tell on arrays
-    (commit 6c770de's ``GA.start(GAParams(population=10), 3)``) gave them: same draws, same order."""
+#: The seed's GA's draws: 6 generations of ``start(10, 3)``, scored by ``_seed_score``, as commit 6c770de's GA
+#: gave them (the file says where and how they were taken).
+SEED_GA_DRAWS = Path(__file__).parents[1] / "data" / "ga_seed3_6_generations.json"
+#: Relative tolerance on the genomes.  Another CPU's float64 exp (numpy picks its kernel by CPU: its AVX-512 one, or
+#: the C library's) may differ by a few ulps, which 6 generations of products, clips and repair carry to a few 1e-15
+#: relative (measured: exp's results moved at random by up to 4 ulps, 20 runs, at most 2.4e-15; by up to 16 ulps,
+#: 6.7e-15).  A GA that draws other numbers misses by far more: mutation_sigma 0.36 by 3.6e-2, mutation_rate 0.11
+#: by 0.56 (relative, at worst).
+GENOME_RTOL = 1e-9
+
+
+def _seed_score(x: np.ndarray) -> float:
+    return float(x[2, 1] - x[0, 0])
+
+
+def _draws(ga: GA, gens: int = 6) -> list[list[tuple[int, tuple[int, ...], bool, np.ndarray]]]:
+    """(id, parents, elite, genome) of each candidate of ``gens`` generations, each scored by ``_seed_score``."""
+    out = []
+    for _ in range(gens):
+        pop = ga.ask()
+        out.append([(c.id, tuple(c.parents), c.elite, np.array(c.x, dtype=np.float64)) for c in pop])
+        ga.tell(np.array([_seed_score(c.x) for c in pop]))
+    return out
+
+
+def _md5(draws) -> str:
     import hashlib
 
-    ga = start(10, 3)
     h = hashlib.md5()
-    for _ in range(6):
-        pop = ga.ask()
-        for c in pop:
-            h.update(np.asarray(c.x, dtype=np.float64).tobytes())
-            h.update(str((c.id, c.parents, c.elite)).encode())
-        ga.tell(np.array([float(c.x[2, 1] - c.x[0, 0]) for c in pop]))
-    assert h.hexdigest() == "af75c3f842513674dd6341fab6f0ed5c"
+    for gen in draws:
+        for cid, parents, elite, x in gen:
+            h.update(x.tobytes())
+            h.update(str((cid, parents, elite)).encode())
+    return h.hexdigest()
+
+
+def assert_seed_ga_draws(draws) -> None:
+    """``draws`` are SEED_GA_DRAWS: ids, parents and elite flags equal, genomes within GENOME_RTOL."""
+    ref = json.loads(SEED_GA_DRAWS.read_text())["generations"]
+    assert len(draws) == len(ref)
+    for g, (got, want) in enumerate(zip(draws, ref)):
+        assert [(i, p, e) for i, p, e, _ in got] == [(w["id"], tuple(w["parents"]), w["elite"]) for w in want], g
+        np.testing.assert_allclose(np.stack([x for *_, x in got]), np.array([w["x"] for w in want]),
+                                   rtol=GENOME_RTOL, atol=0.0, err_msg=f"generation {g}")
+
+
+def test_the_ga_draws_the_numbers_of_the_seeds_ga():
+    """Ids, parents, elite flags and genomes of 6 generations are those of the GA before ask/tell on arrays
+    (commit 6c770de's ``GA.start(GAParams(population=10), 3)``): same draws, same order.  Compared as values, not
+    as one CPU's bits: the genomes within GENOME_RTOL, the rest exactly (docs/DECISIONS.md, "Same seed, other
+    machine").  A GA with mutation_rate 0.11 instead of 0.1, or mutation_sigma 0.36, fails it."""
+    assert_seed_ga_draws(_draws(start(10, 3)))
+
+
+@pytest.mark.parametrize("change", [{"mutation_rate": 0.11}, {"mutation_sigma": 0.36}, {"crossover_p": 0.45}])
+def test_a_ga_that_draws_other_numbers_is_not_the_seeds(change):
+    """The comparison above is not loose enough to pass another GA."""
+    with pytest.raises(AssertionError):
+        assert_seed_ga_draws(_draws(start(10, 3, **change)))
+
+
+def test_the_ga_repeats_bit_for_bit_in_another_process():
+    """On one machine, in native numerics or portable, the draws repeat to the last bit: this process's MD5 of
+    them equals a fresh interpreter's."""
+    import subprocess
+    import sys
+
+    code = ("import gaitforge, sys; sys.path.insert(0, sys.argv[1]); import test_ga as t; "
+            "print(t._md5(t._draws(t.start(10, 3))))")
+    p = subprocess.run([sys.executable, "-c", code, str(Path(__file__).parent)], capture_output=True, text=True,
+                       timeout=120, check=True)
+    assert p.stdout.strip() == _md5(_draws(start(10, 3)))
