@@ -1,5 +1,5 @@
 """Registers the subcommands that live beside their rooms (train, collect, bench, sweep, sweep-report, report, play, gait, eval,
-results, walking-results, worlds-results)."""
+results, walking-results, worlds-results, generalisation-results)."""
 
 from __future__ import annotations
 
@@ -35,3 +35,6 @@ def add_commands(sub) -> None:
     from .studies.worlds import add_worlds_commands
 
     add_worlds_commands(sub)
+    from .studies.generalisation import add_generalisation_commands
+
+    add_generalisation_commands(sub)

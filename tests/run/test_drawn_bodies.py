@@ -101,3 +101,18 @@ def test_a_generalist_run_killed_between_checkpoints_resumes_bit_for_bit(tmp_pat
         assert (ref / name).read_text() == (out / name).read_text()
     strip = lambda rows: [{k: v for k, v in r.items() if k not in ("steps_per_s", "wall_time")} for r in rows]  # noqa
     assert strip(RunDir(ref).metrics()) == strip(RunDir(out).metrics())
+
+
+@pytest.mark.parametrize("counted", [False, True])
+def test_the_lessons_pass_mark_counts_the_drawn_bodies_only_when_asked(tmp_path, run_cli, counted):
+    import pickle
+
+    out = tmp_path / "run"
+    run_cli("train", *TINY_DRAWN, "--set", f"drawn_bodies.curriculum={str(counted).lower()}",
+            "--set", "curriculum.min_lesson_length=100000", "--out", out, "--no-progress", check=True)
+    run = RunDir.open(out)
+    with open(run.latest_checkpoint()[1] / "state.pkl", "rb") as f:
+        window = pickle.load(f)["curriculum"]["returns"]  # one 0/1 arrival per counted episode (lesson 0 throughout)
+    pop, drawn = _jsonl(out / "population.jsonl"), _jsonl(out / "drawn.jsonl")
+    expected = sum(r["episodes"] for r in pop) + (sum(r["episodes"] for r in drawn) if counted else 0)
+    assert len(window) == expected and sum(r["episodes"] for r in drawn) > 0

@@ -219,7 +219,10 @@ class Trainer:
         fitness = stats.fitness(self.cfg.fitness)[:len(pop)]  # the drawn bodies' are not the search's
         episodes = stats.episodes()
         lesson = self.curriculum.lesson
-        advanced = self.curriculum.update([e.ret for e in episodes], [e.reached for e in episodes])
+        # the lessons' pass mark: every body's episodes, or the population's alone (drawn_bodies.curriculum)
+        judged = episodes if self.cfg.drawn_bodies.curriculum else [e for eps in stats.completed[:len(pop)]
+                                                                      for e in eps]
+        advanced = self.curriculum.update([e.ret for e in judged], [e.reached for e in judged])
         c, exam = self.cfg.curriculum, None
         if not advanced and c.exam_episodes > 0 and gen % c.exam_every == 0 and self.curriculum.exam_due(c.exam_from):
             exam = self._exam(pop, gen)
