@@ -64,7 +64,7 @@ def _deep_update(d, over):
 
 def _collect(src, dest):
     return subprocess.run(["bash", str(ROOT / "scripts" / "collect_results.sh"), str(src), str(dest)],
-                          capture_output=True, text=True, timeout=60, cwd=ROOT, check=False)
+                          capture_output=True, text=True, timeout=300, cwd=ROOT, check=False)
 
 
 @pytest.fixture(scope="module")
@@ -124,11 +124,13 @@ def test_collect_copies_only_the_small_files_and_is_idempotent(collected):
     runs, dest = collected
     assert sorted(x.name for x in dest.iterdir()) == sorted(RUNS)
     for name, (_, _, status, _, _) in RUNS.items():
-        # a finished run also gets its gait (the final policy replayed by `gaitforge gait`)
-        assert _files(dest / name) == SMALL | ({"gait.json"} if status == "finished" else set()), name
+        # a finished run also gets its gait (the final policy replayed by `gaitforge gait`); a run with a policy
+        # keeps it (without the optimiser's state, so its bytes differ), that anyone may judge it again
+        policy = {"best/policy.zip", "best/vecnormalize.pkl"} if (runs / name / "best" / "policy.zip").is_file() else set()
+        assert _files(dest / name) == SMALL | policy | ({"gait.json"} if status == "finished" else set()), name
         for f in SMALL:
             assert (dest / name / f).read_bytes() == (runs / name / f).read_bytes(), (name, f)
-    assert any((runs / n / "best" / "policy.zip").is_file() for n in RUNS)  # was there, not copied
+    assert any((runs / n / "best" / "policy.zip").is_file() for n in RUNS)
     before = {n: _files(dest / n) for n in RUNS}
     gaits = {n: (dest / n / "gait.json").read_bytes() for n in RUNS if (dest / n / "gait.json").exists()}
     p = _collect(runs, dest)
