@@ -60,9 +60,10 @@ def test_eval_bodies_writes_the_json_and_the_zero_shot_figure(tiny_run, tmp_path
 
 
 def test_time_limit_scales_with_the_distance_beyond_the_lessons(tiny_run):
-    # tiny: every lesson ends at 100 control steps (4 s); the farthest lesson is 25 m
+    # tiny: every lesson ends at 100 control steps (4 s); the farthest lesson's goal is 25 m away, radius 6 m: 100
+    # steps for 19 m of walking, so 100 m (94 m to walk) gets ceil(100 * 94 / 19) = 495 steps
     assert evaluate(tiny_run, episodes=1, goal_distance=15)["time_limit_s"] == pytest.approx(4.0)
-    assert evaluate(tiny_run, episodes=1, goal_distance=100)["time_limit_s"] == pytest.approx(16.0)
+    assert evaluate(tiny_run, episodes=1, goal_distance=100)["time_limit_s"] == pytest.approx(495 * 0.04)
     assert evaluate(tiny_run, episodes=1, goal_distance=100, time_limit=3)["time_limit_s"] == pytest.approx(3.0)
 
 

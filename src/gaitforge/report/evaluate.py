@@ -4,7 +4,8 @@ Deterministic episodes of a run's final policy (``best/policy.zip`` + ``best/vec
 on a body (``--body best``, ``default`` or a genome JSON file), with goals at ``--goal-distance``
 m within +-``--goal-angle`` deg of the body's forward axis, drawn per episode from
 ``SeedSequence(seed, spawn_key=(i,))`` (``gait.episode_rng_state``).  The time limit is that of the
-run's first lesson at least as far as the goal (its longest if none is), or ``--time-limit`` s.
+run's first lesson at least as far as the goal, or ``--time-limit`` s; beyond every lesson, the farthest
+lesson's time per metre walked to the goal's radius, times the metres to walk.
 
 Figures (``evaluate``; JSON with ``--json FILE``):
 
@@ -40,8 +41,11 @@ def _time_limit_steps(cfg, distance: float, time_limit: float | None) -> int:
     far_enough = [s for d, s in steps if d >= distance]
     if far_enough:
         return far_enough[0]
-    d_far, s_far = max(steps, key=lambda x: (x[0], x[1]))
-    return int(math.ceil(s_far * distance / d_far))  # beyond every lesson: the farthest one's time per metre
+    # beyond every lesson: the farthest one's time per metre of walking (to the edge of its goal radius)
+    i_far = max(range(len(lessons)), key=lambda i: (lessons[i].distance, cfg.episode_steps(i)))
+    d_far, s_far, radius = lessons[i_far].distance, cfg.episode_steps(i_far), lessons[i_far].radius
+    walk = max(d_far - radius, 0.25 * d_far)
+    return int(math.ceil(s_far * max(distance - radius, 0.0) / walk))
 
 
 def load_body(run, body):
@@ -283,7 +287,8 @@ def add_eval_commands(sub) -> None:
     e.add_argument("--episodes", type=int, default=30, metavar="N", help="episodes (default 30)")
     e.add_argument("--seed", type=seed_arg, default=0, help="episode i's goal and reset noise come from (seed, i)")
     e.add_argument("--time-limit", type=float, metavar="S",
-                   help="episode limit in s (default: that of the run's first lesson at least this far)")
+                   help="episode limit in s (default: that of the run's first lesson at least this far; beyond "
+                        "every lesson, the farthest one's time per metre walked, scaled to the distance)")
     e.add_argument("--json", metavar="FILE", help="also write the figures as JSON")
     e.add_argument("--course", type=int, metavar="N",
                    help="each episode a course of N goals in a row: when one is reached the next appears at any "
