@@ -256,7 +256,9 @@ def check_policy_fits(run, genome, task, act) -> None:
 def describe(doc: dict[str, Any]) -> str:
     """A few lines for a person."""
     t = doc["median_time_to_goal_s"]
-    return (f"{doc['run']}: {doc['body']} body, {doc['episodes']} deterministic episodes, goals "
+    body = f"{doc['body']} body" + (f" changing into another over {doc['morph_seconds']:g} s" if "morph_to" in doc
+                                      else "")
+    return (f"{doc['run']}: {body}, {doc['episodes']} deterministic episodes, goals "
             f"{doc['goal_distance_m']:g} m away within +-{doc['goal_angle_deg']:g} deg (radius "
             f"{doc['goal_radius_m']:g} m, limit {doc['time_limit_s']:g} s), seed {doc['seed']}:\n"
             f"  arrivals {100 * doc['arrivals']:.0f} %, falls {100 * doc['falls']:.0f} %, median time to goal "
