@@ -69,41 +69,34 @@ def test_a_resume_across_a_lesson_change_repeats_the_whole_run(tmp_path, cli, ea
     assert pa.keys() == pb.keys() and all(np.array_equal(pa[k], pb[k]) for k in pa)
 
 
+#: What the learning test trains: 80 k steps of the default task (lesson 0: 15 m straight ahead) on 4 bodies, all the
+#: default one (the GA breeds no other), so that PPO alone changes what the episodes earn.
+LEARNING_RUN = ["--steps", "80000", "--set", "population=4", "--set", "round_steps=4000",
+                "--set", "search.ga.mutate=false", "--seed", "1"]
+#: The rise it asserts, in mean episode return, from the first 5 generations to the last 10 (see the test).
+LEARNED_RISE = 5.0
+
+
 def test_ppo_learns_a_return_well_above_a_random_policys(tmp_path, cli):
-    """80 k steps of the default task on 4 bodies: the final policy, deterministic on the best body, earns
-    clearly more on lesson 0 than uniform random actions do (measured: 7.2 against -5.9; at 40 k steps, with the
-    retreat term, 6.7 against -1.3 was too close to call; what these steps learn is mostly to stay up)."""
-    from gaitforge.report.runs import RunData
-    from gaitforge.sim.batch import GoalReachBatch
+    """PPO raises the return it trains on: over 80 k steps (20 generations of 4,000) on the default body, the mean
+    return of the training episodes of the last 10 generations is LEARNED_RISE above that of the first 5 (the
+    randomly initialised policy and its first updates: -17 to -20, most episodes ending in a fall).
 
+    Measured on an AMD EPYC (2 shared cores), last 10 minus first 5, this configuration, seeds 0-4, native numerics:
+    13.2, 12.9, 9.5, 9.7, 11.1 (mean 11.3, sd 1.8; seed 1, the test's: 12.9); seed 1 under GAITFORGE_NUMERICS=portable
+    11.6.  With PPO's update disabled (SB3's PPO.train a no-op; everything else as here), seeds 0 and 1: 1.0 and -2.8.
+    (Last 5 minus first 3, for comparison: 17.4, 18.9, 14.2, 9.4, 13.6; portable 17.0; no update -1.9, -3.8.)
+
+    It replaces one set of 4 deterministic episodes of the final policy on the GA's best body against random actions
+    (learned > random + 10): with the GA breeding, over seeds 0-2 here that margin was 14.9, 2.7 and 0.8 (7.2 against
+    -5.9 on the developers' machine), and policies never updated scored -1.4, 3.5 and 0.4: the luck of one seed and of
+    the body it bred, on both sides."""
     out = tmp_path / "run"
-    cli("train", "--steps", "80000", "--set", "population=4", "--set", "round_steps=4000",
-        "--seed", "1", "--out", str(out), "--no-progress", check=True, timeout=900)
-    run = RunData(out)
-    act, _ = run.load_policy()
-    genome = run.best_genome().genome
-    task = run.cfg.task_config(0)
-    rng = np.random.default_rng(0)
-
-    def episodes(policy, n=4):
-        b = GoalReachBatch([genome] * n, run.cfg.body_config(), task, nthread=0, seed=7)
-        obs = np.stack([b.reset_env(i) for i in range(n)])
-        d0 = b.dist.copy()
-        ret, done = np.zeros(n), np.zeros(n, bool)
-        gained = np.zeros(n)
-        for _ in range(task.max_episode_steps):
-            r = b.step(np.stack([policy(o) for o in obs]))
-            ret += np.where(done, 0.0, r.reward)
-            gained = np.where(done, gained, d0 - b.dist)
-            done |= r.terminated | r.truncated
-            obs = r.obs
-            if done.all():
-                break
-        return ret.mean(), gained.mean()
-
-    learned, _ = episodes(act)
-    random, _ = episodes(lambda o: rng.uniform(-1, 1, 33))
-    assert learned > random + 10.0, (learned, random)
+    cli("train", *LEARNING_RUN, "--out", str(out), "--no-progress", check=True, timeout=900)
+    ret = [r["episode_return_mean"] for r in RunDir.open(out).metrics()]
+    assert len(ret) == 20 and np.all(np.isfinite(ret)), ret
+    early, late = float(np.mean(ret[:5])), float(np.mean(ret[-10:]))
+    assert late > early + LEARNED_RISE, (early, late, np.round(ret, 1).tolist())
 
 
 def test_reward_config_errors_are_one_line_and_touch_nothing(tmp_path, cli):
