@@ -35,7 +35,7 @@ from ..task.walk import WEIGHTS
 from ..world.arena import ArenaConfig
 from ..world.base import World
 from ..world.kinds import WorldSection, make_world, validate_section
-from .design import DrawnBodiesConfig
+from .design import DrawnBodiesConfig, start_genome
 
 __all__ = ["ConfigError", "PRESETS", "PRESET_HELP", "RunConfig", "parse_set", "load_yaml", "resolve", "yaml_load"]
 
@@ -115,6 +115,9 @@ class RunConfig:
     world: WorldSection = field(default_factory=WorldSection)
     #: bodies drawn afresh each generation and trained beside the population (run/design.py)
     drawn_bodies: DrawnBodiesConfig = field(default_factory=DrawnBodiesConfig)
+    #: a genome (its JSON mapping, e.g. ``--set "start_body=$(cat G.json)"``) the search starts around instead of
+    #: the plan's default body; with ``search.ga.mutate: false`` every body is it (one body's own policy)
+    start_body: dict[str, Any] = field(default_factory=dict)
 
     # ------------------------------------------------------------------ derived
     @property
@@ -172,6 +175,8 @@ class RunConfig:
         need(0 <= self.seed <= SEED_MAX, "seed", self.seed, f"must be in [0, {SEED_MAX}]")
         need(self.population >= 2, "population", self.population, "must be >= 2")
         self.drawn_bodies.validate("drawn_bodies")
+        need(isinstance(self.start_body, dict), "start_body", self.start_body, "must be a genome's JSON mapping")
+        start_genome(self.start_body, self.body.body_plan())
         need(self.round_steps >= self.n_bodies, "round_steps", self.round_steps,
              "must be >= population + drawn_bodies.count")
         need(self.round_steps % self.n_bodies == 0, "round_steps", self.round_steps,

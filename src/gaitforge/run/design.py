@@ -38,17 +38,41 @@ from ..evolve.base import Descriptor, Problem, Search
 from ..evolve.search import SearchConfig
 
 
-def genome_problem(plan: BodyPlan) -> Problem:
-    """The search problem of a plan's genomes: its default body, bounds, repair and initial sampler."""
+def genome_problem(plan: BodyPlan, center: Genome | None = None) -> Problem:
+    """The search problem of a plan's genomes: its center (the default body, or ``center``), bounds, repair and
+    initial sampler (mutations of the center)."""
     def repair_scales(x: np.ndarray) -> np.ndarray:
         return repair(Genome(x, plan)).scales
 
     def sample(rng: np.random.Generator, rate: float, sigma: float) -> np.ndarray:
-        return sample_mutated_default(rng, rate, sigma, plan).scales
+        if center is None:
+            return sample_mutated_default(rng, rate, sigma, plan).scales
+        from ..body.genome import mutate
+        return repair(Genome(mutate(center.scales, rng, rate, sigma, plan), plan)).scales
 
     low, high = plan.scale_bounds
-    return Problem(center=Genome.default(plan).scales, low=low, high=high, repair=repair_scales, sample=sample,
-                   descriptors=descriptors(plan))
+    return Problem(center=(Genome.default(plan) if center is None else center).scales, low=low, high=high,
+                   repair=repair_scales, sample=sample, descriptors=descriptors(plan))
+
+
+def start_genome(d: dict[str, Any], plan: BodyPlan) -> Genome | None:
+    """The ``start_body`` of a run config (a genome's JSON mapping; empty: none) as a valid genome of ``plan``;
+    ConfigError naming the key if it is not one."""
+    from ..body.genome import GenomeError, as_plan, violations
+    from ..config import ConfigError
+
+    if not d:
+        return None
+    try:
+        g = as_plan(Genome.from_dict(d), plan)
+    except GenomeError as e:
+        raise ConfigError(f"start_body: {e}") from None
+    if g.plan is not plan:
+        raise ConfigError(f"start_body: a genome of body plan {g.plan.name!r}, the run's bodies are {plan.name!r}")
+    bad = violations(g)
+    if bad:
+        raise ConfigError(f"start_body: invalid genome, violates: {', '.join(bad)}")
+    return g
 
 
 def _length(pl, part: str) -> float:
@@ -150,12 +174,13 @@ def descriptors(plan: BodyPlan) -> dict[str, Descriptor]:
     return {name: one(name) for name in DESCRIPTORS}
 
 
-def start_search(cfg: SearchConfig, population: int, seed: int, plan: BodyPlan) -> Search:
-    return search.start(cfg, genome_problem(plan), population, seed)
+def start_search(cfg: SearchConfig, population: int, seed: int, plan: BodyPlan, center: Genome | None = None) -> Search:
+    return search.start(cfg, genome_problem(plan, center), population, seed)
 
 
-def restore_search(cfg: SearchConfig, population: int, state: dict[str, Any], plan: BodyPlan) -> Search:
-    return search.restore(cfg, genome_problem(plan), population, state)
+def restore_search(cfg: SearchConfig, population: int, state: dict[str, Any], plan: BodyPlan,
+                   center: Genome | None = None) -> Search:
+    return search.restore(cfg, genome_problem(plan, center), population, state)
 
 
 @dataclass(frozen=True)

@@ -35,7 +35,7 @@ from ..sim.vec_env import EpisodeRecord, PopulationVecEnv, RoundStats
 from ..task.curriculum import Curriculum
 from ..world.scene import export_mjcf
 from .config import RunConfig
-from .design import Individual, draw_bodies, individuals, restore_search, start_search
+from .design import Individual, draw_bodies, individuals, restore_search, start_genome, start_search
 from .store import RunDir, RunDirError, atomic_write
 
 STATE_VERSION = 1
@@ -75,7 +75,8 @@ class Trainer:
         c = cfg.curriculum
         self.curriculum = Curriculum(cfg.lesson_list(), c.start_lesson, c.min_lesson_length, c.window, c.metric)
         self.plan = cfg.body.body_plan()
-        self.search = start_search(cfg.search, cfg.population, cfg.seed, self.plan)
+        self.center = start_genome(cfg.start_body, self.plan)  # None: the plan's default body
+        self.search = start_search(cfg.search, cfg.population, cfg.seed, self.plan, self.center)
         self.steps = 0
         self.wall_time = 0.0
         self._best_exported = None  # the genome whose MJCF best/body.xml holds
@@ -113,7 +114,7 @@ class Trainer:
                               f"{type(e).__name__}: {str(e).splitlines()[0] if str(e) else ''}") from None
         try:  # runs of before the search had a name saved the GA's state as "ga"
             self.search = restore_search(self.cfg.search, self.cfg.population, st.get("search", st.get("ga")),
-                                         self.plan)
+                                         self.plan, self.center)
         except (ValueError, KeyError, TypeError) as e:
             raise RunDirError(f"checkpoint {path}: the search state does not fit the config: {e}") from None
         self.curriculum.load_state(st["curriculum"])
