@@ -10,7 +10,7 @@ machine").
 
 - ``native`` (default): each library's fastest kernels for this CPU; the committed results are of this.
 - ``portable``: kernels that do not depend on the CPU model or vendor: OpenBLAS's Haswell kernels, MKL's
-  COMPATIBLE branch and torch's AVX2 kernels, for any x86-64 CPU with AVX2.  Other numbers than
+  COMPATIBLE branch, torch's AVX2 kernels and numpy's dispatch without AVX-512, for any x86-64 CPU with AVX2.  Other numbers than
   ``native``, the same on such machines (checked with MKL made to take its Intel paths on an AMD CPU).
 
 Each run records its mode and CPU in run.json (``numerics``); a resume on another warns.
@@ -25,7 +25,9 @@ import sys
 MODES = ("native", "portable")
 #: Environment of the portable mode; each library reads its variable when it loads (numpy, torch) or first
 #: computes (MKL).
-PORTABLE_ENV = {"OPENBLAS_CORETYPE": "Haswell", "MKL_CBWR": "COMPATIBLE,STRICT", "ATEN_CPU_CAPABILITY": "avx2"}
+PORTABLE_ENV = {"OPENBLAS_CORETYPE": "Haswell", "MKL_CBWR": "COMPATIBLE,STRICT", "ATEN_CPU_CAPABILITY": "avx2",
+                # numpy's own dispatch (exp, log, ...) takes no AVX-512 path where the CPU has one
+                "NPY_DISABLE_CPU_FEATURES": "X86_V4 AVX512_ICL AVX512_SPR"}
 #: Native mode's MKL setting: its strict mode fixes how a product's sum is split across threads, so a thread
 #: count never changes a result (docs/DECISIONS.md).
 NATIVE_ENV = {"MKL_CBWR": "AUTO,STRICT"}
