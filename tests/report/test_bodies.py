@@ -29,6 +29,8 @@ def test_bodies_agree_number_for_number_with_single_body_evals(tiny_run, tmp_pat
         for k in ("arrivals", "falls", "median_time_to_goal_s", "speed_to_goal_mps", "torso_height_rel", "tilt_deg",
                   "label"):
             assert row[k] == one[k], k
+    assert evaluate_bodies(tiny_run, str(folder), seed=5, episodes=3, goal_distance=4.0, progress=False,
+                           jobs=2) == doc  # worker processes give the same figures
     arr = np.array([r["arrivals"] for r in doc["bodies"]])
     assert doc["walked"] == np.mean(arr >= 0.8) and doc["median_arrivals"] == np.median(arr)
     # random:N is the set gaitforge body --random N --seed S writes, in order
@@ -126,6 +128,8 @@ def test_bad_bodies_course_and_morph_input_is_one_line_and_runs_nothing(tiny_run
         (["--bodies", "random:0"], "N must be >= 1"),
         (["--bodies", "random:-3"], "N must be >= 1"),
         (["--bodies", "random:x"], "random:N needs a whole number"),
+        (["--bodies", "random:2", "--jobs", "0"], "--jobs must be >= 1"),
+        (["--jobs", "2"], "go with --bodies"),
         (["--bodies", mixed], "zz: invalid genome, violates: equal_leg_length"),
         (["--course", "0"], "--course must be a whole number of goals >= 1"),
         (["--course", "3", "--bodies", "random:2"], "go one at a time"),

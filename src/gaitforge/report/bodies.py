@@ -120,10 +120,34 @@ def genome_blind(run, policy):
     return blind, f"{which}, genome observed as the trained bodies' mean"
 
 
+_ROW_KEYS = ("arrivals", "falls", "median_time_to_goal_s", "speed_to_goal_mps", "torso_height_rel", "tilt_deg", "label")
+
+
+def _figures(doc: dict[str, Any]) -> dict[str, Any]:
+    return {k: doc[k] for k in _ROW_KEYS}
+
+
+def _body_figures(job) -> dict[str, Any]:
+    """One body's figures in a worker process: (run path, genome mapping, evaluate's arguments, genome_obs)."""
+    from ..body.genome import Genome
+    from .evaluate import evaluate
+    from .runs import RunData
+
+    path, genome, kwargs, genome_obs = job
+    run = RunData(path)
+    policy = run.load_policy()
+    if genome_obs == "mean":
+        policy = genome_blind(run, policy)
+    return _figures(evaluate(run, body=Genome.from_dict(genome), policy=policy, **kwargs))
+
+
 def evaluate_bodies(run, spec: str, *, seed: int = 0, goal_distance: float = 15.0, goal_angle: float = 30.0,
                     episodes: int = 30, time_limit: float | None = None, progress: bool = True,
-                    genome_obs: str = "actual") -> dict[str, Any]:
-    """The many-bodies document (module docstring); genome_obs 'mean': the ablation of ``genome_blind``."""
+                    genome_obs: str = "actual", jobs: int = 1) -> dict[str, Any]:
+    """The many-bodies document (module docstring); genome_obs 'mean': the ablation of ``genome_blind``; jobs:
+    worker processes (the figures do not depend on it)."""
+    if jobs < 1:
+        raise UserError(f"--jobs must be >= 1, got {jobs}")
     from .evaluate import check_episode_args, check_genome, eval_task, evaluate, check_policy_fits
     from .runs import RunData
 
@@ -142,17 +166,27 @@ def evaluate_bodies(run, spec: str, *, seed: int = 0, goal_distance: float = 15.
     if progress:
         from tqdm import tqdm
         bar = tqdm(total=len(genomes), unit="body", desc="bodies", dynamic_ncols=True)
+    kwargs = dict(goal_distance=goal_distance, goal_angle=goal_angle, episodes=episodes, seed=seed,
+                  time_limit=time_limit)
+    pool = None
     try:
-        for n, g in zip(names, genomes):
-            doc = evaluate(run, body=g, goal_distance=goal_distance, goal_angle=goal_angle, episodes=episodes,
-                           seed=seed, time_limit=time_limit, policy=policy)
+        if jobs > 1:  # each body's episodes are its own: worker processes give the same figures, sooner
+            import multiprocessing as mp
+            from concurrent.futures import ProcessPoolExecutor
+
+            pool = ProcessPoolExecutor(jobs, mp.get_context("spawn"))
+            docs = pool.map(_body_figures, [(str(run.path), g.to_dict(), kwargs, genome_obs) for g in genomes])
+        else:
+            docs = (_figures(evaluate(run, body=g, policy=policy, **kwargs)) for g in genomes)
+        for n, g, doc in zip(names, genomes, docs):
             dist = train_distance(trained, g)
             rows.append({"name": n, "genome": g.to_dict(), "train_distance": None if dist is None else round(dist, 6),
-                         **{k: doc[k] for k in ("arrivals", "falls", "median_time_to_goal_s", "speed_to_goal_mps",
-                                                "torso_height_rel", "tilt_deg", "label")}})
+                         **doc})
             if bar:
                 bar.update(1)
     finally:
+        if pool is not None:
+            pool.shutdown(cancel_futures=True)
         if bar:
             bar.close()
     arr = np.array([r["arrivals"] for r in rows])

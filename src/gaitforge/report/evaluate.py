@@ -310,6 +310,8 @@ def add_eval_commands(sub) -> None:
     e.add_argument("--genome-obs", choices=("actual", "mean"), default="actual",
                    help="with --bodies: 'mean' holds the observation's genome columns at the trained bodies' mean "
                         "(an ablation: does the policy read the body?)")
+    e.add_argument("--jobs", type=int, default=1, metavar="N",
+                   help="with --bodies: N worker processes (default 1; the figures are the same for any N)")
     e.add_argument("--no-progress", action="store_true", help="no progress bar (--bodies)")
     e.set_defaults(func=_eval)
     from .map import add_map_command  # gaitforge map: a MAP-Elites run's archive judged by the final policy
@@ -330,14 +332,14 @@ def _eval(args) -> int:
     given = [f for f, v in (("--course", args.course), ("--bodies", args.bodies), ("--morph", args.morph)) if v]
     if len(given) > 1:
         raise UserError(f"{' and '.join(given)} go one at a time")
-    if (args.figure or args.genome_obs != "actual") and not args.bodies:
-        raise UserError("--figure and --genome-obs go with --bodies")
+    if (args.figure or args.genome_obs != "actual" or args.jobs != 1) and not args.bodies:
+        raise UserError("--figure, --genome-obs and --jobs go with --bodies")
     if args.bodies:
         from .bodies import describe_bodies, evaluate_bodies, plot_zero_shot
 
         doc = evaluate_bodies(args.run, args.bodies, seed=args.seed, goal_distance=args.goal_distance,
                               goal_angle=args.goal_angle, episodes=args.episodes, time_limit=args.time_limit,
-                              progress=not args.no_progress, genome_obs=args.genome_obs)
+                              progress=not args.no_progress, genome_obs=args.genome_obs, jobs=args.jobs)
         print(describe_bodies(doc))
         fig = Path(args.figure) if args.figure else (out.with_suffix(".png") if out is not None else None)
         if fig is not None:
