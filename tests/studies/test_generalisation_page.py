@@ -21,6 +21,7 @@ def _judged(tiny_run, dest, name):
     docs = {"best": evaluate(run, episodes=2, goal_distance=3.0), "default": evaluate(run, body="default", episodes=2),
             "far100": evaluate(run, episodes=1, goal_distance=100, goal_angle=180),
             "course10": evaluate(run, episodes=2, course=2),
+            "morph": evaluate(run, body="default", morph="best", morph_seconds=1.0, episodes=1),
             "bodies": evaluate_bodies(run, "random:3", seed=1000, episodes=1, progress=False),
             "bodies-blind": evaluate_bodies(run, "random:3", seed=1000, episodes=1, progress=False,
                                             genome_obs="mean")}

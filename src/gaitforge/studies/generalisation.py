@@ -11,6 +11,7 @@ config.yaml, metrics.csv, lessons.json, best/, population.jsonl, drawn.jsonl), i
 | default.json | the plan's default body | ``--body default --episodes 20 --seed 102`` |
 | far100.json | the best body, 100 m at any bearing | ``--goal-distance 100 --goal-angle 180 --episodes 10 --seed 103`` |
 | course10.json | courses of 10 goals | ``--course 10 --episodes 10 --seed 104`` |
+| morph.json | the default body changing into the best over 10 s | ``--morph default:best --episodes 20 --seed 105`` |
 | bodies.json | 100 random valid bodies | ``--bodies random:100 --seed 1000 --episodes 10`` |
 | bodies-blind.json | the same, genome columns at the trained mean | ``... --genome-obs mean`` |
 
@@ -31,7 +32,7 @@ import yaml
 from ..errors import UserError
 from . import add_study_command
 
-EVALS = ("best", "default", "far100", "course10", "bodies", "bodies-blind")
+EVALS = ("best", "default", "far100", "course10", "morph", "bodies", "bodies-blind")
 
 
 def _read(path: Path) -> dict[str, Any]:
@@ -120,11 +121,13 @@ def build_generalisation(results: str | Path, out: str | Path, log=print) -> Pat
                          _median_range([_get(r, "bodies-blind", "walked") for r in rs]),
                          _median_range([_get(r, "default", "arrivals") for r in rs]),
                          _median_range([_get(r, "far100", "arrivals") for r in rs]),
-                         _median_range([_get(r, "course10", "courses_completed") for r in rs])])
+                         _median_range([_get(r, "course10", "courses_completed") for r in rs]),
+                         _median_range([_get(r, "morph", "arrivals") for r in rs])])
         L.append(_table(["arm", "seeds", "training bodies and observation", "steps", "last lesson",
                          "best body: arrivals 15 m ±30°", "its speed to goal (m/s)",
                          "100 random bodies walked", "… genome held at the mean", "default body: arrivals",
-                         "best body: 100 m any bearing", "10-goal courses completed"], rows) + "\n")
+                         "best body: 100 m any bearing", "10-goal courses completed",
+                         "default → best in 10 s: arrivals"], rows) + "\n")
         docs = [(arm, [r["eval"]["bodies"] for r in rs if r["eval"]["bodies"]]) for arm, rs in arms.items()]
         merged = [{"run": arm, "walked": float(np.mean([d["walked"] for d in ds])),
                    "bodies": [b for d in ds for b in d["bodies"]]} for arm, ds in docs if ds]
