@@ -177,6 +177,7 @@ def run_courses(run, genome, act, which: str, task, waypoints: int, courses: int
 
     from ..sim.backend import make_backend
     from .gait import episode_rng_state
+    from .video import outcome_of
 
     cfg = run.cfg
     dists = [les.distance for les in cfg.lesson_list()]
@@ -203,12 +204,8 @@ def run_courses(run, genome, act, which: str, task, waypoints: int, courses: int
                     yaw = math.atan2(2.0 * (x * y + w * z), 1.0 - 2.0 * (y * y + z * z))
                     d, b = rng.uniform(lo, hi), yaw + math.radians(rng.uniform(-180.0, 180.0))
                     obs = sim.set_goal(0, sim.root_pose(0)[0:2] + d * np.array([math.cos(b), math.sin(b)]))
-                elif r.fell[0]:
-                    end = "fell"
-                elif r.unstable[0]:
-                    end = "unstable simulation"
-                elif r.truncated[0]:
-                    end = "time out"
+                else:
+                    end = outcome_of(False, bool(r.fell[0]), bool(r.unstable[0]), bool(r.truncated[0]))
             per.append({"waypoints_reached": reached, "outcome": end, "duration_s": round(steps * sim.control_dt, 6)})
     finally:
         sim.close()

@@ -3,7 +3,30 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Callable
+from typing import Callable, Iterable
+
+import numpy as np
+
+
+def md_table(head: list[str], rows: Iterable[list[str]]) -> str:
+    """A Markdown table."""
+    return "\n".join(["| " + " | ".join(head) + " |", "|" + "---|" * len(head)] +
+                     ["| " + " | ".join(r) + " |" for r in rows])
+
+
+def pct(x: float | None) -> str:
+    """A share as a whole percentage; '–' for none."""
+    return "–" if x is None else f"{100 * x:.0f} %"
+
+
+def spread(values: Iterable[float | None], fmt: Callable[[float], str] = pct) -> str:
+    """`median (min–max)` over the values present; '–' when none."""
+    v = [x for x in values if x is not None]
+    if not v:
+        return "–"
+    if len(v) == 1:
+        return fmt(v[0])
+    return f"{fmt(float(np.median(v)))} ({fmt(min(v))}–{fmt(max(v))})"
 
 
 def add_study_command(sub, name: str, build: Callable[..., Path], *, help: str, description: str,

@@ -30,7 +30,7 @@ import numpy as np
 import yaml
 
 from ..errors import UserError
-from . import add_study_command
+from . import add_study_command, md_table, pct, spread
 
 EVALS = ("best", "default", "far100", "course10", "morph", "bodies", "bodies-blind")
 
@@ -55,22 +55,7 @@ def _get(run: dict[str, Any], ev: str, key: str) -> float | None:
     return None if doc is None else doc.get(key)
 
 
-def _pct(x: float | None) -> str:
-    return "–" if x is None else f"{100 * x:.0f} %"
 
-
-def _median_range(xs: list[float | None], fmt=_pct) -> str:
-    xs = [x for x in xs if x is not None]
-    if not xs:
-        return "–"
-    if len(xs) == 1:
-        return fmt(xs[0])
-    return f"{fmt(float(np.median(xs)))} ({fmt(min(xs))}–{fmt(max(xs))})"
-
-
-def _table(head: list[str], rows: list[list[str]]) -> str:
-    return "\n".join(["| " + " | ".join(head) + " |", "|" + "---|" * len(head)] +
-                     ["| " + " | ".join(r) + " |" for r in rows])
 
 
 def _setting(cfg: dict[str, Any]) -> str:
@@ -114,16 +99,16 @@ def build_generalisation(results: str | Path, out: str | Path, log=print) -> Pat
         for arm, rs in arms.items():
             rows.append([f"`{arm}`", str(len(rs)), _setting(rs[0]["cfg"]),
                          f"{np.median([r['steps'] for r in rs]) / 1e6:.1f} M",
-                         _median_range([r["last_lesson"] for r in rs], lambda x: f"{x:.0f}"),
-                         _median_range([_get(r, "best", "arrivals") for r in rs]),
-                         _median_range([_get(r, "best", "speed_to_goal_mps") for r in rs], lambda x: f"{x:.2f}"),
-                         _median_range([_get(r, "bodies", "walked") for r in rs]),
-                         _median_range([_get(r, "bodies-blind", "walked") for r in rs]),
-                         _median_range([_get(r, "default", "arrivals") for r in rs]),
-                         _median_range([_get(r, "far100", "arrivals") for r in rs]),
-                         _median_range([_get(r, "course10", "courses_completed") for r in rs]),
-                         _median_range([_get(r, "morph", "arrivals") for r in rs])])
-        L.append(_table(["arm", "seeds", "training bodies and observation", "steps", "last lesson",
+                         spread([r["last_lesson"] for r in rs], lambda x: f"{x:.0f}"),
+                         spread([_get(r, "best", "arrivals") for r in rs]),
+                         spread([_get(r, "best", "speed_to_goal_mps") for r in rs], lambda x: f"{x:.2f}"),
+                         spread([_get(r, "bodies", "walked") for r in rs]),
+                         spread([_get(r, "bodies-blind", "walked") for r in rs]),
+                         spread([_get(r, "default", "arrivals") for r in rs]),
+                         spread([_get(r, "far100", "arrivals") for r in rs]),
+                         spread([_get(r, "course10", "courses_completed") for r in rs]),
+                         spread([_get(r, "morph", "arrivals") for r in rs])])
+        L.append(md_table(["arm", "seeds", "training bodies and observation", "steps", "last lesson",
                          "best body: arrivals 15 m ±30°", "its speed to goal (m/s)",
                          "100 random bodies walked", "… genome held at the mean", "default body: arrivals",
                          "best body: 100 m any bearing", "10-goal courses completed",
@@ -142,15 +127,15 @@ def build_generalisation(results: str | Path, out: str | Path, log=print) -> Pat
         for r in runs:
             rows.append([f"`{r['name']}`", f"{r['steps']:,}", f"{r['wall_min']:.0f} min",
                          f"{r['last_lesson']} (at {r['last_lesson_step']:,})",
-                         _pct(_get(r, "best", "arrivals")), _pct(_get(r, "best", "falls")),
+                         pct(_get(r, "best", "arrivals")), pct(_get(r, "best", "falls")),
                          str(_get(r, "best", "label") or "–"),
-                         _pct(_get(r, "bodies", "walked")), _pct(_get(r, "bodies", "median_arrivals")),
-                         _pct(_get(r, "bodies-blind", "walked")), _pct(_get(r, "default", "arrivals")),
-                         _pct(_get(r, "default", "falls")), _pct(_get(r, "far100", "arrivals")),
-                         _pct(_get(r, "course10", "courses_completed")),
+                         pct(_get(r, "bodies", "walked")), pct(_get(r, "bodies", "median_arrivals")),
+                         pct(_get(r, "bodies-blind", "walked")), pct(_get(r, "default", "arrivals")),
+                         pct(_get(r, "default", "falls")), pct(_get(r, "far100", "arrivals")),
+                         pct(_get(r, "course10", "courses_completed")),
                          "–" if _get(r, "course10", "waypoints_reached_mean") is None
                          else f"{_get(r, 'course10', 'waypoints_reached_mean'):.1f}"])
-        L.append(_table(["run", "steps", "training time", "last lesson", "best: arrivals", "best: falls",
+        L.append(md_table(["run", "steps", "training time", "last lesson", "best: arrivals", "best: falls",
                          "best: gait", "random bodies walked", "their median arrivals", "… genome at the mean",
                          "default body: arrivals", "default body: falls", "100 m", "courses", "goals per course"],
                         rows) + "\n")

@@ -31,7 +31,7 @@ import numpy as np
 from ..body.plans import quadruped
 from ..body.genome import Genome
 from ..errors import UserError
-from . import add_study_command
+from . import add_study_command, md_table
 
 if TYPE_CHECKING:  # run.config and report.runs import mujoco: imported where used, so `gaitforge` starts fast
     from ..report.runs import Body, RunData
@@ -414,11 +414,6 @@ def learning_curves(runs: list[Run], mode: str, models: list[str], path: Path) -
 
 # --------------------------------------------------------------------------- markdown pieces
 
-def _table(head: list[str], rows: Iterable[list[str]]) -> str:
-    lines = ["| " + " | ".join(head) + " |", "|" + "|".join("---" for _ in head) + "|"]
-    lines += ["| " + " | ".join(r) + " |" for r in rows]
-    return "\n".join(lines)
-
 
 def _cell_runs(runs: list[Run], model: str, mode: str) -> list[Run]:
     return sorted((r for r in runs if r.model == model and r.mode == mode), key=lambda r: (r.seed, r.name))
@@ -454,12 +449,12 @@ def runs_section(runs: list[Run], models: list[str], modes: list[str]) -> str:
             s += f", {len(unf)} unfinished" if unf else ", all finished"
             cells.append(s)
         rows.append([model_title(m)] + cells)
-    out = [_table(head, rows)]
+    out = [md_table(head, rows)]
     unf = [r for r in runs if not r.finished]
     if unf:
         out.append("\nUnfinished runs (run.json status is not `finished`; included everywhere below, marked "
                    "*unfinished*):\n")
-        out.append(_table(["run", "status", "steps done", "of", "generations"],
+        out.append(md_table(["run", "status", "steps done", "of", "generations"],
                           [[f"`{r.name}`", r.data.status, f"{r.steps:,}", f"{r.total_steps:,}",
                             f"{len(r.data.metrics):,}"] for r in unf]))
     else:
@@ -509,7 +504,7 @@ def table2_section(runs: list[Run], models: list[str], mode: str) -> str:
         else:
             row.append(ours)
     rows.append(row)
-    return _table(head, rows)
+    return md_table(head, rows)
 
 
 def _mode_lessons(runs: list[Run], mode: str) -> tuple[int, int] | None:
@@ -570,7 +565,7 @@ def claim_a(runs: list[Run], models: list[str], modes: list[str]) -> str:
                     stat_cell(rs, lambda r: float(r.data.final_lesson), fmt=_lesson_fmt)]
             fit += [DASH, stat_cell(rs, lambda r: r.last_fitness(), fmt=lambda x: f"{x:.1f}")]
         rows += [fin + [""], fit + [""]]
-        return _table(head, rows)
+        return md_table(head, rows)
 
     return _per_mode_tables(runs, modes, table)
 
@@ -604,7 +599,7 @@ def claim_b(runs: list[Run], modes: list[str]) -> str:
                 seed = str(max(seed_entered(m, start))) if label == "final lesson" else DASH
                 row += [seed, stat_cell(_cell_runs(runs, m, mode), fn, fmt=fmt, what="with data")]
             rows.append(row)
-        return _table(head, rows)
+        return md_table(head, rows)
 
     return _per_mode_tables(runs, modes, table)
 
@@ -632,7 +627,7 @@ def claim_c(runs: list[Run], models: list[str], modes: list[str]) -> str:
             continue
         rows.append([f"`{r.name}`{r.mark()}", f"{r.torque:g}", r.mode, str(r.seed), str(b.generation)]
                     + _facts_row(BodyFacts.of(b.genome)))
-    best = _table(["run", "T", "mode", "seed", "generation"] + FACT_HEAD, rows)
+    best = md_table(["run", "T", "mode", "seed", "generation"] + FACT_HEAD, rows)
     prow = []
     for r in order:
         pf = population_facts(r)
@@ -640,7 +635,7 @@ def claim_c(runs: list[Run], models: list[str], modes: list[str]) -> str:
         span = f"{gens[0]}–{gens[-1]} ({pf.n} bodies)" if pf else "no generation yet"
         prow.append([f"`{r.name}`{r.mark()}", f"{r.torque:g}", r.mode, str(r.seed), span]
                     + (_facts_row(pf) if pf else [DASH] * len(FACT_HEAD)))
-    pop = _table(["run", "T", "mode", "seed", "generations"] + FACT_HEAD, prow)
+    pop = md_table(["run", "T", "mode", "seed", "generations"] + FACT_HEAD, prow)
     # torso height vs T, mutated models, per mode: mean over seeds
     trow = []
     for mode in modes:
@@ -655,7 +650,7 @@ def claim_c(runs: list[Run], models: list[str], modes: list[str]) -> str:
         trow.append(row)
     thead = ["mode"] + [f"T = {model_torque(m, runs):g} {w}" for m in MODELS[:3]
                         for w in ("final best", f"population, last {LAST_GENERATIONS}")]
-    tt = _table(thead, trow)
+    tt = md_table(thead, trow)
     return "\n".join([
         "Final best body of each run (the fittest of the last generation, `best/history.jsonl`):\n", best,
         (f"\nPopulation mean over the last {LAST_GENERATIONS} generations (every individual of "
@@ -670,7 +665,7 @@ def genome_table(bodies: list[tuple[str, Genome]]) -> str:
     rows = []
     for i, sec in enumerate(quadruped.SECTIONS):
         rows.append([sec.replace("_", " ")] + [" / ".join(f"{v:.2f}" for v in g.scales[i]) for _, g in bodies])
-    return _table(head, rows)
+    return md_table(head, rows)
 
 
 # --------------------------------------------------------------------------- verdicts
@@ -819,7 +814,7 @@ def gait_section(runs: list[Run], models: list[str], modes: list[str]) -> str:
                 rows.append([f"`{r.name}`{r.mark()}", f"**{g['label']}** ({eps})", f"{x['speed_mps']:.2f}",
                              f"{x['yaw_rate_dps']:.0f}", f"{x['turns_per_metre']:.2f}", f"{x['torso_height_rel']:.2f}",
                              f"{x['duty_factor']:.2f}", f"{x['touchdown_hz']:.2f}", f"{x['fall_rate']:.0%}"])
-    out = [_table(head, rows) + "\n"]
+    out = [md_table(head, rows) + "\n"]
     lines = []
     lt = [g for r, g in have if r.mode == "limb_torque"]
     jm = [g for r, g in have if r.mode == "joint_motor"]
@@ -1000,7 +995,7 @@ def build_results(src: str | Path, out: str | Path = "docs/RESULTS.md", *, log=p
             caps.append(f"{col}: generation {b.generation}, fitness {b.fitness:.1f}, {s.mass:.0f} kg, "
                         f"torso {s.height:.2f} m up")
             bodies.append((f"{r.mode}, seed {r.seed}", b.genome))
-        L.append(_table([f"`{r.name}`" for r in rs], [imgs, caps]) + "\n")
+        L.append(md_table([f"`{r.name}`" for r in rs], [imgs, caps]) + "\n")
         if bodies:
             L.append(genome_table(bodies) + "\n")
 

@@ -26,7 +26,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import UserError
-from . import add_study_command
+from . import add_study_command, md_table, pct, spread
 
 ARMS = ("co-evolution", "default body", "co-evolution, no exams", "default body, no exams")
 ARM_COLORS = {"co-evolution": "#2ca02c", "default body": "#d62728", "co-evolution, no exams": "#1f77b4",
@@ -136,30 +136,13 @@ def _min(seconds: float | None) -> str:
     return "–" if seconds is None else f"{seconds / 60:.1f} min"
 
 
-def _pct(x: float | None) -> str:
-    return "–" if x is None else f"{100 * x:.0f} %"
 
-
-def _spread(values: list[float], fmt) -> str:
-    """`median (min–max)` over the values present; '–' when none."""
-    v = [x for x in values if x is not None]
-    if not v:
-        return "–"
-    if len(v) == 1:
-        return fmt(v[0])
-    return f"{fmt(float(np.median(v)))} ({fmt(min(v))}–{fmt(max(v))})"
-
-
-def _table(head: list[str], rows: list[list[str]]) -> str:
-    out = ["| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
-    out += ["| " + " | ".join(r) + " |" for r in rows]
-    return "\n".join(out)
 
 
 def _eval_cells(ev: dict[str, Any] | None) -> list[str]:
     if not ev:
         return ["–"] * 4
-    return [f"{_pct(ev['arrivals'])} / {_pct(ev['falls'])}",
+    return [f"{pct(ev['arrivals'])} / {pct(ev['falls'])}",
             "–" if ev["median_time_to_goal_s"] is None else f"{ev['median_time_to_goal_s']:.1f} s",
             f"{ev['torso_height_rel']:.2f}", ev["label"]]
 
@@ -230,17 +213,17 @@ def _verdict(runs: list[StudyRun]) -> str:
     lc, ld = last(by[ARMS[0]]), last(by[ARMS[1]])
     fc, fd = far(by[ARMS[0]]), far(by[ARMS[1]])
     mc, md = float(np.median(lc)), float(np.median(ld))
-    parts = [f"At the end of the budget the co-evolving runs were in lesson {_spread(lc, lambda x: f'{x:g}')} and the "
-             f"default-body runs in lesson {_spread(ld, lambda x: f'{x:g}')} (median (min–max) over "
+    parts = [f"At the end of the budget the co-evolving runs were in lesson {spread(lc, lambda x: f'{x:g}')} and the "
+             f"default-body runs in lesson {spread(ld, lambda x: f'{x:g}')} (median (min–max) over "
              f"{len(lc)} and {len(ld)} seeds)"]
     if fc and fd:
-        parts.append(f"; on far goals at any bearing they arrived in {_spread(fc, _pct)} and {_spread(fd, _pct)} "
+        parts.append(f"; on far goals at any bearing they arrived in {spread(fc, pct)} and {spread(fd, pct)} "
                      "of the episodes")
     top = min(lc + ld)  # the furthest lesson every run entered: who entered it sooner?
     sc = [r.entered(top)[0] for r in by[ARMS[0]]]
     sd = [r.entered(top)[0] for r in by[ARMS[1]]]
     if top > 0:
-        parts.append(f"; they entered lesson {top} at {_spread(sc, _k)} and {_spread(sd, _k)} steps")
+        parts.append(f"; they entered lesson {top} at {spread(sc, _k)} and {spread(sd, _k)} steps")
     better = (mc > md) or (mc == md and fc and fd and np.median(fc) > np.median(fd) + 0.1)
     worse = (mc < md) or (mc == md and fc and fd and np.median(fc) + 0.1 < np.median(fd))
     if better and min(lc) >= max(ld):
@@ -292,18 +275,18 @@ def build_walking(src: str | Path, out: str | Path = "docs/WALKING.md", *, video
     L.append(f"Task `{cfg0['task']['kind']}` (`src/gaitforge/task/walk.py`), actuation `{cfg0['body']['actuation']}` "
              f"(T = {cfg0['body']['torque_multiplier']:g}), population {cfg0['population']}, "
              f"{cfg0['round_steps']:,} steps a generation, GA fitness `{cfg0['fitness']}`. The curriculum moves on "
-             f"when {_pct(lessons[0]['threshold'])} of the last {cfg0['curriculum']['window']} episodes arrived:\n")
+             f"when {pct(lessons[0]['threshold'])} of the last {cfg0['curriculum']['window']} episodes arrived:\n")
     weights = ", ".join(f"{k} {w:g}" for k, w in cfg0["task"].get("rewards", {}).items())
     if weights:
         L.append(f"Reward weights (`task.rewards`, each term's sign its own): {weights}.\n")
     exam = next((r.config["curriculum"] for r in study if r.config["curriculum"].get("exam_episodes", 0) > 0), None)
     if exam:
-        L.append(f"Unless its arm says *no exams*, a lesson also passes when {_pct(lessons[0]['threshold'])} of "
+        L.append(f"Unless its arm says *no exams*, a lesson also passes when {pct(lessons[0]['threshold'])} of "
                  f"{exam['exam_episodes']} deterministic episodes of the policy arrive (the population's bodies, "
                  f"fresh goals of the lesson: `curriculum.exam_episodes`), taken every {exam['exam_every']} "
-                 f"generations once {_pct(exam['exam_from'])} of the window arrived: training episodes carry the "
+                 f"generations once {pct(exam['exam_from'])} of the window arrived: training episodes carry the "
                  "policy's exploration noise.\n")
-    L.append(_table(["lesson", "goal distance", "bearing within", "radius", "time limit"],
+    L.append(md_table(["lesson", "goal distance", "bearing within", "radius", "time limit"],
                     [[str(i), f"{x['distance']:g} m", f"±{x['angle']:g}°", f"{x['radius']:g} m",
                       f"{x.get('time_limit', 0):g} s"] for i, x in enumerate(lessons)]) + "\n")
     L.append("Evaluations are deterministic episodes of the final policy on the run's best body, on goals drawn "
@@ -317,7 +300,7 @@ def build_walking(src: str | Path, out: str | Path = "docs/WALKING.md", *, video
         for r in default_runs:
             rows.append([f"`{r.name}`", f"{r.steps:,}", _min(r.rows[-1]["wall_time"]), str(int(r.rows[-1]["lesson"])),
                          *_eval_cells(r.evals.get("near"))])
-        L.append(_table(["run", "steps", "training time", "last lesson", "near: arrive / fall", "time to goal",
+        L.append(md_table(["run", "steps", "training time", "last lesson", "near: arrive / fall", "time to goal",
                          "height", "gait"], rows) + "\n")
 
     L.append("## Steps and training time to each lesson, per run\n")
@@ -330,9 +313,9 @@ def build_walking(src: str | Path, out: str | Path = "docs/WALKING.md", *, video
             e = r.entered(i)
             cells.append("–" if e is None else f"{_k(e[0])} ({_min(e[1])})")
         near, far = r.evals.get("near"), r.evals.get("far")
-        cells += [_pct(r.last_arrivals()), _eval_cells(near)[0], _eval_cells(far)[0], _eval_cells(far)[3]]
+        cells += [pct(r.last_arrivals()), _eval_cells(near)[0], _eval_cells(far)[0], _eval_cells(far)[3]]
         rows.append(cells)
-    L.append(_table(head, rows) + "\n")
+    L.append(md_table(head, rows) + "\n")
     L.append("Each cell: the step at which the lesson was entered (the running total) and the run's own training "
              "time to it (metrics.csv `wall_time`: it depends on the machine and on what else ran beside it). "
              "'–': not reached within the budget.\n")
@@ -348,13 +331,13 @@ def build_walking(src: str | Path, out: str | Path = "docs/WALKING.md", *, video
         for i in range(1, n_lessons):
             e = [r.entered(i) for r in rs]
             got = [x for x in e if x is not None]
-            cell = _spread([x[0] for x in got], _k)
+            cell = spread([x[0] for x in got], _k)
             if got:
-                cell += f", {_spread([x[1] for x in got], _min)}"
+                cell += f", {spread([x[1] for x in got], _min)}"
             cells.append(cell if len(got) == len(rs) else f"{cell} ({len(got)}/{len(rs)} reached)")
-        cells.append(_spread([r.evals["far"]["arrivals"] for r in rs if "far" in r.evals], _pct))
+        cells.append(spread([r.evals["far"]["arrivals"] for r in rs if "far" in r.evals], pct))
         rows.append(cells)
-    L.append(_table(head, rows) + "\n")
+    L.append(md_table(head, rows) + "\n")
     L.append(f"`median (min–max)` of the entry step, then of the wall time. For scale: the seed's model 3 "
              f"entered its lesson 5 (55 m, ±30°) after {SEED_LESSON5_STEPS:,} steps, with no arrival "
              "measured; its lessons passed on a mean return that a lunge could meet.\n")
@@ -386,7 +369,7 @@ def build_walking(src: str | Path, out: str | Path = "docs/WALKING.md", *, video
         s = body.genome.scales
         rows.append([f"![{body.title}]({figs.name}/{name})", body.title] +
                     [" × ".join(f"{v:.2f}" for v in s[k]) for k in (4, 5, 6, 7)])
-    L.append(_table(["render", "body", "front upper leg", "front lower leg", "back upper leg", "back lower leg"],
+    L.append(md_table(["render", "body", "front upper leg", "front lower leg", "back upper leg", "back lower leg"],
                     rows) + "\n")
 
     best = best_walker(runs)
@@ -420,8 +403,8 @@ def _video(run: StudyRun, figs: Path, log) -> str:
     _imwrite(poster, res.poster)
     ev = run.evals.get("far", {})
     return (f"`{run.name}` ({run.arm}, seed {run.seed}) on a {task.goal_distance:g} m goal at a bearing drawn "
-            f"within ±180° (seed 1): {res.describe()}. Its far evaluation: {_pct(ev.get('arrivals'))} arrivals, "
-            f"{_pct(ev.get('falls'))} falls, gait *{ev.get('label', '–')}*.\n\n"
+            f"within ±180° (seed 1): {res.describe()}. Its far evaluation: {pct(ev.get('arrivals'))} arrivals, "
+            f"{pct(ev.get('falls'))} falls, gait *{ev.get('label', '–')}*.\n\n"
             f"[![the best walker]({figs.name}/{poster.name})]({figs.name}/{path.name}) (click for the video)")
 
 

@@ -19,7 +19,7 @@ import yaml
 
 from ..body.plan import known_plans
 from ..errors import UserError
-from . import add_study_command
+from . import add_study_command, md_table, pct
 from ..run.config import RunConfig, resolve
 from ..run.store import champion_body
 
@@ -46,13 +46,6 @@ def _relief(lesson: dict) -> str:
     return f"{hi:g}" if lo == hi else f"{lo:g}…{hi:g}"
 
 
-def _pct(x: float | None) -> str:
-    return "–" if x is None else f"{100 * x:.0f} %"
-
-
-def _table(head: list[str], rows: list[list[str]]) -> str:
-    return "\n".join(["| " + " | ".join(head) + " |", "|" + "---|" * len(head)] +
-                     ["| " + " | ".join(r) + " |" for r in rows])
 
 
 def _params(section: dict[str, Any], kind: str) -> str:
@@ -85,7 +78,7 @@ def _run_row(path: Path) -> tuple[list[str], dict[str, Any]]:
     relief = relief if RunConfig.from_dict(cfg).world_model().graded else "–"
     cells = [f"`{path.name}`", cfg["world"]["kind"], cfg["body"].get("plan", "quadruped"), task, relief, steps,
              f"{float(last.get('wall_time', 0)) / 60:.0f} min", str(max(int(x["lesson"]) for x in lessons)), best,
-             f"{ev.get('episodes', '–')}", _pct(ev.get("arrivals")), _pct(ev.get("falls")),
+             f"{ev.get('episodes', '–')}", pct(ev.get("arrivals")), pct(ev.get("falls")),
              "–" if med is None else f"{med:.1f} s", str(ev.get("label", "–")),
              "–" if ev.get("torso_height_rel") is None else f"{ev['torso_height_rel']:.2f}"]
     return cells, cfg
@@ -120,7 +113,7 @@ def build_worlds(results: str | Path, out: str | Path, video: bool = True, log=p
         log(f"rendering {kind} ...")
         world_still(Genome.default(), cfg.body_config(), _page_task(cfg), cfg.world_model(), png, seed=0)
         rows.append([f"![{kind}]({figs.name}/{png.name})", f"`{kind}`", about, _params(section, kind)])
-    L.append(_table(["render (default body, seed 0, a lesson-1 goal)", "kind", "what", "default parameters"],
+    L.append(md_table(["render (default body, seed 0, a lesson-1 goal)", "kind", "what", "default parameters"],
                     rows) + "\n")
     L += _plans_section(figs, log)
 
@@ -134,7 +127,7 @@ def build_worlds(results: str | Path, out: str | Path, video: bool = True, log=p
             trows.append(cells)
         head = ["run", "world", "plan", "task", "relief by lesson", "steps", "training time", "last lesson",
                 "best body", "eval episodes", "arrivals", "falls", "median time to goal", "gait", "torso height"]
-        L.append(_table(head, trows) + "\n")
+        L.append(md_table(head, trows) + "\n")
         L.append("Task: the walking task as the run was trained: today's (with the `retreat` term and exams), "
                  "today's without one of them, or the one before them. Relief by lesson: each lesson's share of "
                  "the world's relief (`relief` in `curriculum.lessons`; graded worlds only: rough, slope, steps), "
@@ -193,7 +186,7 @@ def _plans_section(figs: Path, log) -> list[str]:
             "A body plan is one module of `src/gaitforge/body/plans/` (`--set body.plan=NAME`): its parts, genome "
             "sections, constraints and repair; the same GA or CMA-ES searches its genomes and the policy observes "
             "its own genome. Each run trains one plan.\n",
-            _table(["render (default body, flat, seed 0)", "plan", "parts", "genome", "actions", "mass",
+            md_table(["render (default body, flat, seed 0)", "plan", "parts", "genome", "actions", "mass",
                     "root height"], rows) + "\n"]
 
 
