@@ -30,16 +30,29 @@ def _judged(tiny_run, dest, name):
     return docs
 
 
-def test_the_page_gives_each_arm_its_medians_and_each_run_its_row(tiny_run, tmp_path):
+def test_the_page_gives_each_arm_its_medians_and_each_run_its_row(tiny_run, tmp_path, run_cli):
     res = tmp_path / "results"
     res.mkdir()
     a = _judged(tiny_run, res, "armA-s0")
     _judged(tiny_run, res, "armA-s1")
+    # a ceiling: the first of the random bodies trained alone, judged on the goals it has in bodies.json
+    body = a["bodies"]["bodies"][0]["genome"]
+    ceil = res / "ceiling-s0"
+    run_cli("train", "--preset", "tiny", "--set", f"start_body={json.dumps(body)}", "--set", "search.ga.mutate=false",
+            "--out", ceil, "--no-progress", check=True)
+    (ceil / "eval").mkdir()
+    (ceil / "body.json").write_text(json.dumps(body))
+    own = evaluate(ceil, body=str(ceil / "body.json"), episodes=1, seed=1000)
+    (ceil / "eval" / "own.json").write_text(json.dumps(own))
     (res / "NOTES.md").write_text("## What did not work\n\nA hand-written note.\n")
     out = build_generalisation(res, tmp_path / "docs" / "GENERALISATION.md", log=lambda *_: None)
     text = out.read_text()
     assert "| `armA` | 2 |" in text and "`armA-s0`" in text and "`armA-s1`" in text
     assert "A hand-written note." in text
+    assert "## Ceilings" in text and "| `ceiling-s0` |" in text and "| `ceiling` |" not in text  # not an arm
+    row = next(line for line in text.splitlines() if line.startswith("| `ceiling-s0` |"))
+    assert f"| {100 * own['arrivals']:.0f} % |" in row
+    assert f"{100 * a['bodies']['bodies'][0]['arrivals']:.0f} %" in row.split("|")[4]
     png = tmp_path / "docs" / "generalisation" / "zero_shot.png"
     assert png.read_bytes()[:4] == b"\x89PNG" and "generalisation/zero_shot.png" in text
     # the arm's best-body cell is the seeds' median (both seeds are the same run: that figure itself)

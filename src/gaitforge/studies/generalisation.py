@@ -15,6 +15,10 @@ config.yaml, metrics.csv, lessons.json, best/, population.jsonl, drawn.jsonl), i
 | bodies.json | 100 random valid bodies | ``--bodies random:100 --seed 1000 --episodes 10`` |
 | bodies-blind.json | the same, genome columns at the trained mean | ``... --genome-obs mean`` |
 
+A ceiling run trains one held-out body alone (``start_body`` set, ``search.ga.mutate: false``); its
+``eval/own.json`` is ``gaitforge eval RUN --body G.json --episodes 10 --seed 1000``, the goals its body gets in
+``bodies.json``, so the other arms' arrivals on that body divide by it.
+
 A hand-written ``NOTES.md`` in DIR (what was tried, what did not work) is printed on the page as it is.
 """
 
@@ -32,7 +36,7 @@ import yaml
 from ..errors import UserError
 from . import add_study_command, md_table, pct, spread
 
-EVALS = ("best", "default", "far100", "course10", "morph", "bodies", "bodies-blind")
+EVALS = ("best", "default", "far100", "course10", "morph", "bodies", "bodies-blind", "own")
 
 
 def _read(path: Path) -> dict[str, Any]:
@@ -74,7 +78,9 @@ def build_generalisation(results: str | Path, out: str | Path, log=print) -> Pat
     if results.exists() and not results.is_dir():
         raise UserError(f"{results} is not a folder of runs")
     paths = sorted(p for p in results.iterdir() if (p / "run.json").exists()) if results.is_dir() else []
-    runs = [_read(p) for p in paths]
+    everything = [_read(p) for p in paths]
+    ceilings = [r for r in everything if r["cfg"].get("start_body")]
+    runs = [r for r in everything if not r["cfg"].get("start_body")]
     figs = out.parent / out.stem.lower()
     figs.mkdir(parents=True, exist_ok=True)
     arms: dict[str, list[dict[str, Any]]] = {}
@@ -139,6 +145,21 @@ def build_generalisation(results: str | Path, out: str | Path, log=print) -> Pat
                          "best: gait", "random bodies walked", "their median arrivals", "… genome at the mean",
                          "default body: arrivals", "default body: falls", "100 m", "courses", "goals per course"],
                         rows) + "\n")
+    if ceilings:
+        L.append("## Ceilings: one body's own policy\n")
+        L.append("A policy trained on that body alone (`start_body`, mutation off) against each arm's policy on the "
+                 "same body and the same 10 goals (`bodies.json`'s row of that genome), median over seeds.\n")
+        rows = []
+        for c in ceilings:
+            own = _get(c, "own", "arrivals")
+            cells = [f"`{c['name']}`", f"{c['steps']:,}", pct(own)]
+            for arm, rs in arms.items():
+                got = [b["arrivals"] for r in rs if r["eval"]["bodies"] for b in r["eval"]["bodies"]["bodies"]
+                       if b["genome"]["sections"] == c["cfg"]["start_body"].get("sections")]
+                share = (f" ({float(np.median(got)) / own:.2f} of it)" if got and own else "")
+                cells.append(spread(got) + share if got else "–")
+            rows.append(cells)
+        L.append(md_table(["ceiling run", "steps", "its own body: arrivals", *[f"`{a}`" for a in arms]], rows) + "\n")
     notes = results / "NOTES.md"
     if notes.exists():
         L.append(notes.read_text().rstrip() + "\n")
