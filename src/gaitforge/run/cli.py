@@ -35,9 +35,10 @@ def _train_held(args: argparse.Namespace, held: list[RunDir]) -> int:
             if args.preset or args.config or args.set or args.seed is not None or args.out:
                 raise UserError("--resume continues a run with its saved config; drop --preset/--config/--set/--seed/--out")
             run = RunDir.open(args.resume)
+            saved = run.config()  # read only: an unreadable config is named before anything else
             run.lock()  # before anything is read for writing: one training process per run
             held.append(run)
-            cfg = RunConfig.from_dict(run.config())
+            cfg = RunConfig.from_dict(saved)
             if args.steps is not None:
                 if args.steps < cfg.total_steps:
                     raise UserError(f"--steps {args.steps} is below the run's total_steps {cfg.total_steps}")
