@@ -1,16 +1,35 @@
 """Import gaitforge before anything imports mujoco: it picks the headless GL backend and registers the env.
 
-Shared by the report and studies tests: ``gaitforge(...)`` (the real CLI in a subprocess), ``run_cli`` and
-``tiny_run`` (one real tiny run per session).
+Fixtures shared by every test directory:
+
+- ``run_cli``: ``gaitforge(...)``, the real CLI in a subprocess;
+- ``one_line_error``: a ``gaitforge`` command in-process that must fail with one line and exit 2;
+- ``train_once``: a real run trained once per test session, once across pytest-xdist's workers too, shared by
+  the tests that only need a finished run; ``tiny_run`` and ``tiny_run_twin`` (each with its ``..._output``) are two.
+
+The ``slow`` marker (pyproject.toml) marks the tests that train or run long, and every test that reads a run of
+``train_once`` (``pytest_collection_modifyitems``); ``pytest -m "not slow"`` is the quick loop.
 """
 
+import fcntl
+import json
 import os
+import shutil
 import subprocess
 import sys
+from pathlib import Path
 
 import pytest
 
 import gaitforge  # noqa: F401
+
+
+def pytest_collection_modifyitems(items):
+    """A test that reads a run trained for the session (``train_once``, under any fixture) is slow, as one that
+    trains its own."""
+    for item in items:
+        if "train_once" in getattr(item, "fixturenames", ()):
+            item.add_marker(pytest.mark.slow)
 
 
 def run_gaitforge(*args, timeout=300, check=False, display=False, env_extra=None):
@@ -31,22 +50,71 @@ def run_cli():
     return run_gaitforge
 
 
+def _session_dir(tmp_path_factory) -> Path:
+    """A folder of this test session, the same for all of pytest-xdist's workers (their common parent)."""
+    base = tmp_path_factory.getbasetemp()
+    return (base.parent if os.environ.get("PYTEST_XDIST_WORKER") else base) / "shared-runs"
+
+
+def _train_once(tmp_path_factory, name: str, *train_args, timeout=600) -> tuple[Path, dict]:
+    """The run `name` of ``gaitforge train *train_args --out DIR --no-progress``, trained once per test session
+    (the first worker to ask trains it, under a file lock; the others wait and read it).
+    Returns (DIR, {"stdout", "stderr"} of that training)."""
+    root = _session_dir(tmp_path_factory)
+    root.mkdir(parents=True, exist_ok=True)
+    out, done = root / name, root / f"{name}.json"
+    with open(root / f"{name}.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        if not done.exists():
+            shutil.rmtree(out, ignore_errors=True)  # a training that failed in another worker
+            p = run_gaitforge("train", *train_args, "--out", out, "--no-progress", check=True, timeout=timeout)
+            done.write_text(json.dumps({"stdout": p.stdout, "stderr": p.stderr}))
+    return out, json.loads(done.read_text())
+
+
 @pytest.fixture(scope="session")
-def tiny_run(tmp_path_factory):
-    """A finished 'tiny' run directory (2,000 steps, 5 generations of 4 bodies)."""
-    out = tmp_path_factory.mktemp("report_run") / "tiny"
-    run_gaitforge("train", "--preset", "tiny", "--out", out, "--no-progress", check=True)
-    return out
+def train_once(tmp_path_factory):
+    """train_once(name, *train_args) -> (run directory, {"stdout", "stderr"}): ``gaitforge train *train_args``
+    trained once per test session under the name `name`, for every test that asks.  Read it; a test that changes
+    a run copies it first (``shutil.copytree``: a run's files name each other by relative paths)."""
+    return lambda name, *train_args, timeout=600: _train_once(tmp_path_factory, name, *train_args, timeout=timeout)
+
+
+@pytest.fixture(scope="session")
+def tiny_run(train_once):
+    """A finished 'tiny' run directory (2,000 steps, 5 generations of 4 bodies, the preset's seed)."""
+    return train_once("tiny", "--preset", "tiny")[0]
+
+
+@pytest.fixture(scope="session")
+def tiny_run_output(train_once):
+    """{"stdout", "stderr"} of the training of ``tiny_run``."""
+    return train_once("tiny", "--preset", "tiny")[1]
+
+
+@pytest.fixture(scope="session")
+def tiny_run_twin(train_once):
+    """``tiny_run`` trained again, by another process: what the same seed repeats."""
+    return train_once("tiny-twin", "--preset", "tiny")[0]
+
+
+@pytest.fixture(scope="session")
+def tiny_run_twin_output(train_once):
+    """{"stdout", "stderr"} of the training of ``tiny_run_twin``."""
+    return train_once("tiny-twin", "--preset", "tiny")[1]
 
 
 @pytest.fixture
 def one_line_error(capsys):
-    """check(argv) runs ``gaitforge argv`` in-process, asserts exit 2 with one 'gaitforge: error: ' line
-    and no traceback on stderr, and returns that line."""
+    """check(argv) runs ``gaitforge argv`` in-process, asserts exit 2 (returned, or argparse's SystemExit) with one
+    'gaitforge: error: ' line and no traceback on stderr, and returns that line."""
     from gaitforge.cli import main
 
     def check(argv):
-        rc = main([str(a) for a in argv])
+        try:
+            rc = main([str(a) for a in argv])
+        except SystemExit as e:
+            rc = e.code
         err = capsys.readouterr().err
         assert rc == 2, err
         lines = err.strip().splitlines()
@@ -55,4 +123,3 @@ def one_line_error(capsys):
         return lines[0]
 
     return check
-
