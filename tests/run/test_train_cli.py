@@ -1,12 +1,18 @@
-"""End-to-end runs through the real CLI: run directory, determinism, kill and resume, bad input."""
+"""End-to-end runs through the real CLI: run directory, determinism, kill and resume, bad input.
+
+A test that only reads a finished run reads the session's (``tiny_run``, ``tiny_run_twin``); one that damages or
+resumes a run works on a copy of one (``run_800``).  Input errors found before training starts run in-process
+(``one_line_error``); those of the trainer's own loading, and the real entry point's exit, in a subprocess."""
 
 import csv
 import json
 import os
+import shutil
 import signal
 import subprocess
 import sys
 import time
+from pathlib import Path
 
 import mujoco
 import pytest
@@ -15,14 +21,25 @@ from gaitforge.body.genome import Genome, is_valid
 from gaitforge.run.store import METRIC_COLUMNS, RunDir
 
 
+@pytest.fixture(scope="session")
+def run_800(train_once):
+    """A finished tiny run of 800 steps (2 generations): copy it (``_copy``), do not change it."""
+    return train_once("tiny-800", "--preset", "tiny", "--steps", "800")[0]
+
+
+def _copy(run, tmp_path):
+    """A copy of the run directory `run` in tmp_path (a run's files name each other by relative paths)."""
+    return Path(shutil.copytree(run, tmp_path / "run"))
+
+
 def _gens(path):
     return [json.loads(x)["generation"] for x in (path / "population.jsonl").read_text().splitlines() if x.strip()]
 
 
-def test_tiny_run_writes_a_complete_run_directory(tmp_path, cli):
-    out = tmp_path / "run"
-    p = cli("train", "--preset", "tiny", "--out", str(out), "--no-progress", check=True)
-    assert "done: 2,000 steps, 5 generations" in p.stdout and "diverged" not in p.stderr
+def test_tiny_run_writes_a_complete_run_directory(tiny_run, tiny_run_output, tmp_path, cli):
+    out = _copy(tiny_run, tmp_path)  # a copy: the resume at the end takes the run's lock
+    p = tiny_run_output
+    assert "done: 2,000 steps, 5 generations" in p["stdout"] and "diverged" not in p["stderr"]
     run = RunDir.open(out)
     assert run.meta()["status"] == "finished" and run.meta()["preset"] == "tiny"
     assert run.config()["population"] == 4
@@ -65,6 +82,7 @@ def test_tiny_run_writes_a_complete_run_directory(tmp_path, cli):
     assert (out / "population.jsonl").read_text() == before
 
 
+@pytest.mark.slow
 def test_bodies_too_strong_for_the_physics_train_and_say_so_once(tmp_path, cli):
     """At T = 1e9 (a YAML 1.2 float) every step of joint motors diverges: the run finishes, every episode
     lasts one step and costs what a fall does (the walking task's fall weight, 10), and one warning on stderr
@@ -79,6 +97,7 @@ def test_bodies_too_strong_for_the_physics_train_and_say_so_once(tmp_path, cli):
     assert all(r["fitness_max"] == r["fitness_min"] == -10.0 for r in rows)
 
 
+@pytest.mark.slow
 def test_steps_between_generations_say_where_the_run_ends(tmp_path, cli):
     out = tmp_path / "run"
     p = cli("train", "--preset", "tiny", "--steps", "1000", "--out", str(out), "--no-progress", check=True)
@@ -88,28 +107,31 @@ def test_steps_between_generations_say_where_the_run_ends(tmp_path, cli):
     assert "towards 1,500 (it runs to 1,600" in p.stdout and RunDir.open(out).metrics()[-1]["steps"] == 1600
 
 
-def test_same_seed_same_history(tmp_path, cli):
-    a, b, c = tmp_path / "a", tmp_path / "b", tmp_path / "c"
-    for d, seed in ((a, "3"), (b, "3"), (c, "4")):
-        cli("train", "--preset", "tiny", "--seed", seed, "--out", str(d), "--no-progress", check=True)
+@pytest.mark.slow
+def test_same_seed_same_history(tiny_run, tiny_run_twin, tmp_path, cli):
+    """Two processes training the tiny preset (its seed) write the same history; another seed another."""
+    a, b, c = tiny_run, tiny_run_twin, tmp_path / "c"
+    seed = str(RunDir(a).config()["seed"] + 1)
+    cli("train", "--preset", "tiny", "--seed", seed, "--out", str(c), "--no-progress", check=True)
     pa, pb, pc = (RunDir(d).population() for d in (a, b, c))
     assert pa == pb
     assert pa != pc
 
 
-def test_thread_counts_do_not_change_results(tmp_path, cli):
+@pytest.mark.slow
+def test_thread_counts_do_not_change_results(tiny_run, tmp_path, cli, one_line_error):
     """--threads 1 (one physics thread, one torch thread in the update) gives the history of the default 2."""
-    a, b = tmp_path / "a", tmp_path / "b"
-    cli("train", "--preset", "tiny", "--seed", "5", "--out", str(a), "--no-progress", check=True)
-    cli("train", "--preset", "tiny", "--seed", "5", "--threads", "1", "--out", str(b), "--no-progress", check=True)
+    a, b = tiny_run, tmp_path / "b"
+    cli("train", "--preset", "tiny", "--threads", "1", "--out", str(b), "--no-progress", check=True)
     assert RunDir(a).population() == RunDir(b).population()
     keep = [k for k in RunDir(a).metrics()[0] if k not in ("steps_per_s", "wall_time")]
     assert [{k: r[k] for k in keep} for r in RunDir(a).metrics()] == [{k: r[k] for k in keep} for r in RunDir(b).metrics()]
     assert RunDir(a).config() == RunDir(b).config()  # runtime only: not saved
-    p = cli("train", "--preset", "tiny", "--threads", "0", "--out", str(tmp_path / "c"), "--no-progress")
-    assert p.returncode == 2 and "--threads 0: must be >= 1" in p.stderr and not (tmp_path / "c").exists()
+    line = one_line_error(["train", "--preset", "tiny", "--threads", "0", "--out", tmp_path / "c", "--no-progress"])
+    assert "--threads 0: must be >= 1" in line and not (tmp_path / "c").exists()
 
 
+@pytest.mark.slow
 def test_sigkill_then_resume_has_no_gap_and_no_duplicate(tmp_path, cli):
     out = tmp_path / "run"
     env = {**os.environ, "PYTHONUNBUFFERED": "1"}
@@ -149,6 +171,7 @@ def test_sigkill_then_resume_has_no_gap_and_no_duplicate(tmp_path, cli):
     assert RunDir(ref).population() == run.population()
 
 
+@pytest.mark.slow
 def test_kill_between_checkpoints_resumes_from_the_last_one(tmp_path, cli):
     """With checkpoint_every = 4, a kill after generation 4 leaves rows past the checkpoint of
     generation 3: resume drops them, redoes them, and ends exactly as an uninterrupted run."""
@@ -186,31 +209,34 @@ def test_kill_between_checkpoints_resumes_from_the_last_one(tmp_path, cli):
     (["--seed", "-1"], "argument --seed: must be in [0, 4294967295], got -1"),
     (["--set", "seed=4294967296"], "seed=4294967296: must be in [0, 4294967295]"),
 ])
-def test_bad_train_input_exits_2_with_one_line(tmp_path, cli, args, needle):
-    p = cli("train", *args, "--out", str(tmp_path / "r"), "--no-progress")
-    assert p.returncode == 2, p.stderr
-    assert needle in p.stderr
-    assert "Traceback" not in p.stderr
+def test_bad_train_input_exits_2_with_one_line(tmp_path, one_line_error, args, needle):
+    assert needle in one_line_error(["train", *args, "--out", tmp_path / "r", "--no-progress"])
     assert not (tmp_path / "r").exists()
 
 
-def test_out_that_is_a_file_or_under_one_is_a_one_line_error(tmp_path, cli):
+@pytest.mark.parametrize("args, needle", [
+    (["--set", "bogus.key=3"], "bogus"),  # found by the config's checks
+    (["--steps", "abc"], "invalid int value"),  # found by the parser
+])
+def test_the_real_entry_point_exits_2_with_one_line_and_no_traceback(tmp_path, cli, args, needle):
+    p = cli("train", *args, "--out", str(tmp_path / "r"), "--no-progress")
+    assert p.returncode == 2, p.stderr
+    assert needle in p.stderr and "Traceback" not in p.stderr and len(p.stderr.strip().splitlines()) == 1
+    assert p.stdout == "" and not (tmp_path / "r").exists()
+
+
+def test_out_that_is_a_file_or_under_one_is_a_one_line_error(tmp_path, one_line_error):
     f = tmp_path / "afile"
     f.write_text("keep")
     for out, needle in ((f, "exists and is not a directory"), (f / "run", "cannot create the run directory")):
-        p = cli("train", "--preset", "tiny", "--out", str(out), "--no-progress")
-        assert p.returncode == 2 and needle in p.stderr and "Traceback" not in p.stderr
-        assert len(p.stderr.strip().splitlines()) == 1
+        assert needle in one_line_error(["train", "--preset", "tiny", "--out", out, "--no-progress"])
     assert f.read_text() == "keep"
 
 
-def test_a_run_being_trained_is_not_trained_again_at_once(tmp_path, cli):
+def test_a_run_being_trained_is_not_trained_again_at_once(run_800, tmp_path, cli):
     """While a process holds the run (here: this test, through RunDir.lock), a resume is a one-line
     error naming that process and touches nothing; once it lets go (or dies), the resume runs."""
-    import os
-
-    out = tmp_path / "run"
-    cli("train", "--preset", "tiny", "--steps", "800", "--out", str(out), "--no-progress", check=True)
+    out = _copy(run_800, tmp_path)
     holder = RunDir.open(out)
     holder.lock()
     assert (out / "train.lock").read_text().strip() == str(os.getpid())
@@ -225,9 +251,8 @@ def test_a_run_being_trained_is_not_trained_again_at_once(tmp_path, cli):
 
 
 @pytest.mark.parametrize("lessons", ["[1, 2", '{"lessons": 5}', '{"lessons": [{"step": 0}]}'])
-def test_resume_with_a_corrupt_lessons_table_changes_nothing(tmp_path, cli, lessons):
-    out = tmp_path / "run"
-    cli("train", "--preset", "tiny", "--steps", "800", "--out", str(out), "--no-progress", check=True)
+def test_resume_with_a_corrupt_lessons_table_changes_nothing(run_800, tmp_path, cli, lessons):
+    out = _copy(run_800, tmp_path)
     (out / "lessons.json").write_text(lessons)
     before = {f.name: f.read_bytes() for f in out.iterdir() if f.is_file() and f.name != "train.lock"}
     p = cli("train", "--resume", str(out), "--steps", "1600", "--no-progress")
@@ -237,9 +262,8 @@ def test_resume_with_a_corrupt_lessons_table_changes_nothing(tmp_path, cli, less
 
 
 @pytest.mark.parametrize("damaged", ["state.pkl", "policy.zip", "vecnormalize.pkl"])
-def test_resume_from_a_damaged_checkpoint_file_is_a_one_line_error(tmp_path, cli, damaged):
-    out = tmp_path / "run"
-    cli("train", "--preset", "tiny", "--steps", "800", "--out", str(out), "--no-progress", check=True)
+def test_resume_from_a_damaged_checkpoint_file_is_a_one_line_error(run_800, tmp_path, cli, damaged):
+    out = _copy(run_800, tmp_path)
     gen, path = RunDir.open(out).latest_checkpoint()
     (path / damaged).write_text("garbage\n")
     before = {f.name: f.read_bytes() for f in out.iterdir() if f.is_file() and f.name != "train.lock"}
@@ -249,49 +273,40 @@ def test_resume_from_a_damaged_checkpoint_file_is_a_one_line_error(tmp_path, cli
     assert {f.name: f.read_bytes() for f in out.iterdir() if f.is_file() and f.name != "train.lock"} == before
 
 
-def test_resume_of_a_directory_that_is_not_a_run(tmp_path, cli):
-    p = cli("train", "--resume", str(tmp_path))
-    assert p.returncode == 2 and "not a gaitforge run" in p.stderr and "Traceback" not in p.stderr
+def test_resume_of_a_directory_that_is_not_a_run(tmp_path, one_line_error):
+    assert "not a gaitforge run" in one_line_error(["train", "--resume", tmp_path])
     (tmp_path / "run.json").write_text("{broken")
-    p = cli("train", "--resume", str(tmp_path))
-    assert p.returncode == 2 and "unreadable" in p.stderr
+    assert "unreadable" in one_line_error(["train", "--resume", tmp_path])
     (tmp_path / "run.json").write_text(json.dumps({"format": "something.else"}))
-    p = cli("train", "--resume", str(tmp_path))
-    assert p.returncode == 2 and "not a gaitforge run" in p.stderr
-    p = cli("train", "--resume", str(tmp_path / "missing"))
-    assert p.returncode == 2 and "not a directory" in p.stderr
+    assert "not a gaitforge run" in one_line_error(["train", "--resume", tmp_path])
+    assert "not a directory" in one_line_error(["train", "--resume", tmp_path / "missing"])
 
 
-def test_resume_of_a_run_whose_config_is_binary_is_a_one_line_error(tmp_path, cli):
+def test_resume_of_a_run_whose_config_is_binary_is_a_one_line_error(tmp_path, one_line_error):
     (tmp_path / "run.json").write_text(json.dumps({"format": "gaitforge.run", "version": 1, "status": "running"}))
     (tmp_path / "config.yaml").write_bytes(bytes(range(256)))
     for name in ("metrics.csv", "population.jsonl"):
         (tmp_path / name).touch()
-    p = cli("train", "--resume", str(tmp_path))
-    assert p.returncode == 2 and "Traceback" not in p.stderr and p.stderr.count("\n") == 1, p.stderr
-    assert "config.yaml is unreadable" in p.stderr
+    assert "config.yaml is unreadable" in one_line_error(["train", "--resume", tmp_path])
 
 
-def test_existing_run_is_never_overwritten(tmp_path, cli):
-    out = tmp_path / "run"
-    cli("train", "--preset", "tiny", "--steps", "400", "--out", str(out), "--no-progress", check=True)
+def test_existing_run_is_never_overwritten(run_800, tmp_path, one_line_error):
+    out = _copy(run_800, tmp_path)
     before = (out / "population.jsonl").read_text()
-    p = cli("train", "--preset", "tiny", "--out", str(out), "--no-progress")
-    assert p.returncode == 2 and "already exists" in p.stderr
+    assert "already exists" in one_line_error(["train", "--preset", "tiny", "--out", out, "--no-progress"])
     assert (out / "population.jsonl").read_text() == before
 
 
-def test_corrupt_checkpoint_pointer_is_a_clear_error(tmp_path, cli):
-    out = tmp_path / "run"
-    cli("train", "--preset", "tiny", "--steps", "800", "--out", str(out), "--no-progress", check=True)
+def test_corrupt_checkpoint_pointer_is_a_clear_error(run_800, tmp_path, one_line_error):
+    out = _copy(run_800, tmp_path)
     (out / "run.json").write_text((out / "run.json").read_text().replace('"finished"', '"running"'))
     (out / "checkpoint.json").write_text("garbage")
     before = (out / "metrics.csv").read_text()
-    p = cli("train", "--resume", str(out), "--steps", "1200")
-    assert p.returncode == 2 and "corrupt" in p.stderr and "Traceback" not in p.stderr
+    assert "corrupt" in one_line_error(["train", "--resume", out, "--steps", "1200"])
     assert (out / "metrics.csv").read_text() == before
 
 
+@pytest.mark.slow
 def test_resume_after_a_write_cut_short_mid_line(tmp_path, cli):
     """A kill inside an append leaves half a line; resume drops it and carries on."""
     out = tmp_path / "run"
@@ -312,13 +327,11 @@ def test_resume_after_a_write_cut_short_mid_line(tmp_path, cli):
     assert sorted(set(_gens(out))) == [0, 1, 2, 3, 4] and len(run.population()) == 20
 
 
-def test_resume_with_more_steps_extends_a_finished_run(tmp_path, cli):
-    out = tmp_path / "run"
-    cli("train", "--preset", "tiny", "--steps", "800", "--out", str(out), "--no-progress", check=True)
+def test_resume_with_more_steps_extends_a_finished_run(run_800, tmp_path, cli, one_line_error):
+    out = _copy(run_800, tmp_path)
     p = cli("train", "--resume", str(out), "--steps", "1600", "--no-progress", check=True)
     assert "resuming" in p.stdout
     run = RunDir.open(out)
     assert [r["steps"] for r in run.metrics()] == [400, 800, 1200, 1600]
     assert run.config()["total_steps"] == 1600 and run.meta()["status"] == "finished"
-    p = cli("train", "--resume", str(out), "--steps", "400")
-    assert p.returncode == 2 and "below" in p.stderr
+    assert "below" in one_line_error(["train", "--resume", out, "--steps", "400"])

@@ -31,17 +31,22 @@ def _policy_params(path):
     return {k: v.numpy().copy() for k, v in model.policy.state_dict().items()}
 
 
-@pytest.fixture
-def easy_config(tmp_path):
-    p = tmp_path / "easy.yaml"
+@pytest.fixture(scope="session")
+def easy_config(tmp_path_factory):
+    p = tmp_path_factory.mktemp("easy") / "easy.yaml"
     p.write_text(yaml.safe_dump(EASY_THEN_FAR))
     return p
 
 
-def test_the_curriculum_advances_on_arrivals_and_the_goals_move(tmp_path, cli, easy_config):
-    out = tmp_path / "run"
-    p = cli("train", "--config", str(easy_config), "--out", str(out), "--no-progress", check=True)
-    assert "lesson 0 -> 1 at step 400 (generation 0, goal-reach rate 1.00)" in p.stdout
+@pytest.fixture(scope="session")
+def easy_run(train_once, easy_config):
+    """(run directory, {"stdout", "stderr"}): EASY_THEN_FAR trained once for the session, uninterrupted."""
+    return train_once("easy-then-far", "--config", easy_config)
+
+
+def test_the_curriculum_advances_on_arrivals_and_the_goals_move(easy_run):
+    out, p = easy_run
+    assert "lesson 0 -> 1 at step 400 (generation 0, goal-reach rate 1.00)" in p["stdout"]
     run = RunDir.open(out)
     assert run.lessons() == [{"lesson": 0, "step": 0, "generation": 0, "goal_rate": None},
                              {"lesson": 1, "step": 400, "generation": 1, "goal_rate": 1.0}]
@@ -52,11 +57,10 @@ def test_the_curriculum_advances_on_arrivals_and_the_goals_move(tmp_path, cli, e
     assert rows[0]["episode_length_mean"] == 1.0 and rows[1]["episode_length_mean"] > 1.0
 
 
-def test_a_resume_across_a_lesson_change_repeats_the_whole_run(tmp_path, cli, easy_config):
+def test_a_resume_across_a_lesson_change_repeats_the_whole_run(tmp_path, cli, easy_config, easy_run):
     """Stopped after the first generation (the one that passes lesson 0), then resumed: every table,
     the lessons, the best body and its history and the final policy's weights are the uninterrupted run's."""
-    a, b = tmp_path / "a", tmp_path / "b"
-    cli("train", "--config", str(easy_config), "--out", str(a), "--no-progress", check=True)
+    a, b = easy_run[0], tmp_path / "b"
     cli("train", "--config", str(easy_config), "--steps", "400", "--out", str(b), "--no-progress", check=True)
     assert [r["lesson"] for r in RunDir.open(b).metrics()] == [0]
     assert len(RunDir.open(b).lessons()) == 2  # lesson 1 was entered at the end of its only generation
@@ -77,6 +81,7 @@ LEARNING_RUN = ["--steps", "80000", "--set", "population=4", "--set", "round_ste
 LEARNED_RISE = 5.0
 
 
+@pytest.mark.slow
 def test_ppo_learns_a_return_well_above_a_random_policys(tmp_path, cli):
     """PPO raises the return it trains on: over 80 k steps (20 generations of 4,000) on the default body, the mean
     return of the training episodes of the last 10 generations is LEARNED_RISE above that of the first 5 (the
@@ -99,7 +104,7 @@ def test_ppo_learns_a_return_well_above_a_random_policys(tmp_path, cli):
     assert late > early + LEARNED_RISE, (early, late, np.round(ret, 1).tolist())
 
 
-def test_reward_config_errors_are_one_line_and_touch_nothing(tmp_path, cli):
+def test_reward_config_errors_are_one_line_and_touch_nothing(tmp_path, one_line_error):
     for sets, needle in ((["task.rewards.speed=1"], "unknown reward term 'task.rewards.speed'"),
                          (["task.rewards.fall=-1"], "task.rewards.fall=-1: a weight must be a finite number >= 0"),
                          (["body.actuation=muscles"], "body.actuation='muscles': must be one of"),
@@ -108,14 +113,13 @@ def test_reward_config_errors_are_one_line_and_touch_nothing(tmp_path, cli):
                          (["fitness=best"], "fitness='best'"),
                          (["round_steps=5000"], "do not fit in a round's 500 steps per body")):
         out = tmp_path / "x"
-        p = cli("train", *[a for s in sets for a in ("--set", s)], "--out", str(out), "--no-progress")
-        assert p.returncode == 2 and needle in p.stderr and p.stderr.count("\n") == 1, (sets, p.stderr)
+        assert needle in one_line_error(["train", *[a for s in sets for a in ("--set", s)], "--out", out,
+                                         "--no-progress"]), sets
         assert not out.exists()
 
 
-def test_lessons_json_and_config_record_the_walking_defaults(tmp_path, cli):
-    out = tmp_path / "run"
-    cli("train", "--preset", "tiny", "--out", str(out), "--no-progress", check=True)
+def test_lessons_json_and_config_record_the_walking_defaults(tiny_run):
+    out = tiny_run
     cfg = RunDir.open(out).config()
     assert cfg["task"]["kind"] == "walk" and cfg["body"]["actuation"] == "pd_target"
     assert cfg["curriculum"]["metric"] == "arrivals" and cfg["fitness"] == "mean_return"
@@ -134,6 +138,7 @@ FAR_WITH_EXAMS = {
 }
 
 
+@pytest.mark.slow
 def test_exams_that_fail_change_nothing_of_training(tmp_path, cli):
     """Exams are taken (each generation here) and fail (the goals are 30 m away): every table is the run's without
     exams, bit for bit, so an exam touches none of training's state or random streams."""
@@ -150,6 +155,7 @@ def test_exams_that_fail_change_nothing_of_training(tmp_path, cli):
         assert (a / f).read_bytes() == (b / f).read_bytes(), f
 
 
+@pytest.mark.slow
 def test_a_lesson_passed_on_its_exam_is_recorded(tmp_path, monkeypatch, capsys):
     """The trainer's side of an exam that passes (the exam stubbed at 100 %): the lesson advances after the
     generation, lessons.json records the exam's share, and the next rounds play the next lesson."""
@@ -166,19 +172,16 @@ def test_a_lesson_passed_on_its_exam_is_recorded(tmp_path, monkeypatch, capsys):
     assert [r["lesson"] for r in run.metrics()] == [0, 1, 1]
 
 
-def test_best_is_the_champion_of_deterministic_episodes_at_the_end(tmp_path, cli):
+def test_best_is_the_champion_of_deterministic_episodes_at_the_end(tiny_run, tiny_run_output, tiny_run_twin,
+                                                                  tiny_run_twin_output):
     """At the end best/ holds the body of the last generation that the final policy walks best in deterministic
     episodes (most arrivals, then mean return), not the fittest of its stochastic round; champion.json says so, and
     a second run of the seed picks the same."""
     import json
 
-    runs = []
-    for name in ("a", "b"):
-        out = tmp_path / name
-        p = cli("train", "--preset", "tiny", "--out", str(out), "--no-progress", check=True)
-        runs.append(out)
-        assert "the champion of generation 4" in p.stdout
-    a, b = runs
+    for p in (tiny_run_output, tiny_run_twin_output):
+        assert "the champion of generation 4" in p["stdout"]
+    a, b = tiny_run, tiny_run_twin
     doc = json.loads((a / "best" / "champion.json").read_text())
     assert doc == json.loads((b / "best" / "champion.json").read_text())
     last = [json.loads(x) for x in (a / "population.jsonl").read_text().splitlines()]
