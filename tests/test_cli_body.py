@@ -1,10 +1,14 @@
-"""``gaitforge body``: MJCF export, refusal of invalid genomes (exit 2, one line), --repair, --random."""
+"""``gaitforge body``: MJCF export, refusal of invalid genomes (exit 2, one line), --repair, --random.
+
+The command runs in-process (``_cli``); one test runs the real entry point in a subprocess (``_spawn``)."""
 
 from __future__ import annotations
 
+import io
 import json
 import subprocess
 import sys
+from contextlib import redirect_stderr, redirect_stdout
 
 import mujoco
 import numpy as np
@@ -12,11 +16,24 @@ import pytest
 
 from gaitforge.body.plans import quadruped
 from gaitforge.body.genome import Genome, repair, violations
+from gaitforge.cli import main
 
 
-def _cli(*args, cwd=None):
+def _cli(*args):
+    """``gaitforge body *args`` in-process, as a CompletedProcess (its exit code, stdout and stderr)."""
+    out, err = io.StringIO(), io.StringIO()
+    with redirect_stdout(out), redirect_stderr(err):
+        try:
+            rc = main(["body", *map(str, args)])
+        except SystemExit as e:  # argparse's errors
+            rc = e.code
+    return subprocess.CompletedProcess(args, rc, out.getvalue(), err.getvalue())
+
+
+def _spawn(*args):
+    """``gaitforge body *args`` through the real entry point, in a subprocess."""
     return subprocess.run([sys.executable, "-m", "gaitforge.cli", "body", *map(str, args)],
-                          capture_output=True, text=True, timeout=120, cwd=cwd)
+                          capture_output=True, text=True, timeout=300)
 
 
 def _one_error_line(res):
@@ -162,6 +179,9 @@ def test_usage_errors_exit_2_with_one_line(tmp_path):
 def test_binary_genome_file_exits_2_with_one_line(tmp_path):
     (tmp_path / "g.json").write_bytes(b"\xff\xfe\x00\x80\x00garbage")
     _one_error_line(_cli("--genome", tmp_path / "g.json", "--out", tmp_path / "b.xml"))
+    res = _spawn("--genome", tmp_path / "g.json", "--out", tmp_path / "b.xml")  # the real entry point: no traceback
+    _one_error_line(res)
+    assert res.stdout == "" and not (tmp_path / "b.xml").exists()
 
 
 @pytest.mark.parametrize("plan, parts, actions", [("hexapod", 16, 45), ("biped", 8, 21)])
