@@ -68,6 +68,7 @@ def test_resume_warning_names_what_changed():
     assert "mode 'portable'" in why and "will not equal an uninterrupted run" in why
 
 
+@pytest.mark.slow
 def test_a_portable_run_records_its_mode_repeats_and_warns_when_resumed_natively(run_cli, tmp_path, monkeypatch):
     runs = []
     for name in ("a", "b"):

@@ -69,6 +69,7 @@ def test_toy_plan_builds_three_parts_with_its_sizes_and_stands_on_its_feet(plugi
         sim.close()
 
 
+@pytest.mark.slow
 def test_toy_plan_trains_a_few_rounds_through_the_cli(plugins_on_path, tmp_path, capsys):
     out = tmp_path / "toy"
     rc = main(["train", "--preset", "tiny", "--set", f"body.plan={TOY_PLAN}", "--threads", "1", "--no-progress",

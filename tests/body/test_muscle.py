@@ -158,6 +158,7 @@ def test_the_walking_bodies_stand_at_zero_action_on_their_springs():
         b.close()
 
 
+@pytest.mark.slow
 def test_a_tiny_muscle_run_trains_and_evaluates(tmp_path, run_cli):
     out = tmp_path / "run"
     p = run_cli("train", "--preset", "tiny", "--set", "body.actuation=muscle", "--out", out, "--no-progress",

@@ -103,6 +103,7 @@ def test_1000_random_steps_stay_finite(name):
 
 
 @pytest.mark.parametrize("name", ["hexapod", "biped"])
+@pytest.mark.slow
 def test_a_plan_trains_evaluates_and_refuses_a_bad_genome(run_cli, tmp_path, name):
     out = tmp_path / name
     run_cli("train", "--preset", "tiny", "--set", f"body.plan={name}", "--out", out, "--no-progress", check=True,

@@ -281,6 +281,7 @@ def test_the_ga_and_cmaes_search_the_count(algorithm):
     assert best[-1] == 3 and np.mean(final == 3) >= 0.5, (best, final)
 
 
+@pytest.mark.slow
 def test_a_segmented_run_trains_with_cmaes_evaluates_and_refuses_a_bad_genome(run_cli, tmp_path):
     out = tmp_path / "seg"
     run_cli("train", "--preset", "tiny", "--set", "body.plan=segmented", "--set", "search.algorithm=cmaes",

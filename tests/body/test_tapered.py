@@ -233,6 +233,7 @@ def test_a_non_bool_is_one_line_and_exit_2(run_cli, tmp_path, value):
     assert len(lines) == 1 and "body.tapered" in lines[0] and "Traceback" not in p.stderr, p.stderr
 
 
+@pytest.mark.slow
 def test_a_tapered_run_trains_and_evaluates(run_cli, tmp_path):
     out = tmp_path / "tapered"
     run_cli("train", "--preset", "tiny", "--set", "body.tapered=true", "--out", out, "--no-progress", check=True,

@@ -172,6 +172,7 @@ def _train(*args, wait_rows=None):
     proc.wait()
 
 
+@pytest.mark.slow
 def test_a_cmaes_run_killed_and_resumed_writes_what_an_uninterrupted_one_does(tmp_path):
     from gaitforge.run.store import RunDir
 

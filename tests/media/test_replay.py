@@ -7,6 +7,8 @@ import subprocess
 import numpy as np
 import pytest
 
+pytestmark = pytest.mark.slow  # a report with its replay, shot in headless Chromium
+
 
 @pytest.fixture(scope="module")
 def report(walk_run, tmp_path_factory):

@@ -79,6 +79,7 @@ def near_run(tmp_path_factory, run_cli):
     return out
 
 
+@pytest.mark.slow
 def test_a_course_moves_the_goal_when_it_is_reached(near_run, tiny_run):
     doc = evaluate(near_run, episodes=3, course=5, goal_distance=2.0)
     assert doc["courses_completed"] == 1.0 and doc["waypoints_reached_mean"] == 5.0

@@ -256,6 +256,7 @@ def run_copy(one_generation_run, tmp_path):
     return dst
 
 
+@pytest.mark.slow
 def test_gait_of_a_real_tiny_run(run_copy, tmp_path, capsys):
     from gaitforge.report.runs import RunData
 
@@ -305,6 +306,7 @@ def test_gait_of_a_real_tiny_run(run_copy, tmp_path, capsys):
     capsys.readouterr()
 
 
+@pytest.mark.slow
 def test_gait_bad_input_is_a_one_line_error(run_copy, tmp_path, capsys, one_line_error):
     assert "is not a directory" in one_line_error(["gait", tmp_path / "no-such-run"])
     empty = tmp_path / "empty"

@@ -14,6 +14,8 @@ import pytest
 
 from gaitforge.body.genome import Genome
 
+pytestmark = pytest.mark.slow  # every test reads a MAP-Elites run trained for the module (map_run)
+
 CHROMIUM = shutil.which("chromium") or ("/usr/bin/chromium" if Path("/usr/bin/chromium").exists() else None)
 
 

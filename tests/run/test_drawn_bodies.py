@@ -23,6 +23,7 @@ def _jsonl(path):
     return [json.loads(x) for x in path.read_text().splitlines() if x.strip()]
 
 
+@pytest.mark.slow
 def test_a_tiny_generalist_run_trains_on_bodies_it_did_not_breed(tmp_path, run_cli):
     out = tmp_path / "run"
     run_cli("train", *TINY_DRAWN, "--out", out, "--no-progress", check=True)
@@ -80,6 +81,7 @@ def test_the_generalist_preset_is_saved_and_a_run_without_the_key_reads_no_drawn
     assert old.drawn_bodies.count == 0 and old.task.goal_obs_max == 0.0
 
 
+@pytest.mark.slow
 def test_a_generalist_run_killed_between_checkpoints_resumes_bit_for_bit(tmp_path, run_cli):
     out = tmp_path / "run"
     args = [sys.executable, "-m", "gaitforge.cli", "train", *TINY_DRAWN, "--steps", "4000", "--set",
@@ -104,6 +106,7 @@ def test_a_generalist_run_killed_between_checkpoints_resumes_bit_for_bit(tmp_pat
 
 
 @pytest.mark.parametrize("counted", [False, True])
+@pytest.mark.slow
 def test_the_lessons_pass_mark_counts_the_drawn_bodies_only_when_asked(tmp_path, run_cli, counted):
     import pickle
 

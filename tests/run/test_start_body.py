@@ -11,6 +11,7 @@ from gaitforge.config import ConfigError
 from gaitforge.run.config import resolve
 
 
+@pytest.mark.slow
 def test_a_run_of_one_given_body_trains_that_body_only(tmp_path, run_cli):
     g = sample_mutated_default(np.random.default_rng(4))
     out = tmp_path / "run"

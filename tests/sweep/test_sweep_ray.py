@@ -8,10 +8,13 @@ import subprocess
 import sys
 import time
 
+import pytest
 import yaml
 
 from gaitforge.run.config import resolve
 from sweep_helpers import ROOT, _alive, numbers, run_sweep, status_rows, sweep_cmd
+
+pytestmark = pytest.mark.slow  # real Ray clusters, each running trainings
 
 TINY = ROOT / "sweeps" / "tiny.yaml"
 NAMES = ["n_epochs3-s0", "n_epochs1-s0", "n_epochs3-s1", "n_epochs1-s1"]

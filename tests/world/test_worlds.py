@@ -264,6 +264,7 @@ def test_flat_is_the_default_and_adds_nothing_to_the_model():
     b.close()
 
 
+@pytest.mark.slow
 def test_a_rough_run_trains_and_evaluates(run_cli, tmp_path, monkeypatch):
     """A run whose lessons ramp the relief (the second drawn in a range), with the height scan, trains, and is
     evaluated in the world as configured (relief 1, no spread) with the scan it trained with."""
