@@ -26,10 +26,13 @@ import gaitforge  # noqa: F401
 
 def pytest_collection_modifyitems(items):
     """A test that reads a run trained for the session (``train_once``, under any fixture) is slow, as one that
-    trains its own."""
+    trains its own.  Under pytest-xdist the slow tests go first (in their order), so that the workers' last tests
+    are short ones and they end together."""
     for item in items:
         if "train_once" in getattr(item, "fixturenames", ()):
             item.add_marker(pytest.mark.slow)
+    if os.environ.get("PYTEST_XDIST_WORKER"):
+        items.sort(key=lambda item: item.get_closest_marker("slow") is None)
 
 
 def run_gaitforge(*args, timeout=300, check=False, display=False, env_extra=None):

@@ -14,7 +14,8 @@ import yaml
 from gaitforge.run.config import resolve
 from sweep_helpers import ROOT, _alive, numbers, run_sweep, status_rows, sweep_cmd
 
-pytestmark = pytest.mark.slow  # real Ray clusters, each running trainings
+# real Ray clusters, each running trainings: one at a time, on one pytest-xdist worker
+pytestmark = [pytest.mark.slow, pytest.mark.xdist_group("ray")]
 
 TINY = ROOT / "sweeps" / "tiny.yaml"
 NAMES = ["n_epochs3-s0", "n_epochs1-s0", "n_epochs3-s1", "n_epochs1-s1"]
