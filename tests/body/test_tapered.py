@@ -245,6 +245,7 @@ def test_a_tapered_run_trains_and_evaluates(run_cli, tmp_path):
     assert doc["episodes"] == 2 and "arrivals" in p.stdout
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("name", ["quadruped", "biped"])
 def test_a_batch_takes_any_tapered_genomes(name):
     """Every tapered genome compiles to one mjData layout (the meshes' face count is fixed), so a run's batch
