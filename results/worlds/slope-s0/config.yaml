@@ -31,6 +31,7 @@ task:
   min_height_frac: 0.5
   target_speed: 1.0
   height_scan: false
+  goal_obs_max: 25.0
   rewards:
     walk: 1.0
     arrival: 10.0
@@ -95,6 +96,21 @@ search:
   cmaes:
     sigma0: 0.35
     repair_penalty: 10.0
+  map_elites:
+    descriptors:
+    - leg_torso_length
+    - mass
+    ranges: []
+    cells:
+    - 10
+    - 10
+    emitter: iso_line
+    emitters: 1
+    iso_sigma: 0.1
+    line_sigma: 0.2
+    sigma: 0.1
+    init_sigma: 0.35
+    objective: fitness
 ppo:
   learning_rate: 0.0003
   n_epochs: 5
@@ -135,3 +151,9 @@ world:
     viscosity: 0.0009
     depth: 0.8
     shore: 2.5
+drawn_bodies:
+  count: 0
+  distribution: random
+  sigma: 0.35
+  curriculum: false
+start_body: {}
