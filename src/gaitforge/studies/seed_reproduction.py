@@ -31,7 +31,7 @@ import numpy as np
 from ..body.plans import quadruped
 from ..body.genome import Genome
 from ..errors import UserError
-from . import add_study_command, md_table
+from . import add_study_command, fill, md_table, paragraphs, share_word
 
 if TYPE_CHECKING:  # run.config and report.runs import mujoco: imported where used, so `gaitforge` starts fast
     from ..report.runs import Body, RunData
@@ -449,17 +449,15 @@ def runs_section(runs: list[Run], models: list[str], modes: list[str]) -> str:
             s += f", {len(unf)} unfinished" if unf else ", all finished"
             cells.append(s)
         rows.append([model_title(m)] + cells)
-    out = [md_table(head, rows)]
     unf = [r for r in runs if not r.finished]
     if unf:
-        out.append("\nUnfinished runs (run.json status is not `finished`; included everywhere below, marked "
-                   "*unfinished*):\n")
-        out.append(md_table(["run", "status", "steps done", "of", "generations"],
-                          [[f"`{r.name}`", r.data.status, f"{r.steps:,}", f"{r.total_steps:,}",
-                            f"{len(r.data.metrics):,}"] for r in unf]))
+        note = fill("results", "unfinished", table=md_table(
+            ["run", "status", "steps done", "of", "generations"],
+            [[f"`{r.name}`", r.data.status, f"{r.steps:,}", f"{r.total_steps:,}", f"{len(r.data.metrics):,}"]
+             for r in unf]))
     else:
-        out.append("\nEvery run found is finished (run.json status `finished`).")
-    return "\n".join(out)
+        note = fill("results", "all_finished")
+    return paragraphs([md_table(head, rows) + "\n", note])
 
 
 def table2_section(runs: list[Run], models: list[str], mode: str) -> str:
@@ -522,10 +520,10 @@ def _per_mode_tables(runs: list[Run], modes: list[str], table: Callable[[str, in
     for mode in modes:
         lessons = _mode_lessons(runs, mode)
         if lessons is None:
-            out.append(f"**{mode}**: no runs.\n")
+            out.append(fill("results", "mode_no_runs", mode=mode))
             continue
-        out.append(f"**{mode}**\n\n" + table(mode, *lessons) + "\n")
-    return "\n".join(out)
+        out.append(fill("results", "mode_table", mode=mode, table=table(mode, *lessons)))
+    return paragraphs(out)
 
 
 def _lesson_cells(runs: list[Run], model: str, mode: str, start: int, lesson: int) -> list[str]:
@@ -650,14 +648,8 @@ def claim_c(runs: list[Run], models: list[str], modes: list[str]) -> str:
         trow.append(row)
     thead = ["mode"] + [f"T = {model_torque(m, runs):g} {w}" for m in MODELS[:3]
                         for w in ("final best", f"population, last {LAST_GENERATIONS}")]
-    tt = md_table(thead, trow)
-    return "\n".join([
-        "Final best body of each run (the fittest of the last generation, `best/history.jsonl`):\n", best,
-        (f"\nPopulation mean over the last {LAST_GENERATIONS} generations (every individual of "
-         "`population.jsonl` in them; ratios are means of each body's ratio):\n"), pop,
-        ("\nTorso height (m) vs T, mutated models, mean (min–max) over seeds (default body: "
-         f"{default.torso_height:.2f} m):\n"), tt,
-    ])
+    return fill("results", "claim_c", best=best, population=pop, heights=md_table(thead, trow),
+                last_generations=LAST_GENERATIONS, default_height=f"{default.torso_height:.2f}")[:-1]
 
 
 def genome_table(bodies: list[tuple[str, Genome]]) -> str:
@@ -720,7 +712,7 @@ def verdict_a(runs: list[Run], modes: list[str]) -> str:
         out.append(f"- **{mode}: {'holds' if ok else 'does not hold'}**: lesson {last} "
                    f"entered at {txt}" + ("" if len(cells) == 3 else f" (only {len(cells)} of 3 models have runs)")
                    + f"{note}.")
-    return "\n".join(out) + "\n"
+    return "\n".join(out)
 
 
 def verdict_b(runs: list[Run], modes: list[str]) -> str:
@@ -749,7 +741,7 @@ def verdict_b(runs: list[Run], modes: list[str]) -> str:
                    f"with mutation ({na}/{NA}) against {_int(b)} without ({nb}/{NB}), {ratio:.1f}× the steps "
                    f"(the seed: {_int(seed3[last_seed])} against {_int(seed4[last_seed])}, "
                    f"{seed4[last_seed] / seed3[last_seed]:.1f}×).")
-    return "\n".join(out) + "\n"
+    return "\n".join(out)
 
 
 def verdict_c(runs: list[Run], modes: list[str]) -> str:
@@ -784,7 +776,7 @@ def verdict_c(runs: list[Run], modes: list[str]) -> str:
                                        else "does not hold")
             out.append(f"- **{mode}, taller as T grows: {word}**: torso height {', '.join(f'T = {t:g}: {h:.2f} m' for t, h in hs)} "
                        f"(default body {rest:.2f} m).")
-    return "\n".join(out) + "\n"
+    return "\n".join(out)
 
 
 def _label_counts(gaits: list[dict]) -> str:
@@ -797,8 +789,7 @@ def gait_section(runs: list[Run], models: list[str], modes: list[str]) -> str:
     gait = {r.name: r.gait() for r in runs}  # folder names are unique
     have = [(r, gait[r.name]) for r in runs if gait[r.name] is not None]
     if not have:
-        return ("**Not measured yet**: no run folder holds a `gait.json` (`scripts/collect_results.sh` writes one "
-                "for each finished run with `gaitforge gait`).\n")
+        return fill("results", "gaits_not_measured")[:-1]
     head = ["run", "label (episodes)", "speed m/s", "yaw rate °/s", "turns per m", "torso height / rest",
             "foot duty factor", "landings per foot, Hz", "falls"]
     rows = []
@@ -845,7 +836,7 @@ def gait_section(runs: list[Run], models: list[str], modes: list[str]) -> str:
     else:
         lines.append("- \"The unmutated body slithers\": **not measured yet** (no model-4 run with a gait.json).")
     out.append("\n".join(lines) + "\n")
-    return "\n".join(out)
+    return paragraphs(out)
 
 
 # --------------------------------------------------------------------------- the page
@@ -888,178 +879,115 @@ def _prepare(out: Path) -> Path:
 
 def build_results(src: str | Path, out: str | Path = "docs/RESULTS.md", *, log=print) -> Path:
     """Write the results page `out` and its figures from the run folders in `src`; returns `out`."""
-    from ..report.build import render_stills
-    from ..report.runs import Body
-
     runs = load_runs(src)
     out = Path(out)
     figs = _prepare(out)
-    rel = figs.name
     models = [m for m in _model_order(runs) if m in MODELS or any(r.model == m for r in runs)]
     present_modes = sorted({r.mode for r in runs}, key=lambda x: (MODES.index(x) if x in MODES else 9, x))
     modes = list(MODES) + [m for m in present_modes if m not in MODES]
-    unfinished = [r for r in runs if not r.finished]
-    verdict = _kept_block(out)
-    discussion = _kept_block(out, DISCUSSION_START, DISCUSSION_END, DISCUSSION_PLACEHOLDER)
+    fields = {"src": Path(src).as_posix(), "figs": figs.name, "verdict_start": VERDICT_START,
+              "verdict": _kept_block(out), "verdict_end": VERDICT_END, "discussion_start": DISCUSSION_START,
+              "discussion": _kept_block(out, DISCUSSION_START, DISCUSSION_END, DISCUSSION_PLACEHOLDER),
+              "discussion_end": DISCUSSION_END}
+    fields.update(_found_fields(runs, models, modes))
+    fields.update(_figure_fields(runs, models, modes, figs, log))
+    fields.update(_claim_fields(runs, models, modes))
+    fields.update(gait_rules(runs[0].data.cfg))
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.write_text(fill("results", "page", **fields))
+    return out
 
-    # ---------------- figures
-    curves = {}
+
+def _found_fields(runs: list[Run], models: list[str], modes: list[str]) -> dict[str, str]:
+    """The page's header counts, the runs table and Table 2."""
+    from ..report.runs import SEED_TABLE2
+
+    filled = [n for n in (len(_cell_runs(runs, m, mode)) for m in models for mode in modes) if n]
+    cfg = runs[0].data.cfg
+    start, last = int(cfg.curriculum.start_lesson), len(cfg.lesson_list()) - 1
+    model3 = SEED_TABLE2["seed-model3"][:last - start]
+    unfinished = sum(not r.finished for r in runs)
+    return {
+        "runs": f"{len(runs)} run{'s' if len(runs) != 1 else ''}", "finished": str(len(runs) - unfinished),
+        "unfinished": str(unfinished), "filled": str(len(filled)), "cells": str(len(models) * len(modes)),
+        "models": str(len(models)), "modes": str(len(modes)),
+        "seeds": f"{_count_range(filled)} seed{'s' if max(filled, default=0) != 1 else ''}",
+        "runs_section": runs_section(runs, models, modes), "last_lesson": str(last),
+        "seed_model3_sum": " + ".join(f"{v:,}" for v in model3) + f" = {sum(model3):,}",
+        "table2": paragraphs(fill("results", "table2_mode", mode=mode, table=table2_section(runs, models, mode),
+                                  no_runs="" if any(r.mode == mode for r in runs)
+                                  else fill("results", "table2_no_runs", mode=mode) + "\n")
+                             for mode in modes),
+    }
+
+
+def _figure_fields(runs: list[Run], models: list[str], modes: list[str], figs: Path, log) -> dict[str, str]:
+    """Draw the learning curves and render the best bodies into `figs`; the page's figure sections."""
+    from ..report.build import render_stills
+    from ..report.runs import Body
+
+    curves = []
     for mode in modes:
         f = figs / f"curves_{mode}.png"
-        if learning_curves(runs, mode, models, f):
-            curves[mode] = f
+        curves.append(fill("results", "curve", mode=mode, figs=figs.name, file=f.name)
+                      if learning_curves(runs, mode, models, f) else fill("results", "no_curve", mode=mode))
     todo = [(Body(Genome.default(), "default body (every scale 1)"), "body_default.png")]
-    for r in runs:
-        b = r.final_body()
-        if b is not None:
-            todo.append((b, f"body_{r.data.slug}.png"))
+    todo += [(b, f"body_{r.data.slug}.png") for r in runs if (b := r.final_body()) is not None]
     log(f"rendering {len(todo)} bod{'y' if len(todo) == 1 else 'ies'} ...")
     stills = render_stills(todo, runs[0].data.cfg.body_config(), figs, progress=False)
+    default = stills["body_default.png"]
+    return {"smooth": str(SMOOTH), "curves": paragraphs(curves), "default_mass": f"{default.mass:.0f}",
+            "default_height": f"{default.height:.2f}",
+            "bodies": paragraphs(_model_bodies(runs, m, modes, stills, figs.name) for m in models)}
 
-    # ---------------- text
-    per_cell = {}
-    for m in models:
-        for mode in modes:
-            per_cell[(m, mode)] = len(_cell_runs(runs, m, mode))
-    filled = [n for n in per_cell.values() if n]
-    L: list[str] = []
-    L.append("# Reproducing the seed's experiments (SPEC 6): results\n")
-    L.append(f"_Generated by `gaitforge results {Path(src).as_posix()}` from the small files of each run "
-             "(run.json, config.yaml, metrics.csv, lessons.json, population.jsonl, best/history.jsonl, gait.json; "
-             "collected "
-             "by `scripts/collect_results.sh`). Every number below labelled *ours* is a measurement computed from "
-             "those files by that command; the numbers labelled *seed* are quoted from the seed's Table 2. "
-             "Do not edit by hand except the marked verdict block, which a rebuild keeps._\n")
-    L.append("## What was found\n")
-    L.append(f"**{len(runs)} run{'s' if len(runs) != 1 else ''}** in `{Path(src).as_posix()}`: "
-             f"{len(runs) - len(unfinished)} finished, **{len(unfinished)} unfinished**. "
-             f"Cells (model × actuation mode) with runs: {len(filled)} of {len(per_cell)} ({len(models)} models × "
-             f"{len(modes)} modes), with {_count_range(filled)} seed{'s' if max(filled, default=0) != 1 else ''} "
-             "each; "
-             "'–' marks a cell with no run.\n")
-    L.append(runs_section(runs, models, modes) + "\n")
-    L.append("How to read the cells: `mean (min–max)` over the seeds of a cell; one value when there is one seed. "
-             "`n/N reached` (a lesson entered) or `n/N passed` (a lesson left for the next): only n of the cell's N "
-             "runs got there, and the mean is over those n. `*`: an "
-             "unfinished run of that cell has not got there yet and still may. A missing model, mode or value "
-             "is '–'.\n")
 
-    L.append("## Table 2: steps spent in each lesson\n")
-    L.append("Steps from entering a lesson to entering the next (not a running total), as in the seed's "
-             "Table 2. The last lesson has no next one: *ours* there is the steps from entering it to the "
-             "last step the files record (a lower bound, `≥`); the seed's last row is quoted as printed, and "
-             "what it counts is not stated in the seed. The last row is the step at which lesson 5 was entered "
-             "(the seed's: the running total of its Table 2, e.g. model 3: 35,000 + 80,000 + 40,000 + "
-             "380,000 = 535,000).\n")
-    for mode in modes:
-        L.append(f"### {mode}\n")
-        if not any(r.mode == mode for r in runs):
-            L.append(f"No runs with `body.actuation={mode}` found: every *ours* cell is '–'.\n")
-        L.append(table2_section(runs, models, mode) + "\n")
-
-    L.append("## Learning curves (seed Figure 4)\n")
-    L.append(f"Population mean fitness per generation: each run's curve smoothed by a trailing mean of "
-             f"{SMOOTH} generations, then averaged over the seeds that have that step (the band: min–max over "
-             "seeds, where there are two or more). Below: the lesson, mean over seeds; dotted: the seed's "
-             "model (running totals of its Table 2). Fitness is measured in the lesson each generation trained "
-             "in, so a curve drops when its runs move to a harder lesson.\n")
-    for mode in modes:
-        if mode in curves:
-            L.append(f"![learning curves, {mode}]({rel}/{curves[mode].name})\n")
-        else:
-            L.append(f"**{mode}**: no run with a finished generation, no chart.\n")
-
-    L.append("## Best bodies (seed Figure 6)\n")
-    L.append("The fittest body of each run's last generation (`best/history.jsonl`), at rest; all stills "
-             "share one camera distance, so sizes compare (checker squares 0.5 m). Genome tables: the scales "
-             "(x lateral, y along the capsule, z) per section; 1 is the default body.\n")
-    d = stills["body_default.png"]
-    L.append(f'<img src="{rel}/body_default.png" width="240" alt="default body"><br>'
-             f"default body (every scale 1): {d.mass:.0f} kg, torso {d.height:.2f} m up\n")
-    for m in models:
-        rs = [r for mode in modes for r in _cell_runs(runs, m, mode)]
-        L.append(f"### {model_title(m)}\n")
-        if not rs:
-            L.append("No runs found: –\n")
+def _model_bodies(runs: list[Run], model: str, modes: list[str], stills: dict, rel: str) -> str:
+    """One model's section of the best bodies: a still of each run's final best body and their genomes."""
+    rs = [r for mode in modes for r in _cell_runs(runs, model, mode)]
+    if not rs:
+        return fill("results", "model_no_bodies", title=model_title(model))
+    imgs, caps, bodies = [], [], []
+    for r in rs:
+        b = r.final_body()
+        col = f"{r.mode}, seed {r.seed}{r.mark()}"
+        if b is None:
+            imgs.append("no generation yet")
+            caps.append(col)
             continue
-        imgs, caps, bodies = [], [], []
-        for r in rs:
-            b = r.final_body()
-            col = f"{r.mode}, seed {r.seed}{r.mark()}"
-            if b is None:
-                imgs.append("no generation yet")
-                caps.append(col)
-                continue
-            s = stills[f"body_{r.data.slug}.png"]
-            imgs.append(f'<img src="{rel}/{s.file}" width="240" alt="{r.name}">')
-            caps.append(f"{col}: generation {b.generation}, fitness {b.fitness:.1f}, {s.mass:.0f} kg, "
-                        f"torso {s.height:.2f} m up")
-            bodies.append((f"{r.mode}, seed {r.seed}", b.genome))
-        L.append(md_table([f"`{r.name}`" for r in rs], [imgs, caps]) + "\n")
-        if bodies:
-            L.append(genome_table(bodies) + "\n")
+        s = stills[f"body_{r.data.slug}.png"]
+        imgs.append(f'<img src="{rel}/{s.file}" width="240" alt="{r.name}">')
+        caps.append(f"{col}: generation {b.generation}, fitness {b.fitness:.1f}, {s.mass:.0f} kg, "
+                    f"torso {s.height:.2f} m up")
+        bodies.append((f"{r.mode}, seed {r.seed}", b.genome))
+    tables = md_table([f"`{r.name}`" for r in rs], [imgs, caps])
+    if bodies:
+        tables += "\n\n" + genome_table(bodies)
+    return fill("results", "model_bodies", title=model_title(model), tables=tables)
 
-    L.append("## The seed's claims, measured\n")
-    L.append("Each subsection quotes a finding of the seed (SPEC 6) and gives the numbers from these files "
-             "that bear on it. They are measurements, not verdicts; with few seeds per cell, and unfinished "
-             "runs, they can change.\n")
-    L.append("### (a) \"Higher T learns faster\"\n")
-    L.append("Measurement: the step at which each lesson was first entered (`lessons.json`), for the mutated "
-             "models (T = 125, 250, 500), beside the seed's (running totals of its Table 2); then the final "
-             f"lesson and the mean fitness over the last {LAST_GENERATIONS} generations. The last column orders "
-             "the models by mean step among the runs that reached the lesson (n/N of each).\n")
-    L.append(claim_a(runs, models, modes))
-    L.append("Verdict (lesson-5 entry, mean over the runs that entered it; a run that never did counts as later "
-             "than any):\n")
-    L.append(verdict_a(runs, modes))
-    L.append("### (b) \"With mutation beats without at the same T\" (model 3 vs model 4, T = 500; "
-             "\"model 4 ends near model 1\")\n")
-    L.append("Measurement: steps to reach each lesson, the final lesson, and the fitness, goal-reach and fall "
-             f"rates averaged over the last {LAST_GENERATIONS} generations (`metrics.csv`). Fitness is the return "
-             "in the lesson the run was in, so it compares only between runs in the same lesson; 'steps "
-             "trained' says how far each run got.\n")
-    L.append(claim_b(runs, modes))
-    L.append("Verdict:\n")
-    L.append(verdict_b(runs, modes))
-    L.append("### (c) Evolved bodies: \"one large pair of legs\", vestigial tail, taller as T grows\n")
-    L.append("Measurement, from the genomes (capsule sizes as `gaitforge.body.plans.quadruped` builds them): leg "
-             "radius r and length (hip to foot, 2 × (upper + lower half-lengths)) of the front and back pair and "
-             "their ratios; the tail's radius and length relative to the default tail; the torso's height at rest "
-             "(`quadruped.placement(scales).torso_height`); the mass at the density of water. The legs of a pair "
-             "share a cross-section (a genome constraint), and front and back legs hold the torso level, so "
-             "lengths differ only as much as the hip offsets allow. Model 4 has no mutation: its bodies are the "
-             "default.\n")
-    L.append(claim_c(runs, models, modes) + "\n")
-    L.append(f"Verdict (population means over each run's last {LAST_GENERATIONS} generations):\n")
-    L.append(verdict_c(runs, modes))
-    L.append("### (d) Gaits: \"spin (yaw or roll) rather than step; the unmutated body slithers\"\n")
-    L.append("Measurement: each run's `gait.json`, written by `gaitforge gait RUN` when the run's files were "
-             "collected: its final policy (deterministic) replayed on its final best body for several episodes "
-             "in the lesson the run ended in, and the torso path, heading and foot contacts summarised. Labels, "
-             "per episode, first that applies: *fell* (a fall in the first quarter of the time limit), *topples* "
-             "(≥ 75 % of the path in the first quarter of the episode, then under 0.1 m/s: it tips over onto its "
-             "legs and lies there; or the torso tilted ≥ 45° from upright on average: it lies on its legs or "
-             "side, whatever the legs do), *spins* "
-             "(yaw rate ≥ 45 °/s and ≥ 0.25 turns per metre travelled), *still* (under 0.1 m/s), *slithers* "
-             "(feet down ≥ 80 % of the time with under 0.5 landings per second: it moves without lifting its "
-             "feet), *steps* (3 or more feet landing ≥ 0.5 times a second, each down 10–95 % of the time; a "
-             "landing needs 80 ms or more off the floor before it), else *other*; the run's label is its most "
-             "common one. The policies themselves are not committed (2.3 MB each): the replays need the "
-             "full run directories.\n")
-    L.append(gait_section(runs, models, modes))
-    L.append("Notes from watching the videos (a person's; kept when the page is rebuilt):\n")
-    L.append(VERDICT_START)
-    L.append(verdict)
-    L.append(VERDICT_END + "\n")
-    L.append("## Where ours differ, and why; what joint motors change\n")
-    L.append("A person's reading of the measurements above (kept when the page is rebuilt; the numbers it quotes "
-             "are the page's own).\n")
-    L.append(DISCUSSION_START)
-    L.append(discussion)
-    L.append(DISCUSSION_END + "\n")
-    out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text("\n".join(L))
-    return out
+
+def _claim_fields(runs: list[Run], models: list[str], modes: list[str]) -> dict[str, str]:
+    """The measurements and verdicts of the seed's claims (a) to (d)."""
+    return {"mutated_torques": ", ".join(f"{model_torque(m, runs):g}" for m in MODELS[:3]),
+            "model3_torque": f"{model_torque('seed-model3', runs):g}", "last_generations": str(LAST_GENERATIONS),
+            "claim_a": claim_a(runs, models, modes), "verdict_a": verdict_a(runs, modes),
+            "claim_b": claim_b(runs, modes), "verdict_b": verdict_b(runs, modes),
+            "claim_c": claim_c(runs, models, modes), "verdict_c": verdict_c(runs, modes),
+            "gaits": gait_section(runs, models, modes)}
+
+
+def gait_rules(cfg) -> dict[str, str]:
+    """The gait labels' thresholds as the page states them, read from the classifier (report/gait.py)."""
+    from ..report import gait
+    from ..world.arena import ArenaConfig
+
+    lo, hi = gait.STEP_DUTY_RANGE
+    control_dt = cfg.task.frame_skip * ArenaConfig().timestep
+    return {"early_fall": share_word(gait.EARLY_FALL_FRACTION), "early": share_word(gait.EARLY_FRACTION),
+            "topple_path": f"{100 * gait.TOPPLE_PATH_FRACTION:.0f} %", "still_speed": f"{gait.STILL_SPEED:g} m/s",
+            "topple_tilt": f"{gait.TOPPLE_TILT_DEG:g}°", "spin_yaw_rate": f"{gait.SPIN_YAW_RATE:g} °/s",
+            "spin_turns": f"{gait.SPIN_TURNS_PER_METRE:g}", "slither_duty": f"{100 * gait.SLITHER_DUTY:.0f} %",
+            "touchdown_hz": f"{gait.STEP_TOUCHDOWN_HZ:g}", "step_feet": str(gait.STEP_FEET),
+            "step_duty": f"{100 * lo:.0f}–{100 * hi:.0f} %", "min_air": f"{1000 * gait.MIN_AIR_STEPS * control_dt:.0f} ms"}
 
 
 # --------------------------------------------------------------------------- command
