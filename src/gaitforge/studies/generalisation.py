@@ -34,7 +34,7 @@ import numpy as np
 import yaml
 
 from ..errors import UserError
-from . import add_study_command, md_table, pct, spread
+from . import add_study_command, fill, md_table, pct, spread
 
 EVALS = ("best", "default", "far100", "course10", "morph", "bodies", "bodies-blind", "own")
 
@@ -72,8 +72,6 @@ def _setting(cfg: dict[str, Any]) -> str:
 
 
 def build_generalisation(results: str | Path, out: str | Path, log=print) -> Path:
-    from ..report.bodies import WALKED, plot_zero_shot
-
     results, out = Path(results), Path(out)
     if results.exists() and not results.is_dir():
         raise UserError(f"{results} is not a folder of runs")
@@ -87,85 +85,106 @@ def build_generalisation(results: str | Path, out: str | Path, log=print) -> Pat
     for r in runs:
         arms.setdefault(r["arm"], []).append(r)
     src = results.as_posix()
-    L = ["# Generalisation: one policy for any body and any goal\n",
-         f"*Written by `gaitforge generalisation-results {src} --out {out.as_posix()}` from the small files in "
-         f"`{src}/`; do not edit.*\n",
-         "Every figure is a deterministic `gaitforge eval` of a run's final policy on goals or bodies it never "
-         "trained on (`scripts/judge_generalisation.sh` lists the arguments; each run folder keeps its policy, "
-         "so `gaitforge eval RUN ...` judges it again). A body *walks* when at least "
-         f"{100 * WALKED:.0f} % of its episodes arrive. Random bodies are `gaitforge body --random 100 --seed 1000`'s "
-         "(every scale of the default body times exp(0.35 N(0, 1)), repaired); none is a body any run trained on. "
-         "The distance of a body to the policy's training set is the Euclidean norm of the difference of the "
-         "natural logs of its scales from the nearest trained body's.\n"]
+    blocks = [_intro(src, out, runs)]
     if not runs:
-        L.append(f"No run in `{src}/` yet.\n")
+        blocks.append(fill("generalisation", "no_runs", src=src))
     else:
-        L.append("## Arms (median and range over seeds)\n")
-        rows = []
-        for arm, rs in arms.items():
-            rows.append([f"`{arm}`", str(len(rs)), _setting(rs[0]["cfg"]),
-                         f"{np.median([r['steps'] for r in rs]) / 1e6:.1f} M",
-                         spread([r["last_lesson"] for r in rs], lambda x: f"{x:.0f}"),
-                         spread([_get(r, "best", "arrivals") for r in rs]),
-                         spread([_get(r, "best", "speed_to_goal_mps") for r in rs], lambda x: f"{x:.2f}"),
-                         spread([_get(r, "bodies", "walked") for r in rs]),
-                         spread([_get(r, "bodies-blind", "walked") for r in rs]),
-                         spread([_get(r, "default", "arrivals") for r in rs]),
-                         spread([_get(r, "far100", "arrivals") for r in rs]),
-                         spread([_get(r, "course10", "courses_completed") for r in rs]),
-                         spread([_get(r, "morph", "arrivals") for r in rs])])
-        L.append(md_table(["arm", "seeds", "training bodies and observation", "steps", "last lesson",
-                         "best body: arrivals 15 m ±30°", "its speed to goal (m/s)",
-                         "100 random bodies walked", "… genome held at the mean", "default body: arrivals",
-                         "best body: 100 m any bearing", "10-goal courses completed",
-                         "default → best in 10 s: arrivals"], rows) + "\n")
-        docs = [(arm, [r["eval"]["bodies"] for r in rs if r["eval"]["bodies"]]) for arm, rs in arms.items()]
-        merged = [{"run": arm, "walked": float(np.mean([d["walked"] for d in ds])),
-                   "bodies": [b for d in ds for b in d["bodies"]]} for arm, ds in docs if ds]
-        if merged:
-            png = plot_zero_shot(merged, figs / "zero_shot.png")
-            L.append("## The zero-shot curve\n")
-            L.append("Each random body's arrivals against its distance to the nearest body the policy trained on, "
-                     "all seeds of an arm together (the legend gives the seeds' mean share walked); the line is a "
-                     f"running median.\n\n![zero-shot curve]({figs.name}/{png.name})\n")
-        L.append("## Runs\n")
-        rows = []
-        for r in runs:
-            rows.append([f"`{r['name']}`", f"{r['steps']:,}", f"{r['wall_min']:.0f} min",
-                         f"{r['last_lesson']} (at {r['last_lesson_step']:,})",
-                         pct(_get(r, "best", "arrivals")), pct(_get(r, "best", "falls")),
-                         str(_get(r, "best", "label") or "–"),
-                         pct(_get(r, "bodies", "walked")), pct(_get(r, "bodies", "median_arrivals")),
-                         pct(_get(r, "bodies-blind", "walked")), pct(_get(r, "default", "arrivals")),
-                         pct(_get(r, "default", "falls")), pct(_get(r, "far100", "arrivals")),
-                         pct(_get(r, "course10", "courses_completed")),
-                         "–" if _get(r, "course10", "waypoints_reached_mean") is None
-                         else f"{_get(r, 'course10', 'waypoints_reached_mean'):.1f}"])
-        L.append(md_table(["run", "steps", "training time", "last lesson", "best: arrivals", "best: falls",
-                         "best: gait", "random bodies walked", "their median arrivals", "… genome at the mean",
-                         "default body: arrivals", "default body: falls", "100 m", "courses", "goals per course"],
-                        rows) + "\n")
+        blocks.append(fill("generalisation", "arms", table=_arms_table(arms)))
+        zero_shot = _zero_shot(arms, figs)
+        if zero_shot:
+            blocks.append(zero_shot)
+        blocks.append(fill("generalisation", "runs", table=_runs_table(runs)))
     if ceilings:
-        L.append("## Ceilings: one body's own policy\n")
-        L.append("A policy trained on that body alone (`start_body`, mutation off) against each arm's policy on the "
-                 "same body and the same 10 goals (`bodies.json`'s row of that genome), median over seeds.\n")
-        rows = []
-        for c in ceilings:
-            own = _get(c, "own", "arrivals")
-            cells = [f"`{c['name']}`", f"{c['steps']:,}", pct(own)]
-            for arm, rs in arms.items():
-                got = [b["arrivals"] for r in rs if r["eval"]["bodies"] for b in r["eval"]["bodies"]["bodies"]
-                       if b["genome"]["sections"] == c["cfg"]["start_body"].get("sections")]
-                share = (f" ({float(np.median(got)) / own:.2f} of it)" if got and own else "")
-                cells.append(spread(got) + share if got else "–")
-            rows.append(cells)
-        L.append(md_table(["ceiling run", "steps", "its own body: arrivals", *[f"`{a}`" for a in arms]], rows) + "\n")
+        blocks.append(fill("generalisation", "ceilings", table=_ceilings_table(ceilings, arms),
+                           episodes=next((_get(c, "own", "episodes") for c in ceilings if c["eval"]["own"]), "–")))
     notes = results / "NOTES.md"
     if notes.exists():
-        L.append(notes.read_text().rstrip() + "\n")
+        blocks.append(notes.read_text().rstrip() + "\n")
     out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text("\n".join(L))
+    out.write_text("\n".join(blocks))
     return out
+
+
+def _intro(src: str, out: Path, runs: list[dict[str, Any]]) -> str:
+    """The page's opening: what a walk is and where the random bodies come from, as the code and evals say."""
+    import inspect
+
+    from ..body.genome import sample_mutated_default
+    from ..report.bodies import WALKED
+
+    doc = next((r["eval"]["bodies"] for r in runs if r["eval"]["bodies"]), {})
+    count = doc.get("bodies_from", "random:–").removeprefix("random:")
+    sigma = inspect.signature(sample_mutated_default).parameters["sigma"].default
+    return fill("generalisation", "intro", src=src, out=out.as_posix(), walked=f"{100 * WALKED:.0f} %",
+                random_count=count, random_seed=doc.get("seed", "–"), sigma=f"{sigma:g}")
+
+
+def _arms_table(arms: dict[str, list[dict[str, Any]]]) -> str:
+    """Per arm, the median and range over seeds of every held-out measure."""
+    rows = []
+    for arm, rs in arms.items():
+        rows.append([f"`{arm}`", str(len(rs)), _setting(rs[0]["cfg"]),
+                     f"{np.median([r['steps'] for r in rs]) / 1e6:.1f} M",
+                     spread([r["last_lesson"] for r in rs], lambda x: f"{x:.0f}"),
+                     spread([_get(r, "best", "arrivals") for r in rs]),
+                     spread([_get(r, "best", "speed_to_goal_mps") for r in rs], lambda x: f"{x:.2f}"),
+                     spread([_get(r, "bodies", "walked") for r in rs]),
+                     spread([_get(r, "bodies-blind", "walked") for r in rs]),
+                     spread([_get(r, "default", "arrivals") for r in rs]),
+                     spread([_get(r, "far100", "arrivals") for r in rs]),
+                     spread([_get(r, "course10", "courses_completed") for r in rs]),
+                     spread([_get(r, "morph", "arrivals") for r in rs])])
+    return md_table(["arm", "seeds", "training bodies and observation", "steps", "last lesson",
+                     "best body: arrivals 15 m ±30°", "its speed to goal (m/s)",
+                     "100 random bodies walked", "… genome held at the mean", "default body: arrivals",
+                     "best body: 100 m any bearing", "10-goal courses completed",
+                     "default → best in 10 s: arrivals"], rows)
+
+
+def _zero_shot(arms: dict[str, list[dict[str, Any]]], figs: Path) -> str | None:
+    """Plot each arm's random bodies' arrivals against their distance to training; None without bodies.json."""
+    from ..report.bodies import plot_zero_shot
+
+    docs = [(arm, [r["eval"]["bodies"] for r in rs if r["eval"]["bodies"]]) for arm, rs in arms.items()]
+    merged = [{"run": arm, "walked": float(np.mean([d["walked"] for d in ds])),
+               "bodies": [b for d in ds for b in d["bodies"]]} for arm, ds in docs if ds]
+    if not merged:
+        return None
+    png = plot_zero_shot(merged, figs / "zero_shot.png")
+    return fill("generalisation", "zero_shot", figs=figs.name, png=png.name)
+
+
+def _runs_table(runs: list[dict[str, Any]]) -> str:
+    rows = []
+    for r in runs:
+        per_course = _get(r, "course10", "waypoints_reached_mean")
+        rows.append([f"`{r['name']}`", f"{r['steps']:,}", f"{r['wall_min']:.0f} min",
+                     f"{r['last_lesson']} (at {r['last_lesson_step']:,})",
+                     pct(_get(r, "best", "arrivals")), pct(_get(r, "best", "falls")),
+                     str(_get(r, "best", "label") or "–"),
+                     pct(_get(r, "bodies", "walked")), pct(_get(r, "bodies", "median_arrivals")),
+                     pct(_get(r, "bodies-blind", "walked")), pct(_get(r, "default", "arrivals")),
+                     pct(_get(r, "default", "falls")), pct(_get(r, "far100", "arrivals")),
+                     pct(_get(r, "course10", "courses_completed")),
+                     "–" if per_course is None else f"{per_course:.1f}"])
+    return md_table(["run", "steps", "training time", "last lesson", "best: arrivals", "best: falls",
+                     "best: gait", "random bodies walked", "their median arrivals", "… genome at the mean",
+                     "default body: arrivals", "default body: falls", "100 m", "courses", "goals per course"], rows)
+
+
+def _ceilings_table(ceilings: list[dict[str, Any]], arms: dict[str, list[dict[str, Any]]]) -> str:
+    """Per ceiling run: its own body's arrivals, and each arm's on that body (and the share of the ceiling)."""
+    rows = []
+    for c in ceilings:
+        own = _get(c, "own", "arrivals")
+        cells = [f"`{c['name']}`", f"{c['steps']:,}", pct(own)]
+        for arm, rs in arms.items():
+            got = [b["arrivals"] for r in rs if r["eval"]["bodies"] for b in r["eval"]["bodies"]["bodies"]
+                   if b["genome"]["sections"] == c["cfg"]["start_body"].get("sections")]
+            share = (f" ({float(np.median(got)) / own:.2f} of it)" if got and own else "")
+            cells.append(spread(got) + share if got else "–")
+        rows.append(cells)
+    return md_table(["ceiling run", "steps", "its own body: arrivals", *[f"`{a}`" for a in arms]], rows)
 
 
 def add_generalisation_commands(sub) -> None:

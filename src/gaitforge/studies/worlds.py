@@ -19,19 +19,19 @@ import yaml
 
 from ..body.plan import known_plans
 from ..errors import UserError
-from . import add_study_command, md_table, pct
+from . import add_study_command, fill, md_table, pct
 from ..run.config import RunConfig, resolve
 from ..run.store import champion_body
 
-#: What each world is, for the page (its parameters come from the config).
-ABOUT = {
-    "flat": "the seed's floor: a plane",
-    "rough": "a heightfield of smooth random bumps, new every episode (seeded)",
-    "slope": "the ground rises toward the goal at a set grade",
-    "steps": "ledges of a set height toward the goal",
-    "water": "a pool between the start and the goal, with MuJoCo's fluid forces",
-    "amphibious": "the pool, with land again on the far side where the goal is",
-}
+#: The seed of the renders' terrain and goal, and of the videos' episode.
+RENDER_SEED, VIDEO_SEED = 0, 1
+
+
+def world_kinds() -> dict[str, Any]:
+    """Every world kind's World at its default parameters, each after the world it extends."""
+    kinds = [k for k in resolve().to_dict()["world"] if k != "kind"]
+    worlds = {k: resolve(sets=[f"world.kind={k}"]).world_model() for k in kinds}
+    return dict(sorted(worlds.items(), key=lambda kw: len(type(kw[1]).__mro__)))
 
 
 def _page_task(cfg: RunConfig):
@@ -46,6 +46,10 @@ def _relief(lesson: dict) -> str:
     return f"{hi:g}" if lo == hi else f"{lo:g}…{hi:g}"
 
 
+
+
+def _g(x: float | None) -> str:
+    return "–" if x is None else f"{x:g}"
 
 
 def _params(section: dict[str, Any], kind: str) -> str:
@@ -85,80 +89,59 @@ def _run_row(path: Path) -> tuple[list[str], dict[str, Any]]:
 
 
 def build_worlds(results: str | Path, out: str | Path, video: bool = True, log=print) -> Path:
-    from ..body.genome import Genome
-    from ..report.video import world_still
-
     results, out = Path(results), Path(out)
     runs = sorted(p for p in results.iterdir() if (p / "run.json").exists()) if results.is_dir() else []
     if results.exists() and not results.is_dir():
         raise UserError(f"{results} is not a folder of runs")
     figs = out.parent / out.stem.lower()
     figs.mkdir(parents=True, exist_ok=True)
-    base = resolve()
-    section = base.to_dict()["world"]
-    L = ["# Worlds\n",
-         "*Written by `gaitforge worlds-results` from the small files in `results/worlds/`; do not edit.*\n",
-         "A world is one module of `src/gaitforge/world/` (`--set world.kind=KIND`, its parameters under "
-         "`world.KIND.*`, saved in each run's config.yaml). Terrain worlds replace the floor plane with a "
-         "heightfield (the geom `floor`, so contact sensors and fall rules read it) rewritten at every reset "
-         "from the episode's generator; the body is set down on it at its standing height, and the walking "
-         "task's height rule and height observation are measured from the terrain under the torso. "
-         "MuJoCo's fluid models (inertia and ellipsoid) have no buoyancy: in `water` and `amphibious` the "
-         "body wades along the bottom against drag and added mass.\n",
-         "## The worlds\n"]
+    worlds = world_kinds()
+    blocks = [fill("worlds", "worlds", table=_worlds_table(worlds, figs, log)), _plans_section(figs, log)]
+    blocks += _trained_blocks(runs, worlds)
+    notes = results / "NOTES.md"
+    if notes.is_file():
+        blocks.append(fill("worlds", "notes", notes=notes.read_text().strip()))
+    if video:
+        blocks += [_video(p, figs, log) for p in runs if (p / "best" / "policy.zip").exists()]
+    out.write_text("\n".join(blocks))
+    return out
+
+
+def _worlds_table(worlds: dict[str, Any], figs: Path, log) -> str:
+    """A render of the default body in every world, with what the world is and its default parameters."""
+    from ..body.genome import Genome
+    from ..report.video import world_still
+
+    section = resolve().to_dict()["world"]
     rows = []
-    for kind, about in ABOUT.items():
+    for kind, world in worlds.items():
         png = figs / f"{kind}.png"
         cfg = resolve(sets=[f"world.kind={kind}"])
         log(f"rendering {kind} ...")
-        world_still(Genome.default(), cfg.body_config(), _page_task(cfg), cfg.world_model(), png, seed=0)
-        rows.append([f"![{kind}]({figs.name}/{png.name})", f"`{kind}`", about, _params(section, kind)])
-    L.append(md_table(["render (default body, seed 0, a lesson-1 goal)", "kind", "what", "default parameters"],
-                    rows) + "\n")
-    L += _plans_section(figs, log)
+        world_still(Genome.default(), cfg.body_config(), _page_task(cfg), world, png, seed=RENDER_SEED)
+        rows.append([f"![{kind}]({figs.name}/{png.name})", f"`{kind}`", world.about, _params(section, kind)])
+    return md_table([f"render (default body, seed {RENDER_SEED}, a lesson-1 goal)", "kind", "what",
+                     "default parameters"], rows)
 
-    L.append("## Trained worlds and plans\n")
+
+def _trained_blocks(runs: list[Path], worlds: dict[str, Any]) -> list[str]:
+    """The table of trained runs and how to read it, and the worlds and plans no run has trained in."""
     if not runs:
-        L.append("No run in `results/worlds/` yet.\n")
-    else:
-        trows = []
-        for p in runs:
-            cells, _ = _run_row(p)
-            trows.append(cells)
-        head = ["run", "world", "plan", "task", "relief by lesson", "steps", "training time", "last lesson",
-                "best body", "eval episodes", "arrivals", "falls", "median time to goal", "gait", "torso height"]
-        L.append(md_table(head, trows) + "\n")
-        L.append("Task: the walking task as the run was trained: today's (with the `retreat` term and exams), "
-                 "today's without one of them, or the one before them. Relief by lesson: each lesson's share of "
-                 "the world's relief (`relief` in `curriculum.lessons`; graded worlds only: rough, slope, steps), "
-                 "'lo…hi' where each episode draws it in that range (`relief_spread`); the evaluation's always 1. "
-                 "Best body: the one evaluated, best/ of the run: the champion of the last generation (the body "
-                 "the final policy walks best in deterministic episodes, with its arrivals of those; "
-                 "`best/champion.json`) or, for runs trained before champions, its fittest body. "
-                 "Steps: those trained, of the run's budget (its config's `total_steps`; "
-                 "co-evolution). Eval: `gaitforge eval RUN --episodes 30` "
-                 "(the final policy on the best body, deterministic, goals 15 m away within ±30°, in the run's "
-                 "world with fresh seeded terrain per episode). Training time is the run's own wall time "
-                 "beside other runs on 2 cores.\n")
-        configs = [yaml.safe_load((p / "config.yaml").read_text()) for p in runs]
-        trained = {c["world"]["kind"] for c in configs} | {c["body"].get("plan", "quadruped") for c in configs}
-        rest = [k for k in [*ABOUT, *known_plans()] if k not in trained and k not in ("flat", "quadruped")]
-        if rest:
-            L.append(f"No training run here yet for: {', '.join(f'`{k}`' for k in rest)} (each passes the same "
-                     "checks: feet on the ground and no interpenetration at reset, 1000 stable random "
-                     "steps, a render unlike flat; `tests/world/`, `tests/body/test_plans.py`). The quadruped's "
-                     "runs on flat ground are in `docs/WALKING.md`.\n")
-    notes = results / "NOTES.md"
-    if notes.is_file():
-        L.append("## What was tried\n")
-        L.append(notes.read_text().strip() + "\n")
-    if runs:
-        if video:
-            for p in runs:
-                if (p / "best" / "policy.zip").exists():
-                    L.append(_video(p, figs, log) + "\n")
-    out.write_text("\n".join(L))
-    return out
+        return [fill("worlds", "no_runs")]
+    head = ["run", "world", "plan", "task", "relief by lesson", "steps", "training time", "last lesson",
+            "best body", "eval episodes", "arrivals", "falls", "median time to goal", "gait", "torso height"]
+    near = next((json.loads((p / "eval-near.json").read_text()) for p in runs if (p / "eval-near.json").exists()),
+                {})
+    blocks = [fill("worlds", "trained", table=md_table(head, [_run_row(p)[0] for p in runs]),
+                   graded=", ".join(k for k, w in worlds.items() if w.graded),
+                   eval_episodes=near.get("episodes", "–"), eval_distance=_g(near.get("goal_distance_m")),
+                   eval_angle=_g(near.get("goal_angle_deg")))]
+    configs = [yaml.safe_load((p / "config.yaml").read_text()) for p in runs]
+    trained = {c["world"]["kind"] for c in configs} | {c["body"].get("plan", "quadruped") for c in configs}
+    rest = [k for k in [*worlds, *known_plans()] if k not in trained and k not in ("flat", "quadruped")]
+    if rest:
+        blocks.append(fill("worlds", "untrained", kinds=", ".join(f"`{k}`" for k in rest)))
+    return blocks
 
 
 def _plans_section(figs: Path, log) -> list[str]:
@@ -174,7 +157,7 @@ def _plans_section(figs: Path, log) -> list[str]:
         genome = Genome.default(plan)
         png = figs / f"plan_{name}.png"
         log(f"rendering {name} ...")
-        world_still(genome, cfg.body_config(), _page_task(cfg), cfg.world_model(), png, seed=0)
+        world_still(genome, cfg.body_config(), _page_task(cfg), cfg.world_model(), png, seed=RENDER_SEED)
         caps = plan.capsules(genome.scales)
         rest = plan.placement(genome.scales)
         # kg, as MuJoCo's (parts the default genome folds away weigh a gram: left out)
@@ -182,12 +165,8 @@ def _plans_section(figs: Path, log) -> list[str]:
         height = rest.torso_height
         rows.append([f"![{name}]({figs.name}/{png.name})", f"`{name}`", str(len(plan.parts)),
                      f"{len(plan.sections)} × 3", str(plan.action_size), f"{mass:.0f} kg", f"{height:.2f} m"])
-    return ["## The body plans\n",
-            "A body plan is one module of `src/gaitforge/body/plans/` (`--set body.plan=NAME`): its parts, genome "
-            "sections, constraints and repair; the same GA or CMA-ES searches its genomes and the policy observes "
-            "its own genome. Each run trains one plan.\n",
-            md_table(["render (default body, flat, seed 0)", "plan", "parts", "genome", "actions", "mass",
-                    "root height"], rows) + "\n"]
+    return fill("worlds", "plans", table=md_table([f"render (default body, flat, seed {RENDER_SEED})", "plan",
+                                                    "parts", "genome", "actions", "mass", "root height"], rows))
 
 
 def _video(path: Path, figs: Path, log) -> str:
@@ -202,13 +181,13 @@ def _video(path: Path, figs: Path, log) -> str:
     genome = Genome.load(path / "best" / "genome.json")
     mp4 = figs / f"{path.name}.mp4"
     log(f"recording {path.name} ...")
-    res = record_episode(genome, cfg.body_config(), task, act, mp4, seed=1, world=cfg.world_model(),
+    res = record_episode(genome, cfg.body_config(), task, act, mp4, seed=VIDEO_SEED, world=cfg.world_model(),
                          label=f"{path.name}: {cfg.world.kind}, {task.goal_distance:g} m goal", progress=False)
     poster = figs / f"{path.name}.png"
     _imwrite(poster, res.poster)
-    return (f"### `{path.name}`\n\nThe best body on a {task.goal_distance:g} m goal within ±{task.max_goal_angle:g}° "
-            f"(seed 1): {res.describe()}.\n\n[![{path.name}]({figs.name}/{poster.name})]({figs.name}/{mp4.name}) "
-            "(click for the video)")
+    return fill("worlds", "video", run=path.name, distance=f"{task.goal_distance:g}",
+                angle=f"{task.max_goal_angle:g}", seed=VIDEO_SEED, outcome=res.describe(), figs=figs.name,
+                poster=poster.name, video=mp4.name)
 
 
 def add_worlds_commands(sub) -> None:
