@@ -1,5 +1,5 @@
-"""Registers the subcommands that live beside their rooms (train, collect, bench, sweep, sweep-report, report, play, gait, eval,
-results, walking-results, worlds-results, generalisation-results)."""
+"""Registers the subcommands that live beside their rooms (train, collect, champion, bench, sweep, sweep-report,
+report, play, gait, eval, results, walking-results, worlds-results, generalisation-results)."""
 
 from __future__ import annotations
 
@@ -12,6 +12,9 @@ def add_commands(sub) -> None:
     from .run.collect import add_collect_command
 
     add_collect_command(sub)
+    from .run.champion_cli import add_champion_command
+
+    add_champion_command(sub)
     from .bench import add_bench_commands
 
     add_bench_commands(sub)

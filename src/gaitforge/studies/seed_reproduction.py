@@ -51,7 +51,8 @@ VERDICT_PLACEHOLDER = ("_No notes yet from a person who has watched the videos "
                        "(`gaitforge play RUN --video FILE` on the full run directories); "
                        "`gaitforge results` never writes this block._")
 GAIT_FILE = "gait.json"
-GAIT_LABELS = ("steps", "spins", "slithers", "topples", "still", "fell", "unstable", "other")  # table order
+#: The order the page counts gait labels in; report/gait.py's other labels (LABELS) come after these.
+GAIT_ORDER = ("steps", "spins", "slithers", "topples", "still", "fell", "unstable", "other")
 GAIT_METRICS = ("speed_mps", "yaw_rate_dps", "turns_per_metre", "torso_height_rel", "duty_factor", "touchdown_hz",
                 "fall_rate")
 DISCUSSION_START = "<!-- discussion: start (kept when gaitforge results rebuilds this page) -->"
@@ -112,17 +113,20 @@ class Run:
         """The run's gait.json (``gaitforge gait``), or None when it has none; UserError if it is unreadable."""
         import json
 
+        from ..report.gait import LABELS
+
         p = self.data.path / GAIT_FILE
         if not p.is_file():
             return None
         try:
             g = json.loads(p.read_text())
-            ok = (g.get("version") == 1 and g.get("label") in GAIT_LABELS and isinstance(g.get("labels"), dict)
+            ok = (g.get("version") == 1 and g.get("label") in LABELS and isinstance(g.get("labels"), dict)
                   and all(isinstance(g["metrics"].get(k), (int, float)) for k in GAIT_METRICS))
         except (OSError, ValueError, AttributeError, TypeError) as e:
             raise UserError(f"{p} is unreadable ({type(e).__name__}: {e})") from None
         if not ok:
-            raise UserError(f"{p} is not a gait.json of version 1 with a label and the metrics {', '.join(GAIT_METRICS)}")
+            raise UserError(f"{p} is not a gait.json of version 1 with a label and the metrics "
+                            f"{', '.join(GAIT_METRICS)}")
         return g
 
     def last_generations(self) -> list[int]:
@@ -774,13 +778,16 @@ def verdict_c(runs: list[Run], modes: list[str]) -> str:
             taller = all(h > rest for _, h in hs)
             word = "holds" if up else ("partly: all taller than the default body, but not in order of T" if taller
                                        else "does not hold")
-            out.append(f"- **{mode}, taller as T grows: {word}**: torso height {', '.join(f'T = {t:g}: {h:.2f} m' for t, h in hs)} "
-                       f"(default body {rest:.2f} m).")
+            heights = ", ".join(f"T = {t:g}: {h:.2f} m" for t, h in hs)
+            out.append(f"- **{mode}, taller as T grows: {word}**: torso height {heights} (default body {rest:.2f} m).")
     return "\n".join(out)
 
 
 def _label_counts(gaits: list[dict]) -> str:
-    c = {k: sum(1 for g in gaits if g["label"] == k) for k in GAIT_LABELS}
+    from ..report.gait import LABELS
+
+    order = GAIT_ORDER + tuple(k for k in LABELS if k not in GAIT_ORDER)
+    c = {k: sum(1 for g in gaits if g["label"] == k) for k in order}
     return ", ".join(f"{k} {n}" for k, n in c.items() if n) or DASH
 
 
@@ -892,7 +899,7 @@ def build_results(src: str | Path, out: str | Path = "docs/RESULTS.md", *, log=p
     fields.update(_found_fields(runs, models, modes))
     fields.update(_figure_fields(runs, models, modes, figs, log))
     fields.update(_claim_fields(runs, models, modes))
-    fields.update(gait_rules(runs[0].data.cfg))
+    fields.update(gait_rules(runs[0]))
     out.parent.mkdir(parents=True, exist_ok=True)
     out.write_text(fill("results", "page", **fields))
     return out
@@ -975,19 +982,31 @@ def _claim_fields(runs: list[Run], models: list[str], modes: list[str]) -> dict[
             "gaits": gait_section(runs, models, modes)}
 
 
-def gait_rules(cfg) -> dict[str, str]:
+def gait_rules(run: Run) -> dict[str, str]:
     """The gait labels' thresholds as the page states them, read from the classifier (report/gait.py)."""
     from ..report import gait
-    from ..world.arena import ArenaConfig
 
     lo, hi = gait.STEP_DUTY_RANGE
-    control_dt = cfg.task.frame_skip * ArenaConfig().timestep
+    dt = control_dt(run)
+    min_air = f"{gait.MIN_AIR_STEPS} control steps" if dt is None else f"{1000 * gait.MIN_AIR_STEPS * dt:.0f} ms"
     return {"early_fall": share_word(gait.EARLY_FALL_FRACTION), "early": share_word(gait.EARLY_FRACTION),
             "topple_path": f"{100 * gait.TOPPLE_PATH_FRACTION:.0f} %", "still_speed": f"{gait.STILL_SPEED:g} m/s",
             "topple_tilt": f"{gait.TOPPLE_TILT_DEG:g}°", "spin_yaw_rate": f"{gait.SPIN_YAW_RATE:g} °/s",
             "spin_turns": f"{gait.SPIN_TURNS_PER_METRE:g}", "slither_duty": f"{100 * gait.SLITHER_DUTY:.0f} %",
             "touchdown_hz": f"{gait.STEP_TOUCHDOWN_HZ:g}", "step_feet": str(gait.STEP_FEET),
-            "step_duty": f"{100 * lo:.0f}–{100 * hi:.0f} %", "min_air": f"{1000 * gait.MIN_AIR_STEPS * control_dt:.0f} ms"}
+            "step_duty": f"{100 * lo:.0f}–{100 * hi:.0f} %", "min_air": min_air}
+
+
+def control_dt(run: Run) -> float | None:
+    """The run's control step (s): its frame skip times the physics step of its scene (best/body.xml); None
+    without a readable body.xml."""
+    import xml.etree.ElementTree as ET
+
+    try:
+        option = ET.parse(run.data.path / "best" / "body.xml").getroot().find("option")
+        return int(run.data.cfg.task.frame_skip) * float(option.get("timestep"))
+    except (OSError, ET.ParseError, AttributeError, TypeError, ValueError):
+        return None
 
 
 # --------------------------------------------------------------------------- command

@@ -21,6 +21,7 @@ class AmphibiousParams(WaterParams):
 
 class Amphibious(Water):
     kind = "amphibious"
+    about = "the pool, with land again on the far side where the goal is"
     Params = AmphibiousParams
 
     def pool(self, s: np.ndarray) -> np.ndarray:

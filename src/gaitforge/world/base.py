@@ -51,6 +51,7 @@ class World:
     """The flat arena (the default): every hook leaves the seed's scene and numbers as they were."""
 
     kind = "flat"
+    about = ""  #: what the world is, in a phrase (the worlds page, docs/WORLDS.md)
     Params = Params
     terrain = False  #: the floor is a heightfield rewritten per episode (the batch then asks for heights)
     medium = False  #: a fluid acts somewhere: ``after_step`` switches it per env

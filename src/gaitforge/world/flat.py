@@ -9,6 +9,7 @@ class Flat(World):
     """Today's flat floor: every hook of ``World`` leaves the scene and the numbers as they were."""
 
     kind = "flat"
+    about = "the seed's floor: a plane"
 
 
 WORLD = Flat

@@ -43,6 +43,7 @@ def _blend(x: np.ndarray, scale: float, k: int) -> np.ndarray:
 
 class Rough(TerrainWorld):
     kind = "rough"
+    about = "a heightfield of smooth random bumps, new every episode (seeded)"
     Params = RoughParams
     cell = 0.2
 

@@ -24,6 +24,7 @@ class SlopeParams(Params):
 
 class Slope(TerrainWorld):
     kind = "slope"
+    about = "the ground rises toward the goal at a set grade"
     Params = SlopeParams
     cell = 0.25
 

@@ -27,6 +27,7 @@ class StepsParams(Params):
 
 class Steps(TerrainWorld):
     kind = "steps"
+    about = "ledges of a set height toward the goal"
     Params = StepsParams
     cell = 0.1  #: sharp risers: each spans one 10 cm cell
 

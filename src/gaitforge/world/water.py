@@ -46,6 +46,7 @@ def _smooth(t: np.ndarray) -> np.ndarray:
 
 class Water(TerrainWorld):
     kind = "water"
+    about = "a pool between the start and the goal, with MuJoCo's fluid forces"
     Params = WaterParams
     cell = 0.25
     medium = True
