@@ -51,7 +51,8 @@ def one_seed_run(tmp_path_factory):
 
 def test_the_gait_rules_on_the_page_are_the_classifiers(one_seed_run, monkeypatch):
     rules = seed_reproduction.gait_rules(one_seed_run)
-    assert rules["still_speed"] == f"{gait.STILL_SPEED:g} m/s" and rules["spin_yaw_rate"] == f"{gait.SPIN_YAW_RATE:g} °/s"
+    assert rules["still_speed"] == f"{gait.STILL_SPEED:g} m/s"
+    assert rules["spin_yaw_rate"] == f"{gait.SPIN_YAW_RATE:g} °/s"
     assert rules["step_feet"] == str(gait.STEP_FEET) and rules["early_fall"] == "quarter"
     assert rules["min_air"] == "80 ms"  # 2 samples of the seed's 0.04 s control step (frame skip 4 x 0.01 s)
     monkeypatch.setattr(gait, "STILL_SPEED", 0.2)

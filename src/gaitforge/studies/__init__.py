@@ -64,6 +64,11 @@ def pct(x: float | None) -> str:
     return "–" if x is None else f"{100 * x:.0f} %"
 
 
+def num(x: float | None) -> str:
+    """A number in its shortest form ('%g'); '–' for none."""
+    return "–" if x is None else f"{x:g}"
+
+
 def spread(values: Iterable[float | None], fmt: Callable[[float], str] = pct) -> str:
     """`median (min–max)` over the values present; '–' when none."""
     v = [x for x in values if x is not None]

@@ -26,7 +26,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import UserError
-from . import add_study_command, fill, md_table, pct, spread
+from . import add_study_command, fill, md_table, num, pct, spread
 
 ARMS = ("co-evolution", "default body", "co-evolution, no exams", "default body, no exams")
 ARM_COLORS = {"co-evolution": "#2ca02c", "default body": "#d62728", "co-evolution, no exams": "#1f77b4",
@@ -299,14 +299,10 @@ def _task_blocks(src: Path, out: Path, cfg0: dict[str, Any], study: list[StudyRu
                      [[str(i), f"{x['distance']:g} m", f"±{x['angle']:g}°", f"{x['radius']:g} m",
                        f"{x.get('time_limit', 0):g} s"] for i, x in enumerate(lessons)])
     blocks.append(fill("walking", "lessons", lessons=table, eval_episodes=near.get("episodes", "–"),
-                       eval_seed=near.get("seed", "–"), near_distance=_g(near.get("goal_distance_m")),
-                       near_angle=_g(near.get("goal_angle_deg")), far_distance=f"{lessons[-1]['distance']:g}",
-                       far_angle=_g(far.get("goal_angle_deg"))))
+                       eval_seed=near.get("seed", "–"), near_distance=num(near.get("goal_distance_m")),
+                       near_angle=num(near.get("goal_angle_deg")), far_distance=f"{lessons[-1]['distance']:g}",
+                       far_angle=num(far.get("goal_angle_deg"))))
     return blocks
-
-
-def _g(x: float | None) -> str:
-    return "–" if x is None else f"{x:g}"
 
 
 def _seed_scale() -> dict[str, str]:

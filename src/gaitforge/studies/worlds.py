@@ -19,7 +19,7 @@ import yaml
 
 from ..body.plan import known_plans
 from ..errors import UserError
-from . import add_study_command, fill, md_table, pct
+from . import add_study_command, fill, md_table, num, pct
 from ..run.config import RunConfig, resolve
 from ..run.store import champion_body
 
@@ -46,10 +46,6 @@ def _relief(lesson: dict) -> str:
     return f"{hi:g}" if lo == hi else f"{lo:g}…{hi:g}"
 
 
-
-
-def _g(x: float | None) -> str:
-    return "–" if x is None else f"{x:g}"
 
 
 def _params(section: dict[str, Any], kind: str) -> str:
@@ -134,8 +130,8 @@ def _trained_blocks(runs: list[Path], worlds: dict[str, Any]) -> list[str]:
                 {})
     blocks = [fill("worlds", "trained", table=md_table(head, [_run_row(p)[0] for p in runs]),
                    graded=", ".join(k for k, w in worlds.items() if w.graded),
-                   eval_episodes=near.get("episodes", "–"), eval_distance=_g(near.get("goal_distance_m")),
-                   eval_angle=_g(near.get("goal_angle_deg")))]
+                   eval_episodes=near.get("episodes", "–"), eval_distance=num(near.get("goal_distance_m")),
+                   eval_angle=num(near.get("goal_angle_deg")))]
     configs = [yaml.safe_load((p / "config.yaml").read_text()) for p in runs]
     trained = {c["world"]["kind"] for c in configs} | {c["body"].get("plan", "quadruped") for c in configs}
     rest = [k for k in [*worlds, *known_plans()] if k not in trained and k not in ("flat", "quadruped")]
