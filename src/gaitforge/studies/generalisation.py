@@ -34,7 +34,7 @@ import numpy as np
 import yaml
 
 from ..errors import UserError
-from . import add_study_command, fill, md_table, pct, spread
+from . import add_study_command, fill, md_table, num, pct, spread
 
 EVALS = ("best", "default", "far100", "course10", "morph", "bodies", "bodies-blind", "own")
 
@@ -112,15 +112,22 @@ def _intro(src: str, out: Path, runs: list[dict[str, Any]]) -> str:
     from ..body.genome import sample_mutated_default
     from ..report.bodies import WALKED
 
-    doc = next((r["eval"]["bodies"] for r in runs if r["eval"]["bodies"]), {})
+    doc = _first(runs, "bodies")
     count = doc.get("bodies_from", "random:–").removeprefix("random:")
     sigma = inspect.signature(sample_mutated_default).parameters["sigma"].default
     return fill("generalisation", "intro", src=src, out=out.as_posix(), walked=f"{100 * WALKED:.0f} %",
                 random_count=count, random_seed=doc.get("seed", "–"), sigma=f"{sigma:g}")
 
 
+def _first(runs: list[dict[str, Any]], ev: str) -> dict[str, Any]:
+    """The first of the runs' evaluation documents `ev` (they share their arguments), {} if none has it."""
+    return next((r["eval"][ev] for r in runs if r["eval"][ev]), {})
+
+
 def _arms_table(arms: dict[str, list[dict[str, Any]]]) -> str:
     """Per arm, the median and range over seeds of every held-out measure."""
+    runs = [r for rs in arms.values() for r in rs]
+    best, bodies, far = _first(runs, "best"), _first(runs, "bodies"), _first(runs, "far100")
     rows = []
     for arm, rs in arms.items():
         rows.append([f"`{arm}`", str(len(rs)), _setting(rs[0]["cfg"]),
@@ -135,9 +142,10 @@ def _arms_table(arms: dict[str, list[dict[str, Any]]]) -> str:
                      spread([_get(r, "course10", "courses_completed") for r in rs]),
                      spread([_get(r, "morph", "arrivals") for r in rs])])
     return md_table(["arm", "seeds", "training bodies and observation", "steps", "last lesson",
-                     "best body: arrivals 15 m ±30°", "its speed to goal (m/s)",
-                     "100 random bodies walked", "… genome held at the mean", "default body: arrivals",
-                     "best body: 100 m any bearing", "10-goal courses completed",
+                     f"best body: arrivals {num(best.get('goal_distance_m'))} m ±{num(best.get('goal_angle_deg'))}°",
+                     "its speed to goal (m/s)", f"{bodies.get('n_bodies', '–')} random bodies walked",
+                     "… genome held at the mean", "default body: arrivals",
+                     f"best body: {num(far.get('goal_distance_m'))} m any bearing", "10-goal courses completed",
                      "default → best in 10 s: arrivals"], rows)
 
 
