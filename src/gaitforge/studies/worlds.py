@@ -53,7 +53,8 @@ def _params(section: dict[str, Any], kind: str) -> str:
     return ", ".join(f"`{k}` {v:g}" for k, v in p.items()) or "–"
 
 
-def _run_row(path: Path) -> tuple[list[str], dict[str, Any]]:
+def _run_row(path: Path) -> list[str]:
+    """One trained run's row: its world, plan, task, training and evaluation."""
     cfg = yaml.safe_load((path / "config.yaml").read_text())
     rows = list(csv.DictReader(open(path / "metrics.csv")))
     lessons = json.loads((path / "lessons.json").read_text())["lessons"]
@@ -61,7 +62,7 @@ def _run_row(path: Path) -> tuple[list[str], dict[str, Any]]:
     last = rows[-1] if rows else {}
     med = ev.get("median_time_to_goal_s")
     steps = f"{int(float(last.get('steps', 0))):,} of {int(cfg['total_steps']):,}"
-    # the walking task of its day: the retreat term and exams came on 2026-12-18 (docs/DECISIONS.md)
+    # the walking task as the run was trained: with or without the retreat term and the exams
     retreat = cfg["task"].get("rewards", {}).get("retreat", 0) > 0
     exams = cfg["curriculum"].get("exam_episodes", 0) > 0
     task = {(True, True): "today's", (False, True): "today's, no retreat term", (True, False): "today's, no exams",
@@ -81,7 +82,7 @@ def _run_row(path: Path) -> tuple[list[str], dict[str, Any]]:
              f"{ev.get('episodes', '–')}", pct(ev.get("arrivals")), pct(ev.get("falls")),
              "–" if med is None else f"{med:.1f} s", str(ev.get("label", "–")),
              "–" if ev.get("torso_height_rel") is None else f"{ev['torso_height_rel']:.2f}"]
-    return cells, cfg
+    return cells
 
 
 def build_worlds(results: str | Path, out: str | Path, video: bool = True, log=print) -> Path:
@@ -128,7 +129,7 @@ def _trained_blocks(runs: list[Path], worlds: dict[str, Any]) -> list[str]:
             "best body", "eval episodes", "arrivals", "falls", "median time to goal", "gait", "torso height"]
     near = next((json.loads((p / "eval-near.json").read_text()) for p in runs if (p / "eval-near.json").exists()),
                 {})
-    blocks = [fill("worlds", "trained", table=md_table(head, [_run_row(p)[0] for p in runs]),
+    blocks = [fill("worlds", "trained", table=md_table(head, [_run_row(p) for p in runs]),
                    graded=", ".join(k for k, w in worlds.items() if w.graded),
                    eval_episodes=near.get("episodes", "–"), eval_distance=num(near.get("goal_distance_m")),
                    eval_angle=num(near.get("goal_angle_deg")))]
