@@ -267,12 +267,12 @@ def plan(sweep: SweepDir, runs: list[tuple[Any, dict[str, Any]]], threads: int) 
     states, jobs = [], []
     for r, cfg in runs:
         run_dir = sweep.run_path(r.name).resolve()
-        kind, extend = existing_state(run_dir, cfg)
+        existing, extend = existing_state(run_dir, cfg)
         rs_ = int(cfg["round_steps"])
         total = -(-max(int(cfg["total_steps"]), 1) // rs_) * rs_
         st = RunState(r.name, r.setting, r.seed, total, rs_, attempts=sweep.attempts(r.name))
         st.refresh(run_dir)
-        if kind == "finished":
+        if existing == "finished":
             st.status = "finished"
         else:
             jobs.append(Job(r.name, str(run_dir), r.train_args(run_dir), extend, threads,

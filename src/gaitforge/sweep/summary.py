@@ -82,11 +82,11 @@ def summarize(sweep: SweepDir) -> dict[str, Any]:
             "settings": settings}
 
 
-def _fmt(st: dict[str, Any], kind: str = "int") -> str:
+def _fmt(st: dict[str, Any], decimals: int = 0) -> str:
     def one(x):
         if x is None:
             return "-"
-        return f"{x:,.0f}" if kind == "int" else f"{x:.1f}"
+        return f"{x:,.{decimals}f}"
 
     if st["median"] is None and st["n"] == 0:
         return "-"
@@ -111,7 +111,7 @@ def markdown(summary: dict[str, Any]) -> str:
             st = s["lessons"].get(str(le), {"n": 0, "median": None, "min": None, "max": None})
             step = "not reached" if st["median"] is None else _fmt(st)
             cells.append(f"{step}, {st['n']}/{n}")
-        cells += [_fmt(s["arrivals"]), _fmt(s["final_fitness_max"], "f"), _fmt(s["final_fitness_mean"], "f"),
+        cells += [_fmt(s["arrivals"]), _fmt(s["final_fitness_max"], 1), _fmt(s["final_fitness_mean"], 1),
                   _fmt(s["final_lesson"])]
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines) + "\n"
