@@ -2,9 +2,8 @@
 # Run (or resume) the seed's four experiments, both actuation modes, N seeds, JOBS at a time: the sweep
 # sweeps/seed-reproduction.yaml (gaitforge sweep, on a local Ray).  Safe to re-run after a kill or a new
 # session: finished runs are skipped, unfinished ones resume from their last checkpoint.  Results do not
-# depend on JOBS (each run gets cores/JOBS threads, and thread counts do not change results): on 2 cores,
-# 2 jobs of 1 thread each train ~25 % more steps per second in all than 1 job of 2 threads.  A second
-# copy on the same OUT is refused.  On a Ray cluster: gaitforge sweep sweeps/seed-reproduction.yaml --address HOST:PORT.
+# depend on JOBS (each run gets cores/JOBS threads, and thread counts do not change results; how many jobs
+# train fastest: docs/PERFORMANCE.md).  A second copy on the same OUT is refused.  On a Ray cluster: gaitforge sweep sweeps/seed-reproduction.yaml --address HOST:PORT.
 #   usage: bash scripts/reproduce_seed.sh [SEEDS (default "0 1")] [OUT (default runs/seed-reproduction)] [JOBS (default 2)]
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -19,6 +19,14 @@ def test_physics_stage_pairs_windows():
         [b / a for a, b in zip(raw["windows_steps_per_s"], bat["windows_steps_per_s"])])
 
 
+def test_env_stage_compares_one_env_with_a_raw_loop_on_its_model():
+    r = bench.stage_env(500.0, steps=200, repeats=2)
+    assert len(r["runs_steps_per_s"]) == len(r["raw_runs_steps_per_s"]) == 2
+    assert r["steps_per_s"] > 0 and r["raw_steps_per_s"] > 0 and r["episode_steps"] >= 1
+    assert r["vs_raw"] == pytest.approx(r["steps_per_s"] / r["raw_steps_per_s"])
+    assert r["python_us"] == pytest.approx(1e6 * (1 / r["steps_per_s"] - 1 / r["raw_steps_per_s"]))
+
+
 def _fake_stage(calls: list[str]):
     def run(name: str, p: int, steps: int, torque: float, windows: int) -> dict:
         calls.append(name)
@@ -34,9 +42,9 @@ def _fake_stage(calls: list[str]):
 def test_run_all_sandwiches_train_around_sb3(monkeypatch):
     calls: list[str] = []
     monkeypatch.setattr(bench, "_run_stage", _fake_stage(calls))
-    res = bench.run_all(2, 100, 500.0, ["raw2", "batched", "train", "sb3"], windows=4)
-    assert calls == ["physics", "train", "sb3", "train"]
-    assert list(res) == ["raw2", "batched", "train", "sb3"]
+    res = bench.run_all(2, 100, 500.0, bench.STAGES, windows=4)
+    assert calls == ["physics", "train", "sb3", "train", "env"]
+    assert list(res) == ["raw2", "batched", "train", "sb3", "env"]
     assert res["train"]["runs_steps_per_s"] == [2.0, 4.0] and res["train"]["steps_per_s"] == 3.0
     assert res["train"]["peak_mb"] == 54.0
     assert res["raw2"]["peak_mb"] == res["batched"]["peak_mb"] == 100.0
@@ -73,7 +81,9 @@ def test_format_table_synthetic():
            "batched": {"steps_per_s": 6.0, "windows_steps_per_s": [5.0, 7.0], "vs_raw_median": 0.6,
                        "vs_raw_min": 0.55, "vs_raw_max": 0.65, "vs_raw_windows": [0.55, 0.65], "peak_mb": 100.0},
            "train": {"steps_per_s": 3.0, "runs_steps_per_s": [2.0, 4.0], "peak_mb": 60.0},
-           "sb3": {"steps_per_s": 1.5, "peak_mb": 70.0}}
+           "sb3": {"steps_per_s": 1.5, "peak_mb": 70.0},
+           "env": {"steps_per_s": 800.0, "raw_steps_per_s": 1000.0, "vs_raw": 0.8, "python_us": 250.0,
+                   "episode_steps": 40, "peak_mb": 80.0}}
     t = bench.format_table(res)
     lines = t.splitlines()
     assert lines[0].split() == ["stage", "control", "steps/s", "vs", "limit", "vs", "SB3", "vs", "seed", "peak", "MB"]
@@ -81,6 +91,8 @@ def test_format_table_synthetic():
     assert bench.LABELS["train"] in lines[3] and " 2.00 " in lines[3]  # train mean 3.0 vs sb3 1.5
     assert "median 0.600" in t and "min-max 0.550-0.650" in t
     assert "2, 4 steps/s" in t and "share one process" in t
+    assert lines[-1] == (f"{bench.LABELS['env']}: 800 control steps/s, 0.80 of a raw mj_step loop on its model "
+                         "(1,000); 250 us of Python and numpy per step (episodes of 40 steps under random actions)")
 
 
 @pytest.mark.parametrize("run", [lambda a: bench.main(a), lambda a: cli_main(["bench", *a])])

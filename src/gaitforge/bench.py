@@ -1,6 +1,6 @@
 """``gaitforge bench``: throughput against the physics limit and against SB3's defaults, in one run.
 
-This VM's speed drifts by 10-20 % over tens of seconds, so figures measured at different times
+A shared machine's speed drifts over tens of seconds, so figures measured at different times
 are compared only where the drift cancels. Three kinds of subprocess run one after another
 (each has its own peak memory and warms no other's caches): ``physics``, then ``train``,
 ``sb3`` and ``train`` again. The figures:
@@ -17,7 +17,10 @@ are compared only where the drift cancels. Three kinds of subprocess run one aft
   run before and after ``sb3`` (when both are measured) and reported as the mean of the two,
   so a drift across the ``sb3`` run cancels to first order in the ratio to SB3;
 - ``sb3``: SB3's default PPO (n_steps 2048, batch 64, 10 epochs, 64x64) on a plain
-  ``DummyVecEnv`` of P ``GoalReachEnv`` copies of the same bodies.
+  ``DummyVecEnv`` of P ``GoalReachEnv`` copies of the same bodies;
+- ``env``: one default body alone, ``GoalReachEnv.step`` against a plain Python loop of
+  ``mujoco.mj_step`` on the same model and controls, interleaved repeats: the share of the
+  physics limit the single Gymnasium env keeps, and the microseconds of Python and numpy per step.
 """
 
 from __future__ import annotations
@@ -168,9 +171,73 @@ def stage_sb3(p: int, steps: int, torque: float) -> dict:
     return {"steps_per_s": n / dt}
 
 
-STAGES = ["raw2", "batched", "train", "sb3"]  # the figures reported, in table order
+def _raw_loop(model, data, ctrl, reset_every: int) -> float:
+    """mj_step/s of a plain Python loop over precomputed controls (a row per physics step), reset every
+    ``reset_every`` steps as the env resets its episodes."""
+    import mujoco
+
+    mujoco.mj_resetData(model, data)
+    t = time.perf_counter()
+    for k in range(ctrl.shape[0]):
+        if k % reset_every == 0:
+            mujoco.mj_resetData(model, data)
+        data.ctrl[:] = ctrl[k]
+        mujoco.mj_step(model, data)
+    return ctrl.shape[0] / (time.perf_counter() - t)
+
+
+def _env_loop(env, actions) -> tuple[float, list[int]]:
+    """(control steps/s through ``env.step``, the lengths of the episodes it finished), auto-resetting."""
+    lengths, n = [], 0
+    env.reset(seed=0)
+    t = time.perf_counter()
+    for a in actions:
+        _, _, term, trunc, _ = env.step(a)
+        n += 1
+        if term or trunc:
+            lengths.append(n)
+            n = 0
+            env.reset()
+    return len(actions) / (time.perf_counter() - t), lengths
+
+
+def stage_env(torque: float, steps: int = 3000, repeats: int = 3) -> dict:
+    """``env``: the default body in one ``GoalReachEnv`` against a raw ``mj_step`` loop on its model.
+
+    Random actions end an episode in a fall after a few dozen control steps, and a fallen body steps
+    slower than a standing one, so the raw loop resets as often as the env's episodes end."""
+    import mujoco
+    import numpy as np
+
+    from .body.genome import Genome
+    from .sim.gym_env import GoalReachEnv
+    from .world.scene import build_model
+
+    body, task = _default_run(torque)
+    genome = Genome.default()
+    env = GoalReachEnv(genome=genome, body=body, task=task, seed=0)
+    model = build_model(genome, body, textures=False)
+    data = mujoco.MjData(model)
+    fs = task.frame_skip
+    actions = np.random.default_rng(0).uniform(-1, 1, (steps, model.nu)).astype(np.float32)
+    _, lengths = _env_loop(env, actions[: min(steps, 500)])  # warm-up, and the episodes' length
+    reset_every = fs * max(1, round(float(np.mean(lengths)) if lengths else steps))
+    ctrl = np.repeat(actions.astype(np.float64), fs, axis=0)  # the same controls, held for frame_skip steps
+    _raw_loop(model, data, ctrl[:1000], reset_every)
+    env_sps, raw_sps = [], []
+    for _ in range(repeats):  # interleaved, so drift touches both alike
+        raw_sps.append(_raw_loop(model, data, ctrl, reset_every) / fs)
+        env_sps.append(_env_loop(env, actions)[0])
+    env.close()
+    e, r = median(env_sps), median(raw_sps)
+    return {"steps_per_s": e, "raw_steps_per_s": r, "vs_raw": e / r, "python_us": 1e6 * (1 / e - 1 / r),
+            "runs_steps_per_s": env_sps, "raw_runs_steps_per_s": raw_sps, "episode_steps": reset_every // fs}
+
+
+STAGES = ["raw2", "batched", "train", "sb3", "env"]  # the figures reported, in table order
 LABELS = {"raw2": "raw MuJoCo, 2 threads (limit)", "batched": "batched collection (no policy)",
-          "train": "end-to-end training (ours)", "sb3": "SB3 default PPO + DummyVecEnv (baseline)"}
+          "train": "end-to-end training (ours)", "sb3": "SB3 default PPO + DummyVecEnv (baseline)",
+          "env": "one GoalReachEnv, one body"}
 
 
 def _run_stage(name: str, p: int, steps: int, torque: float, windows: int) -> dict:
@@ -193,6 +260,8 @@ def run_all(p: int, steps: int, torque: float, stages: list[str], windows: int =
     procs = (["physics"] if {"raw2", "batched"} & set(stages) else []) + [s for s in ("train", "sb3") if s in stages]
     if "train" in procs and "sb3" in procs:
         procs.append("train")
+    if "env" in stages:
+        procs.append("env")
     got: dict[str, list[dict]] = {}
     for s in procs:
         print(f"  running {s} ...", file=sys.stderr, flush=True)
@@ -207,8 +276,9 @@ def run_all(p: int, steps: int, torque: float, stages: list[str], windows: int =
         res["train"] = {"steps_per_s": sum(r["steps_per_s"] for r in runs) / len(runs),
                         "runs_steps_per_s": [r["steps_per_s"] for r in runs],
                         "peak_mb": max(r["peak_mb"] for r in runs)}
-    if "sb3" in got:
-        res["sb3"] = got["sb3"][0]
+    for k in ("sb3", "env"):
+        if k in got:
+            res[k] = got[k][0]
     return res
 
 
@@ -218,7 +288,7 @@ def format_table(res: dict[str, dict]) -> str:
     base = res.get("sb3", {}).get("steps_per_s")
     lines = [f"{'stage':<42}{'control steps/s':>16}{'vs limit':>10}{'vs SB3':>9}{'vs seed':>9}{'peak MB':>9}"]
     for k in STAGES:
-        if k not in res:
+        if k not in res or k == "env":  # the single env is not one of the population's figures: a line below
             continue
         v = res[k]
         sps = v["steps_per_s"]
@@ -241,6 +311,11 @@ def format_table(res: dict[str, dict]) -> str:
         runs = res["train"]["runs_steps_per_s"]
         how = "before and after sb3, mean" if len(runs) > 1 else "one run"
         lines.append(f"train runs ({how}): " + ", ".join(f"{r:,.0f}" for r in runs) + " steps/s")
+    if "env" in res:
+        v = res["env"]
+        lines.append(f"{LABELS['env']}: {v['steps_per_s']:,.0f} control steps/s, {v['vs_raw']:.2f} of a raw "
+                     f"mj_step loop on its model ({v['raw_steps_per_s']:,.0f}); {v['python_us']:.0f} us of Python "
+                     f"and numpy per step (episodes of {v['episode_steps']} steps under random actions)")
     return "\n".join(lines)
 
 
@@ -270,7 +345,7 @@ def _torque(s: str) -> float:
 
 def _add_args(ap: argparse.ArgumentParser) -> None:
     """The bench options, shared by ``python -m gaitforge.bench`` and ``gaitforge bench``."""
-    ap.add_argument("--stage", choices=["physics", "train", "sb3"], help=argparse.SUPPRESS)
+    ap.add_argument("--stage", choices=["physics", "train", "sb3", "env"], help=argparse.SUPPRESS)
     ap.add_argument("--population", type=_whole(2), default=10,
                     help="bodies stepped together, as in a run's population (at least 2; default 10)")
     ap.add_argument("--steps", type=_whole(1000), default=50_000,
@@ -294,6 +369,8 @@ def _execute(args: argparse.Namespace) -> int:
     if args.stage:
         if args.stage == "physics":
             r = stage_physics(args.population, args.torque, args.windows)
+        elif args.stage == "env":
+            r = stage_env(args.torque)
         else:
             r = {"train": stage_train, "sb3": stage_sb3}[args.stage](args.population, args.steps, args.torque)
         r["peak_mb"] = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024
@@ -321,7 +398,7 @@ def main(argv: list[str] | None = None) -> int:
 
 def add_bench_commands(sub) -> None:
     """Add ``gaitforge bench`` to the CLI's subcommands."""
-    b = sub.add_parser("bench", help="throughput: physics limit, batched env, training, SB3 baseline",
+    b = sub.add_parser("bench", help="throughput: physics limit, batched env, training, SB3 baseline, one env",
                        description=__doc__.splitlines()[0])
     _add_args(b)
     b.set_defaults(func=_execute)

@@ -127,8 +127,8 @@ def add_train_commands(sub) -> None:
     t.add_argument("--resume", metavar="RUN_DIR", help="continue a run from its last checkpoint")
     t.add_argument("--threads", type=int, metavar="N",
                    help="physics threads and PPO-update threads of this process (default: the config's nthread "
-                        "and ppo.train_threads, 2). Results do not depend on it and it is not saved: two runs "
-                        "with --threads 1 side by side beat one with 2 threads on a 2-core machine by ~50 %% "
-                        "in all (6.1 k against 4.0 k steps/s, measured)")
+                        "and ppo.train_threads, 2). Results do not depend on it and it is not saved; on a "
+                        "2-core machine two runs of --threads 1 side by side train more steps in all than one "
+                        "of 2 threads (docs/PERFORMANCE.md)")
     t.add_argument("--no-progress", action="store_true", help="no progress bar")
     t.set_defaults(func=_train)
