@@ -34,3 +34,23 @@ def test_a_job_whose_worker_contradicts_portable_fails_in_one_line(tmp_path, mon
                         "portable"))
     assert res["rc"] == 2 and "GAITFORGE_NUMERICS=portable needs" in res["tail"], res
     assert not (run / "run.json").exists()
+
+
+def test_a_finished_run_is_kept_extended_or_refused_by_what_the_sweep_asks(tiny_run, tmp_path):
+    """Where a sweep finds a run: the same config is finished, more steps resume it, another setting of the
+    same name is refused in one line, and so is a folder that is not a run."""
+    from gaitforge.errors import UserError
+    from gaitforge.run.config import resolve
+    from gaitforge.sweep.runner import existing_state
+
+    want = resolve("tiny").to_dict()
+    assert existing_state(tiny_run, want) == ("finished", None)
+    assert existing_state(tiny_run, {**want, "total_steps": 4000}) == ("resume", 4000)
+    assert existing_state(tmp_path / "absent", want) == ("new", None)
+    with pytest.raises(UserError, match=r"was trained with ppo\.n_epochs=5, not 1 \(the sweep changed\)"):
+        existing_state(tiny_run, {**want, "ppo": {**want["ppo"], "n_epochs": 1}})
+    (tmp_path / "mine").mkdir()
+    (tmp_path / "mine" / "notes.txt").write_text("keep")
+    with pytest.raises(UserError, match="is not a gaitforge run.*move it away"):
+        existing_state(tmp_path / "mine", want)
+    assert (tmp_path / "mine" / "notes.txt").read_text() == "keep"

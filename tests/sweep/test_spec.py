@@ -152,3 +152,12 @@ def test_a_folder_of_only_this_sweeps_runs_is_adopted_anything_else_refused(tmp_
     (tmp_path / "a-s1" / "notes.txt").write_text("mine")
     with pytest.raises(UserError, match="a-s1 is not a gaitforge run"):
         SweepDir.check_new_or_ours(tmp_path, ["a-s0", "a-s1"])
+
+
+def test_ppo_epochs_sweep_compares_four_ppo_settings_of_the_seed_preset_over_six_seeds():
+    runs = check_runs(load_spec(ROOT / "sweeps" / "ppo-epochs.yaml"), "ppo-epochs.yaml")
+    assert len(runs) == 24 and {cfg["total_steps"] for _, cfg in runs} == {1_000_000}
+    got = {r.setting: (cfg["ppo"]["n_epochs"], cfg["ppo"]["net_arch"]) for r, cfg in runs}
+    assert got == {"epochs5-net256": (5, [256, 256]), "epochs3-net256": (3, [256, 256]),
+                   "epochs2-net256": (2, [256, 256]), "epochs3-net128": (3, [128, 128])}
+    assert {cfg["task"]["kind"] for _, cfg in runs} == {"seed"}  # the preset the choice was made on

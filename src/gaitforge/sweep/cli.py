@@ -148,8 +148,10 @@ def add_sweep_commands(sub) -> None:
 
     r = sub.add_parser(
         "sweep-report", help="summary of a sweep: lessons, arrivals, final fitness per setting, curves",
-        description="Write DIR/summary.md and summary.json (per setting: lesson entry steps, arrivals and "
-                    "final fitness, median and range over seeds) and one figure of the curves per setting "
-                    "(DIR/curves-<setting>.png).")
+        description="Write DIR/summary.md and summary.json (per setting: lesson entry steps, arrivals, final "
+                    "fitness, the mean lesson over the run's steps and the mean return over its last 20 %%, "
+                    "median and range over seeds; then each seed's lesson entry steps) and one figure of the "
+                    "curves per setting (DIR/curves-<setting>.png). Settings compared for sample efficiency "
+                    "are a sweep file with a setting each (sweeps/ppo-epochs.yaml).")
     r.add_argument("dir", metavar="DIR", help="a sweep directory (from gaitforge sweep)")
     r.set_defaults(func=_sweep_report)

@@ -1,5 +1,7 @@
 """The summary of a sweep: per setting, over its seeds, the median and range of lesson entry steps,
-arrivals (episodes that reached the goal) and final fitness; one figure of the curves per setting.
+arrivals (episodes that reached the goal), final fitness, the mean lesson over the run's steps and the
+mean episode return over its last 20 % of steps; each seed's lesson entries; one figure of the curves
+per setting.  It is how settings are compared for sample efficiency: a sweep file with a setting each.
 
 ``write_summary(DIR)`` writes ``summary.md``, ``summary.json`` and ``curves-<setting>.png``.
 A seed that never entered a lesson counts as later than every seed that did (the median is
@@ -16,6 +18,27 @@ from typing import Any
 
 from ..errors import UserError
 from .store import SweepDir
+
+
+def mean_lesson(rows: list[dict[str, float]]) -> float:
+    """The lesson averaged over a run's steps: each generation's lesson weighted by the steps it trained
+    (higher: further, sooner)."""
+    done, acc = 0.0, 0.0
+    for r in rows:
+        acc += float(r["lesson"]) * (float(r["steps"]) - done)
+        done = float(r["steps"])
+    return acc / done if done else float(rows[0]["lesson"])
+
+
+def late_return(rows: list[dict[str, float]], share: float = 0.2) -> float | None:
+    """The mean of the generations' mean episode return over the last ``share`` of the run's steps (None if
+    none has episodes)."""
+    if not rows:
+        return None
+    total = float(rows[-1]["steps"])
+    xs = [float(r["episode_return_mean"]) for r in rows
+          if float(r["steps"]) > (1 - share) * total and math.isfinite(float(r["episode_return_mean"]))]
+    return statistics.fmean(xs) if xs else None
 
 
 def _run_facts(run_dir: Path) -> dict[str, Any] | None:
@@ -44,6 +67,7 @@ def _run_facts(run_dir: Path) -> dict[str, Any] | None:
         "arrivals": int(sum(int(r.get("reached_goal", 0)) for r in pop)),
         "episodes": int(sum(int(r["episodes"]) for r in rows)),
         "final_fitness_max": float(last["fitness_max"]), "final_fitness_mean": float(last["fitness_mean"]),
+        "mean_lesson": mean_lesson(rows), "late_return": late_return(rows),
         "curve": [[int(r["steps"]), float(r["fitness_mean"]), float(r["fitness_max"]), int(r["lesson"])]
                   for r in rows],
     }
@@ -74,8 +98,9 @@ def summarize(sweep: SweepDir) -> dict[str, Any]:
         start = min(lessons, default=1)
         s["lessons"] = {str(le): _stats([float(f["lesson_entered"].get(le, math.inf)) for f in done])
                         for le in lessons if le != start}
-        for key in ("arrivals", "final_fitness_max", "final_fitness_mean", "final_lesson", "steps"):
-            s[key] = _stats([float(f[key]) for f in done])
+        for key in ("arrivals", "final_fitness_max", "final_fitness_mean", "final_lesson", "steps", "mean_lesson",
+                    "late_return"):
+            s[key] = _stats([float(f[key]) for f in done if f[key] is not None])
         s["seeds_with_data"] = len(done)
         s["finished"] = sum(f["status"] == "finished" for f in done)
     return {"sweep": str(sweep.path), "preset": spec.get("preset"), "seeds": spec.get("seeds"),
@@ -95,12 +120,29 @@ def _fmt(st: dict[str, Any], decimals: int = 0) -> str:
     return f"{one(st['median'])} ({one(st['min'])}–{one(st['max'])})"
 
 
+def _lessons_per_seed(sets: dict[str, Any], lessons: list[int]) -> list[str]:
+    """A Markdown table of every run's lesson entry steps, a row per (setting, seed)."""
+    head = ["setting", "seed"] + [f"lesson {le}" for le in lessons] + ["mean lesson", "return, last 20 %"]
+    lines = ["", "Each seed: the step at which it entered each lesson ('-': not reached)", "",
+             "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
+    for name, s in sets.items():
+        for seed, f in s["runs"].items():
+            if f is None:
+                continue
+            ret = "-" if f["late_return"] is None else f"{f['late_return']:.1f}"
+            lines.append("| " + " | ".join([name, seed] + [f"{f['lesson_entered'][le]:,}" if le in f["lesson_entered"]
+                                                             else "-" for le in lessons]
+                                            + [f"{f['mean_lesson']:.2f}", ret]) + " |")
+    return lines
+
+
 def markdown(summary: dict[str, Any]) -> str:
-    """The summary as one Markdown table, a row per setting."""
+    """The summary as Markdown: a row per setting, then a row per run."""
     sets = summary["settings"]
     lessons = sorted({int(le) for s in sets.values() for le in s["lessons"]})
     head = (["setting", "runs (finished)"] + [f"lesson {le} entered at" for le in lessons]
-            + ["arrivals", "final best fitness", "final mean fitness", "final lesson"])
+            + ["arrivals", "final best fitness", "final mean fitness", "final lesson", "mean lesson",
+               "return, last 20 %"])
     lines = [f"Sweep {summary['sweep']}: per setting, median (min–max) over seeds; a lesson entry as "
              "'step, k/n seeds' ('not reached' when fewer than half did)", "",
              "| " + " | ".join(head) + " |", "|" + "---|" * len(head)]
@@ -112,9 +154,9 @@ def markdown(summary: dict[str, Any]) -> str:
             step = "not reached" if st["median"] is None else _fmt(st)
             cells.append(f"{step}, {st['n']}/{n}")
         cells += [_fmt(s["arrivals"]), _fmt(s["final_fitness_max"], 1), _fmt(s["final_fitness_mean"], 1),
-                  _fmt(s["final_lesson"])]
+                  _fmt(s["final_lesson"]), _fmt(s["mean_lesson"], 2), _fmt(s["late_return"], 1)]
         lines.append("| " + " | ".join(cells) + " |")
-    return "\n".join(lines) + "\n"
+    return "\n".join(lines + _lessons_per_seed(sets, lessons)) + "\n"
 
 
 def curves_figure(name: str, setting: dict[str, Any], path: Path) -> Path:
