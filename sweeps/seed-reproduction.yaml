@@ -1,7 +1,7 @@
 # The seed's four experiments x both actuation modes x seeds 0 and 1: 16 runs of 3 M steps
 # (docs/RESULTS.md; results/seed-reproduction holds their small files).
 #   gaitforge sweep sweeps/seed-reproduction.yaml --out runs/seed-reproduction --jobs 2
-# (or bash scripts/reproduce_seed.sh), then bash scripts/collect_results.sh and
+# then gaitforge collect --population --gait runs/seed-reproduction/*/ --out results/seed-reproduction and
 # gaitforge results results/seed-reproduction --out docs/RESULTS.md.
 # Runs start in this order: seed, then mode, then models 3 4 2 1 (T = 500 first).
 seeds: [0, 1]

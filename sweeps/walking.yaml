@@ -2,7 +2,7 @@
 # co-evolution against the default body alone, on the walking task (the default preset: lessons also pass
 # on deterministic exams), 3 seeds of 3 M steps.
 #   gaitforge sweep sweeps/walking.yaml --out runs/walking --jobs 2
-# then bash scripts/collect.sh --dest results/walking --far --best coevo-s0 RUN ... and gaitforge walking-results.
+# then gaitforge collect --far RUN ... --out results/walking and gaitforge walking-results.
 preset: default
 seeds: [0, 1, 2]
 steps: 3000000

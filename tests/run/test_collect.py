@@ -111,3 +111,22 @@ def test_collect_again_is_idempotent_and_follows_the_run(tiny_run, tmp_path, cap
     (tmp_path / "a_file").write_text("x")
     assert "not a directory" in one_line_error(["collect", run, "--out", tmp_path / "a_file"])
     assert not (tmp_path / "o").exists()
+
+
+def test_collect_eval_far_and_gait_write_what_the_study_pages_read(tiny_run, tmp_path, capsys):
+    """--eval/--far write eval-near.json and eval-far.json, --gait a finished run's gait.json, once: collecting
+    again leaves a gait whose policy is not newer as it was."""
+    from gaitforge.run.collect import judge_commands
+
+    assert main(["collect", str(tiny_run), "--out", str(tmp_path), "--far", "--gait"]) == 0
+    copy = tmp_path / tiny_run.name
+    near, far = (json.loads((copy / f"eval-{w}.json").read_text()) for w in ("near", "far"))
+    assert (near["episodes"], near["goal_distance_m"], near["goal_angle_deg"]) == (30, 15.0, 30.0)
+    assert (far["episodes"], far["goal_angle_deg"]) == (30, 180.0) and far["goal_distance_m"] == 25.0
+    gait = (copy / "gait.json").read_bytes()
+    assert json.loads(gait)["episodes"] == 5
+    assert [c[0] for c in judge_commands(copy, near=True, far=False, gait=True)] == ["eval"]  # the gait is newer
+    assert main(["collect", str(tiny_run), "--out", str(tmp_path), "--gait"]) == 0
+    assert (copy / "gait.json").read_bytes() == gait
+    out = capsys.readouterr().out
+    assert f"wrote {copy / 'eval-far.json'}" in out and "Traceback" not in out

@@ -1,4 +1,4 @@
-"""``scripts/collect_results.sh`` and ``gaitforge results`` on a results folder made from one real tiny run.
+"""``gaitforge collect --population --gait`` and ``gaitforge results`` on a results folder made from one real tiny run.
 
 No training here beyond the session's shared tiny run (conftest): its directory is copied
 three times and turned into a small but real seed-reproduction folder (presets, seeds,
@@ -10,6 +10,7 @@ import json
 import re
 import shutil
 import subprocess
+import sys
 from pathlib import Path
 
 import imageio.v3 as iio
@@ -65,8 +66,10 @@ def _deep_update(d, over):
 
 
 def _collect(src, dest):
-    return subprocess.run(["bash", str(ROOT / "scripts" / "collect_results.sh"), str(src), str(dest)],
-                          capture_output=True, text=True, timeout=300, cwd=ROOT, check=False)
+    """Every run folder of ``src`` collected into ``dest`` with its population and a finished run's gait."""
+    runs = sorted(src.glob("*/")) or [src]
+    return subprocess.run([sys.executable, "-m", "gaitforge.cli", "collect", "--population", "--gait", *map(str, runs),
+                           "--out", str(dest)], capture_output=True, text=True, timeout=300, cwd=ROOT, check=False)
 
 
 @pytest.fixture(scope="module")
@@ -140,7 +143,7 @@ def test_collect_copies_only_the_small_files_and_is_idempotent(collected):
     assert {n: _files(dest / n) for n in RUNS} == before
     assert {n: (dest / n / "gait.json").read_bytes() for n in gaits} == gaits  # not recomputed, same bytes
     p = _collect(runs.parent / "no-such-folder", dest)
-    assert p.returncode == 2 and "is not a directory" in p.stderr
+    assert p.returncode == 2 and "no-such-folder" in p.stderr and "Traceback" not in p.stderr
 
 
 def _section(text: str, heading: str) -> str:

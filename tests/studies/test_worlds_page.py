@@ -1,13 +1,13 @@
-"""``scripts/collect.sh`` then ``gaitforge worlds-results``: the worlds and plans page from collected small files."""
+"""``gaitforge collect --eval`` then ``gaitforge worlds-results``: the worlds and plans page from collected small files."""
 
 from __future__ import annotations
 
 import json
-import subprocess
 from pathlib import Path
 
 import pytest
 
+from gaitforge.cli import main
 from gaitforge.world.kinds import WORLD_KINDS
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -17,9 +17,7 @@ PACKAGE_PLANS = sorted(p.stem for p in (ROOT / "src" / "gaitforge" / "body" / "p
 @pytest.fixture(scope="module")
 def collected(tiny_run, tmp_path_factory):
     dest = tmp_path_factory.mktemp("worlds")
-    p = subprocess.run(["bash", str(ROOT / "scripts" / "collect.sh"), "--dest", str(dest), "--best", tiny_run.name,
-                        str(tiny_run)], capture_output=True, text=True, timeout=600, cwd=ROOT)
-    assert p.returncode == 0, p.stderr
+    assert main(["collect", "--eval", str(tiny_run), "--out", str(dest)]) == 0
     return dest
 
 
@@ -33,10 +31,9 @@ def test_collect_copies_the_small_files_and_evaluates(collected, tiny_run):
     assert not (run / "eval-far.json").exists()  # only with --far
 
 
-def test_collect_refuses_what_is_not_a_run(tmp_path):
-    p = subprocess.run(["bash", str(ROOT / "scripts" / "collect.sh"), "--dest", str(tmp_path / "d"), str(tmp_path)],
-                       capture_output=True, text=True, timeout=60, cwd=ROOT)
-    assert p.returncode == 2 and "is not a run directory" in p.stderr and not (tmp_path / "d").exists()
+def test_collect_refuses_what_is_not_a_run(tmp_path, one_line_error):
+    assert "is not a run directory" in one_line_error(["collect", "--eval", tmp_path, "--out", tmp_path / "d"])
+    assert not (tmp_path / "d").exists()
 
 
 def test_the_page_shows_every_world_and_plan_and_the_runs(run_cli, collected, tiny_run, tmp_path):

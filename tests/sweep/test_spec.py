@@ -37,13 +37,13 @@ def _same_where_both_have(want, have, path=""):
 
 
 def test_seed_reproduction_sweep_is_the_sixteen_runs_of_results_seed_reproduction():
-    """Same names as the committed runs, the train arguments reproduce_seed.sh gave, and every key of
+    """Same names as the committed runs, the train arguments they were started with, and every key of
     their config.yaml the same (checkpoint_every aside: 1 then, 5 now; it does not change results)."""
     spec = load_spec(ROOT / "sweeps" / "seed-reproduction.yaml")
     runs = check_runs(spec, "seed-reproduction.yaml")
     committed = sorted(d.name for d in (ROOT / "results" / "seed-reproduction").iterdir() if d.is_dir())
     assert len(runs) == 16 and sorted(r.name for r, _ in runs) == committed
-    # the order reproduce_seed.sh started them in: seed, mode, then models 3 4 2 1
+    # the order they were started in: seed, mode, then models 3 4 2 1
     assert [r.name for r, _ in runs[:5]] == ["seed-model3-joint_motor-s0", "seed-model4-joint_motor-s0",
                                             "seed-model2-joint_motor-s0", "seed-model1-joint_motor-s0",
                                             "seed-model3-limb_torque-s0"]
@@ -137,7 +137,7 @@ def test_every_run_config_is_checked_before_anything_starts(d, needle):
 
 
 def test_a_folder_of_only_this_sweeps_runs_is_adopted_anything_else_refused(tmp_path):
-    """As scripts/reproduce_seed.sh left runs/seed-reproduction before it ran a sweep: adopted."""
+    """A folder of runs trained one by one under the sweep's names, as runs/seed-reproduction was: adopted."""
     from gaitforge.sweep.store import SweepDir
 
     (tmp_path / "a-s0").mkdir()

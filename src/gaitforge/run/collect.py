@@ -10,12 +10,18 @@ Each file is written to a temporary name and renamed (a reader never sees half a
 to right now loses its half-written last line (a consistent prefix, at worst without its newest generation); a
 file of the list that vanished from a run (or population.jsonl without ``--population``) is removed from its
 copy; the other files of a copy (eval-near.json, gait.json, ...) are left alone.  Copies keep their source's
-modification time.  ``scripts/collect.sh`` and ``scripts/collect_results.sh`` call it, then evaluate the copies.
+modification time.
+
+What the study pages read beside the files is written into each copy by the ``eval`` and ``gait`` commands
+themselves, run in this process: ``--eval`` (eval-near.json: 30 deterministic episodes on goals 15 m away within
+±30°), ``--far`` (eval-far.json too: 30 at the last lesson's distance at any bearing) and ``--gait`` (gait.json
+of a finished run, computed again only when its policy is newer).
 """
 
 from __future__ import annotations
 
 import argparse
+import contextlib
 import io
 import os
 import shutil
@@ -126,8 +132,37 @@ def collect(runs: list[str | Path], out: str | Path, population: bool = False) -
     return done
 
 
-def _collect_cmd(args: argparse.Namespace) -> int:
-    collect(args.runs, args.out, population=args.population)
+#: the eval-near.json and eval-far.json episodes: goals near within ±30°, and at the last lesson's distance anywhere
+NEAR = ["--goal-distance", "15", "--goal-angle", "30", "--episodes", "30"]
+FAR_EPISODES = ["--goal-angle", "180", "--episodes", "30"]
+
+
+def judge_commands(copy: Path, near: bool, far: bool, gait: bool) -> list[list[str]]:
+    """The ``gaitforge`` commands (argv) that write a collected copy's eval-near.json (``near``), eval-far.json
+    (``far``) and gait.json (``gait``: a finished run's, when missing or older than its policy)."""
+    from .store import RunDir
+
+    run = RunDir.open(copy)
+    cmds = [["eval", str(copy), *NEAR, "--json", str(copy / "eval-near.json")]] if near else []
+    if far:
+        last = float(run.config()["curriculum"]["lessons"][-1]["distance"])  # as saved: every run's config has it
+        cmds.append(["eval", str(copy), "--goal-distance", f"{last:g}", *FAR_EPISODES,
+                     "--json", str(copy / "eval-far.json")])
+    policy, done = copy / "best" / "policy.zip", copy / "gait.json"
+    if gait and run.meta().get("status") == "finished" and policy.is_file() and (
+            not done.is_file() or policy.stat().st_mtime > done.stat().st_mtime):
+        cmds.append(["gait", str(copy), "--out", str(done)])
+    return cmds
+
+
+def _collect_cmd(args: argparse.Namespace, commands: dict[str, argparse.ArgumentParser]) -> int:
+    """Collect, then run the judging commands on each copy through their own parsers (their output muted)."""
+    for copy in collect(args.runs, args.out, population=args.population):
+        for argv in judge_commands(copy, args.eval or args.far, args.far, args.gait):
+            ns = commands[argv[0]].parse_args(argv[1:])
+            with contextlib.redirect_stdout(io.StringIO()):
+                ns.func(ns)
+            print(f"  wrote {argv[-1]}")
     return 0
 
 
@@ -142,4 +177,11 @@ def add_collect_command(sub) -> None:
     c.add_argument("--out", required=True, metavar="DIR", help="the study folder (made if needed)")
     c.add_argument("--population", action="store_true",
                    help="also population.jsonl (every individual of every generation: megabytes)")
-    c.set_defaults(func=_collect_cmd)
+    c.add_argument("--eval", action="store_true",
+                   help="then evaluate each copy: eval-near.json, 30 deterministic episodes to goals 15 m away "
+                        "within ±30° (gaitforge eval)")
+    c.add_argument("--far", action="store_true",
+                   help="with --eval (implied), also eval-far.json: 30 at the last lesson's distance at any bearing")
+    c.add_argument("--gait", action="store_true",
+                   help="then write a finished run's gait.json (gaitforge gait), again only when its policy is newer")
+    c.set_defaults(func=lambda args: _collect_cmd(args, sub.choices))

@@ -13,8 +13,8 @@ Layout::
     .logs/<run>.log   every attempt's ``gaitforge train`` output, each after a ``=== attempt`` line
     summary.md, summary.json, curves-<setting>.png   ``gaitforge sweep-report``
 
-Only files and hidden folders sit beside the runs, so ``gaitforge results`` and
-``scripts/collect_results.sh`` read a sweep directory as a folder of runs.
+Only files and hidden folders sit beside the runs, so ``gaitforge results`` and ``gaitforge collect
+DIR/*/`` read a sweep directory as a folder of runs.
 """
 
 from __future__ import annotations
@@ -46,7 +46,7 @@ class SweepDir:
     @classmethod
     def check_new_or_ours(cls, path: str | Path, run_names: list[str]) -> None:
         """UserError unless `path` is absent, empty, a sweep, or a folder of nothing but runs of this
-        sweep (as ``scripts/reproduce_seed.sh`` left them before it ran a sweep): a file, or a folder of
+        sweep (as runs trained one by one leave them, before a sweep adopts them): a file, or a folder of
         anything else, is never written into."""
         p = Path(path)
         if p.exists() and not p.is_dir():
