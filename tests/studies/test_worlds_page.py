@@ -32,7 +32,7 @@ def test_collect_copies_the_small_files_and_evaluates(collected, tiny_run):
 
 
 def test_collect_refuses_what_is_not_a_run(tmp_path, one_line_error):
-    assert "is not a run directory" in one_line_error(["collect", "--eval", tmp_path, "--out", tmp_path / "d"])
+    assert "(no run.json)" in one_line_error(["collect", "--eval", tmp_path, "--out", tmp_path / "d"])
     assert not (tmp_path / "d").exists()
 
 
