@@ -23,37 +23,17 @@ def _train(args: argparse.Namespace) -> int:
             run.unlock()
 
 
-def _train_held(args: argparse.Namespace, held: list[RunDir]) -> int:
+def _open_run(args: argparse.Namespace, held: list[RunDir]):
+    """The run to train and its config: a resumed run's saved one (with a new --steps as ``extended``, saved only
+    once the run has loaded), or a new run from the preset, file and --set overrides.  ``None`` as the run: a
+    resumed run already finished, nothing to do."""
     from ..errors import UserError
-    from .trainer import Trainer
 
-    extended = None  # a resume's config with the new --steps, saved once the run has loaded
+    extended = None
     try:
         if args.threads is not None and args.threads < 1:
             raise UserError(f"--threads {args.threads}: must be >= 1")
-        if args.resume:
-            if args.preset or args.config or args.set or args.seed is not None or args.out:
-                raise UserError("--resume continues a run with its saved config; drop --preset/--config/--set/--seed/--out")
-            run = RunDir.open(args.resume)
-            saved = run.config()  # read only: an unreadable config is named before anything else
-            run.lock()  # before anything is read for writing: one training process per run
-            held.append(run)
-            cfg = RunConfig.from_dict(saved)
-            if args.steps is not None:
-                if args.steps < cfg.total_steps:
-                    raise UserError(f"--steps {args.steps} is below the run's total_steps {cfg.total_steps}")
-                cfg.total_steps = args.steps
-                cfg.validate()
-                extended = cfg.to_dict()
-            why = numerics.resume_warning(run.meta().get("numerics"))
-            if why:
-                print(f"gaitforge: warning: {run.path}: {why}", file=sys.stderr)
-            done = run.latest_checkpoint()
-            steps_done = int(run.metrics()[-1]["steps"]) if (done and run.metrics()) else 0
-            if run.meta().get("status") == "finished" and steps_done >= cfg.total_steps:
-                print(f"{run.path}: run already finished ({steps_done:,} of {cfg.total_steps:,} steps); nothing to do")
-                return 0
-        else:
+        if not args.resume:
             over: dict = {}
             if args.steps is not None:
                 over["total_steps"] = args.steps
@@ -63,8 +43,57 @@ def _train_held(args: argparse.Namespace, held: list[RunDir]) -> int:
             out = Path(args.out) if args.out else Path("runs") / f"{args.preset or 'default'}-{time.strftime('%Y%m%d-%H%M%S')}"
             run = RunDir.create(out, cfg.to_dict(), args.preset or "default")
             held.append(run)
+            return run, cfg, extended
+        if args.preset or args.config or args.set or args.seed is not None or args.out:
+            raise UserError("--resume continues a run with its saved config; drop --preset/--config/--set/--seed/--out")
+        run = RunDir.open(args.resume)
+        saved = run.config()  # read only: an unreadable config is named before anything else
+        run.lock()  # before anything is read for writing: one training process per run
+        held.append(run)
+        cfg = RunConfig.from_dict(saved)
+        if args.steps is not None:
+            if args.steps < cfg.total_steps:
+                raise UserError(f"--steps {args.steps} is below the run's total_steps {cfg.total_steps}")
+            cfg.total_steps = args.steps
+            cfg.validate()
+            extended = cfg.to_dict()
+        why = numerics.resume_warning(run.meta().get("numerics"))
+        if why:
+            print(f"gaitforge: warning: {run.path}: {why}", file=sys.stderr)
+        done = run.latest_checkpoint()
+        steps_done = int(run.metrics()[-1]["steps"]) if (done and run.metrics()) else 0
+        if run.meta().get("status") == "finished" and steps_done >= cfg.total_steps:
+            print(f"{run.path}: run already finished ({steps_done:,} of {cfg.total_steps:,} steps); nothing to do")
+            return None, cfg, extended
+        return run, cfg, extended
     except (ConfigError, RunDirError) as e:
         raise UserError(str(e)) from None
+
+
+def _print_summary(run: RunDir, s: dict) -> None:
+    """The finished training's line, its lessons and its champion."""
+    rows = run.metrics()
+    last = rows[-1] if rows else {}
+    print(f"done: {s['steps']:,} steps, {s['generations']} generations, lesson {s['lesson']}, "
+          f"last best fitness {last.get('fitness_max', float('nan')):.1f}, "
+          f"{s['steps'] / max(s['wall_time'], 1e-9):.0f} steps/s; results in {run.path}")
+    for les in run.lessons():
+        print(f"  lesson {les['lesson']} entered at step {les['step']:,}")
+    champion = champion_body(run.path)
+    if champion is not None:
+        c, me = champion
+        print(f"  best/: body {me['id']}, the champion of generation {c['generation']} "
+              f"({me['arrivals']} of {c['episodes_per_body']} deterministic arrivals in lesson {c['lesson']}, "
+              f"mean return {me['mean_return']:.1f})")
+
+
+def _train_held(args: argparse.Namespace, held: list[RunDir]) -> int:
+    from ..errors import UserError
+    from .trainer import Trainer
+
+    run, cfg, extended = _open_run(args, held)
+    if run is None:
+        return 0
     if args.threads is not None:
         # Runtime only (config.yaml keeps its values): results do not depend on thread counts (tested).
         cfg.nthread = args.threads
@@ -96,19 +125,7 @@ def _train_held(args: argparse.Namespace, held: list[RunDir]) -> int:
         raise UserError(str(e)) from None
     finally:
         trainer.close()
-    rows = run.metrics()
-    last = rows[-1] if rows else {}
-    print(f"done: {s['steps']:,} steps, {s['generations']} generations, lesson {s['lesson']}, "
-          f"last best fitness {last.get('fitness_max', float('nan')):.1f}, "
-          f"{s['steps'] / max(s['wall_time'], 1e-9):.0f} steps/s; results in {run.path}")
-    for les in run.lessons():
-        print(f"  lesson {les['lesson']} entered at step {les['step']:,}")
-    champion = champion_body(run.path)
-    if champion is not None:
-        c, me = champion
-        print(f"  best/: body {me['id']}, the champion of generation {c['generation']} "
-              f"({me['arrivals']} of {c['episodes_per_body']} deterministic arrivals in lesson {c['lesson']}, "
-              f"mean return {me['mean_return']:.1f})")
+    _print_summary(run, s)
     return 0
 
 
