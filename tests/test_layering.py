@@ -12,23 +12,25 @@ ALLOWED = {
     "evolve": set(),
     "world": {"body"},
     "task": {"body"},
-    "sim": {"body", "task", "world", "render"},
+    "sim": {"body", "task", "world", "render"},  # sim.episodes: the one episode loop, below the trainer and analysis
     "learn": set(),
     "render": {"body", "world"},
-    # what draws or takes a creature out: the episode's poses as glTF, the policy as ONNX, the 3-D replay
+    # what draws or takes a creature out: stills, video, the episode's poses as glTF, the policy as ONNX, the replay
     "media": {"body", "learn", "render", "sim", "task", "world"},
     "run": {"body", "evolve", "learn", "sim", "task", "world"},
-    "report": {"body", "learn", "media", "render", "run", "sim", "task", "world", "sweep"},  # report DIR of a sweep: its summary
-    "studies": {"body", "learn", "report", "run"},
+    # what a trained policy does: eval, gait, many bodies, a MAP-Elites archive; runs read with run.store.RunData
+    "analysis": {"body", "run", "sim", "task", "world"},
+    "report": {"analysis", "body", "media", "render", "run", "sweep"},  # report DIR of a sweep: its summary
+    "studies": {"analysis", "body", "learn", "media", "render", "report", "run"},
     # many runs on Ray: each an ordinary gaitforge train of a resolved run config
     "sweep": {"run"},
     # the command line: it composes everything
     "bench": {"body", "run", "sim", "task", "world"},
-    "commands": {"bench", "report", "run", "studies", "sweep"},
+    "commands": {"analysis", "bench", "report", "run", "studies", "sweep"},
     "cli": {"body", "commands", "export_cli", "world"},
-    "export_cli": {"body", "media", "report", "sim", "task", "world"},  # gaitforge export
+    "export_cli": {"analysis", "body", "media", "run", "task", "world"},  # gaitforge export
     # gym.make's factory: an env from a preset or a run directory
-    "envs": {"body", "report", "run", "sim"},
+    "envs": {"body", "run", "sim"},
 }
 #: Imported by anyone, importing no other part of gaitforge but errors and numerics (the standard library's only).
 NEUTRAL = {"errors", "config", "numerics", "__init__"}

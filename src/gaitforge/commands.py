@@ -1,5 +1,5 @@
 """Registers the subcommands that live beside their rooms (train, collect, champion, bench, sweep, sweep-report,
-report, play, gait, eval, results, walking-results, worlds-results, generalisation-results)."""
+report, play, gait, eval, map, results, walking-results, worlds-results, generalisation-results)."""
 
 from __future__ import annotations
 
@@ -26,9 +26,12 @@ def add_commands(sub) -> None:
     except ImportError:  # the report room may be absent in a partial install
         return
     add_report_commands(sub)
-    from .report.evaluate import add_eval_commands
+    from .analysis.cli import add_analysis_commands
 
-    add_eval_commands(sub)
+    add_analysis_commands(sub)
+    from .report.map import add_map_command  # a MAP-Elites run's archive judged by the final policy, as a page
+
+    add_map_command(sub)
     from .studies.seed_reproduction import add_results_commands
 
     add_results_commands(sub)

@@ -69,7 +69,7 @@ def make_goal_reach(genome: Any = None, preset: str | None = None, run: str | Pa
     if run is not None:
         if preset is not None or config is not None or sets:
             raise ValueError("give run or preset/config/sets, not both")
-        from .report.runs import RunData
+        from .run.store import RunData
 
         data = RunData(run)
         cfg = data.cfg

@@ -53,8 +53,8 @@ def observation_table(cfg, plan) -> dict[str, slice]:
 def export(args) -> int:
     import numpy as np
 
-    from .report.evaluate import check_policy_fits, eval_task, load_body
-    from .report.runs import RunData
+    from .analysis.evaluate import check_policy_fits, eval_task, load_body
+    from .run.store import RunData
 
     outs = {"gltf": _out_path("gltf", args.gltf, "gltf"), "onnx": _out_path("onnx", args.onnx, "onnx"),
             "mjcf": _out_path("mjcf", args.mjcf, "mjcf")}

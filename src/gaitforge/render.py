@@ -252,6 +252,13 @@ def still_view(model, data, height: int, width: int, azimuth: float = 135.0, ele
 
 # --------------------------------------------------------------------------- captions
 
+def write_image(path, img: np.ndarray) -> None:
+    """Write an RGB frame (H x W x 3 uint8) as an image file (PNG by the path's suffix)."""
+    import imageio.v3 as iio
+
+    iio.imwrite(path, img)
+
+
 def annotate(frame: np.ndarray, lines: list[str], corner: str = "tl") -> np.ndarray:
     """`frame` with a few lines of white text on a dark box in a corner ('tl' or 'bl'); returns a new array."""
     from PIL import Image, ImageDraw, ImageFont

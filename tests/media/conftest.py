@@ -42,8 +42,8 @@ def episode_task(run, goal_distance=15.0, goal_angle=30.0, steps=500):
 def walk_episode(walk_run):
     """(run data, SB3 policy, recording): one deterministic episode of the best body to a goal 15 m away."""
     from gaitforge.media.episode import record
-    from gaitforge.report.evaluate import load_body
-    from gaitforge.report.runs import RunData
+    from gaitforge.analysis.evaluate import load_body
+    from gaitforge.run.store import RunData
 
     run = RunData(walk_run)
     act, _ = run.load_policy()

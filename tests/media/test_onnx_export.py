@@ -11,7 +11,7 @@ from conftest import episode_task
 @pytest.fixture(scope="module")
 def onnx_file(walk_run, tmp_path_factory):
     from gaitforge.media.onnx_export import export_onnx
-    from gaitforge.report.runs import RunData
+    from gaitforge.run.store import RunData
 
     z, vn, _ = RunData(walk_run).policy_files()
     out = tmp_path_factory.mktemp("onnx") / "policy.onnx"
@@ -35,8 +35,8 @@ def test_actions_equal_sb3_on_1000_observations_of_a_real_episode(walk_run, onnx
     """1001 observations of one 40 s deterministic episode (a goal 60 m ahead, never reached in it)."""
     from gaitforge.media.episode import record
     from gaitforge.media.onnx_export import onnx_actions
-    from gaitforge.report.evaluate import load_body
-    from gaitforge.report.runs import RunData
+    from gaitforge.analysis.evaluate import load_body
+    from gaitforge.run.store import RunData
 
     run = RunData(walk_run)
     act, _ = run.load_policy()
@@ -56,7 +56,7 @@ def test_actions_equal_sb3_on_1000_observations_of_a_real_episode(walk_run, onnx
 def test_onnx_policy_walks_to_the_goal_as_sb3_does(walk_run, walk_episode, onnx_file):
     from gaitforge.media.episode import record
     from gaitforge.media.onnx_export import onnx_actions
-    from gaitforge.report.evaluate import load_body
+    from gaitforge.analysis.evaluate import load_body
 
     run, act, ref = walk_episode
     ox = onnx_actions(onnx_file)

@@ -61,7 +61,7 @@ def test_archive_jsonl_has_a_row_per_cell_of_the_archive(map_run):
 
 def test_the_re_judged_figures_are_evaluate_s(map_run):
     """A cell's arrivals and speed are what ``gaitforge eval --body map:I,J`` finds for it."""
-    from gaitforge.report.evaluate import evaluate
+    from gaitforge.analysis.evaluate import evaluate
 
     run, _ = map_run
     r = json.loads((run / "map" / "archive.jsonl").read_text().splitlines()[-1])

@@ -10,8 +10,8 @@ import numpy as np
 import pytest
 
 from gaitforge.cli import main
-from gaitforge.report import build, plots
-from gaitforge.report.runs import RunData
+from gaitforge.report import build, plots, runs
+from gaitforge.run.store import RunData
 
 
 @pytest.fixture
@@ -133,7 +133,7 @@ def test_play_without_display_or_video_writes_run_play_mp4(run_cli, run_copy, tm
 
 
 def test_episode_to_gif(tiny_run, tmp_path):
-    from gaitforge.report.video import record_episode
+    from gaitforge.media.video import record_episode
 
     run = RunData(tiny_run)
     res = record_episode(run.best_genome().genome, run.cfg.body_config(), run.cfg.task_config(1),
@@ -164,7 +164,7 @@ def _with_lessons(run_copy, preset, entries):
 
 def test_lesson_table_counts_steps_in_each_lesson_beside_the_seed(run_copy):
     run = _with_lessons(run_copy, "seed-model3", [(1, 0), (2, 400), (3, 1200)])
-    cells = [r.cell() for r in run.lesson_rows()]
+    cells = [r.cell() for r in runs.lesson_rows(run)]
     assert cells == ["400", "800", "≥ 800 (not passed)", "not reached", "not reached"]
     assert run.final_lesson == 3
     html = build.lesson_table([run])

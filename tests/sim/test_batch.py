@@ -212,7 +212,7 @@ def test_reshape_carries_the_state_over_and_the_torso_moves_on_without_a_jump():
     """A body that grows its legs by 30 % over 50 control steps, reshaped after every step: the pose, velocities,
     goal and step count are those before each change; the torso's height and velocity change per step no more
     than a body of fixed shape's do, up to a few mm and cm/s; and the observed genome is the current one."""
-    from gaitforge.report.gait import morph_genome
+    from gaitforge.analysis.gait import morph_genome
     from gaitforge.task import walk
 
     a = Genome.default()

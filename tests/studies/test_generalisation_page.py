@@ -7,8 +7,8 @@ import shutil
 
 import numpy as np
 
-from gaitforge.report.bodies import evaluate_bodies
-from gaitforge.report.evaluate import evaluate
+from gaitforge.analysis.bodies import evaluate_bodies
+from gaitforge.analysis.evaluate import evaluate
 from gaitforge.studies.generalisation import build_generalisation
 
 

@@ -276,8 +276,8 @@ def test_a_rough_run_trains_and_evaluates(run_cli, tmp_path, monkeypatch):
             "--set", "task.height_scan=true", "--out", out, "--no-progress", check=True, timeout=900)
     saved = (out / "config.yaml").read_text()
     assert "kind: rough" in saved and "relief: 0.25" in saved and "height_scan: true" in saved
-    from gaitforge.report import gait
-    from gaitforge.report.evaluate import evaluate
+    from gaitforge.analysis import gait
+    from gaitforge.analysis.evaluate import evaluate
 
     seen = []
     monkeypatch.setattr(gait, "replay", lambda genome, body, task, *a, **k: seen.append(task) or [][0])

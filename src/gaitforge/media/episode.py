@@ -45,6 +45,7 @@ def record(genome, body_cfg, task_cfg, act: Callable[[np.ndarray], np.ndarray], 
     The episode ends early when the body reaches the goal, falls or the simulation diverges.
     """
     from ..sim.backend import make_backend
+    from ..sim.episodes import play
 
     limit = int(steps) if steps is not None else int(task_cfg.max_episode_steps)
     if limit < 1:
@@ -52,35 +53,25 @@ def record(genome, body_cfg, task_cfg, act: Callable[[np.ndarray], np.ndarray], 
     task_cfg = replace(task_cfg, max_episode_steps=max(limit, int(task_cfg.max_episode_steps)))
     sim = make_backend([genome], body_cfg, task_cfg, nthread=0, seed=seed, world=world)
     try:
-        obs = sim.reset_env(0)
-        model = sim.model(0)
-        xpos, xquat, seen, acts = [], [], [obs.copy()], []
+        xpos, xquat, seen, acts, goal = [], [], [], [], []
 
-        def keep() -> None:
+        def keep(sim, eps, r) -> None:
+            if r is None:  # the goal's centre on the ground of this episode's terrain
+                x, y = sim.goal_position(0)
+                goal.extend([x, y, sim.terrain_height(0, float(x), float(y))])
             d = sim.data(0)  # poses computed for this frame
             xpos.append(d.xpos.copy())
             xquat.append(d.xquat.copy())
+            seen.append(eps.obs[0].copy())
 
-        keep()
-        goal_xy = sim.goal_position(0)
-        goal = np.array([goal_xy[0], goal_xy[1], sim.terrain_height(0, float(goal_xy[0]), float(goal_xy[1]))])
-        ret, outcome = 0.0, None
-        while len(acts) < limit and outcome is None:
+        def logged(obs: np.ndarray) -> np.ndarray:
             a = np.asarray(act(obs), dtype=np.float64).reshape(-1)
-            r = sim.step(a[None, :])
             acts.append(a)
-            ret += float(r.reward[0])
-            obs = r.obs[0]
-            seen.append(obs.copy())
-            keep()
-            if r.reached[0]:
-                outcome = "reached goal"
-            elif r.fell[0]:
-                outcome = "fell"
-            elif r.unstable[0]:
-                outcome = "unstable simulation"
-        return Recording(model, float(sim.control_dt), np.array(xpos), np.array(xquat), np.array(seen),
-                         np.array(acts).reshape(len(acts), sim.nu), goal, float(task_cfg.goal_radius),
-                         outcome or "time out", ret)
+            return a
+
+        eps = play(sim, logged, limit=limit, watch=[keep])
+        return Recording(sim.model(0), float(sim.control_dt), np.array(xpos), np.array(xquat), np.array(seen),
+                         np.array(acts).reshape(len(acts), sim.nu), np.array(goal), float(task_cfg.goal_radius),
+                         eps.outcomes[0], float(eps.returns[0]))
     finally:
         sim.close()

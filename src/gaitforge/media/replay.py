@@ -4,7 +4,7 @@ played by three.js in the page.
 ``replay_section`` records one deterministic episode per body with the final policy (``media.episode``), writes
 ``<slug>_replay.js`` (the .glb files, base64, in ``window.GAITFORGE_REPLAYS``) and copies the bundled player
 (``assets/replay.bundle.js``: web/replay.js with three.js, built by scripts/setup.sh) beside index.html.  Both are
-classic scripts, so the page works opened from disk, offline.  ``run`` is a ``report.runs.RunData`` (read by
+classic scripts, so the page works opened from disk, offline.  ``run`` is a ``run.store.RunData`` (read by
 duck typing: this room does not import the report).
 """
 

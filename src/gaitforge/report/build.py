@@ -15,25 +15,15 @@ import json
 import math
 import os
 import time
-from dataclasses import dataclass
 from pathlib import Path
-
-import numpy as np
 
 from ..body.genome import Genome
 from ..errors import UserError
+from ..media.stills import STILL_H, STILL_W, Still, render_stills, strip_image
+from ..render import write_image
+from ..run.store import Body, RunData
 from . import plots
-from .runs import SEED_MODEL_TITLE, Body, RunData
-
-STILL_H, STILL_W = 360, 480
-
-
-@dataclass
-class Still:
-    body: Body
-    file: str
-    mass: float
-    height: float
+from .runs import SEED_MODEL_TITLE, lesson_rows, seed_column, summary
 
 
 def prepare_out(out: str | Path) -> Path:
@@ -49,56 +39,6 @@ def prepare_out(out: str | Path) -> Path:
     except OSError as e:
         raise UserError(f"cannot write to --out {p}: {e.strerror or e}") from None
     return p
-
-
-def _imwrite(path: Path, img: np.ndarray) -> None:
-    import imageio.v3 as iio
-
-    iio.imwrite(path, img)
-
-
-# --------------------------------------------------------------------------- rendering
-
-def render_stills(bodies: list[tuple[Body, str]], body_cfg, out: Path, progress: bool = True) -> dict[str, Still]:
-    """Render every (body, file name) pair once, all from the same camera distance so sizes compare."""
-    from ..body.builder import total_mass
-    from ..render import Renderer, rest_pose, still_view
-
-    poses, seen = [], set()
-    for body, name in bodies:
-        if name in seen:
-            continue
-        seen.add(name)
-        model, data = rest_pose(body.genome, body_cfg)
-        poses.append((body, name, model, data, still_view(model, data, STILL_H, STILL_W)))
-    if not poses:
-        return {}
-    dist = max(p[4].distance for p in poses)  # one distance for all: sizes compare
-    stills = {}
-    it = poses
-    if progress and len(poses) > 4:
-        from tqdm import tqdm
-
-        it = tqdm(poses, desc="bodies", unit="still", leave=False, disable=None)
-    for body, name, model, data, view in it:
-        view.distance = dist
-        with Renderer(model, STILL_H, STILL_W, camera=view, nice=True) as r:
-            _imwrite(out / name, r.frame(data))
-        stills[name] = Still(body, name, total_mass(model, body.genome.plan),
-                              body.genome.plan.placement(body.genome.scales).torso_height)
-    return stills
-
-
-def strip_image(frames: list[np.ndarray], cols: int = 3) -> np.ndarray:
-    """Frames tiled in a grid, `cols` across, with a thin white gap."""
-    h, w = frames[0].shape[:2]
-    rows = math.ceil(len(frames) / cols)
-    gap = 4
-    out = np.full((rows * h + (rows - 1) * gap, cols * w + (cols - 1) * gap, 3), 255, np.uint8)
-    for k, f in enumerate(frames):
-        r, c = divmod(k, cols)
-        out[r * (h + gap):r * (h + gap) + h, c * (w + gap):c * (w + gap) + w] = f
-    return out
 
 
 # --------------------------------------------------------------------------- HTML pieces
@@ -146,7 +86,7 @@ def card(still: Still) -> str:
 
 
 def summary_table(runs: list[RunData]) -> str:
-    sums = [r.summary() for r in runs]
+    sums = [summary(r) for r in runs]
     fields = [
         ("preset", lambda s: _e(s["preset"])),
         ("status", lambda s: _e(s["status"])),
@@ -171,13 +111,13 @@ def summary_table(runs: list[RunData]) -> str:
 
 def lesson_table(runs: list[RunData]) -> str:
     """Rows: lessons; columns: each run's steps in that lesson, and the seed's where the preset reproduces it."""
-    base = runs[0].lesson_rows()
+    base = lesson_rows(runs[0])
     cols = []
     for r in runs:
-        rows = {x.lesson: x for x in r.lesson_rows()}
+        rows = {x.lesson: x for x in lesson_rows(r)}
         cols.append((_e(r.name), {k: (_e(v.cell()), "na" if v.entered_step is None else "")
                                   for k, v in rows.items()}))
-        seed = r.seed_column()
+        seed = seed_column(r)
         if seed is not None:
             start = r.cfg.curriculum.start_lesson
             cells = {start + i: (f"{v:,}" if v is not None else "not reached", "seed" + (" na" if v is None else ""))
@@ -274,7 +214,7 @@ def build_report(paths: list[str | Path], out: str | Path, *, video: bool = True
     walks: dict[str, str] = {}
     episodes: dict[str, dict] = {}
     if video:
-        from .video import record_episode
+        from ..media.video import record_episode
 
         for r in runs:
             walks[r.slug], episodes[r.slug] = _walk_section(r, outdir, record_episode, video_steps, seed,
@@ -323,10 +263,10 @@ def build_report(paths: list[str | Path], out: str | Path, *, video: bool = True
     facts = {"format": "gaitforge.report", "version": 1, "runs": []}
     for r in runs:
         facts["runs"].append({
-            "summary": r.summary(), "slug": r.slug,
+            "summary": summary(r), "slug": r.slug,
             "lessons": [{"lesson": x.lesson, "entered_step": x.entered_step, "steps": x.steps, "so_far": x.so_far,
-                         "cell": x.cell()} for x in r.lesson_rows()],
-            "seed_table2": r.seed_column(),
+                         "cell": x.cell()} for x in lesson_rows(r)],
+            "seed_table2": seed_column(r),
             "stills": {title: [n for _, n in items] for title, items in per_run[r.slug]},
             "video": episodes.get(r.slug),
         })
@@ -350,9 +290,9 @@ def _walk_section(r: RunData, outdir: Path, record_episode, video_steps, seed, p
                          world=r.cfg.world_model(),
                          steps=video_steps, label=f"{r.name} · lesson {lesson} · best body", progress=progress)
     poster = f"{r.slug}_walk_poster.png"
-    _imwrite(outdir / poster, res.poster)
+    write_image(outdir / poster, res.poster)
     strip = f"{r.slug}_walk_strip.png"
-    _imwrite(outdir / strip, strip_image(res.strip))
+    write_image(outdir / strip, strip_image(res.strip))
     h, w = res.poster.shape[:2]
     if res.format == "mp4":
         player = (f'<video controls preload="metadata" poster="{_e(poster)}" width="{w}" height="{h}">'

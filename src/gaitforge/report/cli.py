@@ -1,4 +1,4 @@
-"""``gaitforge report``, ``gaitforge play`` and ``gaitforge gait``: results a person can look at.
+"""``gaitforge report`` and ``gaitforge play``: results a person can look at.
 
 ``add_report_commands(sub)`` adds them to the ``gaitforge`` parser's subcommands.
 Heavy imports (mujoco, matplotlib, torch) wait until a command runs.
@@ -30,7 +30,8 @@ def _report(args: argparse.Namespace) -> int:
 
 
 def _play(args: argparse.Namespace) -> int:
-    from .runs import RunData
+    from ..analysis.cli import check_writable
+    from ..run.store import RunData
 
     run = RunData(args.run)
     if args.generation is not None:
@@ -59,14 +60,14 @@ def _play(args: argparse.Namespace) -> int:
             out = Path(args.video)
             if out.suffix.lower() not in (".mp4", ".gif"):
                 raise UserError(f"--video must name an .mp4 or .gif file, got {out}")
-        _check_writable(out, "--video")
+        check_writable(out, "--video")
 
     act, which = run.load_policy(args.generation)
     task = run.cfg.task_config(lesson)
     gen = f"generation {body.generation}" if body.generation is not None else "the end of the run"
     what = f"{run.name}: best body of {gen}, lesson {lesson} (goal {task.goal_distance:g} m), {which}"
 
-    from .video import record_episode
+    from ..media.video import record_episode
 
     if viewer:
         print(f"{what}; opening MuJoCo's viewer (close the window to stop)")
@@ -88,38 +89,6 @@ def _play(args: argparse.Namespace) -> int:
     return 0
 
 
-def _check_writable(out: Path, flag: str) -> None:
-    """UserError (one line) unless the file `out` can be written; its folder is made, the file left as it was."""
-    if out.is_dir():
-        raise UserError(f"{flag} {out} is a directory")
-    try:
-        out.parent.mkdir(parents=True, exist_ok=True)
-        existed = out.exists()
-        with open(out, "ab"):
-            pass
-        if not existed:
-            out.unlink()
-    except OSError as e:
-        raise UserError(f"cannot write {out}: {e.strerror or e}") from None
-
-
-def _gait(args: argparse.Namespace) -> int:
-    from .gait import describe, measure_run, write_json
-    from .runs import RunData
-
-    run = RunData(args.run)
-    out = run.path / "gait.json" if args.out is None else Path(args.out)
-    _check_writable(out, "--out")
-    doc = measure_run(run, episodes=args.episodes, seed=args.seed, lesson=args.lesson)
-    try:
-        write_json(doc, out)
-    except OSError as e:
-        raise UserError(f"cannot write {out}: {e.strerror or e}") from None
-    print(describe(doc))
-    print(f"wrote {out}")
-    return 0
-
-
 def _no_window() -> str | None:
     """Why MuJoCo's viewer cannot open a window here (None if it can): GLFW must initialise on DISPLAY."""
     try:
@@ -137,7 +106,7 @@ def _no_window() -> str | None:
 
 
 def add_report_commands(sub) -> None:
-    """Add ``report``, ``play`` and ``gait`` to an argparse subparsers object."""
+    """Add ``report`` and ``play`` to an argparse subparsers object."""
     r = sub.add_parser(
         "report", help="an HTML report (charts, lesson table, body gallery, video) of one or more runs",
         description="Write DIR/index.html with its PNG charts, body stills and an MP4 of the best body walking: "
@@ -168,19 +137,3 @@ def add_report_commands(sub) -> None:
     p.add_argument("--seed", type=seed_arg, default=0, help="seed of the goal's direction and reset noise (default 0)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(func=_play)
-
-    g = sub.add_parser(
-        "gait", help="measure the gait of a run's final policy on its best body (speed, yaw rate, duty factor, "
-                     "touchdowns) and label it",
-        description="Replay N deterministic episodes of the run's best body with its final policy and measure "
-                    "the gait: speed, progress, yaw rate, turns per metre, torso height and tilt, and each foot's "
-                    "duty factor and touchdown rate; label each episode unstable / fell / topples / spins / still / slithers / steps "
-                    "/ other (thresholds in gaitforge.report.gait). Prints a summary and writes JSON "
-                    "(RUN/gait.json unless --out).")
-    g.add_argument("run", metavar="RUN", help="run directory")
-    g.add_argument("--episodes", type=int, default=5, metavar="N", help="episodes to replay (default 5)")
-    g.add_argument("--seed", type=seed_arg, default=0, help="episode i's goal and reset noise come from (seed, i) "
-                                                       "(default 0)")
-    g.add_argument("--lesson", type=int, metavar="L", help="curriculum lesson (default: the run's last)")
-    g.add_argument("--out", metavar="FILE", help="JSON file to write (default RUN/gait.json)")
-    g.set_defaults(func=_gait)

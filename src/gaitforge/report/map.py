@@ -3,7 +3,7 @@
 A MAP-Elites run (``search.algorithm: map_elites``, ``--preset map``) keeps the fittest body of each cell of a
 grid of two body descriptors (``evolve/map_elites.py``; the descriptors: ``run/design.py``).  Each elite's
 fitness is what it scored under the policy of its own generation; here every elite walks ``--episodes``
-deterministic episodes of the final policy (``evaluate.evaluate``: goals 15 m away within +-30 deg, episode i
+deterministic episodes of the final policy (``analysis.bodies.judge_archive``: goals 15 m away within +-30 deg, episode i
 seeded by (seed, i)), and ``RUN/map/`` gets:
 
 - ``archive.jsonl``: a row per occupied cell, by grid index: ``index`` [I, J] (I along the first descriptor),
@@ -24,113 +24,18 @@ from __future__ import annotations
 import html
 import json
 import os
-import pickle
 import shutil
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from ..analysis.archive import read_archive, row_genome
+from ..analysis.bodies import judge_archive
 from ..errors import UserError
 
 FORMAT_VERSION = 1
 STILL_SIZE = (180, 240)  #: height, width of a cell's still (px)
-
-
-def _check_map_run(run) -> None:
-    alg = run.cfg.search.algorithm
-    if alg != "map_elites":
-        raise UserError(f"{run.path} is not a MAP-Elites run (search.algorithm is {alg!r}); train one with "
-                        f"--preset map or --set search.algorithm=map_elites")
-
-
-def read_archive(run) -> dict[str, Any]:
-    """{"grid", "cells", "generation", "source"} of a MAP-Elites run (``runs.RunData``); UserError if none."""
-    _check_map_run(run)
-    try:
-        found = run.dir.latest_checkpoint()
-    except Exception as e:  # RunDirError: a corrupt checkpoint.json
-        raise UserError(str(e)) from None
-    if found is not None:
-        gen, path = found
-        try:
-            with open(path / "state.pkl", "rb") as f:
-                st = pickle.load(f)["search"]
-            if st.get("algorithm") != "map_elites":
-                raise ValueError(f"its search is {st.get('algorithm')!r}")
-            return {"grid": st["grid"], "cells": st["cells"], "generation": int(gen), "source": str(path)}
-        except Exception as e:
-            raise UserError(f"checkpoint {path} is unreadable as a MAP-Elites archive: {type(e).__name__}: {e}") from None
-    saved = run.path / "map" / "archive.jsonl"
-    if (run.path / "map" / "map.json").is_file() and saved.is_file():
-        try:
-            meta = json.loads((run.path / "map" / "map.json").read_text())
-            cells = [json.loads(line) for line in saved.read_text().splitlines() if line.strip()]
-            cells = [{"index": c["index"], "descriptors": c["descriptors"], "objective": c["fitness"],
-                      "design": _row_genome(c).scales.tolist(), "id": c["id"]} for c in cells]
-            return {"grid": meta["grid"], "cells": cells, "generation": meta.get("generation"), "source": str(saved)}
-        except (json.JSONDecodeError, KeyError, TypeError, ValueError, OSError) as e:
-            raise UserError(f"{saved} is unreadable: {type(e).__name__}: {e}") from None
-    raise UserError(f"{run.path} has no checkpoint yet (no MAP-Elites archive to read)")
-
-
-def _genome(run, design):
-    from ..body.genome import Genome
-
-    return Genome(np.asarray(design, dtype=np.float64), run.cfg.body.body_plan())
-
-
-def _row_genome(row):
-    from ..body.genome import Genome
-
-    return Genome.from_dict(row["genome"])
-
-
-def cell_genome(run, spec: str):
-    """The elite of cell ``map:I,J`` (``gaitforge eval --body map:I,J``); UserError outside the grid or if empty."""
-    arch = read_archive(run)
-    dims = [int(v) for v in arch["grid"]["cells"]]
-    try:
-        i, j = (int(v) for v in spec.removeprefix("map:").split(","))
-    except ValueError:
-        raise UserError(f"--body {spec}: expected map:I,J, two whole numbers (a cell of the {dims[0]} x {dims[1]} "
-                        f"grid)") from None
-    if not (0 <= i < dims[0] and 0 <= j < dims[1]):
-        raise UserError(f"--body {spec}: outside the {dims[0]} x {dims[1]} grid (I in 0..{dims[0] - 1}, "
-                        f"J in 0..{dims[1] - 1})")
-    for c in arch["cells"]:
-        if list(c["index"]) == [i, j]:
-            return _genome(run, c["design"])
-    raise UserError(f"--body {spec}: cell ({i}, {j}) is empty (the archive holds {len(arch['cells'])} of "
-                    f"{dims[0] * dims[1]} cells)")
-
-
-def judge(run, arch: dict[str, Any], *, episodes: int, seed: int, progress: bool = False) -> list[dict[str, Any]]:
-    """Every elite in ``episodes`` deterministic episodes of the final policy: archive.jsonl's rows."""
-    from .evaluate import evaluate
-
-    policy = run.load_policy()
-    cells = arch["cells"]
-    bar = None
-    if progress:
-        from tqdm import tqdm
-
-        bar = tqdm(total=len(cells), unit="cell", desc="map", dynamic_ncols=True)
-    rows = []
-    try:
-        for c in cells:
-            g = _genome(run, c["design"])
-            doc = evaluate(run, body=g, episodes=episodes, seed=seed, policy=policy)
-            rows.append({"index": [int(v) for v in c["index"]], "descriptors": [float(v) for v in c["descriptors"]],
-                         "genome": g.to_dict(), "id": int(c["id"]), "fitness": float(c["objective"]),
-                         "arrivals": doc["arrivals"], "falls": doc["falls"], "speed": doc["speed_to_goal_mps"],
-                         "label": doc["label"]})
-            if bar:
-                bar.update(1)
-    finally:
-        if bar:
-            bar.close()
-    return rows
 
 
 def grid_of(rows: list[dict[str, Any]], grid: dict[str, Any], key: str) -> np.ndarray:
@@ -173,14 +78,14 @@ def _stills(run, rows, out: Path) -> None:
     h, w = STILL_SIZE
     for r in rows:
         i, j = r["index"]
-        img = render_still(_row_genome(r), run.cfg.body_config(), height=h, width=w, nice=False)
+        img = render_still(row_genome(r), run.cfg.body_config(), height=h, width=w, nice=False)
         iio.imwrite(out / "cells" / f"cell_{i}_{j}.png", img)
 
 
 def _videos(run, rows, out: Path, k: int, seed: int) -> list[str]:
     """MP4s of the k cells with the most arrivals (then speed): one deterministic episode each."""
-    from .evaluate import eval_task
-    from .video import record_episode
+    from ..analysis.evaluate import eval_task
+    from ..media.video import record_episode
 
     best = sorted(rows, key=lambda r: (-r["arrivals"], -r["speed"], r["index"]))[:k]
     if not best:
@@ -192,7 +97,7 @@ def _videos(run, rows, out: Path, k: int, seed: int) -> list[str]:
     for r in best:
         i, j = r["index"]
         name = f"videos/cell_{i}_{j}.mp4"
-        record_episode(_row_genome(r), run.cfg.body_config(), task, act, out / name,
+        record_episode(row_genome(r), run.cfg.body_config(), task, act, out / name,
                        seed=seed, label=f"{run.name}: map cell ({i}, {j})", progress=False, world=run.cfg.world_model())
         r["video"] = name
         names.append(name)
@@ -288,7 +193,7 @@ document.querySelectorAll('td.cell').forEach(td => {{
 
 def map_run(run, *, episodes: int = 5, seed: int = 0, videos: int = 3, progress: bool = False) -> dict[str, Any]:
     """Judge every elite of a MAP-Elites run and write ``RUN/map/`` (module docstring); returns map.json's doc."""
-    from .runs import RunData
+    from ..run.store import RunData
 
     if episodes < 1:
         raise UserError(f"--episodes must be >= 1, got {episodes}")
@@ -300,7 +205,7 @@ def map_run(run, *, episodes: int = 5, seed: int = 0, videos: int = 3, progress:
     if not arch["cells"]:
         raise UserError(f"{run.path}: the MAP-Elites archive is empty")
     run.policy_files()  # a missing policy is an error before any episode
-    rows = judge(run, arch, episodes=episodes, seed=seed, progress=progress)
+    rows = judge_archive(run, arch, episodes=episodes, seed=seed, progress=progress)
     doc = {"format": "gaitforge.map", "version": FORMAT_VERSION, "run": run.name, "grid": arch["grid"],
            "generation": arch["generation"], "episodes": int(episodes), "seed": int(seed), "cells": len(rows)}
     final = run.path / "map"

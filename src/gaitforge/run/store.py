@@ -33,6 +33,9 @@ A *collected* run (``gaitforge collect``, ``run/collect.py``: a run's small file
 checkpoints/ and no tb/, population.jsonl only when asked for, and best/policy.zip without the optimiser's
 state; it opens and reads as a run (eval, gait, play, export), and it cannot be resumed (``lock`` refuses).
 
+``RunDir`` writes and reads the files one by one; ``RunData`` is the one reader of a whole run for everything after
+training (``gaitforge eval``, ``gait``, ``play``, ``export``, ``report``, ``map``, the studies and ``gym.make``).
+
 Appends to metrics.csv / population.jsonl happen before the checkpoint of the same
 generation; resuming first cuts both back to the checkpoint's generation, so a kill at
 any moment leaves no gap and no duplicate.
@@ -44,14 +47,19 @@ import csv
 import io
 import json
 import os
+import re
 import shutil
 import time
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Mapping
 
+import numpy as np
 import yaml
 
 from .. import numerics
+from ..body.genome import Genome, GenomeError
+from ..errors import UserError
 
 FORMAT = "gaitforge.run"
 FORMAT_VERSION = 1
@@ -346,6 +354,18 @@ class RunDir:
             if old != d:
                 shutil.rmtree(old, ignore_errors=True)
 
+    @staticmethod
+    def checkpoint_state(checkpoint: Path) -> Any:
+        """The pickled training state (search, curriculum, counters, random states) of a checkpoint directory;
+        RunDirError (one line) if it cannot be read."""
+        import pickle
+
+        try:
+            with open(checkpoint / "state.pkl", "rb") as f:
+                return pickle.load(f)
+        except Exception as e:  # a damaged pickle raises almost anything (ValueError, KeyError, ...)
+            raise RunDirError(f"checkpoint {checkpoint} is unreadable: state.pkl: {type(e).__name__}: {e}") from None
+
     def latest_checkpoint(self) -> tuple[int, Path] | None:
         p = self.path / "checkpoint.json"
         if not p.exists():
@@ -359,6 +379,161 @@ class RunDir:
         if not path.is_dir():
             raise RunDirError(f"{p} points at a missing checkpoint {path}")
         return gen, path
+
+
+@dataclass
+class Body:
+    """A body of the run: its genome and where it came from."""
+
+    genome: Genome
+    title: str
+    generation: int | None = None
+    fitness: float | None = None
+    ident: int | None = None
+
+
+class RunData:
+    """One run directory (or collected run) read for everything after training: its config, tables, bodies and
+    final policy, parsed and checked.  A directory that is missing, foreign or corrupt raises ``UserError`` with one
+    line saying why."""
+
+    def __init__(self, path: str | Path):
+        from .config import ConfigError, RunConfig  # (torch and MuJoCo: only for a reader)
+
+        self.path = Path(path)
+        try:
+            self.dir = RunDir.open(self.path)
+            self.meta = self.dir.meta()
+            self.cfg = RunConfig.from_dict(self.dir.config())
+            self.metrics = self.dir.metrics()
+            # a collected run may keep no population (gaitforge collect): what needs it says so (generation_best)
+            self.has_population = self.dir.has_population
+            self.population = self.dir.population() if self.has_population else []
+            self.history = self.dir.best_history()
+            self.drawn = self.dir.drawn()  # the bodies drawn beside the population (drawn_bodies)
+            self.lessons = sorted(self.dir.lessons(), key=lambda x: (int(x["step"]), int(x["lesson"])))
+            for rec in self.population + self.history:
+                rec["_genome"] = Genome.from_dict(rec["genome"])
+                rec["generation"] = int(rec["generation"])
+                rec["fitness"] = float(rec["fitness"])
+        except RunDirError as e:
+            raise UserError(str(e)) from None
+        except (ConfigError, GenomeError) as e:
+            raise UserError(f"{self.path}: {e}") from None
+        except (json.JSONDecodeError, KeyError, TypeError, ValueError, UnicodeDecodeError, OSError) as e:
+            raise UserError(f"{self.path} is not a readable gaitforge run ({type(e).__name__}: {e})") from None
+        self.name = self.path.resolve().name
+        self.slug = re.sub(r"[^A-Za-z0-9_.-]+", "_", self.name).strip("._") or "run"
+        self._best = self._read_best()  # fail now, before anything is written, if it is corrupt
+
+    # ------------------------------------------------------------------ facts
+    @property
+    def preset(self) -> str:
+        return str(self.meta.get("preset") or "custom")
+
+    @property
+    def status(self) -> str:
+        return str(self.meta.get("status", "unknown"))
+
+    @property
+    def steps(self) -> int:
+        return int(self.metrics[-1]["steps"]) if self.metrics else 0
+
+    @property
+    def generations(self) -> list[int]:
+        """Generations with a metrics row, in order."""
+        return [int(r["generation"]) for r in self.metrics]
+
+    @property
+    def final_lesson(self) -> int:
+        """The lesson the run ended in (it may have advanced after its last generation)."""
+        if self.lessons:
+            return int(self.lessons[-1]["lesson"])
+        if self.metrics:
+            return int(self.metrics[-1]["lesson"])
+        return int(self.cfg.curriculum.start_lesson)
+
+    def best_genome(self) -> Body | None:
+        """best/genome.json: the last generation's champion (best/champion.json) or fittest body; else the last
+        history record."""
+        b = self._best
+        return None if b is None else Body(b.genome, b.title, b.generation, b.fitness, b.ident)
+
+    def _read_best(self) -> Body | None:
+        last = self.history[-1] if self.history else None
+        p = self.path / "best" / "genome.json"
+        if p.is_file():
+            try:
+                g = Genome.load(p)
+            except GenomeError as e:
+                raise UserError(f"{p}: {e}") from None
+            if last is not None and last["_genome"] == g:
+                return Body(g, "best, end of run", last["generation"], last["fitness"], last.get("id"))
+            if (self.path / "best" / "champion.json").is_file():  # picked by deterministic episodes (run/trainer.py)
+                return Body(g, "champion, end of run", last["generation"] if last else None)
+            return Body(g, "best, end of run", last["generation"] if last else None)
+        if last is not None:
+            return Body(last["_genome"], "best, end of run", last["generation"], last["fitness"], last.get("id"))
+        return None
+
+    def generation_best(self, generation: int) -> Body:
+        """The fittest body of one generation (best/history.jsonl, else population.jsonl)."""
+        for rec in self.history:
+            if rec["generation"] == generation:
+                return Body(rec["_genome"], f"best of generation {generation}", generation, rec["fitness"], rec.get("id"))
+        pop = [r for r in self.population if r["generation"] == generation]
+        if pop:
+            rec = max(pop, key=lambda r: r["fitness"])
+            return Body(rec["_genome"], f"best of generation {generation}", generation, rec["fitness"], rec.get("id"))
+        gens = sorted({r["generation"] for r in self.history} | {r["generation"] for r in self.population})
+        span = f"{gens[0]}..{gens[-1]}" if gens else "none yet"
+        if not self.has_population:
+            raise UserError(f"{self.path} has no generation {generation} in best/history.jsonl (generations: {span}) "
+                            "and keeps no population (population.jsonl) to find it in")
+        raise UserError(f"{self.path} has no generation {generation} (generations: {span})")
+
+    def first_generation(self) -> list[Body]:
+        """The first generation's individuals (the sample mutations of the default body)."""
+        if not self.population:
+            return []
+        g0 = min(r["generation"] for r in self.population)
+        return [Body(r["_genome"], f"individual {r.get('id')}", g0, r["fitness"], r.get("id"))
+                for r in self.population if r["generation"] == g0]
+
+    def milestones(self, n: int = 4) -> list[Body]:
+        """The best body of `n` evenly spaced generations before the last (the last is ``best_genome``)."""
+        gens = sorted({r["generation"] for r in self.history})
+        if len(gens) <= 1:
+            return []
+        earlier = gens[:-1]
+        idx = np.unique(np.linspace(0, len(earlier) - 1, min(n, len(earlier))).round().astype(int))
+        return [self.generation_best(earlier[i]) for i in idx]
+
+    def policy_files(self, generation: int | None = None) -> tuple[Path, Path | None, str]:
+        """(policy.zip, vecnormalize.pkl or None, which): a checkpoint's policy for `generation` if kept, else the final one."""
+        if generation is not None:
+            d = self.dir.checkpoint_dir(generation)
+            if (d / "policy.zip").is_file():
+                vn = d / "vecnormalize.pkl"
+                return d / "policy.zip", vn if vn.is_file() else None, f"policy of generation {generation}'s checkpoint"
+        z = self.path / "best" / "policy.zip"
+        if not z.is_file():
+            if self.dir.collected or self.status == "finished":
+                raise UserError(f"{self.path} keeps no policy (best/policy.zip), so no trained policy to replay; "
+                                f"retrain it with gaitforge train --config {self.path}/config.yaml --out DIR")
+            raise UserError(f"{self.path} has no trained policy yet (no best/policy.zip)")
+        vn = self.path / "best" / "vecnormalize.pkl"
+        return z, vn if vn.is_file() else None, "final policy"
+
+    def load_policy(self, generation: int | None = None):
+        """A deterministic ``act(obs) -> action`` and a phrase naming which policy it is."""
+        from ..learn.ppo import load_policy
+
+        z, vn, which = self.policy_files(generation)
+        try:
+            return load_policy(z, vn), which
+        except Exception as e:  # a truncated zip, a foreign pickle: one line, not a traceback
+            raise UserError(f"cannot load the policy {z}: {type(e).__name__}: {e}") from None
 
 
 def _read_jsonl(path: Path) -> list[dict[str, Any]]:

@@ -31,6 +31,7 @@ import torch
 
 from ..evolve import search
 from ..learn.ppo import Learner, make_vec_normalize
+from ..sim.episodes import play
 from ..sim.vec_env import EpisodeRecord, PopulationVecEnv, RoundStats
 from ..task.curriculum import Curriculum
 from ..world.scene import export_mjcf
@@ -99,11 +100,7 @@ class Trainer:
             self.run.truncate_to(-1)
             return -1
         gen, path = found
-        try:
-            with open(path / "state.pkl", "rb") as f:
-                st = pickle.load(f)
-        except Exception as e:  # a damaged pickle raises almost anything (ValueError, KeyError, ...)
-            raise RunDirError(f"checkpoint {path} is unreadable: state.pkl: {type(e).__name__}: {e}") from None
+        st = self.run.checkpoint_state(path)
         if not isinstance(st, dict) or st.get("version") != STATE_VERSION:
             v = st.get("version") if isinstance(st, dict) else type(st).__name__
             raise RunDirError(f"checkpoint {path} has state version {v!r}")
@@ -339,24 +336,17 @@ class Trainer:
 
 def deterministic_episodes(cfg: RunConfig, task, genomes: list, act, seed: int) -> tuple[np.ndarray, np.ndarray]:
     """One deterministic episode per genome (``act``: observations -> mean actions) on fresh goals of ``task`` (a
-    TaskConfig), all in one simulation of their own seeded by ``seed``; (arrived (n,) bool, return (n,)) of each."""
+    TaskConfig), all in one simulation of their own seeded by ``seed`` (``sim.episodes.play``); (arrived (n,) bool,
+    return (n,)) of each."""
     from ..sim.backend import make_backend
 
-    n = len(genomes)
     sim = make_backend(genomes, cfg.body_config(), task, nthread=cfg.nthread, seed=seed, textures=False,
                        world=cfg.world_model())
     try:
-        obs = np.stack([sim.reset_env(i) for i in range(sim.n)])
-        done, arrived, returns = np.zeros(n, bool), np.zeros(n, bool), np.zeros(n)
-        while not done.all():  # an ended env steps on unread until every episode has ended
-            r = sim.step(act(obs))
-            arrived |= r.reached & ~done
-            returns += np.where(done, 0.0, r.reward)
-            done |= r.terminated | r.truncated
-            obs = r.obs
+        eps = play(sim, act, batched=True)
     finally:
         sim.close()
-    return arrived, returns
+    return eps.reached, eps.returns
 
 
 def pick_champion(cfg: RunConfig, act, genomes: list, ids: list[int], fitness: list[float], lesson: int,

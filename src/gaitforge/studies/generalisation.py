@@ -110,7 +110,7 @@ def _intro(src: str, out: Path, runs: list[dict[str, Any]]) -> str:
     import inspect
 
     from ..body.genome import sample_mutated_default
-    from ..report.bodies import WALKED
+    from ..analysis.bodies import WALKED
 
     doc = _first(runs, "bodies")
     count = doc.get("bodies_from", "random:–").removeprefix("random:")
@@ -151,7 +151,7 @@ def _arms_table(arms: dict[str, list[dict[str, Any]]]) -> str:
 
 def _zero_shot(arms: dict[str, list[dict[str, Any]]], figs: Path) -> str | None:
     """Plot each arm's random bodies' arrivals against their distance to training; None without bodies.json."""
-    from ..report.bodies import plot_zero_shot
+    from ..analysis.bodies import plot_zero_shot
 
     docs = [(arm, [r["eval"]["bodies"] for r in rs if r["eval"]["bodies"]]) for arm, rs in arms.items()]
     merged = [{"run": arm, "walked": float(np.mean([d["walked"] for d in ds])),

@@ -34,7 +34,7 @@ from ..errors import UserError
 from . import add_study_command, fill, md_table, paragraphs, share_word
 
 if TYPE_CHECKING:  # run.config and report.runs import mujoco: imported where used, so `gaitforge` starts fast
-    from ..report.runs import Body, RunData
+    from ..run.store import Body, RunData
 
 MODELS = ("seed-model1", "seed-model2", "seed-model3", "seed-model4")
 MODES = ("joint_motor", "limb_torque")
@@ -100,7 +100,7 @@ class Run:
 
     def final_body(self) -> Body | None:
         """The last generation's fittest body, from best/history.jsonl."""
-        from ..report.runs import Body
+        from ..run.store import Body
 
         h = self.data.history
         if not h:
@@ -113,7 +113,7 @@ class Run:
         """The run's gait.json (``gaitforge gait``), or None when it has none; UserError if it is unreadable."""
         import json
 
-        from ..report.gait import LABELS
+        from ..analysis.gait import LABELS
 
         p = self.data.path / GAIT_FILE
         if not p.is_file():
@@ -141,7 +141,7 @@ class Run:
 
 def load_runs(path: str | Path) -> list[Run]:
     """Every run folder in `path`, read and checked; UserError (one line) if `path` is not such a folder."""
-    from ..report.runs import RunData
+    from ..run.store import RunData
 
     p = Path(path)
     if not p.exists():
@@ -784,7 +784,7 @@ def verdict_c(runs: list[Run], modes: list[str]) -> str:
 
 
 def _label_counts(gaits: list[dict]) -> str:
-    from ..report.gait import LABELS
+    from ..analysis.gait import LABELS
 
     order = GAIT_ORDER + tuple(k for k in LABELS if k not in GAIT_ORDER)
     c = {k: sum(1 for g in gaits if g["label"] == k) for k in order}
@@ -930,8 +930,8 @@ def _found_fields(runs: list[Run], models: list[str], modes: list[str]) -> dict[
 
 def _figure_fields(runs: list[Run], models: list[str], modes: list[str], figs: Path, log) -> dict[str, str]:
     """Draw the learning curves and render the best bodies into `figs`; the page's figure sections."""
-    from ..report.build import render_stills
-    from ..report.runs import Body
+    from ..media.stills import render_stills
+    from ..run.store import Body
 
     curves = []
     for mode in modes:

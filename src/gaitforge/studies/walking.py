@@ -363,8 +363,8 @@ def _median_table(study: list[StudyRun], n_lessons: int) -> str:
 def _walkers(study: list[StudyRun], cfg0: dict[str, Any], figs: Path, log) -> str:
     """Render the default body and each co-evolved best body; the table of renders and leg scales."""
     from ..body.genome import Genome
-    from ..report.build import render_stills
-    from ..report.runs import Body
+    from ..media.stills import render_stills
+    from ..run.store import Body
     from ..run.config import RunConfig
 
     todo = [(Body(Genome.default(), "default body"), "body_default.png")]
@@ -388,8 +388,8 @@ def _video(run: StudyRun, figs: Path, log) -> str:
     from dataclasses import replace
 
     from ..learn.ppo import load_policy
-    from ..report.build import _imwrite
-    from ..report.video import record_episode
+    from ..render import write_image as _imwrite
+    from ..media.video import record_episode
     from ..run.config import RunConfig
 
     cfg = RunConfig.from_dict(run.config)

@@ -107,7 +107,7 @@ def build_worlds(results: str | Path, out: str | Path, video: bool = True, log=p
 def _worlds_table(worlds: dict[str, Any], figs: Path, log) -> str:
     """A render of the default body in every world, with what the world is and its default parameters."""
     from ..body.genome import Genome
-    from ..report.video import world_still
+    from ..media.video import world_still
 
     section = resolve().to_dict()["world"]
     rows = []
@@ -145,7 +145,7 @@ def _plans_section(figs: Path, log) -> list[str]:
     """A render and the sizes of every body plan's default body."""
     from ..body.genome import Genome
     from ..body.plan import get_plan
-    from ..report.video import world_still
+    from ..media.video import world_still
 
     rows = []
     for name in known_plans():
@@ -169,8 +169,8 @@ def _plans_section(figs: Path, log) -> list[str]:
 def _video(path: Path, figs: Path, log) -> str:
     from ..body.genome import Genome
     from ..learn.ppo import load_policy
-    from ..report.build import _imwrite
-    from ..report.video import record_episode
+    from ..render import write_image as _imwrite
+    from ..media.video import record_episode
 
     cfg = RunConfig.from_dict(yaml.safe_load((path / "config.yaml").read_text()))
     task = _page_task(cfg)

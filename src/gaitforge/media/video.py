@@ -21,7 +21,7 @@ from typing import Callable
 
 import numpy as np
 
-from ..render import Renderer, View, still_view
+from ..render import Renderer, View, annotate, still_view, write_image
 
 #: Frames are this size by default (cheap settings: no shadows, no MSAA).
 VIDEO_HEIGHT, VIDEO_WIDTH = 480, 640
@@ -54,18 +54,6 @@ class EpisodeResult:
         """One line: outcome, time, return, distances."""
         return (f"{self.outcome} after {self.steps} steps ({self.seconds:.1f} s), return {self.ret:.1f}, "
                 f"{self.distance:.1f} m from the goal (started {self.start_distance:.1f} m away)")
-
-
-def outcome_of(reached: bool, fell: bool, unstable: bool, truncated: bool) -> str | None:
-    if reached:
-        return "reached goal"
-    if fell:
-        return "fell"
-    if unstable:
-        return "unstable simulation"
-    if truncated:
-        return "time out"
-    return None
 
 
 class _Writer:
@@ -124,21 +112,21 @@ def follow_view(centre: np.ndarray, heading: float, distance: float) -> View:
 def record_episode(genome, body_cfg, task_cfg, act: Callable[[np.ndarray], np.ndarray], path: str | Path | None, *,
                    seed: int = 0, steps: int | None = None, height: int = VIDEO_HEIGHT, width: int = VIDEO_WIDTH,
                    label: str = "", progress: bool = True, viewer: bool = False, world=None) -> EpisodeResult:
-    """Run one deterministic episode of `genome` under policy `act` and render it.
+    """Run one deterministic episode of `genome` under policy `act` (``sim.episodes.play``) and render it.
 
     Args:
         genome, body_cfg, task_cfg: the body, how it is built, and the lesson (goal distance, angle).
         act: obs (92,) -> action (33,), e.g. ``learn.ppo.load_policy(...)``.
         path: MP4 (or .gif) to write; None with ``viewer=True``.
         seed: seeds the goal's direction and the reset noise.
-        steps: at most this many control steps (default: the task's episode limit).
+        steps: at most this many control steps (default: the task's episode limit; a longer one lifts the limit).
         label: text for the top-left caption (e.g. 'run tiny, generation 4').
         progress: tqdm progress bar on stderr (shown when stderr is a terminal).
         viewer: show the episode in MuJoCo's interactive viewer (needs a display) instead of writing a file.
         world: the world (``world.kinds``; None: flat), its terrain drawn as the episode made it.
     """
     from ..sim.backend import make_backend
-    from ..render import annotate
+    from ..sim.episodes import play
 
     limit = int(steps) if steps is not None else int(task_cfg.max_episode_steps)
     if limit < 1:
@@ -150,100 +138,109 @@ def record_episode(genome, body_cfg, task_cfg, act: Callable[[np.ndarray], np.nd
     sim = make_backend([genome], body_cfg, task_cfg, nthread=0, seed=seed, world=world)
     try:
         obs = sim.reset_env(0)
-        model = sim.model(0)
-        fps = 1.0 / sim.control_dt
-        start = sim.goal_distance(0)
-        data = sim.data(0)
-        goal_dir = sim.goal_position(0) - sim.root_position(0)[0:2]
-        heading = math.atan2(goal_dir[1], goal_dir[0])
-        frame_dist = FOLLOW_ZOOM * still_view(model, data, height, width, math.degrees(heading) + FOLLOW_AZIMUTH,
-                                              FOLLOW_ELEVATION).distance
         if viewer:
-            return _watch(sim, act, obs, limit, fps, start, genome.plan.root)
-
-        writer = _Writer(Path(path), fps)
-        renderer = Renderer(model, height, width, nice=False)
-        stride = max(1, limit // (4 * STRIP_FRAMES))
-        kept: list[np.ndarray] = []
-        ret, outcome, n = 0.0, None, 0
-        look = sim.root_position(0)
-        poster = None
-        bar = None
-        if progress and limit >= 50:
-            from tqdm import tqdm
-
-            bar = tqdm(total=limit + 1, unit="frame", desc="rendering", leave=False, file=sys.stderr,
-                       disable=None, dynamic_ncols=True)
-
-        def shoot(k: int) -> None:
-            nonlocal look, poster
-            d = sim.data(0)
-            look = 0.85 * look + 0.15 * sim.root_position(0)  # smooth the bounce
-            img = renderer.frame(d, camera=follow_view(look, heading, frame_dist))
-            lines = [label] if label else []
-            lines.append(f"t {k / fps:5.1f} s   {sim.goal_distance(0):5.1f} m to goal   return {ret:7.1f}")
-            if outcome:
-                lines.append(outcome)
-            img = annotate(img, lines)
-            writer.add(img)
-            if poster is None:
-                poster = img
-            if k % stride == 0:
-                kept.append(np.ascontiguousarray(img[::2, ::2]))
-            if bar is not None:
-                bar.update(1)
-
+            return _watch(sim, act, obs, limit, genome.plan.root)
+        film = _Film(sim, Path(path), height, width, label, limit, progress)
         try:
-            shoot(0)
-            while n < limit and outcome is None:
-                r = sim.step(np.asarray(act(obs), dtype=np.float64)[None, :])
-                n += 1
-                ret += float(r.reward[0])
-                obs = r.obs[0]
-                outcome = outcome_of(bool(r.reached[0]), bool(r.fell[0]), bool(r.unstable[0]), bool(r.truncated[0]))
-                shoot(n)
+            eps = play(sim, act, obs=obs[None, :], limit=limit, watch=[film])
         finally:
-            if bar is not None:
-                bar.close()
-            renderer.close()
-            writer.close()
-        if outcome is None:
-            outcome = "time out"
-        pick = np.unique(np.linspace(0, len(kept) - 1, min(STRIP_FRAMES, len(kept))).round().astype(int))
-        return EpisodeResult(writer.path, writer.format, n + 1, n, outcome, ret, start, sim.goal_distance(0), fps,
-                             writer.note, poster, [kept[i] for i in pick])
+            film.close()
+        return film.result(sim, eps)
     finally:
         sim.close()
 
 
-def _watch(sim, act, obs, limit: int, fps: float, start: float, root: str) -> EpisodeResult:
+class _Film:
+    """A watcher (``sim.episodes.play``) that films env 0 from a follow camera: a captioned frame after the reset
+    and after every control step, streamed to the video file; keeps the first frame and a strip of stills."""
+
+    def __init__(self, sim, path: Path, height: int, width: int, label: str, limit: int, progress: bool):
+        model, data = sim.model(0), sim.data(0)
+        self.fps = 1.0 / sim.control_dt
+        self.start = sim.goal_distance(0)
+        goal_dir = sim.goal_position(0) - sim.root_position(0)[0:2]
+        self.heading = math.atan2(goal_dir[1], goal_dir[0])
+        self.distance = FOLLOW_ZOOM * still_view(model, data, height, width,
+                                                 math.degrees(self.heading) + FOLLOW_AZIMUTH, FOLLOW_ELEVATION).distance
+        self.writer = _Writer(path, self.fps)
+        self.renderer = Renderer(model, height, width, nice=False)
+        self.label = label
+        self.stride = max(1, limit // (4 * STRIP_FRAMES))
+        self.kept: list[np.ndarray] = []
+        self.look = sim.root_position(0)
+        self.poster = None
+        self.bar = None
+        if progress and limit >= 50:
+            from tqdm import tqdm
+
+            self.bar = tqdm(total=limit + 1, unit="frame", desc="rendering", leave=False, file=sys.stderr,
+                            disable=None, dynamic_ncols=True)
+
+    def __call__(self, sim, eps, r) -> None:
+        k, ret = int(eps.steps[0]), float(eps.returns[0])
+        d = sim.data(0)
+        self.look = 0.85 * self.look + 0.15 * sim.root_position(0)  # smooth the bounce
+        img = self.renderer.frame(d, camera=follow_view(self.look, self.heading, self.distance))
+        lines = [self.label] if self.label else []
+        lines.append(f"t {k / self.fps:5.1f} s   {sim.goal_distance(0):5.1f} m to goal   return {ret:7.1f}")
+        if r is not None and (r.terminated[0] or r.truncated[0]):  # the episode's own end (not a cut at `steps`)
+            lines.append(eps.outcomes[0])
+        img = annotate(img, lines)
+        self.writer.add(img)
+        if self.poster is None:
+            self.poster = img
+        if k % self.stride == 0:
+            self.kept.append(np.ascontiguousarray(img[::2, ::2]))
+        if self.bar is not None:
+            self.bar.update(1)
+
+    def close(self) -> None:
+        if self.bar is not None:
+            self.bar.close()
+        self.renderer.close()
+        self.writer.close()
+
+    def result(self, sim, eps) -> EpisodeResult:
+        n, kept = int(eps.steps[0]), self.kept
+        pick = np.unique(np.linspace(0, len(kept) - 1, min(STRIP_FRAMES, len(kept))).round().astype(int))
+        return EpisodeResult(self.writer.path, self.writer.format, n + 1, n, eps.outcomes[0], float(eps.returns[0]),
+                             self.start, sim.goal_distance(0), self.fps, self.writer.note, self.poster,
+                             [kept[i] for i in pick])
+
+
+def _watch(sim, act, obs, limit: int, root: str) -> EpisodeResult:
     """Play episodes in MuJoCo's passive viewer in real time until it is closed (or `limit` steps in one)."""
     import mujoco.viewer
 
-    model = sim.model(0)
-    data = sim.data(0)
-    ret, n, outcome = 0.0, 0, "stopped"
+    from ..sim.episodes import play
+
+    model, data, fps, start = sim.model(0), sim.data(0), 1.0 / sim.control_dt, sim.goal_distance(0)
     with mujoco.viewer.launch_passive(model, data) as v:
         v.cam.type = mujoco.mjtCamera.mjCAMERA_TRACKING
         v.cam.trackbodyid = mujoco.mj_name2id(model, mujoco.mjtObj.mjOBJ_BODY, root)
         v.cam.distance = 6.0
-        while v.is_running():
-            t0 = time.perf_counter()
-            r = sim.step(np.asarray(act(obs), dtype=np.float64)[None, :])
-            n += 1
-            ret += float(r.reward[0])
-            obs = r.obs[0]
-            done = outcome_of(bool(r.reached[0]), bool(r.fell[0]), bool(r.unstable[0]),
-                              bool(r.truncated[0]) or n >= limit)
+        t0 = [time.perf_counter()]
+
+        def show(sim, eps, r) -> None:
+            if r is None:
+                return
             with v.lock():
                 sim.data(0)  # copies the new state into `data`
             v.sync()
-            if done:
-                outcome = done
-                print(f"episode: {outcome} after {n} steps, return {ret:.1f}; starting another (close the window to stop)")
-                obs, ret, n = sim.reset_env(0), 0.0, 0
-            time.sleep(max(0.0, 1.0 / fps - (time.perf_counter() - t0)))
-    return EpisodeResult(None, "viewer", 0, n, outcome, ret, start, sim.goal_distance(0), fps)
+            time.sleep(max(0.0, 1.0 / fps - (time.perf_counter() - t0[0])))
+            t0[0] = time.perf_counter()
+            if not v.is_running():
+                eps.stop()
+
+        while True:
+            eps = play(sim, act, obs=obs[None, :], limit=limit, watch=[show])
+            if eps.outcomes[0] == "stopped":
+                break
+            print(f"episode: {eps.outcomes[0]} after {eps.steps[0]} steps, return {eps.returns[0]:.1f}; starting "
+                  "another (close the window to stop)")
+            obs = sim.reset_env(0)
+    return EpisodeResult(None, "viewer", 0, int(eps.steps[0]), "stopped", float(eps.returns[0]), start,
+                         sim.goal_distance(0), fps)
 
 
 def world_still(genome, body_cfg, task_cfg, world, path: str | Path, *, seed: int = 0, height: int = 360,
@@ -251,7 +248,6 @@ def world_still(genome, body_cfg, task_cfg, world, path: str | Path, *, seed: in
     """A PNG of `genome` standing at its start in `world`, seen from behind and above, looking toward its goal
     (the episode's terrain as the reset of seed `seed` drew it)."""
     from ..sim.backend import make_backend
-    from .build import _imwrite
 
     sim = make_backend([genome], body_cfg, task_cfg, nthread=0, seed=seed, world=world)
     try:
@@ -265,10 +261,7 @@ def world_still(genome, body_cfg, task_cfg, world, path: str | Path, *, seed: in
         view = View(look, 10.0, math.degrees(heading) + 25.0, -18.0)  # from behind the body, toward the goal
         with Renderer(sim.model(0), height, width, camera=view, nice=True) as r:
             img = r.frame(data)
-        label = f"world: {sim.world.kind}"
-        from ..render import annotate
-
-        _imwrite(Path(path), annotate(img, [label]))
+        write_image(Path(path), annotate(img, [f"world: {sim.world.kind}"]))
         return Path(path)
     finally:
         sim.close()

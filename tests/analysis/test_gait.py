@@ -11,7 +11,7 @@ import yaml
 
 from gaitforge.cli import main
 from gaitforge.errors import UserError
-from gaitforge.report import gait
+from gaitforge.analysis import gait
 
 DT = 0.04
 REST_Z = 0.95
@@ -258,7 +258,7 @@ def run_copy(one_generation_run, tmp_path):
 
 @pytest.mark.slow
 def test_gait_of_a_real_tiny_run(run_copy, tmp_path, capsys):
-    from gaitforge.report.runs import RunData
+    from gaitforge.run.store import RunData
 
     lesson = RunData(run_copy).final_lesson
     assert main(["gait", str(run_copy), "--episodes", "2"]) == 0

@@ -11,7 +11,7 @@ Recording (one sample at reset, then one after every control step; S steps give 
 torso position (its z over the terrain under it, ``Backend.ground_height``), the torso's forward (x) and up
 (z) axes (``Backend.root_pose``), the foot contacts the
 task observes (``Backend.foot_contacts``; the quadruped's FL, FR, BL, BR), the goal, and how the
-episode ended (``video.outcome_of``: 'reached goal', 'fell', 'time out', 'unstable simulation').
+episode ended (``sim.episodes.outcome_of``: 'reached goal', 'fell', 'time out', 'unstable simulation').
 The rest torso height is the torso's height over the terrain at reset.  dt is the control step,
 ``frame_skip * model.opt.timestep`` (0.04 s by default).
 
@@ -326,11 +326,6 @@ def write_json(doc: dict[str, Any], path: str | Path) -> Path:
 
 # --------------------------------------------------------------------------- replay (physics and policy)
 
-def episode_rng_state(seed: int, episode: int) -> dict:
-    """The reset generator's state for episode `episode` of seed `seed`: ``SeedSequence(seed, spawn_key=(i,))``."""
-    return np.random.default_rng(np.random.SeedSequence(seed, spawn_key=(episode,))).bit_generator.state
-
-
 def morph_genome(a, b, u: float):
     """The body a share u in [0, 1] of the way from genome a to b: each scale's log moves linearly, then repaired."""
     from ..body.genome import Genome, repair
@@ -339,52 +334,60 @@ def morph_genome(a, b, u: float):
     return repair(Genome(np.exp((1.0 - u) * np.log(a.scales) + u * np.log(b.scales)), a.plan))
 
 
+def morphing(genome, target, seconds: float):
+    """A watcher (``sim.episodes.play``) that changes env 0's body from `genome` to `target` over `seconds`: after
+    every control step until then it reshapes it (``morph_genome``, ``Backend.reshape``) and the policy sees the
+    current genome."""
+    def watch(sim, eps, r) -> None:
+        k = int(eps.steps[0])
+        if r is not None and (k - 1) * sim.control_dt < seconds:
+            sim.reshape([morph_genome(genome, target, k * sim.control_dt / seconds)])
+            eps.obs = sim.observe(slice(0, 1))
+    return watch
+
+
+class _Track:
+    """A watcher that keeps env 0's torso pose (z over the terrain) and foot contacts after the reset and every step."""
+
+    def __init__(self, genome):
+        folded = genome.plan.placement(genome.scales).folded  # feet folded away (plans/segmented.py) are not feet
+        self.active = [k for k, foot in enumerate(genome.plan.feet) if foot not in folded]
+        self.pose, self.feet, self.goal = [], [], None
+
+    def __call__(self, sim, eps, r) -> None:
+        if r is None:
+            self.goal = sim.goal_position(0)
+        self.pose.append(over_ground(sim))  # (7,) torso position (z over the terrain) and quaternion
+        self.feet.append(sim.foot_contacts(0)[self.active])
+
+
 def replay(genome, body_cfg, task_cfg, act: Callable[[np.ndarray], np.ndarray], episodes: int,
            seed: int = 0, world=None, morph=None) -> list[Trajectory]:
     """Run `episodes` deterministic episodes of `genome` under policy `act` and record them.
 
-    Episode i is seeded from (seed, i) (``episode_rng_state``); every episode runs to its end
+    Episode i is seeded from (seed, i) (``sim.episodes.episode_rng_state``); every episode runs to its end
     (goal, fall, time limit or unstable simulation).  ``morph`` (B, seconds): the body changes shape while it
-    walks, from `genome` to genome B over that many seconds (``morph_genome`` after every control step,
-    ``Backend.reshape``); the policy sees the current genome.
+    walks, from `genome` to genome B over that many seconds (``morphing``).
     """
     from ..sim.backend import make_backend
+    from ..sim.episodes import episode_rng_state, play
     from ..task import goal_reach
-    from .video import outcome_of
 
     if episodes < 1:
         raise ValueError(f"episodes must be >= 1, got {episodes}")
     sim = make_backend([genome], body_cfg, task_cfg, nthread=0, seed=seed, world=world)
-    folded = genome.plan.placement(genome.scales).folded  # feet folded away (plans/segmented.py) are not feet
-    active = [k for k, foot in enumerate(genome.plan.feet) if foot not in folded]
     try:
-        dt = sim.control_dt
         out = []
         for i in range(episodes):
             if morph is not None and i > 0:
                 sim.set_bodies([genome])  # each episode starts from the first body
             sim.set_rng_states([episode_rng_state(seed, i)])
-            obs = sim.reset_env(0)
-            goal = sim.goal_position(0)
-            pose = [over_ground(sim)]  # (7,) torso position (z over the terrain) and quaternion
-            feet = [sim.foot_contacts(0)[active]]
-            outcome = None
-            k = 0
-            while outcome is None:
-                r = sim.step(np.asarray(act(obs), dtype=np.float64)[None, :])
-                obs = r.obs[0]
-                k += 1
-                if morph is not None and (k - 1) * dt < morph[1]:
-                    sim.reshape([morph_genome(genome, morph[0], k * dt / morph[1])])
-                    obs = sim.observe(slice(0, 1))[0]
-                pose.append(over_ground(sim))
-                feet.append(sim.foot_contacts(0)[active])
-                outcome = outcome_of(bool(r.reached[0]), bool(r.fell[0]), bool(r.unstable[0]),
-                                     bool(r.truncated[0]))
-            q = np.asarray(pose)
+            track = _Track(genome)
+            eps = play(sim, act, watch=([] if morph is None else [morphing(genome, *morph)]) + [track])
+            q = np.asarray(track.pose)
             fwd, up = goal_reach.quat_axes(q[:, 3:7])
-            out.append(Trajectory(q[:, 0:3], fwd, up, np.asarray(feet), goal, outcome, dt,
-                                  int(task_cfg.max_episode_steps)))
+            out.append(Trajectory(q[:, 0:3], fwd, up, np.asarray(track.feet), track.goal,
+                                  eps.outcomes[0], sim.control_dt, int(task_cfg.max_episode_steps)))
         return out
     finally:
         sim.close()
@@ -400,11 +403,11 @@ def over_ground(sim) -> np.ndarray:
 def measure_run(run, *, episodes: int = 5, seed: int = 0, lesson: int | None = None) -> dict[str, Any]:
     """The gait document of a run's final policy on its best body.
 
-    `run` is a run directory or a ``runs.RunData``; bad input (run, lesson, episodes, seed, a
+    `run` is a run directory or a ``run.store.RunData``; bad input (run, lesson, episodes, seed, a
     missing or unloadable policy) raises ``UserError`` before any episode runs.
     """
     from ..errors import UserError
-    from .runs import RunData
+    from ..run.store import RunData
 
     if episodes < 1:
         raise UserError(f"--episodes must be >= 1, got {episodes}")

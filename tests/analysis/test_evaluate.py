@@ -8,7 +8,7 @@ import pytest
 
 import gaitforge
 from gaitforge.body.genome import Genome
-from gaitforge.report.gait import LABELS
+from gaitforge.analysis.gait import LABELS
 
 
 @pytest.fixture

@@ -3,7 +3,7 @@
 Deterministic episodes of a run's final policy (``best/policy.zip`` + ``best/vecnormalize.pkl``)
 on a body (``--body best``, ``default`` or a genome JSON file), with goals at ``--goal-distance``
 m within +-``--goal-angle`` deg of the body's forward axis, drawn per episode from
-``SeedSequence(seed, spawn_key=(i,))`` (``gait.episode_rng_state``).  The time limit is that of the
+``SeedSequence(seed, spawn_key=(i,))`` (``sim.episodes.episode_rng_state``).  The time limit is that of the
 run's first lesson at least as far as the goal, or ``--time-limit`` s; beyond every lesson, the farthest
 lesson's time per metre walked to the goal's radius, times the metres to walk.
 
@@ -63,7 +63,7 @@ def load_body(run, body):
     if body == "default":
         return Genome.default(run.cfg.body.body_plan())
     if body.startswith("map:"):  # a cell of a MAP-Elites run's archive
-        from .map import cell_genome
+        from .archive import cell_genome
 
         return check_genome(run, cell_genome(run, body), f"--body {body}")
     try:
@@ -119,12 +119,12 @@ def eval_task(cfg, goal_distance: float, goal_angle: float, time_limit: float | 
 def evaluate(run, *, body="best", goal_distance: float = 15.0, goal_angle: float = 30.0,
              episodes: int = 30, seed: int = 0, time_limit: float | None = None, course: int = 0,
              morph=None, morph_seconds: float = 10.0, policy=None) -> dict[str, Any]:
-    """The evaluation document (module docstring) of run `run` (a path or ``runs.RunData``).
+    """The evaluation document (module docstring) of run `run` (a path or a ``run.store.RunData``).
 
     course > 0: each episode is a course of that many goals (``run_courses``).  morph: a genome file or Genome
     the body turns into, from ``body``, over ``morph_seconds``.  policy: (act, which) already loaded."""
+    from ..run.store import RunData
     from .gait import classify, episode_metrics, replay, run_label
-    from .runs import RunData
 
     check_episode_args(goal_distance=goal_distance, goal_angle=goal_angle, episodes=episodes,
                        time_limit=time_limit, course=course, morph_seconds=morph_seconds)
@@ -172,12 +172,10 @@ def run_courses(run, genome, act, which: str, task, waypoints: int, courses: int
     episode's (``goal_distance``, ``goal_angle``); when one is reached the next appears at a bearing uniform in
     +-180 deg of the torso's heading and a distance uniform over the run's lessons' range, drawn from
     ``SeedSequence([seed, course, 'cour'])``.  Each goal has the time limit of the farthest one; a fall ends the
-    course.  Course c's start is episode c's of a single-goal evaluation (``gait.episode_rng_state``)."""
+    course.  Course c's start is episode c's of a single-goal evaluation (``sim.episodes.episode_rng_state``)."""
     from dataclasses import replace
 
     from ..sim.backend import make_backend
-    from .gait import episode_rng_state
-    from .video import outcome_of
 
     cfg = run.cfg
     dists = [les.distance for les in cfg.lesson_list()]
@@ -185,28 +183,8 @@ def run_courses(run, genome, act, which: str, task, waypoints: int, courses: int
     task = replace(task, max_episode_steps=max(task.max_episode_steps, _time_limit_steps(cfg, hi, None)))
     sim = make_backend([genome], cfg.body_config(), task, nthread=0, seed=seed, textures=False,
                        world=cfg.world_model())
-    per = []
     try:
-        for c in range(courses):
-            sim.set_rng_states([episode_rng_state(seed, c)])
-            obs = sim.reset_env(0)
-            rng = np.random.default_rng(np.random.SeedSequence([seed, c, 0x636F7572]))  # 'cour'
-            reached, steps, end = 0, 0, None
-            while end is None:
-                r = sim.step(np.asarray(act(obs), dtype=np.float64)[None, :])
-                obs, steps = r.obs[0], steps + 1
-                if r.reached[0]:
-                    reached += 1
-                    if reached == waypoints:
-                        end = "completed"
-                        break
-                    w, x, y, z = sim.root_pose(0)[3:7]
-                    yaw = math.atan2(2.0 * (x * y + w * z), 1.0 - 2.0 * (y * y + z * z))
-                    d, b = rng.uniform(lo, hi), yaw + math.radians(rng.uniform(-180.0, 180.0))
-                    obs = sim.set_goal(0, sim.root_pose(0)[0:2] + d * np.array([math.cos(b), math.sin(b)]))
-                else:
-                    end = outcome_of(False, bool(r.fell[0]), bool(r.unstable[0]), bool(r.truncated[0]))
-            per.append({"waypoints_reached": reached, "outcome": end, "duration_s": round(steps * sim.control_dt, 6)})
+        per = [_course(sim, act, seed, c, waypoints, lo, hi) for c in range(courses)]
     finally:
         sim.close()
     done = [p for p in per if p["outcome"] == "completed"]
@@ -221,6 +199,31 @@ def run_courses(run, genome, act, which: str, task, waypoints: int, courses: int
         "falls": round(sum(p["outcome"] == "fell" for p in per) / courses, 6),
         "per_course": per,
     }
+
+
+def _course(sim, act, seed: int, c: int, waypoints: int, lo: float, hi: float) -> dict[str, Any]:
+    """Course c (``run_courses``): one episode per goal (``sim.episodes.play``), each but the first going on from
+    where the last one reached its goal."""
+    from ..sim.episodes import episode_rng_state, play
+
+    sim.set_rng_states([episode_rng_state(seed, c)])
+    rng = np.random.default_rng(np.random.SeedSequence([seed, c, 0x636F7572]))  # 'cour'
+    obs, reached, steps = None, 0, 0
+    while True:
+        eps = play(sim, act, obs=obs)
+        steps += int(eps.steps[0])
+        if eps.outcomes[0] != "reached goal":
+            end = eps.outcomes[0]
+            break
+        reached += 1
+        if reached == waypoints:
+            end = "completed"
+            break
+        w, x, y, z = sim.root_pose(0)[3:7]
+        yaw = math.atan2(2.0 * (x * y + w * z), 1.0 - 2.0 * (y * y + z * z))
+        d, b = rng.uniform(lo, hi), yaw + math.radians(rng.uniform(-180.0, 180.0))
+        obs = sim.set_goal(0, sim.root_pose(0)[0:2] + d * np.array([math.cos(b), math.sin(b)]))[None, :]
+    return {"waypoints_reached": reached, "outcome": end, "duration_s": round(steps * sim.control_dt, 6)}
 
 
 def describe_courses(doc: dict[str, Any]) -> str:
@@ -263,111 +266,3 @@ def describe(doc: dict[str, Any]) -> str:
             f"  progress in the second half {100 * doc['late_progress_share']:.0f} %, torso at "
             f"{doc['torso_height_rel']:.2f} of its height, tilted {doc['tilt_deg']:.0f} deg; gait: {doc['label']} "
             f"({', '.join(f'{k} {v}' for k, v in doc['labels'].items())})")
-
-
-def add_eval_commands(sub) -> None:
-    """Add ``eval`` (and ``map``, the evaluation of a MAP-Elites archive) to the ``gaitforge`` parser's subcommands."""
-    from ..errors import seed_arg
-
-    e = sub.add_parser(
-        "eval", help="deterministic episodes of a run's final policy on goals it may never have seen: arrivals, "
-                     "falls, time to goal, gait",
-        description="Replay N deterministic episodes of a run's final policy on a body, with goals at a distance "
-                    "and within an angle you choose, and report arrivals, falls, median time to goal, speed "
-                    "towards the goal, the share of progress made in the second half (a lunge shows near 0), "
-                    "torso height and tilt, and the gait label.")
-    e.add_argument("run", metavar="RUN", help="run directory")
-    e.add_argument("--body", default="best", metavar="best|default|map:I,J|GENOME.json",
-                   help="the run's best body (default), the default body, cell (I, J) of a MAP-Elites run's archive, "
-                        "or a genome file")
-    e.add_argument("--goal-distance", type=float, default=15.0, metavar="M", help="m from the start (default 15)")
-    e.add_argument("--goal-angle", type=float, default=30.0, metavar="DEG",
-                   help="goals drawn uniformly within +-DEG of the forward axis (default 30)")
-    e.add_argument("--episodes", type=int, default=30, metavar="N", help="episodes (default 30)")
-    e.add_argument("--seed", type=seed_arg, default=0, help="episode i's goal and reset noise come from (seed, i)")
-    e.add_argument("--time-limit", type=float, metavar="S",
-                   help="episode limit in s (default: that of the run's first lesson at least this far; beyond "
-                        "every lesson, the farthest one's time per metre walked, scaled to the distance)")
-    e.add_argument("--json", metavar="FILE", help="also write the figures as JSON")
-    e.add_argument("--course", type=int, metavar="N",
-                   help="each episode a course of N goals in a row: when one is reached the next appears at any "
-                        "bearing, at a distance within the run's lessons' range; reports the share of courses "
-                        "completed (courses_completed) and the goals reached")
-    e.add_argument("--bodies", metavar="DIR|FILE.jsonl|random:N",
-                   help="evaluate every body of a set (genome files in a folder, a JSONL file, or the N bodies "
-                        "'gaitforge body --random N --seed S' draws, S from --seed): a table per body, the share of "
-                        "bodies walked (>= 80 %% arrivals) and each body's distance to the nearest trained body")
-    e.add_argument("--figure", metavar="FILE.png",
-                   help="with --bodies: the zero-shot curve, arrivals against that distance (default: beside --json)")
-    e.add_argument("--morph", metavar="A.json:B.json",
-                   help="the body changes shape while it walks, from genome A to genome B (the policy is told the "
-                        "current genome); 'best' and 'default' may stand for a genome file")
-    e.add_argument("--morph-seconds", type=float, default=10.0, metavar="T",
-                   help="seconds the --morph takes (default 10)")
-    e.add_argument("--genome-obs", choices=("actual", "mean"), default="actual",
-                   help="with --bodies: 'mean' holds the observation's genome columns at the trained bodies' mean "
-                        "(an ablation: does the policy read the body?)")
-    e.add_argument("--jobs", type=int, default=1, metavar="N",
-                   help="with --bodies: N worker processes (default 1; the figures are the same for any N)")
-    e.add_argument("--no-progress", action="store_true", help="no progress bar (--bodies)")
-    e.set_defaults(func=_eval)
-    from .map import add_map_command  # gaitforge map: a MAP-Elites run's archive judged by the final policy
-
-    add_map_command(sub)
-
-
-def _eval(args) -> int:
-    import json
-
-    from ..run.store import atomic_write
-
-    out = Path(args.json) if args.json else None
-    if out is not None and out.is_dir():
-        raise UserError(f"--json {out} is a directory")
-    if args.course is not None and args.course < 1:
-        raise UserError(f"--course must be a whole number of goals >= 1, got {args.course}")
-    given = [f for f, v in (("--course", args.course), ("--bodies", args.bodies), ("--morph", args.morph)) if v]
-    if len(given) > 1:
-        raise UserError(f"{' and '.join(given)} go one at a time")
-    if (args.figure or args.genome_obs != "actual" or args.jobs != 1) and not args.bodies:
-        raise UserError("--figure, --genome-obs and --jobs go with --bodies")
-    if args.bodies:
-        from .bodies import describe_bodies, evaluate_bodies, plot_zero_shot
-
-        doc = evaluate_bodies(args.run, args.bodies, seed=args.seed, goal_distance=args.goal_distance,
-                              goal_angle=args.goal_angle, episodes=args.episodes, time_limit=args.time_limit,
-                              progress=not args.no_progress, genome_obs=args.genome_obs, jobs=args.jobs)
-        print(describe_bodies(doc))
-        fig = Path(args.figure) if args.figure else (out.with_suffix(".png") if out is not None else None)
-        if fig is not None:
-            try:
-                print(f"wrote {plot_zero_shot([doc], fig)}")
-            except OSError as e:
-                raise UserError(f"cannot write {fig}: {e.strerror or e}") from None
-    elif args.course:
-        from .evaluate import describe_courses
-
-        doc = evaluate(args.run, body=args.body, goal_distance=args.goal_distance, goal_angle=args.goal_angle,
-                       episodes=args.episodes, seed=args.seed, time_limit=args.time_limit, course=args.course)
-        print(describe_courses(doc))
-    else:
-        morph = None
-        if args.morph:
-            parts = args.morph.split(":")
-            if len(parts) != 2 or not all(parts):
-                raise UserError(f"--morph {args.morph}: expected A.json:B.json")
-            if args.body != "best":
-                raise UserError("--morph names its first body itself: leave --body out")
-            args.body, morph = parts
-        doc = evaluate(args.run, body=args.body, goal_distance=args.goal_distance, goal_angle=args.goal_angle,
-                       episodes=args.episodes, seed=args.seed, time_limit=args.time_limit, morph=morph,
-                       morph_seconds=args.morph_seconds)
-        print(describe(doc))
-    if out is not None:
-        try:
-            out.parent.mkdir(parents=True, exist_ok=True)
-            atomic_write(out, json.dumps(doc, indent=2) + "\n")
-        except OSError as e:
-            raise UserError(f"cannot write {out}: {e.strerror or e}") from None
-        print(f"wrote {out}")
-    return 0

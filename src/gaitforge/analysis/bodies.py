@@ -131,7 +131,7 @@ def _body_figures(job) -> dict[str, Any]:
     """One body's figures in a worker process: (run path, genome mapping, evaluate's arguments, genome_obs)."""
     from ..body.genome import Genome
     from .evaluate import evaluate
-    from .runs import RunData
+    from ..run.store import RunData
 
     path, genome, kwargs, genome_obs = job
     run = RunData(path)
@@ -149,7 +149,7 @@ def evaluate_bodies(run, spec: str, *, seed: int = 0, goal_distance: float = 15.
     if jobs < 1:
         raise UserError(f"--jobs must be >= 1, got {jobs}")
     from .evaluate import check_episode_args, check_genome, eval_task, evaluate, check_policy_fits
-    from .runs import RunData
+    from ..run.store import RunData
 
     check_episode_args(goal_distance=goal_distance, goal_angle=goal_angle, episodes=episodes, time_limit=time_limit)
     if not isinstance(run, RunData):
@@ -212,6 +212,39 @@ def describe_bodies(doc: dict[str, Any]) -> str:
                  f"walked (>= {100 * WALKED:.0f} % arrivals) {100 * doc['walked']:.0f} %, median arrivals "
                  f"{100 * doc['median_arrivals']:.0f} %, median falls {100 * doc['median_falls']:.0f} %")
     return "\n".join(lines)
+
+
+def judge_archive(run, arch: dict[str, Any], *, episodes: int, seed: int, progress: bool = False) -> list[dict[str, Any]]:
+    """Every elite of a MAP-Elites archive (``archive.read_archive``) in ``episodes`` deterministic episodes of the final
+    policy (``evaluate.evaluate``: goals 15 m away within +-30 deg, episode i seeded by (seed, i)): archive.jsonl's
+    rows, ``index`` [I, J] (I along the first descriptor), ``descriptors``, ``genome``, ``id`` (its individual in
+    population.jsonl), ``fitness`` (the archive's objective), ``arrivals``, ``falls``, ``speed`` (m/s towards the
+    goal), ``label`` (the gait label)."""
+    from .archive import design_genome
+    from .evaluate import evaluate
+
+    policy = run.load_policy()
+    cells = arch["cells"]
+    bar = None
+    if progress:
+        from tqdm import tqdm
+
+        bar = tqdm(total=len(cells), unit="cell", desc="map", dynamic_ncols=True)
+    rows = []
+    try:
+        for c in cells:
+            g = design_genome(run, c["design"])
+            doc = evaluate(run, body=g, episodes=episodes, seed=seed, policy=policy)
+            rows.append({"index": [int(v) for v in c["index"]], "descriptors": [float(v) for v in c["descriptors"]],
+                         "genome": g.to_dict(), "id": int(c["id"]), "fitness": float(c["objective"]),
+                         "arrivals": doc["arrivals"], "falls": doc["falls"], "speed": doc["speed_to_goal_mps"],
+                         "label": doc["label"]})
+            if bar:
+                bar.update(1)
+    finally:
+        if bar:
+            bar.close()
+    return rows
 
 
 def plot_zero_shot(docs: list[dict[str, Any]], out: Path, labels: list[str] | None = None) -> Path:

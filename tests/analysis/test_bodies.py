@@ -7,9 +7,9 @@ import pytest
 
 from gaitforge.body.genome import Genome, repair, sample_mutated_default
 from gaitforge.body.plan import get_plan
-from gaitforge.report.bodies import evaluate_bodies, train_distance, trained_genomes
-from gaitforge.report.evaluate import evaluate
-from gaitforge.report.runs import RunData
+from gaitforge.analysis.bodies import evaluate_bodies, train_distance, trained_genomes
+from gaitforge.analysis.evaluate import evaluate
+from gaitforge.run.store import RunData
 
 
 def _write_bodies(folder, genomes):
@@ -90,7 +90,7 @@ def test_a_course_moves_the_goal_when_it_is_reached(near_run, tiny_run):
 
 
 def test_a_morph_is_told_to_the_policy_and_ends_in_the_second_body(tiny_run, tmp_path):
-    from gaitforge.report.gait import morph_genome
+    from gaitforge.analysis.gait import morph_genome
 
     a, b = Genome.default(), sample_mutated_default(np.random.default_rng(3))
     assert morph_genome(a, b, 0.0) == a and morph_genome(a, b, 1.0) == repair(b)
@@ -151,7 +151,7 @@ def test_bad_bodies_course_and_morph_input_is_one_line_and_runs_nothing(tiny_run
 
 
 def test_the_genome_ablation_feeds_the_trained_mean_and_changes_only_those_columns(tiny_run):
-    from gaitforge.report.bodies import genome_blind
+    from gaitforge.analysis.bodies import genome_blind
     from gaitforge.task.walk import genome_features, observation_structure
 
     run = RunData(tiny_run)
