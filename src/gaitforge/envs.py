@@ -63,7 +63,7 @@ def make_goal_reach(genome: Any = None, preset: str | None = None, run: str | Pa
         goal_distance, max_goal_angle, goal_radius, max_episode_steps: override the lesson's (m, deg, m, steps).
         seed, render_mode, width, height: as ``GoalReachEnv``.
     """
-    from .run.config import ConfigError, RunConfig, resolve
+    from .run.config import ConfigError, resolve
     from .sim.gym_env import GoalReachEnv
 
     if run is not None:

@@ -13,7 +13,6 @@ from __future__ import annotations
 
 import math
 import os
-from dataclasses import replace
 from pathlib import Path
 
 from .errors import UserError, seed_arg
@@ -51,8 +50,6 @@ def observation_table(cfg, plan) -> dict[str, slice]:
 
 
 def export(args) -> int:
-    import numpy as np
-
     from .analysis.evaluate import check_policy_fits, eval_task, load_body
     from .run.store import RunData
 
@@ -110,25 +107,8 @@ def export(args) -> int:
             notes.append(f"wrote {outs['gltf']}: {rec.model.nbody} nodes, {len(rec.times)} frames at "
                          f"{1 / rec.dt:g} Hz")
         if outs["onnx"] is not None:
-            import mujoco
-
-            from .media.onnx_export import export_onnx, onnx_actions, sidecar as sidecar_doc, write_sidecar
-
-            z, vn, _ = policy
-            tmp = stage(outs["onnx"])
-            sizes = export_onnx(z, vn, tmp)
-            err = float(np.max(np.abs(onnx_actions(tmp)(rec.obs) - act(rec.obs))))
-            if not err <= 1e-5:
-                raise RuntimeError(f"the ONNX graph's actions differ from the policy's by {err:.3g}")
-            names = [mujoco.mj_id2name(rec.model, mujoco.mjtObj.mjOBJ_ACTUATOR, i) for i in range(rec.model.nu)]
-            if len(names) != sizes["nu"]:  # muscles: two actuators per action; name the hinges instead
-                names = [mujoco.mj_id2name(rec.model, mujoco.mjtObj.mjOBJ_JOINT, j) for j in range(rec.model.njnt)
-                         if rec.model.jnt_type[j] == mujoco.mjtJoint.mjJNT_HINGE][:sizes["nu"]]
-            write_sidecar(sidecar_doc(observation_table(cfg, genome.plan), names, run=run.name,
-                                      control_dt=rec.dt, normalised=vn is not None), stage(sidecar))
-            notes.append(f"wrote {outs['onnx']} ({sizes['obs_size']} observations -> {sizes['nu']} actions; "
-                         f"onnxruntime agrees with the policy within {err:.1e} on the episode's "
-                         f"{len(rec.obs)} observations) and {sidecar}")
+            notes.append(_write_onnx(policy, act, rec, cfg, genome, run.name, stage(outs["onnx"]), stage(sidecar),
+                                     outs["onnx"], sidecar))
         if outs["mjcf"] is not None:
             from .world.scene import export_mjcf
 
@@ -142,6 +122,31 @@ def export(args) -> int:
             tmp.unlink(missing_ok=True)
     print("\n".join(notes))
     return 0
+
+
+def _write_onnx(policy, act, rec, cfg, genome, run_name: str, tmp: Path, side_tmp: Path, onnx: Path,
+                sidecar: Path) -> str:
+    """The policy as ONNX at ``tmp`` and its observation table at ``side_tmp``, checked against the policy's actions
+    on the episode's observations; the line that says so."""
+    import mujoco
+    import numpy as np
+
+    from .media.onnx_export import export_onnx, onnx_actions, sidecar as sidecar_doc, write_sidecar
+
+    z, vn, _ = policy
+    sizes = export_onnx(z, vn, tmp)
+    err = float(np.max(np.abs(onnx_actions(tmp)(rec.obs) - act(rec.obs))))
+    if not err <= 1e-5:
+        raise RuntimeError(f"the ONNX graph's actions differ from the policy's by {err:.3g}")
+    names = [mujoco.mj_id2name(rec.model, mujoco.mjtObj.mjOBJ_ACTUATOR, i) for i in range(rec.model.nu)]
+    if len(names) != sizes["nu"]:  # muscles: two actuators per action; name the hinges instead
+        names = [mujoco.mj_id2name(rec.model, mujoco.mjtObj.mjOBJ_JOINT, j) for j in range(rec.model.njnt)
+                 if rec.model.jnt_type[j] == mujoco.mjtJoint.mjJNT_HINGE][:sizes["nu"]]
+    write_sidecar(sidecar_doc(observation_table(cfg, genome.plan), names, run=run_name,
+                              control_dt=rec.dt, normalised=vn is not None), side_tmp)
+    return (f"wrote {onnx} ({sizes['obs_size']} observations -> {sizes['nu']} actions; "
+            f"onnxruntime agrees with the policy within {err:.1e} on the episode's "
+            f"{len(rec.obs)} observations) and {sidecar}")
 
 
 def add_export_command(sub) -> None:

@@ -70,3 +70,35 @@ def test_a_collected_run_opens_without_its_population_and_cannot_be_resumed(tmp_
         with pytest.raises(RunDirError, match=f"is missing {name}"):
             RunDir.open(rd.path)
         (rd.path / f"{name}.away").rename(rd.path / name)
+
+
+def test_the_reader_parses_a_run_names_its_best_body_and_its_policy_files(tmp_path):
+    """RunData, the one reader after training: the tables as numbers, the best body and where it came from (the
+    champion when best/champion.json says so), the generations' fittest, and a one-line error for what is missing."""
+    from gaitforge.body.genome import Genome
+    from gaitforge.errors import UserError
+    from gaitforge.run.config import resolve
+    from gaitforge.run.store import RunData
+
+    cfg = resolve("tiny", None, [])
+    rd = RunDir.create(tmp_path / "run", cfg.to_dict(), "tiny")
+    rd.unlock()
+    plan = cfg.body.body_plan()
+    bodies = [Genome.default(plan), Genome(Genome.default(plan).scales * 1.1, plan)]
+    for gen in (0, 1):
+        recs = [{"generation": gen, "id": 2 * gen + k, "parents": [], "genome": g.to_dict(), "fitness": float(k + gen),
+                 "elite": False, "episodes": 1, "reached_goal": 0} for k, g in enumerate(bodies)]
+        rd.append_generation(dict(zip(METRIC_COLUMNS, _row(gen))), recs, {**recs[1], "genome": bodies[1].to_dict()})
+    run = RunData(rd.path)
+    assert run.steps == 800 and run.generations == [0, 1] and run.preset == "tiny" and run.status == "running"
+    assert run.best_genome().genome == bodies[1] and run.best_genome().fitness == 2.0  # the last history record
+    assert run.generation_best(0).genome == bodies[1] and run.generation_best(0).ident == 1
+    bodies[0].save(rd.path / "best" / "genome.json")
+    (rd.path / "best" / "champion.json").write_text("{}")
+    assert RunData(rd.path).best_genome().title == "champion, end of run"
+    with pytest.raises(UserError, match="has no generation 7 .generations: 0..1."):
+        run.generation_best(7)
+    with pytest.raises(UserError, match=r"has no trained policy yet \(no best/policy.zip\)"):
+        run.policy_files()
+    (rd.path / "best" / "policy.zip").write_bytes(b"")
+    assert run.policy_files() == (rd.path / "best" / "policy.zip", None, "final policy")

@@ -214,12 +214,11 @@ def describe_bodies(doc: dict[str, Any]) -> str:
     return "\n".join(lines)
 
 
-def judge_archive(run, arch: dict[str, Any], *, episodes: int, seed: int, progress: bool = False) -> list[dict[str, Any]]:
-    """Every elite of a MAP-Elites archive (``archive.read_archive``) in ``episodes`` deterministic episodes of the final
-    policy (``evaluate.evaluate``: goals 15 m away within +-30 deg, episode i seeded by (seed, i)): archive.jsonl's
-    rows, ``index`` [I, J] (I along the first descriptor), ``descriptors``, ``genome``, ``id`` (its individual in
-    population.jsonl), ``fitness`` (the archive's objective), ``arrivals``, ``falls``, ``speed`` (m/s towards the
-    goal), ``label`` (the gait label)."""
+def judge_archive(run, arch: dict[str, Any], *, episodes: int, seed: int,
+                  progress: bool = False) -> list[dict[str, Any]]:
+    """Every elite of a MAP-Elites archive (``archive.read_archive``) in ``episodes`` deterministic episodes of the
+    final policy (``evaluate.evaluate``: goals 15 m away within +-30 deg, episode i seeded by (seed, i)):
+    archive.jsonl's rows (their keys: ``report/map.py``)."""
     from .archive import design_genome
     from .evaluate import evaluate
 

@@ -21,7 +21,6 @@ Figures (``evaluate``; JSON with ``--json FILE``):
 from __future__ import annotations
 
 import math
-from pathlib import Path
 from typing import Any
 
 import numpy as np

@@ -187,24 +187,8 @@ def build_report(paths: list[str | Path], out: str | Path, *, video: bool = True
             plots.genome_evolution(r, outdir / f"{r.slug}_genome_evolution.png")
 
     # ---------------- bodies
-    default = Body(Genome.default(), "default body (every scale 1)")
-    per_run: dict[str, list[tuple[str, list[tuple[Body, str]]]]] = {}
-    todo: list[tuple[Body, str]] = [(default, "body_default.png")]
-    for r in runs:
-        first = r.first_generation()
-        groups = [("default body", [(default, "body_default.png")])]
-        fin = r.best_genome()
-        if fin is not None:
-            groups.append(("the best body at the end", [(fin, f"{r.slug}_best_final.png")]))
-        if first:
-            groups.append((f"sample mutations: generation {first[0].generation}'s bodies",
-                           [(b, f"{r.slug}_gen{b.generation}_id{b.ident}.png") for b in first]))
-        miles = r.milestones(milestones)
-        if miles:
-            groups.append(("the best body at milestones",
-                           [(b, f"{r.slug}_best_gen{b.generation}.png") for b in miles]))
-        per_run[r.slug] = groups
-        todo += [it for _, items in groups for it in items]
+    per_run = {r.slug: _gallery(r, milestones) for r in runs}
+    todo = [it for groups in per_run.values() for _, items in groups for it in items]  # each still once, by name
     n = len({name for _, name in todo})
     log(f"rendering {n} bod{'y' if n == 1 else 'ies'} ...")
     body_cfg = runs[0].cfg.body_config()  # only the shape matters for a still
@@ -244,15 +228,7 @@ def build_report(paths: list[str | Path], out: str | Path, *, video: bool = True
             from ..media.replay import replay_section  # the glTF walk in three.js (issue 31)
 
             chunks.append(replay_section(r, outdir, seed=seed, steps=video_steps, milestones=milestones, log=log))
-        chunks.append("<h3>Bodies</h3><p class='note'>All stills share one camera distance, so sizes compare "
-                     "(checker squares are 0.5 m). Genome tables: scales per section, x lateral, y along the "
-                     "capsule, z; red above 1, blue below.</p><div class='gallery'>")
-        for title, items in per_run[r.slug]:
-            chunks.append(f"<div class='group'><h4>{_e(title)}</h4><div class='row'>"
-                         + "".join(card(stills[n]) for _, n in items) + "</div></div>")
-        if len(per_run[r.slug]) == 1:
-            chunks.append("<p class='note'>No generation finished yet.</p>")
-        chunks.append("</div>")
+        chunks += _gallery_html(per_run[r.slug], stills)
         chunks.append("<h3>Genome over generations</h3>")
         chunks.append(f"<img class='chart' src='{_e(r.slug)}_genome_evolution.png' alt='genome evolution' "
                      "width='1200' height='560'>" if r.population else "<p class='note'>No generation yet.</p>")
@@ -260,6 +236,12 @@ def build_report(paths: list[str | Path], out: str | Path, *, video: bool = True
                  f"in {time.perf_counter() - t0:.0f} s.</p></body></html>")
     index = outdir / "index.html"
     index.write_text("\n".join(chunks))
+    (outdir / "report.json").write_text(json.dumps(_facts(runs, per_run, episodes), indent=2) + "\n")
+    return index
+
+
+def _facts(runs: list[RunData], per_run, episodes: dict[str, dict]) -> dict:
+    """report.json: per run its summary, lesson table, stills and video episode."""
     facts = {"format": "gaitforge.report", "version": 1, "runs": []}
     for r in runs:
         facts["runs"].append({
@@ -270,8 +252,40 @@ def build_report(paths: list[str | Path], out: str | Path, *, video: bool = True
             "stills": {title: [n for _, n in items] for title, items in per_run[r.slug]},
             "video": episodes.get(r.slug),
         })
-    (outdir / "report.json").write_text(json.dumps(facts, indent=2) + "\n")
-    return index
+    return facts
+
+
+def _gallery(r: RunData, milestones: int) -> list[tuple[str, list[tuple[Body, str]]]]:
+    """The run's bodies to show, in groups (title, [(body, still file name)]): the default body, the best at the end,
+    the first generation's and the best at ``milestones`` generations."""
+    default = Body(Genome.default(), "default body (every scale 1)")
+    first = r.first_generation()
+    groups = [("default body", [(default, "body_default.png")])]
+    fin = r.best_genome()
+    if fin is not None:
+        groups.append(("the best body at the end", [(fin, f"{r.slug}_best_final.png")]))
+    if first:
+        groups.append((f"sample mutations: generation {first[0].generation}'s bodies",
+                       [(b, f"{r.slug}_gen{b.generation}_id{b.ident}.png") for b in first]))
+    miles = r.milestones(milestones)
+    if miles:
+        groups.append(("the best body at milestones",
+                       [(b, f"{r.slug}_best_gen{b.generation}.png") for b in miles]))
+    return groups
+
+
+def _gallery_html(groups, stills: dict[str, Still]) -> list[str]:
+    """The HTML of a run's gallery (``_gallery``'s groups, each still a card)."""
+    chunks = ["<h3>Bodies</h3><p class='note'>All stills share one camera distance, so sizes compare "
+              "(checker squares are 0.5 m). Genome tables: scales per section, x lateral, y along the "
+              "capsule, z; red above 1, blue below.</p><div class='gallery'>"]
+    for title, items in groups:
+        chunks.append(f"<div class='group'><h4>{_e(title)}</h4><div class='row'>"
+                      + "".join(card(stills[n]) for _, n in items) + "</div></div>")
+    if len(groups) == 1:
+        chunks.append("<p class='note'>No generation finished yet.</p>")
+    chunks.append("</div>")
+    return chunks
 
 
 def _walk_section(r: RunData, outdir: Path, record_episode, video_steps, seed, progress, log) -> tuple[str, dict | None]:

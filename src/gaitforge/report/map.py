@@ -3,8 +3,8 @@
 A MAP-Elites run (``search.algorithm: map_elites``, ``--preset map``) keeps the fittest body of each cell of a
 grid of two body descriptors (``evolve/map_elites.py``; the descriptors: ``run/design.py``).  Each elite's
 fitness is what it scored under the policy of its own generation; here every elite walks ``--episodes``
-deterministic episodes of the final policy (``analysis.bodies.judge_archive``: goals 15 m away within +-30 deg, episode i
-seeded by (seed, i)), and ``RUN/map/`` gets:
+deterministic episodes of the final policy (``analysis.bodies.judge_archive``: goals 15 m away within +-30 deg,
+episode i seeded by (seed, i)), and ``RUN/map/`` gets:
 
 - ``archive.jsonl``: a row per occupied cell, by grid index: ``index`` [I, J] (I along the first descriptor),
   ``descriptors``, ``genome``, ``id`` (its individual in population.jsonl), ``fitness`` (the archive's objective),
