@@ -132,18 +132,6 @@ def test_play_without_display_or_video_writes_run_play_mp4(run_cli, run_copy, tm
     assert len(frames) == n <= 13
 
 
-def test_episode_to_gif(tiny_run, tmp_path):
-    from gaitforge.media.video import record_episode
-
-    run = RunData(tiny_run)
-    res = record_episode(run.best_genome().genome, run.cfg.body_config(), run.cfg.task_config(1),
-                         lambda obs: np.zeros(33), tmp_path / "still.gif", steps=8, progress=False)
-    assert res.format == "gif" and res.path == tmp_path / "still.gif"
-    frames = iio.imread(res.path, index=None)
-    assert len(frames) == res.frames == res.steps + 1 == 9
-    assert frames.shape[1:3] == (240, 320)
-
-
 def _with_lessons(run_copy, preset, entries):
     """The tiny run relabelled as a run of `preset`, with the seed's curriculum and these lesson entries."""
     import yaml

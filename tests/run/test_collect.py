@@ -105,7 +105,7 @@ def test_collect_again_is_idempotent_and_follows_the_run(tiny_run, tmp_path, cap
     assert not (out / "r" / "population.jsonl").exists()
     capsys.readouterr()
     # bad input: one line, exit 2, nothing written
-    assert "not a run directory (no run.json)" in one_line_error(["collect", run, tmp_path, "--out", tmp_path / "o"])
+    assert "is not a gaitforge run (no run.json)" in one_line_error(["collect", run, tmp_path, "--out", tmp_path / "o"])
     assert "the same name" in one_line_error(["collect", run, run, "--out", tmp_path / "o"])
     assert "is its own copy" in one_line_error(["collect", out / "r", "--out", out])
     (tmp_path / "a_file").write_text("x")

@@ -29,7 +29,7 @@ import zipfile
 from pathlib import Path
 
 from ..errors import UserError
-from .store import FORMAT, FORMAT_VERSION, RunDirError, read_meta
+from .store import RunDir, RunDirError
 
 #: A run's small files, relative to its directory: everything a collected run keeps (when the run has it).
 SMALL_FILES = (
@@ -109,7 +109,7 @@ def collect(runs: list[str | Path], out: str | Path, population: bool = False) -
     for r in runs:
         p = Path(r)
         try:
-            read_meta(p, "run.json", FORMAT, FORMAT_VERSION, RunDirError, "a run directory")
+            RunDir.open(p)
         except RunDirError as e:
             raise UserError(str(e)) from None
         name = p.resolve().name
