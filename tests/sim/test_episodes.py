@@ -1,9 +1,10 @@
 """The one episode loop (sim.episodes.play): ends, returns, watchers, limits, on a scripted backend and a real one."""
 
+from types import SimpleNamespace
+
 import numpy as np
 import pytest
 
-from gaitforge.sim.backend import StepResult
 from gaitforge.sim.episodes import OUTCOMES, Episodes, episode_rng_state, outcome_of, play
 
 
@@ -21,12 +22,13 @@ class Scripted:
     def step(self, action):
         self.actions.append(np.array(action))
         self.k += 1
-        f = np.zeros((self.n, 5), bool)
+        f = np.zeros((5, self.n), bool)  # reached, fell, terminated, truncated, unstable (as a StepResult's)
         for i, (end, (reached, fell, unstable)) in enumerate(zip(self.ends, self.flags)):
             if self.k == end:
-                f[i] = reached, fell, reached or fell, unstable or not (reached or fell), unstable
-        obs = np.full((self.n, 3), float(self.k), dtype=np.float32)
-        return StepResult(obs, np.full((self.n, 1), float(self.k)), f)
+                f[:, i] = reached, fell, reached or fell, unstable or not (reached or fell), unstable
+        return SimpleNamespace(obs=np.full((self.n, 3), float(self.k), dtype=np.float32),
+                               reward=np.full(self.n, float(self.k)), reached=f[0], fell=f[1], terminated=f[2],
+                               truncated=f[3], unstable=f[4])
 
 
 def test_each_env_ends_on_its_own_step_with_its_outcome_and_the_rewards_up_to_it():
