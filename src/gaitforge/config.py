@@ -1,7 +1,7 @@
 """Config dataclasses from plain dicts, in one place: keys and types checked per field, errors by dotted key.
 
 Every package owns its config dataclass (``body.builder.BodyConfig``, ``evolve.search.SearchConfig``,
-``learn.ppo.PPOConfig``, ...) and its ``validate(key)`` beside it; ``run.config`` only composes them.
+``learn.config.PPOConfig``, ...) and its ``validate(key)`` beside it; ``run.config`` only composes them.
 A field's type is its default's: bool, int (a float that is a whole number is taken), float (finite),
 str, list, or a nested config dataclass (a section).  Every error is a ``ConfigError`` whose message
 starts with the dotted key and the value (``ppo.n_epochs=0: must be >= 1``).

@@ -33,7 +33,7 @@ def collected(tiny_run, tmp_path_factory):
 
 
 def test_collect_copies_the_small_files_and_the_policy_without_its_optimizer(collected, tiny_run):
-    from gaitforge.learn.ppo import load_policy
+    from gaitforge.learn.policy import load_policy
 
     assert _files(collected) == FULL  # no population.jsonl, checkpoints, tb, train.lock
     for rel in FULL - {"best/policy.zip"}:

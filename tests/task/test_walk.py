@@ -222,7 +222,7 @@ WALKER = Path(__file__).resolve().parents[2] / "results" / "walking" / "coevo-s0
 def walking_return():
     """Mean return of the committed walker (its final policy, deterministic, on its best body) on lesson 0;
     it must also arrive."""
-    from gaitforge.learn.ppo import load_policy
+    from gaitforge.learn.policy import load_policy
 
     act = load_policy(WALKER / "best" / "policy.zip", WALKER / "best" / "vecnormalize.pkl")
     genome = Genome.load(WALKER / "best" / "genome.json")

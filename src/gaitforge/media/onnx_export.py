@@ -1,6 +1,6 @@
 """The final policy as one ONNX graph: raw observation in, the deterministic action out.
 
-The graph computes what ``learn.ppo.load_policy`` does with the saved files:
+The graph computes what ``learn.policy.load_policy`` does with the saved files:
 
     x = clip((obs - mean) / sqrt(var + eps), -clip_obs, clip_obs)   VecNormalize's observation scaling,
                                                                     in float64 as SB3 computes it, then float32
@@ -18,7 +18,6 @@ import contextlib
 import io
 import json
 import logging
-import pickle
 import warnings
 from pathlib import Path
 from typing import Any
@@ -33,53 +32,13 @@ SIDECAR_VERSION = 1
 OPSET = 18
 
 
-def _normaliser(vecnorm_pkl: str | Path | None) -> tuple[np.ndarray, np.ndarray, float, float] | None:
-    """(mean, var, eps, clip) of the saved VecNormalize, None when observations were not normalised."""
-    if vecnorm_pkl is None or not Path(vecnorm_pkl).exists():
-        return None
-    with open(vecnorm_pkl, "rb") as f:
-        vn = pickle.load(f)
-    if not vn.norm_obs:
-        return None
-    r = vn.obs_rms
-    return np.asarray(r.mean, np.float64), np.asarray(r.var, np.float64), float(vn.epsilon), float(vn.clip_obs)
-
-
 def policy_module(policy_zip: str | Path, vecnorm_pkl: str | Path | None):
     """A torch module ``obs (N, d) float32 -> action (N, nu) float32``: the saved policy's deterministic action."""
-    import torch
-    from stable_baselines3 import PPO
+    from ..learn.policy import load_policy
 
-    model = PPO.load(str(policy_zip), device="cpu")
-    pol = model.policy
-    norm = _normaliser(vecnorm_pkl)
-    low = np.asarray(model.action_space.low, np.float32)
-    high = np.asarray(model.action_space.high, np.float32)
-
-    class Deterministic(torch.nn.Module):
-        def __init__(self):
-            super().__init__()
-            self.pi = pol.mlp_extractor.policy_net
-            self.head = pol.action_net
-            self.norm = norm is not None
-            if norm is not None:
-                mean, var, eps, clip = norm
-                self.register_buffer("mean", torch.from_numpy(mean))
-                self.register_buffer("std", torch.from_numpy(np.sqrt(var + eps)))
-                self.clip = clip
-            self.register_buffer("low", torch.from_numpy(low))
-            self.register_buffer("high", torch.from_numpy(high))
-
-        def forward(self, obs):
-            x = obs
-            if self.norm:
-                x = torch.clamp((obs.double() - self.mean) / self.std, -self.clip, self.clip).float()
-            a = self.head(self.pi(x))
-            return torch.minimum(torch.maximum(a, self.low), self.high)
-
-    m = Deterministic().eval()
-    m.obs_size = int(model.observation_space.shape[0])
-    m.nu = int(model.action_space.shape[0])
+    p = load_policy(policy_zip, vecnorm_pkl)
+    m = p.torch_module()
+    m.obs_size, m.nu = p.obs_size, p.nu
     return m
 
 

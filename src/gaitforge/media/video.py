@@ -116,7 +116,7 @@ def record_episode(genome, body_cfg, task_cfg, act: Callable[[np.ndarray], np.nd
 
     Args:
         genome, body_cfg, task_cfg: the body, how it is built, and the lesson (goal distance, angle).
-        act: obs (92,) -> action (33,), e.g. ``learn.ppo.load_policy(...)``.
+        act: obs (92,) -> action (33,), e.g. ``learn.policy.load_policy(...)``.
         path: MP4 (or .gif) to write; None with ``viewer=True``.
         seed: seeds the goal's direction and the reset noise.
         steps: at most this many control steps (default: the task's episode limit; a longer one lifts the limit).

@@ -24,7 +24,7 @@ DEFAULT_EPISODES = RunConfig.champion_episodes
 def repick(path: str | Path, episodes: int = DEFAULT_EPISODES) -> str:
     """Pick the champion of a finished run's last generation into its best/; returns a line saying which."""
     from ..body.genome import Genome
-    from ..learn.ppo import load_policy
+    from ..learn.policy import load_policy
     from ..world.scene import export_mjcf
     from .trainer import pick_champion
 

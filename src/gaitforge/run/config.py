@@ -7,7 +7,7 @@ values of the wrong type and values out of range raise ConfigError naming the ke
 The run config composes the packages' own configs, each with its checks beside it:
 ``body`` is ``body.builder.BodyConfig``, ``search`` is ``evolve.search.SearchConfig`` (its
 ``ga`` section is also read from a top-level ``ga:``, the key of runs before it), ``ppo`` is
-``learn.ppo.PPOConfig``, ``world`` is ``world.kinds.WorldSection`` (the kind and every kind's
+``learn.config.PPOConfig``, ``world`` is ``world.kinds.WorldSection`` (the kind and every kind's
 parameters); ``task`` and ``curriculum`` are the sections below.  The generic
 dict-to-dataclass builder is ``gaitforge.config.build``.
 """
@@ -28,7 +28,7 @@ from ..body.builder import BodyConfig
 from ..config import ConfigError, build, need
 from ..errors import SEED_MAX
 from ..evolve.search import SearchConfig
-from ..learn.ppo import PPOConfig
+from ..learn.config import PPOConfig
 from ..task.curriculum import METRICS, SEED_LESSONS, WALK_LESSONS, Lesson
 from ..task.goal_reach import TASK_KINDS, TaskConfig
 from ..task.walk import WEIGHTS
@@ -108,8 +108,7 @@ class RunConfig:
     task: TaskSection = field(default_factory=TaskSection)  #: episode, reward and posture settings
     curriculum: CurriculumSection = field(default_factory=CurriculumSection)  #: lessons and when to advance
     search: SearchConfig = field(default_factory=SearchConfig)  #: the body search (GA or CMA-ES)
-    #: the shared policy's learner (the walking task's: 5 epochs of 8 minibatches, action noise std 0.37)
-    ppo: PPOConfig = field(default_factory=lambda: PPOConfig(n_epochs=5, minibatches=8, log_std_init=-1.0))
+    ppo: PPOConfig = field(default_factory=PPOConfig)  #: the shared policy's learner
     #: the world the bodies walk in: kind 'flat' (the default), 'rough', 'slope', 'steps', 'water', 'amphibious',
     #: and each kind's parameters (world/<kind>.py)
     world: WorldSection = field(default_factory=WorldSection)

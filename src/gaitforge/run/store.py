@@ -527,7 +527,7 @@ class RunData:
 
     def load_policy(self, generation: int | None = None):
         """A deterministic ``act(obs) -> action`` and a phrase naming which policy it is."""
-        from ..learn.ppo import load_policy
+        from ..learn.policy import load_policy
 
         z, vn, which = self.policy_files(generation)
         try:

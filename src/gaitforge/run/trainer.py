@@ -30,7 +30,8 @@ import numpy as np
 import torch
 
 from ..evolve import search
-from ..learn.ppo import Learner, make_vec_normalize
+from ..learn.normalise import make_vec_normalize
+from ..learn.ppo import Learner
 from ..sim.episodes import play
 from ..sim.vec_env import EpisodeRecord, PopulationVecEnv, RoundStats
 from ..task.curriculum import Curriculum
@@ -234,7 +235,7 @@ class Trainer:
         population's bodies in turn, on fresh goals of the current lesson (seeded by the run's seed and the
         generation, so a resumed run takes the same exam), in a simulation of their own; nothing of training's
         state is touched."""
-        from ..learn.ppo import deterministic_actions
+        from ..learn.policy import deterministic_actions
 
         n = self.cfg.curriculum.exam_episodes
         genomes = [pop[k % len(pop)].genome for k in range(n)]
@@ -245,7 +246,7 @@ class Trainer:
 
     def _champion(self, r: RoundResult) -> tuple[Individual, dict[str, Any]]:
         """The final generation's champion under the final policy (``pick_champion``) and its record."""
-        from ..learn.ppo import deterministic_actions
+        from ..learn.policy import deterministic_actions
 
         act = deterministic_actions(self.learner.model.policy, self.env)
         k, doc = pick_champion(self.cfg, act, [i.genome for i in r.population], [i.id for i in r.population],

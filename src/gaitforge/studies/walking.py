@@ -387,7 +387,7 @@ def _video(run: StudyRun, figs: Path, log) -> str:
     """Record the best walker on one far goal (any bearing); returns the page's section."""
     from dataclasses import replace
 
-    from ..learn.ppo import load_policy
+    from ..learn.policy import load_policy
     from ..render import write_image as _imwrite
     from ..media.video import record_episode
     from ..run.config import RunConfig

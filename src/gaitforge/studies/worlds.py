@@ -168,7 +168,7 @@ def _plans_section(figs: Path, log) -> list[str]:
 
 def _video(path: Path, figs: Path, log) -> str:
     from ..body.genome import Genome
-    from ..learn.ppo import load_policy
+    from ..learn.policy import load_policy
     from ..render import write_image as _imwrite
     from ..media.video import record_episode
 
