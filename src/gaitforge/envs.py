@@ -7,7 +7,13 @@ take their model and task options as keyword arguments::
                    max_goal_angle=60.0, preset="default")
     env = gym.make("gaitforge/GoalReach-v0", run="runs/x")   # the run's config and best body
 
-A run's policy then loads with SB3 itself::
+A run's policy (its deterministic action on the raw observation) loads with ``learn.policy.load_policy``, which
+reads the files of every version::
+
+    act = load_policy("runs/x/best/policy.zip", "runs/x/best/vecnormalize.pkl")
+
+or with SB3 itself (``vecnormalize.pkl`` is SB3's own VecNormalize; an older run's names a gaitforge class
+that only ``load_policy`` reads)::
 
     venv = VecNormalize.load("runs/x/best/vecnormalize.pkl", DummyVecEnv([lambda: env]))
     venv.training, venv.norm_reward = False, False

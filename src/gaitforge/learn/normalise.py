@@ -183,6 +183,7 @@ class FastVecNormalize(VecNormalize):
         return reward.astype(np.float32)
 
     def save(self, save_path) -> None:
+        """Pickle the state as a plain VecNormalize (no env, no running returns, as SB3 pickles it)."""
         plain = VecNormalize.__new__(VecNormalize)
         plain.__dict__.update({k: v for k, v in self.__dict__.items() if k != "scale_in_step"})
         with open(save_path, "wb") as f:

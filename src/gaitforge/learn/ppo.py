@@ -83,8 +83,8 @@ class Learner:
 def _warm_up_matmul(threads: int) -> None:
     """One small matrix product and its backward pass with ``threads`` torch threads, now (results thrown away).
 
-    Without it a few % of processes computed the first update's gradients another way and stayed on
-    it (docs/DECISIONS.md, "a warm-up matmul").
+    Without it some processes computed the first update's gradients another way and stayed on it
+    (docs/DECISIONS.md, "a warm-up matmul").
     """
     torch.set_num_threads(threads)
     a = torch.ones(1250, 256, requires_grad=True)

@@ -1,4 +1,5 @@
-"""Every stable-baselines3 internal gaitforge relies on, in one file: a new SB3 version is checked here.
+"""Every internal of stable-baselines3's PPO that gaitforge relies on, in one file: a new SB3 version is checked here
+(and in ``normalise.FastVecNormalize``, which extends SB3's VecNormalize).
 
 gaitforge runs SB3's PPO update (``train``) but not its ``learn`` loop: ``rollout.collect`` fills SB3's rollout
 buffer itself, so this module sets up what ``learn`` would, moves the fields where the next rollout starts
