@@ -105,3 +105,28 @@ def test_a_diverged_update_is_a_one_line_error(make_learner):
         lr.model.policy.action_net.weight[0, 0] = float("nan")
     with pytest.raises(UserError, match="training diverged"):
         lr.learn_round()
+
+
+def test_an_older_runs_saved_policy_and_statistics_load_into_a_learner():
+    """What resuming an older run reads: results/walking/coevo-s0's policy.zip and its vecnormalize.pkl (pickled
+    before learn/ was split) load into a learner of that run's config, whose policy then acts as the saved one."""
+    from pathlib import Path
+
+    import yaml
+
+    from gaitforge.learn.policy import deterministic_actions, load_policy
+    from gaitforge.run.config import RunConfig
+
+    run = Path(__file__).resolve().parents[2] / "results" / "walking" / "coevo-s0"
+    cfg = RunConfig.from_dict(yaml.safe_load((run / "config.yaml").read_text()))
+    venv = PopulationVecEnv([Genome.default(cfg.body.body_plan())] * 2, body=cfg.body_config(), task=cfg.task_config(0),
+                            nthread=0, seed=0)
+    lr = Learner(make_vec_normalize(venv, cfg.ppo, cfg.ppo.gamma), cfg.ppo, steps_per_env=8, seed=0)
+    lr.load(run / "best" / "policy.zip", run / "best" / "vecnormalize.pkl")
+    assert lr.num_timesteps > 1_000_000
+    saved = load_policy(run / "best" / "policy.zip", run / "best" / "vecnormalize.pkl")
+    assert np.array_equal(lr.env.obs_rms.mean, saved.normaliser.mean)
+    obs = np.asarray(venv.reset(), dtype=np.float32)
+    lr.env.training = False
+    np.testing.assert_allclose(deterministic_actions(lr.model.policy, lr.env)(obs), saved(obs), atol=1e-5)
+    venv.close()
