@@ -114,10 +114,8 @@ class FastVecNormalize(VecNormalize):
             # and the normalisation with the updated statistics; bit-identical to the numpy path.
             out = np.empty(obs.shape, dtype=np.float32)
             if self.training:
-                mean, var = np.empty_like(r.mean), np.empty_like(r.var)
-                r.count = _update_normalize(obs, r.mean, r.var, float(r.count), mean, var, self.epsilon,
-                                            self.clip_obs, out)
-                r.mean, r.var = mean, var
+                r.count, r.mean, r.var = _update_normalize(obs, r.mean, r.var, float(r.count), self.epsilon,
+                                                           self.clip_obs, out)
             else:
                 _normalize(obs, r.mean, r.var, self.epsilon, self.clip_obs, out)
             obs = out
@@ -218,13 +216,15 @@ def _normalize(obs, mean, var, eps: float, clip: float, out) -> None:
 
 
 @njit(cache=True)
-def _update_normalize(obs, mean, var, count: float, new_mean, new_var, eps: float, clip: float, out) -> float:
-    """RunningMeanStd.update(obs (N, D)) into new_mean/new_var, then ``_normalize`` with them; returns the new count.
+def _update_normalize(obs, mean, var, count: float, eps: float, clip: float, out):
+    """RunningMeanStd.update(obs (N, D)), then ``_normalize`` into out with the new statistics; returns
+    (count, mean, var) after the update, the statistics as new arrays (as SB3 assigns them).
 
     The batch moments as ``_update_rms`` computes them (sums in row order), merged with SB3's
     ``update_from_moments`` formulas term by term: the same float64 numbers (tested).
     """
     n, dim = obs.shape
+    new_mean, new_var = np.empty_like(mean), np.empty_like(var)
     for j in range(dim):
         s = np.float64(obs[0, j])
         for i in range(1, n):
@@ -236,7 +236,7 @@ def _update_normalize(obs, mean, var, count: float, new_mean, new_var, eps: floa
             acc += d * d
         new_mean[j], new_var[j] = _merge(mean[j], var[j], count, bmean, acc / n, n)
     _normalize(obs, new_mean, new_var, eps, clip, out)
-    return n + count
+    return n + count, new_mean, new_var
 
 
 @njit(cache=True)

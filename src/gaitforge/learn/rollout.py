@@ -65,7 +65,7 @@ def _step_loop(model: PPO, env: FastVecNormalize, buf: sb3_adapter.RolloutArrays
                    if infos[i].get("TimeLimit.truncated", False) and infos[i].get("terminal_observation") is not None]
             if idx:
                 truncated.append((k, idx, np.stack([infos[i]["terminal_observation"] for i in idx])))
-        _store_step(buf.observations, buf.actions, buf.rewards, buf.episode_starts, k, o, a, rewards, starts)
+        _store_step(buf, k, o, a, rewards, starts)
         ended[k] = dones
         obs, starts = new_obs, dones
     sb3_adapter.set_rollout_start(model, obs, starts)
@@ -92,10 +92,11 @@ def _gae(rewards, values, episode_starts, last_values, last_dones, gamma: float,
 
 
 @njit(cache=True)
-def _store_step(observations, actions, rewards, episode_starts, k: int, obs, action, reward, start) -> None:
-    """Step k of N envs into the rollout buffer's (n_steps, N, ...) float32 arrays, as SB3's ``add`` stores it."""
+def _store_step(buf, k: int, obs, action, reward, start) -> None:
+    """Step k of N envs into the rollout buffer's (n_steps, N, ...) float32 arrays (``RolloutArrays``), as SB3's
+    ``add`` stores it."""
     for i in range(obs.shape[0]):
-        observations[k, i, :] = obs[i, :]
-        actions[k, i, :] = action[i, :]
-        rewards[k, i] = reward[i]
-        episode_starts[k, i] = np.float32(1.0) if start[i] else np.float32(0.0)
+        buf.observations[k, i, :] = obs[i, :]
+        buf.actions[k, i, :] = action[i, :]
+        buf.rewards[k, i] = reward[i]
+        buf.episode_starts[k, i] = np.float32(1.0) if start[i] else np.float32(0.0)
