@@ -39,14 +39,8 @@ def _out_path(flag: str, value: str | None, kind: str) -> Path | None:
 
 
 def observation_table(cfg, plan) -> dict[str, slice]:
-    """The observation's named slices for the run's task (``task.walk`` / ``task.goal_reach``)."""
-    if cfg.task.kind == "walk":
-        from .task.walk import observation_structure
-
-        return observation_structure(plan, cfg.task.height_scan)
-    from .task.goal_reach import observation_structure
-
-    return observation_structure(plan)
+    """The observation's named slices for the run's task (its ``observation_structure``)."""
+    return cfg.task_model().observation_structure(plan, cfg.task_config(0))
 
 
 def export(args) -> int:

@@ -15,7 +15,7 @@ from gaitforge.body.genome import Genome, sample_mutated_default
 from gaitforge.body.plans import quadruped
 from gaitforge.run.config import RunConfig
 from gaitforge.sim.batch import GoalReachBatch
-from gaitforge.task import goal_reach
+from gaitforge.task.seed_goal import SeedGoalConfig
 from gaitforge.world.scene import build_model, export_mjcf
 
 MUSCLE = BodyConfig(actuation="muscle")
@@ -91,7 +91,7 @@ def test_the_batch_drives_each_pair_and_the_task_sees_the_action():
 
 def _in_the_air(n: int) -> GoalReachBatch:
     """n default bodies 100 m up, at rest (free fall: gravity turns no hinge)."""
-    b = GoalReachBatch([Genome.default()] * n, MUSCLE, goal_reach.TaskConfig(reset_noise=0.0), seed=0, textures=False)
+    b = GoalReachBatch([Genome.default()] * n, MUSCLE, SeedGoalConfig(reset_noise=0.0), seed=0, textures=False)
     for i in range(n):
         b.reset_env(i)
         b.state[i, 1 + 2] = 100.0

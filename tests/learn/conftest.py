@@ -7,7 +7,7 @@ from gaitforge.learn.config import PPOConfig
 from gaitforge.learn.normalise import make_vec_normalize
 from gaitforge.learn.ppo import Learner
 from gaitforge.sim.vec_env import PopulationVecEnv
-from gaitforge.task.goal_reach import TaskConfig
+from gaitforge.task.seed_goal import SeedGoalConfig
 
 
 @pytest.fixture
@@ -16,7 +16,7 @@ def make_learner():
     envs = []
 
     def make(n_steps=40, **ppo):
-        venv = PopulationVecEnv([Genome.default()] * 3, task=TaskConfig(max_episode_steps=30), nthread=0, seed=0)
+        venv = PopulationVecEnv([Genome.default()] * 3, task=SeedGoalConfig(max_episode_steps=30), nthread=0, seed=0)
         envs.append(venv)
         cfg = PPOConfig(minibatches=2, n_epochs=2, **ppo)
         return Learner(make_vec_normalize(venv, cfg, 0.99), cfg, n_steps, seed=0), venv

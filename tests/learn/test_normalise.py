@@ -10,7 +10,7 @@ from gaitforge.body.genome import Genome
 from gaitforge.learn.config import PPOConfig
 from gaitforge.learn.normalise import FastVecNormalize, ObsNormaliser, _update_rms, load_vecnormalize, make_vec_normalize
 from gaitforge.sim.vec_env import PopulationVecEnv
-from gaitforge.task.goal_reach import TaskConfig
+from gaitforge.task.seed_goal import SeedGoalConfig
 
 #: A run of results/ saved before learn/ was split (its pickle names gaitforge.learn.ppo.FastVecNormalize).
 OLD_RUN = Path(__file__).resolve().parents[2] / "results" / "walking" / "coevo-s0"
@@ -22,7 +22,7 @@ def _numpy_norm(obs, rms, eps, clip):
 
 
 def _make_env():
-    return PopulationVecEnv([Genome.default()] * 3, task=TaskConfig(max_episode_steps=25), nthread=0, seed=4)
+    return PopulationVecEnv([Genome.default()] * 3, task=SeedGoalConfig(max_episode_steps=25), nthread=0, seed=4)
 
 
 def test_fast_vec_normalize_keeps_its_numpy_numbers_and_sb3s_statistics():

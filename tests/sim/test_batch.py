@@ -9,7 +9,9 @@ import pytest
 from gaitforge.body.builder import BodyConfig
 from gaitforge.body.genome import Genome, sample_mutated_default
 from gaitforge.sim.batch import GoalReachBatch
-from gaitforge.task import goal_reach
+from gaitforge.task import seed_goal
+from gaitforge.task.common import EnvArrays, StepOut
+from gaitforge.task.seed_goal import SeedGoalConfig
 from gaitforge.body.plan import get_plan
 
 QUADRUPED = get_plan("quadruped")
@@ -28,7 +30,7 @@ def test_batched_steps_are_bitwise_a_plain_mj_step_loop(nthread):
     """Each env's states, sensors and solver warm starts equal those of a plain
     ``mj_setState; ctrl; frame_skip x mj_step`` loop on a fresh MjData of the same model,
     over 60 control steps of strong random actions (T = 500) with episodes restarted."""
-    task = goal_reach.TaskConfig(max_episode_steps=1000)
+    task = SeedGoalConfig(max_episode_steps=1000)
     batch = GoalReachBatch(GENOMES, BodyConfig(torque_multiplier=500.0), task, nthread=nthread, seed=3)
     for i in range(batch.n):
         batch.reset_env(i)
@@ -63,12 +65,12 @@ def test_batched_steps_are_bitwise_a_plain_mj_step_loop(nthread):
 
 
 def test_reset_observation_is_the_batch_observation_of_that_env():
-    batch = GoalReachBatch(GENOMES, nthread=0, seed=5)
+    batch = GoalReachBatch(GENOMES, task=SeedGoalConfig(), nthread=0, seed=5)
     for i in range(batch.n):
         batch.reset_env(i)
     batch.step(np.zeros((batch.n, batch.nu)))
     o2 = batch.reset_env(2)
-    assert o2.shape == (goal_reach.observation_size(QUADRUPED),) and o2.dtype == np.float32
+    assert o2.shape == (seed_goal.observation_size(QUADRUPED),) and o2.dtype == np.float32
     assert np.array_equal(o2, batch.observe()[2])
 
 
@@ -76,7 +78,7 @@ def test_render_data_draws_the_goal_marker_at_the_goal_after_steps():
     """data(i) is what renderers draw: the goal disc's pose must be the goal's, step after step."""
     from gaitforge.world.arena import GOAL_DISC
 
-    task = goal_reach.TaskConfig(goal_distance=30.0, max_goal_angle=30.0, goal_radius=4.0)
+    task = SeedGoalConfig(goal_distance=30.0, max_goal_angle=30.0, goal_radius=4.0)
     batch = GoalReachBatch(GENOMES[:2], task=task, nthread=0, seed=1)
     for i in range(batch.n):
         batch.reset_env(i)
@@ -103,7 +105,7 @@ def _pitched_state(batch: GoalReachBatch, deg: float) -> None:
 def test_a_torso_tilted_past_max_tilt_is_a_fall(max_tilt, pitch, falls):
     """Off by default (180: only head or torso contact is a fall); below 180 a torso tilted past it has fallen,
     with the fall penalty and the episode's end, even in mid-air."""
-    task = goal_reach.TaskConfig(max_tilt_deg=max_tilt)
+    task = SeedGoalConfig(max_tilt_deg=max_tilt)
     batch = GoalReachBatch([Genome.default()], task=task, nthread=0, seed=0)
     batch.reset_env(0)
     _pitched_state(batch, pitch)
@@ -114,20 +116,18 @@ def test_a_torso_tilted_past_max_tilt_is_a_fall(max_tilt, pitch, falls):
 
 
 def _outcome(qpos, task, sens=None, action=None, unstable=None, dist=None, goal=None):
-    """goal_reach.step_outcome on synthetic inputs (no physics): N envs of the default topology."""
+    """seed_goal.step_outcome on synthetic inputs (no physics): N envs of the default topology."""
     n, nu = len(qpos), QUADRUPED.action_size
-    qvel = np.zeros((n, qpos.shape[1] - 1))
-    sens = np.zeros((n, 6)) if sens is None else sens
-    out = dict(feet=np.zeros((n, 4)), obs=np.zeros((n, goal_reach.observation_size(QUADRUPED)), np.float32), reward=np.zeros(n),
-               terms=np.zeros((n, 4)), flags=np.zeros((n, 4), bool))
+    action = np.zeros((n, nu)) if action is None else action
     dist = np.full(n, 20.0) if dist is None else dist
-    cos_tilt = float(np.cos(np.radians(task.max_tilt_deg))) if task.max_tilt_deg < 180 else -2.0
-    goal_reach.step_outcome(qpos, qvel, sens, np.arange(4), np.array([4, 5]), np.full((n, 2), 100.0) if goal is None else goal,
-                   dist, np.square(np.zeros((n, nu)) if action is None else action).sum(axis=1),
-                   np.zeros(n, bool) if unstable is None else unstable, np.zeros(n, np.int64), np.ones(n),
-                   cos_tilt, task.min_height_frac, task.max_episode_steps, task.progress_scale, task.goal_radius,
-                   task.goal_bonus, task.fall_penalty, task.torque_cost / nu, **out)
-    return out, dist
+    env = EnvArrays(qpos, np.zeros((n, qpos.shape[1] - 1)), qpos[:, :2].copy(), np.zeros((n, 6)) if sens is None else sens,
+                    np.arange(4), np.array([4, 5]), np.full((n, 2), 100.0) if goal is None else goal, dist, action,
+                    np.square(action).sum(axis=1), np.zeros(n, bool) if unstable is None else unstable,
+                    np.zeros(n, np.int64), np.ones(n), np.zeros(n), np.zeros((n, nu)), np.zeros((n, 0)), np.zeros((n, 4)))
+    obs, values = np.zeros((n, seed_goal.observation_size(QUADRUPED)), np.float32), np.zeros((n, 5))
+    flags = np.zeros((n, 4), bool)
+    seed_goal.step_outcome(env, seed_goal.TASK.params(task, 0.04, nu), StepOut(obs, values, flags))
+    return dict(feet=env.feet, obs=obs, reward=values[:, 0], terms=values[:, 1:], flags=flags), dist
 
 
 def test_tilt_is_the_angle_between_up_axes():
@@ -137,17 +137,17 @@ def test_tilt_is_the_angle_between_up_axes():
     qpos = np.zeros((len(angles), 7 + QUADRUPED.n_joints))
     qpos[:, 2] = 1.0
     qpos[:, 3:7] = np.hstack([np.cos(h), np.sin(h) * axis])
-    out, _ = _outcome(qpos, goal_reach.TaskConfig(max_tilt_deg=60.0))
+    out, _ = _outcome(qpos, SeedGoalConfig(max_tilt_deg=60.0))
     assert out["flags"][:, 1].tolist() == [False, False, False, True, True, True]
     # the observation's up vector (indices 15-17) is the rotated z axis: its z is cos(angle)
     np.testing.assert_allclose(out["obs"][:, 17], np.cos(np.radians(angles)), atol=1e-6)
-    out, _ = _outcome(qpos, goal_reach.TaskConfig())  # 180: tilt never ends an episode
+    out, _ = _outcome(qpos, SeedGoalConfig())  # 180: tilt never ends an episode
     assert not out["flags"][:, 1].any()
 
 
 def test_step_outcome_terms_flags_and_distance():
     """Progress, arrival bonus, torque cost and the fall penalty as the task module's docstring states them."""
-    task = goal_reach.TaskConfig(goal_radius=6.0, max_episode_steps=3)
+    task = SeedGoalConfig(goal_radius=6.0, max_episode_steps=3)
     qpos = np.zeros((4, 7 + QUADRUPED.n_joints))
     qpos[:, 3] = 1.0
     qpos[:, 0] = [0.0, 95.0, 95.0, 50.0]  # goal at (100, 100): distances sqrt(100^2 + 100^2), then within 6 m
@@ -180,16 +180,16 @@ def test_step_outcome_terms_flags_and_distance():
 
 def test_max_tilt_deg_is_validated():
     with pytest.raises(ValueError, match="max_tilt_deg"):
-        goal_reach.TaskConfig(max_tilt_deg=0.0)
+        SeedGoalConfig(max_tilt_deg=0.0)
     with pytest.raises(ValueError, match="max_tilt_deg"):
-        goal_reach.TaskConfig(max_tilt_deg=181.0)
+        SeedGoalConfig(max_tilt_deg=181.0)
 
 
 @pytest.mark.parametrize("frac, drop, falls", [(0.0, 0.8, False), (0.4, 0.7, True), (0.4, 0.5, False)])
 def test_a_torso_below_min_height_frac_of_its_start_height_is_a_fall(frac, drop, falls):
     """Off at 0; above 0, a torso lower than frac x its height at reset has fallen, upright on its feet.
     (The body stands still; its recorded start height is raised so that it stands `drop` below it.)"""
-    task = goal_reach.TaskConfig(min_height_frac=frac)
+    task = SeedGoalConfig(min_height_frac=frac)
     batch = GoalReachBatch([Genome.default()], task=task, nthread=0, seed=0)
     batch.reset_env(0)
     z0 = batch.start_z[0]

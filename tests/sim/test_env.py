@@ -1,4 +1,5 @@
-"""GoalReachEnv: API checkers, observation layout, reward bookkeeping, episode ends, physics sanity."""
+"""GoalReachEnv: API checkers, observation layout, reward bookkeeping, episode ends, physics sanity (the seed's task,
+whose rules are the simplest to check by hand, unless a test says otherwise)."""
 
 from __future__ import annotations
 
@@ -13,13 +14,23 @@ import gaitforge
 from gaitforge.body.builder import BodyConfig, peak_torques
 from gaitforge.body.genome import Genome, sample_mutated_default
 from gaitforge.sim.gym_env import GoalReachEnv
-from gaitforge.task import goal_reach
+from gaitforge.task import seed_goal
+from gaitforge.task.seed_goal import SeedGoalConfig
 from gaitforge.body.plan import get_plan
 
 QUADRUPED = get_plan("quadruped")
 
 IQ = 1  # full-physics state layout: time, qpos, qvel, ...
 MUTANT = sample_mutated_default(np.random.default_rng(42))
+_LESSON = ("goal_distance", "max_goal_angle", "goal_radius", "max_episode_steps", "frame_skip")
+
+
+def seed_env(genome=None, actuation="joint_motor", torque_multiplier=250.0, task=None, body=None, **kw):
+    """A GoalReachEnv of the seed's task (its defaults, or ``task``) and body (``actuation``, T, or ``body``); the
+    lesson's and episode's settings (``_LESSON``) as keywords, the env's own (seed, render_mode, ...) too."""
+    task = task or SeedGoalConfig(**{k: kw.pop(k) for k in _LESSON if k in kw})
+    body = body or BodyConfig(actuation=actuation, torque_multiplier=torque_multiplier)
+    return GoalReachEnv(task=task, body=body, genome=genome, **kw)
 
 
 @pytest.fixture(autouse=True)
@@ -73,40 +84,40 @@ def test_sb3_check_env_passes():
 
 
 def test_render_rgb_array_frame():
-    env = GoalReachEnv(render_mode="rgb_array", width=160, height=120)
+    env = seed_env(render_mode="rgb_array", width=160, height=120)
     env.reset(seed=0)
     frame = env.render()
     assert frame.shape == (120, 160, 3) and frame.dtype == np.uint8
     assert frame.std() > 5  # not a blank image
     env.close()
-    assert GoalReachEnv().render() is None
+    assert seed_env().render() is None
     with pytest.raises(ValueError):
-        GoalReachEnv(render_mode="human")
+        seed_env(render_mode="human")
 
 
 # --------------------------------------------------------------------------- observation layout
 
 def test_observation_structure_tiles_the_observation():
-    assert goal_reach.observation_size(QUADRUPED) == 92 and QUADRUPED.action_size == 33
-    env = GoalReachEnv()
+    assert seed_goal.observation_size(QUADRUPED) == 92 and QUADRUPED.action_size == 33
+    env = seed_env()
     assert env.observation_space.shape == (92,) and env.action_space.shape == (33,)
     assert np.all(env.action_space.low == -1) and np.all(env.action_space.high == 1)
     covered = np.zeros(92, dtype=int)
     stop = 0
-    for name, sl in goal_reach.observation_structure(QUADRUPED).items():
+    for name, sl in seed_goal.observation_structure(QUADRUPED).items():
         assert sl.start == stop, name  # contiguous, in order
         covered[sl] += 1
         stop = sl.stop
     assert stop == 92 and np.all(covered == 1)
-    assert goal_reach.observation_structure(QUADRUPED)["joint_pos"].stop - goal_reach.observation_structure(QUADRUPED)["joint_pos"].start == 33
+    assert seed_goal.observation_structure(QUADRUPED)["joint_pos"].stop - seed_goal.observation_structure(QUADRUPED)["joint_pos"].start == 33
     env.close()
 
 
 def test_observation_contents_match_the_physics_state():
-    env = GoalReachEnv(genome=MUTANT, seed=3, max_goal_angle=30.0)
+    env = seed_env(genome=MUTANT, seed=3, max_goal_angle=30.0)
     obs, info = env.reset()
     rng = np.random.default_rng(0)
-    O = goal_reach.observation_structure(QUADRUPED)
+    O = seed_goal.observation_structure(QUADRUPED)
     for _ in range(30):
         obs, _, term, trunc, info = env.step(rng.uniform(-1, 1, 33).astype(np.float32))
         if term or trunc:
@@ -133,7 +144,7 @@ def test_observation_contents_match_the_physics_state():
 
 
 def test_goal_is_placed_at_the_lesson_distance_and_angle():
-    env = GoalReachEnv(goal_distance=25.0, max_goal_angle=10.0)
+    env = seed_env(goal_distance=25.0, max_goal_angle=10.0)
     angles = []
     for s in range(40):
         obs, info = env.reset(seed=s)
@@ -149,21 +160,21 @@ def test_goal_is_placed_at_the_lesson_distance_and_angle():
 def test_first_observation_reports_the_feet_on_the_floor(genome):
     """At reset the body stands on its four feet (they touch the floor, distance 0): the first
     observation must say so, like every later one."""
-    env = GoalReachEnv(genome=genome, seed=0)
+    env = seed_env(genome=genome, seed=0)
     obs, _ = env.reset()
-    np.testing.assert_array_equal(obs[goal_reach.observation_structure(QUADRUPED)["foot_contact"]], [1, 1, 1, 1])
+    np.testing.assert_array_equal(obs[seed_goal.observation_structure(QUADRUPED)["foot_contact"]], [1, 1, 1, 1])
     env.close()
 
 
 def test_feet_touch_the_floor_when_standing():
-    env = GoalReachEnv(seed=0)
+    env = seed_env(seed=0)
     env.reset()
     obs, *_ = env.step(np.zeros(33))
-    np.testing.assert_array_equal(obs[goal_reach.observation_structure(QUADRUPED)["foot_contact"]], [1, 1, 1, 1])
+    np.testing.assert_array_equal(obs[seed_goal.observation_structure(QUADRUPED)["foot_contact"]], [1, 1, 1, 1])
     # on its back, high in the air: no foot touches
     _flip(env, 5.0)
     obs, *_ = env.step(np.zeros(33))
-    np.testing.assert_array_equal(obs[goal_reach.observation_structure(QUADRUPED)["foot_contact"]], [0, 0, 0, 0])
+    np.testing.assert_array_equal(obs[seed_goal.observation_structure(QUADRUPED)["foot_contact"]], [0, 0, 0, 0])
     env.close()
 
 
@@ -172,7 +183,7 @@ def test_feet_touch_the_floor_when_standing():
 @pytest.mark.parametrize("actuation", ["joint_motor", "limb_torque"])
 @pytest.mark.parametrize("genome", [Genome.default(), MUTANT], ids=["default", "mutant"])
 def test_reward_is_the_sum_of_its_terms_and_finite(actuation, genome):
-    env = GoalReachEnv(genome=genome, actuation=actuation, seed=1, max_episode_steps=120)
+    env = seed_env(genome=genome, actuation=actuation, seed=1, max_episode_steps=120)
     cfg = env.task_cfg
     assert cfg.progress_scale > 0 and cfg.torque_cost > 0 and cfg.fall_penalty > 0
     obs, info = env.reset()
@@ -186,7 +197,7 @@ def test_reward_is_the_sum_of_its_terms_and_finite(actuation, genome):
         assert obs.shape == (92,) and obs.dtype == np.float32
         assert np.all(np.isfinite(obs)) and np.isfinite(r)
         terms = info["reward_terms"]
-        assert set(terms) == set(goal_reach.REWARD_TERMS)
+        assert set(terms) == set(seed_goal.REWARD_TERMS)
         assert r == pytest.approx(sum(terms.values()), abs=1e-9)
         ret += r
         assert info["episode_return"] == pytest.approx(ret, abs=1e-6)
@@ -221,7 +232,7 @@ def _trajectory(env, seed, actions):
 
 def test_same_seed_same_trajectory_bitwise():
     actions = np.random.default_rng(0).uniform(-1, 1, (200, 33)).astype(np.float32)
-    e1, e2 = GoalReachEnv(genome=MUTANT), GoalReachEnv(genome=MUTANT)
+    e1, e2 = seed_env(genome=MUTANT), seed_env(genome=MUTANT)
     t1 = _trajectory(e1, 123, actions)
     t2 = _trajectory(e2, 123, actions)
     assert t1.shape[0] >= 201
@@ -233,23 +244,23 @@ def test_same_seed_same_trajectory_bitwise():
     assert not np.array_equal(t3[0], t1[0])
     assert not np.array_equal(t3[:50], t1[:50])
     # seed in the constructor equals seed at reset
-    e3 = GoalReachEnv(genome=MUTANT, seed=123)
+    e3 = seed_env(genome=MUTANT, seed=123)
     assert np.array_equal(e3.reset()[0], t1[0])
     for e in (e1, e2, e3):
         e.close()
 
 
 def test_reset_noise_is_what_makes_seeds_differ():
-    task = goal_reach.TaskConfig(reset_noise=0.0)
-    e = GoalReachEnv(task=task)
+    task = SeedGoalConfig(reset_noise=0.0)
+    e = seed_env(task=task)
     o1, _ = e.reset(seed=1)
     o2, _ = e.reset(seed=2)
     assert np.array_equal(o1, o2)
-    np.testing.assert_array_equal(o1[goal_reach.observation_structure(QUADRUPED)["joint_pos"]], 0.0)
+    np.testing.assert_array_equal(o1[seed_goal.observation_structure(QUADRUPED)["joint_pos"]], 0.0)
     e.close()
-    e = GoalReachEnv()  # reset_noise 0.02 by default
+    e = seed_env()  # reset_noise 0.02 by default
     o1, _ = e.reset(seed=1)
-    q = o1[goal_reach.observation_structure(QUADRUPED)["joint_pos"]]
+    q = o1[seed_goal.observation_structure(QUADRUPED)["joint_pos"]]
     assert 0 < np.abs(q).max() <= 0.02 + 1e-7
     e.close()
 
@@ -257,7 +268,7 @@ def test_reset_noise_is_what_makes_seeds_differ():
 # --------------------------------------------------------------------------- episode ends
 
 def test_goal_inside_the_radius_ends_the_first_step_with_the_bonus():
-    env = GoalReachEnv(goal_distance=2.0, goal_radius=6.0, seed=0)
+    env = seed_env(goal_distance=2.0, goal_radius=6.0, seed=0)
     obs, info = env.reset()
     obs, r, term, trunc, info = env.step(np.zeros(33))
     assert term and not trunc
@@ -267,13 +278,13 @@ def test_goal_inside_the_radius_ends_the_first_step_with_the_bonus():
     assert r == pytest.approx(bonus + info["reward_terms"]["progress"] + info["reward_terms"]["torque"], abs=1e-9)
     env.close()
     # custom bonus
-    env = GoalReachEnv(task=goal_reach.TaskConfig(goal_distance=1.0, goal_radius=3.0, goal_bonus=7.5))
+    env = seed_env(task=SeedGoalConfig(goal_distance=1.0, goal_radius=3.0, goal_bonus=7.5))
     env.reset(seed=0)
     _, _, term, _, info = env.step(np.zeros(33))
     assert term and info["reward_terms"]["goal"] == 7.5
     env.close()
     # a goal outside the radius: no bonus
-    env = GoalReachEnv(goal_distance=6.5, goal_radius=6.0)
+    env = seed_env(goal_distance=6.5, goal_radius=6.0)
     env.reset(seed=0)
     _, _, term, _, info = env.step(np.zeros(33))
     assert not term and info["reward_terms"]["goal"] == 0.0
@@ -282,7 +293,7 @@ def test_goal_inside_the_radius_ends_the_first_step_with_the_bonus():
 
 @pytest.mark.parametrize("actuation", ["joint_motor", "limb_torque"])
 def test_body_dropped_on_its_back_falls_with_the_penalty(actuation):
-    env = GoalReachEnv(actuation=actuation, seed=0)
+    env = seed_env(actuation=actuation, seed=0)
     env.reset()
     _flip(env, 1.2)
     for k in range(50):
@@ -298,7 +309,7 @@ def test_body_dropped_on_its_back_falls_with_the_penalty(actuation):
 
 
 def test_a_fall_on_arrival_counts_as_a_fall_without_the_bonus():
-    env = GoalReachEnv(goal_distance=1.0, goal_radius=6.0, seed=0)
+    env = seed_env(goal_distance=1.0, goal_radius=6.0, seed=0)
     env.reset()
     _flip(env, 0.5)  # on its back, torso touching the floor, inside the goal radius
     _, r, term, _, info = env.step(np.zeros(33))
@@ -308,7 +319,7 @@ def test_a_fall_on_arrival_counts_as_a_fall_without_the_bonus():
 
 
 def test_time_limit_truncates():
-    env = GoalReachEnv(max_episode_steps=5, seed=0)
+    env = seed_env(max_episode_steps=5, seed=0)
     env.reset()
     for k in range(5):
         _, _, term, trunc, info = env.step(np.zeros(33))
@@ -323,12 +334,12 @@ def test_time_limit_truncates():
 @pytest.mark.parametrize("actuation", ["joint_motor", "limb_torque"])
 def test_actions_move_the_joints(actuation):
     def run(action):
-        env = GoalReachEnv(actuation=actuation, seed=5, task=goal_reach.TaskConfig(reset_noise=0.0))
+        env = seed_env(actuation=actuation, seed=5, task=SeedGoalConfig(reset_noise=0.0))
         env.reset()
         for _ in range(10):
             obs, *_ = env.step(action)
         env.close()
-        return obs[goal_reach.observation_structure(QUADRUPED)["joint_pos"]]
+        return obs[seed_goal.observation_structure(QUADRUPED)["joint_pos"]]
 
     still = run(np.zeros(33))
     pushed = run(np.full(33, 0.3))
@@ -352,7 +363,7 @@ def test_limb_torque_is_external_and_joint_motors_are_internal():
     a = np.full(33, 0.2)
     L = {}
     for act in ("joint_motor", "limb_torque"):
-        env = GoalReachEnv(actuation=act, task=goal_reach.TaskConfig(reset_noise=0.0))
+        env = seed_env(actuation=act, task=SeedGoalConfig(reset_noise=0.0))
         env.reset(seed=0)
         env.model.opt.integrator = mujoco.mjtIntegrator.mjINT_RK4
         _qpos(env)[2] = 100.0
@@ -382,7 +393,7 @@ def test_limb_torque_is_external_and_joint_motors_are_internal():
 
 def test_nan_and_inf_actions_are_cleaned():
     def first_obs(action):
-        env = GoalReachEnv(seed=9)
+        env = seed_env(seed=9)
         env.reset()
         obs, r, term, trunc, info = env.step(action)
         env.close()
@@ -395,7 +406,7 @@ def test_nan_and_inf_actions_are_cleaned():
     o1, r1, _ = first_obs(np.ones(33))
     oi, ri, ii = first_obs(np.full(33, np.inf))
     assert np.array_equal(oi, o1) and ri == r1  # +inf clips to 1
-    assert ii["reward_terms"]["torque"] == pytest.approx(-goal_reach.TaskConfig().torque_cost)
+    assert ii["reward_terms"]["torque"] == pytest.approx(-SeedGoalConfig().torque_cost)
     mixed = np.zeros(33)
     mixed[::3] = np.nan
     om, rm, im = first_obs(mixed)
@@ -404,18 +415,18 @@ def test_nan_and_inf_actions_are_cleaned():
 
 
 def test_an_action_of_the_wrong_size_is_refused_by_name():
-    env = GoalReachEnv(seed=9)
+    env = seed_env(seed=9)
     env.reset()
     for bad in (np.zeros(32), np.zeros((2, 33)), 0.5):
         with pytest.raises(ValueError, match=r"action must hold 33 numbers \(shape \(33,\)\), got shape"):
             env.step(bad)
     o, *_ = env.step(np.zeros((1, 33)))  # 33 numbers in another shape are the action
-    assert o.shape == (goal_reach.observation_size(QUADRUPED),)
+    assert o.shape == (seed_goal.observation_size(QUADRUPED),)
     env.close()
 
 
 def test_huge_torque_goes_unstable_without_nan_or_crash():
-    env = GoalReachEnv(body=BodyConfig(torque_multiplier=1e7), seed=0)
+    env = seed_env(body=BodyConfig(torque_multiplier=1e7), seed=0)
     env.reset()
     rng = np.random.default_rng(0)
     seen = False
@@ -436,7 +447,7 @@ def test_huge_torque_goes_unstable_without_nan_or_crash():
 
 
 def test_absurd_velocity_is_caught_and_the_last_good_state_held():
-    env = GoalReachEnv(seed=0)
+    env = seed_env(seed=0)
     env.reset()
     _qvel(env)[:] = 1e6
     before = env.backend.observe()[0].copy()
@@ -454,7 +465,7 @@ def test_absurd_velocity_is_caught_and_the_last_good_state_held():
 
 
 def test_dt_and_metadata():
-    env = GoalReachEnv(frame_skip=5)
+    env = seed_env(frame_skip=5)
     assert env.dt == pytest.approx(0.05)
     assert env.metadata["render_fps"] == 20
     env.close()

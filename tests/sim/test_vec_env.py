@@ -5,10 +5,12 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from gaitforge.body.builder import BodyConfig
 from gaitforge.body.genome import Genome, sample_mutated_default
 from gaitforge.sim.gym_env import GoalReachEnv
 from gaitforge.sim.vec_env import PopulationVecEnv
-from gaitforge.task import goal_reach
+from gaitforge.task import seed_goal
+from gaitforge.task.seed_goal import SeedGoalConfig
 from gaitforge.body.plan import get_plan
 
 QUADRUPED = get_plan("quadruped")
@@ -22,7 +24,7 @@ def _scratch_cwd(tmp_path, monkeypatch):
 
 
 def test_shapes_spaces_and_types():
-    venv = PopulationVecEnv(GENOMES, nthread=2, seed=0)
+    venv = PopulationVecEnv(GENOMES, task=SeedGoalConfig(), nthread=2, seed=0)
     assert venv.num_envs == 4
     assert venv.observation_space.shape == (92,) and venv.action_space.shape == (33,)
     obs = venv.reset()
@@ -42,10 +44,10 @@ def test_each_env_is_the_single_env_of_its_body():
 
     No reset noise and a goal straight ahead, so both start alike whatever their generators.
     """
-    task = goal_reach.TaskConfig(reset_noise=0.0, max_episode_steps=25)
+    task = SeedGoalConfig(reset_noise=0.0, max_episode_steps=25)
     venv = PopulationVecEnv(GENOMES[:3], task=task, nthread=2, seed=11)
     obs = venv.reset()
-    singles = [GoalReachEnv(genome=g, task=task) for g in GENOMES[:3]]
+    singles = [GoalReachEnv(genome=g, task=task, body=BodyConfig()) for g in GENOMES[:3]]
     np.testing.assert_array_equal(obs, np.stack([e.reset(seed=0)[0] for e in singles]))
     rng = np.random.default_rng(0)
     ends = 0
@@ -68,7 +70,7 @@ def test_each_env_is_the_single_env_of_its_body():
 
 
 def test_auto_reset_gives_terminal_observation_and_episode_info():
-    task = goal_reach.TaskConfig(max_episode_steps=3)
+    task = SeedGoalConfig(max_episode_steps=3)
     venv = PopulationVecEnv(GENOMES, task=task, nthread=2, seed=1)
     venv.reset()
     zeros = np.zeros((4, 33))
@@ -88,12 +90,12 @@ def test_auto_reset_gives_terminal_observation_and_episode_info():
         assert np.abs(term[0:2] - before[i, 0:2]).max() < 0.2
         assert not np.array_equal(obs[i], term)
         np.testing.assert_allclose(obs[i][0:2], 0.0, atol=1e-9)  # back at the start
-        assert np.abs(obs[i][goal_reach.observation_structure(QUADRUPED)["joint_pos"]]).max() <= 0.02 + 1e-7
+        assert np.abs(obs[i][seed_goal.observation_structure(QUADRUPED)["joint_pos"]]).max() <= 0.02 + 1e-7
     venv.close()
 
 
 def test_terminated_episode_is_not_marked_truncated():
-    task = goal_reach.TaskConfig(goal_distance=1.0, goal_radius=6.0)
+    task = SeedGoalConfig(goal_distance=1.0, goal_radius=6.0)
     venv = PopulationVecEnv(GENOMES[:2], task=task, nthread=0, seed=0)
     venv.reset()
     _, rew, done, infos = venv.step(np.zeros((2, 33)))
@@ -106,7 +108,7 @@ def test_terminated_episode_is_not_marked_truncated():
 
 
 def test_fitness_is_last_completed_return_else_partial():
-    task = goal_reach.TaskConfig(max_episode_steps=4)
+    task = SeedGoalConfig(max_episode_steps=4)
     venv = PopulationVecEnv(GENOMES, task=task, nthread=2, seed=2)
     venv.reset()
     rng = np.random.default_rng(3)
@@ -143,7 +145,7 @@ def test_fitness_is_last_completed_return_else_partial():
 
 
 def test_set_bodies_keeps_models_of_unchanged_genomes():
-    venv = PopulationVecEnv(GENOMES, nthread=2, seed=0)
+    venv = PopulationVecEnv(GENOMES, task=SeedGoalConfig(), nthread=2, seed=0)
     venv.reset()
     old = list(venv.backend.models)
     venv.step(np.zeros((4, 33)))
@@ -170,7 +172,7 @@ def test_set_bodies_keeps_models_of_unchanged_genomes():
 
 def test_seeding_is_reproducible():
     def run(seed):
-        venv = PopulationVecEnv(GENOMES[:3], nthread=2)
+        venv = PopulationVecEnv(GENOMES[:3], task=SeedGoalConfig(), nthread=2)
         venv.seed(seed)
         out = [venv.reset()]
         rng = np.random.default_rng(0)
@@ -190,7 +192,7 @@ def test_works_under_sb3_wrappers_and_ppo():
     from stable_baselines3.common.vec_env import VecMonitor, VecNormalize
 
     torch.set_num_threads(1)
-    venv = VecNormalize(VecMonitor(PopulationVecEnv(GENOMES[:2], task=goal_reach.TaskConfig(max_episode_steps=16),
+    venv = VecNormalize(VecMonitor(PopulationVecEnv(GENOMES[:2], task=SeedGoalConfig(max_episode_steps=16),
                                                     nthread=2, seed=0)))
     model = PPO("MlpPolicy", venv, n_steps=32, batch_size=32, n_epochs=1, seed=0, device="cpu",
                 policy_kwargs={"net_arch": [16]})

@@ -4,7 +4,7 @@ from gaitforge.task.curriculum import SEED_LESSONS, Curriculum
 
 
 def make(**kw):
-    return Curriculum(list(SEED_LESSONS), **{"lesson": 1, "min_lesson_length": 10, "window": 10, **kw})
+    return Curriculum(list(SEED_LESSONS), **{"lesson": 1, "min_lesson_length": 10, "window": 10, "metric": "return", **kw})
 
 
 def test_seed_table():

@@ -11,6 +11,7 @@ from gaitforge.body.genome import Genome, repair
 from gaitforge.run.config import resolve
 from gaitforge.sim.batch import GoalReachBatch
 from gaitforge.task import walk
+from gaitforge.task.common import EnvArrays, StepOut
 from gaitforge.body.plan import get_plan
 
 QUADRUPED = get_plan("quadruped")
@@ -147,11 +148,12 @@ def _path_terms(path, task=LESSON0, goal=(15.0, 0.0), yaw=0.0):
     qpos[:, 3], qpos[:, 6] = math.cos(yaw / 2), math.sin(yaw / 2)
     values, flags = np.zeros((n, 1 + len(walk.REWARD_TERMS))), np.zeros((n, 4), bool)
     none = np.zeros(0, dtype=np.int64)
-    walk.step_outcome(qpos, np.zeros((n, 6)), np.ascontiguousarray(path[:-1]), np.zeros((n, 1)), none, none,
-                      np.tile(np.asarray(goal, float), (n, 1)), np.zeros(n), np.zeros((n, 1)), np.zeros(n),
-                      np.zeros(n, bool), np.zeros(n, np.int64), np.full(n, 0.5), np.zeros(n), np.zeros((n, 1)),
-                      np.zeros((n, 0)), walk.make_params(task, task.frame_skip * 0.01), np.zeros((n, 0)),
-                      np.zeros((n, 13), np.float32), values, flags)
+    env = EnvArrays(qpos, np.zeros((n, 6)), np.ascontiguousarray(path[:-1]), np.zeros((n, 1)), none, none,
+                    np.tile(np.asarray(goal, float), (n, 1)), np.zeros(n), np.zeros((n, 1)), np.zeros(n),
+                    np.zeros(n, bool), np.zeros(n, np.int64), np.full(n, 0.5), np.zeros(n), np.zeros((n, 1)),
+                    np.zeros((n, 0)), np.zeros((n, 0)))
+    walk.step_outcome(env, walk.make_params(task, task.frame_skip * 0.01),
+                      StepOut(np.zeros((n, 13), np.float32), values, flags))
     col = {t: 1 + k for k, t in enumerate(walk.REWARD_TERMS)}
     return values[:, col["walk"]], values[:, col["retreat"]]
 

@@ -371,7 +371,7 @@ def replay(genome, body_cfg, task_cfg, act: Callable[[np.ndarray], np.ndarray], 
     """
     from ..sim.backend import make_backend
     from ..sim.episodes import episode_rng_state, play
-    from ..task import goal_reach
+    from ..task.common import quat_axes
 
     if episodes < 1:
         raise ValueError(f"episodes must be >= 1, got {episodes}")
@@ -385,7 +385,7 @@ def replay(genome, body_cfg, task_cfg, act: Callable[[np.ndarray], np.ndarray], 
             track = _Track(genome)
             eps = play(sim, act, watch=([] if morph is None else [morphing(genome, *morph)]) + [track])
             q = np.asarray(track.pose)
-            fwd, up = goal_reach.quat_axes(q[:, 3:7])
+            fwd, up = quat_axes(q[:, 3:7])
             out.append(Trajectory(q[:, 0:3], fwd, up, np.asarray(track.feet), track.goal,
                                   eps.outcomes[0], sim.control_dt, int(task_cfg.max_episode_steps)))
         return out

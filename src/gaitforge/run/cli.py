@@ -9,7 +9,7 @@ from pathlib import Path
 
 from .. import numerics
 from ..errors import seed_arg
-from .config import PRESET_HELP, PRESETS, ConfigError, RunConfig, resolve
+from .config import PRESETS, ConfigError, RunConfig, resolve
 from .store import RunDir, RunDirError, champion_body
 
 
@@ -130,7 +130,7 @@ def _train_held(args: argparse.Namespace, held: list[RunDir]) -> int:
 
 
 def add_train_commands(sub) -> None:
-    presets = "; ".join(f"{k}: {v}" for k, v in PRESET_HELP.items())
+    presets = "; ".join(f"{k}: {p.help}" for k, p in PRESETS.items())
     t = sub.add_parser("train", help="co-evolve bodies and one shared PPO policy",
                        description="Train a population of bodies with one PPO policy and a GA between rounds. "
                                    f"Presets: {presets}.")

@@ -1,26 +1,30 @@
-"""Typed run configuration: defaults, presets, YAML files, ``--set key=value``, validation.
+"""Typed run configuration: defaults, presets, YAML files, ``--set key=value``, validation, saved versions.
 
 A config is a nested dict of plain values (saved as config.yaml with every run) that
 ``RunConfig.from_dict`` turns into typed, validated dataclasses.  Unknown keys,
 values of the wrong type and values out of range raise ConfigError naming the key.
 
-The run config composes the packages' own configs, each with its checks beside it:
-``body`` is ``body.builder.BodyConfig``, ``search`` is ``evolve.search.SearchConfig`` (its
+The run config composes the packages' own configs, each holding its defaults (the default run's) and its
+checks: ``body`` is ``body.builder.BodyConfig``, ``search`` is ``evolve.search.SearchConfig`` (its
 ``ga`` section is also read from a top-level ``ga:``, the key of runs before it), ``ppo`` is
 ``learn.config.PPOConfig``, ``world`` is ``world.kinds.WorldSection`` (the kind and every kind's
-parameters); ``task`` and ``curriculum`` are the sections below.  The generic
-dict-to-dataclass builder is ``gaitforge.config.build``.
+parameters), ``task`` is ``task.kinds.section_class()`` (the kind and every task's settings) and
+``curriculum`` is ``task.curriculum.CurriculumConfig``.  Where the default run differs from a package's
+own default (the walking task's body and learner), the field below says so.  The generic dict-to-dataclass
+builder is ``gaitforge.config.build``.
+
+A saved config carries ``config_version``; ``migrate`` brings an older one (no version: one saved before
+versions, told apart by the keys it lacks) to today's by the ordered steps of ``MIGRATIONS``.
 """
 
 from __future__ import annotations
 
 import copy
 import dataclasses
-import math
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, Callable
 
 import yaml
 
@@ -29,67 +33,25 @@ from ..config import ConfigError, build, need
 from ..errors import SEED_MAX
 from ..evolve.search import SearchConfig
 from ..learn.config import PPOConfig
-from ..task.curriculum import METRICS, SEED_LESSONS, WALK_LESSONS, Lesson
-from ..task.goal_reach import TASK_KINDS, TaskConfig
-from ..task.walk import WEIGHTS
+from ..task import kinds as task_kinds
+from ..task.base import Task, TaskConfig
+from ..task.curriculum import SEED_LESSONS, WALK_LESSONS, CurriculumConfig, Lesson
+from ..task.seed_goal import SeedGoalConfig
 from ..world.arena import ArenaConfig
 from ..world.base import World
 from ..world.kinds import WorldSection, make_world, validate_section
 from .design import DrawnBodiesConfig, start_genome
 
-__all__ = ["ConfigError", "PRESETS", "PRESET_HELP", "RunConfig", "parse_set", "load_yaml", "resolve", "yaml_load"]
-
-
-@dataclass
-class TaskSection:
-    kind: str = "walk"  #: 'walk' (bounded walking reward, task/walk.py) or 'seed' (the seed's, task/goal_reach.py)
-    #: control steps (25 Hz) before an episode is truncated, where a lesson gives no time_limit
-    max_episode_steps: int = 1000
-    frame_skip: int = 4  #: physics steps (0.01 s) per control step
-    progress_scale: float = 25.0  #: seed: reward per metre of approach
-    goal_bonus: float = 100.0  #: seed: reward on arrival
-    fall_penalty: float = 100.0  #: seed: penalty when head or torso touches the floor (4 m of progress)
-    torque_cost: float = 0.01  #: seed: penalty weight on mean(action^2)
-    reset_noise: float = 0.02  #: uniform noise on hinge angles (rad) and velocities (rad/s) at reset
-    #: deg; tilting the torso further than this from upright counts as a fall (180: never, as in the seed)
-    max_tilt_deg: float = 50.0
-    #: a torso below this fraction of its height at reset counts as a fall (0: never, as in the seed)
-    min_height_frac: float = 0.5
-    target_speed: float = 1.0  #: walk: m/s towards the goal that the walk term pays most for
-    #: walk: observe the terrain's height at 12 points around the torso (task/walk.py SCAN_POINTS), less that
-    #: under it (zeros on flat ground)
-    height_scan: bool = False
-    #: walk: m, the largest goal distance the observation shows (0: no bound); a farther goal reads as this far
-    #: (the last lesson's distance), so a goal 200 m away looks like the goals the policy trained on
-    goal_obs_max: float = 25.0
-    #: walk: weight of each reward term (task/walk.py): walk, arrival, action, fall, healthy
-    rewards: dict[str, float] = field(default_factory=lambda: dict(WEIGHTS))
-
-
-@dataclass
-class CurriculumSection:
-    #: distance (m), angle (deg), radius (m), threshold (pass mark) and optionally time_limit (s), relief
-    #: (share of a graded world's relief, 0-1) and relief_spread (episodes draw relief uniformly in
-    #: [relief - relief_spread, relief]) of each lesson
-    lessons: list[dict[str, float]] = field(default_factory=lambda: [dataclasses.asdict(x) for x in WALK_LESSONS])
-    start_lesson: int = 0  #: index into lessons (the seed starts at 1: its index 0 is Table 1's 'default')
-    min_lesson_length: int = 100  #: completed episodes in a lesson before it may advance
-    window: int = 100  #: the pass mark is met by this many most recent episodes in the lesson
-    #: 'arrivals': the share of the window's episodes that reached the goal is >= the threshold;
-    #: 'return' (the seed's): their mean return is above it
-    metric: str = "arrivals"
-    #: 0: off; ignored under metric 'return' (exams count arrivals).  Deterministic episodes of the policy (the
-    #: population's bodies in turn, fresh goals of the lesson) that may pass a lesson its training episodes do not: if their share of arrivals meets
-    #: the threshold.  Taken every ``exam_every`` generations while the window's share is >= ``exam_from``
-    exam_episodes: int = 20
-    exam_every: int = 5  #: generations between exams
-    exam_from: float = 0.5  #: the window's share of arrivals from which exams are taken
+__all__ = ["CONFIG_VERSION", "ConfigError", "PRESETS", "Preset", "RunConfig", "migrate", "parse_set", "load_yaml",
+           "resolve", "yaml_load"]
 
 
 @dataclass
 class RunConfig:
     """A whole run: the top-level settings and every package's section."""
 
+    #: the layout of this config (``MIGRATIONS``): a saved config of an older one is migrated when read
+    config_version: int = field(default_factory=lambda: CONFIG_VERSION)
     seed: int = 0  #: seeds every random draw of the run (search, env resets, torch, numpy)
     total_steps: int = 1_500_000  #: env steps summed over the population
     population: int = 10  #: bodies per generation, stepped together
@@ -105,8 +67,9 @@ class RunConfig:
     champion_episodes: int = 4
     #: how a genome becomes a creature; the walking task's bodies: PD servos and springs that stand at zero action
     body: BodyConfig = field(default_factory=lambda: BodyConfig(actuation="pd_target", stiffness=2000.0))
-    task: TaskSection = field(default_factory=TaskSection)  #: episode, reward and posture settings
-    curriculum: CurriculumSection = field(default_factory=CurriculumSection)  #: lessons and when to advance
+    #: the task (``kind``: task/<kind>.py) and every task's episode, reward and posture settings
+    task: Any = field(default_factory=lambda: task_kinds.section_class()())
+    curriculum: CurriculumConfig = field(default_factory=CurriculumConfig)  #: lessons and when to advance
     search: SearchConfig = field(default_factory=SearchConfig)  #: the body search (GA or CMA-ES)
     ppo: PPOConfig = field(default_factory=PPOConfig)  #: the shared policy's learner
     #: the world the bodies walk in: kind 'flat' (the default), 'rough', 'slope', 'steps', 'water', 'amphibious',
@@ -135,8 +98,12 @@ class RunConfig:
         """The world of ``world.kind`` with its parameters."""
         return make_world(self.world)
 
+    def task_model(self) -> Task:
+        """The task of ``task.kind`` (``task.kinds``)."""
+        return task_kinds.get_task(self.task.kind)
+
     def lesson_list(self) -> list[Lesson]:
-        return [Lesson(**x) for x in self.curriculum.lessons]
+        return self.curriculum.lesson_list()
 
     def episode_steps(self, lesson: int) -> int:
         """Control steps of lesson `lesson`'s episode limit: its time_limit, else task.max_episode_steps."""
@@ -146,15 +113,11 @@ class RunConfig:
         return self.task.max_episode_steps
 
     def task_config(self, lesson: int) -> TaskConfig:
-        t, les = self.task, self.lesson_list()[lesson]
-        return TaskConfig(goal_distance=les.distance, max_goal_angle=les.angle, goal_radius=les.radius,
-                          max_episode_steps=self.episode_steps(lesson), frame_skip=t.frame_skip,
-                          progress_scale=t.progress_scale, goal_bonus=t.goal_bonus, fall_penalty=t.fall_penalty,
-                          torque_cost=t.torque_cost, reset_noise=t.reset_noise, max_tilt_deg=t.max_tilt_deg,
-                          min_height_frac=t.min_height_frac, kind=t.kind, target_speed=t.target_speed,
-                          rewards=tuple(sorted(t.rewards.items())), relief=les.relief,
-                          relief_spread=les.relief_spread, height_scan=t.height_scan,
-                          goal_obs_max=float(t.goal_obs_max))
+        """The task's config in lesson ``lesson`` (its goals, relief and episode limit)."""
+        les = self.lesson_list()[lesson]
+        return task_kinds.task_config(self.task, {"max_episode_steps": self.episode_steps(lesson)},
+                                      goal_distance=les.distance, max_goal_angle=les.angle, goal_radius=les.radius,
+                                      relief=les.relief, relief_spread=les.relief_spread)
 
     def to_dict(self) -> dict[str, Any]:
         return dataclasses.asdict(self)
@@ -162,15 +125,17 @@ class RunConfig:
     # ------------------------------------------------------------------ parse
     @classmethod
     def from_dict(cls, d: dict[str, Any]) -> "RunConfig":
-        if isinstance(d, dict) and isinstance(d.get("task"), dict) and "kind" not in d["task"]:
-            # A config.yaml written before the walking task (every key of the seed's system, none of the
-            # new ones): the keys it lacks take the seed's values, so it trains and reports as it did.
-            d = deep_merge(_SEED_SYSTEM, d)
-        cfg = build(cls, legacy_keys(_with_later_keys(d)), "")
+        """A config from a dict: a saved config.yaml of any version (migrated), or a composed one."""
+        d = migrate(d)
+        if isinstance(d, dict):
+            task_kinds.section_kind(d.get("task"))  # a task from outside the package: its settings are then known
+        cfg = build(cls, d, "")
         cfg.validate()
         return cfg
 
     def validate(self) -> None:
+        need(self.config_version == CONFIG_VERSION, "config_version", self.config_version,
+             f"must be {CONFIG_VERSION} (a saved config of an older version is migrated when read)")
         need(0 <= self.seed <= SEED_MAX, "seed", self.seed, f"must be in [0, {SEED_MAX}]")
         need(self.population >= 2, "population", self.population, "must be >= 2")
         self.drawn_bodies.validate("drawn_bodies")
@@ -185,108 +150,20 @@ class RunConfig:
         need(self.checkpoint_every >= 1, "checkpoint_every", self.checkpoint_every, "must be >= 1")
         need(self.champion_episodes >= 0, "champion_episodes", self.champion_episodes, "must be >= 0")
         need(self.fitness in FITNESS, "fitness", self.fitness, f"must be one of {list(FITNESS)}")
-        t = self.task
-        need(t.kind in TASK_KINDS, "task.kind", t.kind, f"must be one of {list(TASK_KINDS)}")
-        need(t.target_speed > 0, "task.target_speed", t.target_speed, "must be > 0")
-        need(isinstance(t.goal_obs_max, (int, float)) and not isinstance(t.goal_obs_max, bool)
-             and math.isfinite(t.goal_obs_max) and t.goal_obs_max >= 0, "task.goal_obs_max", t.goal_obs_max,
-             "must be a distance in m >= 0 (0: the observed goal distance is not bounded)")
-        need(not t.height_scan or t.kind == "walk", "task.height_scan", t.height_scan,
-             "needs task.kind 'walk' (the seed's observation has no scan)")
-        need(isinstance(t.rewards, dict), "task.rewards", t.rewards, "must be a mapping of term: weight")
-        for k, w in t.rewards.items():
-            if k not in WEIGHTS:
-                raise ConfigError(f"unknown reward term 'task.rewards.{k}' (known: {', '.join(WEIGHTS)})")
-            need(isinstance(w, (int, float)) and not isinstance(w, bool) and math.isfinite(w) and w >= 0,
-                 f"task.rewards.{k}", w, "a weight must be a finite number >= 0 (each term carries its own sign)")
-        need(t.max_episode_steps >= 1, "task.max_episode_steps", t.max_episode_steps, "must be >= 1")
-        need(1 <= t.frame_skip <= 50, "task.frame_skip", t.frame_skip, "must be in [1, 50]")
-        for k in ("goal_bonus", "fall_penalty", "torque_cost", "reset_noise", "progress_scale"):
-            need(getattr(t, k) >= 0, f"task.{k}", getattr(t, k), "must be >= 0")
-        need(0 < t.max_tilt_deg <= 180, "task.max_tilt_deg", t.max_tilt_deg, "must be in (0, 180]")
-        need(0 <= t.min_height_frac < 1, "task.min_height_frac", t.min_height_frac, "must be in [0, 1)")
-        c = self.curriculum
-        need(isinstance(c.lessons, list) and len(c.lessons) >= 1, "curriculum.lessons", c.lessons,
-             "must be a non-empty list")
-        need(c.metric in METRICS, "curriculum.metric", c.metric, f"must be one of {list(METRICS)}")
-        for i, les in enumerate(c.lessons):
-            if (not isinstance(les, dict) or not {"distance", "angle", "radius", "threshold"} <= set(les)
-                    or not set(les) <= {f.name for f in dataclasses.fields(Lesson)}):
-                raise ConfigError(f"curriculum.lessons[{i}]={les!r}: needs distance, angle, radius, threshold "
-                                  f"and optionally time_limit, relief and relief_spread")
-            for k, v in les.items():
-                need(isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v),
-                     f"curriculum.lessons[{i}].{k}", v, "must be a finite number")
-            need(les["distance"] > 0, f"curriculum.lessons[{i}].distance", les["distance"], "must be > 0")
-            need(les["radius"] > 0, f"curriculum.lessons[{i}].radius", les["radius"], "must be > 0")
-            need(0 <= les["angle"] <= 180, f"curriculum.lessons[{i}].angle", les["angle"], "must be in [0, 180]")
-            need(les.get("time_limit", 0) >= 0, f"curriculum.lessons[{i}].time_limit", les.get("time_limit"),
-                 "must be >= 0 (s; 0: task.max_episode_steps)")
-            need(0 <= les.get("relief", 1) <= 1, f"curriculum.lessons[{i}].relief", les.get("relief"),
-                 "must be in [0, 1] (a share of the world's relief)")
-            need(0 <= les.get("relief_spread", 0) <= les.get("relief", 1), f"curriculum.lessons[{i}].relief_spread",
-                 les.get("relief_spread"), "must be in [0, relief] (episodes draw relief in [relief - spread, relief])")
-            if c.metric == "arrivals":
-                need(0 <= les["threshold"] <= 1, f"curriculum.lessons[{i}].threshold", les["threshold"],
-                     "is a share of arrivals, must be in [0, 1]")
-            if t.kind == "walk":
+        task_kinds.validate_section(self.task, "task")
+        self.curriculum.validate("curriculum")
+        task = self.task_model()
+        if task.whole_episodes:
+            for i, les in enumerate(self.curriculum.lessons):
                 steps = self.episode_steps(i)
                 need(steps <= self.steps_per_individual, f"curriculum.lessons[{i}]", les,
                      f"its episodes ({steps} control steps) do not fit in a round's {self.steps_per_individual} "
                      f"steps per body (round_steps / (population + drawn_bodies.count)): no episode could end")
-        need(0 <= c.start_lesson < len(c.lessons), "curriculum.start_lesson", c.start_lesson,
-             f"must index the {len(c.lessons)} lessons")
-        need(c.min_lesson_length >= 0, "curriculum.min_lesson_length", c.min_lesson_length, "must be >= 0")
-        need(c.window >= 1, "curriculum.window", c.window, "must be >= 1")
-        need(isinstance(c.exam_episodes, int) and c.exam_episodes >= 0, "curriculum.exam_episodes",
-             c.exam_episodes, "must be a whole number >= 0 (0: no exams)")
-        need(isinstance(c.exam_every, int) and c.exam_every >= 1, "curriculum.exam_every", c.exam_every,
-             "must be a whole number >= 1")
-        need(0 <= c.exam_from <= 1, "curriculum.exam_from", c.exam_from, "is a share of arrivals, must be in [0, 1]")
         validate_section(self.world, "world")
-        need(self.world.kind == "flat" or t.kind == "walk", "world.kind", self.world.kind,
-             "needs the walking task (task.kind: walk): the seed's task measures height from a flat floor")
+        need(task.allows(self.world_model()), "world.kind", self.world.kind,
+             f"cannot hold task.kind {self.task.kind!r} (the seed's task measures height from a dry flat floor)")
         self.search.validate("search", self.population)
         self.ppo.validate("ppo", self.round_steps)
-
-
-#: Keys added to the walking task after runs were saved with it, at the value that reproduces those runs.
-#: A saved config lists every key of its day, so one missing under a present parent predates the key.
-_LATER_KEYS: dict[tuple[str, ...], Any] = {
-    ("task", "rewards", "retreat"): 0.0,  # the retreat term
-    ("curriculum", "exam_episodes"): 0,  # exams, before they were on by default
-    ("champion_episodes",): 0,  # best/ was the fittest body of the last generation
-    ("task", "goal_obs_max"): 0.0,  # the observed goal distance was not bounded
-}
-
-
-def _with_later_keys(d: Any) -> Any:
-    """A saved run config with each of ``_LATER_KEYS`` it predates set to its old value."""
-    if not isinstance(d, dict):
-        return d
-    out = d
-    for path, old in _LATER_KEYS.items():
-        node = out
-        for part in path[:-1]:
-            node = node.get(part) if isinstance(node, dict) else None
-        if isinstance(node, dict) and node and path[-1] not in node:
-            patch: dict[str, Any] = {path[-1]: old}
-            for part in reversed(path[:-1]):
-                patch = {part: patch}
-            out = deep_merge(out, patch)
-    return out
-
-
-def legacy_keys(d: Any) -> Any:
-    """A config dict with the keys of older runs mapped to today's: top-level ``ga:`` -> ``search.ga``
-    (merged over it: ``ga`` came from a later layer, or is the only one).  Other values pass through."""
-    if not isinstance(d, dict) or "ga" not in d:
-        return d
-    out = {k: v for k, v in d.items() if k != "ga"}
-    search = out.get("search", {})
-    if not isinstance(search, dict):
-        return out  # build() names search's bad value
-    return {**out, "search": deep_merge(search, {"ga": d["ga"]})}
 
 
 FITNESS = ("mean_return", "last_return")
@@ -302,15 +179,28 @@ def deep_merge(base: dict[str, Any], over: dict[str, Any]) -> dict[str, Any]:
     return out
 
 
-# --------------------------------------------------------------------------- presets
+def legacy_keys(d: Any) -> Any:
+    """A config dict with the keys of older runs mapped to today's: top-level ``ga:`` -> ``search.ga``
+    (merged over it: ``ga`` came from a later layer, or is the only one).  Other values pass through."""
+    if not isinstance(d, dict) or "ga" not in d:
+        return d
+    out = {k: v for k, v in d.items() if k != "ga"}
+    search = out.get("search", {})
+    if not isinstance(search, dict):
+        return out  # build() names search's bad value
+    return {**out, "search": deep_merge(search, {"ga": d["ga"]})}
 
-#: The seed's system: every key whose default changed with the walking task, at its seed value.
-#: The seed presets start from it, and a run directory's config.yaml from before the walking task
-#: (no task.kind) is read over it.
+
+# --------------------------------------------------------------------------- the seed's system
+
+#: The seed's system: every key whose default changed with the walking task, at its seed value (the seed's
+#: task settings are ``SeedGoalConfig``'s own).  The seed presets start from it, and a config saved before the
+#: walking task (no task.kind) is read over it.
 _SEED_SYSTEM: dict[str, Any] = {
     "total_steps": 1_000_000, "round_steps": 5000, "fitness": "last_return", "champion_episodes": 0,
     "body": {"actuation": "joint_motor", "stiffness": 0.0},
-    "task": {"kind": "seed", "max_episode_steps": 500, "max_tilt_deg": 180.0, "min_height_frac": 0.0,
+    "task": {"kind": "seed", **{k: getattr(SeedGoalConfig(), k) for k in ("max_episode_steps", "max_tilt_deg",
+                                                                           "min_height_frac")},
              "goal_obs_max": 0.0},  # the walking task's bound: not the seed's observation
     "curriculum": {"lessons": [{k: v for k, v in dataclasses.asdict(x).items()
                                 if k not in ("time_limit", "relief", "relief_spread")}
@@ -321,48 +211,108 @@ _SEED_SYSTEM: dict[str, Any] = {
 }
 
 
-def _seed_preset(torque: float, mutate: bool) -> dict[str, Any]:
+# --------------------------------------------------------------------------- saved versions
+
+@dataclass(frozen=True)
+class Migration:
+    """One step from the version before ``to`` to ``to``: ``apply`` takes and returns a config dict."""
+
+    to: int
+    what: str
+    apply: Callable[[dict[str, Any]], dict[str, Any]]
+
+
+def _seed_system(d: dict[str, Any]) -> dict[str, Any]:
+    """A config written before the walking task (a task section without kind): the seed's system under it."""
+    if isinstance(d.get("task"), dict) and "kind" not in d["task"]:
+        return deep_merge(_SEED_SYSTEM, d)
+    return d
+
+
+def _added(path: tuple[str, ...], old: Any) -> Callable[[dict[str, Any]], dict[str, Any]]:
+    """A step that sets key ``path`` to ``old`` (the value that reproduces the runs before it) where a config
+    lacks it under a present, non-empty parent: a saved config lists every key of its day."""
+    def apply(d: dict[str, Any]) -> dict[str, Any]:
+        node: Any = d
+        for part in path[:-1]:
+            node = node.get(part) if isinstance(node, dict) else None
+        if not (isinstance(node, dict) and node and path[-1] not in node):
+            return d
+        patch: dict[str, Any] = {path[-1]: old}
+        for part in reversed(path[:-1]):
+            patch = {part: patch}
+        return deep_merge(d, patch)
+    return apply
+
+
+#: Every layout change, oldest first.  Version 0 is a config saved before versions were recorded: each step
+#: then applies only where the config lacks what it adds.
+MIGRATIONS: tuple[Migration, ...] = (
+    Migration(1, "the walking task: a task section without kind is the seed's system", _seed_system),
+    Migration(2, "task.rewards.retreat: the retreat term, weight 0 before it", _added(("task", "rewards", "retreat"), 0.0)),
+    Migration(3, "curriculum.exam_episodes: no exams before them", _added(("curriculum", "exam_episodes"), 0)),
+    Migration(4, "champion_episodes: best/ was the fittest body of the last generation", _added(("champion_episodes",), 0)),
+    Migration(5, "task.goal_obs_max: the observed goal distance was not bounded", _added(("task", "goal_obs_max"), 0.0)),
+    Migration(6, "ga: -> search.ga, and config_version recorded", legacy_keys),
+)
+CONFIG_VERSION = MIGRATIONS[-1].to
+
+
+def migrate(d: Any) -> Any:
+    """A config dict of any saved version as one of ``CONFIG_VERSION`` (a dict of today's passes unchanged)."""
+    if not isinstance(d, dict):
+        return d  # build() names it
+    version = d.get("config_version", 0)
+    if not isinstance(version, int) or isinstance(version, bool) or not 0 <= version <= CONFIG_VERSION:
+        raise ConfigError(f"config_version={version!r}: must be a whole number in [0, {CONFIG_VERSION}] "
+                          f"(a config of a newer gaitforge?)")
+    for step in MIGRATIONS:
+        if step.to > version:
+            d = step.apply(d)
+    return {**d, "config_version": CONFIG_VERSION}
+
+
+# --------------------------------------------------------------------------- presets
+
+@dataclass(frozen=True)
+class Preset:
+    """A named set of overrides over the defaults, with what it is in a line (``train --help``)."""
+
+    help: str
+    overrides: dict[str, Any] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        build(RunConfig, self.overrides, "")  # every key a real one, every value of its type (ranges: resolve)
+
+
+def _seed_preset(torque: float, mutate: bool, what: str) -> Preset:
     # 5 PPO epochs and [256, 256] networks, as when results/seed-reproduction (docs/RESULTS.md) was trained:
     # re-running scripts/reproduce_seed.sh repeats those runs rather than new ones.
-    return deep_merge(_SEED_SYSTEM, {"total_steps": 3_000_000, "population": 10, "round_steps": 5000,
-                                     "body": {"torque_multiplier": torque}, "ga": {"mutate": mutate},
-                                     "ppo": {"n_epochs": 5, "net_arch": [256, 256]}})
+    return Preset(what, deep_merge(_SEED_SYSTEM, {"total_steps": 3_000_000, "population": 10, "round_steps": 5000,
+                                                  "body": {"torque_multiplier": torque},
+                                                  "search": {"ga": {"mutate": mutate}},
+                                                  "ppo": {"n_epochs": 5, "net_arch": [256, 256]}}))
 
 
-#: The walking task as first released (the default run until the observed goal distance was bounded and bodies
-#: were drawn beside the population): kept bit for bit, as Gymnasium keeps Ant-v4 beside Ant-v5.
-_WALK_V1: dict[str, Any] = {"task": {"goal_obs_max": 0.0}, "drawn_bodies": {"count": 0}}
-
-PRESETS: dict[str, dict[str, Any]] = {
-    "default": {},
-    "walk-v1": _WALK_V1,
-    # One policy for any body: as many bodies drawn each generation as bred, over twice the steps.
-    "generalist": {"total_steps": 3_000_000, "round_steps": 20_000, "drawn_bodies": {"count": 10}},
-    # The seed's system at the seed's 1 M-step default (the default preset before the walking task).
-    "seed": _SEED_SYSTEM,
-    "seed-model1": _seed_preset(125.0, True),
-    "seed-model2": _seed_preset(250.0, True),
-    "seed-model3": _seed_preset(500.0, True),
-    "seed-model4": _seed_preset(500.0, False),
-    # MAP-Elites (pyribs): the fittest body of each cell of leg length / torso length x mass, docs/MAP.md.
-    "map": {"total_steps": 3_000_000, "search": {"algorithm": "map_elites"}},
-    # A few-second run for smoke tests and first looks.
-    "tiny": {"total_steps": 2000, "population": 4, "round_steps": 400, "checkpoint_every": 1,
-             "task": {"max_episode_steps": 100},
-             "curriculum": {"lessons": [{**dataclasses.asdict(x), "time_limit": 0.0} for x in WALK_LESSONS],
-                            "min_lesson_length": 4, "window": 4}},
-}
-PRESET_HELP = {
-    "default": "the walking task: 1.5 M steps, T = 250, PD servos with springs, mutation on",
-    "walk-v1": "the walking task's first version (unbounded goal distance in the observation, no drawn bodies)",
-    "generalist": "one policy for any body: 10 bred and 10 freshly drawn bodies a generation, 3 M steps",
-    "seed": "the seed's task and curriculum at 1 M steps (the default before the walking task)",
-    "seed-model1": "seed model 1: T = 125, mutation, 3 M steps",
-    "seed-model2": "seed model 2: T = 250, mutation, 3 M steps",
-    "seed-model3": "seed model 3: T = 500, mutation, 3 M steps",
-    "seed-model4": "seed model 4: T = 500, no mutation (default bodies), 3 M steps",
-    "map": "MAP-Elites: the best body of each of 10 x 10 cells of leg length / torso length x mass, 3 M steps",
-    "tiny": "2,000 steps, 4 bodies of the walking task: a smoke test",
+PRESETS: dict[str, Preset] = {
+    "default": Preset("the walking task: 1.5 M steps, T = 250, PD servos with springs, mutation on"),
+    # Kept bit for bit, as Gymnasium keeps Ant-v4 beside Ant-v5.
+    "walk-v1": Preset("the walking task's first version (unbounded goal distance in the observation, no drawn bodies)",
+                      {"task": {"goal_obs_max": 0.0}, "drawn_bodies": {"count": 0}}),
+    "generalist": Preset("one policy for any body: 10 bred and 10 freshly drawn bodies a generation, 3 M steps",
+                         {"total_steps": 3_000_000, "round_steps": 20_000, "drawn_bodies": {"count": 10}}),
+    "seed": Preset("the seed's task and curriculum at 1 M steps (the default before the walking task)", _SEED_SYSTEM),
+    "seed-model1": _seed_preset(125.0, True, "seed model 1: T = 125, mutation, 3 M steps"),
+    "seed-model2": _seed_preset(250.0, True, "seed model 2: T = 250, mutation, 3 M steps"),
+    "seed-model3": _seed_preset(500.0, True, "seed model 3: T = 500, mutation, 3 M steps"),
+    "seed-model4": _seed_preset(500.0, False, "seed model 4: T = 500, no mutation (default bodies), 3 M steps"),
+    "map": Preset("MAP-Elites: the best body of each of 10 x 10 cells of leg length / torso length x mass, 3 M steps",
+                  {"total_steps": 3_000_000, "search": {"algorithm": "map_elites"}}),
+    "tiny": Preset("2,000 steps, 4 bodies of the walking task: a smoke test",
+                   {"total_steps": 2000, "population": 4, "round_steps": 400, "checkpoint_every": 1,
+                    "task": {"max_episode_steps": 100},
+                    "curriculum": {"lessons": [{**dataclasses.asdict(x), "time_limit": 0.0} for x in WALK_LESSONS],
+                                   "min_lesson_length": 4, "window": 4}}),
 }
 
 
@@ -431,7 +381,7 @@ def resolve(preset: str | None = None, file: str | Path | None = None, sets: lis
     name = preset or "default"
     if name not in PRESETS:
         raise ConfigError(f"unknown preset '{name}' (known: {', '.join(PRESETS)})")
-    d = deep_merge(RunConfig().to_dict(), legacy_keys(PRESETS[name]))
+    d = deep_merge(RunConfig().to_dict(), PRESETS[name].overrides)
     for layer in (load_yaml(file) if file is not None else None, parse_set(sets) if sets else None, overrides):
         if layer:
             d = deep_merge(d, legacy_keys(layer))

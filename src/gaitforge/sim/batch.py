@@ -32,12 +32,14 @@ from numba import njit
 
 from ..body.builder import BodyConfig, geom_name
 from ..body.genome import Genome
-from ..task import goal_reach
-from ..task import walk
+from ..task.base import TaskConfig
+from ..task.common import EnvArrays, StepOut, sample_goal
+from ..task.kinds import DEFAULT, get_task, task_of
+from ..task.walk import scan_heights
 from ..world.arena import FLOOR, GOAL_BODY, GOAL_DISC
 from ..world.base import FOOT_TOL, World, foot_clearance
 from ..world.scene import FLAT, build_model
-from .backend import Backend, StepResult
+from .base import Backend, StepResult
 
 #: A foot sunk deeper than this (m) into the ground at reset lifts the body out (legs that hang straight never
 #: sink: their hinge noise raises the feet; a horizontal foot at the end of a chain of noisy hinges can).
@@ -101,57 +103,14 @@ def _check_unstable(state, before, iv: int, nv: int, min_dt: float, failed, unst
     return anyu
 
 
-# The task's numbers that _finish_step takes, in this order (GoalReachBatch._params).
-_P_COS_TILT, _P_MIN_H, _P_MAX_STEPS, _P_PROGRESS, _P_RADIUS, _P_BONUS, _P_FALL, _P_TORQUE, _P_FRAME_SKIP = range(9)
-
-
-@njit(cache=True)
-def _finish_step(state, before, failed, sens, iq: int, iv: int, nv: int, nu: int, dt: float, feet_adr, fall_adr, goal,
-                 dist, action_sq, steps, start_z, params, feet, obs, values, flags) -> None:
-    """After the physics call: ``_check_unstable``, then ``goal_reach.step_outcome`` with an unstable
-    env's contact sensors read as 0; one compiled call instead of two and the numpy between them.
-
-    params (9,): the task's numbers in _P_* order (the torque cost is the task's, over all nu action
-    dimensions); values (N, 5) out: reward, then the reward terms in REWARD_TERMS order; flags (N, 5)
-    bool out: reached, fell, terminated, truncated, unstable.
-    """
-    unstable = flags[:, 4]
-    if _check_unstable(state, before, iv, nv, 0.5 * params[_P_FRAME_SKIP] * dt, failed, unstable):
-        sens = sens.copy()
-        for i in range(sens.shape[0]):
-            if unstable[i]:
-                sens[i, :] = 0.0  # an unstable env's contacts are void
-    goal_reach.step_outcome(state[:, iq:iv], state[:, iv:iv + nv], sens, feet_adr, fall_adr, goal, dist, action_sq, unstable,
-                   steps, start_z, params[_P_COS_TILT], params[_P_MIN_H], int(params[_P_MAX_STEPS]),
-                   params[_P_PROGRESS], params[_P_RADIUS], params[_P_BONUS], params[_P_FALL], params[_P_TORQUE] / nu,
-                   feet, obs, values[:, 0], values[:, 1:], flags[:, :4])
-
-
-@njit(cache=True)
-def _finish_walk(state, before, failed, sens, iq: int, iv: int, nv: int, dt: float, feet_adr, fall_adr, goal, dist,
-                 ctrl, action_sq, steps, start_z, ground, last_action, features, params, feet, obs, values, flags) -> None:
-    """The walking task's ``_finish_step``: ``_check_unstable``, then ``walk.step_outcome``.
-
-    params in ``walk.PARAMS`` order; values (N, 1 + len(walk.REWARD_TERMS)); flags (N, 5) as above.
-    """
-    unstable = flags[:, 4]
-    if _check_unstable(state, before, iv, nv, 0.5 * params[6] * dt, failed, unstable):
-        sens = sens.copy()
-        for i in range(sens.shape[0]):
-            if unstable[i]:
-                sens[i, :] = 0.0
-    walk.step_outcome(state[:, iq:iv], state[:, iv:iv + nv], before[:, iq:iq + 2], sens, feet_adr, fall_adr, goal,
-                      dist, ctrl, action_sq, unstable, steps, start_z, ground, last_action, features, params, feet, obs,
-                      values, flags[:, :4])
-
-
 class GoalReachBatch(Backend):
     """N goal-reaching episodes, one body each, stepped together (the MuJoCo ``Backend``).
 
     Args:
         genomes: N valid genomes of one body plan (built into N models).
         body: how genomes become models (actuation, T); 'muscle' bodies have two controls per action.
-        task: the lesson, reward weights and limits (shared by all N).
+        task: the task's config (its kind's ``Config``; None: the default task's defaults), shared by all N:
+            the lesson, reward weights and limits.
         nthread: physics threads, the calling one included; 0 or 1 steps in the calling thread only.
         seed: base seed; env i draws its resets from its own generator (seed, i).
         textures: build the models with the arena's textures (for drawing); False builds faster,
@@ -161,14 +120,15 @@ class GoalReachBatch(Backend):
     """
 
     def __init__(self, genomes: list[Genome], body: BodyConfig = BodyConfig(),
-                 task: goal_reach.TaskConfig = goal_reach.TaskConfig(),
+                 task: TaskConfig | None = None,
                  nthread: int = 0, seed: int | None = None, textures: bool = True, world: World | None = None):
         self.body = body
         # Muscle bodies have two actuators (controls) per action: the step maps one to the other.
         self._muscle = body.actuation == "muscle"
         self.world = FLAT if world is None else world
-        if self.world.terrain and task.kind != "walk":
-            raise ValueError(f"world {self.world.kind!r} needs the walking task (task.kind: walk)")
+        task = get_task(DEFAULT).Config() if task is None else task
+        if not task_of(task).allows(self.world):
+            raise ValueError(f"world {self.world.kind!r} cannot hold task {task.kind!r}")
         self.textures = textures
         self.task = task
         self.nthread = int(nthread)
@@ -272,7 +232,8 @@ class GoalReachBatch(Backend):
         self.start_z = np.ones(self.n)  # m, each env's torso height over the terrain at its last reset
         self.ground = np.zeros(self.n)  # m, the terrain height under each torso (0 on the flat floor)
         self.last_action = np.zeros((self.n, self.nu))  # walk: the previous control, observed
-        self.features = np.array([walk.genome_features(g) for g in self.genomes])  # walk: (N, genome_size) observed
+        self.features = self._task_kind.genome_features(self.genomes)  # (N, k): what the task observes of each body
+        self.unstable = np.zeros(self.n, dtype=bool)  # each env's last step diverged
         sid = [mujoco.mj_name2id(m0, mujoco.mjtObj.mjOBJ_SENSOR, f"{f}_floor") for f in plan.feet]
         self._feet_idx = np.array([m0.sensor_adr[i] for i in sid], dtype=np.int64)
         self._fall_idx = np.array([m0.sensor_adr[mujoco.mj_name2id(m0, mujoco.mjtObj.mjOBJ_SENSOR, f"{p}_floor")]
@@ -281,41 +242,33 @@ class GoalReachBatch(Backend):
         self._floor_geom = mujoco.mj_name2id(m0, mujoco.mjtObj.mjOBJ_GEOM, FLOOR)
 
     @property
-    def task(self) -> goal_reach.TaskConfig:
+    def task(self) -> TaskConfig:
         return self._task
 
     @task.setter
-    def task(self, task: goal_reach.TaskConfig) -> None:
+    def task(self, task: TaskConfig) -> None:
         self._task = task
-        self.kind = task.kind
+        self._task_kind = kind = task_of(task)
         plan = getattr(self, "plan", None)  # None until set_bodies: it sets the task again
         self._scan_at = None
         if plan is not None:
-            self.obs_size = (walk.observation_size(plan, task.height_scan) if task.kind == "walk"
-                             else goal_reach.observation_size(plan))
-            self._scan_at = walk.observation_size(plan) if task.height_scan else None  # the scan's first column
-        self.reward_terms = walk.reward_terms() if task.kind == "walk" else goal_reach.REWARD_TERMS
-        if task.kind == "walk":
-            dt = getattr(self, "_dt", None)
-            self._params = walk.make_params(task, task.frame_skip * (dt if dt is not None else 0.01))
-            self._plugin_weights = walk.plugin_weights(task)
-            return
-        # What _finish_step takes from the task, once per task; the tilt rule as the cos of its limit (-2: no rule).
-        cos_tilt = float(np.cos(np.radians(task.max_tilt_deg))) if task.max_tilt_deg < 180.0 else -2.0
-        self._params = np.array([cos_tilt, task.min_height_frac, task.max_episode_steps, task.progress_scale,
-                                 task.goal_radius, task.goal_bonus, task.fall_penalty, task.torque_cost,
-                                 task.frame_skip], dtype=np.float64)
+            self.obs_size = kind.observation_size(plan, task)
+            self._scan_at = kind.scan_at(plan, task)  # the height scan's first column
+            # What the kernels take from the task, once per task (the control period needs the model's timestep).
+            self._params = kind.params(task, task.frame_skip * self._dt, self.nu)
+        self.reward_terms = kind.reward_terms()
+        self._plugin_weights = kind.plugin_weights(task)
 
-    def set_task(self, task: goal_reach.TaskConfig) -> None:
+    def set_task(self, task: TaskConfig) -> None:
         """Change the lesson: goals move at each env's next reset; reward weights, radius and time
         limit apply from the next step (the trainer changes it only between rounds, before resets).
         frame_skip must not change."""
         if task.frame_skip != self.task.frame_skip:
             raise ValueError("frame_skip cannot change on a live batch")
-        if task.kind != self.task.kind:
+        if type(task) is not type(self.task):
             raise ValueError("the task's kind cannot change on a live batch")
-        if task.height_scan != self.task.height_scan:
-            raise ValueError("the height scan cannot change on a live batch (it sizes the observation)")
+        if self._task_kind.observation_size(self.plan, task) != self.obs_size:
+            raise ValueError("the observation's size cannot change on a live batch (e.g. the height scan)")
         self.task = task
 
     # ------------------------------------------------------------------ episodes
@@ -340,7 +293,7 @@ class GoalReachBatch(Backend):
         mujoco.mj_setState(m, d, st, _FULL)
         mujoco.mj_kinematics(m, d)
         self.start_z[i] = st[self._iq + 2]
-        self.goal[i] = goal_reach.sample_goal(self.task, d.qpos[0:2].copy(), rng)
+        self.goal[i] = sample_goal(self.task, d.qpos[0:2].copy(), rng)
         self.dist[i] = float(np.linalg.norm(self.goal[i] - d.qpos[0:2]))
         # The rest pose puts the feet exactly on the floor (distance 0, lifted or sunk a fraction of a
         # mm by the reset noise), where MuJoCo makes no contact and the contact sensors read 0:
@@ -407,23 +360,28 @@ class GoalReachBatch(Backend):
             self.ground[i] = self.world.height(m, self.state[i, self._iq], self.state[i, self._iq + 1])
         self.world.after_step(self.models, self.ground)
 
+    def _env_arrays(self, envs: slice, ctrl: np.ndarray) -> EnvArrays:
+        """The task kernels' view of the envs in ``envs``; ctrl (N, nu): the clipped action the task sees."""
+        st = self.state[envs]
+        return EnvArrays(st[:, self._iq:self._iv], st[:, self._iv:self._iv + self.nv],
+                         self._before[envs, self._iq:self._iq + 2], self._sens[envs], self._feet_idx, self._fall_idx,
+                         self.goal[envs], self.dist[envs], ctrl[envs], self._action_sq[envs], self.unstable[envs],
+                         self.steps[envs], self.start_z[envs], self.ground[envs], self.last_action[envs],
+                         self.features[envs], self.feet[envs])
+
     def observe(self, envs: slice = slice(None)) -> np.ndarray:
         """Observations (n, obs_size) of the envs in ``envs`` (default all N), a fresh array."""
-        st = self.state[envs]
-        if self.kind == "walk":
-            q, v = st[:, self._iq:self._iv], st[:, self._iv:self._iv + self.nv]
-            out = np.empty((q.shape[0], self.obs_size), dtype=np.float32)
-            walk.observe_rows(q, v, self.feet[envs], self.last_action[envs], self.features[envs], self.goal[envs],
-                              self.start_z[envs], self.ground[envs], float(self.task.goal_obs_max), out)
-            if self._scan_at is not None:
-                self._scan(envs, out)
-            return out
-        return goal_reach.observe(st[:, self._iq:self._iv], st[:, self._iv:self._iv + self.nv], self.feet[envs], self.goal[envs])
+        env = self._env_arrays(envs, self.last_action)
+        out = np.empty((env.qpos.shape[0], self.obs_size), dtype=np.float32)
+        self._task_kind.observe(env, self._params, out)
+        if self._scan_at is not None:
+            self._scan(envs, out)
+        return out
 
     def _scan(self, envs: slice, obs: np.ndarray) -> None:
         """The height scans of the envs in ``envs`` into obs (n, obs_size), after the kernel's columns."""
-        walk.scan_heights(self.world, None if self._terrain is None else self._terrain[envs],
-                          self.state[envs, self._iq:self._iq + 7], self.ground[envs], obs[:, self._scan_at:])
+        scan_heights(self.world, None if self._terrain is None else self._terrain[envs],
+                     self.state[envs, self._iq:self._iq + 7], self.ground[envs], obs[:, self._scan_at:])
 
     def _advance(self) -> np.ndarray:
         """Step every env frame_skip physics steps from self.state under the controls in self._ctrl, in one call.
@@ -458,21 +416,18 @@ class GoalReachBatch(Backend):
         obs = np.empty((n, self.obs_size), dtype=np.float32)
         values = np.empty((n, 1 + len(self.reward_terms)))
         flags = np.empty((n, 5), dtype=bool)
-        if self.kind == "walk":
-            _finish_walk(self.state, self._before, failed, self._sens, self._iq, self._iv, self.nv, self._dt,
-                         self._feet_idx, self._fall_idx, self.goal, self.dist, a, self._action_sq, self.steps,
-                         self.start_z, self.ground, self.last_action, self.features, self._params, self.feet, obs, values,
-                         flags)
-            if self._scan_at is not None:
-                self._scan(slice(None), obs)
-            if len(self.reward_terms) > len(walk.REWARD_TERMS):
-                ctx = walk.StepContext(self.state[:, self._iq:self._iv], self.state[:, self._iv:self._iv + self.nv],
-                                       a, self.feet, flags[:, 0], flags[:, 1], flags[:, 4], self.control_dt)
-                walk.add_plugin_terms(ctx, self._plugin_weights, values)
-            return StepResult(obs, values, flags, self.reward_terms)
-        _finish_step(self.state, self._before, failed, self._sens, self._iq, self._iv, self.nv, self.nu, self._dt,
-                     self._feet_idx, self._fall_idx, self.goal, self.dist, self._action_sq, self.steps, self.start_z,
-                     self._params, self.feet, obs, values, flags)
+        sens = self._sens
+        if _check_unstable(self.state, self._before, self._iv, self.nv, 0.5 * self.task.frame_skip * self._dt, failed,
+                           self.unstable):
+            sens = sens.copy()
+            sens[self.unstable] = 0.0  # an unstable env's contacts are void
+        flags[:, 4] = self.unstable
+        env = self._env_arrays(slice(None), a)._replace(sens=sens)
+        self._task_kind.outcome(env, self._params, StepOut(obs, values, flags[:, :4]))
+        if self._scan_at is not None:
+            self._scan(slice(None), obs)
+        if self._plugin_weights.size:
+            self._task_kind.add_plugin_terms(env, flags, self.control_dt, self._plugin_weights, values)
         return StepResult(obs, values, flags, self.reward_terms)
 
     # ------------------------------------------------------------------ views

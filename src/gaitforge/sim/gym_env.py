@@ -2,8 +2,9 @@
 
 A thin adapter over the backend (``sim.backend``, MuJoCo's ``GoalReachBatch``) with N = 1, so the env and the population's
 VecEnv run exactly the same physics and task code.  ``gym.make("gaitforge/GoalReach-v0", ...)``
-goes through ``gaitforge.envs.make_goal_reach``, which reads presets, run directories and
-genome files; this class takes the configs themselves.
+goes through ``gaitforge.envs.make_goal_reach``, which reads presets (the default run's task and body by
+default), run directories and genome files; this class takes the configs themselves, and has no defaults for
+them: ``GoalReachEnv(task=..., body=...)``.
 """
 
 from __future__ import annotations
@@ -15,18 +16,18 @@ import numpy as np
 
 from ..body.builder import BodyConfig
 from ..body.genome import Genome
-from ..task import goal_reach
+from ..task.base import TaskConfig
 from .backend import make_backend
 
 
 class GoalReachEnv(gym.Env):
     """A body (a plan's genome-defined proportions; the quadruped by default) walks to a goal on a flat arena.
 
-    Observation: the task's (``task.kind``).  'walk': Box(140,) float32 for the quadruped, egocentric,
+    Observation: the task's (``task.kind``, ``task.kinds``).  'walk': Box(140,) float32 for the quadruped, egocentric,
     laid out in ``gaitforge.task.walk`` (``observation_structure(plan)``): height, body-frame velocities,
     gravity, goal distance and bearing, hinge angles and velocities, the previous action, foot contacts
     and the body's genome, then with ``task.height_scan`` 12 terrain heights around the torso (152 in all).
-    'seed': Box(92,) float32 in world frame (``gaitforge.task.goal_reach``).
+    'seed': Box(92,) float32 in world frame (``gaitforge.task.seed_goal``).
 
     Action: Box(plan.action_size,) in [-1, 1] (33 for the quadruped): per actuated part (head, neck,
     tail, 8 leg parts) and axis, a
@@ -42,11 +43,9 @@ class GoalReachEnv(gym.Env):
     MuJoCo divergence reset, or speeds over 1e3).
 
     Args:
+        task: the task's config (a ``task.kinds`` kind's ``Config``: the lesson, episode limits, weights).
+        body: how the genome becomes a creature (``body.builder.BodyConfig``: plan, actuation, T).
         genome: body proportions (the default body of ``body.plan`` if None); must be valid.
-        torque_multiplier: the seed's T.
-        actuation: one of ``body.builder.ACTUATIONS`` ('joint_motor', 'limb_torque', 'pd_target', 'muscle').
-        goal_distance, max_goal_angle, goal_radius: the lesson (m, deg, m).
-        max_episode_steps, frame_skip: episode length and control period (x 0.01 s).
         seed: seeds resets (also via ``reset(seed=...)``).
         render_mode: None or 'rgb_array' (offscreen, needs MUJOCO_GL=egl or osmesa without a screen).
         world: the world (``world.kinds.make_world``; None: flat).
@@ -54,16 +53,11 @@ class GoalReachEnv(gym.Env):
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 25}
 
-    def __init__(self, genome: Genome | None = None, torque_multiplier: float = 250.0,
-                 actuation: str = "joint_motor", goal_distance: float = 15.0, max_goal_angle: float = 0.0,
-                 goal_radius: float = 6.0, max_episode_steps: int = 500, frame_skip: int = 4,
-                 seed: int | None = None, render_mode: str | None = None, width: int = 640, height: int = 480,
-                 task: goal_reach.TaskConfig | None = None, body: BodyConfig | None = None, world=None):
-        self.body_cfg = body or BodyConfig(actuation=actuation, torque_multiplier=torque_multiplier)
+    def __init__(self, *, task: TaskConfig, body: BodyConfig, genome: Genome | None = None, seed: int | None = None,
+                 render_mode: str | None = None, width: int = 640, height: int = 480, world=None):
+        self.body_cfg = body
         self.genome = genome or Genome.default(self.body_cfg.body_plan())
-        self.task_cfg = task or goal_reach.TaskConfig(goal_distance=goal_distance, max_goal_angle=max_goal_angle,
-                                             goal_radius=goal_radius, max_episode_steps=max_episode_steps,
-                                             frame_skip=frame_skip)
+        self.task_cfg = task
         if render_mode not in (None, "rgb_array"):
             raise ValueError(f"render_mode must be None or 'rgb_array', got {render_mode!r}")
         self.render_mode = render_mode

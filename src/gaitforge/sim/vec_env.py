@@ -17,7 +17,7 @@ from stable_baselines3.common.vec_env import VecEnv
 
 from ..body.builder import BodyConfig
 from ..body.genome import Genome
-from ..task.goal_reach import TaskConfig
+from ..task.base import TaskConfig
 from .backend import make_backend
 
 
@@ -72,7 +72,7 @@ class RoundStats:
 class PopulationVecEnv(VecEnv):
     """P bodies, one SB3 env each, stepped as one batch over ``nthread`` physics threads."""
 
-    def __init__(self, genomes: list[Genome], body: BodyConfig = BodyConfig(), task: TaskConfig = TaskConfig(),
+    def __init__(self, genomes: list[Genome], body: BodyConfig = BodyConfig(), task: TaskConfig | None = None,
                  nthread: int = 2, seed: int | None = None, world=None):
         # Never drawn (training only), so its models skip the arena's textures: bodies build 2-3x faster.
         self.backend = make_backend(genomes, body, task, nthread=nthread, seed=seed, textures=False, world=world)

@@ -183,7 +183,7 @@ def model_torque(model: str, runs: list[Run]) -> float | None:
     """T of a model: the preset's (seed models), else the runs' if they agree."""
     from ..run.config import PRESETS
 
-    pre = PRESETS.get(model, {}).get("body", {}).get("torque_multiplier")
+    pre = (PRESETS[model].overrides if model in PRESETS else {}).get("body", {}).get("torque_multiplier")
     if pre is not None and model in MODELS:
         return float(pre)
     ts = {r.torque for r in runs if r.model == model}

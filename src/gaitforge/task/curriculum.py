@@ -12,7 +12,12 @@ policy's exploration noise, which can hold a walker that arrives every time with
 
 from __future__ import annotations
 
+import dataclasses
+import math
 from dataclasses import dataclass, field
+from typing import Any
+
+from ..config import ConfigError, need
 
 
 @dataclass(frozen=True)
@@ -51,17 +56,87 @@ WALK_LESSONS: tuple[Lesson, ...] = (
     Lesson(25.0, 180.0, 6.0, 0.8, 40.0),
 )
 METRICS = ("return", "arrivals")
+_LESSON_KEYS = tuple(f.name for f in dataclasses.fields(Lesson))
+
+
+@dataclass
+class CurriculumConfig:
+    """Run config section ``curriculum``: the lessons and when to advance (the default run's values)."""
+
+    #: distance (m), angle (deg), radius (m), threshold (pass mark) and optionally time_limit (s), relief
+    #: (share of a graded world's relief, 0-1) and relief_spread (episodes draw relief uniformly in
+    #: [relief - relief_spread, relief]) of each lesson
+    lessons: list[dict[str, float]] = field(default_factory=lambda: [dataclasses.asdict(x) for x in WALK_LESSONS])
+    start_lesson: int = 0  #: index into lessons (the seed starts at 1: its index 0 is Table 1's 'default')
+    min_lesson_length: int = 100  #: completed episodes in a lesson before it may advance
+    window: int = 100  #: the pass mark is met by this many most recent episodes in the lesson
+    #: 'arrivals': the share of the window's episodes that reached the goal is >= the threshold;
+    #: 'return' (the seed's): their mean return is above it
+    metric: str = "arrivals"
+    #: 0: off; ignored under metric 'return' (exams count arrivals).  Deterministic episodes of the policy (the
+    #: population's bodies in turn, fresh goals of the lesson) that may pass a lesson its training episodes do
+    #: not: if their share of arrivals meets the threshold.  Taken every ``exam_every`` generations while the
+    #: window's share is >= ``exam_from``
+    exam_episodes: int = 20
+    exam_every: int = 5  #: generations between exams
+    exam_from: float = 0.5  #: the window's share of arrivals from which exams are taken
+
+    def lesson_list(self) -> list[Lesson]:
+        return [Lesson(**x) for x in self.lessons]
+
+    def start(self) -> "Curriculum":
+        """The curriculum's state at the start of a run."""
+        return Curriculum(self.lesson_list(), self.start_lesson, self.min_lesson_length, self.window, self.metric)
+
+    def validate(self, key: str = "curriculum") -> None:
+        """ConfigError naming ``key.<field>`` (or a lesson's) for a bad value."""
+        need(isinstance(self.lessons, list) and len(self.lessons) >= 1, f"{key}.lessons", self.lessons,
+             "must be a non-empty list")
+        need(self.metric in METRICS, f"{key}.metric", self.metric, f"must be one of {list(METRICS)}")
+        for i, les in enumerate(self.lessons):
+            _validate_lesson(les, f"{key}.lessons[{i}]", self.metric)
+        need(0 <= self.start_lesson < len(self.lessons), f"{key}.start_lesson", self.start_lesson,
+             f"must index the {len(self.lessons)} lessons")
+        need(self.min_lesson_length >= 0, f"{key}.min_lesson_length", self.min_lesson_length, "must be >= 0")
+        need(self.window >= 1, f"{key}.window", self.window, "must be >= 1")
+        need(isinstance(self.exam_episodes, int) and self.exam_episodes >= 0, f"{key}.exam_episodes",
+             self.exam_episodes, "must be a whole number >= 0 (0: no exams)")
+        need(isinstance(self.exam_every, int) and self.exam_every >= 1, f"{key}.exam_every", self.exam_every,
+             "must be a whole number >= 1")
+        need(0 <= self.exam_from <= 1, f"{key}.exam_from", self.exam_from,
+             "is a share of arrivals, must be in [0, 1]")
+
+
+def _validate_lesson(les: Any, key: str, metric: str) -> None:
+    if not isinstance(les, dict) or not {"distance", "angle", "radius", "threshold"} <= set(les) \
+            or not set(les) <= set(_LESSON_KEYS):
+        raise ConfigError(f"{key}={les!r}: needs distance, angle, radius, threshold "
+                          f"and optionally time_limit, relief and relief_spread")
+    for k, v in les.items():
+        need(isinstance(v, (int, float)) and not isinstance(v, bool) and math.isfinite(v), f"{key}.{k}", v,
+             "must be a finite number")
+    need(les["distance"] > 0, f"{key}.distance", les["distance"], "must be > 0")
+    need(les["radius"] > 0, f"{key}.radius", les["radius"], "must be > 0")
+    need(0 <= les["angle"] <= 180, f"{key}.angle", les["angle"], "must be in [0, 180]")
+    need(les.get("time_limit", 0) >= 0, f"{key}.time_limit", les.get("time_limit"),
+         "must be >= 0 (s; 0: task.max_episode_steps)")
+    need(0 <= les.get("relief", 1) <= 1, f"{key}.relief", les.get("relief"),
+         "must be in [0, 1] (a share of the world's relief)")
+    need(0 <= les.get("relief_spread", 0) <= les.get("relief", 1), f"{key}.relief_spread", les.get("relief_spread"),
+         "must be in [0, relief] (episodes draw relief in [relief - spread, relief])")
+    if metric == "arrivals":
+        need(0 <= les["threshold"] <= 1, f"{key}.threshold", les["threshold"], "is a share of arrivals, must be in [0, 1]")
 
 
 @dataclass
 class Curriculum:
-    """State of the curriculum: current lesson and the returns seen in it."""
+    """State of the curriculum: current lesson and the returns seen in it (``CurriculumConfig.start``)."""
 
     lessons: list[Lesson]
-    lesson: int = 1
-    min_lesson_length: int = 50
-    window: int = 50
-    metric: str = "return"  #: 'return' or 'arrivals'
+    lesson: int
+    min_lesson_length: int
+    window: int
+    metric: str  #: 'return' or 'arrivals'
     returns: list[float] = field(default_factory=list)  #: completed-episode returns (or 0/1 arrivals) in this lesson
 
     @property

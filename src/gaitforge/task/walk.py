@@ -1,7 +1,7 @@
 """The walking task: reach the goal on foot, with a bounded reward that only walking maximises.
 
 The default task (``task.kind: walk``).  The seed's task (``task.kind: seed``,
-``goal_reach.py``) paid 25 per metre of approach and ended on head or torso contact
+``seed_goal.py``) paid 25 per metre of approach and ended on head or torso contact
 only, so a tall body could bank a 1-2 m lunge, topple onto its legs and lie there above
 every lesson's pass mark.  Here the reward per step is bounded, standing earns nothing,
 and an unhealthy body ends its episode.
@@ -49,7 +49,7 @@ in ``task.rewards`` (``WEIGHTS`` gives the defaults):
   the net distance walked: a torso rocking to and fro on the spot (the biped's exploit, docs/WALKING.md)
   earns nothing.  A run saved before this term existed reads it as weight 0.
 
-These six are computed in the compiled kernel (``step_outcome``).  A term added with
+These six are computed in the compiled kernel (``step_outcome``), their weights in ``WalkConfig.rewards``.  A term added with
 ``@reward_term(name, weight)`` is a numpy function of the step (``StepContext`` -> (N,) raw values)
 evaluated after it, with its weight under ``task.rewards.<name>``; its weighted value goes into
 ``info["reward_terms"]`` and the reward, after the six.
@@ -58,15 +58,17 @@ evaluated after it, with its weight under ``task.rewards.<name>``; its weighted 
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
-from typing import Callable
+from dataclasses import dataclass, field
+from typing import Callable, ClassVar, NamedTuple
 
 import numpy as np
 from numba import njit
 
 from ..body.genome import Genome
 from ..body.plan import BodyPlan
-from .goal_reach import floor_contacts
+from ..config import ConfigError, need
+from .base import Task, TaskConfig, finite_weight
+from .common import EnvArrays, StepOut, floor_contacts, heading, torso_rotation
 
 #: The compiled terms, in the kernel's column order.
 REWARD_TERMS = ("walk", "arrival", "action", "fall", "healthy", "retreat")
@@ -110,11 +112,7 @@ def scan_heights(world, data, qpos: np.ndarray, ground: np.ndarray, out: np.ndar
     """The height scans of N envs into out (N, len(SCAN_POINTS)): the terrain height (m) at each of ``SCAN_POINTS``,
     turned by the torso's heading and placed at its x, y, less ``ground`` (N,) (the height under the torso).
     qpos: (N, >= 7) free joint first; data: the envs' ``world.terrain_data`` rows (None on flat ground)."""
-    w, x, y, z = qpos[:, 3:4], qpos[:, 4:5], qpos[:, 5:6], qpos[:, 6:7]
-    fx, fy = 1.0 - 2.0 * (y * y + z * z), 2.0 * (x * y + w * z)  # the torso's x axis, horizontal part
-    hn = np.hypot(fx, fy)
-    up = hn < 1e-9  # the torso's x axis vertical: no heading, take the world's x
-    fx, fy = np.where(up, 1.0, fx / np.where(up, 1.0, hn)), np.where(up, 0.0, fy / np.where(up, 1.0, hn))
+    fx, fy = heading(qpos)
     px = qpos[:, 0:1] + fx * SCAN_POINTS[:, 0] - fy * SCAN_POINTS[:, 1]
     py = qpos[:, 1:2] + fy * SCAN_POINTS[:, 0] + fx * SCAN_POINTS[:, 1]
     out[:] = world.heights_rows(data, px, py) - ground[:, None]
@@ -168,7 +166,7 @@ def reward_terms() -> tuple[str, ...]:
 
 
 def plugin_weights(task) -> np.ndarray:
-    """The weight of every plug-in term (``PLUGIN_TERMS`` order) under a ``TaskConfig``'s ``rewards``."""
+    """The weight of every plug-in term (``PLUGIN_TERMS`` order) under a ``WalkConfig``'s ``rewards``."""
     w = {**WEIGHTS, **dict(task.rewards)}
     return np.array([float(w[t]) for t in PLUGIN_TERMS], dtype=np.float64)
 
@@ -183,11 +181,70 @@ def add_plugin_terms(ctx: StepContext, weights: np.ndarray, values: np.ndarray) 
         values[:, base + k] = v
         values[:, 0] += v
 
-# The numbers the outcome kernel takes, in this order (``params``).
-PARAMS = ("cos_max_tilt", "min_height_frac", "max_steps", "goal_radius", "target_speed", "control_dt",
-          "frame_skip") + tuple(f"w_{t}" for t in REWARD_TERMS) + ("goal_obs_max",)
-(_COS, _MINH, _MAXS, _RAD, _VSTAR, _CDT, _FSKIP, _WWALK, _WARR, _WACT, _WFALL, _WHEALTHY,
- _WRETREAT, _DMAX) = range(len(PARAMS))
+
+# --------------------------------------------------------------------------- config
+
+
+@dataclass(frozen=True)
+class WalkConfig(TaskConfig):
+    """The walking task: the speed it pays most for, its reward weights, the height scan and the goal's bound."""
+
+    kind: ClassVar[str] = "walk"
+    target_speed: float = 1.0  #: m/s towards the goal that the walk term pays most for
+    #: weight of each reward term (``WEIGHTS`` gives every term's default): (term, weight) pairs; the run config's
+    #: ``task.rewards`` is their mapping
+    rewards: tuple[tuple[str, float], ...] = ()
+    #: observe the terrain's height at 12 points around the torso (``SCAN_POINTS``), less that under it
+    #: (zeros on flat ground)
+    height_scan: bool = False
+    #: m, the largest goal distance the observation shows (0: no bound); a farther goal reads as this far
+    #: (the last lesson's distance), so a goal 200 m away looks like the goals the policy trained on
+    goal_obs_max: float = 25.0
+
+    def check(self, key: str) -> None:
+        super().check(key)
+        need(self.target_speed > 0 and math.isfinite(self.target_speed), f"{key}.target_speed", self.target_speed,
+             "must be > 0")
+        need(isinstance(self.goal_obs_max, (int, float)) and not isinstance(self.goal_obs_max, bool)
+             and math.isfinite(self.goal_obs_max) and self.goal_obs_max >= 0, f"{key}.goal_obs_max",
+             self.goal_obs_max, "must be a distance in m >= 0 (0: the observed goal distance is not bounded)")
+        for name, w in self.rewards:
+            if name not in WEIGHTS:
+                raise ConfigError(f"unknown reward term '{key}.rewards.{name}' (known: {', '.join(WEIGHTS)})")
+            finite_weight(f"{key}.rewards.{name}", w)
+
+    @classmethod
+    def section_field(cls, name: str):
+        """The run config's ``task`` section holds ``rewards`` as a mapping of every term's weight."""
+        if name == "rewards":
+            return dict, field(default_factory=lambda: dict(WEIGHTS))
+        return super().section_field(name)
+
+    @classmethod
+    def from_section(cls, values: dict, **lesson) -> "WalkConfig":
+        rewards = values.get("rewards", {})
+        if not isinstance(rewards, dict):
+            raise ConfigError(f"task.rewards={rewards!r}: must be a mapping of term: weight")
+        return cls(**{**values, "rewards": tuple(sorted(rewards.items()))}, **lesson)
+
+
+class WalkParams(NamedTuple):
+    """The numbers the kernels take from a ``WalkConfig``."""
+
+    cos_max_tilt: float  #: cos of max_tilt_deg; -2: no tilt rule
+    min_height_frac: float
+    max_steps: float
+    goal_radius: float
+    target_speed: float  #: v*, m/s
+    control_dt: float  #: s per control step
+    w_walk: float
+    w_arrival: float
+    w_action: float
+    w_fall: float
+    w_healthy: float
+    w_retreat: float
+    goal_obs_max: float  #: m; 0: no bound
+
 
 def genome_features(genome: Genome) -> np.ndarray:
     """(genome_size,) the genome's scales on a log scale, its plan's bounds mapped to -1 and +1
@@ -198,32 +255,25 @@ def genome_features(genome: Genome) -> np.ndarray:
     return (2.0 * (x - log_lo) / (log_hi - log_lo) - 1.0).astype(np.float64)
 
 
-def make_params(task, control_dt: float) -> np.ndarray:
-    """The kernel's parameter vector (``PARAMS`` order) for a ``TaskConfig`` of kind 'walk'."""
+def make_params(task: WalkConfig, control_dt: float) -> WalkParams:
+    """The kernels' numbers for ``task`` at a control period of control_dt s."""
     w = {**WEIGHTS, **dict(task.rewards)}
     cos_tilt = math.cos(math.radians(task.max_tilt_deg)) if task.max_tilt_deg < 180.0 else -2.0
-    return np.array([cos_tilt, task.min_height_frac, task.max_episode_steps, task.goal_radius, task.target_speed,
-                     control_dt, task.frame_skip] + [float(w[t]) for t in REWARD_TERMS] + [task.goal_obs_max],
-                    dtype=np.float64)
+    return WalkParams(float(cos_tilt), float(task.min_height_frac), float(task.max_episode_steps),
+                      float(task.goal_radius), float(task.target_speed), float(control_dt),
+                      *(float(w[t]) for t in REWARD_TERMS), float(task.goal_obs_max))
 
+
+# --------------------------------------------------------------------------- kernels
 
 @njit(cache=True)
-def _observe_row(qpos, qvel, feet, last_action, features, gx: float, gy: float, start_z: float, ground: float,
-                 dmax: float, out) -> None:
-    """One observation row (module table) into out (observation_size,) float32; ground: terrain height (m) under
-    the torso; dmax: the largest goal distance observed (m; 0: no bound)."""
-    w, x, y, z = qpos[3], qpos[4], qpos[5], qpos[6]
-    # Torso rotation matrix R (columns: the torso's x, y, z axes in world frame).
-    r00 = 1.0 - 2.0 * (y * y + z * z)
-    r01 = 2.0 * (x * y - w * z)
-    r02 = 2.0 * (x * z + w * y)
-    r10 = 2.0 * (x * y + w * z)
-    r11 = 1.0 - 2.0 * (x * x + z * z)
-    r12 = 2.0 * (y * z - w * x)
-    r20 = 2.0 * (x * z - w * y)
-    r21 = 2.0 * (y * z + w * x)
-    r22 = 1.0 - 2.0 * (x * x + y * y)
-    out[0] = (qpos[2] - ground) / start_z
+def _observe_row(env, i: int, dmax: float, out) -> None:
+    """Env i's observation (module table) into out (observation_size,) float32; dmax: the largest goal distance
+    observed (m; 0: no bound)."""
+    qpos, qvel, last_action, feet, features = env.qpos[i], env.qvel[i], env.last_action[i], env.feet[i], env.features[i]
+    gx, gy = env.goal[i, 0], env.goal[i, 1]
+    r00, r01, r02, r10, r11, r12, r20, r21, r22 = torso_rotation(qpos)  # columns: the torso's axes, world frame
+    out[0] = (qpos[2] - env.ground[i]) / env.start_z[i]
     vx, vy, vz = qvel[0], qvel[1], qvel[2]  # world frame (free joint)
     out[1] = r00 * vx + r10 * vy + r20 * vz
     out[2] = r01 * vx + r11 * vy + r21 * vz
@@ -260,79 +310,115 @@ def _observe_row(qpos, qvel, feet, last_action, features, gx: float, gy: float, 
 
 
 @njit(cache=True)
-def observe_rows(qpos, qvel, feet, last_action, features, goal, start_z, ground, dmax, out) -> None:
-    """Observations of N envs into out (N, observation_size) float32; ground (N,) terrain heights (m) under the
-    torsos; dmax: the largest goal distance observed (``goal_obs_max``)."""
-    for i in range(qpos.shape[0]):
-        _observe_row(qpos[i], qvel[i], feet[i], last_action[i], features[i], goal[i, 0], goal[i, 1], start_z[i], ground[i],
-                     dmax, out[i])
+def observe_rows(env, dmax: float, obs) -> None:
+    """Observations of the envs of ``env`` (``EnvArrays``) into obs (n, observation_size) float32, the kernel's
+    columns (not the height scan); dmax: the largest goal distance observed (``goal_obs_max``)."""
+    for i in range(env.qpos.shape[0]):
+        _observe_row(env, i, dmax, obs[i])
 
 
 @njit(cache=True)
-def step_outcome(qpos, qvel, xy_before, sens, feet_adr, fall_adr, goal, dist, ctrl, action_sq, unstable, steps,
-                 start_z, ground, last_action, features, params, feet, obs, values, flags) -> None:
+def step_outcome(env, p, out) -> None:
     """Everything one control step decides, for N envs, after the physics moved them.
 
-    In: qpos (N, nq), qvel (N, nv) at the end of the step; xy_before (N, 2) torso position at its
-    start; sens (N, nsensordata); ctrl (N, nu) the clipped action; action_sq (N,) its sum of
-    squares; unstable (N,) bool; start_z (N,) torso height above the terrain at reset; ground (N,) terrain
-    height (m) under each torso now (0 on the flat floor); features (N, genome_size);
-    params (``PARAMS``).  In and out: dist (N,) goal distance; steps (N,) += 1; last_action (N, nu)
-    = ctrl.  Out: feet (N, feet); obs (N, observation_size) float32; values (N, >= 1 + len(REWARD_TERMS)):
-    reward, then the weighted terms (columns after them are the plug-ins'); flags (N, 4) bool: reached,
-    fell, terminated, truncated.
+    env: ``EnvArrays`` (dist and steps in and out, last_action = ctrl, feet out); p: ``WalkParams``;
+    out: ``StepOut`` with values (N, >= 1 + len(REWARD_TERMS)): the reward, then the weighted terms (columns
+    after them are the plug-ins').
     """
-    vstar = params[_VSTAR]
-    nu = ctrl.shape[1]
-    for i in range(qpos.shape[0]):
-        fell = floor_contacts(sens[i], feet_adr, fall_adr, feet[i])
-        qw, qx, qy, qz = qpos[i, 3], qpos[i, 4], qpos[i, 5], qpos[i, 6]
-        if params[_COS] > -1.0 and 1.0 - 2.0 * (qx * qx + qy * qy) < params[_COS]:
+    vstar = p.target_speed
+    nu = env.ctrl.shape[1]
+    for i in range(env.qpos.shape[0]):
+        q = env.qpos[i]
+        fell = floor_contacts(env.sens[i], env.feet_adr, env.fall_adr, env.feet[i])
+        r00, _, _, r10, _, _, _, _, r22 = torso_rotation(q)
+        if p.cos_max_tilt > -1.0 and r22 < p.cos_max_tilt:
             fell = True
-        if params[_MINH] > 0.0 and qpos[i, 2] - ground[i] < params[_MINH] * start_z[i]:
+        if p.min_height_frac > 0.0 and q[2] - env.ground[i] < p.min_height_frac * env.start_z[i]:
             fell = True
-        dx, dy = goal[i, 0] - qpos[i, 0], goal[i, 1] - qpos[i, 1]
+        dx, dy = env.goal[i, 0] - q[0], env.goal[i, 1] - q[1]
         d = math.sqrt(dx * dx + dy * dy)
-        ok = not unstable[i]
+        ok = not env.unstable[i]
         if not ok:
             fell = False
         walk = 0.0
         retreat = 0.0
         if ok and d > 1e-9:
             ux, uy = dx / d, dy / d
-            vx = (qpos[i, 0] - xy_before[i, 0]) / params[_CDT]
-            vy = (qpos[i, 1] - xy_before[i, 1]) / params[_CDT]
+            vx = (q[0] - env.xy_before[i, 0]) / p.control_dt
+            vy = (q[1] - env.xy_before[i, 1]) / p.control_dt
             ex, ey = vx - vstar * ux, vy - vstar * uy
             err = min(math.sqrt(ex * ex + ey * ey), vstar) / vstar
             match = (1.0 - err * err) ** 2
-            fx = 1.0 - 2.0 * (qy * qy + qz * qz)
-            fy = 2.0 * (qx * qy + qw * qz)
-            fn = math.sqrt(fx * fx + fy * fy)
-            facing = 0.5 * ((fx * ux + fy * uy) / fn + 1.0) if fn > 1e-9 else 0.0
+            fn = math.sqrt(r00 * r00 + r10 * r10)
+            facing = 0.5 * ((r00 * ux + r10 * uy) / fn + 1.0) if fn > 1e-9 else 0.0
             walk = match * facing
             retreat = max(0.0, -(vx * ux + vy * uy)) / vstar
-        dist[i] = d
-        reached = ok and not fell and d <= params[_RAD]
-        t_walk = params[_WWALK] * walk
-        t_arr = params[_WARR] if reached else 0.0
-        t_act = -params[_WACT] * action_sq[i] / nu if ok else 0.0
-        t_fall = -params[_WFALL] if (fell or not ok) else 0.0  # a diverged simulation costs what a fall does
-        t_healthy = params[_WHEALTHY] if (ok and not fell) else 0.0
-        t_retreat = -params[_WRETREAT] * retreat
-        values[i, 1] = t_walk
-        values[i, 2] = t_arr
-        values[i, 3] = t_act
-        values[i, 4] = t_fall
-        values[i, 5] = t_healthy
-        values[i, 6] = t_retreat
-        values[i, 0] = t_walk + t_arr + t_act + t_fall + t_healthy + t_retreat
-        steps[i] += 1
+        env.dist[i] = d
+        reached = ok and not fell and d <= p.goal_radius
+        t_walk = p.w_walk * walk
+        t_arr = p.w_arrival if reached else 0.0
+        t_act = -p.w_action * env.action_sq[i] / nu if ok else 0.0
+        t_fall = -p.w_fall if (fell or not ok) else 0.0  # a diverged simulation costs what a fall does
+        t_healthy = p.w_healthy if (ok and not fell) else 0.0
+        t_retreat = -p.w_retreat * retreat
+        v = out.values
+        v[i, 1] = t_walk
+        v[i, 2] = t_arr
+        v[i, 3] = t_act
+        v[i, 4] = t_fall
+        v[i, 5] = t_healthy
+        v[i, 6] = t_retreat
+        v[i, 0] = t_walk + t_arr + t_act + t_fall + t_healthy + t_retreat
+        env.steps[i] += 1
         terminated = reached or fell
-        flags[i, 0] = reached
-        flags[i, 1] = fell
-        flags[i, 2] = terminated
-        flags[i, 3] = (steps[i] >= params[_MAXS] or not ok) and not terminated
+        out.flags[i, 0] = reached
+        out.flags[i, 1] = fell
+        out.flags[i, 2] = terminated
+        out.flags[i, 3] = (env.steps[i] >= p.max_steps or not ok) and not terminated
         for k in range(nu):
-            last_action[i, k] = ctrl[i, k]
-        _observe_row(qpos[i], qvel[i], feet[i], last_action[i], features[i], goal[i, 0], goal[i, 1], start_z[i], ground[i],
-                     params[_DMAX], obs[i])
+            env.last_action[i, k] = env.ctrl[i, k]
+        _observe_row(env, i, p.goal_obs_max, out.obs[i])
+
+
+# --------------------------------------------------------------------------- the task
+
+class Walk(Task):
+    """The walking task: egocentric observation with the body's genome, a bounded reward that walking maximises."""
+
+    name = "walk"
+    Config = WalkConfig
+
+    def reward_terms(self) -> tuple[str, ...]:
+        return reward_terms()
+
+    def observation_size(self, plan, cfg: WalkConfig) -> int:
+        return observation_size(plan, cfg.height_scan)
+
+    def observation_structure(self, plan, cfg: WalkConfig) -> dict[str, slice]:
+        return observation_structure(plan, cfg.height_scan)
+
+    def params(self, cfg: WalkConfig, control_dt: float, nu: int) -> WalkParams:
+        return make_params(cfg, control_dt)
+
+    def observe(self, env: EnvArrays, params: WalkParams, obs: np.ndarray) -> None:
+        observe_rows(env, params.goal_obs_max, obs)
+
+    def outcome(self, env: EnvArrays, params: WalkParams, out: StepOut) -> None:
+        step_outcome(env, params, out)
+
+    def genome_features(self, genomes: list) -> np.ndarray:
+        return np.array([genome_features(g) for g in genomes])
+
+    def scan_at(self, plan, cfg: WalkConfig) -> int | None:
+        return observation_size(plan) if cfg.height_scan else None
+
+    def plugin_weights(self, cfg: WalkConfig) -> np.ndarray:
+        return plugin_weights(cfg)
+
+    def add_plugin_terms(self, env: EnvArrays, flags: np.ndarray, control_dt: float, weights: np.ndarray,
+                         values: np.ndarray) -> None:
+        ctx = StepContext(env.qpos, env.qvel, env.ctrl, env.feet, flags[:, 0], flags[:, 1], flags[:, 4], control_dt)
+        add_plugin_terms(ctx, weights, values)
+
+
+TASK = Walk()
