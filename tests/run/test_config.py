@@ -1,8 +1,11 @@
-"""Config: presets, YAML, --set, and bad input naming the key and value."""
+"""Config: presets, YAML, --set, saved versions, and bad input naming the key and value."""
+
+from pathlib import Path
 
 import pytest
+import yaml
 
-from gaitforge.run.config import PRESETS, ConfigError, RunConfig, parse_set, resolve
+from gaitforge.run.config import CONFIG_VERSION, PRESETS, ConfigError, RunConfig, parse_set, resolve
 
 
 def test_presets_match_the_seed_models():
@@ -177,10 +180,17 @@ def test_the_default_is_the_walking_task():
     assert c.task_config(0).max_episode_steps == 500 and c.task_config(4).max_episode_steps == 1000
 
 
+def _unversioned(cfg: RunConfig) -> dict:
+    """cfg as a config.yaml saved before config versions were recorded would hold it."""
+    d = cfg.to_dict()
+    del d["config_version"]
+    return d
+
+
 def test_fall_posture_limits_reach_the_task_and_old_configs_keep_the_seed_rule():
     cfg = resolve(None, sets=["task.max_tilt_deg=60"])
     assert cfg.task_config(0).max_tilt_deg == 60.0
-    old = resolve("seed").to_dict()
+    old = _unversioned(resolve("seed"))
     del old["task"]["kind"]  # a run saved before the walking task ...
     del old["task"]["max_tilt_deg"]  # ... and before the option existed
     assert RunConfig.from_dict(old).task_config(0).max_tilt_deg == 180.0
@@ -200,14 +210,14 @@ def test_saved_walking_configs_from_before_retreat_and_exams_keep_their_values()
     now = resolve(None)
     assert now.task.rewards["retreat"] == 1.2 and now.curriculum.exam_episodes == 20
     assert resolve("seed").curriculum.exam_episodes == 0 and resolve("seed-model2").curriculum.exam_episodes == 0
-    old = now.to_dict()
+    old = _unversioned(now)
     del old["task"]["rewards"]["retreat"], old["curriculum"]["exam_episodes"]
     read = RunConfig.from_dict(old)
     assert read.task.rewards["retreat"] == 0.0 and read.curriculum.exam_episodes == 0
     assert dict(read.task_config(0).rewards)["retreat"] == 0.0
     assert RunConfig.from_dict(now.to_dict()) == now  # saved today: unchanged
     assert now.champion_episodes == 4 and resolve("seed").champion_episodes == 0
-    before_champions = now.to_dict()
+    before_champions = _unversioned(now)
     del before_champions["champion_episodes"]
     assert RunConfig.from_dict(before_champions).champion_episodes == 0  # best/ stays the fittest body on resume
     with pytest.raises(ConfigError, match="champion_episodes=-1"):
@@ -227,3 +237,110 @@ def test_a_lessons_relief_reaches_its_task_and_a_saved_lesson_without_one_has_fu
         les.pop("relief_spread")
     assert {(RunConfig.from_dict(old).task_config(i).relief, RunConfig.from_dict(old).task_config(i).relief_spread)
             for i in range(5)} == {(1.0, 0.0)}
+
+
+# --------------------------------------------------------------------------- saved versions
+
+#: One committed run of each distinct shape of config.yaml in results/ (the set of keys it holds), with the
+#: fingerprint of how the code before config versions read it (``_reading``): today's must read it the same.
+SAVED_SHAPES = {
+    "generalisation/ceiling-body000-s0": "1e1914dea518",
+    "generalisation/generalist-count-all-s0": "1419166c99dd",
+    "generalisation/generalist-s0": "556eebcadc09",
+    "seed-reproduction/seed-model1-joint_motor-s0": "5643ef9795fe",
+    "walking/coevo-s0": "ae79c607da6b",
+    "worlds/amphibious-s0": "80f1b4694599",
+    "worlds/biped-v06-s0": "56ce9ec50049",
+    "worlds/hexapod-s0": "25a57016a81a",
+    "worlds/rough-ramp25-s0": "b1922c684730",
+    "worlds/rough-scan-s0": "cbad9f1881df",
+}
+_TASK_FIELDS = ("goal_distance", "max_goal_angle", "goal_radius", "relief", "relief_spread", "max_episode_steps",
+                "frame_skip", "reset_noise", "max_tilt_deg", "min_height_frac")
+
+
+def _reading(cfg: RunConfig) -> str:
+    """md5 (12 hex digits) of a config as read: every value (less config_version) and each lesson's task settings."""
+    import hashlib
+    import json
+
+    d = cfg.to_dict()
+    d.pop("config_version", None)
+    tasks = []
+    for i in range(len(cfg.lesson_list())):
+        t = cfg.task_config(i)
+        td = {k: getattr(t, k) for k in _TASK_FIELDS}
+        if cfg.task.kind == "walk":
+            td.update(target_speed=t.target_speed, rewards=dict(t.rewards), height_scan=t.height_scan,
+                      goal_obs_max=t.goal_obs_max)
+        else:
+            td.update({k: getattr(t, k) for k in ("progress_scale", "goal_bonus", "fall_penalty", "torque_cost")})
+        tasks.append(td)
+    return hashlib.md5(json.dumps([d, tasks], sort_keys=True).encode()).hexdigest()[:12]
+
+
+def _leaf_keys(d, prefix=()):
+    for k, v in d.items():
+        if isinstance(v, dict) and v and k != "start_body":
+            yield from _leaf_keys(v, prefix + (k,))
+        elif k != "lessons":
+            yield ".".join(prefix + (k,))
+
+
+RESULTS = Path(__file__).parents[2] / "results"
+
+
+def _shape(run: str) -> tuple:
+    """The keys a saved config.yaml holds (a lesson's apart)."""
+    d = yaml.safe_load((RESULTS / run / "config.yaml").read_text())
+    return frozenset(_leaf_keys(d)), frozenset(k for les in d.get("curriculum", {}).get("lessons", []) for k in les)
+
+
+def test_the_saved_shapes_are_every_shape_in_results():
+    runs = sorted(p.parent.relative_to(RESULTS).as_posix() for p in RESULTS.glob("*/*/config.yaml"))
+    assert {_shape(r) for r in runs} == {_shape(r) for r in SAVED_SHAPES}
+    assert len({_shape(r) for r in SAVED_SHAPES}) == len(SAVED_SHAPES)
+
+
+@pytest.mark.parametrize("run", sorted(SAVED_SHAPES))
+def test_a_saved_config_of_every_earlier_shape_reads_as_before(run):
+    saved = yaml.safe_load((RESULTS / run / "config.yaml").read_text())
+    assert "config_version" not in saved  # saved before versions
+    cfg = RunConfig.from_dict(saved)
+    assert cfg.config_version == CONFIG_VERSION and _reading(cfg) == SAVED_SHAPES[run]
+    assert RunConfig.from_dict(cfg.to_dict()) == cfg  # saved again, it reads the same
+
+
+def test_migrations_are_ordered_and_each_adds_its_key_only_where_a_saved_config_lacks_it():
+    from gaitforge.run.config import MIGRATIONS, migrate
+
+    assert [m.to for m in MIGRATIONS] == list(range(1, CONFIG_VERSION + 1))
+    now = resolve(None).to_dict()
+    assert migrate(now) == now  # today's config: unchanged
+    old = _unversioned(resolve(None))
+    del old["task"]["rewards"]["retreat"], old["task"]["goal_obs_max"], old["champion_episodes"]
+    new = migrate(old)
+    assert new["config_version"] == CONFIG_VERSION and new["task"]["rewards"]["retreat"] == 0.0
+    assert new["task"]["goal_obs_max"] == 0.0 and new["champion_episodes"] == 0
+    assert new["curriculum"]["exam_episodes"] == 20  # present: kept
+    # a config of version 2 has the retreat weight its day knew: step 2 is not applied again
+    v2 = {**old, "config_version": 2}
+    assert "retreat" not in migrate(v2)["task"]["rewards"] and migrate(v2)["champion_episodes"] == 0
+    seed = _unversioned(resolve("seed"))
+    del seed["task"]["kind"]
+    assert migrate(seed)["task"]["kind"] == "seed"  # before the walking task: the seed's system
+    ga = {"ga": {"mutate": False}}
+    assert migrate(ga)["search"] == {"ga": {"mutate": False}} and "ga" not in migrate(ga)
+    for bad in (-1, CONFIG_VERSION + 1, "1", True):
+        with pytest.raises(ConfigError, match="config_version"):
+            migrate({"config_version": bad})
+
+
+def test_presets_are_named_typed_override_sets_with_their_help():
+    from gaitforge.run.config import Preset
+
+    for name, p in PRESETS.items():
+        assert isinstance(p, Preset) and p.help, name
+        resolve(name)  # every preset is a valid run
+    with pytest.raises(ConfigError, match="unknown config key 'task.speed'"):
+        Preset("typo", {"task": {"speed": 1.0}})
