@@ -1,5 +1,5 @@
-"""Plug-in points from outside the package: a body plan and a reward term, each one module under tests/plugins/,
-built, stepped and trained a few rounds through the real trainer and CLI."""
+"""Plug-in points from outside the package: a body plan, a reward term and a task, each one module under
+tests/plugins/, built, stepped and trained a few rounds through the real trainer and CLI."""
 
 import csv
 import importlib
@@ -14,9 +14,10 @@ import pytest
 from gaitforge.body.genome import Genome, is_valid
 from gaitforge.body.plan import get_plan
 from gaitforge.cli import main
-from gaitforge.run.config import resolve
+from gaitforge.run.config import RunConfig, resolve, yaml_load
 from gaitforge.sim.backend import make_backend
-from gaitforge.task import goal_reach, walk
+from gaitforge.config import ConfigError
+from gaitforge.task import kinds, seed_goal, walk
 from gaitforge.world.scene import build_model
 
 PLUGINS = Path(__file__).parent / "plugins"
@@ -26,6 +27,14 @@ TOY_PLAN = "toy_body:PLAN"
 @pytest.fixture
 def plugins_on_path(monkeypatch):
     monkeypatch.syspath_prepend(str(PLUGINS))
+
+
+@pytest.fixture
+def toy_task(plugins_on_path):
+    """The toy task, registered by whichever test imports it, forgotten after the test."""
+    yield
+    kinds.remove("stand")
+    sys.modules.pop("toy_task", None)
 
 
 @pytest.fixture
@@ -44,7 +53,7 @@ def test_toy_plan_builds_three_parts_with_its_sizes_and_stands_on_its_feet(plugi
     plan = get_plan(TOY_PLAN)
     assert plan.parts == ("torso", "left_leg", "right_leg") and plan.genome_shape == (2, 3)
     assert plan.action_size == 6 and walk.observation_size(plan) == 13 + 3 * 6 + 2 + 6
-    assert goal_reach.observation_size(plan) == 22 + 2 * 6 + 2
+    assert seed_goal.observation_size(plan) == 22 + 2 * 6 + 2
     g = Genome.default(plan)
     assert is_valid(g) and not is_valid(Genome(np.full((2, 3), 2.5), plan))  # out of the plan's bounds
     cfg = resolve("tiny", sets=[f"body.plan={TOY_PLAN}"])
@@ -141,3 +150,47 @@ def test_toy_term_adds_to_the_returns_a_run_trains_on(toy_term, tmp_path):
     gain = first[1.0]["episode_return_mean"] - first[0.0]["episode_return_mean"]
     # each step pays the torso's height, about 0.6-1.3 m for the tiny run's bodies
     assert 0.3 * first[0.0]["episode_length_mean"] < gain < 1.5 * first[0.0]["episode_length_mean"]
+
+
+# --------------------------------------------------------------------------- task
+
+def test_a_toy_task_is_one_module_and_its_registration(toy_task):
+    cfg = resolve("tiny", sets=["task.kind=toy_task:TASK", "task.height_weight=2.0"])
+    assert cfg.task.kind == "toy_task:TASK" and cfg.task.height_weight == 2.0 and "stand" in kinds.known_tasks()
+    task = cfg.task_config(0)
+    assert task.kind == "stand" and task.height_weight == 2.0 and task.max_episode_steps == 100
+    assert resolve("tiny", sets=["task.kind=stand"]).task.height_weight == 1.0  # registered: known by its name
+    with pytest.raises(ConfigError, match="task.height_weight=-1"):
+        resolve("tiny", sets=["task.kind=stand", "task.height_weight=-1"])
+    plan = cfg.body.body_plan()
+    sim = make_backend([Genome.default(plan)] * 2, cfg.body_config(), task, seed=0)
+    try:
+        obs = [sim.reset_env(i) for i in range(2)]
+        assert sim.obs_size == 2 + 2 * plan.n_joints + len(plan.feet) == len(obs[0])
+        assert obs[0][0] == pytest.approx(1.0) and obs[0][1] == pytest.approx(1.0)  # at its reset height, upright
+        r = sim.step(np.zeros((2, sim.nu)))
+        assert r.term_names == ("height", "action") and not r.reached.any()
+        z = np.array([sim.root_position(i)[2] for i in range(2)])
+        np.testing.assert_allclose(r.terms["height"], 2.0 * z / sim.start_z)
+        np.testing.assert_array_equal(r.terms["action"], 0.0)
+        np.testing.assert_allclose(r.reward, r.terms["height"] + r.terms["action"])
+        np.testing.assert_allclose(r.obs[:, 0], z / sim.start_z, rtol=1e-6)
+    finally:
+        sim.close()
+
+
+def test_a_toy_task_trains_a_tiny_run_through_the_cli(toy_task, tmp_path, capsys):
+    out = tmp_path / "stand"
+    rc = main(["train", "--preset", "tiny", "--set", "task.kind=toy_task:TASK", "--threads", "1", "--no-progress",
+               "--out", str(out)])
+    assert rc == 0, capsys.readouterr().err
+    with open(out / "metrics.csv") as f:
+        rows = list(csv.DictReader(f))
+    assert [int(r["generation"]) for r in rows] == [0, 1, 2, 3, 4] and sum(int(r["steps"]) > 0 for r in rows) == 5
+    # every episode stood for some steps at about its reset height: its return is near its length
+    for r in rows:
+        if int(r["episodes"]):
+            length, ret = float(r["episode_length_mean"]), float(r["episode_return_mean"])
+            assert 0.5 * length < ret < 1.2 * length
+    saved = RunConfig.from_dict(yaml_load((out / "config.yaml").read_text()))
+    assert saved.task.kind == "toy_task:TASK" and saved.task.height_weight == 1.0

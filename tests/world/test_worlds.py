@@ -249,7 +249,7 @@ def test_bad_world_config_is_one_line_and_exit_2(run_cli, tmp_path, setting, mes
 
 def test_seed_task_refuses_a_terrain_world(run_cli, tmp_path):
     p = run_cli("train", "--preset", "seed", "--set", "world.kind=rough", "--out", tmp_path / "r", timeout=120)
-    assert p.returncode == 2 and "needs the walking task" in p.stderr
+    assert p.returncode == 2 and "cannot hold task.kind 'seed'" in p.stderr
 
 
 def test_flat_is_the_default_and_adds_nothing_to_the_model():
@@ -339,7 +339,7 @@ def test_the_height_scan_only_adds_columns():
         np.testing.assert_array_equal(r1.obs[:, :plain.obs_size], r0.obs)
         np.testing.assert_array_equal(r1.obs[:, plain.obs_size:], 0.0)
         np.testing.assert_array_equal(r1.values, r0.values)
-    with pytest.raises(ValueError, match="height scan cannot change"):
+    with pytest.raises(ValueError, match="observation.s size cannot change"):
         plain.set_task(scanned.task)
     plain.close()
     scanned.close()

@@ -102,15 +102,15 @@ def genome_blind(run, policy):
     """The policy (act, which) with the observation's genome columns held at the mean of the trained bodies'
     (the ablation: does the policy read the body?); UserError for a run that keeps no population."""
     from ..body.genome import Genome
-    from ..task.walk import genome_features, observation_structure
 
-    if run.cfg.task.kind != "walk":
+    task = run.cfg.task_model()
+    cols = task.observation_structure(run.cfg.body.body_plan(), run.cfg.task_config(0)).get("genome")
+    if cols is None:
         raise UserError("--genome-obs mean needs the walking task (the seed's observation has no genome)")
     recs = run.population + run.drawn
     if not recs:
         raise UserError(f"{run.path} keeps no population.jsonl: --genome-obs mean needs the trained bodies")
-    mean = np.mean([genome_features(Genome.from_dict(r["genome"])) for r in recs], axis=0).astype(np.float32)
-    cols = observation_structure(run.cfg.body.body_plan(), run.cfg.task.height_scan)["genome"]
+    mean = np.mean(task.genome_features([Genome.from_dict(r["genome"]) for r in recs]), axis=0).astype(np.float32)
     act, which = policy
 
     def blind(obs: np.ndarray) -> np.ndarray:

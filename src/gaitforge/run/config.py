@@ -249,10 +249,13 @@ def _added(path: tuple[str, ...], old: Any) -> Callable[[dict[str, Any]], dict[s
 #: then applies only where the config lacks what it adds.
 MIGRATIONS: tuple[Migration, ...] = (
     Migration(1, "the walking task: a task section without kind is the seed's system", _seed_system),
-    Migration(2, "task.rewards.retreat: the retreat term, weight 0 before it", _added(("task", "rewards", "retreat"), 0.0)),
+    Migration(2, "task.rewards.retreat: the retreat term, weight 0 before it",
+              _added(("task", "rewards", "retreat"), 0.0)),
     Migration(3, "curriculum.exam_episodes: no exams before them", _added(("curriculum", "exam_episodes"), 0)),
-    Migration(4, "champion_episodes: best/ was the fittest body of the last generation", _added(("champion_episodes",), 0)),
-    Migration(5, "task.goal_obs_max: the observed goal distance was not bounded", _added(("task", "goal_obs_max"), 0.0)),
+    Migration(4, "champion_episodes: best/ was the fittest body of the last generation",
+              _added(("champion_episodes",), 0)),
+    Migration(5, "task.goal_obs_max: the observed goal distance was not bounded",
+              _added(("task", "goal_obs_max"), 0.0)),
     Migration(6, "ga: -> search.ga, and config_version recorded", legacy_keys),
 )
 CONFIG_VERSION = MIGRATIONS[-1].to

@@ -228,12 +228,11 @@ class GoalReachBatch(Backend):
         self.goal = np.zeros((self.n, 2))
         self.dist = np.zeros(self.n)
         self.feet = np.zeros((self.n, len(plan.feet)))
-        self.steps = np.zeros(self.n, dtype=np.int64)
+        self.steps, self.unstable = np.zeros(self.n, dtype=np.int64), np.zeros(self.n, dtype=bool)  # unstable: its last step diverged
         self.start_z = np.ones(self.n)  # m, each env's torso height over the terrain at its last reset
         self.ground = np.zeros(self.n)  # m, the terrain height under each torso (0 on the flat floor)
         self.last_action = np.zeros((self.n, self.nu))  # walk: the previous control, observed
         self.features = self._task_kind.genome_features(self.genomes)  # (N, k): what the task observes of each body
-        self.unstable = np.zeros(self.n, dtype=bool)  # each env's last step diverged
         sid = [mujoco.mj_name2id(m0, mujoco.mjtObj.mjOBJ_SENSOR, f"{f}_floor") for f in plan.feet]
         self._feet_idx = np.array([m0.sensor_adr[i] for i in sid], dtype=np.int64)
         self._fall_idx = np.array([m0.sensor_adr[mujoco.mj_name2id(m0, mujoco.mjtObj.mjOBJ_SENSOR, f"{p}_floor")]

@@ -125,7 +125,8 @@ def _validate_lesson(les: Any, key: str, metric: str) -> None:
     need(0 <= les.get("relief_spread", 0) <= les.get("relief", 1), f"{key}.relief_spread", les.get("relief_spread"),
          "must be in [0, relief] (episodes draw relief in [relief - spread, relief])")
     if metric == "arrivals":
-        need(0 <= les["threshold"] <= 1, f"{key}.threshold", les["threshold"], "is a share of arrivals, must be in [0, 1]")
+        need(0 <= les["threshold"] <= 1, f"{key}.threshold", les["threshold"],
+             "is a share of arrivals, must be in [0, 1]")
 
 
 @dataclass

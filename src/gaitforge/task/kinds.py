@@ -33,6 +33,15 @@ def register(task: Task) -> Task:
     return task
 
 
+def remove(name: str) -> None:
+    """Forget a registered task and its ``module:attribute`` aliases (the package's own are found again only by a
+    new process)."""
+    task = TASKS.get(name)
+    for k in [k for k, t in TASKS.items() if t is task]:
+        del TASKS[k]
+    _SECTIONS.clear()
+
+
 def _discover() -> None:
     for info in sorted(pkgutil.iter_modules([str(Path(__file__).parent)]), key=lambda i: i.name):
         if info.name not in _NOT_TASKS:

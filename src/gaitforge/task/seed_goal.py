@@ -68,7 +68,8 @@ class SeedGoalConfig(TaskConfig):
     min_height_frac: float = 0.0
     progress_scale: float = 25.0  #: reward per metre of approach
     goal_bonus: float = 100.0  #: reward on arrival
-    fall_penalty: float = 100.0  #: when head or torso touches the floor: 4 m of progress, so a lunge-and-fall cannot pass a 0 mark
+    #: when head or torso touches the floor: 4 m of progress, so a lunge-and-fall cannot pass a 0 mark
+    fall_penalty: float = 100.0
     torque_cost: float = 0.01  #: penalty weight on mean(action^2)
 
     def check(self, key: str) -> None:

@@ -89,8 +89,9 @@ class World:
         terrain is ``data[i]`` (rows of ``terrain_data``); flat: zeros."""
         return np.zeros(np.shape(x))
 
-    def after_step(self, models, qpos: np.ndarray) -> None:
-        """Per-env changes for the next step from the bodies' qpos (N, nq) (flat: nothing)."""
+    def after_step(self, models, ground: np.ndarray) -> None:
+        """Per-env changes for the next step from the terrain height (m) under each env's torso, ground (N,)
+        (flat: nothing)."""
 
 
 class TerrainWorld(World):
