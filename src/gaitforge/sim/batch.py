@@ -16,7 +16,8 @@ writing it is what the next step starts from.
 Observations come from the physics state (exact, end of the control step) and from
 contact sensors, which MuJoCo evaluates at the start of the last physics step, 10 ms earlier.
 
-It is the MuJoCo implementation of ``sim.backend.Backend``; callers use only that interface.
+It is the MuJoCo implementation of ``sim.base.Backend``; callers use only that interface.  The task (``task.kinds``)
+turns the physics into observations, rewards and episode ends with its own kernels on ``task.common.EnvArrays``.
 The body plan (feet, fall parts, sizes) comes from the genomes: every body of a batch shares one plan.
 """
 
@@ -196,8 +197,7 @@ class GoalReachBatch(Backend):
                          if self._scan_at is not None and self.world.terrain else None)
         self._iq = 1  # state layout: time, qpos, qvel, act, ...
         self._iv = 1 + self.nq
-        # One scratch MjData serves every env's reset (the bodies share its layout); env i's data for
-        # drawing is made when first asked for (making 10 of them took ~5 ms per body swap).
+        # One scratch MjData serves every env's reset (the bodies share its layout); env i's for drawing, when asked.
         self._scratch = mujoco.MjData(m0)
         self._render: dict[int, mujoco.MjData] = {}
         self.nstate = mujoco.mj_stateSize(m0, _FULL)
@@ -228,7 +228,8 @@ class GoalReachBatch(Backend):
         self.goal = np.zeros((self.n, 2))
         self.dist = np.zeros(self.n)
         self.feet = np.zeros((self.n, len(plan.feet)))
-        self.steps, self.unstable = np.zeros(self.n, dtype=np.int64), np.zeros(self.n, dtype=bool)  # unstable: its last step diverged
+        self.steps = np.zeros(self.n, dtype=np.int64)
+        self.unstable = np.zeros(self.n, dtype=bool)  # its last step diverged
         self.start_z = np.ones(self.n)  # m, each env's torso height over the terrain at its last reset
         self.ground = np.zeros(self.n)  # m, the terrain height under each torso (0 on the flat floor)
         self.last_action = np.zeros((self.n, self.nu))  # walk: the previous control, observed
