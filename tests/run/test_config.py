@@ -344,3 +344,27 @@ def test_presets_are_named_typed_override_sets_with_their_help():
         resolve(name)  # every preset is a valid run
     with pytest.raises(ConfigError, match="unknown config key 'task.speed'"):
         Preset("typo", {"task": {"speed": 1.0}})
+
+
+def test_a_run_saved_before_config_versions_resumes_and_saves_todays_version(tmp_path, capsys):
+    """The seed's system saved without config_version or the later keys (as results/seed-reproduction's runs are):
+    train --resume reads it as the seed's run, trains on and writes the migrated config back."""
+    from gaitforge.cli import main
+
+    out = tmp_path / "old"
+    sets = ["total_steps=1000", "round_steps=500", "population=4", "checkpoint_every=1", "ppo.minibatches=1"]
+    assert main(["train", "--preset", "seed", "--threads", "1", "--no-progress", "--out", str(out),
+                 *[a for s in sets for a in ("--set", s)]]) == 0, capsys.readouterr().err
+    saved = yaml.safe_load((out / "config.yaml").read_text())
+    for key in ("config_version", "champion_episodes"):
+        del saved[key]
+    del saved["task"]["goal_obs_max"], saved["curriculum"]["exam_episodes"]
+    (out / "config.yaml").write_text(yaml.safe_dump(saved))
+    read = RunConfig.from_dict(saved)
+    assert read.task.kind == "seed" and read.champion_episodes == 0 and read.task.goal_obs_max == 0.0
+    assert main(["train", "--resume", str(out), "--steps", "1500", "--threads", "1", "--no-progress"]) == 0
+    rows = (out / "metrics.csv").read_text().splitlines()
+    assert len(rows) == 1 + 3  # header and three rounds of 500 steps
+    again = yaml.safe_load((out / "config.yaml").read_text())
+    assert again["config_version"] == CONFIG_VERSION and again["total_steps"] == 1500
+    assert RunConfig.from_dict(again) == RunConfig.from_dict({**saved, "total_steps": 1500})
