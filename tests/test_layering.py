@@ -102,6 +102,6 @@ def test_no_cycle_between_rooms():
 
 def test_the_parser_sees_relative_and_lazy_imports():
     deps = _imports(SRC / "sim" / "gym_env.py")
-    assert {"gaitforge.render", "gaitforge.task", "gaitforge.sim.backend"} <= deps  # lazy, .., ..pkg, .
+    assert {"gaitforge.render", "gaitforge.task.base", "gaitforge.sim.backend"} <= deps  # lazy, ..pkg, .
     assert "gaitforge.report.plots" in _imports(SRC / "report" / "build.py")  # from . import plots
     assert "gaitforge" in _imports(SRC / "cli.py")  # from . import __version__
