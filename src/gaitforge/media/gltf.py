@@ -223,51 +223,56 @@ def body_names(model) -> list[str]:
     return [mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_BODY, b) or f"body{b}" for b in range(model.nbody)]
 
 
-def build(rec, *, extras: dict[str, Any] | None = None):
-    """The ``pygltflib.GLTF2`` of recording `rec` (module docstring), its binary blob attached."""
-    import pygltflib as gl
+class _Packer:
+    """The document's binary blob with its bufferViews, accessors and materials, filled as parts are added."""
 
-    model = rec.model
-    names = body_names(model)
-    parent = np.asarray(model.body_parentid)
-    blob = bytearray()
-    views: list[gl.BufferView] = []
-    accessors: list[gl.Accessor] = []
+    def __init__(self, gl):
+        self.gl = gl
+        self.blob = bytearray()
+        self.views: list = []
+        self.accessors: list = []
+        self.materials: list = []
+        self._mat_of: dict[tuple, int] = {}
 
-    def add(arr: np.ndarray, kind: str, *, target: int | None = None, bounds: bool = False) -> int:
+    def add(self, arr: np.ndarray, kind: str, *, target: int | None = None, bounds: bool = False) -> int:
         """One accessor over its own bufferView (4-byte aligned) in the blob; its index."""
+        gl, blob = self.gl, self.blob
         a = np.ascontiguousarray(arr)
         while len(blob) % 4:
             blob.append(0)
-        views.append(gl.BufferView(buffer=0, byteOffset=len(blob), byteLength=a.nbytes, target=target))
+        self.views.append(gl.BufferView(buffer=0, byteOffset=len(blob), byteLength=a.nbytes, target=target))
         blob.extend(a.tobytes())
         ctype = {np.dtype(np.float32): gl.FLOAT, np.dtype(np.uint32): gl.UNSIGNED_INT,
                  np.dtype(np.uint16): gl.UNSIGNED_SHORT}[a.dtype]
         flat = a.reshape(a.shape[0], -1)
-        acc = gl.Accessor(bufferView=len(views) - 1, byteOffset=0, componentType=ctype, count=a.shape[0], type=kind)
+        acc = gl.Accessor(bufferView=len(self.views) - 1, byteOffset=0, componentType=ctype, count=a.shape[0],
+                          type=kind)
         if bounds:
             acc.min = [float(x) for x in flat.min(axis=0)]
             acc.max = [float(x) for x in flat.max(axis=0)]
-        accessors.append(acc)
-        return len(accessors) - 1
+        self.accessors.append(acc)
+        return len(self.accessors) - 1
 
-    materials: list[gl.Material] = []
-    mat_of: dict[tuple, int] = {}
-
-    def material(rgba: np.ndarray) -> int:
+    def material(self, rgba: np.ndarray) -> int:
+        """The index of the material of colour ``rgba`` (sRGB), one per distinct colour."""
+        gl = self.gl
         key = tuple(np.round(rgba, 4))
-        if key not in mat_of:
+        if key not in self._mat_of:
             lin = [float(x) for x in _srgb_to_linear(rgba[:3])] + [float(rgba[3])]
-            materials.append(gl.Material(
+            self.materials.append(gl.Material(
                 name=f"rgba {key[0]:g} {key[1]:g} {key[2]:g} {key[3]:g}",
                 pbrMetallicRoughness=gl.PbrMetallicRoughness(baseColorFactor=lin, metallicFactor=0.0,
                                                              roughnessFactor=0.8),
                 alphaMode=gl.BLEND if rgba[3] < 1.0 else gl.OPAQUE))
-            mat_of[key] = len(materials) - 1
-        return mat_of[key]
+            self._mat_of[key] = len(self.materials) - 1
+        return self._mat_of[key]
 
-    # The bodies' meshes: a body's visible geoms, each a primitive, in the body's frame (Y-up).
-    meshes: list[gl.Mesh] = []
+
+def _meshes(model, names: list[str], pk: _Packer) -> tuple[list, dict[int, int]]:
+    """The bodies' meshes: a body's visible geoms, each a primitive, in the body's frame (Y-up); and which
+    mesh each body has."""
+    gl = pk.gl
+    meshes: list = []
     mesh_of: dict[int, int] = {}
     for b in range(1, model.nbody):
         prims = []
@@ -281,14 +286,40 @@ def build(rec, *, extras: dict[str, Any] | None = None):
             v, n, f = shape
             idx = f.astype(np.uint16 if len(v) < 65535 else np.uint32).reshape(-1)
             prims.append(gl.Primitive(
-                attributes=gl.Attributes(POSITION=add(to_y_up(v).astype(np.float32), gl.VEC3,
-                                                      target=gl.ARRAY_BUFFER, bounds=True),
-                                         NORMAL=add(to_y_up(n).astype(np.float32), gl.VEC3, target=gl.ARRAY_BUFFER)),
-                indices=add(idx, gl.SCALAR, target=gl.ELEMENT_ARRAY_BUFFER),
-                material=material(rgba), mode=gl.TRIANGLES))
+                attributes=gl.Attributes(POSITION=pk.add(to_y_up(v).astype(np.float32), gl.VEC3,
+                                                         target=gl.ARRAY_BUFFER, bounds=True),
+                                         NORMAL=pk.add(to_y_up(n).astype(np.float32), gl.VEC3,
+                                                       target=gl.ARRAY_BUFFER)),
+                indices=pk.add(idx, gl.SCALAR, target=gl.ELEMENT_ARRAY_BUFFER),
+                material=pk.material(rgba), mode=gl.TRIANGLES))
         if prims:
             meshes.append(gl.Mesh(name=names[b], primitives=prims))
             mesh_of[b] = len(meshes) - 1
+    return meshes, mesh_of
+
+
+def _animation(rec, model, tpos: np.ndarray, tquat: np.ndarray, pk: _Packer):
+    """One shared time input, a translation and a rotation channel per node but the root."""
+    gl = pk.gl
+    times = pk.add(rec.times.astype(np.float32), gl.SCALAR, bounds=True)
+    samplers, channels = [], []
+    for b in range(1, model.nbody):
+        for path, data, kind in (("translation", tpos[:, b], gl.VEC3), ("rotation", tquat[:, b], gl.VEC4)):
+            samplers.append(gl.AnimationSampler(input=times, output=pk.add(data, kind), interpolation=gl.ANIM_LINEAR))
+            channels.append(gl.AnimationChannel(sampler=len(samplers) - 1,
+                                                target=gl.AnimationChannelTarget(node=b, path=path)))
+    return gl.Animation(name="walk", samplers=samplers, channels=channels)
+
+
+def build(rec, *, extras: dict[str, Any] | None = None):
+    """The ``pygltflib.GLTF2`` of recording `rec` (module docstring), its binary blob attached."""
+    import pygltflib as gl
+
+    model = rec.model
+    names = body_names(model)
+    parent = np.asarray(model.body_parentid)
+    pk = _Packer(gl)
+    meshes, mesh_of = _meshes(model, names, pk)
 
     # The nodes, one per body, in MuJoCo's tree; rest transform = frame 0.
     lpos, lquat = local_poses(rec.xpos, rec.xquat, parent)
@@ -304,25 +335,17 @@ def build(rec, *, extras: dict[str, Any] | None = None):
             node.rotation = [float(x) for x in tquat[0, b]]
         nodes.append(node)
 
-    # The animation: one shared time input, a translation and a rotation channel per node but the root.
-    times = add(rec.times.astype(np.float32), gl.SCALAR, bounds=True)
-    samplers, channels = [], []
-    for b in range(1, model.nbody):
-        for path, data, kind in (("translation", tpos[:, b], gl.VEC3), ("rotation", tquat[:, b], gl.VEC4)):
-            samplers.append(gl.AnimationSampler(input=times, output=add(data, kind), interpolation=gl.ANIM_LINEAR))
-            channels.append(gl.AnimationChannel(sampler=len(samplers) - 1,
-                                                target=gl.AnimationChannelTarget(node=b, path=path)))
-
+    animation = _animation(rec, model, tpos, tquat, pk)
     doc = gl.GLTF2(
         asset=gl.Asset(version="2.0", generator=f"gaitforge (pygltflib {gl.__version__})"),
-        scene=0, scenes=[gl.Scene(name="episode", nodes=[0])], nodes=nodes, meshes=meshes, materials=materials,
-        accessors=accessors, bufferViews=views, buffers=[gl.Buffer(byteLength=len(blob))],
-        animations=[gl.Animation(name="walk", samplers=samplers, channels=channels)])
+        scene=0, scenes=[gl.Scene(name="episode", nodes=[0])], nodes=nodes, meshes=meshes, materials=pk.materials,
+        accessors=pk.accessors, bufferViews=pk.views, buffers=[gl.Buffer(byteLength=len(pk.blob))],
+        animations=[animation])
     doc.scenes[0].extras = {"gaitforge": {"control_dt_s": rec.dt, "frames": int(len(rec.times)),
                                           "outcome": rec.outcome, "return": round(rec.ret, 6),
                                           "goal_m_z_up": [float(x) for x in rec.goal],
                                           "goal_radius_m": rec.goal_radius, **(extras or {})}}
-    doc.set_binary_blob(bytes(blob))
+    doc.set_binary_blob(bytes(pk.blob))
     return doc
 
 
