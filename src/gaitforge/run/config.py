@@ -290,7 +290,7 @@ class Preset:
 
 def _seed_preset(torque: float, mutate: bool, what: str) -> Preset:
     # 5 PPO epochs and [256, 256] networks, as when results/seed-reproduction (docs/RESULTS.md) was trained:
-    # re-running scripts/reproduce_seed.sh repeats those runs rather than new ones.
+    # re-running sweeps/seed-reproduction.yaml repeats those runs rather than new ones.
     return Preset(what, deep_merge(_SEED_SYSTEM, {"total_steps": 3_000_000, "population": 10, "round_steps": 5000,
                                                   "body": {"torque_multiplier": torque},
                                                   "search": {"ga": {"mutate": mutate}},

@@ -1,7 +1,7 @@
 """``gaitforge results DIR``: the seed's experiments (SPEC 6) reproduced side by side, as a Markdown page.
 
 DIR holds one folder per run in the run-directory format, but only its small files
-(``scripts/collect_results.sh`` copies them: run.json, config.yaml, metrics.csv,
+(``gaitforge collect --gait`` copies them: run.json, config.yaml, metrics.csv,
 lessons.json, population.jsonl, best/genome.json, best/body.xml, best/history.jsonl).
 The page (default ``docs/RESULTS.md``) and its figures (``docs/results/``, named after
 the page) are rebuilt from those files alone, every time, so every number on it is a
@@ -13,7 +13,7 @@ any other preset gets its own group) and actuation mode (``body.actuation``); th
 of a cell are averaged, with their spread (min–max).  Unfinished runs (run.json status
 other than ``finished``) are included and marked.  Gaits (stepping, spinning, slithering)
 come from each run's ``gait.json`` (``gaitforge gait RUN``: the final policy replayed on the
-best body, written by ``collect_results.sh`` for finished runs); a person's notes on the
+best body, written by ``gaitforge collect --gait`` for finished runs); a person's notes on the
 videos go in a marked block that a rebuild keeps.
 """
 
@@ -153,7 +153,7 @@ def load_runs(path: str | Path) -> list[Run]:
                         "(e.g. results/seed-reproduction)")
     subs = sorted(d for d in p.iterdir() if d.is_dir() and not d.name.startswith("."))
     if not subs:
-        raise UserError(f"{p} holds no run folders (collect them with: bash scripts/collect_results.sh)")
+        raise UserError(f"{p} holds no run folders (collect them with: gaitforge collect --population --gait RUN... --out DIR)")
     runs = []
     for d in subs:
         if not (d / "run.json").is_file():
@@ -1016,7 +1016,7 @@ def add_results_commands(sub) -> None:
     add_study_command(
         sub, "results", build_results, default_dir=None, default_out="docs/RESULTS.md",
         help="rebuild docs/RESULTS.md: the seed's experiments reproduced, side by side",
-        description="Read the run folders in DIR (the small files that scripts/collect_results.sh copies) and "
+        description="Read the run folders in DIR (the small files that gaitforge collect --population --gait copies) and "
                     "write a Markdown page with its PNG figures beside it: steps per lesson per model and "
                     "actuation mode beside the seed's Table 2, learning curves (mean and spread over seeds), the "
                     "best body of each run with its genome, and measurements for each of the seed's claims.")

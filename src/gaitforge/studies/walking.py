@@ -1,7 +1,7 @@
 """``gaitforge walking-results DIR``: the walking study (docs/WALKING.md), rebuilt from small files.
 
 DIR (``results/walking``) holds one folder per run, with only its small files
-(``scripts/collect.sh --dest results/walking --far`` copies them and evaluates each run): run.json, config.yaml,
+(``gaitforge collect --far RUN... --out results/walking`` copies them and evaluates each run): run.json, config.yaml,
 metrics.csv, lessons.json, best/genome.json, best/history.jsonl, and two ``gaitforge eval``
 documents on goals the policy was not trained on, ``eval-near.json`` (15 m within +-30 deg, the
 default run's target) and ``eval-far.json`` (the last lesson's distance, at any bearing).  A run
@@ -412,7 +412,7 @@ def add_walking_commands(sub) -> None:
     add_study_command(
         sub, "walking-results", build_walking, default_dir="results/walking", default_out="docs/WALKING.md",
         help="rebuild docs/WALKING.md: co-evolution against the default body",
-        description="Read the run folders in DIR (scripts/collect.sh --dest results/walking --far copies their small "
+        description="Read the run folders in DIR (gaitforge collect --far RUN... --out results/walking copies their small "
                     "files and evaluations) and write the walking study's Markdown page with its figures: steps and "
                     "time to each lesson, arrivals on held-out goals, renders of the evolved walkers and a video of "
                     "the best.", video="skip the best walker's video")

@@ -2,7 +2,7 @@
 
 For every world kind, a render of the default body at its start (the terrain of one seeded
 reset).  DIR (``results/worlds``) holds one folder per training run in a world, with its small
-files (``scripts/collect.sh --dest results/worlds`` copies them and evaluates the run): run.json, config.yaml,
+files (``gaitforge collect --eval RUN... --out results/worlds`` copies them and evaluates the run): run.json, config.yaml,
 metrics.csv, lessons.json, best/genome.json and ``eval-near.json`` (``gaitforge
 eval``: 30 deterministic goals 15 m away within +-30 deg).  A run that keeps ``best/policy.zip``
 and ``best/vecnormalize.pkl`` also gets a video.  Every figure on the page comes from those files.
@@ -192,6 +192,6 @@ def add_worlds_commands(sub) -> None:
     add_study_command(
         sub, "worlds-results", build_worlds, default_dir="results/worlds", default_out="docs/WORLDS.md",
         help="rebuild docs/WORLDS.md: a render of every world and body plan, and their trained runs",
-        description="Render every world kind and body plan and read the run folders in DIR (scripts/collect.sh "
+        description="Render every world kind and body plan and read the run folders in DIR (gaitforge collect --eval "
                     "--dest results/worlds copies their small files and evaluation) into the worlds page: eval "
                     "figures per trained world or plan and a video where the policy is kept.", video="skip the videos")
