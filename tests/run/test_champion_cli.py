@@ -24,7 +24,13 @@ def test_picking_again_writes_the_champion_training_picked(tiny_run, copy, capsy
     assert main(["champion", str(copy)]) == 0
     trained = json.loads((tiny_run / "best" / "champion.json").read_text())
     again = json.loads((copy / "best" / "champion.json").read_text())
-    assert again == trained
+    # The saved policy (float32 zip) acts as training's live copy did, up to float rounding: the same bodies,
+    # arrivals and champion, returns within 1e-5.
+    assert {k: v for k, v in again.items() if k != "bodies"} == {k: v for k, v in trained.items() if k != "bodies"}
+    assert [(b["id"], b["fitness"], b["arrivals"]) for b in again["bodies"]] == \
+        [(b["id"], b["fitness"], b["arrivals"]) for b in trained["bodies"]]
+    assert [b["mean_return"] for b in again["bodies"]] == pytest.approx([b["mean_return"] for b in trained["bodies"]],
+                                                                       abs=1e-5)
     assert (copy / "best" / "genome.json").read_bytes() == (tiny_run / "best" / "genome.json").read_bytes()
     assert (copy / "best" / "body.xml").read_bytes() == (tiny_run / "best" / "body.xml").read_bytes()
     me = next(b for b in again["bodies"] if b["id"] == again["champion"])
