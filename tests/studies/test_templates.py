@@ -9,7 +9,7 @@ from string import Template
 
 import pytest
 
-from gaitforge.report import gait
+from gaitforge.analysis import gait
 from gaitforge.studies import fill, page_templates, paragraphs, share_word
 from gaitforge.studies import seed_reproduction
 from gaitforge.studies.worlds import world_kinds

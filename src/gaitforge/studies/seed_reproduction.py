@@ -51,7 +51,7 @@ VERDICT_PLACEHOLDER = ("_No notes yet from a person who has watched the videos "
                        "(`gaitforge play RUN --video FILE` on the full run directories); "
                        "`gaitforge results` never writes this block._")
 GAIT_FILE = "gait.json"
-#: The order the page counts gait labels in; report/gait.py's other labels (LABELS) come after these.
+#: The order the page counts gait labels in; analysis/gait.py's other labels (LABELS) come after these.
 GAIT_ORDER = ("steps", "spins", "slithers", "topples", "still", "fell", "unstable", "other")
 GAIT_METRICS = ("speed_mps", "yaw_rate_dps", "turns_per_metre", "torso_height_rel", "duty_factor", "touchdown_hz",
                 "fall_rate")
@@ -983,8 +983,8 @@ def _claim_fields(runs: list[Run], models: list[str], modes: list[str]) -> dict[
 
 
 def gait_rules(run: Run) -> dict[str, str]:
-    """The gait labels' thresholds as the page states them, read from the classifier (report/gait.py)."""
-    from ..report import gait
+    """The gait labels' thresholds as the page states them, read from the classifier (analysis/gait.py)."""
+    from ..analysis import gait
 
     lo, hi = gait.STEP_DUTY_RANGE
     dt = control_dt(run)
