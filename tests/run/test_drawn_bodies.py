@@ -76,6 +76,7 @@ def test_the_generalist_preset_is_saved_and_a_run_without_the_key_reads_no_drawn
     d = g.to_dict()
     del d["drawn_bodies"]
     del d["task"]["goal_obs_max"]
+    del d["config_version"]  # a config.yaml of before the keys had no version either
     from gaitforge.run.config import RunConfig
     old = RunConfig.from_dict(d)  # a config.yaml of before the keys
     assert old.drawn_bodies.count == 0 and old.task.goal_obs_max == 0.0
