@@ -31,11 +31,14 @@ command -v "$PY" >/dev/null || PY=python3
 [ -x .venv/bin/python ] || "$PY" -m venv .venv
 .venv/bin/python -m pip install -q --upgrade pip
 # torch first and pinned: this picks the CPU build kept on disk, not a multi-GB CUDA one.
-.venv/bin/python -m pip install -q torch==2.13.0
+# --no-compile: Python compiles a module when it is first imported instead of pip compiling all of them (torch
+# and ray hold thousands that gaitforge never imports); this roughly halves the install's time.
+pip_install=(.venv/bin/python -m pip install -q --no-compile)
+"${pip_install[@]}" torch==2.13.0
 if [ "$want_test" = 1 ]; then
-  .venv/bin/python -m pip install -q -e '.[test,sweep]'
+  "${pip_install[@]}" -e '.[test,sweep]'
 else
-  .venv/bin/python -m pip install -q -e '.[sweep]'  # [sweep]: ray, for gaitforge sweep
+  "${pip_install[@]}" -e '.[sweep]'  # [sweep]: ray, for gaitforge sweep
 fi
 # web/package-lock.json pins three, esbuild and gltf-validator; the build bundles web/replay.js and three.js into
 # the report's one offline player script, src/gaitforge/media/assets/replay.bundle.js (git-ignored).
