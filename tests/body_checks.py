@@ -56,9 +56,10 @@ def check_random_steps(batch, steps: int = 1000, min_ends: int = 1, seed: int = 
     assert ends >= min_ends, ends
 
 
-def check_evaluates_and_refuses(run_cli, out, bad_genome: dict, tmp_path) -> None:
-    """A trained run ``out`` evaluates (2 episodes, JSON written), and ``bad_genome`` (a genome document out of
-    its plan's bounds) is refused by ``eval --body`` and ``body --genome`` with exit 2, one line, nothing written."""
+def check_evaluates_and_refuses(run_cli, one_line_error, out, bad_genome: dict, tmp_path) -> None:
+    """A trained run ``out`` evaluates (2 episodes, JSON written, through the real CLI), and ``bad_genome`` (a
+    genome document out of its plan's bounds) is refused by ``eval --body`` and ``body --genome`` with exit 2, one
+    line, nothing written (in-process: ``one_line_error``)."""
     import json
 
     p = run_cli("eval", out, "--episodes", "2", "--json", tmp_path / "e.json", check=True, timeout=600)
@@ -67,7 +68,5 @@ def check_evaluates_and_refuses(run_cli, out, bad_genome: dict, tmp_path) -> Non
     (tmp_path / "bad.json").write_text(json.dumps(bad_genome))
     for args in (("eval", out, "--body", tmp_path / "bad.json", "--episodes", "1"),
                  ("body", "--genome", tmp_path / "bad.json", "--out", tmp_path / "bad.xml")):
-        p = run_cli(*args, timeout=300)
-        assert p.returncode == 2 and "bounds" in p.stderr, (args, p.stderr)
-        assert len(p.stderr.strip().splitlines()) == 1 and "Traceback" not in p.stderr
+        assert "bounds" in one_line_error(args), args
     assert not (tmp_path / "bad.xml").exists()

@@ -1,6 +1,7 @@
 """A run's run.json or a sweep's sweep.json that is garbage (binary, invalid UTF-8, not JSON, nested past
 the parser's depth, a list, another format or version, a folder): every command that opens the directory
-says so in one line and exits 2, with no traceback and nothing in the directory touched."""
+says so in one line and exits 2, with no traceback and nothing in the directory touched.  In-process
+(``one_line_error``): the real entry point's exit is tested in tests/run/test_train_cli.py."""
 
 from __future__ import annotations
 
@@ -46,7 +47,7 @@ def _snapshot(d):
 
 @pytest.mark.parametrize("content", BAD)
 @pytest.mark.parametrize("command", COMMANDS)
-def test_a_garbage_meta_file_is_a_one_line_error(run_cli, tmp_path, command, content):
+def test_a_garbage_meta_file_is_a_one_line_error(one_line_error, tmp_path, command, content):
     (filename, fmt), argv = COMMANDS[command]
     make, needle = BAD[content]
     d = tmp_path / "dir"
@@ -56,9 +57,6 @@ def test_a_garbage_meta_file_is_a_one_line_error(run_cli, tmp_path, command, con
     else:
         (d / filename).write_bytes(make(fmt))
     before = _snapshot(d)
-    p = run_cli(*[{"DIR": d, "OUT": tmp_path / "out"}.get(a, a) for a in argv])
-    assert p.returncode == 2, (p.stdout, p.stderr)
-    lines = p.stderr.strip().splitlines()
-    assert len(lines) == 1 and lines[0].startswith("gaitforge: error: ") and "Traceback" not in p.stderr, p.stderr
-    assert needle in lines[0] and str(d) in lines[0], lines[0]
+    line = one_line_error([{"DIR": d, "OUT": tmp_path / "out"}.get(a, a) for a in argv])
+    assert needle in line and str(d) in line, line
     assert _snapshot(d) == before

@@ -104,7 +104,7 @@ def test_1000_random_steps_stay_finite(name):
 
 @pytest.mark.parametrize("name", ["hexapod", "biped"])
 @pytest.mark.slow
-def test_a_plan_trains_evaluates_and_refuses_a_bad_genome(run_cli, tmp_path, name):
+def test_a_plan_trains_evaluates_and_refuses_a_bad_genome(run_cli, one_line_error, tmp_path, name):
     out = tmp_path / name
     run_cli("train", "--preset", "tiny", "--set", f"body.plan={name}", "--out", out, "--no-progress", check=True,
             timeout=900)
@@ -113,7 +113,7 @@ def test_a_plan_trains_evaluates_and_refuses_a_bad_genome(run_cli, tmp_path, nam
     bad = Genome.default(get_plan(name)).to_dict()
     first = next(iter(bad["sections"]))
     bad["sections"][first] = [10.0, 1.0, 1.0]
-    check_evaluates_and_refuses(run_cli, out, bad, tmp_path)
+    check_evaluates_and_refuses(run_cli, one_line_error, out, bad, tmp_path)
     # a genome of another plan does not fit this run's policy
     (tmp_path / "quad.json").write_text(Genome.default().to_json())
     p = run_cli("eval", out, "--body", tmp_path / "quad.json", "--episodes", "1", timeout=300)

@@ -282,7 +282,7 @@ def test_the_ga_and_cmaes_search_the_count(algorithm):
 
 
 @pytest.mark.slow
-def test_a_segmented_run_trains_with_cmaes_evaluates_and_refuses_a_bad_genome(run_cli, tmp_path):
+def test_a_segmented_run_trains_with_cmaes_evaluates_and_refuses_a_bad_genome(run_cli, one_line_error, tmp_path):
     out = tmp_path / "seg"
     run_cli("train", "--preset", "tiny", "--set", "body.plan=segmented", "--set", "search.algorithm=cmaes",
             "--out", out, "--no-progress", check=True, timeout=900)
@@ -293,4 +293,4 @@ def test_a_segmented_run_trains_with_cmaes_evaluates_and_refuses_a_bad_genome(ru
     assert best.plan is PLAN and genome_mod.violations(best) == []
     bad = Genome.default(PLAN).to_dict()
     bad["sections"]["segment_count"] = [4.0, 1.0, 1.0]  # out of bounds: would be 4 segments
-    check_evaluates_and_refuses(run_cli, out, bad, tmp_path)
+    check_evaluates_and_refuses(run_cli, one_line_error, out, bad, tmp_path)

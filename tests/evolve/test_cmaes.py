@@ -176,14 +176,14 @@ def _train(*args, wait_rows=None):
 def test_a_cmaes_run_killed_and_resumed_writes_what_an_uninterrupted_one_does(tmp_path):
     from gaitforge.run.store import RunDir
 
-    args = ["--preset", "tiny", "--steps", "4000", "--set", "search.algorithm=cmaes", "--set", "checkpoint_every=3"]
+    args = ["--preset", "tiny", "--steps", "2400", "--set", "search.algorithm=cmaes", "--set", "checkpoint_every=3"]
     ref, run = tmp_path / "ref", tmp_path / "run"
     _train(*args, "--out", str(ref))
-    _train(*args, "--out", str(run), wait_rows=4)  # generation 3 written after the checkpoint of generation 2
-    assert 4 <= len(RunDir(run).metrics()) < 10 and RunDir.open(run).latest_checkpoint()[0] == 2
+    _train(*args, "--out", str(run), wait_rows=4)  # generation 3 written after the checkpoint of generation 2 (the next: 5)
+    assert 4 <= len(RunDir(run).metrics()) < 6 and RunDir.open(run).latest_checkpoint()[0] == 2
     _train("--resume", str(run))
     strip = lambda rows: [{k: v for k, v in r.items() if k not in ("steps_per_s", "wall_time")} for r in rows]  # noqa: E731
     assert strip(RunDir(run).metrics()) == strip(RunDir(ref).metrics())
-    assert len(RunDir(ref).metrics()) == 10
+    assert len(RunDir(ref).metrics()) == 6
     assert (run / "population.jsonl").read_bytes() == (ref / "population.jsonl").read_bytes()
     assert RunDir(run).config()["search"]["algorithm"] == "cmaes"

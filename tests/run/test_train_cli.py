@@ -251,25 +251,23 @@ def test_a_run_being_trained_is_not_trained_again_at_once(run_800, tmp_path, cli
 
 
 @pytest.mark.parametrize("lessons", ["[1, 2", '{"lessons": 5}', '{"lessons": [{"step": 0}]}'])
-def test_resume_with_a_corrupt_lessons_table_changes_nothing(run_800, tmp_path, cli, lessons):
+def test_resume_with_a_corrupt_lessons_table_changes_nothing(run_800, tmp_path, one_line_error, lessons):
     out = _copy(run_800, tmp_path)
     (out / "lessons.json").write_text(lessons)
     before = {f.name: f.read_bytes() for f in out.iterdir() if f.is_file() and f.name != "train.lock"}
-    p = cli("train", "--resume", str(out), "--steps", "1600", "--no-progress")
-    assert p.returncode == 2 and "lessons.json" in p.stderr and "Traceback" not in p.stderr
-    assert len(p.stderr.strip().splitlines()) == 1
+    line = one_line_error(["train", "--resume", out, "--steps", "1600", "--no-progress"])
+    assert "lessons.json" in line
     assert {f.name: f.read_bytes() for f in out.iterdir() if f.is_file() and f.name != "train.lock"} == before
 
 
 @pytest.mark.parametrize("damaged", ["state.pkl", "policy.zip", "vecnormalize.pkl"])
-def test_resume_from_a_damaged_checkpoint_file_is_a_one_line_error(run_800, tmp_path, cli, damaged):
+def test_resume_from_a_damaged_checkpoint_file_is_a_one_line_error(run_800, tmp_path, one_line_error, damaged):
     out = _copy(run_800, tmp_path)
     gen, path = RunDir.open(out).latest_checkpoint()
     (path / damaged).write_text("garbage\n")
     before = {f.name: f.read_bytes() for f in out.iterdir() if f.is_file() and f.name != "train.lock"}
-    p = cli("train", "--resume", str(out), "--steps", "1600", "--no-progress")
-    assert p.returncode == 2 and "Traceback" not in p.stderr and len(p.stderr.strip().splitlines()) == 1
-    assert f"checkpoint {path} is unreadable" in p.stderr and damaged in p.stderr
+    line = one_line_error(["train", "--resume", out, "--steps", "1600", "--no-progress"])
+    assert f"checkpoint {path} is unreadable" in line and damaged in line
     assert {f.name: f.read_bytes() for f in out.iterdir() if f.is_file() and f.name != "train.lock"} == before
 
 
