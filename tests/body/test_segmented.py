@@ -19,7 +19,7 @@ from gaitforge.config import ConfigError
 from gaitforge.evolve.cmaes import CMAES, CMAESConfig
 from gaitforge.evolve.ga import GA, GAConfig
 from gaitforge.run.config import resolve
-from gaitforge.run.design import genome_problem
+from gaitforge.run.body_search import genome_problem
 from gaitforge.sim.batch import GoalReachBatch
 from gaitforge.world.base import FOOT_TOL
 from gaitforge.world.scene import build_model

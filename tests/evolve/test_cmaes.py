@@ -12,7 +12,7 @@ from gaitforge.evolve.cmaes import CMAES, CMAESConfig
 from gaitforge.evolve.ga import GA
 from gaitforge.evolve.search import SearchConfig
 from gaitforge.body.plan import get_plan
-from gaitforge.run.design import genome_problem
+from gaitforge.run.body_search import genome_problem
 
 GENOME_PROBLEM = genome_problem(get_plan("quadruped"))
 

@@ -9,7 +9,7 @@ import pytest
 from gaitforge.body.genome import Genome, is_valid, sample_mutated_default
 from gaitforge.evolve.ga import GA, GAConfig, mutate, tournament, uniform_crossover
 from gaitforge.body.plan import get_plan
-from gaitforge.run.design import genome_problem
+from gaitforge.run.body_search import genome_problem
 
 GENOME_PROBLEM = genome_problem(get_plan("quadruped"))
 

@@ -17,9 +17,9 @@ from gaitforge.evolve import map_elites, search
 from gaitforge.evolve.base import ALGORITHMS, Descriptor, Problem
 from gaitforge.evolve.map_elites import MapElites, MapElitesConfig
 from gaitforge.evolve.search import SearchConfig
-from gaitforge.run import design
+from gaitforge.run import body_search
 from gaitforge.run.config import resolve
-from gaitforge.run.design import genome_problem
+from gaitforge.run.body_search import genome_problem
 
 QUAD = get_plan("quadruped")
 GENOME_PROBLEM = genome_problem(QUAD)
@@ -97,7 +97,7 @@ def test_candidates_are_valid_repaired_genomes_with_their_descriptors():
     assert len(pop) == 10 and len({c.id for c in pop}) == 10
     assert all(is_valid(Genome(c.x)) for c in pop) and [c.id for c in s.ask()] == [c.id for c in pop]
     for c, m in zip(pop, s.measures):
-        assert m == [design.leg_torso_length(QUAD, c.x), design.mass(QUAD, c.x)]
+        assert m == [body_search.leg_torso_length(QUAD, c.x), body_search.mass(QUAD, c.x)]
     s.tell(np.arange(10.0))
     nxt = s.ask()
     assert s.generation == 1 and {c.id for c in nxt}.isdisjoint({c.id for c in pop})
@@ -215,17 +215,17 @@ def test_a_state_resumed_in_another_process_goes_on_bit_for_bit(tmp_path):
 
 
 def test_the_adapter_offers_exactly_the_named_descriptors():
-    assert set(design.DESCRIPTORS) == set(map_elites.DESCRIPTORS) == set(GENOME_PROBLEM.descriptors)
+    assert set(body_search.DESCRIPTORS) == set(map_elites.DESCRIPTORS) == set(GENOME_PROBLEM.descriptors)
 
 
 def test_descriptors_of_the_default_quadruped():
     x = Genome.default(QUAD).scales
     # legs: two capsules r 0.08, 0.35 m axis each, tip to tip 0.51 m; torso r 0.15, 0.9 m axis: 1.2 m
-    assert design.leg_torso_length(QUAD, x) == pytest.approx(math.log2(1.02 / 1.2))
-    assert design.mass(QUAD, x) == pytest.approx(math.log10(172.1865), abs=1e-5)  # docs/SYSTEM.md: 172 kg
-    assert design.front_back_cross_section(QUAD, x) == 0.0
+    assert body_search.leg_torso_length(QUAD, x) == pytest.approx(math.log2(1.02 / 1.2))
+    assert body_search.mass(QUAD, x) == pytest.approx(math.log10(172.1865), abs=1e-5)  # docs/SYSTEM.md: 172 kg
+    assert body_search.front_back_cross_section(QUAD, x) == 0.0
     # the torso axis 0.95 m up; nose to tail 2.4 m (docs/SYSTEM.md)
-    assert design.height_length(QUAD, x) == pytest.approx(math.log2(0.95 / 2.4), abs=0.02)
+    assert body_search.height_length(QUAD, x) == pytest.approx(math.log2(0.95 / 2.4), abs=0.02)
 
 
 def test_descriptors_follow_the_genes():
@@ -233,11 +233,11 @@ def test_descriptors_follow_the_genes():
     s = QUAD.section_index
     longer = x.copy()
     longer[s["front_upper_leg"], 1] = longer[s["back_upper_leg"], 1] = 1.5
-    assert design.leg_torso_length(QUAD, longer) > design.leg_torso_length(QUAD, x)
-    assert design.mass(QUAD, longer) > design.mass(QUAD, x)
+    assert body_search.leg_torso_length(QUAD, longer) > body_search.leg_torso_length(QUAD, x)
+    assert body_search.mass(QUAD, longer) > body_search.mass(QUAD, x)
     thick = x.copy()
     thick[s["front_upper_leg"], [0, 2]] = thick[s["front_lower_leg"], [0, 2]] = 1.4
-    assert design.front_back_cross_section(QUAD, thick) == pytest.approx(math.log2(1.4 ** 2), abs=1e-9)
+    assert body_search.front_back_cross_section(QUAD, thick) == pytest.approx(math.log2(1.4 ** 2), abs=1e-9)
 
 
 @pytest.mark.parametrize("plan", ["quadruped", "hexapod", "biped", "segmented"])

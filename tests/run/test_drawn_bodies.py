@@ -13,7 +13,7 @@ from gaitforge.body.genome import Genome, is_valid
 from gaitforge.body.plan import get_plan
 from gaitforge.config import ConfigError
 from gaitforge.run.config import resolve
-from gaitforge.run.design import DrawnBodiesConfig, draw_bodies
+from gaitforge.run.body_search import DrawnBodiesConfig, draw_bodies
 from gaitforge.run.store import RunDir
 
 TINY_DRAWN = ["--preset", "tiny", "--set", "drawn_bodies.count=4", "--set", "round_steps=800"]

@@ -44,7 +44,7 @@ from ..config import ConfigError, need
 from .base import Candidate, Problem, Search, candidates_from_state, candidates_state, check_fitness, register, rng_for
 
 #: The descriptors a run may name (``search.map_elites.descriptors``): what each is.  The caller computes them
-#: (``run/design.py`` from the body plan; a test checks that it offers exactly these).
+#: (``run/body_search.py`` from the body plan; a test checks that it offers exactly these).
 DESCRIPTORS: dict[str, str] = {
     "leg_torso_length": "log2 of the mean leg length (tip to tip of its parts) over the torso's (the root part's) "
                         "length",

@@ -1,7 +1,7 @@
 """``gaitforge map RUN``: every elite of a MAP-Elites run judged again by the final policy, as a map (docs/MAP.md).
 
 A MAP-Elites run (``search.algorithm: map_elites``, ``--preset map``) keeps the fittest body of each cell of a
-grid of two body descriptors (``evolve/map_elites.py``; the descriptors: ``run/design.py``).  Each elite's
+grid of two body descriptors (``evolve/map_elites.py``; the descriptors: ``run/body_search.py``).  Each elite's
 fitness is what it scored under the policy of its own generation; here every elite walks ``--episodes``
 deterministic episodes of the final policy (``analysis.bodies.judge_archive``: goals 15 m away within +-30 deg,
 episode i seeded by (seed, i)), and ``RUN/map/`` gets:

@@ -40,7 +40,7 @@ from ..task.seed_goal import SeedGoalConfig
 from ..world.arena import ArenaConfig
 from ..world.base import World
 from ..world.kinds import WorldSection, make_world, validate_section
-from .design import DrawnBodiesConfig, start_genome
+from .body_search import DrawnBodiesConfig, start_genome
 
 __all__ = ["CONFIG_VERSION", "ConfigError", "PRESETS", "Preset", "RunConfig", "migrate", "parse_set", "load_yaml",
            "resolve", "yaml_load"]
@@ -75,7 +75,7 @@ class RunConfig:
     #: the world the bodies walk in: kind 'flat' (the default), 'rough', 'slope', 'steps', 'water', 'amphibious',
     #: and each kind's parameters (world/<kind>.py)
     world: WorldSection = field(default_factory=WorldSection)
-    #: bodies drawn afresh each generation and trained beside the population (run/design.py)
+    #: bodies drawn afresh each generation and trained beside the population (run/body_search.py)
     drawn_bodies: DrawnBodiesConfig = field(default_factory=DrawnBodiesConfig)
     #: a genome (its JSON mapping, e.g. ``--set "start_body=$(cat G.json)"``) the search starts around instead of
     #: the plan's default body; with ``search.ga.mutate: false`` every body is it (one body's own policy)

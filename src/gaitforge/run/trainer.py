@@ -37,7 +37,7 @@ from ..sim.vec_env import EpisodeRecord, PopulationVecEnv, RoundStats
 from ..task.curriculum import Curriculum
 from ..world.scene import export_mjcf
 from .config import RunConfig
-from .design import Individual, draw_bodies, individuals, restore_search, start_genome, start_search
+from .body_search import Individual, draw_bodies, individuals, restore_search, start_genome, start_search
 from .store import RunDir, RunDirError, atomic_write
 
 STATE_VERSION = 1
