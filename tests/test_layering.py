@@ -32,8 +32,9 @@ ALLOWED = {
     # gym.make's factory: an env from a preset or a run directory
     "envs": {"body", "run", "sim"},
 }
-#: Imported by anyone, importing no other part of gaitforge but errors and numerics (the standard library's only).
-NEUTRAL = {"errors", "config", "numerics", "__init__"}
+#: Imported by anyone, importing no other part of gaitforge but errors and numerics (the standard library's only;
+#: mutation: numpy too, the log-normal mutation that body's genomes and evolve's GA share).
+NEUTRAL = {"errors", "config", "numerics", "mutation", "__init__"}
 
 
 def _room(module: str) -> str:

@@ -91,7 +91,8 @@ def test_mutation_operator_rate_and_bounds():
 
 
 def test_mutation_draws_what_the_body_mutation_draws():
-    """The GA's operator on arrays and body.genome.mutate take the same draws and give the same numbers."""
+    """body.genome.mutate is the GA's operator (gaitforge.mutation) within the plan's bounds: the same draws, the
+    same numbers."""
     from gaitforge.body.genome import mutate as body_mutate
 
     a, b = np.random.default_rng(9), np.random.default_rng(9)

@@ -18,6 +18,7 @@ from typing import Any
 
 import numpy as np
 
+from ..mutation import mutate as lognormal_mutate
 from .plan import BodyPlan, get_plan
 
 FORMAT = "gaitforge.genome"
@@ -184,16 +185,11 @@ def repair(genome: Genome) -> Genome:
 
 def mutate(scales: np.ndarray, rng: np.random.Generator, rate: float, sigma: float,
            plan: BodyPlan | None = None) -> np.ndarray:
-    """Each scale, with probability `rate`, is multiplied by exp(sigma * N(0, 1)), then clipped to the plan's bounds.
-
-    Log-normal steps treat shrinking and growing alike (x2 and x0.5 are equally likely),
-    which suits scales that live on [1/9, 3].  Returns a new array of the same shape; does not repair.
-    """
+    """Each scale, with probability `rate`, is multiplied by exp(sigma * N(0, 1)), then clipped to the plan's bounds
+    (``gaitforge.mutation.mutate`` within ``plan.scale_bounds``).  Returns a new array of the same shape; does not
+    repair."""
     low, high = (plan if plan is not None else get_plan(DEFAULT_PLAN)).scale_bounds
-    s = np.array(scales, dtype=np.float64)
-    mask = rng.random(s.shape) < rate
-    s = np.where(mask, s * np.exp(sigma * rng.standard_normal(s.shape)), s)
-    return np.clip(s, low, high)
+    return lognormal_mutate(scales, rng, rate, sigma, low, high)
 
 
 def sample_mutated_default(rng: np.random.Generator, rate: float = 1.0, sigma: float = 0.35,

@@ -22,6 +22,7 @@ from typing import Any
 import numpy as np
 
 from ..config import need
+from ..mutation import mutate
 from .base import Candidate, Problem, Search, candidates_from_state, candidates_state, check_fitness, register, rng_for
 
 
@@ -55,18 +56,6 @@ def uniform_crossover(a: np.ndarray, b: np.ndarray, p: float, rng: np.random.Gen
     """Child whose every attribute comes from b with probability p, else from a."""
     mask = rng.random(a.shape) < p
     return np.where(mask, b, a)
-
-
-def mutate(x: np.ndarray, rng: np.random.Generator, rate: float, sigma: float, low: float, high: float) -> np.ndarray:
-    """Each entry, with probability `rate`, multiplied by exp(sigma * N(0, 1)), then clipped to [low, high].
-
-    Log-normal steps treat shrinking and growing alike (x2 and x0.5 are equally likely).  Draws
-    rng.random then rng.standard_normal, each of x's shape, whatever the rate.
-    """
-    s = np.array(x, dtype=np.float64)
-    mask = rng.random(s.shape) < rate
-    s = np.where(mask, s * np.exp(sigma * rng.standard_normal(s.shape)), s)
-    return np.clip(s, low, high)
 
 
 @register
