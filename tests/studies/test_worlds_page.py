@@ -72,3 +72,99 @@ def test_the_relief_column_reads_each_runs_lessons():
     assert _run_row(worlds / "rough-scan-s0")[3] == "today's, height scan"
     best = {name: _run_row(worlds / name)[8] for name in ("rough-s0", "rough-ramp50-s0")}
     assert best["rough-s0"].startswith("champion (") and best["rough-ramp50-s0"] == "fittest"
+
+
+def _synthetic_run(root: Path, name: str, arrivals: float, sets: tuple[str, ...] = (), lesson: int = 0,
+                   speed: float = 0.5, label: str = "steps") -> Path:
+    """A run folder with the small files the page reads, its figures made up (no training)."""
+    import yaml
+
+    from gaitforge.run.config import resolve
+
+    run = root / name
+    run.mkdir(parents=True)
+    (run / "config.yaml").write_text(yaml.safe_dump(resolve(sets=["world.kind=rough", *sets]).to_dict()))
+    (run / "run.json").write_text(json.dumps({"format": "gaitforge.run", "status": "finished"}))
+    (run / "metrics.csv").write_text("generation,steps,lesson,wall_time\n0,1500000,0,600\n")
+    lessons = [{"lesson": i, "step": 1_000_000 + 100_000 * i if i else 0} for i in range(lesson + 1)]
+    (run / "lessons.json").write_text(json.dumps({"lessons": lessons}))
+    (run / "eval-near.json").write_text(json.dumps({
+        "episodes": 30, "goal_distance_m": 15.0, "goal_angle_deg": 30.0, "arrivals": arrivals, "falls": 1 - arrivals,
+        "speed_to_goal_mps": speed, "label": label}))
+    return run
+
+
+def _summary(root: Path, tmp_path: Path) -> str:
+    from gaitforge.studies.worlds import Run, summary_blocks, world_kinds
+
+    runs = [Run.load(p) for p in sorted(root.iterdir())]
+    return "\n".join(summary_blocks(runs, world_kinds(), tmp_path / "figs"))
+
+
+def _row(page: str, arm: str, section: str = "## Trained worlds and plans") -> list[str]:
+    part = page.split(section, 1)[1].split("\n## ", 1)[0]
+    line = next(x for x in part.splitlines() if x.startswith(f"| **`{arm}`** |") or x.startswith(f"| `{arm}` |"))
+    return [c.strip() for c in line.strip("|").split("|")]
+
+
+def test_runs_group_into_arms_by_their_name_less_the_seed():
+    from gaitforge.studies.worlds import arm_name
+
+    assert [arm_name(n) for n in ("rough-s3", "rough-ramp25-s1", "rough-s0-3M", "biped-v06-s12", "odd")] == [
+        "rough", "rough-ramp25", "rough-3M", "biped-v06", "odd"]
+
+
+def test_two_seeds_of_an_arm_are_one_row_of_medians_and_ranges(tmp_path):
+    root = tmp_path / "runs"
+    _synthetic_run(root, "rough-s0", 0.6, ("seed=0",), lesson=0, speed=0.4)
+    _synthetic_run(root, "rough-s1", 1.0, ("seed=1",), lesson=2, speed=0.8)
+    page = _summary(root, tmp_path)
+    assert page.count("| **`rough`** |") == 1 and "| `rough-s" not in page  # no row of its own per seed
+    cells = _row(page, "rough")
+    # seeds, walk, arrivals, falls, speed, last lesson, entered at, gait
+    assert cells[5:] == ["2", "1 of 2", "80 % (60 %–100 %)", "20 % (0 %–40 %)", "0.60 (0.40–0.80)", "1 (0–2)",
+                         "1.20", "steps"]
+    assert "## Experiments" not in page  # no arm but the default
+
+
+def test_an_arm_with_a_suffix_is_an_experiment_with_what_its_config_changes(tmp_path):
+    root = tmp_path / "runs"
+    _synthetic_run(root, "rough-s0", 0.9, ("seed=0",))
+    _synthetic_run(root, "rough-e3-s0", 0.5, ("seed=0", "ppo.n_epochs=3"), label="fell")
+    _synthetic_run(root, "rough-e3-s1", 0.7, ("seed=1", "ppo.n_epochs=3"), label="steps")
+    _synthetic_run(root, "rough-s0-3M", 1.0, ("seed=0", "total_steps=3000000"))
+    page = _summary(root, tmp_path)
+    main = page.split("## Experiments")[0]
+    assert "rough-e3" not in main and "rough-3M" not in main and _row(page, "rough")[5:8] == ["1", "1 of 1", "90 %"]
+    e3 = _row(page, "rough-e3", "## Experiments")
+    assert e3[1] == "`ppo.n_epochs` 5 → 3" and e3[2:5] == ["2", "1 of 2", "60 % (50 %–70 %)"]
+    assert e3[-1] == "fell (1 of 2)"  # the gait most seeds have, with the count where they differ
+    assert _row(page, "rough-3M", "## Experiments")[1] == "`total_steps` 1500000 → 3000000"
+    assert _row(page, "rough", "## Experiments")[1] == "the default"
+
+
+def test_a_run_under_an_older_task_is_left_out_of_the_medians(tmp_path):
+    root = tmp_path / "runs"
+    _synthetic_run(root, "rough-s0", 0.9, ("seed=0",))
+    _synthetic_run(root, "rough-s1", 0.1, ("seed=1", "task.rewards.retreat=0", "curriculum.exam_episodes=0"))
+    _synthetic_run(root, "water-s0", 0.2, ("seed=0", "world.kind=water", "task.rewards.retreat=0",
+                                            "curriculum.exam_episodes=0"))
+    page = _summary(root, tmp_path)
+    assert _row(page, "rough")[5:8] == ["1", "1 of 1", "90 %"]  # one seed: its value, no range
+    assert _row(page, "water")[5:] == ["0", "–", "–", "–", "–", "–", "–", "–"]  # none left to count
+    left = next(x for x in page.splitlines() if x.startswith("Left out of the medians"))
+    assert "older task" in left and "`rough-s1`" in left and "`water-s0`" in left and "`rough-s0`" not in left
+
+
+def test_without_filming_the_videos_beside_the_page_stay_with_their_outcomes(tmp_path):
+    from gaitforge.studies.worlds import _kept_video
+
+    figs = tmp_path / "worlds"
+    figs.mkdir()
+    assert _kept_video(tmp_path / "rough-s0", figs) == ""  # never filmed: no block
+    for ext in ("mp4", "png"):
+        (figs / f"rough-s0.{ext}").write_bytes(b"x")
+    (figs / "rough-s0.json").write_text(json.dumps({"distance": 15.0, "angle": 30.0, "seed": 1,
+                                                    "outcome": "reached goal after 402 steps"}))
+    block = _kept_video(tmp_path / "rough-s0", figs)
+    assert "(seed 1): reached goal after 402 steps." in block and "(worlds/rough-s0.mp4)" in block

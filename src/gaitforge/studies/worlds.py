@@ -6,12 +6,20 @@ files (``gaitforge collect --eval RUN... --out results/worlds`` copies them and 
 metrics.csv, lessons.json, best/genome.json and ``eval-near.json`` (``gaitforge
 eval``: 30 deterministic goals 15 m away within +-30 deg).  A run that keeps ``best/policy.zip``
 and ``best/vecnormalize.pkl`` also gets a video.  Every figure on the page comes from those files.
+
+Runs group into *arms* by their folder name less the seed (``rough-s3`` is arm ``rough``, ``rough-ramp25-s1``
+``rough-ramp25``, ``rough-s0-3M`` ``rough-3M``).  An arm named after its world, plan or body (no ``-``) is that
+one's default and gets a row of medians over its seeds in the main table; every other arm is an experiment on the
+default named by its first word, with the config keys it changes read from the two arms' configs.
 """
 
 from __future__ import annotations
 
 import csv
+import dataclasses
 import json
+import re
+from collections import Counter
 from pathlib import Path
 from typing import Any
 
@@ -19,12 +27,22 @@ import yaml
 
 from ..body.plan import known_plans
 from ..errors import UserError
-from . import add_study_command, fill, md_table, num, pct
+from . import add_study_command, fill, md_table, num, pct, spread
 from ..run.config import RunConfig, resolve
 from ..run.store import champion_body
 
 #: The seed of the renders' terrain and goal, and of the videos' episode.
 RENDER_SEED, VIDEO_SEED = 0, 1
+#: A run walks when it arrives at this share of the held-out goals or more (docs/DECISIONS.md: "≥ 70 %").
+WALKS = 0.7
+#: The task column of a run trained before the retreat term and exams: left out of its arm's medians.
+OLDER_TASK = "before retreat and exams"
+#: A run folder's name: its arm, the seed, and what follows the seed (``-3M``: a continuation), part of the arm.
+RUN_NAME = re.compile(r"(?P<base>.+?)-s\d+(?P<tail>-.+)?")
+#: The width in pixels of the main table's renders and video stills.
+THUMB_W = 160
+#: Settings an arm's changes never name: the seed differs between runs by design.
+IGNORED = {"seed"}
 
 
 def world_kinds() -> dict[str, Any]:
@@ -32,6 +50,12 @@ def world_kinds() -> dict[str, Any]:
     kinds = [k for k in resolve().to_dict()["world"] if k != "kind"]
     worlds = {k: resolve(sets=[f"world.kind={k}"]).world_model() for k in kinds}
     return dict(sorted(worlds.items(), key=lambda kw: len(type(kw[1]).__mro__)))
+
+
+def arm_name(run: str) -> str:
+    """The arm of a run folder: its name less the seed (``rough-s0-3M`` -> ``rough-3M``; no seed: the name)."""
+    m = RUN_NAME.fullmatch(run)
+    return run if m is None else m["base"] + (m["tail"] or "")
 
 
 def _page_task(cfg: RunConfig):
@@ -46,11 +70,125 @@ def _relief(lesson: dict) -> str:
     return f"{hi:g}" if lo == hi else f"{lo:g}…{hi:g}"
 
 
-
-
 def _params(section: dict[str, Any], kind: str) -> str:
     p = section.get(kind) or {}
     return ", ".join(f"`{k}` {v:g}" for k, v in p.items()) or "–"
+
+
+def _task(cfg: dict[str, Any]) -> str:
+    """The walking task as the run was trained: with or without the retreat term and the exams, and the scan."""
+    retreat = cfg["task"].get("rewards", {}).get("retreat", 0) > 0
+    exams = cfg["curriculum"].get("exam_episodes", 0) > 0
+    task = {(True, True): "today's", (False, True): "today's, no retreat term", (True, False): "today's, no exams",
+            (False, False): OLDER_TASK}[retreat, exams]
+    return task + (", height scan" if cfg["task"].get("height_scan") else "")
+
+
+@dataclasses.dataclass
+class Run:
+    """One run folder's small files, as the page reads them."""
+    path: Path
+    cfg: dict[str, Any]  #: config.yaml as saved
+    ev: dict[str, Any] | None  #: eval-near.json; None where the run was not evaluated
+    lessons: list[dict[str, Any]]  #: lessons.json's lessons: each entered, with the step it was entered at
+
+    @classmethod
+    def load(cls, path: Path) -> "Run":
+        ev = path / "eval-near.json"
+        return cls(path, yaml.safe_load((path / "config.yaml").read_text()),
+                   json.loads(ev.read_text()) if ev.exists() else None,
+                   json.loads((path / "lessons.json").read_text())["lessons"])
+
+    @property
+    def name(self) -> str:
+        return self.path.name
+
+    @property
+    def arm(self) -> str:
+        return arm_name(self.name)
+
+    @property
+    def world(self) -> str:
+        return self.cfg["world"]["kind"]
+
+    @property
+    def plan(self) -> str:
+        return self.cfg["body"].get("plan", "quadruped")
+
+    @property
+    def last_lesson(self) -> dict[str, Any]:
+        return max(self.lessons, key=lambda x: int(x["lesson"]))
+
+    def settings(self) -> dict[str, Any]:
+        """The run's config as today's code reads it (older keys migrated, left-out keys at their defaults), flat:
+        ``task.rewards.retreat``; the lessons' fields one key each, ``curriculum.lessons[].relief``, a tuple."""
+        cfg = RunConfig.from_dict(self.cfg)
+        d = cfg.to_dict()
+        lessons = [dataclasses.asdict(les) for les in cfg.lesson_list()]
+        d["curriculum"] = {k: v for k, v in d["curriculum"].items() if k != "lessons"}
+        flat = _flatten(d)
+        for key in lessons[0]:
+            flat[f"curriculum.lessons[].{key}"] = tuple(les[key] for les in lessons)
+        return flat
+
+
+def _flatten(d: dict[str, Any], prefix: str = "") -> dict[str, Any]:
+    out: dict[str, Any] = {}
+    for k, v in d.items():
+        if isinstance(v, dict):
+            out.update(_flatten(v, f"{prefix}{k}."))
+        else:
+            out[f"{prefix}{k}"] = tuple(v) if isinstance(v, list) else v
+    return out
+
+
+def _shared(runs: list[Run]) -> dict[str, Any]:
+    """The settings every run of `runs` has alike (the seed and whatever else differs between them left out)."""
+    settings = [{k: v for k, v in r.settings().items() if k not in IGNORED} for r in runs]
+    return {k: v for k, v in settings[0].items() if all(s.get(k, v) == v and k in s for s in settings)}
+
+
+def _value(v: Any) -> str:
+    if isinstance(v, tuple):
+        return "-".join(_value(x) for x in v) or "[]"
+    return f"{v:g}" if isinstance(v, float) else str(v).lower() if isinstance(v, bool) else str(v)
+
+
+def changes(arm: list[Run], default: list[Run]) -> str:
+    """What an experiment's arm changes from its default: the settings its runs share and set otherwise than the
+    default's runs all do (``task.target_speed`` 1 → 0.6), read from their configs; '–' for none."""
+    if not arm or not default:
+        return "–"
+    ours, theirs = _shared(arm), _shared(default)
+    diff = [f"`{k}` {_value(theirs[k])} → {_value(v)}" for k, v in ours.items() if k in theirs and theirs[k] != v]
+    return "; ".join(diff) or "–"
+
+
+def counted(runs: list[Run]) -> tuple[list[Run], list[Run]]:
+    """(the runs an arm's medians count, those left out: trained under an older task)."""
+    return [r for r in runs if _task(r.cfg) != OLDER_TASK], [r for r in runs if _task(r.cfg) == OLDER_TASK]
+
+
+def arm_cells(runs: list[Run]) -> list[str]:
+    """An arm's figures over its runs: seeds, how many walk, then median (min–max) of arrivals, falls, speed
+    towards the goal, the last lesson entered and the steps it was entered at (runs past lesson 0), and the gait."""
+    ev = [r.ev for r in runs if r.ev is not None]
+    walk = f"{sum(e['arrivals'] >= WALKS for e in ev)} of {len(ev)}" if ev else "–"
+    speed = spread([e.get("speed_to_goal_mps") for e in ev], lambda x: f"{x:.2f}")
+    lesson = spread([int(r.last_lesson["lesson"]) for r in runs], lambda x: f"{x:g}")
+    entered = spread([float(r.last_lesson["step"]) for r in runs if int(r.last_lesson["lesson"]) > 0],
+                     lambda x: f"{x / 1e6:.2f}")
+    labels = Counter(str(e["label"]) for e in ev if e.get("label"))
+    gait = "–"
+    if labels:
+        label, n = labels.most_common(1)[0]
+        gait = label if n == len(ev) else f"{label} ({n} of {len(ev)})"
+    return [str(len(runs)), walk, spread([e["arrivals"] for e in ev]), spread([e["falls"] for e in ev]), speed,
+            lesson, entered, gait]
+
+
+ARM_HEAD = ["seeds", f"walk (≥ {100 * WALKS:.0f} % arrivals)", "arrivals", "falls", "speed towards the goal (m/s)",
+            "last lesson", "entered at (M steps)", "gait"]
 
 
 def _run_row(path: Path) -> list[str]:
@@ -62,13 +200,6 @@ def _run_row(path: Path) -> list[str]:
     last = rows[-1] if rows else {}
     med = ev.get("median_time_to_goal_s")
     steps = f"{int(float(last.get('steps', 0))):,} of {int(cfg['total_steps']):,}"
-    # the walking task as the run was trained: with or without the retreat term and the exams
-    retreat = cfg["task"].get("rewards", {}).get("retreat", 0) > 0
-    exams = cfg["curriculum"].get("exam_episodes", 0) > 0
-    task = {(True, True): "today's", (False, True): "today's, no retreat term", (True, False): "today's, no exams",
-            (False, False): "before retreat and exams"}[retreat, exams]
-    if cfg["task"].get("height_scan"):
-        task += ", height scan"
     # best/: the champion of deterministic episodes (run/trainer.py pick_champion), or the fittest body
     best = "fittest"
     champion = champion_body(path)
@@ -77,7 +208,7 @@ def _run_row(path: Path) -> list[str]:
     # the lessons' share of a graded world's relief (curriculum.Lesson.relief; before it existed: 1 throughout)
     relief = "-".join(_relief(les) for les in cfg["curriculum"]["lessons"])
     relief = relief if RunConfig.from_dict(cfg).world_model().graded else "–"
-    cells = [f"`{path.name}`", cfg["world"]["kind"], cfg["body"].get("plan", "quadruped"), task, relief, steps,
+    cells = [f"`{path.name}`", cfg["world"]["kind"], cfg["body"].get("plan", "quadruped"), _task(cfg), relief, steps,
              f"{float(last.get('wall_time', 0)) / 60:.0f} min", str(max(int(x["lesson"]) for x in lessons)), best,
              f"{ev.get('episodes', '–')}", pct(ev.get("arrivals")), pct(ev.get("falls")),
              "–" if med is None else f"{med:.1f} s", str(ev.get("label", "–")),
@@ -86,6 +217,8 @@ def _run_row(path: Path) -> list[str]:
 
 
 def build_worlds(results: str | Path, out: str | Path, video: bool = True, log=print) -> Path:
+    """Write the page `out` and its figures (a folder beside it) from the run folders in `results`.  Without
+    `video` no episode is filmed: the videos already beside the page (and their outcomes) stay on it."""
     results, out = Path(results), Path(out)
     runs = sorted(p for p in results.iterdir() if (p / "run.json").exists()) if results.is_dir() else []
     if results.exists() and not results.is_dir():
@@ -94,12 +227,17 @@ def build_worlds(results: str | Path, out: str | Path, video: bool = True, log=p
     figs.mkdir(parents=True, exist_ok=True)
     worlds = world_kinds()
     blocks = [fill("worlds", "worlds", table=_worlds_table(worlds, figs, log)), _plans_section(figs, log)]
-    blocks += _trained_blocks(runs, worlds)
+    kept = [p for p in runs if (p / "best" / "policy.zip").exists()]
+    videos = [_video(p, figs, log) if video else _kept_video(p, figs) for p in kept]
+    loaded = [Run.load(p) for p in runs]
+    blocks += summary_blocks(loaded, worlds, figs)
     notes = results / "NOTES.md"
     if notes.is_file():
         blocks.append(fill("worlds", "notes", notes=notes.read_text().strip()))
-    if video:
-        blocks += [_video(p, figs, log) for p in runs if (p / "best" / "policy.zip").exists()]
+    if any(videos):
+        blocks += [fill("worlds", "videos"), *(v for v in videos if v)]
+    if runs:
+        blocks.append(_every_run(runs, worlds))
     out.write_text("\n".join(blocks))
     return out
 
@@ -121,24 +259,84 @@ def _worlds_table(worlds: dict[str, Any], figs: Path, log) -> str:
                      "default parameters"], rows)
 
 
-def _trained_blocks(runs: list[Path], worlds: dict[str, Any]) -> list[str]:
-    """The table of trained runs and how to read it, and the worlds and plans no run has trained in."""
+def _thumb(figs: Path, png: str, alt: str, href: str | None = None) -> str:
+    img = f'<img src="{figs.name}/{png}" width="{THUMB_W}" alt="{alt}">'
+    return img if href is None else f'<a href="{figs.name}/{href}">{img}</a>'
+
+
+def _arm_media(runs: list[Run], figs: Path) -> list[str]:
+    """An arm's render (its world's, or on flat ground its plan's) and the still of its first filmed run, linked
+    to the video ('–' where none of its runs has one)."""
+    world, plan = runs[0].world, runs[0].plan
+    render = f"{world}.png" if world != "flat" else f"plan_{plan}.png"
+    filmed = [r.name for r in runs if (figs / f"{r.name}.mp4").is_file() and (figs / f"{r.name}.png").is_file()]
+    still = _thumb(figs, f"{filmed[0]}.png", filmed[0], f"{filmed[0]}.mp4") + f"<br>`{filmed[0]}`" if filmed else "–"
+    return [_thumb(figs, render, world if world != "flat" else plan) if (figs / render).is_file() else "–", still]
+
+
+def _by_arm(runs: list[Run], worlds: dict[str, Any]) -> dict[str, list[Run]]:
+    """The runs by arm, the arms in the page's order: the quadruped's first, then plan, world and name."""
+    plans = list(known_plans())
+    order = {w: i for i, w in enumerate(worlds)}
+    arms: dict[str, list[Run]] = {}
+    for r in sorted(runs, key=lambda r: (r.plan != "quadruped", plans.index(r.plan) if r.plan in plans else len(plans),
+                                          order.get(r.world, len(order)), r.arm, r.name)):
+        arms.setdefault(r.arm, []).append(r)
+    return arms
+
+
+def summary_blocks(runs: list[Run], worlds: dict[str, Any], figs: Path) -> list[str]:
+    """The main table (a row of medians per default arm: world, plan or body), the runs it leaves out, the
+    experiments (a row per other arm, with what it changes from its default) and the worlds and plans no run has
+    trained in."""
     if not runs:
         return [fill("worlds", "no_runs")]
-    head = ["run", "world", "plan", "task", "relief by lesson", "steps", "training time", "last lesson",
-            "best body", "eval episodes", "arrivals", "falls", "median time to goal", "gait", "torso height"]
-    near = next((json.loads((p / "eval-near.json").read_text()) for p in runs if (p / "eval-near.json").exists()),
-                {})
-    blocks = [fill("worlds", "trained", table=md_table(head, [_run_row(p) for p in runs]),
-                   graded=", ".join(k for k, w in worlds.items() if w.graded),
+    arms = _by_arm(runs, worlds)
+    defaults = {a: rs for a, rs in arms.items() if "-" not in a}
+    rows, dropped = [], []
+    for arm, rs in defaults.items():
+        kept, left = counted(rs)
+        dropped += left
+        rows.append([f"**`{arm}`**", rs[0].world, rs[0].plan, *_arm_media(rs, figs), *arm_cells(kept)])
+    left_out = (f"Left out of the medians (trained under an older task, {OLDER_TASK}; they count again when seeds "
+                f"under today's task are added): {', '.join(f'`{r.name}`' for r in dropped)}." if dropped
+                else "Every run of these arms counts.")
+    near = next((r.ev for r in runs if r.ev is not None), {})
+    blocks = [fill("worlds", "trained", left_out=left_out, walks=f"{100 * WALKS:.0f} %",
+                   table=md_table(["arm", "world", "plan", "render", "video", *ARM_HEAD], rows),
                    eval_episodes=near.get("episodes", "–"), eval_distance=num(near.get("goal_distance_m")),
                    eval_angle=num(near.get("goal_angle_deg")))]
-    configs = [yaml.safe_load((p / "config.yaml").read_text()) for p in runs]
-    trained = {c["world"]["kind"] for c in configs} | {c["body"].get("plan", "quadruped") for c in configs}
+    experiments = _experiments(arms, defaults)
+    if experiments:
+        blocks.append(fill("worlds", "experiments", table=experiments))
+    trained = {r.world for r in runs} | {r.plan for r in runs}
     rest = [k for k in [*worlds, *known_plans()] if k not in trained and k not in ("flat", "quadruped")]
     if rest:
         blocks.append(fill("worlds", "untrained", kinds=", ".join(f"`{k}`" for k in rest)))
     return blocks
+
+
+def _experiments(arms: dict[str, list[Run]], defaults: dict[str, list[Run]]) -> str:
+    """The experiments' table, each default that has one first as the reference, then its arms; '' for none."""
+    rows = []
+    for base, rs in defaults.items():
+        others = [(a, o) for a, o in arms.items() if a != base and a.split("-")[0] == base]
+        if not others:
+            continue
+        base_kept = counted(rs)[0]
+        rows.append([f"**`{base}`**", "the default", *arm_cells(base_kept)])
+        rows += [[f"`{a}`", changes(counted(o)[0], base_kept), *arm_cells(counted(o)[0])] for a, o in others]
+    orphans = [a for a in arms if "-" in a and a.split("-")[0] not in defaults]
+    rows += [[f"`{a}`", "– (no default arm)", *arm_cells(counted(arms[a])[0])] for a in orphans]
+    return md_table(["arm", "what it changes (config)", *ARM_HEAD], rows) if rows else ""
+
+
+def _every_run(runs: list[Path], worlds: dict[str, Any]) -> str:
+    """The appendix: every run's row, and how to read its columns."""
+    head = ["run", "world", "plan", "task", "relief by lesson", "steps", "training time", "last lesson",
+            "best body", "eval episodes", "arrivals", "falls", "median time to goal", "gait", "torso height"]
+    return fill("worlds", "every_run", table=md_table(head, [_run_row(p) for p in runs]),
+                graded=", ".join(k for k, w in worlds.items() if w.graded))
 
 
 def _plans_section(figs: Path, log) -> list[str]:
@@ -166,6 +364,22 @@ def _plans_section(figs: Path, log) -> list[str]:
                                                     "parts", "genome", "actions", "mass", "root height"], rows))
 
 
+def _video_block(run: str, figs: Path, film: dict[str, Any]) -> str:
+    """A filmed run's block: its episode (from the film's sidecar, ``<run>.json`` beside the video) and the still
+    linked to the video."""
+    outcome = (f"The best body on a {film['distance']:g} m goal within ±{film['angle']:g}° (seed {film['seed']}): "
+               f"{film['outcome']}." if film else "The best body on a lesson-1 goal.")
+    return fill("worlds", "video", run=run, outcome=outcome, figs=figs.name, poster=f"{run}.png", video=f"{run}.mp4")
+
+
+def _kept_video(path: Path, figs: Path) -> str:
+    """The block of a video filmed before (``--no-video``), '' where there is none."""
+    if not ((figs / f"{path.name}.mp4").is_file() and (figs / f"{path.name}.png").is_file()):
+        return ""
+    side = figs / f"{path.name}.json"
+    return _video_block(path.name, figs, json.loads(side.read_text()) if side.is_file() else {})
+
+
 def _video(path: Path, figs: Path, log) -> str:
     from ..body.genome import Genome
     from ..learn.policy import load_policy
@@ -180,11 +394,11 @@ def _video(path: Path, figs: Path, log) -> str:
     log(f"recording {path.name} ...")
     res = record_episode(genome, cfg.body_config(), task, act, mp4, seed=VIDEO_SEED, world=cfg.world_model(),
                          label=f"{path.name}: {cfg.world.kind}, {task.goal_distance:g} m goal", progress=False)
-    poster = figs / f"{path.name}.png"
-    _imwrite(poster, res.poster)
-    return fill("worlds", "video", run=path.name, distance=f"{task.goal_distance:g}",
-                angle=f"{task.max_goal_angle:g}", seed=VIDEO_SEED, outcome=res.describe(), figs=figs.name,
-                poster=poster.name, video=mp4.name)
+    _imwrite(figs / f"{path.name}.png", res.poster)
+    film = {"distance": task.goal_distance, "angle": task.max_goal_angle, "seed": VIDEO_SEED,
+            "outcome": res.describe()}
+    (figs / f"{path.name}.json").write_text(json.dumps(film, indent=2) + "\n")
+    return _video_block(path.name, figs, film)
 
 
 def add_worlds_commands(sub) -> None:
@@ -193,5 +407,7 @@ def add_worlds_commands(sub) -> None:
         sub, "worlds-results", build_worlds, default_dir="results/worlds", default_out="docs/WORLDS.md",
         help="rebuild docs/WORLDS.md: a render of every world and body plan, and their trained runs",
         description="Render every world kind and body plan and read the run folders in DIR (gaitforge collect --eval "
-                    "--dest results/worlds copies their small files and evaluation) into the worlds page: eval "
-                    "figures per trained world or plan and a video where the policy is kept.", video="skip the videos")
+                    "--dest results/worlds copies their small files and evaluation) into the worlds page: a row of "
+                    "medians over seeds per world or plan, the experiments beside their defaults, every run, and a "
+                    "video where the policy is kept.",
+        video="film no episode: keep the videos already beside the page, with their outcomes")
