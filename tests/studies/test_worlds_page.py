@@ -139,7 +139,7 @@ def test_an_arm_with_a_suffix_is_an_experiment_with_what_its_config_changes(tmp_
     e3 = _row(page, "rough-e3", "## Experiments")
     assert e3[1] == "`ppo.n_epochs` 5 → 3" and e3[2:5] == ["2", "1 of 2", "60 % (50 %–70 %)"]
     assert e3[-1] == "fell (1 of 2)"  # the gait most seeds have, with the count where they differ
-    assert _row(page, "rough-3M", "## Experiments")[1] == "`total_steps` 1500000 → 3000000"
+    assert _row(page, "rough-3M", "## Experiments")[1] == "`total_steps` 1,500,000 → 3,000,000"
     assert _row(page, "rough", "## Experiments")[1] == "the default"
 
 

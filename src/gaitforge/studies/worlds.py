@@ -151,7 +151,9 @@ def _shared(runs: list[Run]) -> dict[str, Any]:
 def _value(v: Any) -> str:
     if isinstance(v, tuple):
         return "-".join(_value(x) for x in v) or "[]"
-    return f"{v:g}" if isinstance(v, float) else str(v).lower() if isinstance(v, bool) else str(v)
+    if isinstance(v, bool):
+        return str(v).lower()
+    return f"{v:g}" if isinstance(v, float) else f"{v:,}" if isinstance(v, int) else str(v)
 
 
 def changes(arm: list[Run], default: list[Run]) -> str:
