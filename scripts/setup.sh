@@ -31,8 +31,8 @@ command -v "$PY" >/dev/null || PY=python3
 [ -x .venv/bin/python ] || "$PY" -m venv .venv
 .venv/bin/python -m pip install -q --upgrade pip
 # torch first and pinned: this picks the CPU build kept on disk, not a multi-GB CUDA one.
-# --no-compile: Python compiles a module when it is first imported instead of pip compiling all of them (torch
-# and ray hold thousands that gaitforge never imports); this roughly halves the install's time.
+# pip compiles the installed modules one at a time; compileall does the same on every core.  They must be
+# compiled here: where PYTHONDONTWRITEBYTECODE is set, no process would cache what it compiles on import.
 pip_install=(.venv/bin/python -m pip install -q --no-compile)
 "${pip_install[@]}" torch==2.13.0
 if [ "$want_test" = 1 ]; then
@@ -40,6 +40,8 @@ if [ "$want_test" = 1 ]; then
 else
   "${pip_install[@]}" -e '.[sweep]'  # [sweep]: ray, for gaitforge sweep
 fi
+.venv/bin/python -m compileall -q -j 0 .venv/lib/python3.11/site-packages src >/dev/null \
+  || true  # as pip does, a file that does not compile (torch ships one for Python 3.12) is left for its importer
 # web/package-lock.json pins three, esbuild and gltf-validator; the build bundles web/replay.js and three.js into
 # the report's one offline player script, src/gaitforge/media/assets/replay.bundle.js (git-ignored).
 if command -v npm >/dev/null; then
