@@ -67,8 +67,7 @@ def test_the_relief_column_reads_each_runs_lessons():
     assert relief == {"rough-ramp50-s0": "0.5-0.75-1-1-1", "rough-spread05-s0": "-".join(["0.5…1"] * 5),
                       "rough-s0": "1-1-1-1-1", "hexapod-s1": "–"}
     task = {name: _run_row(worlds / name)[3] for name in ("rough-s0", "rough-retreat0-s0", "muscle-s0")}
-    assert task == {"rough-s0": "today's", "rough-retreat0-s0": "today's, no retreat term",
-                    "muscle-s0": "before retreat and exams"}
+    assert task == {"rough-s0": "today's", "rough-retreat0-s0": "today's, no retreat term", "muscle-s0": "today's"}
     assert _run_row(worlds / "rough-scan-s0")[3] == "today's, height scan"
     best = {name: _run_row(worlds / name)[8] for name in ("rough-s0", "rough-ramp50-s0")}
     assert best["rough-s0"].startswith("champion (") and best["rough-ramp50-s0"] == "fittest"
