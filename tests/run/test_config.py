@@ -241,15 +241,17 @@ def test_a_lessons_relief_reaches_its_task_and_a_saved_lesson_without_one_has_fu
 
 # --------------------------------------------------------------------------- saved versions
 
-#: One committed run of each distinct shape of config.yaml in results/ (the set of keys it holds), with the
-#: fingerprint of how the code before config versions read it (``_reading``): today's must read it the same.
+#: One committed run of each distinct shape of an unversioned config.yaml in results/ (the set of keys it holds),
+#: or a config of a shape no committed run holds any more (``saved-configs/NAME``: tests/data/saved-configs/NAME.yaml,
+#: taken from a run's history), with the fingerprint of how the code before config versions read it
+#: (``_reading``): today's must read it the same.
 SAVED_SHAPES = {
     "generalisation/ceiling-body000-s0": "1e1914dea518",
     "generalisation/generalist-count-all-s0": "1419166c99dd",
     "generalisation/generalist-s0": "556eebcadc09",
     "seed-reproduction/seed-model1-joint_motor-s0": "5643ef9795fe",
     "walking/coevo-s0": "ae79c607da6b",
-    "worlds/amphibious-s0": "80f1b4694599",
+    "saved-configs/amphibious-s0-before-retreat": "80f1b4694599",  # results/worlds/amphibious-s0 before 86450b8
     "worlds/biped-v06-s0": "56ce9ec50049",
     "worlds/hexapod-s0": "25a57016a81a",
     "worlds/rough-ramp25-s0": "b1922c684730",
@@ -288,23 +290,32 @@ def _leaf_keys(d, prefix=()):
 
 
 RESULTS = Path(__file__).parents[2] / "results"
+SAVED_CONFIGS = Path(__file__).parents[1] / "data" / "saved-configs"
+
+
+def _config_file(run: str) -> Path:
+    if run.startswith("saved-configs/"):
+        return SAVED_CONFIGS / f"{run.removeprefix('saved-configs/')}.yaml"
+    return RESULTS / run / "config.yaml"
 
 
 def _shape(run: str) -> tuple:
     """The keys a saved config.yaml holds (a lesson's apart)."""
-    d = yaml.safe_load((RESULTS / run / "config.yaml").read_text())
+    d = yaml.safe_load(_config_file(run).read_text())
     return frozenset(_leaf_keys(d)), frozenset(k for les in d.get("curriculum", {}).get("lessons", []) for k in les)
 
 
 def test_the_saved_shapes_are_every_shape_in_results():
     runs = sorted(p.parent.relative_to(RESULTS).as_posix() for p in RESULTS.glob("*/*/config.yaml"))
-    assert {_shape(r) for r in runs} == {_shape(r) for r in SAVED_SHAPES}
+    unversioned = [r for r in runs if "config_version" not in yaml.safe_load(_config_file(r).read_text())]
+    in_results = [r for r in SAVED_SHAPES if not r.startswith("saved-configs/")]
+    assert {_shape(r) for r in unversioned} == {_shape(r) for r in in_results}
     assert len({_shape(r) for r in SAVED_SHAPES}) == len(SAVED_SHAPES)
 
 
 @pytest.mark.parametrize("run", sorted(SAVED_SHAPES))
 def test_a_saved_config_of_every_earlier_shape_reads_as_before(run):
-    saved = yaml.safe_load((RESULTS / run / "config.yaml").read_text())
+    saved = yaml.safe_load(_config_file(run).read_text())
     assert "config_version" not in saved  # saved before versions
     cfg = RunConfig.from_dict(saved)
     assert cfg.config_version == CONFIG_VERSION and _reading(cfg) == SAVED_SHAPES[run]
