@@ -16,7 +16,7 @@ from numba import njit
 
 from gaitforge.config import need
 from gaitforge.task.base import Task, TaskConfig
-from gaitforge.task.common import floor_contacts, goal_distance, torso_rotation
+from gaitforge.task.common import end_step, floor_contacts, goal_distance, torso_rotation
 from gaitforge.task.kinds import register
 
 REWARD_TERMS = ("height", "action")
@@ -74,11 +74,7 @@ def step_outcome(env, p, out):
         out.values[i, 2] = action
         out.values[i, 0] = height + action
         env.dist[i] = goal_distance(q, env.goal[i, 0], env.goal[i, 1])
-        env.steps[i] += 1
-        out.flags[i, 0] = False
-        out.flags[i, 1] = fell
-        out.flags[i, 2] = fell
-        out.flags[i, 3] = (env.steps[i] >= p.max_steps or not ok) and not fell
+        end_step(env, out, i, False, fell, ok, p.max_steps)
         _observe_row(env, i, out.obs[i])
 
 

@@ -96,6 +96,18 @@ def floor_contacts(sens, feet_adr, fall_adr, feet) -> bool:
 
 
 @njit(cache=True)
+def end_step(env, out, i: int, reached: bool, fell: bool, ok: bool, max_steps: int) -> None:
+    """Count env i's step and write its flags (reached, fell, terminated, truncated): the episode ends on arrival
+    or a fall, and is cut at max_steps or on an unstable step (not ok) unless it ended."""
+    env.steps[i] += 1
+    terminated = reached or fell
+    out.flags[i, 0] = reached
+    out.flags[i, 1] = fell
+    out.flags[i, 2] = terminated
+    out.flags[i, 3] = (env.steps[i] >= max_steps or not ok) and not terminated
+
+
+@njit(cache=True)
 def goal_distance(q, gx: float, gy: float) -> float:
     """Horizontal torso-to-goal distance (m) of one env, from its qpos row."""
     dx = gx - q[0]

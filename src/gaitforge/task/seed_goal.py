@@ -53,7 +53,7 @@ from numba import njit
 from ..body.plan import BodyPlan
 from ..config import need
 from .base import Task, TaskConfig
-from .common import EnvArrays, StepOut, floor_contacts, goal_distance, torso_rotation
+from .common import EnvArrays, StepOut, end_step, floor_contacts, goal_distance, torso_rotation
 
 REWARD_TERMS = ("progress", "goal", "torque", "fall")
 
@@ -187,12 +187,7 @@ def step_outcome(env, p, out) -> None:
         out.values[i, 3] = torque
         out.values[i, 4] = penalty
         out.values[i, 0] = progress + bonus + torque + penalty
-        env.steps[i] += 1
-        terminated = reached or fell
-        out.flags[i, 0] = reached
-        out.flags[i, 1] = fell
-        out.flags[i, 2] = terminated
-        out.flags[i, 3] = (env.steps[i] >= p.max_steps or not ok) and not terminated
+        end_step(env, out, i, reached, fell, ok, p.max_steps)
         _observe_row(env, i, d, out.obs[i])
 
 

@@ -68,7 +68,7 @@ from ..body.genome import Genome
 from ..body.plan import BodyPlan
 from ..config import ConfigError, need
 from .base import Task, TaskConfig, finite_weight
-from .common import EnvArrays, StepOut, floor_contacts, heading, torso_rotation
+from .common import EnvArrays, StepOut, end_step, floor_contacts, heading, torso_rotation
 
 #: The compiled terms, in the kernel's column order.
 REWARD_TERMS = ("walk", "arrival", "action", "fall", "healthy", "retreat")
@@ -369,12 +369,7 @@ def step_outcome(env, p, out) -> None:
         v[i, 5] = t_healthy
         v[i, 6] = t_retreat
         v[i, 0] = t_walk + t_arr + t_act + t_fall + t_healthy + t_retreat
-        env.steps[i] += 1
-        terminated = reached or fell
-        out.flags[i, 0] = reached
-        out.flags[i, 1] = fell
-        out.flags[i, 2] = terminated
-        out.flags[i, 3] = (env.steps[i] >= p.max_steps or not ok) and not terminated
+        end_step(env, out, i, reached, fell, ok, p.max_steps)
         for k in range(nu):
             env.last_action[i, k] = env.ctrl[i, k]
         _observe_row(env, i, p.goal_obs_max, out.obs[i])
