@@ -132,6 +132,8 @@ def test_exponent_numbers_are_numbers_in_files_and_sets(tmp_path):
     (["curriculum.exam_episodes=2.5"], "curriculum.exam_episodes=2.5"),
     (["curriculum.exam_every=0"], "curriculum.exam_every=0"),
     (["curriculum.exam_from=1.5"], "curriculum.exam_from=1.5"),
+    (["curriculum.judged_share=0"], "curriculum.judged_share=0.0: is a share of the population"),
+    (["curriculum.judged_share=1.2"], "curriculum.judged_share=1.2"),
 ])
 def test_bad_values_name_key_and_value(sets, needle):
     with pytest.raises(ConfigError) as e:
@@ -261,6 +263,10 @@ _TASK_FIELDS = ("goal_distance", "max_goal_angle", "goal_radius", "relief", "rel
                 "frame_skip", "reset_noise", "max_tilt_deg", "min_height_frac")
 
 
+#: keys that configs gained after the fingerprints were taken, with the value under which a run does as before
+_ADDED_SINCE = [("curriculum", "judged_share", 1.0)]
+
+
 def _reading(cfg: RunConfig) -> str:
     """md5 (12 hex digits) of a config as read: every value (less config_version) and each lesson's task settings."""
     import hashlib
@@ -268,6 +274,9 @@ def _reading(cfg: RunConfig) -> str:
 
     d = cfg.to_dict()
     d.pop("config_version", None)
+    for section, key, neutral in _ADDED_SINCE:  # a key added since, at the value that does what the run did
+        if d[section].get(key) == neutral:
+            del d[section][key]
     tasks = []
     for i in range(len(cfg.lesson_list())):
         t = cfg.task_config(i)

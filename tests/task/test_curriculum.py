@@ -82,3 +82,15 @@ def test_an_exam_passes_at_the_mark_and_starts_the_next_lesson_afresh():
     assert c.pass_exam(0.8) and c.lesson == 1 and c.returns == []
     c.lesson = len(c.lessons) - 1
     assert not c.pass_exam(1.0) and not c.exam_due(0.0)  # the last lesson has no mark
+
+
+def test_the_judged_bodies_are_the_best_share_by_fitness_in_population_order():
+    import numpy as np
+
+    from gaitforge.task.curriculum import CurriculumConfig
+
+    fit = np.array([3.0, 9.0, 1.0, 9.0, 5.0, 0.0, 7.0, 2.0, 8.0, 4.0])
+    assert CurriculumConfig().judged(fit) == list(range(10))  # the default judges every body
+    assert CurriculumConfig(judged_share=0.3).judged(fit) == [1, 3, 8]  # 9, 9 (tie: both), 8
+    assert CurriculumConfig(judged_share=0.01).judged(fit) == [1]  # at least one; a tie goes to the earlier
+    assert CurriculumConfig(judged_share=0.3).judged(np.array([np.nan, 1.0, 2.0])) == [2]  # nan is never best

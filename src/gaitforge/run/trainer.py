@@ -218,13 +218,13 @@ class Trainer:
         fitness = stats.fitness(self.cfg.fitness)[:len(pop)]  # the drawn bodies' are not the search's
         episodes = stats.episodes()
         lesson = self.curriculum.lesson
-        # the lessons' pass mark: every body's episodes, or the population's alone (drawn_bodies.curriculum)
-        judged = episodes if self.cfg.drawn_bodies.curriculum else [e for eps in stats.completed[:len(pop)]
-                                                                      for e in eps]
-        advanced = self.curriculum.update([e.ret for e in judged], [e.reached for e in judged])
+        # the lessons' pass mark: every body's episodes (drawn_bodies.curriculum), or the judged population's
         c, exam = self.cfg.curriculum, None
+        judged_k = c.judged(fitness)
+        judged = episodes if self.cfg.drawn_bodies.curriculum else [e for k in judged_k for e in stats.completed[k]]
+        advanced = self.curriculum.update([e.ret for e in judged], [e.reached for e in judged])
         if not advanced and c.exam_episodes > 0 and gen % c.exam_every == 0 and self.curriculum.exam_due(c.exam_from):
-            exam = self._exam(pop, gen)
+            exam = self._exam([pop[k] for k in judged_k], gen)
             advanced = self.curriculum.pass_exam(exam)
         self.search.tell(fitness)
         self.steps += self.cfg.round_steps
@@ -232,9 +232,9 @@ class Trainer:
 
     def _exam(self, pop: list[Individual], gen: int) -> float:
         """The share of ``curriculum.exam_episodes`` deterministic episodes of the current policy that arrive: the
-        population's bodies in turn, on fresh goals of the current lesson (seeded by the run's seed and the
-        generation, so a resumed run takes the same exam), in a simulation of their own; nothing of training's
-        state is touched."""
+        judged bodies (``curriculum.judged_share``) in turn, on fresh goals of the current lesson (seeded by the
+        run's seed and the generation, so a resumed run takes the same exam), in a simulation of their own; nothing
+        of training's state is touched."""
         from ..learn.policy import deterministic_actions
 
         n = self.cfg.curriculum.exam_episodes

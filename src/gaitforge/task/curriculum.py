@@ -17,6 +17,8 @@ import math
 from dataclasses import dataclass, field
 from typing import Any
 
+import numpy as np
+
 from ..config import ConfigError, need
 
 
@@ -80,6 +82,19 @@ class CurriculumConfig:
     exam_episodes: int = 20
     exam_every: int = 5  #: generations between exams
     exam_from: float = 0.5  #: the window's share of arrivals from which exams are taken
+    #: the share of the population, best fitness first, whose episodes count towards the pass mark and whose
+    #: bodies sit the exams; 1: every body.  Below 1 for a search that asks for diverse bodies on purpose
+    #: (MAP-Elites), where most of a generation's bodies cannot walk yet and would hold every lesson back
+    judged_share: float = 1.0
+
+    def judged(self, fitness: np.ndarray) -> list[int]:
+        """Indices of the population's bodies that the pass mark and the exams judge, in population order: the
+        best ``judged_share`` of them by fitness (at least one), ties to the earlier body."""
+        n = len(fitness)
+        if self.judged_share >= 1:
+            return list(range(n))
+        k = max(1, int(round(self.judged_share * n)))
+        return sorted(np.argsort(-np.asarray(fitness, dtype=float), kind="stable")[:k].tolist())
 
     def lesson_list(self) -> list[Lesson]:
         return [Lesson(**x) for x in self.lessons]
@@ -105,6 +120,9 @@ class CurriculumConfig:
              "must be a whole number >= 1")
         need(0 <= self.exam_from <= 1, f"{key}.exam_from", self.exam_from,
              "is a share of arrivals, must be in [0, 1]")
+        need(isinstance(self.judged_share, (int, float)) and not isinstance(self.judged_share, bool)
+             and 0 < self.judged_share <= 1, f"{key}.judged_share", self.judged_share,
+             "is a share of the population, must be in (0, 1]")
 
 
 def _validate_lesson(les: Any, key: str, metric: str) -> None:
