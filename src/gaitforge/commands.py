@@ -1,5 +1,5 @@
 """Registers the subcommands that live beside their rooms (train, collect, champion, bench, sweep, sweep-report,
-report, play, gait, eval, map, results, walking-results, worlds-results, generalisation-results)."""
+report, play, gait, eval, map, results, walking-results, worlds-results, generalisation-results, map-results)."""
 
 from __future__ import annotations
 
@@ -44,3 +44,6 @@ def add_commands(sub) -> None:
     from .studies.generalisation import add_generalisation_commands
 
     add_generalisation_commands(sub)
+    from .studies.map import add_map_results_command
+
+    add_map_results_command(sub)

@@ -140,6 +140,7 @@ def test_map_of_a_run_that_is_not_map_elites_is_one_line_and_writes_nothing(tiny
     assert "is not a MAP-Elites run (search.algorithm is 'ga')" in line
     assert not (Path(tiny_run) / "map").exists() and not list(Path(tiny_run).glob(".map.tmp-*"))
     assert "is not a MAP-Elites run" in one_line_error(["eval", tiny_run, "--body", "map:0,0"])
+    assert "--population" in line  # says how to draw a GA run on the map instead
 
 
 def test_bad_map_input_is_one_line_and_leaves_the_map_as_it_was(map_run, one_line_error, tmp_path):
@@ -148,5 +149,47 @@ def test_bad_map_input_is_one_line_and_leaves_the_map_as_it_was(map_run, one_lin
     assert "--episodes must be >= 1" in one_line_error(["map", run, "--episodes", "0"])
     assert "--videos must be >= 0" in one_line_error(["map", run, "--videos", "-1"])
     one_line_error(["map", tmp_path])  # not a run directory
+    bare = tmp_path / "collected"
+    shutil.copytree(run, bare)
+    (bare / "population.jsonl").unlink()
+    assert "keeps no population" in one_line_error(["map", bare, "--population"])
     assert not (tmp_path / "map").exists()
     assert (run / "map" / "archive.jsonl").read_bytes() == before and not list(run.glob(".map.tmp-*"))
+
+
+def test_a_ga_run_drawn_with_population_keeps_the_fittest_bred_body_of_each_cell(tiny_run, tmp_path, capsys):
+    from gaitforge.cli import main
+    from gaitforge.report.map import map_figures
+    from gaitforge.run.body_search import DESCRIPTORS
+    from gaitforge.studies.map import cell_of
+
+    run = tmp_path / "ga"
+    shutil.copytree(tiny_run, run)
+    assert main(["map", str(run), "--population", "--episodes", "1", "--videos", "0", "--no-progress"]) == 0
+    assert "its bred bodies fill" in capsys.readouterr().out
+    rows = [json.loads(line) for line in (run / "map" / "archive.jsonl").read_text().splitlines()]
+    meta = json.loads((run / "map" / "map.json").read_text())
+    recs = [json.loads(line) for line in (run / "population.jsonl").read_text().splitlines()]
+    by_cell: dict = {}
+    for rec in recs:  # each bred body binned by its own descriptors, as the GA never did
+        g = Genome.from_dict(rec["genome"])
+        k = cell_of(meta["grid"], [DESCRIPTORS[d][0](g.plan, g.scales) for d in meta["grid"]["descriptors"]])
+        by_cell.setdefault(k, []).append(rec)
+    assert sorted(tuple(r["index"]) for r in rows) == sorted(by_cell) and len(rows) >= 1
+    for r in rows:
+        best = max(by_cell[tuple(r["index"])], key=lambda x: x["fitness"])
+        assert r["fitness"] == best["fitness"] and r["genome"]["sections"] == best["genome"]["sections"]
+    assert meta["source"] == "population" and meta["generation"] == max(x["generation"] for x in recs)
+    figs = map_figures(rows, meta["grid"])
+    assert figs["coverage"] == len(rows) / 100 == meta["coverage"]
+    assert meta["qd_score_arrivals"] == sum(r["arrivals"] for r in rows) == figs["qd_score_arrivals"]
+    assert meta["walking_cells"] == sum(r["arrivals"] >= 0.8 for r in rows)
+
+
+def test_map_figures_count_walking_cells_and_offset_negative_speed_to_zero():
+    from gaitforge.report.map import map_figures
+
+    rows = [{"arrivals": 1.0, "speed": 0.9}, {"arrivals": 0.8, "speed": 0.5}, {"arrivals": 0.7, "speed": -0.2}]
+    f = map_figures(rows, {"cells": [4, 5]})
+    assert f == {"cells_total": 20, "coverage": 0.15, "walking_cells": 2, "qd_score_arrivals": 2.5,
+                 "qd_score_speed": pytest.approx(1.4)}

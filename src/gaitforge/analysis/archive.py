@@ -1,4 +1,6 @@
-"""A MAP-Elites run's archive: its elites read from the newest checkpoint (or a collected run's ``map/archive.jsonl``).
+"""A MAP-Elites run's archive: its elites read from the newest checkpoint (or a collected run's ``map/archive.jsonl``);
+or any run's bred bodies (population.jsonl) binned into the same grid (``population_archive``), so that a GA or
+CMA-ES run can be drawn on the map it would have filled.
 
 ``bodies.judge_archive`` judges them again by the final policy; ``gaitforge map`` (``report/map.py``) draws them;
 ``gaitforge eval --body map:I,J`` walks one (``cell_genome``).
@@ -19,7 +21,7 @@ def _check_map_run(run) -> None:
     alg = run.cfg.search.algorithm
     if alg != "map_elites":
         raise UserError(f"{run.path} is not a MAP-Elites run (search.algorithm is {alg!r}); train one with "
-                        f"--preset map or --set search.algorithm=map_elites")
+                        f"--preset map, or draw its bred bodies on the map with --population")
 
 
 def read_archive(run) -> dict[str, Any]:
@@ -51,6 +53,21 @@ def read_archive(run) -> dict[str, Any]:
         except (json.JSONDecodeError, KeyError, TypeError, ValueError, OSError) as e:
             raise UserError(f"{saved} is unreadable: {type(e).__name__}: {e}") from None
     raise UserError(f"{run.path} has no checkpoint yet (no MAP-Elites archive to read)")
+
+
+def population_archive(run) -> dict[str, Any]:
+    """{"grid", "cells", "generation", "source"} of any run: every body of its population.jsonl, binned into the
+    grid of its config's ``search.map_elites`` (the map preset's, by default), the fittest record of each cell
+    kept as MAP-Elites keeps an elite (objective: the training fitness).  UserError without a population."""
+    from ..run.body_search import bin_into_map
+
+    if not run.has_population:
+        raise UserError(f"{run.path} keeps no population (population.jsonl) to draw on the map")
+    recs = run.population
+    grid, cells = bin_into_map(run.cfg.search.map_elites, run.cfg.body.body_plan(), [r["_genome"] for r in recs],
+                               [r["fitness"] for r in recs], [int(r.get("id", -1)) for r in recs])
+    last = max((r["generation"] for r in recs), default=None)
+    return {"grid": grid, "cells": cells, "generation": last, "source": str(run.path / "population.jsonl")}
 
 
 def design_genome(run, design):

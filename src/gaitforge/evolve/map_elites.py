@@ -117,6 +117,24 @@ def grid_ranges(cfg: MapElitesConfig, problem: Problem) -> list[tuple[float, flo
     return [tuple(float(v) for v in problem.descriptors[n].span()) for n in cfg.descriptors]
 
 
+def new_archive(cfg: MapElitesConfig, ranges: list[tuple[float, float]], n: int, seed: int) -> Any:
+    """The map's pyribs ``GridArchive`` over designs of ``n`` numbers, keeping each elite's design and id."""
+    from ribs.archives import GridArchive
+
+    return GridArchive(solution_dim=n, dims=list(cfg.cells), ranges=ranges, seed=seed, dtype=np.float64,
+                       extra_fields={"design": ((n,), np.float64), "id": ((), np.int64)})
+
+
+def archive_cells(archive: Any, shape: tuple[int, ...]) -> list[dict[str, Any]]:
+    """Every occupied cell of a ``new_archive``, by index: grid index (I, J), descriptors, objective, design, id."""
+    data = archive.data()
+    order = np.argsort(data["index"], kind="stable")
+    grid = archive.int_to_grid_index(data["index"][order]) if len(order) else np.zeros((0, 2), int)
+    return [{"index": [int(v) for v in grid[k]], "descriptors": [float(v) for v in data["measures"][i]],
+             "objective": float(data["objective"][i]), "design": np.asarray(data["design"][i]).reshape(shape).tolist(),
+             "id": int(data["id"][i])} for k, i in enumerate(order)]
+
+
 @register
 class MapElites(Search):
     name = "map_elites"
@@ -135,7 +153,6 @@ class MapElites(Search):
 
     @classmethod
     def start(cls, cfg: MapElitesConfig, problem: Problem, population: int, seed: int) -> "MapElites":
-        from ribs.archives import GridArchive
         from ribs.emitters import GaussianEmitter, IsoLineEmitter
         from ribs.schedulers import Scheduler
 
@@ -144,8 +161,7 @@ class MapElites(Search):
         first = np.stack([np.log(problem.sample(rng, 1.0, cfg.init_sigma)).ravel() for _ in range(population)])
         n = first.shape[1]
         seeds = [int(s) for s in rng.integers(0, 2**63 - 1, size=1 + cfg.emitters)]
-        archive = GridArchive(solution_dim=n, dims=list(cfg.cells), ranges=ranges, seed=seeds[0], dtype=np.float64,
-                              extra_fields={"design": ((n,), np.float64), "id": ((), np.int64)})
+        archive = new_archive(cfg, ranges, n, seeds[0])
         bounds = [(math.log(problem.low), math.log(problem.high))] * n
         batch = population // cfg.emitters
         emitters = []
@@ -188,14 +204,7 @@ class MapElites(Search):
     # ------------------------------------------------------------------ the archive as plain values
     def cells(self) -> list[dict[str, Any]]:
         """Every occupied cell, by index: its grid index (I, J), descriptors, objective, design and id."""
-        a = self.archive
-        data = a.data()
-        order = np.argsort(data["index"], kind="stable")
-        grid = a.int_to_grid_index(data["index"][order]) if len(order) else np.zeros((0, 2), int)
-        shape = np.shape(self.problem.center)
-        return [{"index": [int(v) for v in grid[k]], "descriptors": [float(v) for v in data["measures"][i]],
-                 "objective": float(data["objective"][i]), "design": np.asarray(data["design"][i]).reshape(shape).tolist(),
-                 "id": int(data["id"][i])} for k, i in enumerate(order)]
+        return archive_cells(self.archive, np.shape(self.problem.center))
 
     def grid(self) -> dict[str, Any]:
         """The map's axes: descriptor names, their ranges and cells, and the objective."""

@@ -9,13 +9,18 @@ episode i seeded by (seed, i)), and ``RUN/map/`` gets:
 - ``archive.jsonl``: a row per occupied cell, by grid index: ``index`` [I, J] (I along the first descriptor),
   ``descriptors``, ``genome``, ``id`` (its individual in population.jsonl), ``fitness`` (the archive's objective),
   ``arrivals``, ``falls``, ``speed`` (m/s towards the goal), ``label`` (the gait label);
-- ``map.json``: the grid (descriptor names, labels, ranges, cells), the checkpoint's generation, episodes, seed;
+- ``map.json``: the grid (descriptor names, labels, ranges, cells), the checkpoint's generation, episodes, seed,
+  ``source`` (``archive`` or ``population``) and ``map_figures``: ``coverage``, ``walking_cells`` (arrivals >=
+  ``WALKS``), ``qd_score_arrivals`` and ``qd_score_speed``;
 - ``arrivals.png``, ``speed.png``: the grid as heat maps;
 - ``cells/cell_I_J.png``: each elite's still; ``videos/cell_I_J.mp4``: the best ``--videos`` cells walking;
 - ``index.html``: the grid, each cell coloured by its arrivals; hovering or clicking one shows its body and figures.
 
 The archive is read from the run's newest checkpoint (``state.pkl``'s search state, ``cells``); a collected run
-without checkpoints is read from ``RUN/map/archive.jsonl`` if a ``gaitforge map`` wrote one.  Everything is
+without checkpoints is read from ``RUN/map/archive.jsonl`` if a ``gaitforge map`` wrote one.  With
+``--population`` any run that keeps its population.jsonl (a GA's, CMA-ES's) is drawn instead: its bred bodies
+binned into the grid of its ``search.map_elites`` settings, the fittest of each cell standing as its elite, so the
+GA's coverage and QD-score compare with a MAP-Elites run's on the same grid.  Everything is
 checked before anything is written; the files are written into a new folder that then replaces ``RUN/map``.
 """
 
@@ -30,7 +35,7 @@ from typing import Any
 
 import numpy as np
 
-from ..analysis.archive import read_archive, row_genome
+from ..analysis.archive import population_archive, read_archive, row_genome
 from ..analysis.bodies import judge_archive
 from ..errors import UserError
 
@@ -191,8 +196,23 @@ document.querySelectorAll('td.cell').forEach(td => {{
     return path
 
 
-def map_run(run, *, episodes: int = 5, seed: int = 0, videos: int = 3, progress: bool = False) -> dict[str, Any]:
-    """Judge every elite of a MAP-Elites run and write ``RUN/map/`` (module docstring); returns map.json's doc."""
+WALKS = 0.8  #: a cell walks when its elite arrives in at least this share of its episodes (issue 30's mark)
+
+
+def map_figures(rows: list[dict[str, Any]], grid: dict[str, Any]) -> dict[str, Any]:
+    """The map's summary: coverage (occupied cells / cells), walking cells, and the QD-scores, the sums over the
+    cells of arrivals and of speed towards the goal (below 0 counts as 0: the offset that makes them positive)."""
+    total = int(np.prod([int(v) for v in grid["cells"]]))
+    return {"cells_total": total, "coverage": len(rows) / total,
+            "walking_cells": int(sum(r["arrivals"] >= WALKS for r in rows)),
+            "qd_score_arrivals": float(sum(r["arrivals"] for r in rows)),
+            "qd_score_speed": float(sum(max(0.0, r["speed"]) for r in rows))}
+
+
+def map_run(run, *, episodes: int = 5, seed: int = 0, videos: int = 3, progress: bool = False,
+            population: bool = False) -> dict[str, Any]:
+    """Judge every elite of a MAP-Elites run (or, with ``population``, of any run's bred bodies binned into the
+    map's grid) and write ``RUN/map/`` (module docstring); returns map.json's doc."""
     from ..run.store import RunData
 
     if episodes < 1:
@@ -201,13 +221,14 @@ def map_run(run, *, episodes: int = 5, seed: int = 0, videos: int = 3, progress:
         raise UserError(f"--videos must be >= 0, got {videos}")
     if not isinstance(run, RunData):
         run = RunData(run)
-    arch = read_archive(run)
+    arch = population_archive(run) if population else read_archive(run)
     if not arch["cells"]:
-        raise UserError(f"{run.path}: the MAP-Elites archive is empty")
+        raise UserError(f"{run.path}: the {'population' if population else 'MAP-Elites archive'} is empty")
     run.policy_files()  # a missing policy is an error before any episode
     rows = judge_archive(run, arch, episodes=episodes, seed=seed, progress=progress)
     doc = {"format": "gaitforge.map", "version": FORMAT_VERSION, "run": run.name, "grid": arch["grid"],
-           "generation": arch["generation"], "episodes": int(episodes), "seed": int(seed), "cells": len(rows)}
+           "generation": arch["generation"], "episodes": int(episodes), "seed": int(seed), "cells": len(rows),
+           "source": "population" if population else "archive", **map_figures(rows, arch["grid"])}
     final = run.path / "map"
     tmp = run.path / f".map.tmp-{os.getpid()}"
     shutil.rmtree(tmp, ignore_errors=True)
@@ -232,12 +253,14 @@ def map_run(run, *, episodes: int = 5, seed: int = 0, videos: int = 3, progress:
 def describe(doc: dict[str, Any]) -> str:
     rows = doc["rows"]
     g = doc["grid"]
-    walked = sum(r["arrivals"] >= 0.8 for r in rows)
+    f = map_figures(rows, g)
     best = max(rows, key=lambda r: (r["arrivals"], r["speed"]))
-    return (f"{doc['run']}: {len(rows)} of {g['cells'][0] * g['cells'][1]} cells of {g['descriptors'][0]} x "
-            f"{g['descriptors'][1]} hold a body; {walked} reach >= 80 % of {doc['episodes']} goals; best cell "
-            f"({best['index'][0]}, {best['index'][1]}): arrivals {100 * best['arrivals']:.0f} %, "
-            f"{best['speed']:.2f} m/s, {best['label']}")
+    whose = "its bred bodies fill" if doc.get("source") == "population" else "hold a body:"
+    return (f"{doc['run']}: {whose} {len(rows)} of {f['cells_total']} cells of {g['descriptors'][0]} x "
+            f"{g['descriptors'][1]} (coverage {100 * f['coverage']:.0f} %); {f['walking_cells']} reach >= "
+            f"{100 * WALKS:.0f} % of {doc['episodes']} goals; QD-score {f['qd_score_arrivals']:.1f} (arrivals), "
+            f"{f['qd_score_speed']:.1f} (m/s); best cell ({best['index'][0]}, {best['index'][1]}): arrivals "
+            f"{100 * best['arrivals']:.0f} %, {best['speed']:.2f} m/s, {best['label']}")
 
 
 def add_map_command(sub) -> None:
@@ -252,13 +275,16 @@ def add_map_command(sub) -> None:
     m.add_argument("--episodes", type=int, default=5, metavar="N", help="episodes per cell (default 5)")
     m.add_argument("--seed", type=seed_arg, default=0, help="episode i's goal and reset noise come from (seed, i)")
     m.add_argument("--videos", type=int, default=3, metavar="K", help="videos of the K best cells (default 3)")
+    m.add_argument("--population", action="store_true",
+                   help="any run (a GA's, CMA-ES's): its bred bodies (population.jsonl) binned into the map's grid, "
+                        "the fittest of each cell judged, as a MAP-Elites run's elites are")
     m.add_argument("--no-progress", action="store_true", help="no progress bar")
     m.set_defaults(func=_map)
 
 
 def _map(args) -> int:
     doc = map_run(args.run, episodes=args.episodes, seed=args.seed, videos=args.videos,
-                  progress=not args.no_progress)
+                  progress=not args.no_progress, population=args.population)
     print(describe(doc))
     print(f"wrote {Path(args.run) / 'map' / 'index.html'}")
     return 0
