@@ -1,6 +1,7 @@
 """MAP-Elites (pyribs) behind ask/tell: its config's checks, valid candidates, the archive keeps each cell's fittest,
 its state resumes bit for bit (in this process, in another, and a killed training run), the body descriptors."""
 
+import json
 import math
 import os
 import pickle
@@ -48,7 +49,6 @@ def plain_fitness(pop):
     (["search.map_elites.descriptors=[mass, mass]"], "must name two different descriptors"),
     (["search.map_elites.emitters=3"], "search.map_elites.emitters=3: must be >= 1 and divide the population (10)"),
     (["search.map_elites.emitter=cma"], "search.map_elites.emitter='cma': must be one of ['iso_line', 'gaussian']"),
-    (["search.map_elites.objective=speed"], "search.map_elites.objective='speed': not available yet"),
     (["search.map_elites.objective=distance"], "search.map_elites.objective='distance': must be one of"),
 ])
 def test_bad_settings_are_one_line_config_errors(sets, message):
@@ -296,3 +296,18 @@ def test_a_map_elites_run_killed_and_resumed_writes_what_an_uninterrupted_one_do
         return gen, pickle.loads((path / "state.pkl").read_bytes())["search"]["cells"]
 
     assert archive(run) == archive(ref) and len(archive(ref)[1]) >= 5
+
+
+@pytest.mark.slow
+def test_a_run_with_the_speed_objective_keeps_speeds_not_returns(tmp_path):
+    from gaitforge.run.store import RunDir
+
+    run = tmp_path / "speed"
+    _train("--preset", "tiny", "--set", "search.algorithm=map_elites", "--set", "search.map_elites.objective=speed",
+           "--out", str(run))
+    _, path = RunDir.open(run).latest_checkpoint()
+    cells = pickle.loads((path / "state.pkl").read_bytes())["search"]["cells"]
+    fitness = {json.loads(line)["id"]: json.loads(line)["fitness"] for line in (run / "population.jsonl").open()}
+    assert len(cells) >= 3
+    assert all(-3.0 < c["objective"] < 3.0 for c in cells)  # m/s towards the goal, not a return
+    assert any(abs(c["objective"] - fitness[c["id"]]) > 0.5 for c in cells)

@@ -200,3 +200,29 @@ def test_works_under_sb3_wrappers_and_ppo():
     assert model.num_timesteps >= 128
     assert len(model.ep_info_buffer) >= 4  # VecMonitor saw the episodes end (16 steps each)
     venv.close()
+
+
+def test_an_episodes_progress_is_how_much_nearer_the_goal_it_ended_and_speed_counts_a_fall_at_full_time():
+    from gaitforge.sim.vec_env import EpisodeRecord, RoundStats
+
+    venv = PopulationVecEnv(GENOMES, task=SeedGoalConfig(max_episode_steps=5), nthread=2, seed=4)
+    venv.reset()
+    be = venv.backend
+    assert all(be.goal_progress(i) == 0.0 for i in range(4))
+    rng = np.random.default_rng(5)
+    for k in range(4):
+        venv.step(rng.uniform(-0.5, 0.5, (4, 33)))
+    mid = [be.goal_progress(i) for i in range(4)]
+    assert all(p != 0.0 for p in mid)
+    assert [be.goal_progress(i) for i in range(4)] == pytest.approx([15.0 - be.goal_distance(i) for i in range(4)])
+    venv.step(rng.uniform(-0.5, 0.5, (4, 33)))  # the fifth step ends every episode; each env starts again
+    for i, eps in enumerate(venv.stats.completed):
+        assert len(eps) == 1 and abs(eps[0].progress) < 1.0 and eps[0].progress != 0.0  # random actions move little
+    assert all(be.goal_progress(i) == 0.0 for i in range(4))
+    venv.close()
+    st = RoundStats([[EpisodeRecord(0.0, 100, True, False, False, 5.0)],
+                     [EpisodeRecord(0.0, 10, False, True, False, 1.0), EpisodeRecord(0.0, 50, False, False, False, 2.0)],
+                     []], np.zeros(3), np.array([0, 0, 20]))
+    v = st.speed(0.04, 500, np.array([0.0, 0.0, 0.4]))
+    # 5 m in 4 s; a fall of 1 m counted over 500 steps (20 s) beside 2 m in 2 s; the episode in progress: 0.4 m in 0.8 s
+    np.testing.assert_allclose(v, [1.25, (0.05 + 1.0) / 2, 0.5])

@@ -105,7 +105,9 @@ class Search:
     def ask(self) -> list[Candidate]:
         return list(self.population)
 
-    def tell(self, fitness: np.ndarray) -> list[Candidate]:
+    def tell(self, fitness: np.ndarray, speed: np.ndarray | None = None) -> list[Candidate]:
+        """Score the population asked for (fitness (P,); ``speed``: each body's m/s towards the goal, for a
+        search that can keep it instead) and ask for the next; returns the new population."""
         raise NotImplementedError
 
     def state(self) -> dict[str, Any]:

@@ -113,7 +113,7 @@ class CMAES(Search):
             self.population.append(Candidate(self.next_id, self.problem.repair(x)))
             self.next_id += 1
 
-    def tell(self, fitness: np.ndarray) -> list[Candidate]:
+    def tell(self, fitness: np.ndarray, speed: np.ndarray | None = None) -> list[Candidate]:
         f = check_fitness(fitness, len(self.population))
         moved = [float(np.sum((y - np.log(c.x).ravel()) ** 2)) for y, c in zip(self.asked, self.population)]
         self.es.tell(self.asked, [float(-fi + self.cfg.repair_penalty * m) for fi, m in zip(f, moved)])

@@ -83,7 +83,7 @@ class GA(Search):
         self.next_id += 1
         return self.next_id - 1
 
-    def tell(self, fitness: np.ndarray) -> list[Candidate]:
+    def tell(self, fitness: np.ndarray, speed: np.ndarray | None = None) -> list[Candidate]:
         """Breed the next generation from this one's fitness (P,); returns the new population."""
         f = check_fitness(fitness, len(self.population))
         c, pb = self.cfg, self.problem

@@ -19,11 +19,10 @@ generation at its defaults.  Each sample y is repaired into the design that is s
 the archive keeps the sample y as its solution (the genotype the emitters vary) and the repaired design x,
 the candidate's id and the descriptors of x beside it (extra fields ``design``, ``id``).
 
-The objective is the fitness told (``objective: fitness``, the GA's), **maximised**.  ``objective: speed``
-(each body's speed towards the goal) needs a per-body speed the trainer does not tell a search yet (its
-round statistics hold returns, lengths and outcomes, no progress): ``tell(fitness, speed=...)`` takes it,
-and the config refuses it until the trainer passes one (docs/MAP.md).  Note that an elite keeps the
-fitness it had under the policy of its generation: ``gaitforge map`` judges every elite again under the
+The objective is the fitness told (``objective: fitness``, the GA's), **maximised**, or each body's speed towards
+the goal in its round (``objective: speed``, ``tell(fitness, speed=...)``: the trainer's ``RoundStats.speed``, an
+episode that fell counted over its whole time limit, so a lunge does not pay).  Note that an elite keeps the
+objective it had under the policy of its generation: ``gaitforge map`` judges every elite again under the
 final policy.
 
 The whole ``ribs.schedulers.Scheduler`` (archive, emitters, their generators, seeded from the run's seed) is
@@ -72,7 +71,7 @@ class MapElitesConfig:
     line_sigma: float = 0.2  #: iso_line: step along the line between two elites
     sigma: float = 0.1  #: gaussian: per-entry log step
     init_sigma: float = 0.35  #: the first population: the default design, every entry mutated with this log step
-    #: 'fitness' (the fitness the trainer tells, as the GA's) or 'speed' (speed towards the goal: not told yet)
+    #: 'fitness' (the fitness the trainer tells, as the GA's) or 'speed' (m/s towards the goal in the round)
     objective: str = "fitness"
 
     def validate(self, key: str, population: int) -> None:
@@ -103,8 +102,6 @@ class MapElitesConfig:
         for k in ("iso_sigma", "line_sigma", "sigma", "init_sigma"):
             need(getattr(self, k) >= 0, f"{key}.{k}", getattr(self, k), "must be >= 0")
         need(self.objective in OBJECTIVES, f"{key}.objective", self.objective, f"must be one of {list(OBJECTIVES)}")
-        need(self.objective != "speed", f"{key}.objective", self.objective,
-             "not available yet: the trainer tells a search one fitness per body, no speed (docs/MAP.md)")
 
 
 def grid_ranges(cfg: MapElitesConfig, problem: Problem) -> list[tuple[float, float]]:

@@ -226,7 +226,10 @@ class Trainer:
         if not advanced and c.exam_episodes > 0 and gen % c.exam_every == 0 and self.curriculum.exam_due(c.exam_from):
             exam = self._exam([pop[k] for k in judged_k], gen)
             advanced = self.curriculum.pass_exam(exam)
-        self.search.tell(fitness)
+        be = self.venv.backend
+        speed = stats.speed(be.control_dt, be.task.max_episode_steps,
+                            np.array([be.goal_progress(i) for i in range(len(stats.completed))]))[:len(pop)]
+        self.search.tell(fitness, speed=speed)
         self.steps += self.cfg.round_steps
         return RoundResult(gen, pop, stats, episodes, fitness, lesson, advanced, exam=exam)
 

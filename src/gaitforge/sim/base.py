@@ -141,6 +141,10 @@ class Backend(abc.ABC):
         """Env i's horizontal torso-to-goal distance (m) after its last reset or step."""
 
     @abc.abstractmethod
+    def goal_progress(self, i: int) -> float:
+        """How much nearer (m) env i's torso is to its goal than when the goal was set (reset or ``set_goal``)."""
+
+    @abc.abstractmethod
     def terrain_height(self, i: int, x: float, y: float) -> float:
         """Height (m) of env i's terrain, as its last reset made it, at (x, y) m (0 on the flat floor)."""
 

@@ -227,6 +227,7 @@ class GoalReachBatch(Backend):
         self._jnt_hi = np.array([m.jnt_range[1:, 1] for m in models])
         self.goal = np.zeros((self.n, 2))
         self.dist = np.zeros(self.n)
+        self.start_dist = np.zeros(self.n)  # m, each env's distance to its goal when the goal was set
         self.feet = np.zeros((self.n, len(plan.feet)))
         self.steps = np.zeros(self.n, dtype=np.int64)
         self.unstable = np.zeros(self.n, dtype=bool)  # its last step diverged
@@ -294,7 +295,7 @@ class GoalReachBatch(Backend):
         mujoco.mj_kinematics(m, d)
         self.start_z[i] = st[self._iq + 2]
         self.goal[i] = sample_goal(self.task, d.qpos[0:2].copy(), rng)
-        self.dist[i] = float(np.linalg.norm(self.goal[i] - d.qpos[0:2]))
+        self.dist[i] = self.start_dist[i] = float(np.linalg.norm(self.goal[i] - d.qpos[0:2]))
         # The rest pose puts the feet exactly on the floor (distance 0, lifted or sunk a fraction of a
         # mm by the reset noise), where MuJoCo makes no contact and the contact sensors read 0:
         # a foot within 5 mm of the floor stands on it.
@@ -315,7 +316,7 @@ class GoalReachBatch(Backend):
 
     def set_goal(self, i: int, xy: np.ndarray) -> np.ndarray:
         self.goal[i] = np.asarray(xy, dtype=np.float64)
-        self.dist[i] = float(np.linalg.norm(self.goal[i] - self.state[i, self._iq:self._iq + 2]))
+        self.dist[i] = self.start_dist[i] = float(np.linalg.norm(self.goal[i] - self.state[i, self._iq:self._iq + 2]))
         self.steps[i] = 0
         return self.observe(slice(i, i + 1))[0]
 
@@ -325,8 +326,8 @@ class GoalReachBatch(Backend):
         (start_z) scales with its rest height, so the observed and judged height stays a share of the body's own."""
         if len(genomes) != self.n:
             raise ValueError(f"expected {self.n} genomes, got {len(genomes)}")
-        keep = {k: getattr(self, k).copy() for k in ("goal", "dist", "feet", "steps", "start_z", "ground",
-                                                     "last_action")}
+        keep = {k: getattr(self, k).copy() for k in ("goal", "dist", "start_dist", "feet", "steps", "start_z",
+                                                     "ground", "last_action")}
         state, rest_z = self.state.copy(), self._rest[:, self._iq + 2].copy()
         self.set_bodies(genomes)
         for k, v in keep.items():
@@ -449,6 +450,9 @@ class GoalReachBatch(Backend):
 
     def goal_distance(self, i: int) -> float:
         return float(self.dist[i])
+
+    def goal_progress(self, i: int) -> float:
+        return float(self.start_dist[i] - self.dist[i])
 
     def terrain_height(self, i: int, x: float, y: float) -> float:
         return float(self.world.height(self.models[i], x, y))

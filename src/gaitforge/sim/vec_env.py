@@ -47,6 +47,7 @@ class EpisodeRecord:
     reached: bool
     fell: bool
     unstable: bool
+    progress: float = 0.0  #: m nearer the goal at the end than at the start
 
 
 @dataclass
@@ -67,6 +68,17 @@ class RoundStats:
 
     def episodes(self) -> list[EpisodeRecord]:
         return [e for eps in self.completed for e in eps]
+
+    def speed(self, control_dt: float, max_steps: int, partial_progress: np.ndarray) -> np.ndarray:
+        """Per individual, m/s towards the goal: the mean over its completed episodes of the progress over the
+        episode's time, a fall's episode counted at its full ``max_steps`` (a lunge that falls does not pay);
+        the episode in progress (``partial_progress``) if none completed."""
+        def one(e: EpisodeRecord) -> float:
+            return e.progress / (max(e.length, max_steps if e.fell else 1) * control_dt)
+
+        return np.array([float(np.mean([one(e) for e in eps])) if eps else
+                         float(partial_progress[i]) / (max(int(self.partial_length[i]), 1) * control_dt)
+                         for i, eps in enumerate(self.completed)])
 
 
 class PopulationVecEnv(VecEnv):
@@ -130,7 +142,7 @@ class PopulationVecEnv(VecEnv):
         infos: list[dict[str, Any]] = [{} for _ in range(n)]
         for i in (np.flatnonzero(done) if ended else ()):
             rec = EpisodeRecord(float(st.partial_return[i]), int(st.partial_length[i]), bool(r.reached[i]),
-                                bool(r.fell[i]), bool(r.unstable[i]))
+                                bool(r.fell[i]), bool(r.unstable[i]), self.backend.goal_progress(i))
             st.completed[i].append(rec)
             infos[i] = {
                 "terminal_observation": obs[i].copy(),
