@@ -23,8 +23,10 @@ CHROMIUM = shutil.which("chromium") or ("/usr/bin/chromium" if Path("/usr/bin/ch
 def map_run(run_cli, tmp_path_factory):
     """A tiny MAP-Elites run (2,000 steps, 5 generations of 4 bodies) and its map (1 episode a cell, 1 video)."""
     out = tmp_path_factory.mktemp("map_run") / "tiny-map"
-    run_cli("train", "--preset", "tiny", "--set", "search.algorithm=map_elites", "--out", out, "--no-progress",
-            "--threads", "1", check=True, timeout=600)
+    t = run_cli("train", "--preset", "tiny", "--set", "search.algorithm=map_elites", "--out", out, "--no-progress",
+                "--threads", "1", check=True, timeout=600)
+    assert f"wrote {out / 'map' / 'index.html'}" in t.stdout and "cells of leg_torso_length x mass hold a body" in t.stdout
+    assert json.loads((out / "map" / "map.json").read_text())["episodes"] == 5  # the end of training draws the map
     p = run_cli("map", out, "--episodes", "1", "--videos", "1", "--no-progress", check=True, timeout=600)
     return out, p
 
@@ -166,7 +168,7 @@ def test_a_ga_run_drawn_with_population_keeps_the_fittest_bred_body_of_each_cell
     run = tmp_path / "ga"
     shutil.copytree(tiny_run, run)
     assert main(["map", str(run), "--population", "--episodes", "1", "--videos", "0", "--no-progress"]) == 0
-    assert "its bred bodies fill" in capsys.readouterr().out
+    assert "are filled by its bred bodies" in capsys.readouterr().out
     rows = [json.loads(line) for line in (run / "map" / "archive.jsonl").read_text().splitlines()]
     meta = json.loads((run / "map" / "map.json").read_text())
     recs = [json.loads(line) for line in (run / "population.jsonl").read_text().splitlines()]

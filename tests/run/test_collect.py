@@ -18,7 +18,7 @@ import pytest
 from gaitforge.cli import main
 from gaitforge.run.collect import SMALL_FILES, collect
 
-FULL = set(SMALL_FILES) - {"drawn.jsonl"}  # the tiny preset draws no bodies
+FULL = {f for f in SMALL_FILES if f != "drawn.jsonl" and not f.startswith("map/")}  # the tiny run: a GA's, no draws
 
 
 def _files(d):
@@ -130,3 +130,22 @@ def test_collect_eval_far_and_gait_write_what_the_study_pages_read(tiny_run, tmp
     assert (copy / "gait.json").read_bytes() == gait
     out = capsys.readouterr().out
     assert f"wrote {copy / 'eval-far.json'}" in out and "Traceback" not in out
+
+
+@pytest.mark.slow
+def test_a_map_elites_runs_map_is_collected_without_its_stills_and_eval_reads_a_cell_of_the_copy(tmp_path, capsys):
+    from gaitforge.cli import main
+
+    run = tmp_path / "m"
+    assert main(["train", "--preset", "tiny", "--set", "search.algorithm=map_elites", "--out", str(run),
+                 "--threads", "1", "--no-progress"]) == 0
+    collect([run], tmp_path / "study")
+    copy = tmp_path / "study" / "m"
+    assert {f for f in _files(copy) if f.startswith("map/")} == {"map/map.json", "map/archive.jsonl",
+                                                                 "map/arrivals.png", "map/speed.png"}
+    assert (copy / "map" / "archive.jsonl").read_bytes() == (run / "map" / "archive.jsonl").read_bytes()
+    first = json.loads((copy / "map" / "archive.jsonl").read_text().splitlines()[0])
+    capsys.readouterr()
+    i, j = first["index"]
+    assert main(["eval", str(copy), "--body", f"map:{i},{j}", "--episodes", "1"]) == 0
+    assert "arrivals" in capsys.readouterr().out

@@ -1,5 +1,8 @@
 """``gaitforge map RUN``: every elite of a MAP-Elites run judged again by the final policy, as a map (docs/MAP.md).
 
+``gaitforge train`` draws the map of a MAP-Elites run when its training ends (``map_after_training``), as
+``gaitforge map RUN`` does at its defaults.
+
 A MAP-Elites run (``search.algorithm: map_elites``, ``--preset map``) keeps the fittest body of each cell of a
 grid of two body descriptors (``evolve/map_elites.py``; the descriptors: ``run/body_search.py``).  Each elite's
 fitness is what it scored under the policy of its own generation; here every elite walks ``--episodes``
@@ -255,16 +258,36 @@ def describe(doc: dict[str, Any]) -> str:
     g = doc["grid"]
     f = map_figures(rows, g)
     best = max(rows, key=lambda r: (r["arrivals"], r["speed"]))
-    whose = "its bred bodies fill" if doc.get("source") == "population" else "hold a body:"
-    return (f"{doc['run']}: {whose} {len(rows)} of {f['cells_total']} cells of {g['descriptors'][0]} x "
-            f"{g['descriptors'][1]} (coverage {100 * f['coverage']:.0f} %); {f['walking_cells']} reach >= "
+    whose = "are filled by its bred bodies" if doc.get("source") == "population" else "hold a body"
+    return (f"{doc['run']}: {len(rows)} of {f['cells_total']} cells of {g['descriptors'][0]} x "
+            f"{g['descriptors'][1]} {whose} (coverage {100 * f['coverage']:.0f} %); {f['walking_cells']} reach >= "
             f"{100 * WALKS:.0f} % of {doc['episodes']} goals; QD-score {f['qd_score_arrivals']:.1f} (arrivals), "
             f"{f['qd_score_speed']:.1f} (m/s); best cell ({best['index'][0]}, {best['index'][1]}): arrivals "
             f"{100 * best['arrivals']:.0f} %, {best['speed']:.2f} m/s, {best['label']}")
 
 
+def map_after_training(path: Path, cfg, progress: bool) -> None:
+    """The end of a MAP-Elites training (``run.cli.AFTER_TRAINING``): its map at ``gaitforge map``'s defaults.  A map
+    that cannot be drawn is a warning: the run is trained and saved, and ``gaitforge map RUN`` tries again."""
+    import sys
+
+    if cfg.search.algorithm != "map_elites":
+        return
+    try:
+        doc = map_run(path, progress=progress)
+    except UserError as e:
+        print(f"gaitforge: warning: the map was not drawn ({e}); gaitforge map {path} draws it", file=sys.stderr)
+        return
+    print(describe(doc))
+    print(f"wrote {path / 'map' / 'index.html'}")
+
+
 def add_map_command(sub) -> None:
     from ..errors import seed_arg
+    from ..run.cli import AFTER_TRAINING
+
+    if map_after_training not in AFTER_TRAINING:
+        AFTER_TRAINING.append(map_after_training)
 
     m = sub.add_parser("map", help="a MAP-Elites run's archive judged again by the final policy: heat maps, page",
                        description="Every elite of a MAP-Elites run (search.algorithm: map_elites) walks N "

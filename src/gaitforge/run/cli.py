@@ -6,11 +6,17 @@ import argparse
 import sys
 import time
 from pathlib import Path
+from typing import Callable
 
 from .. import numerics
 from ..errors import seed_arg
 from .config import PRESETS, ConfigError, RunConfig, resolve
 from .store import RunDir, RunDirError, champion_body
+
+
+#: What other rooms add to the end of a finished training, each called with (run directory, config, progress bar
+#: wanted): report/map.py draws a MAP-Elites run's map.  Registered when the commands are (``commands.py``).
+AFTER_TRAINING: list[Callable[[Path, RunConfig, bool], None]] = []
 
 
 def _train(args: argparse.Namespace) -> int:
@@ -126,6 +132,8 @@ def _train_held(args: argparse.Namespace, held: list[RunDir]) -> int:
     finally:
         trainer.close()
     _print_summary(run, s)
+    for hook in AFTER_TRAINING:
+        hook(run.path, cfg, not args.no_progress)
     return 0
 
 

@@ -36,6 +36,8 @@ SMALL_FILES = (
     "run.json", "config.yaml", "metrics.csv", "lessons.json", "drawn.jsonl",
     "best/genome.json", "best/body.xml", "best/champion.json", "best/history.jsonl",
     "best/policy.zip", "best/vecnormalize.pkl",
+    # a MAP-Elites run's (or --population) map, without its stills and videos: eval --body map:I,J reads it
+    "map/map.json", "map/archive.jsonl", "map/arrivals.png", "map/speed.png",
 )
 #: The population table: megabytes for a long run; kept only with ``--population`` (the seed study's pages read it).
 POPULATION = "population.jsonl"

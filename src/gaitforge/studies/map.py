@@ -25,6 +25,7 @@ from ..errors import UserError
 from . import add_study_command, fill, md_table, paragraphs, pct, spread
 
 ARM_NAMES = {"map_elites": "MAP-Elites", "ga": "GA", "cmaes": "CMA-ES"}
+PRIMARY = "map"  #: the arm of ``--preset map``: its runs draw the page's words on where walking bodies lie
 
 
 def _read(path: Path) -> dict[str, Any]:
@@ -36,7 +37,8 @@ def _read(path: Path) -> dict[str, Any]:
     mj, aj = path / "map" / "map.json", path / "map" / "archive.jsonl"
     m = re.fullmatch(r"(.+)-s(\d+)", path.name)
     last = max(int(x["lesson"]) for x in lessons)
-    return {"name": path.name, "seed": int(m.group(2)) if m else None, "cfg": cfg,
+    return {"name": path.name, "arm": m.group(1) if m else path.name, "seed": int(m.group(2)) if m else None,
+            "cfg": cfg,
             "search": cfg.get("search", {}).get("algorithm", "ga"),
             "steps": int(float(rows[-1]["steps"])) if rows else 0, "last_lesson": last,
             "last_lesson_step": next(int(x["step"]) for x in lessons if int(x["lesson"]) == last),
@@ -48,7 +50,7 @@ def _read(path: Path) -> dict[str, Any]:
 
 
 def load_map_study(src: Path) -> list[dict[str, Any]]:
-    """Every run folder of ``src`` (one with config.yaml and metrics.csv), by arm then seed."""
+    """Every run folder of ``src`` (one with config.yaml and metrics.csv), by search, arm, then seed."""
     if not src.is_dir():
         raise UserError(f"{src}: no such folder")
     runs = []
@@ -59,7 +61,7 @@ def load_map_study(src: Path) -> list[dict[str, Any]]:
             except (OSError, ValueError, KeyError, StopIteration, yaml.YAMLError) as e:
                 raise UserError(f"{p}: unreadable run folder ({type(e).__name__}: {e})") from None
     return sorted(runs, key=lambda r: (list(ARM_NAMES).index(r["search"]) if r["search"] in ARM_NAMES else 9,
-                                       r["seed"] if r["seed"] is not None else -1, r["name"]))
+                                       r["arm"], r["seed"] if r["seed"] is not None else -1, r["name"]))
 
 
 def cell_of(grid: dict[str, Any], values: list[float]) -> tuple[int, int]:
@@ -89,7 +91,8 @@ def _arm_table(arms: dict[str, list[dict[str, Any]]]) -> str:
     for arm, rs in arms.items():
         mp = [r for r in rs if r["map"]]
         fast = [_fastest_walker(r) for r in mp]
-        rows.append([f"**{ARM_NAMES.get(arm, arm)}**", str(len(rs)), spread([r["steps"] / 1e6 for r in rs], _m),
+        search = ARM_NAMES.get(rs[0]["search"], rs[0]["search"])
+        rows.append([f"**`{arm}`**" if arm == PRIMARY else f"`{arm}`", search, _changes(rs[0]), str(len(rs)), spread([r["steps"] / 1e6 for r in rs], _m),
                      spread([r["last_lesson"] for r in rs], lambda x: f"{x:g}"),
                      spread([r["map"]["coverage"] for r in mp]),
                      spread([r["map"]["walking_cells"] for r in mp], lambda x: f"{x:g}"),
@@ -98,7 +101,8 @@ def _arm_table(arms: dict[str, list[dict[str, Any]]]) -> str:
                      spread([r["near"]["arrivals"] if r["near"] else None for r in rs]),
                      spread([r["near"]["speed_to_goal_mps"] if r["near"] else None for r in rs], _ms),
                      spread([f["speed"] if f else None for f in fast], _ms)])
-    return md_table(["search", "seeds", "steps (M)", "last lesson", "coverage", "cells that walk",
+    return md_table(["arm", "search", "what it changes", "seeds", "steps (M)", "last lesson", "coverage",
+                     "cells that walk",
                      "QD-score (arrivals)", "QD-score (m/s)", "best body: arrivals", "its speed (m/s)",
                      "fastest walking cell (m/s)"], rows)
 
@@ -117,6 +121,26 @@ def _runs_table(runs: list[dict[str, Any]]) -> str:
                      "–" if not f else f"({f['index'][0]}, {f['index'][1]}): {_ms(f['speed'])}"])
     return md_table(["run", "search", "steps", "last lesson", "cells filled", "cells that walk", "QD (arrivals)",
                      "QD (m/s)", "best body: arrivals", "its speed (m/s)", "fastest walking cell (m/s)"], rows)
+
+
+def _changes(run: dict[str, Any]) -> str:
+    """What a run's config sets against its search's preset (``map`` for MAP-Elites, the default for the rest)."""
+    from ..run.config import resolve
+
+    base = resolve("map" if run["search"] == "map_elites" else None).to_dict()
+    diffs = []
+
+    def walk(a: dict[str, Any], b: dict[str, Any], prefix: str) -> None:
+        for k, v in a.items():
+            if k in ("seed", "nthread", "config_version"):
+                continue
+            if isinstance(v, dict) and isinstance(b.get(k), dict):
+                walk(v, b[k], f"{prefix}{k}.")
+            elif k in b and b[k] != v:
+                long = len(repr(b[k])) + len(repr(v)) > 60  # a list of lessons: named, not printed
+                diffs.append(f"`{prefix}{k}`" + ("" if long else f" {b[k]} → {v}"))
+    walk(run["cfg"], base, "")
+    return ", ".join(diffs) or "the preset" if run["search"] == "map_elites" else ", ".join(diffs) or "the default"
 
 
 def _m(x: float) -> str:
@@ -225,7 +249,7 @@ def build_map(src: str | Path, out: str | Path = "docs/MAP.md") -> Path:
     else:
         arms: dict[str, list[dict[str, Any]]] = {}
         for r in runs:
-            arms.setdefault(r["search"], []).append(r)
+            arms.setdefault(r["arm"], []).append(r)
         parts.append(fill("map", "arms", table=_arm_table(arms)))
         if maps:
             default_genome = Genome.default(get_plan(maps[0]["cfg"]["body"].get("plan", "quadruped"))).to_dict()
@@ -235,10 +259,10 @@ def build_map(src: str | Path, out: str | Path = "docs/MAP.md") -> Path:
                                         if r["search"] != "map_elites" and r["champion"]]}
             png = _figure(maps, marks, figs / "arrivals.png")
             speeds = _default_speeds(src)
-            fast = [f["speed"] for f in (_fastest_walker(r) for r in maps if r["search"] == "map_elites") if f]
-            parts.append(fill("map", "maps", figs=figs.name, png=png.name, where=_where(
-                [r for r in maps if r["search"] == "map_elites"] or maps),
-                winners=_winners(runs, maps, default_genome),
+            primary = [r for r in maps if r["arm"] == PRIMARY] or [r for r in maps if r["search"] == "map_elites"]
+            fast = [f["speed"] for f in (_fastest_walker(r) for r in primary) if f]
+            parts.append(fill("map", "maps", figs=figs.name, png=png.name, arm=PRIMARY, where=_where(primary or maps),
+                winners=_winners(runs, primary or maps, default_genome),
                 fastest=spread(fast, _ms), default_speed=spread(speeds, _ms) if speeds else "–",
                 default_runs=len(speeds)))
         parts.append(fill("map", "runs", table=_runs_table(runs)))
