@@ -309,6 +309,8 @@ PRESETS: dict[str, Preset] = {
     "seed-model2": _seed_preset(250.0, True, "seed model 2: T = 250, mutation, 3 M steps"),
     "seed-model3": _seed_preset(500.0, True, "seed model 3: T = 500, mutation, 3 M steps"),
     "seed-model4": _seed_preset(500.0, False, "seed model 4: T = 500, no mutation (default bodies), 3 M steps"),
+    "biped": Preset("the biped plan, paid 0.5 a step for staying up (task.rewards.healthy), 5 M steps",
+                    {"total_steps": 5_000_000, "body": {"plan": "biped"}, "task": {"rewards": {"healthy": 0.5}}}),
     "map": Preset("MAP-Elites: the best body of each of 10 x 10 cells of leg length / torso length x mass, 3 M steps",
                   {"total_steps": 3_000_000, "search": {"algorithm": "map_elites"},
                    "curriculum": {"judged_share": 0.3}}),
