@@ -84,6 +84,7 @@ curriculum:
   exam_episodes: 20
   exam_every: 5
   exam_from: 0.5
+  judged_share: 0.3
 search:
   algorithm: map_elites
   ga:

@@ -162,7 +162,8 @@ def _figure(maps: list[dict[str, Any]], marks: dict[str, list[tuple[float, float
     n = len(maps)
     cols = min(n, 3)
     nrows = -(-n // cols)
-    fig, axes = plt.subplots(nrows, cols, figsize=(4.2 * cols, 3.6 * nrows), dpi=100, squeeze=False)
+    fig, axes = plt.subplots(nrows, cols, figsize=(4.2 * cols, 3.6 * nrows), dpi=100, squeeze=False,
+                             layout="constrained")
     for ax in axes.ravel()[n:]:
         ax.axis("off")
     for ax, r in zip(axes.ravel(), maps):
