@@ -226,8 +226,7 @@ class GoalReachBatch(Backend):
         self._jnt_lo = np.array([m.jnt_range[1:, 0] for m in models])
         self._jnt_hi = np.array([m.jnt_range[1:, 1] for m in models])
         self.goal = np.zeros((self.n, 2))
-        self.dist = np.zeros(self.n)
-        self.start_dist = np.zeros(self.n)  # m, each env's distance to its goal when the goal was set
+        self.dist, self.start_dist = np.zeros(self.n), np.zeros(self.n)  # m to the goal: now, and when it was set
         self.feet = np.zeros((self.n, len(plan.feet)))
         self.steps = np.zeros(self.n, dtype=np.int64)
         self.unstable = np.zeros(self.n, dtype=bool)  # its last step diverged
