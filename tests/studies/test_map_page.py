@@ -48,9 +48,9 @@ def test_the_page_compares_the_searches_on_coverage_walking_cells_and_qd_score(t
     arms = {line.split(" | ")[0]: line for line in text.splitlines() if line.startswith("| **`map`**") or
             line.startswith("| `ga` |")}
     assert set(arms) == {"| **`map`**", "| `ga`"}
-    assert "| MAP-Elites | " in arms["| **`map`**"] and "`total_steps` 3000000 → 2000" in arms["| **`map`**"]
+    assert "| MAP-Elites | " in arms["| **`map`**"] and "`total_steps` 3,000,000 → 2,000" in arms["| **`map`**"]
     assert "| 2 | 0.0 (0.0–0.0) | 0 (0–0) | 2 % (2 %–3 %) | 1.5 (1–2) | 1.7 (1.3–2.1) | 0.9 (0.7–1.2) |" in arms["| **`map`**"]
-    assert "| GA | " in arms["| `ga`"] and "`total_steps` 1500000 → 2000" in arms["| `ga`"]
+    assert "| GA | " in arms["| `ga`"] and "`total_steps` 1,500,000 → 2,000" in arms["| `ga`"]
     assert arms["| `ga`"].endswith("| 1 | 0.0 | 0 | 1 % | 1 | 1.0 | 0.9 | 93 % | 0.68 | 0.90 |")
     # the speed QD-score counts a negative speed as 0: 0.5 + 0.7 + 0 and 0.4 + 0.3
     assert "| `map-s0` | MAP-Elites |" in text and "| 2.1 | 1.2 |" in text and "| 1.3 | 0.7 |" in text

@@ -22,7 +22,9 @@ import numpy as np
 import yaml
 
 from ..errors import UserError
+from ..report.map import WALKS, grid_of, map_figures
 from . import add_study_command, fill, md_table, paragraphs, pct, spread
+from .configs import config_changes
 
 ARM_NAMES = {"map_elites": "MAP-Elites", "ga": "GA", "cmaes": "CMA-ES"}
 PRIMARY = "map"  #: the arm of ``--preset map``: its runs draw the page's words on where walking bodies lie
@@ -82,7 +84,7 @@ def _descriptor_values(grid: dict[str, Any], genome_doc: dict[str, Any]) -> list
 
 
 def _fastest_walker(run: dict[str, Any]) -> dict[str, Any] | None:
-    walking = [c for c in run["cells"] if c["arrivals"] >= run["map"]["walks"]]
+    walking = [c for c in run["cells"] if c["arrivals"] >= WALKS]
     return max(walking, key=lambda c: c["speed"]) if walking else None
 
 
@@ -92,7 +94,7 @@ def _arm_table(arms: dict[str, list[dict[str, Any]]]) -> str:
         mp = [r for r in rs if r["map"]]
         fast = [_fastest_walker(r) for r in mp]
         search = ARM_NAMES.get(rs[0]["search"], rs[0]["search"])
-        rows.append([f"**`{arm}`**" if arm == PRIMARY else f"`{arm}`", search, _changes(rs[0]), str(len(rs)), spread([r["steps"] / 1e6 for r in rs], _m),
+        rows.append([f"**`{arm}`**" if arm == PRIMARY else f"`{arm}`", search, _changes(rs), str(len(rs)), spread([r["steps"] / 1e6 for r in rs], _m),
                      spread([r["last_lesson"] for r in rs], lambda x: f"{x:g}"),
                      spread([r["map"]["coverage"] for r in mp]),
                      spread([r["map"]["walking_cells"] for r in mp], lambda x: f"{x:g}"),
@@ -123,24 +125,13 @@ def _runs_table(runs: list[dict[str, Any]]) -> str:
                      "QD (m/s)", "best body: arrivals", "its speed (m/s)", "fastest walking cell (m/s)"], rows)
 
 
-def _changes(run: dict[str, Any]) -> str:
-    """What a run's config sets against its search's preset (``map`` for MAP-Elites, the default for the rest)."""
+def _changes(runs: list[dict[str, Any]]) -> str:
+    """What an arm's configs set otherwise than its search's preset (``map`` for MAP-Elites, else the default)."""
     from ..run.config import resolve
 
-    base = resolve("map" if run["search"] == "map_elites" else None).to_dict()
-    diffs = []
-
-    def walk(a: dict[str, Any], b: dict[str, Any], prefix: str) -> None:
-        for k, v in a.items():
-            if k in ("seed", "nthread", "config_version"):
-                continue
-            if isinstance(v, dict) and isinstance(b.get(k), dict):
-                walk(v, b[k], f"{prefix}{k}.")
-            elif k in b and b[k] != v:
-                long = len(repr(b[k])) + len(repr(v)) > 60  # a list of lessons: named, not printed
-                diffs.append(f"`{prefix}{k}`" + ("" if long else f" {b[k]} → {v}"))
-    walk(run["cfg"], base, "")
-    return ", ".join(diffs) or "the preset" if run["search"] == "map_elites" else ", ".join(diffs) or "the default"
+    base = resolve("map" if runs[0]["search"] == "map_elites" else None).to_dict()
+    found = config_changes([r["cfg"] for r in runs], [base])
+    return found if found != "–" else "the preset" if runs[0]["search"] == "map_elites" else "the default"
 
 
 def _m(x: float) -> str:
@@ -156,8 +147,6 @@ def _figure(maps: list[dict[str, Any]], marks: dict[str, list[tuple[float, float
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-
-    from ..report.map import grid_of
 
     n = len(maps)
     cols = min(n, 3)
@@ -195,7 +184,7 @@ def _where(maps: list[dict[str, Any]]) -> str:
     for axis, n, (lo, hi) in ((0, ni, (x0, x1)), (1, nj, (y0, y1))):
         for k in range(n):
             filled = [c for r in maps for c in r["cells"] if c["index"][axis] == k]
-            walk = [c for c in filled if c["arrivals"] >= maps[0]["map"]["walks"]]
+            walk = [c for c in filled if c["arrivals"] >= WALKS]
             if filled:
                 a, b = lo + k * (hi - lo) / n, lo + (k + 1) * (hi - lo) / n
                 rows.append([(g.get("labels") or g["descriptors"])[axis], str(k), f"{a:.2f} to {b:.2f}",
@@ -236,7 +225,6 @@ def build_map(src: str | Path, out: str | Path = "docs/MAP.md") -> Path:
     """Write the map page and its figure (docs/map/) from DIR's run folders."""
     from ..body.genome import Genome
     from ..body.plan import get_plan
-    from ..report.map import WALKS, map_figures
 
     src, out = Path(src), Path(out)
     runs = load_map_study(src)
@@ -244,7 +232,7 @@ def build_map(src: str | Path, out: str | Path = "docs/MAP.md") -> Path:
     parts = [fill("map", "intro", src=src.as_posix(), out=out.as_posix(), walks=pct(WALKS))]
     maps = [r for r in runs if r["map"]]
     for r in maps:  # the figures from the rows, so a map.json written before they were kept reads the same
-        r["map"].update(map_figures(r["cells"], r["map"]["grid"]), walks=WALKS)
+        r["map"].update(map_figures(r["cells"], r["map"]["grid"]))
     if not runs:
         parts.append(fill("map", "no_runs", src=src.as_posix()))
     else:

@@ -28,6 +28,7 @@ import yaml
 from ..body.plan import known_plans
 from ..errors import UserError
 from . import add_study_command, fill, md_table, num, pct, spread
+from .configs import config_changes
 from ..run.config import RunConfig, resolve
 from ..run.store import champion_body
 
@@ -41,8 +42,6 @@ OLDER_TASK = "before retreat and exams"
 RUN_NAME = re.compile(r"(?P<base>.+?)-s\d+(?P<tail>-.+)?")
 #: The width in pixels of the main table's renders and video stills.
 THUMB_W = 160
-#: Settings an arm's changes never name: the seed differs between runs by design.
-IGNORED = {"seed"}
 
 
 def world_kinds() -> dict[str, Any]:
@@ -119,51 +118,10 @@ class Run:
     def last_lesson(self) -> dict[str, Any]:
         return max(self.lessons, key=lambda x: int(x["lesson"]))
 
-    def settings(self) -> dict[str, Any]:
-        """The run's config as today's code reads it (older keys migrated, left-out keys at their defaults), flat:
-        ``task.rewards.retreat``; the lessons' fields one key each, ``curriculum.lessons[].relief``, a tuple."""
-        cfg = RunConfig.from_dict(self.cfg)
-        d = cfg.to_dict()
-        lessons = [dataclasses.asdict(les) for les in cfg.lesson_list()]
-        d["curriculum"] = {k: v for k, v in d["curriculum"].items() if k != "lessons"}
-        flat = _flatten(d)
-        for key in lessons[0]:
-            flat[f"curriculum.lessons[].{key}"] = tuple(les[key] for les in lessons)
-        return flat
-
-
-def _flatten(d: dict[str, Any], prefix: str = "") -> dict[str, Any]:
-    out: dict[str, Any] = {}
-    for k, v in d.items():
-        if isinstance(v, dict):
-            out.update(_flatten(v, f"{prefix}{k}."))
-        else:
-            out[f"{prefix}{k}"] = tuple(v) if isinstance(v, list) else v
-    return out
-
-
-def _shared(runs: list[Run]) -> dict[str, Any]:
-    """The settings every run of `runs` has alike (the seed and whatever else differs between them left out)."""
-    settings = [{k: v for k, v in r.settings().items() if k not in IGNORED} for r in runs]
-    return {k: v for k, v in settings[0].items() if all(s.get(k, v) == v and k in s for s in settings)}
-
-
-def _value(v: Any) -> str:
-    if isinstance(v, tuple):
-        return "-".join(_value(x) for x in v) or "[]"
-    if isinstance(v, bool):
-        return str(v).lower()
-    return f"{v:g}" if isinstance(v, float) else f"{v:,}" if isinstance(v, int) else str(v)
-
 
 def changes(arm: list[Run], default: list[Run]) -> str:
-    """What an experiment's arm changes from its default: the settings its runs share and set otherwise than the
-    default's runs all do (``task.target_speed`` 1 → 0.6), read from their configs; '–' for none."""
-    if not arm or not default:
-        return "–"
-    ours, theirs = _shared(arm), _shared(default)
-    diff = [f"`{k}` {_value(theirs[k])} → {_value(v)}" for k, v in ours.items() if k in theirs and theirs[k] != v]
-    return "; ".join(diff) or "–"
+    """What an experiment's arm changes from its default, read from their runs' configs (``config_changes``)."""
+    return config_changes([r.cfg for r in arm], [r.cfg for r in default])
 
 
 def counted(runs: list[Run]) -> tuple[list[Run], list[Run]]:
