@@ -122,6 +122,13 @@ def new_archive(cfg: MapElitesConfig, ranges: list[tuple[float, float]], n: int,
                        extra_fields={"design": ((n,), np.float64), "id": ((), np.int64)})
 
 
+def grid_doc(cfg: MapElitesConfig, ranges: list[tuple[float, float]], problem: Problem,
+             objective: str) -> dict[str, Any]:
+    """A map's axes as plain values: descriptor names, labels, ranges and cells, and what its cells keep."""
+    return {"descriptors": list(cfg.descriptors), "ranges": [list(r) for r in ranges], "cells": list(cfg.cells),
+            "objective": objective, "labels": [problem.descriptors[n].label for n in cfg.descriptors]}
+
+
 def archive_cells(archive: Any, shape: tuple[int, ...]) -> list[dict[str, Any]]:
     """Every occupied cell of a ``new_archive``, by index: grid index (I, J), descriptors, objective, design, id."""
     data = archive.data()
@@ -205,9 +212,7 @@ class MapElites(Search):
 
     def grid(self) -> dict[str, Any]:
         """The map's axes: descriptor names, their ranges and cells, and the objective."""
-        return {"descriptors": list(self.cfg.descriptors), "ranges": [list(r) for r in self.ranges],
-                "cells": list(self.cfg.cells), "objective": self.cfg.objective,
-                "labels": [self.problem.descriptors[n].label for n in self.cfg.descriptors]}
+        return grid_doc(self.cfg, self.ranges, self.problem, self.cfg.objective)
 
     # ------------------------------------------------------------------ persistence
     def state(self) -> dict[str, Any]:

@@ -178,7 +178,7 @@ def bin_into_map(cfg, plan: BodyPlan, genomes: list[Genome], fitness: list[float
                  ids: list[int]) -> tuple[dict[str, Any], list[dict[str, Any]]]:
     """(grid, cells) of a MAP-Elites archive (``cfg``: a ``search.map_elites`` section) filled with the given
     bodies, the fittest of each cell kept: how a GA's or CMA-ES's bred bodies would sit on the map."""
-    from ..evolve.map_elites import archive_cells, grid_ranges, new_archive
+    from ..evolve.map_elites import archive_cells, grid_doc, grid_ranges, new_archive
 
     problem = genome_problem(plan)
     ranges = grid_ranges(cfg, problem)
@@ -188,9 +188,7 @@ def bin_into_map(cfg, plan: BodyPlan, genomes: list[Genome], fitness: list[float
         measures = np.array([[problem.descriptors[d].value(g.scales) for d in cfg.descriptors] for g in genomes])
         archive.add(np.log(designs), np.asarray(fitness, dtype=np.float64), measures, design=designs,
                     id=np.asarray(ids, dtype=np.int64))
-    grid = {"descriptors": list(cfg.descriptors), "ranges": [list(r) for r in ranges], "cells": list(cfg.cells),
-            "objective": "fitness", "labels": [problem.descriptors[d].label for d in cfg.descriptors]}
-    return grid, archive_cells(archive, tuple(plan.genome_shape))
+    return grid_doc(cfg, ranges, problem, "fitness"), archive_cells(archive, tuple(plan.genome_shape))
 
 
 def start_search(cfg: SearchConfig, population: int, seed: int, plan: BodyPlan, center: Genome | None = None) -> Search:
