@@ -189,6 +189,20 @@ def test_water_switches_the_fluid_on_over_the_pool(kind):
     b.close()
 
 
+@pytest.mark.parametrize("bank", [2.0, 4.0])
+def test_amphibious_far_bank_rises_over_its_run(bank):
+    from gaitforge.world.amphibious import Amphibious, AmphibiousParams
+
+    p = AmphibiousParams(bank=bank)
+    world = Amphibious(p)
+    edge = p.shore + p.width  # the far water's edge
+    s = np.linspace(edge - bank, edge, 41)
+    z = -p.depth * world.pool(s)
+    assert z[0] == pytest.approx(-p.depth, abs=1e-9) and z[-1] == pytest.approx(0.0, abs=1e-9)
+    assert np.all(np.diff(z) >= 0)  # rising all the way out
+    assert np.max(np.diff(z) / np.diff(s)) == pytest.approx(1.5 * p.depth / bank, rel=0.01)  # smoothstep's peak
+
+
 def _frame(kind: str) -> np.ndarray:
     from gaitforge.render import Renderer, View
 
@@ -237,6 +251,7 @@ def test_renderer_shows_each_episodes_terrain():
     ("world.slope.grade=0.9", "world.slope.grade=0.9: must be in [0.0, 0.5]"),
     ("world.steps.height=1.0", "world.steps.height=1.0: must be in [0.0, 0.3]"),
     ("world.water.depth=-1", "world.water.depth=-1.0: must be in [0.0, 3.0]"),
+    ("world.amphibious.bank=5", "world.amphibious.width=6.0: must hold both banks: >= 2.0 + bank (5.0)"),
 ])
 def test_bad_world_config_is_one_line_and_exit_2(run_cli, tmp_path, setting, message):
     out = tmp_path / "run"
