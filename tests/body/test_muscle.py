@@ -69,6 +69,33 @@ def test_muscle_controls_split_each_action_into_its_pair():
     np.testing.assert_array_equal(muscle_controls(a), [[0.5, 0, 0, 0.25, 0, 0, 1, 0, 0, 1]])
 
 
+def test_a_muscle_tone_raises_both_controls_of_a_pair_and_keeps_them_in_0_1():
+    a = np.array([[0.5, -0.25, 0.0, 1.0, -1.0]])
+    np.testing.assert_allclose(muscle_controls(a, 0.2), [[0.6, 0.2, 0.2, 0.4, 0.2, 0.2, 1, 0.2, 0.2, 1]], rtol=1e-12)
+    np.testing.assert_array_equal(muscle_controls(a, 0.0), muscle_controls(a))
+
+
+@pytest.mark.parametrize("tone", [1.0, -0.1, True, float("nan")])
+def test_a_muscle_tone_outside_0_1_is_refused(tone):
+    with pytest.raises(ValueError, match="body.muscle_tone="):
+        BodyConfig(actuation="muscle", muscle_tone=tone)
+
+
+def test_a_toned_pair_resists_its_hinge_swinging():
+    """Each of 33 bodies in the air starts with one hinge swinging at 3 rad/s; 0.12 s later (zero action) it has
+    swung less than half as far under a tone of 0.3 (the pair's force-velocity curves damp it) as slack."""
+    swing = {}
+    for tone in (0.0, 0.3):
+        b = _in_the_air(33, dataclasses.replace(MUSCLE, muscle_tone=tone))
+        for i in range(33):
+            b.state[i, b._iv + 6 + i] = 3.0
+        for _ in range(3):
+            assert not b.step(np.zeros((33, 33))).unstable.any()
+        swing[tone] = np.median([b.state[i, 1 + 7 + i] for i in range(33)])
+        b.close()
+    assert swing[0.0] > 0.15 and swing[0.3] < 0.5 * swing[0.0], swing
+
+
 def test_the_batch_drives_each_pair_and_the_task_sees_the_action():
     """The batch's compiled step gives the muscles muscle_controls(clipped action); the task (action cost, last action
     observed) sees the clipped action itself, as in the other modes."""
@@ -84,14 +111,20 @@ def test_the_batch_drives_each_pair_and_the_task_sees_the_action():
     clipped = np.clip(np.nan_to_num(act, nan=0.0), -1, 1)
     np.testing.assert_array_equal(b._ctrl, muscle_controls(clipped))
     np.testing.assert_array_equal(b.last_action, clipped)
+    toned = GoalReachBatch(g, dataclasses.replace(MUSCLE, muscle_tone=0.25), task, seed=0, textures=False)
+    for i in range(2):
+        toned.reset_env(i)
+    toned.step(act)
+    np.testing.assert_allclose(toned._ctrl, muscle_controls(clipped, 0.25), rtol=1e-15, atol=1e-15)
+    toned.close()
     w = dict(task.rewards)["action"]
     np.testing.assert_allclose(r.terms["action"], -w * (clipped**2).sum(1) / 33, rtol=1e-12)
     b.close()
 
 
-def _in_the_air(n: int) -> GoalReachBatch:
+def _in_the_air(n: int, body: BodyConfig = MUSCLE) -> GoalReachBatch:
     """n default bodies 100 m up, at rest (free fall: gravity turns no hinge)."""
-    b = GoalReachBatch([Genome.default()] * n, MUSCLE, SeedGoalConfig(reset_noise=0.0), seed=0, textures=False)
+    b = GoalReachBatch([Genome.default()] * n, body, SeedGoalConfig(reset_noise=0.0), seed=0, textures=False)
     for i in range(n):
         b.reset_env(i)
         b.state[i, 1 + 2] = 100.0

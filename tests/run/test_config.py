@@ -264,7 +264,8 @@ _TASK_FIELDS = ("goal_distance", "max_goal_angle", "goal_radius", "relief", "rel
 
 
 #: keys that configs gained after the fingerprints were taken, with the value under which a run does as before
-_ADDED_SINCE = [("curriculum", "judged_share", 1.0)]
+_ADDED_SINCE = [(("curriculum", "judged_share"), 1.0), (("body", "muscle_tone"), 0.0),
+                (("world", "amphibious", "bank"), 2.0)]
 
 
 def _reading(cfg: RunConfig) -> str:
@@ -274,9 +275,12 @@ def _reading(cfg: RunConfig) -> str:
 
     d = cfg.to_dict()
     d.pop("config_version", None)
-    for section, key, neutral in _ADDED_SINCE:  # a key added since, at the value that does what the run did
-        if d[section].get(key) == neutral:
-            del d[section][key]
+    for path, neutral in _ADDED_SINCE:  # a key added since, at the value that does what the run did
+        node = d
+        for part in path[:-1]:
+            node = node[part]
+        if node.get(path[-1]) == neutral:
+            del node[path[-1]]
     tasks = []
     for i in range(len(cfg.lesson_list())):
         t = cfg.task_config(i)

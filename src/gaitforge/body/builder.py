@@ -35,7 +35,9 @@ Actuation, 3 actions per actuated part (33 for the quadruped) in [-1, 1] in ever
 - ``muscle``: two MuJoCo muscles on each hinge, pulling only, an antagonist pair: ``<joint>_agonist``
   (gear -1: its pull turns the joint positive) and ``<joint>_antagonist`` (gear +1: negative), each
   with control in [0, 1] (the model has 2 actuators per action, agonist first).  Action a drives the
-  pair as (max(a, 0), max(-a, 0)) (``muscle_controls``; the batch does it in its step kernel).  Peak
+  pair as (max(a, 0), max(-a, 0)) (``muscle_controls``; the batch does it in its step kernel), or with a
+  ``muscle_tone`` t as t + (1 - t) of those: both muscles then pull at rest, and their force-length-velocity
+  curves resist a hinge's motion as a co-contracted pair does (stiffness and damping).  Peak
   active force F0 = the part's peak torque (N m, the gear is unit); MuJoCo's force-length-velocity
   curves scale it (0.5 F0 at the ends of the hinge's range, F0 mid-range), activation follows the
   control with time constants ``MUSCLE_TIMECONST``.  Each muscle's length range is its hinge's range
@@ -95,6 +97,8 @@ class BodyConfig:
     stiffness: float = 0.0  #: passive spring to the rest pose, N m/rad per ref_area of cross-section
     pd_kp: float = 2000.0  #: pd_target only: servo stiffness, N m/rad per ref_area of cross-section
     pd_kv: float = 20.0  #: pd_target only: servo damping, N m s/rad per ref_area of cross-section
+    #: muscle only: each muscle's control at zero action, in [0, 1) (0: slack at rest; see the module docstring)
+    muscle_tone: float = 0.0
     #: tapered limbs: a capsule's two ends scale apart, the same genes meaning radius r0 sx at the part's joint
     #: end and r0 sz at its far end (false: r0 sqrt(sx sz) at both; sx == sz is the same body either way); the
     #: capsule becomes the convex hull of its two end spheres, a mesh geom (docs/SYSTEM.md, "Tapered limbs")
@@ -123,6 +127,9 @@ class BodyConfig:
             if isinstance(v, bool) or not isinstance(v, (int, float)) or not math.isfinite(v) or not (
                     v > 0 if strict else v >= 0):
                 raise ConfigError(f"{key}.{name}={v!r}: must be a finite number {'>' if strict else '>='} 0")
+        t = self.muscle_tone
+        if isinstance(t, bool) or not isinstance(t, (int, float)) or not 0.0 <= t < 1.0:
+            raise ConfigError(f"{key}.muscle_tone={t!r}: must be a number in [0, 1)")
 
     def body_plan(self) -> BodyPlan:
         """The plan of ``plan``, its tapered variant if ``tapered``: the plan of this config's genomes."""
@@ -155,14 +162,14 @@ def muscle_lengthrange(joint_range_rad, gear: float) -> list[float]:
     return [min(a, b), max(a, b)]
 
 
-def muscle_controls(action: np.ndarray) -> np.ndarray:
+def muscle_controls(action: np.ndarray, tone: float = 0.0) -> np.ndarray:
     """The muscle mode's controls (..., 2 nu) for actions (..., nu) in [-1, 1]: per hinge (max(a, 0), max(-a, 0)),
-    agonist then antagonist.  The reference for the batch's compiled step (``sim.batch``), and for callers
-    that drive a muscle model's ``MjData`` themselves."""
+    agonist then antagonist, each as tone + (1 - tone) of it.  The reference for the batch's compiled step
+    (``sim.batch``), and for callers that drive a muscle model's ``MjData`` themselves."""
     a = np.asarray(action, dtype=np.float64)
     out = np.empty(a.shape[:-1] + (2 * a.shape[-1],))
-    out[..., 0::2] = np.maximum(a, 0.0)
-    out[..., 1::2] = np.maximum(-a, 0.0)
+    out[..., 0::2] = tone + (1.0 - tone) * np.maximum(a, 0.0)
+    out[..., 1::2] = tone + (1.0 - tone) * np.maximum(-a, 0.0)
     return out
 
 

@@ -62,15 +62,17 @@ def _prepare_step(action, ctrl, state, before) -> None:
 
 
 @njit(cache=True)
-def _prepare_muscle_step(action, clipped, ctrl, state, before) -> None:
+def _prepare_muscle_step(action, clipped, ctrl, state, before, tone) -> None:
     """``_prepare_step`` for muscle bodies: clipped (N, nu) = the action clipped as there, and ctrl (N, 2 nu) = per
-    action its hinge's muscle pair, agonist then antagonist: (max(a, 0), max(-a, 0)) (``body.builder.muscle_controls``)."""
+    action its hinge's muscle pair, agonist then antagonist: tone + (1 - tone) (max(a, 0), max(-a, 0))
+    (``body.builder.muscle_controls``)."""
     _prepare_step(action, clipped, state, before)
+    rest = 1.0 - tone
     for i in range(clipped.shape[0]):
         for k in range(clipped.shape[1]):
             x = clipped[i, k]
-            ctrl[i, 2 * k] = x if x > 0.0 else 0.0
-            ctrl[i, 2 * k + 1] = -x if x < 0.0 else 0.0
+            ctrl[i, 2 * k] = tone + rest * (x if x > 0.0 else 0.0)
+            ctrl[i, 2 * k + 1] = tone + rest * (-x if x < 0.0 else 0.0)
 
 
 @njit(cache=True)
@@ -126,6 +128,7 @@ class GoalReachBatch(Backend):
         self.body = body
         # Muscle bodies have two actuators (controls) per action: the step maps one to the other.
         self._muscle = body.actuation == "muscle"
+        self._tone = float(body.muscle_tone)
         self.world = FLAT if world is None else world
         task = get_task(DEFAULT).Config() if task is None else task
         if not task_of(task).allows(self.world):
@@ -404,7 +407,8 @@ class GoalReachBatch(Backend):
         n = self.n  # the same control on each of the frame_skip physics steps
         if self._muscle:  # a: the clipped action; the muscle pairs' controls go to self._ctrl
             a = self._action
-            _prepare_muscle_step(np.asarray(action).reshape(n, self.nu), a, self._ctrl, self.state, self._before)
+            _prepare_muscle_step(np.asarray(action).reshape(n, self.nu), a, self._ctrl, self.state, self._before,
+                                 self._tone)
         else:
             a = self._ctrl
             _prepare_step(np.asarray(action).reshape(n, self.nu), a, self.state, self._before)
