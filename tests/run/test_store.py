@@ -102,3 +102,59 @@ def test_the_reader_parses_a_run_names_its_best_body_and_its_policy_files(tmp_pa
         run.policy_files()
     (rd.path / "best" / "policy.zip").write_bytes(b"")
     assert run.policy_files() == (rd.path / "best" / "policy.zip", None, "final policy")
+
+
+# ------------------------------------------------------------------ RunFiles: the study pages' reader
+
+def _committed(name: str):
+    from pathlib import Path
+
+    return Path(__file__).resolve().parents[2] / "results" / "worlds" / name
+
+
+def test_run_files_reads_a_collected_runs_small_files():
+    from gaitforge.run.store import RunFiles
+
+    f = RunFiles.read(_committed("biped-s0"))
+    assert (f.name, f.arm, f.seed_of_name) == ("biped-s0", "biped", 0)
+    assert f.config["body"]["plan"] == "biped" and f.meta["format"] == "gaitforge.run"
+    assert f.steps == f.metrics[-1]["steps"] == 5_000_000 and isinstance(f.steps, int)
+    assert f.wall_s == f.metrics[-1]["wall_time"] > 0
+    assert f.last_lesson == max(x["lesson"] for x in f.lessons) >= 1
+    assert f.last_lesson_step == next(x["step"] for x in f.lessons if x["lesson"] == f.last_lesson) > 0
+    assert 0.0 <= f.doc("eval-near.json")["arrivals"] <= 1.0
+    assert f.doc("best/genome.json")["format"] == "gaitforge.genome"
+    assert f.doc("no-such.json") is None and f.records("map/archive.jsonl") == []
+
+
+@pytest.mark.parametrize("damage, message", [
+    (lambda d: (d / "metrics.csv").unlink(), "is missing metrics.csv"),
+    (lambda d: (d / "run.json").write_text("[1, 2"), "run.json"),
+    (lambda d: (d / "lessons.json").write_text('{"lessons": 5}'), "is not a lessons table"),
+])
+def test_run_files_refuses_a_damaged_folder_in_one_line(tmp_path, damage, message):
+    import shutil
+
+    from gaitforge.errors import UserError
+    from gaitforge.run.store import RunFiles
+
+    d = tmp_path / "biped-s0"
+    shutil.copytree(_committed("biped-s0"), d)
+    damage(d)
+    with pytest.raises(UserError, match=message) as e:
+        RunFiles.read(d)
+    assert "\n" not in str(e.value)
+
+
+def test_run_files_names_a_corrupt_document(tmp_path):
+    import shutil
+
+    from gaitforge.errors import UserError
+    from gaitforge.run.store import RunFiles
+
+    d = tmp_path / "biped-s0"
+    shutil.copytree(_committed("biped-s0"), d)
+    (d / "eval-near.json").write_text("{not json")
+    f = RunFiles.read(d)
+    with pytest.raises(UserError, match="eval-near.json is unreadable"):
+        f.doc("eval-near.json")

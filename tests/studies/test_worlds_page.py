@@ -59,9 +59,13 @@ def test_the_page_shows_every_world_and_plan_and_the_runs(run_cli, collected, ti
 def test_the_relief_column_reads_each_runs_lessons():
     """Committed rough runs: a ramp arm's lessons ramp the relief, a spread arm's draw it in a range; a run saved
     before the keys has 1 in every lesson; a flat run has none."""
-    from gaitforge.studies.worlds import _run_row
+    from gaitforge.studies.worlds import Run, _run_row as row_of
 
     worlds = ROOT / "results" / "worlds"
+
+    def _run_row(path):
+        return row_of(Run.load(path))
+
     names = ("rough-ramp50-s0", "rough-spread05-s0", "rough-s0", "hexapod-s1")
     relief = {name: _run_row(worlds / name)[4] for name in names}
     assert relief == {"rough-ramp50-s0": "0.5-0.75-1-1-1", "rough-spread05-s0": "-".join(["0.5…1"] * 5),
@@ -79,12 +83,14 @@ def _synthetic_run(root: Path, name: str, arrivals: float, sets: tuple[str, ...]
     import yaml
 
     from gaitforge.run.config import resolve
+    from gaitforge.run.store import METRIC_COLUMNS
 
     run = root / name
     run.mkdir(parents=True)
     (run / "config.yaml").write_text(yaml.safe_dump(resolve(sets=["world.kind=rough", *sets]).to_dict()))
-    (run / "run.json").write_text(json.dumps({"format": "gaitforge.run", "status": "finished"}))
-    (run / "metrics.csv").write_text("generation,steps,lesson,wall_time\n0,1500000,0,600\n")
+    (run / "run.json").write_text(json.dumps({"format": "gaitforge.run", "version": 1, "status": "finished"}))
+    row = {**dict.fromkeys(METRIC_COLUMNS, 0), "steps": 1_500_000, "lesson": lesson, "wall_time": 600}
+    (run / "metrics.csv").write_text(",".join(METRIC_COLUMNS) + "\n" + ",".join(str(row[c]) for c in METRIC_COLUMNS) + "\n")
     lessons = [{"lesson": i, "step": 1_000_000 + 100_000 * i if i else 0} for i in range(lesson + 1)]
     (run / "lessons.json").write_text(json.dumps({"lessons": lessons}))
     (run / "eval-near.json").write_text(json.dumps({

@@ -34,7 +34,8 @@ checkpoints/ and no tb/, population.jsonl only when asked for, and best/policy.z
 state; it opens and reads as a run (eval, gait, play, export), and it cannot be resumed (``lock`` refuses).
 
 ``RunDir`` writes and reads the files one by one; ``RunData`` is the one reader of a whole run for everything after
-training (``gaitforge eval``, ``gait``, ``play``, ``export``, ``report``, ``map``, the studies and ``gym.make``).
+training (``gaitforge eval``, ``gait``, ``play``, ``export``, ``report``, ``map`` and ``gym.make``); ``RunFiles`` reads
+a run's small files for the study pages, through ``RunDir``.
 
 Appends to metrics.csv / population.jsonl happen before the checkpoint of the same
 generation; resuming first cuts both back to the checkpoint's generation, so a kill at
@@ -379,6 +380,126 @@ class RunDir:
         if not path.is_dir():
             raise RunDirError(f"{p} points at a missing checkpoint {path}")
         return gen, path
+
+
+#: What ``RunDir.create`` writes before run.json: a folder of only these was cut short while being created.
+_CREATE_FILES = {"train.lock", "best", "checkpoints", "config.yaml", ".config.yaml.tmp", "metrics.csv",
+                 "population.jsonl", ".run.json.tmp"}
+
+
+def run_slot(run_dir: Path) -> str:
+    """What is where a sweep's run goes: 'empty' (nothing, an empty folder, or a run cut short while
+    ``gaitforge train`` created it), 'run' (a gaitforge run) or 'other' (never touched)."""
+    if not run_dir.exists():
+        return "empty"
+    if not run_dir.is_dir():
+        return "other"
+    if (run_dir / "run.json").is_file():
+        try:
+            return "run" if json.loads((run_dir / "run.json").read_text()).get("format") == FORMAT else "other"
+        except (OSError, ValueError, AttributeError):
+            return "other"
+    return "empty" if {e.name for e in run_dir.iterdir()} <= _CREATE_FILES else "other"
+
+
+def last_metrics_row(run_dir: Path) -> dict[str, str] | None:
+    """The last complete row of a run's metrics.csv (read from its end: cheap for long runs), or None."""
+    p = run_dir / "metrics.csv"
+    try:
+        with open(p, "rb") as f:
+            header = f.readline().decode().strip().split(",")
+            f.seek(0, os.SEEK_END)
+            size = f.tell()
+            f.seek(max(0, size - 4096))
+            tail = f.read().decode(errors="replace")
+    except OSError:
+        return None
+    lines = tail.split("\n")
+    complete = [x.strip() for x in lines[:-1] if x.strip()]  # the piece after the last newline is unfinished
+    if not complete:
+        return None
+    values = complete[-1].split(",")
+    if len(values) != len(header) or not values[0].isdigit():  # the header, or a row cut by the 4 kB window
+        return None
+    return dict(zip(header, values))
+
+
+@dataclass
+class RunFiles:
+    """A run folder's small files as the study pages read them, through ``RunDir``, without parsing the config
+    or the bodies (``RunData`` does that): what a results folder of many runs needs, quickly.  A folder that is
+    not a run, or a file of it that is corrupt, raises ``UserError`` with one line saying why."""
+
+    path: Path
+    config: dict[str, Any]  #: config.yaml as saved (not migrated)
+    meta: dict[str, Any]  #: run.json
+    metrics: list[dict[str, float]]  #: ``RunDir.metrics``
+    lessons: list[dict[str, Any]]  #: lessons.json's lessons, each with the step it was entered at
+
+    @classmethod
+    def read(cls, path: str | Path) -> "RunFiles":
+        p = Path(path)
+        try:
+            d = RunDir.open(p)
+            return cls(p, d.config(), d.meta(), d.metrics(), d.lessons())
+        except RunDirError as e:
+            raise UserError(str(e)) from None
+        except (OSError, UnicodeDecodeError, json.JSONDecodeError) as e:
+            raise UserError(f"{p} is not a readable gaitforge run ({type(e).__name__}: {e})") from None
+
+    @property
+    def name(self) -> str:
+        return self.path.name
+
+    @property
+    def arm(self) -> str:
+        """The study arm of a folder named ``ARM-sSEED`` (else the whole name)."""
+        m = re.fullmatch(r"(.+)-s(\d+)", self.name)
+        return m.group(1) if m else self.name
+
+    @property
+    def seed_of_name(self) -> int | None:
+        m = re.fullmatch(r"(.+)-s(\d+)", self.name)
+        return int(m.group(2)) if m else None
+
+    @property
+    def steps(self) -> int:
+        return int(self.metrics[-1]["steps"]) if self.metrics else 0
+
+    @property
+    def wall_s(self) -> float:
+        return float(self.metrics[-1]["wall_time"]) if self.metrics else 0.0
+
+    @property
+    def last_lesson(self) -> int:
+        """The last lesson entered (the start lesson where lessons.json lists none)."""
+        if self.lessons:
+            return max(int(x["lesson"]) for x in self.lessons)
+        return int(self.config.get("curriculum", {}).get("start_lesson", 0))
+
+    @property
+    def last_lesson_step(self) -> int:
+        return next((int(x["step"]) for x in self.lessons if int(x["lesson"]) == self.last_lesson), 0)
+
+    def doc(self, rel: str) -> Any:
+        """The JSON file ``rel`` of the folder (an evaluation, map/map.json, best/genome.json); None if absent."""
+        f = self.path / rel
+        if not f.is_file():
+            return None
+        try:
+            return json.loads(f.read_text())
+        except (OSError, UnicodeDecodeError, json.JSONDecodeError) as e:
+            raise UserError(f"{f} is unreadable: {e}") from None
+
+    def records(self, rel: str) -> list[dict[str, Any]]:
+        """The JSONL file ``rel`` of the folder (map/archive.jsonl), [] if absent."""
+        f = self.path / rel
+        if not f.is_file():
+            return []
+        try:
+            return _read_jsonl(f)
+        except RunDirError as e:
+            raise UserError(str(e)) from None
 
 
 @dataclass

@@ -24,16 +24,13 @@ A hand-written ``NOTES.md`` in DIR (what was tried, what did not work) is printe
 
 from __future__ import annotations
 
-import csv
-import json
-import re
 from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
 
 from ..errors import UserError
+from ..run.store import RunFiles
 from . import add_study_command, fill, md_table, num, pct, spread
 
 EVALS = ("best", "default", "far100", "course10", "morph", "bodies", "bodies-blind", "own")
@@ -41,17 +38,10 @@ EVALS = ("best", "default", "far100", "course10", "morph", "bodies", "bodies-bli
 
 def _read(path: Path) -> dict[str, Any]:
     """One run folder's figures (missing evaluations are None)."""
-    cfg = yaml.safe_load((path / "config.yaml").read_text())
-    rows = list(csv.DictReader(open(path / "metrics.csv")))
-    lessons = json.loads((path / "lessons.json").read_text())["lessons"]
-    ev = {k: json.loads((path / "eval" / f"{k}.json").read_text()) if (path / "eval" / f"{k}.json").exists()
-          else None for k in EVALS}
-    m = re.fullmatch(r"(.+)-s(\d+)", path.name)
-    last = max(int(x["lesson"]) for x in lessons)
-    return {"name": path.name, "arm": m.group(1) if m else path.name, "seed": int(m.group(2)) if m else None,
-            "cfg": cfg, "steps": int(float(rows[-1]["steps"])) if rows else 0, "last_lesson": last,
-            "last_lesson_step": next(int(x["step"]) for x in lessons if int(x["lesson"]) == last),
-            "wall_min": float(rows[-1]["wall_time"]) / 60 if rows else 0.0, "eval": ev}
+    run = RunFiles.read(path)
+    return {"name": run.name, "arm": run.arm, "seed": run.seed_of_name, "cfg": run.config, "steps": run.steps,
+            "last_lesson": run.last_lesson, "last_lesson_step": run.last_lesson_step, "wall_min": run.wall_s / 60,
+            "eval": {k: run.doc(f"eval/{k}.json") for k in EVALS}}
 
 
 def _get(run: dict[str, Any], ev: str, key: str) -> float | None:

@@ -12,9 +12,7 @@ A hand-written ``NOTES.md`` in DIR (how the runs were made, what did not work) i
 
 from __future__ import annotations
 
-import csv
 import json
-import re
 from pathlib import Path
 from typing import Any
 
@@ -22,6 +20,7 @@ import numpy as np
 import yaml
 
 from ..errors import UserError
+from ..run.store import RunFiles
 from ..report.map import WALKS, grid_of, map_figures
 from . import add_study_command, fill, md_table, paragraphs, pct, spread
 from .configs import config_changes
@@ -32,23 +31,12 @@ PRIMARY = "map"  #: the arm of ``--preset map``: its runs draw the page's words 
 
 def _read(path: Path) -> dict[str, Any]:
     """One run folder's figures; its map rows and map.json (None where it has no map/)."""
-    cfg = yaml.safe_load((path / "config.yaml").read_text())
-    rows = list(csv.DictReader(open(path / "metrics.csv")))
-    lessons = json.loads((path / "lessons.json").read_text())["lessons"]
-    near = path / "eval-near.json"
-    mj, aj = path / "map" / "map.json", path / "map" / "archive.jsonl"
-    m = re.fullmatch(r"(.+)-s(\d+)", path.name)
-    last = max(int(x["lesson"]) for x in lessons)
-    return {"name": path.name, "arm": m.group(1) if m else path.name, "seed": int(m.group(2)) if m else None,
-            "cfg": cfg,
-            "search": cfg.get("search", {}).get("algorithm", "ga"),
-            "steps": int(float(rows[-1]["steps"])) if rows else 0, "last_lesson": last,
-            "last_lesson_step": next(int(x["step"]) for x in lessons if int(x["lesson"]) == last),
-            "near": json.loads(near.read_text()) if near.is_file() else None,
-            "map": json.loads(mj.read_text()) if mj.is_file() else None,
-            "cells": [json.loads(x) for x in aj.read_text().splitlines() if x.strip()] if aj.is_file() else [],
-            "champion": json.loads((path / "best" / "genome.json").read_text())
-            if (path / "best" / "genome.json").is_file() else None}
+    run = RunFiles.read(path)
+    return {"name": run.name, "arm": run.arm, "seed": run.seed_of_name, "cfg": run.config,
+            "search": run.config.get("search", {}).get("algorithm", "ga"), "steps": run.steps,
+            "last_lesson": run.last_lesson, "last_lesson_step": run.last_lesson_step,
+            "near": run.doc("eval-near.json"), "map": run.doc("map/map.json"), "cells": run.records("map/archive.jsonl"),
+            "champion": run.doc("best/genome.json")}
 
 
 def load_map_study(src: Path) -> list[dict[str, Any]]:

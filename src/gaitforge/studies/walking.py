@@ -16,8 +16,6 @@ by this module.
 
 from __future__ import annotations
 
-import csv
-import json
 import math
 from dataclasses import dataclass
 from pathlib import Path
@@ -26,6 +24,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import UserError
+from ..run.store import RunFiles
 from . import add_study_command, fill, md_table, num, pct, spread
 
 ARMS = ("co-evolution", "default body", "co-evolution, no exams", "default body, no exams")
@@ -96,31 +95,16 @@ class StudyRun:
         return (self.path / "best" / "policy.zip").is_file()
 
 
-def _read_json(p: Path) -> Any:
-    try:
-        return json.loads(p.read_text())
-    except (OSError, ValueError) as e:
-        raise UserError(f"{p} is unreadable: {e}") from None
-
-
 def load_study(src: str | Path) -> list[StudyRun]:
     """The run folders in `src` (each with run.json and metrics.csv), sorted by arm, seed and name."""
-    from ..run.config import yaml_load
-
     src = Path(src)
     if not src.is_dir():
         raise UserError(f"{src} is not a directory of run folders")
     runs = []
     for d in sorted(p for p in src.iterdir() if (p / "run.json").is_file()):
-        try:
-            config = yaml_load((d / "config.yaml").read_text())
-            with open(d / "metrics.csv") as f:
-                rows = [{k: float(v) for k, v in r.items()} for r in csv.DictReader(f)]
-        except (OSError, ValueError) as e:
-            raise UserError(f"{d}: unreadable run files: {e}") from None
-        lessons = _read_json(d / "lessons.json").get("lessons", []) if (d / "lessons.json").is_file() else []
-        evals = {tag: _read_json(d / f) for f, tag in EVALS.items() if (d / f).is_file()}
-        runs.append(StudyRun(d, config, _read_json(d / "run.json"), rows, lessons, evals))
+        f = RunFiles.read(d)
+        evals = {tag: f.doc(name) for name, tag in EVALS.items() if (d / name).is_file()}
+        runs.append(StudyRun(d, f.config, f.meta, f.metrics, f.lessons, evals))
     if not runs:
         raise UserError(f"{src} holds no run folders (each needs run.json and metrics.csv)")
     return sorted(runs, key=lambda r: (ARMS.index(r.arm), r.seed, r.name))

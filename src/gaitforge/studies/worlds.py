@@ -15,7 +15,6 @@ default named by its first word, with the config keys it changes read from the t
 
 from __future__ import annotations
 
-import csv
 import dataclasses
 import json
 import re
@@ -23,14 +22,13 @@ from collections import Counter
 from pathlib import Path
 from typing import Any
 
-import yaml
 
 from ..body.plan import known_plans
 from ..errors import UserError
 from . import add_study_command, fill, md_table, num, pct, spread
 from .configs import config_changes
 from ..run.config import RunConfig, resolve
-from ..run.store import champion_body
+from ..run.store import RunFiles, champion_body
 
 #: The seed of the renders' terrain and goal, and of the videos' episode.
 RENDER_SEED, VIDEO_SEED = 0, 1
@@ -90,13 +88,12 @@ class Run:
     cfg: dict[str, Any]  #: config.yaml as saved
     ev: dict[str, Any] | None  #: eval-near.json; None where the run was not evaluated
     lessons: list[dict[str, Any]]  #: lessons.json's lessons: each entered, with the step it was entered at
+    rows: list[dict[str, float]] = dataclasses.field(default_factory=list)  #: metrics.csv
 
     @classmethod
     def load(cls, path: Path) -> "Run":
-        ev = path / "eval-near.json"
-        return cls(path, yaml.safe_load((path / "config.yaml").read_text()),
-                   json.loads(ev.read_text()) if ev.exists() else None,
-                   json.loads((path / "lessons.json").read_text())["lessons"])
+        f = RunFiles.read(path)
+        return cls(path, f.config, f.doc("eval-near.json"), f.lessons, f.metrics)
 
     @property
     def name(self) -> str:
@@ -151,13 +148,10 @@ ARM_HEAD = ["seeds", f"walk (≥ {100 * WALKS:.0f} % arrivals)", "arrivals", "fa
             "last lesson", "entered at (M steps)", "gait"]
 
 
-def _run_row(path: Path) -> list[str]:
+def _run_row(run: Run) -> list[str]:
     """One trained run's row: its world, plan, task, training and evaluation."""
-    cfg = yaml.safe_load((path / "config.yaml").read_text())
-    rows = list(csv.DictReader(open(path / "metrics.csv")))
-    lessons = json.loads((path / "lessons.json").read_text())["lessons"]
-    ev = json.loads((path / "eval-near.json").read_text()) if (path / "eval-near.json").exists() else {}
-    last = rows[-1] if rows else {}
+    path, cfg, lessons, ev = run.path, run.cfg, run.lessons, run.ev or {}
+    last = run.rows[-1] if run.rows else {}
     med = ev.get("median_time_to_goal_s")
     steps = f"{int(float(last.get('steps', 0))):,} of {int(cfg['total_steps']):,}"
     # best/: the champion of deterministic episodes (run/trainer.py pick_champion), or the fittest body
@@ -197,7 +191,7 @@ def build_worlds(results: str | Path, out: str | Path, video: bool = True, log=p
     if any(videos):
         blocks += [fill("worlds", "videos"), *(v for v in videos if v)]
     if runs:
-        blocks.append(_every_run(runs, worlds))
+        blocks.append(_every_run(loaded, worlds))
     out.write_text("\n".join(blocks))
     return out
 
@@ -291,7 +285,7 @@ def _experiments(arms: dict[str, list[Run]], defaults: dict[str, list[Run]]) -> 
     return md_table(["arm", "what it changes (config)", *ARM_HEAD], rows) if rows else ""
 
 
-def _every_run(runs: list[Path], worlds: dict[str, Any]) -> str:
+def _every_run(runs: list[Run], worlds: dict[str, Any]) -> str:
     """The appendix: every run's row, and how to read its columns."""
     head = ["run", "world", "plan", "task", "relief by lesson", "steps", "training time", "last lesson",
             "best body", "eval episodes", "arrivals", "falls", "median time to goal", "gait", "torso height"]
@@ -346,7 +340,7 @@ def _video(path: Path, figs: Path, log) -> str:
     from ..render import write_image as _imwrite
     from ..media.video import record_episode
 
-    cfg = RunConfig.from_dict(yaml.safe_load((path / "config.yaml").read_text()))
+    cfg = RunConfig.from_dict(RunFiles.read(path).config)
     task = _page_task(cfg)
     act = load_policy(path / "best" / "policy.zip", path / "best" / "vecnormalize.pkl")
     genome = Genome.load(path / "best" / "genome.json")

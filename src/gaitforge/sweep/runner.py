@@ -26,7 +26,8 @@ from typing import Any
 
 from .. import numerics
 from ..errors import UserError
-from .store import ATTEMPT_MARK, SweepDir, last_metrics_row, run_slot
+from ..run.store import last_metrics_row, run_slot
+from .store import ATTEMPT_MARK, SweepDir
 
 #: Runs ``gaitforge train`` in a process that the kernel kills when its parent (the Ray worker) dies.
 _TRAIN_CHILD = (

@@ -22,12 +22,11 @@ from __future__ import annotations
 import csv
 import io
 import json
-import os
 from pathlib import Path
 from typing import Any
 
 from ..errors import UserError
-from ..run.store import atomic_write, read_meta
+from ..run.store import atomic_write, read_meta, run_slot
 
 FORMAT = "gaitforge.sweep"
 FORMAT_VERSION = 1
@@ -128,45 +127,3 @@ def is_sweep(path: str | Path) -> bool:
     """Whether `path` is meant as a sweep directory: a sweep.json is there (a file or anything else in its
     place; ``SweepDir.open`` says what is wrong with it)."""
     return (Path(path) / "sweep.json").exists()
-
-
-#: What ``RunDir.create`` writes before run.json: a folder of only these was cut short while being created.
-_CREATE_FILES = {"train.lock", "best", "checkpoints", "config.yaml", ".config.yaml.tmp", "metrics.csv",
-                 "population.jsonl", ".run.json.tmp"}
-
-
-def run_slot(run_dir: Path) -> str:
-    """What is where a sweep's run goes: 'empty' (nothing, an empty folder, or a run cut short while
-    ``gaitforge train`` created it), 'run' (a gaitforge run) or 'other' (never touched)."""
-    if not run_dir.exists():
-        return "empty"
-    if not run_dir.is_dir():
-        return "other"
-    if (run_dir / "run.json").is_file():
-        try:
-            return "run" if json.loads((run_dir / "run.json").read_text()).get("format") == "gaitforge.run" else "other"
-        except (OSError, ValueError, AttributeError):
-            return "other"
-    return "empty" if {e.name for e in run_dir.iterdir()} <= _CREATE_FILES else "other"
-
-
-def last_metrics_row(run_dir: Path) -> dict[str, str] | None:
-    """The last complete row of a run's metrics.csv (read from its end: cheap for long runs), or None."""
-    p = run_dir / "metrics.csv"
-    try:
-        with open(p, "rb") as f:
-            header = f.readline().decode().strip().split(",")
-            f.seek(0, os.SEEK_END)
-            size = f.tell()
-            f.seek(max(0, size - 4096))
-            tail = f.read().decode(errors="replace")
-    except OSError:
-        return None
-    lines = tail.split("\n")
-    complete = [x.strip() for x in lines[:-1] if x.strip()]  # the piece after the last newline is unfinished
-    if not complete:
-        return None
-    values = complete[-1].split(",")
-    if len(values) != len(header) or not values[0].isdigit():  # the header, or a row cut by the 4 kB window
-        return None
-    return dict(zip(header, values))
