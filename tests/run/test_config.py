@@ -370,6 +370,18 @@ def test_presets_are_named_typed_override_sets_with_their_help():
         Preset("typo", {"task": {"speed": 1.0}})
 
 
+def test_the_slope_preset_is_the_default_on_the_slope_with_ramped_relief_and_more_time():
+    slope, default = resolve("slope"), resolve("default")
+    assert slope.world.kind == "slope" and slope.total_steps == default.total_steps
+    lessons = [(x.distance, x.angle, x.radius, x.threshold) for x in slope.lesson_list()]
+    assert lessons == [(x.distance, x.angle, x.radius, x.threshold) for x in default.lesson_list()]
+    assert [x.relief for x in slope.lesson_list()] == [0.25, 0.5, 0.75, 1.0, 1.0]
+    assert [x.time_limit for x in slope.lesson_list()] == [30.0, 30.0, 36.0, 40.0, 40.0]
+    assert all(slope.episode_steps(i) <= slope.steps_per_individual for i in range(5))  # every episode can end
+    a, b = slope.to_dict(), default.to_dict()
+    assert {k for k in a if a[k] != b[k]} == {"world", "curriculum"}
+
+
 def test_a_run_saved_before_config_versions_resumes_and_saves_todays_version(tmp_path, capsys):
     """The seed's system saved without config_version or the later keys (as results/seed-reproduction's runs are):
     train --resume reads it as the seed's run, trains on and writes the migrated config back."""

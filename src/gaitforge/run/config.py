@@ -311,6 +311,13 @@ PRESETS: dict[str, Preset] = {
     "seed-model4": _seed_preset(500.0, False, "seed model 4: T = 500, no mutation (default bodies), 3 M steps"),
     "biped": Preset("the biped plan, paid 0.5 a step for staying up (task.rewards.healthy), 5 M steps",
                     {"total_steps": 5_000_000, "body": {"plan": "biped"}, "task": {"rewards": {"healthy": 0.5}}}),
+    # Uphill the bodies walk slower and learn later: relief grows over the first lessons, with more time for them.
+    "slope": Preset("the slope world (grade 0.1): the grade ramped over the first three lessons (0.25, 0.5, 0.75 of "
+                    "it) and 30-30-36-40-40 s to reach the goals",
+                    {"world": {"kind": "slope"},
+                     "curriculum": {"lessons": [{**dataclasses.asdict(x), "relief": r, "time_limit": t}
+                                                for x, r, t in zip(WALK_LESSONS, (0.25, 0.5, 0.75, 1.0, 1.0),
+                                                                   (30.0, 30.0, 36.0, 40.0, 40.0))]}}),
     "map": Preset("MAP-Elites: the best body of each of 10 x 10 cells of leg length / torso length x mass, 3 M steps",
                   {"total_steps": 3_000_000, "search": {"algorithm": "map_elites"},
                    "curriculum": {"judged_share": 0.3}}),
