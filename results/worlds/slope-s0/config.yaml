@@ -1,3 +1,4 @@
+config_version: 6
 seed: 0
 total_steps: 1500000
 population: 10
@@ -22,16 +23,10 @@ task:
   kind: walk
   max_episode_steps: 1000
   frame_skip: 4
-  progress_scale: 25.0
-  goal_bonus: 100.0
-  fall_penalty: 100.0
-  torque_cost: 0.01
   reset_noise: 0.02
   max_tilt_deg: 50.0
   min_height_frac: 0.5
   target_speed: 1.0
-  height_scan: false
-  goal_obs_max: 25.0
   rewards:
     walk: 1.0
     arrival: 10.0
@@ -39,34 +34,40 @@ task:
     fall: 10.0
     healthy: 0.0
     retreat: 1.2
+  height_scan: false
+  goal_obs_max: 25.0
+  progress_scale: 25.0
+  goal_bonus: 100.0
+  fall_penalty: 100.0
+  torque_cost: 0.01
 curriculum:
   lessons:
   - distance: 15.0
     angle: 0.0
     radius: 6.0
     threshold: 0.8
-    time_limit: 20.0
-    relief: 1.0
+    time_limit: 30.0
+    relief: 0.25
     relief_spread: 0.0
   - distance: 15.0
     angle: 30.0
     radius: 6.0
     threshold: 0.8
-    time_limit: 20.0
-    relief: 1.0
+    time_limit: 30.0
+    relief: 0.5
     relief_spread: 0.0
   - distance: 20.0
     angle: 60.0
     radius: 6.0
     threshold: 0.8
-    time_limit: 30.0
-    relief: 1.0
+    time_limit: 36.0
+    relief: 0.75
     relief_spread: 0.0
   - distance: 20.0
     angle: 120.0
     radius: 6.0
     threshold: 0.8
-    time_limit: 36.0
+    time_limit: 40.0
     relief: 1.0
     relief_spread: 0.0
   - distance: 25.0
@@ -83,6 +84,7 @@ curriculum:
   exam_episodes: 20
   exam_every: 5
   exam_from: 0.5
+  judged_share: 1.0
 search:
   algorithm: ga
   ga:

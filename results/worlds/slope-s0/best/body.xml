@@ -27,126 +27,126 @@
       <geom name="goal_disc" size="6 0.005" pos="0 0 0.005" type="cylinder" contype="0" conaffinity="0" rgba="0.2 0.8 0.3 0.25"/>
       <geom name="goal_pole" size="0.08 1" pos="0 0 1" type="cylinder" contype="0" conaffinity="0" rgba="0.95 0.75 0.1 1"/>
     </body>
-    <body name="torso" pos="0 0 0.698137">
+    <body name="torso" pos="0 0 0.566683">
       <joint name="root" type="free"/>
-      <geom name="torso_geom" size="0.189972 0.912137" quat="0.707107 0 -0.707107 0" type="capsule" rgba="0.85 0.45 0.25 1"/>
+      <geom name="torso_geom" size="0.194367 0.414394" quat="0.707107 0 -0.707107 0" type="capsule" rgba="0.85 0.45 0.25 1"/>
       <site name="torso_site"/>
       <camera name="track" quat="0.798105 0.584758 -0.0858242 -0.117137" pos="-1.5 -5 1.8" mode="trackcom"/>
       <camera name="side" quat="0.741453 0.671005 0 0" pos="0.3 -4.2 0.4" mode="trackcom"/>
-      <body name="neck" pos="1.14482 0 0.232687">
-        <joint name="neck_jx" stiffness="2431.31" range="-0.349066 0.349066" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
-        <joint name="neck_jy" stiffness="2431.31" range="-0.785398 0.785398" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
-        <joint name="neck_jz" stiffness="2431.31" range="-0.785398 0.785398" armature="0.1" damping="1" limited="true"/>
-        <geom name="neck_geom" size="0.139096 0.105914" pos="0.0748928 0 0.0748928" quat="0.382683 0 -0.92388 0" type="capsule" rgba="0.9 0.6 0.3 1"/>
-        <site name="neck_site" pos="0.0748928 0 0.0748928"/>
-        <body name="head" pos="0.260733 0 0.260733">
-          <joint name="head_jx" stiffness="39.8498" range="-0.349066 0.349066" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
-          <joint name="head_jy" stiffness="39.8498" range="-0.523599 0.523599" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
-          <joint name="head_jz" stiffness="39.8498" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
-          <geom name="head_geom" size="0.0178077 0.181086" pos="0.181086 0 0" quat="0.707107 0 -0.707107 0" type="capsule" rgba="0.95 0.7 0.35 1"/>
-          <site name="head_site" pos="0.181086 0 0"/>
+      <body name="neck" pos="0.610329 0 0.195935">
+        <joint name="neck_jx" stiffness="860.031" range="-0.349066 0.349066" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
+        <joint name="neck_jy" stiffness="860.031" range="-0.785398 0.785398" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
+        <joint name="neck_jz" stiffness="860.031" range="-0.785398 0.785398" armature="0.1" damping="1" limited="true"/>
+        <geom name="neck_geom" size="0.0827279 0.0464901" pos="0.0328735 0 0.0328735" quat="0.382683 0 -0.92388 0" type="capsule" rgba="0.9 0.6 0.3 1"/>
+        <site name="neck_site" pos="0.0328735 0 0.0328735"/>
+        <body name="head" pos="0.179282 0 0.179282">
+          <joint name="head_jx" stiffness="761.301" range="-0.349066 0.349066" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
+          <joint name="head_jy" stiffness="761.301" range="-0.523599 0.523599" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
+          <joint name="head_jz" stiffness="761.301" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
+          <geom name="head_geom" size="0.0778347 0.0477364" pos="0.0477364 0 0" quat="0.707107 0 -0.707107 0" type="capsule" rgba="0.95 0.7 0.35 1"/>
+          <site name="head_site" pos="0.0477364 0 0"/>
         </body>
       </body>
-      <body name="tail" pos="-1.20212 0 0.105545">
-        <joint name="tail_jx" stiffness="1768.17" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
-        <joint name="tail_jy" stiffness="1768.17" range="-0.785398 0.785398" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
-        <joint name="tail_jz" stiffness="1768.17" range="-0.785398 0.785398" armature="0.1" damping="1" limited="true"/>
-        <geom name="tail_geom" size="0.11862 0.119745" pos="-0.112523 0 0.0409552" quat="0.573576 0 0.819152 0" type="capsule" rgba="0.7 0.4 0.3 1"/>
-        <site name="tail_site" pos="-0.112523 0 0.0409552"/>
+      <body name="tail" pos="-0.610697 0 0.0714483">
+        <joint name="tail_jx" stiffness="26.5456" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
+        <joint name="tail_jy" stiffness="26.5456" range="-0.785398 0.785398" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
+        <joint name="tail_jz" stiffness="26.5456" range="-0.785398 0.785398" armature="0.1" damping="1" limited="true"/>
+        <geom name="tail_geom" size="0.0145342 0.202072" pos="-0.189886 0 0.0691127" quat="0.573576 0 0.819152 0" type="capsule" rgba="0.7 0.4 0.3 1"/>
+        <site name="tail_site" pos="-0.189886 0 0.0691127"/>
       </body>
-      <body name="front_left_upper_leg" pos="0.912137 0.189972 -0.162243">
-        <joint name="front_left_upper_leg_jx" stiffness="450.165" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
-        <joint name="front_left_upper_leg_jy" stiffness="450.165" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
-        <joint name="front_left_upper_leg_jz" stiffness="450.165" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
-        <geom name="front_left_upper_leg_geom" size="0.0598523 0.100736" pos="0 0 -0.100736" type="capsule" rgba="0.35 0.55 0.8 1"/>
-        <site name="front_left_upper_leg_site" pos="0 0 -0.100736"/>
-        <body name="front_left_lower_leg" pos="0 0 -0.201473">
-          <joint name="front_left_lower_leg_jx" stiffness="450.165" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
-          <joint name="front_left_lower_leg_jy" stiffness="450.165" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
-          <joint name="front_left_lower_leg_jz" stiffness="450.165" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
-          <geom name="front_left_lower_leg_geom" size="0.0598523 0.137284" pos="0 0 -0.137284" type="capsule" rgba="0.25 0.4 0.65 1"/>
-          <site name="front_left_lower_leg_site" pos="0 0 -0.137284"/>
+      <body name="front_left_upper_leg" pos="0.414394 0.194367 -0.162417">
+        <joint name="front_left_upper_leg_jx" stiffness="436.349" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
+        <joint name="front_left_upper_leg_jy" stiffness="436.349" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
+        <joint name="front_left_upper_leg_jz" stiffness="436.349" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
+        <geom name="front_left_upper_leg_geom" size="0.0589267 0.0974216" pos="0 0 -0.0974216" type="capsule" rgba="0.35 0.55 0.8 1"/>
+        <site name="front_left_upper_leg_site" pos="0 0 -0.0974216"/>
+        <body name="front_left_lower_leg" pos="0 0 -0.194843">
+          <joint name="front_left_lower_leg_jx" stiffness="436.349" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
+          <joint name="front_left_lower_leg_jy" stiffness="436.349" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
+          <joint name="front_left_lower_leg_jz" stiffness="436.349" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
+          <geom name="front_left_lower_leg_geom" size="0.0589267 0.0752482" pos="0 0 -0.0752482" type="capsule" rgba="0.25 0.4 0.65 1"/>
+          <site name="front_left_lower_leg_site" pos="0 0 -0.0752482"/>
         </body>
       </body>
-      <body name="front_right_upper_leg" pos="0.912137 -0.189972 -0.162243">
-        <joint name="front_right_upper_leg_jx" stiffness="450.165" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
-        <joint name="front_right_upper_leg_jy" stiffness="450.165" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
-        <joint name="front_right_upper_leg_jz" stiffness="450.165" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
-        <geom name="front_right_upper_leg_geom" size="0.0598523 0.100736" pos="0 0 -0.100736" type="capsule" rgba="0.35 0.55 0.8 1"/>
-        <site name="front_right_upper_leg_site" pos="0 0 -0.100736"/>
-        <body name="front_right_lower_leg" pos="0 0 -0.201473">
-          <joint name="front_right_lower_leg_jx" stiffness="450.165" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
-          <joint name="front_right_lower_leg_jy" stiffness="450.165" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
-          <joint name="front_right_lower_leg_jz" stiffness="450.165" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
-          <geom name="front_right_lower_leg_geom" size="0.0598523 0.137284" pos="0 0 -0.137284" type="capsule" rgba="0.25 0.4 0.65 1"/>
-          <site name="front_right_lower_leg_site" pos="0 0 -0.137284"/>
+      <body name="front_right_upper_leg" pos="0.414394 -0.194367 -0.162417">
+        <joint name="front_right_upper_leg_jx" stiffness="436.349" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
+        <joint name="front_right_upper_leg_jy" stiffness="436.349" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
+        <joint name="front_right_upper_leg_jz" stiffness="436.349" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
+        <geom name="front_right_upper_leg_geom" size="0.0589267 0.0974216" pos="0 0 -0.0974216" type="capsule" rgba="0.35 0.55 0.8 1"/>
+        <site name="front_right_upper_leg_site" pos="0 0 -0.0974216"/>
+        <body name="front_right_lower_leg" pos="0 0 -0.194843">
+          <joint name="front_right_lower_leg_jx" stiffness="436.349" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
+          <joint name="front_right_lower_leg_jy" stiffness="436.349" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
+          <joint name="front_right_lower_leg_jz" stiffness="436.349" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
+          <geom name="front_right_lower_leg_geom" size="0.0589267 0.0752482" pos="0 0 -0.0752482" type="capsule" rgba="0.25 0.4 0.65 1"/>
+          <site name="front_right_lower_leg_site" pos="0 0 -0.0752482"/>
         </body>
       </body>
-      <body name="back_left_upper_leg" pos="-0.912137 0.189972 -0.244634">
-        <joint name="back_left_upper_leg_jx" stiffness="1802.38" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
-        <joint name="back_left_upper_leg_jy" stiffness="1802.38" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
-        <joint name="back_left_upper_leg_jz" stiffness="1802.38" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
-        <geom name="back_left_upper_leg_geom" size="0.119762 0.0982089" pos="0 0 -0.0982089" type="capsule" rgba="0.35 0.55 0.8 1"/>
-        <site name="back_left_upper_leg_site" pos="0 0 -0.0982089"/>
-        <body name="back_left_lower_leg" pos="0 0 -0.196418">
-          <joint name="back_left_lower_leg_jx" stiffness="1802.38" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
-          <joint name="back_left_lower_leg_jy" stiffness="1802.38" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
-          <joint name="back_left_lower_leg_jz" stiffness="1802.38" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
-          <geom name="back_left_lower_leg_geom" size="0.119762 0.0686616" pos="0 0 -0.0686616" type="capsule" rgba="0.25 0.4 0.65 1"/>
-          <site name="back_left_lower_leg_site" pos="0 0 -0.0686616"/>
+      <body name="back_left_upper_leg" pos="-0.414394 0.194367 -0.194566">
+        <joint name="back_left_upper_leg_jx" stiffness="817.382" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
+        <joint name="back_left_upper_leg_jy" stiffness="817.382" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
+        <joint name="back_left_upper_leg_jz" stiffness="817.382" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
+        <geom name="back_left_upper_leg_geom" size="0.0806506 0.11646" pos="0 0 -0.11646" type="capsule" rgba="0.35 0.55 0.8 1"/>
+        <site name="back_left_upper_leg_site" pos="0 0 -0.11646"/>
+        <body name="back_left_lower_leg" pos="0 0 -0.232919">
+          <joint name="back_left_lower_leg_jx" stiffness="817.382" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
+          <joint name="back_left_lower_leg_jy" stiffness="817.382" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
+          <joint name="back_left_lower_leg_jz" stiffness="817.382" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
+          <geom name="back_left_lower_leg_geom" size="0.0806506 0.0292733" pos="0 0 -0.0292733" type="capsule" rgba="0.25 0.4 0.65 1"/>
+          <site name="back_left_lower_leg_site" pos="0 0 -0.0292733"/>
         </body>
       </body>
-      <body name="back_right_upper_leg" pos="-0.912137 -0.189972 -0.244634">
-        <joint name="back_right_upper_leg_jx" stiffness="1802.38" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
-        <joint name="back_right_upper_leg_jy" stiffness="1802.38" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
-        <joint name="back_right_upper_leg_jz" stiffness="1802.38" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
-        <geom name="back_right_upper_leg_geom" size="0.119762 0.0982089" pos="0 0 -0.0982089" type="capsule" rgba="0.35 0.55 0.8 1"/>
-        <site name="back_right_upper_leg_site" pos="0 0 -0.0982089"/>
-        <body name="back_right_lower_leg" pos="0 0 -0.196418">
-          <joint name="back_right_lower_leg_jx" stiffness="1802.38" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
-          <joint name="back_right_lower_leg_jy" stiffness="1802.38" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
-          <joint name="back_right_lower_leg_jz" stiffness="1802.38" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
-          <geom name="back_right_lower_leg_geom" size="0.119762 0.0686616" pos="0 0 -0.0686616" type="capsule" rgba="0.25 0.4 0.65 1"/>
-          <site name="back_right_lower_leg_site" pos="0 0 -0.0686616"/>
+      <body name="back_right_upper_leg" pos="-0.414394 -0.194367 -0.194566">
+        <joint name="back_right_upper_leg_jx" stiffness="817.382" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
+        <joint name="back_right_upper_leg_jy" stiffness="817.382" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
+        <joint name="back_right_upper_leg_jz" stiffness="817.382" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
+        <geom name="back_right_upper_leg_geom" size="0.0806506 0.11646" pos="0 0 -0.11646" type="capsule" rgba="0.35 0.55 0.8 1"/>
+        <site name="back_right_upper_leg_site" pos="0 0 -0.11646"/>
+        <body name="back_right_lower_leg" pos="0 0 -0.232919">
+          <joint name="back_right_lower_leg_jx" stiffness="817.382" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
+          <joint name="back_right_lower_leg_jy" stiffness="817.382" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
+          <joint name="back_right_lower_leg_jz" stiffness="817.382" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
+          <geom name="back_right_lower_leg_geom" size="0.0806506 0.0292733" pos="0 0 -0.0292733" type="capsule" rgba="0.25 0.4 0.65 1"/>
+          <site name="back_right_lower_leg_site" pos="0 0 -0.0292733"/>
         </body>
       </body>
     </body>
   </worldbody>
 
   <actuator>
-    <general name="neck_jx_act" joint="neck_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-303.914 303.914" biastype="affine" gainprm="848.689" biasprm="0 -2431.31 -24.3131"/>
-    <general name="neck_jy_act" joint="neck_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-303.914 303.914" biastype="affine" gainprm="1909.55" biasprm="0 -2431.31 -24.3131"/>
-    <general name="neck_jz_act" joint="neck_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-303.914 303.914" biastype="affine" gainprm="1909.55" biasprm="0 -2431.31 -24.3131"/>
-    <general name="head_jx_act" joint="head_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-4.98123 4.98123" biastype="affine" gainprm="13.9102" biasprm="0 -39.8498 -0.398498"/>
-    <general name="head_jy_act" joint="head_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-4.98123 4.98123" biastype="affine" gainprm="20.8653" biasprm="0 -39.8498 -0.398498"/>
-    <general name="head_jz_act" joint="head_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-4.98123 4.98123" biastype="affine" gainprm="20.8653" biasprm="0 -39.8498 -0.398498"/>
-    <general name="tail_jx_act" joint="tail_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-221.021 221.021" biastype="affine" gainprm="925.812" biasprm="0 -1768.17 -17.6817"/>
-    <general name="tail_jy_act" joint="tail_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-221.021 221.021" biastype="affine" gainprm="1388.72" biasprm="0 -1768.17 -17.6817"/>
-    <general name="tail_jz_act" joint="tail_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-221.021 221.021" biastype="affine" gainprm="1388.72" biasprm="0 -1768.17 -17.6817"/>
-    <general name="front_left_upper_leg_jx_act" joint="front_left_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-56.2706 56.2706" biastype="affine" gainprm="235.706" biasprm="0 -450.165 -4.50165"/>
-    <general name="front_left_upper_leg_jy_act" joint="front_left_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-56.2706 56.2706" biastype="affine" gainprm="471.411" biasprm="0 -450.165 -4.50165"/>
-    <general name="front_left_upper_leg_jz_act" joint="front_left_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-56.2706 56.2706" biastype="affine" gainprm="235.706" biasprm="0 -450.165 -4.50165"/>
-    <general name="front_left_lower_leg_jx_act" joint="front_left_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-56.2706 56.2706" biastype="affine" gainprm="117.853" biasprm="0 -450.165 -4.50165"/>
-    <general name="front_left_lower_leg_jy_act" joint="front_left_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-56.2706 56.2706" biastype="affine" gainprm="589.264" biasprm="0 -450.165 -4.50165"/>
-    <general name="front_left_lower_leg_jz_act" joint="front_left_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-56.2706 56.2706" biastype="affine" gainprm="117.853" biasprm="0 -450.165 -4.50165"/>
-    <general name="front_right_upper_leg_jx_act" joint="front_right_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-56.2706 56.2706" biastype="affine" gainprm="235.706" biasprm="0 -450.165 -4.50165"/>
-    <general name="front_right_upper_leg_jy_act" joint="front_right_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-56.2706 56.2706" biastype="affine" gainprm="471.411" biasprm="0 -450.165 -4.50165"/>
-    <general name="front_right_upper_leg_jz_act" joint="front_right_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-56.2706 56.2706" biastype="affine" gainprm="235.706" biasprm="0 -450.165 -4.50165"/>
-    <general name="front_right_lower_leg_jx_act" joint="front_right_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-56.2706 56.2706" biastype="affine" gainprm="117.853" biasprm="0 -450.165 -4.50165"/>
-    <general name="front_right_lower_leg_jy_act" joint="front_right_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-56.2706 56.2706" biastype="affine" gainprm="589.264" biasprm="0 -450.165 -4.50165"/>
-    <general name="front_right_lower_leg_jz_act" joint="front_right_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-56.2706 56.2706" biastype="affine" gainprm="117.853" biasprm="0 -450.165 -4.50165"/>
-    <general name="back_left_upper_leg_jx_act" joint="back_left_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-225.298 225.298" biastype="affine" gainprm="943.724" biasprm="0 -1802.38 -18.0238"/>
-    <general name="back_left_upper_leg_jy_act" joint="back_left_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-225.298 225.298" biastype="affine" gainprm="1887.45" biasprm="0 -1802.38 -18.0238"/>
-    <general name="back_left_upper_leg_jz_act" joint="back_left_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-225.298 225.298" biastype="affine" gainprm="943.724" biasprm="0 -1802.38 -18.0238"/>
-    <general name="back_left_lower_leg_jx_act" joint="back_left_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-225.298 225.298" biastype="affine" gainprm="471.862" biasprm="0 -1802.38 -18.0238"/>
-    <general name="back_left_lower_leg_jy_act" joint="back_left_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-225.298 225.298" biastype="affine" gainprm="2359.31" biasprm="0 -1802.38 -18.0238"/>
-    <general name="back_left_lower_leg_jz_act" joint="back_left_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-225.298 225.298" biastype="affine" gainprm="471.862" biasprm="0 -1802.38 -18.0238"/>
-    <general name="back_right_upper_leg_jx_act" joint="back_right_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-225.298 225.298" biastype="affine" gainprm="943.724" biasprm="0 -1802.38 -18.0238"/>
-    <general name="back_right_upper_leg_jy_act" joint="back_right_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-225.298 225.298" biastype="affine" gainprm="1887.45" biasprm="0 -1802.38 -18.0238"/>
-    <general name="back_right_upper_leg_jz_act" joint="back_right_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-225.298 225.298" biastype="affine" gainprm="943.724" biasprm="0 -1802.38 -18.0238"/>
-    <general name="back_right_lower_leg_jx_act" joint="back_right_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-225.298 225.298" biastype="affine" gainprm="471.862" biasprm="0 -1802.38 -18.0238"/>
-    <general name="back_right_lower_leg_jy_act" joint="back_right_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-225.298 225.298" biastype="affine" gainprm="2359.31" biasprm="0 -1802.38 -18.0238"/>
-    <general name="back_right_lower_leg_jz_act" joint="back_right_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-225.298 225.298" biastype="affine" gainprm="471.862" biasprm="0 -1802.38 -18.0238"/>
+    <general name="neck_jx_act" joint="neck_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-107.504 107.504" biastype="affine" gainprm="300.208" biasprm="0 -860.031 -8.60031"/>
+    <general name="neck_jy_act" joint="neck_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-107.504 107.504" biastype="affine" gainprm="675.467" biasprm="0 -860.031 -8.60031"/>
+    <general name="neck_jz_act" joint="neck_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-107.504 107.504" biastype="affine" gainprm="675.467" biasprm="0 -860.031 -8.60031"/>
+    <general name="head_jx_act" joint="head_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-95.1626 95.1626" biastype="affine" gainprm="265.744" biasprm="0 -761.301 -7.61301"/>
+    <general name="head_jy_act" joint="head_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-95.1626 95.1626" biastype="affine" gainprm="398.616" biasprm="0 -761.301 -7.61301"/>
+    <general name="head_jz_act" joint="head_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-95.1626 95.1626" biastype="affine" gainprm="398.616" biasprm="0 -761.301 -7.61301"/>
+    <general name="tail_jx_act" joint="tail_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-3.3182 3.3182" biastype="affine" gainprm="13.8992" biasprm="0 -26.5456 -0.265456"/>
+    <general name="tail_jy_act" joint="tail_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-3.3182 3.3182" biastype="affine" gainprm="20.8489" biasprm="0 -26.5456 -0.265456"/>
+    <general name="tail_jz_act" joint="tail_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-3.3182 3.3182" biastype="affine" gainprm="20.8489" biasprm="0 -26.5456 -0.265456"/>
+    <general name="front_left_upper_leg_jx_act" joint="front_left_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-54.5437 54.5437" biastype="affine" gainprm="228.472" biasprm="0 -436.349 -4.36349"/>
+    <general name="front_left_upper_leg_jy_act" joint="front_left_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-54.5437 54.5437" biastype="affine" gainprm="456.944" biasprm="0 -436.349 -4.36349"/>
+    <general name="front_left_upper_leg_jz_act" joint="front_left_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-54.5437 54.5437" biastype="affine" gainprm="228.472" biasprm="0 -436.349 -4.36349"/>
+    <general name="front_left_lower_leg_jx_act" joint="front_left_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-54.5437 54.5437" biastype="affine" gainprm="114.236" biasprm="0 -436.349 -4.36349"/>
+    <general name="front_left_lower_leg_jy_act" joint="front_left_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-54.5437 54.5437" biastype="affine" gainprm="571.18" biasprm="0 -436.349 -4.36349"/>
+    <general name="front_left_lower_leg_jz_act" joint="front_left_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-54.5437 54.5437" biastype="affine" gainprm="114.236" biasprm="0 -436.349 -4.36349"/>
+    <general name="front_right_upper_leg_jx_act" joint="front_right_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-54.5437 54.5437" biastype="affine" gainprm="228.472" biasprm="0 -436.349 -4.36349"/>
+    <general name="front_right_upper_leg_jy_act" joint="front_right_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-54.5437 54.5437" biastype="affine" gainprm="456.944" biasprm="0 -436.349 -4.36349"/>
+    <general name="front_right_upper_leg_jz_act" joint="front_right_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-54.5437 54.5437" biastype="affine" gainprm="228.472" biasprm="0 -436.349 -4.36349"/>
+    <general name="front_right_lower_leg_jx_act" joint="front_right_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-54.5437 54.5437" biastype="affine" gainprm="114.236" biasprm="0 -436.349 -4.36349"/>
+    <general name="front_right_lower_leg_jy_act" joint="front_right_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-54.5437 54.5437" biastype="affine" gainprm="571.18" biasprm="0 -436.349 -4.36349"/>
+    <general name="front_right_lower_leg_jz_act" joint="front_right_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-54.5437 54.5437" biastype="affine" gainprm="114.236" biasprm="0 -436.349 -4.36349"/>
+    <general name="back_left_upper_leg_jx_act" joint="back_left_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-102.173 102.173" biastype="affine" gainprm="427.98" biasprm="0 -817.382 -8.17382"/>
+    <general name="back_left_upper_leg_jy_act" joint="back_left_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-102.173 102.173" biastype="affine" gainprm="855.96" biasprm="0 -817.382 -8.17382"/>
+    <general name="back_left_upper_leg_jz_act" joint="back_left_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-102.173 102.173" biastype="affine" gainprm="427.98" biasprm="0 -817.382 -8.17382"/>
+    <general name="back_left_lower_leg_jx_act" joint="back_left_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-102.173 102.173" biastype="affine" gainprm="213.99" biasprm="0 -817.382 -8.17382"/>
+    <general name="back_left_lower_leg_jy_act" joint="back_left_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-102.173 102.173" biastype="affine" gainprm="1069.95" biasprm="0 -817.382 -8.17382"/>
+    <general name="back_left_lower_leg_jz_act" joint="back_left_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-102.173 102.173" biastype="affine" gainprm="213.99" biasprm="0 -817.382 -8.17382"/>
+    <general name="back_right_upper_leg_jx_act" joint="back_right_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-102.173 102.173" biastype="affine" gainprm="427.98" biasprm="0 -817.382 -8.17382"/>
+    <general name="back_right_upper_leg_jy_act" joint="back_right_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-102.173 102.173" biastype="affine" gainprm="855.96" biasprm="0 -817.382 -8.17382"/>
+    <general name="back_right_upper_leg_jz_act" joint="back_right_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-102.173 102.173" biastype="affine" gainprm="427.98" biasprm="0 -817.382 -8.17382"/>
+    <general name="back_right_lower_leg_jx_act" joint="back_right_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-102.173 102.173" biastype="affine" gainprm="213.99" biasprm="0 -817.382 -8.17382"/>
+    <general name="back_right_lower_leg_jy_act" joint="back_right_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-102.173 102.173" biastype="affine" gainprm="1069.95" biasprm="0 -817.382 -8.17382"/>
+    <general name="back_right_lower_leg_jz_act" joint="back_right_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-102.173 102.173" biastype="affine" gainprm="213.99" biasprm="0 -817.382 -8.17382"/>
   </actuator>
 
   <sensor>

@@ -27,126 +27,126 @@
       <geom name="goal_disc" size="6 0.005" pos="0 0 0.005" type="cylinder" contype="0" conaffinity="0" rgba="0.2 0.8 0.3 0.25"/>
       <geom name="goal_pole" size="0.08 1" pos="0 0 1" type="cylinder" contype="0" conaffinity="0" rgba="0.95 0.75 0.1 1"/>
     </body>
-    <body name="torso" pos="0 0 1.33821">
+    <body name="torso" pos="0 0 1.09102">
       <joint name="root" type="free"/>
-      <geom name="torso_geom" size="0.2351 0.248754" quat="0.707107 0 -0.707107 0" type="capsule" rgba="0.85 0.45 0.25 1"/>
+      <geom name="torso_geom" size="0.244494 0.975686" quat="0.707107 0 -0.707107 0" type="capsule" rgba="0.85 0.45 0.25 1"/>
       <site name="torso_site"/>
       <camera name="track" quat="0.798105 0.584758 -0.0858242 -0.117137" pos="-1.5 -5 1.8" mode="trackcom"/>
       <camera name="side" quat="0.741453 0.671005 0 0" pos="0.3 -4.2 0.4" mode="trackcom"/>
-      <body name="neck" pos="0.483262 0 0.234507">
-        <joint name="neck_jx" stiffness="1171.28" range="-0.349066 0.349066" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
-        <joint name="neck_jy" stiffness="1171.28" range="-0.785398 0.785398" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
-        <joint name="neck_jz" stiffness="1171.28" range="-0.785398 0.785398" armature="0.1" damping="1" limited="true"/>
-        <geom name="neck_geom" size="0.0965439 0.379826" pos="0.268577 0 0.268577" quat="0.382683 0 -0.92388 0" type="capsule" rgba="0.9 0.6 0.3 1"/>
-        <site name="neck_site" pos="0.268577 0 0.268577"/>
-        <body name="head" pos="0.687295 0 0.687295">
-          <joint name="head_jx" stiffness="1684.71" range="-0.349066 0.349066" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
-          <joint name="head_jy" stiffness="1684.71" range="-0.523599 0.523599" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
-          <joint name="head_jz" stiffness="1684.71" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
-          <geom name="head_geom" size="0.115786 0.047345" pos="0.047345 0 0" quat="0.707107 0 -0.707107 0" type="capsule" rgba="0.95 0.7 0.35 1"/>
-          <site name="head_site" pos="0.047345 0 0"/>
+      <body name="neck" pos="1.24653 0 0.270844">
+        <joint name="neck_jx" stiffness="2411.81" range="-0.349066 0.349066" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
+        <joint name="neck_jy" stiffness="2411.81" range="-0.785398 0.785398" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
+        <joint name="neck_jz" stiffness="2411.81" range="-0.785398 0.785398" armature="0.1" damping="1" limited="true"/>
+        <geom name="neck_geom" size="0.138537 0.28263" pos="0.199849 0 0.199849" quat="0.382683 0 -0.92388 0" type="capsule" rgba="0.9 0.6 0.3 1"/>
+        <site name="neck_site" pos="0.199849 0 0.199849"/>
+        <body name="head" pos="0.548329 0 0.548329">
+          <joint name="head_jx" stiffness="645.254" range="-0.349066 0.349066" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
+          <joint name="head_jy" stiffness="645.254" range="-0.523599 0.523599" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
+          <joint name="head_jz" stiffness="645.254" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
+          <geom name="head_geom" size="0.0716573 0.3" pos="0.3 0 0" quat="0.707107 0 -0.707107 0" type="capsule" rgba="0.95 0.7 0.35 1"/>
+          <site name="head_site" pos="0.3 0 0"/>
         </body>
       </body>
-      <body name="tail" pos="-0.513732 0 0.0964442">
-        <joint name="tail_jx" stiffness="276.225" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
-        <joint name="tail_jy" stiffness="276.225" range="-0.785398 0.785398" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
-        <joint name="tail_jz" stiffness="276.225" range="-0.785398 0.785398" armature="0.1" damping="1" limited="true"/>
-        <geom name="tail_geom" size="0.0468842 0.266774" pos="-0.250685 0 0.0912419" quat="0.573576 0 0.819152 0" type="capsule" rgba="0.7 0.4 0.3 1"/>
-        <site name="tail_site" pos="-0.250685 0 0.0912419"/>
+      <body name="tail" pos="-1.23806 0 0.0954975">
+        <joint name="tail_jx" stiffness="151.501" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
+        <joint name="tail_jy" stiffness="151.501" range="-0.785398 0.785398" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
+        <joint name="tail_jz" stiffness="151.501" range="-0.785398 0.785398" armature="0.1" damping="1" limited="true"/>
+        <geom name="tail_geom" size="0.0347219 0.0530405" pos="-0.0498418 0 0.0181409" quat="0.573576 0 0.819152 0" type="capsule" rgba="0.7 0.4 0.3 1"/>
+        <site name="tail_site" pos="-0.0498418 0 0.0181409"/>
       </body>
-      <body name="front_left_upper_leg" pos="0.248754 0.2351 -0.246304">
-        <joint name="front_left_upper_leg_jx" stiffness="1395.91" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
-        <joint name="front_left_upper_leg_jy" stiffness="1395.91" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
-        <joint name="front_left_upper_leg_jz" stiffness="1395.91" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
-        <geom name="front_left_upper_leg_geom" size="0.105396 0.174526" pos="0 0 -0.174526" type="capsule" rgba="0.35 0.55 0.8 1"/>
-        <site name="front_left_upper_leg_site" pos="0 0 -0.174526"/>
-        <body name="front_left_lower_leg" pos="0 0 -0.349052">
-          <joint name="front_left_lower_leg_jx" stiffness="1395.91" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
-          <joint name="front_left_lower_leg_jy" stiffness="1395.91" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
-          <joint name="front_left_lower_leg_jz" stiffness="1395.91" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
-          <geom name="front_left_lower_leg_geom" size="0.105396 0.31873" pos="0 0 -0.31873" type="capsule" rgba="0.25 0.4 0.65 1"/>
-          <site name="front_left_lower_leg_site" pos="0 0 -0.31873"/>
+      <body name="front_left_upper_leg" pos="0.975686 0.244494 -0.326395">
+        <joint name="front_left_upper_leg_jx" stiffness="3351.8" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
+        <joint name="front_left_upper_leg_jy" stiffness="3351.8" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
+        <joint name="front_left_upper_leg_jz" stiffness="3351.8" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
+        <geom name="front_left_upper_leg_geom" size="0.163318 0.20198" pos="0 0 -0.20198" type="capsule" rgba="0.35 0.55 0.8 1"/>
+        <site name="front_left_upper_leg_site" pos="0 0 -0.20198"/>
+        <body name="front_left_lower_leg" pos="0 0 -0.40396">
+          <joint name="front_left_lower_leg_jx" stiffness="3351.8" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
+          <joint name="front_left_lower_leg_jy" stiffness="3351.8" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
+          <joint name="front_left_lower_leg_jz" stiffness="3351.8" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
+          <geom name="front_left_lower_leg_geom" size="0.163318 0.0986714" pos="0 0 -0.0986714" type="capsule" rgba="0.25 0.4 0.65 1"/>
+          <site name="front_left_lower_leg_site" pos="0 0 -0.0986714"/>
         </body>
       </body>
-      <body name="front_right_upper_leg" pos="0.248754 -0.2351 -0.246304">
-        <joint name="front_right_upper_leg_jx" stiffness="1395.91" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
-        <joint name="front_right_upper_leg_jy" stiffness="1395.91" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
-        <joint name="front_right_upper_leg_jz" stiffness="1395.91" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
-        <geom name="front_right_upper_leg_geom" size="0.105396 0.174526" pos="0 0 -0.174526" type="capsule" rgba="0.35 0.55 0.8 1"/>
-        <site name="front_right_upper_leg_site" pos="0 0 -0.174526"/>
-        <body name="front_right_lower_leg" pos="0 0 -0.349052">
-          <joint name="front_right_lower_leg_jx" stiffness="1395.91" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
-          <joint name="front_right_lower_leg_jy" stiffness="1395.91" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
-          <joint name="front_right_lower_leg_jz" stiffness="1395.91" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
-          <geom name="front_right_lower_leg_geom" size="0.105396 0.31873" pos="0 0 -0.31873" type="capsule" rgba="0.25 0.4 0.65 1"/>
-          <site name="front_right_lower_leg_site" pos="0 0 -0.31873"/>
+      <body name="front_right_upper_leg" pos="0.975686 -0.244494 -0.326395">
+        <joint name="front_right_upper_leg_jx" stiffness="3351.8" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
+        <joint name="front_right_upper_leg_jy" stiffness="3351.8" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
+        <joint name="front_right_upper_leg_jz" stiffness="3351.8" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
+        <geom name="front_right_upper_leg_geom" size="0.163318 0.20198" pos="0 0 -0.20198" type="capsule" rgba="0.35 0.55 0.8 1"/>
+        <site name="front_right_upper_leg_site" pos="0 0 -0.20198"/>
+        <body name="front_right_lower_leg" pos="0 0 -0.40396">
+          <joint name="front_right_lower_leg_jx" stiffness="3351.8" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
+          <joint name="front_right_lower_leg_jy" stiffness="3351.8" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
+          <joint name="front_right_lower_leg_jz" stiffness="3351.8" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
+          <geom name="front_right_lower_leg_geom" size="0.163318 0.0986714" pos="0 0 -0.0986714" type="capsule" rgba="0.25 0.4 0.65 1"/>
+          <site name="front_right_lower_leg_site" pos="0 0 -0.0986714"/>
         </body>
       </body>
-      <body name="back_left_upper_leg" pos="-0.248754 0.2351 -0.165795">
-        <joint name="back_left_upper_leg_jx" stiffness="347.425" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
-        <joint name="back_left_upper_leg_jy" stiffness="347.425" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
-        <joint name="back_left_upper_leg_jz" stiffness="347.425" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
-        <geom name="back_left_upper_leg_geom" size="0.0525806 0.243923" pos="0 0 -0.243923" type="capsule" rgba="0.35 0.55 0.8 1"/>
-        <site name="back_left_upper_leg_site" pos="0 0 -0.243923"/>
-        <body name="back_left_lower_leg" pos="0 0 -0.487845">
-          <joint name="back_left_lower_leg_jx" stiffness="347.425" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
-          <joint name="back_left_lower_leg_jy" stiffness="347.425" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
-          <joint name="back_left_lower_leg_jz" stiffness="347.425" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
-          <geom name="back_left_lower_leg_geom" size="0.0525806 0.315995" pos="0 0 -0.315995" type="capsule" rgba="0.25 0.4 0.65 1"/>
-          <site name="back_left_lower_leg_site" pos="0 0 -0.315995"/>
+      <body name="back_left_upper_leg" pos="-0.975686 0.244494 -0.281851">
+        <joint name="back_left_upper_leg_jx" stiffness="2079" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
+        <joint name="back_left_upper_leg_jy" stiffness="2079" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
+        <joint name="back_left_upper_leg_jz" stiffness="2079" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
+        <geom name="back_left_upper_leg_geom" size="0.128624 0.117231" pos="0 0 -0.117231" type="capsule" rgba="0.35 0.55 0.8 1"/>
+        <site name="back_left_upper_leg_site" pos="0 0 -0.117231"/>
+        <body name="back_left_lower_leg" pos="0 0 -0.234462">
+          <joint name="back_left_lower_leg_jx" stiffness="2079" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
+          <joint name="back_left_lower_leg_jy" stiffness="2079" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
+          <joint name="back_left_lower_leg_jz" stiffness="2079" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
+          <geom name="back_left_lower_leg_geom" size="0.128624 0.223039" pos="0 0 -0.223039" type="capsule" rgba="0.25 0.4 0.65 1"/>
+          <site name="back_left_lower_leg_site" pos="0 0 -0.223039"/>
         </body>
       </body>
-      <body name="back_right_upper_leg" pos="-0.248754 -0.2351 -0.165795">
-        <joint name="back_right_upper_leg_jx" stiffness="347.425" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
-        <joint name="back_right_upper_leg_jy" stiffness="347.425" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
-        <joint name="back_right_upper_leg_jz" stiffness="347.425" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
-        <geom name="back_right_upper_leg_geom" size="0.0525806 0.243923" pos="0 0 -0.243923" type="capsule" rgba="0.35 0.55 0.8 1"/>
-        <site name="back_right_upper_leg_site" pos="0 0 -0.243923"/>
-        <body name="back_right_lower_leg" pos="0 0 -0.487845">
-          <joint name="back_right_lower_leg_jx" stiffness="347.425" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
-          <joint name="back_right_lower_leg_jy" stiffness="347.425" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
-          <joint name="back_right_lower_leg_jz" stiffness="347.425" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
-          <geom name="back_right_lower_leg_geom" size="0.0525806 0.315995" pos="0 0 -0.315995" type="capsule" rgba="0.25 0.4 0.65 1"/>
-          <site name="back_right_lower_leg_site" pos="0 0 -0.315995"/>
+      <body name="back_right_upper_leg" pos="-0.975686 -0.244494 -0.281851">
+        <joint name="back_right_upper_leg_jx" stiffness="2079" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
+        <joint name="back_right_upper_leg_jy" stiffness="2079" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
+        <joint name="back_right_upper_leg_jz" stiffness="2079" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
+        <geom name="back_right_upper_leg_geom" size="0.128624 0.117231" pos="0 0 -0.117231" type="capsule" rgba="0.35 0.55 0.8 1"/>
+        <site name="back_right_upper_leg_site" pos="0 0 -0.117231"/>
+        <body name="back_right_lower_leg" pos="0 0 -0.234462">
+          <joint name="back_right_lower_leg_jx" stiffness="2079" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
+          <joint name="back_right_lower_leg_jy" stiffness="2079" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
+          <joint name="back_right_lower_leg_jz" stiffness="2079" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
+          <geom name="back_right_lower_leg_geom" size="0.128624 0.223039" pos="0 0 -0.223039" type="capsule" rgba="0.25 0.4 0.65 1"/>
+          <site name="back_right_lower_leg_site" pos="0 0 -0.223039"/>
         </body>
       </body>
     </body>
   </worldbody>
 
   <actuator>
-    <general name="neck_jx_act" joint="neck_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-146.41 146.41" biastype="affine" gainprm="408.853" biasprm="0 -1171.28 -11.7128"/>
-    <general name="neck_jy_act" joint="neck_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-146.41 146.41" biastype="affine" gainprm="919.919" biasprm="0 -1171.28 -11.7128"/>
-    <general name="neck_jz_act" joint="neck_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-146.41 146.41" biastype="affine" gainprm="919.919" biasprm="0 -1171.28 -11.7128"/>
-    <general name="head_jx_act" joint="head_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-210.589 210.589" biastype="affine" gainprm="588.075" biasprm="0 -1684.71 -16.8471"/>
-    <general name="head_jy_act" joint="head_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-210.589 210.589" biastype="affine" gainprm="882.113" biasprm="0 -1684.71 -16.8471"/>
-    <general name="head_jz_act" joint="head_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-210.589 210.589" biastype="affine" gainprm="882.113" biasprm="0 -1684.71 -16.8471"/>
-    <general name="tail_jx_act" joint="tail_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-34.5281 34.5281" biastype="affine" gainprm="144.631" biasprm="0 -276.225 -2.76225"/>
-    <general name="tail_jy_act" joint="tail_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-34.5281 34.5281" biastype="affine" gainprm="216.947" biasprm="0 -276.225 -2.76225"/>
-    <general name="tail_jz_act" joint="tail_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-34.5281 34.5281" biastype="affine" gainprm="216.947" biasprm="0 -276.225 -2.76225"/>
-    <general name="front_left_upper_leg_jx_act" joint="front_left_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-174.489 174.489" biastype="affine" gainprm="730.899" biasprm="0 -1395.91 -13.9591"/>
-    <general name="front_left_upper_leg_jy_act" joint="front_left_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-174.489 174.489" biastype="affine" gainprm="1461.8" biasprm="0 -1395.91 -13.9591"/>
-    <general name="front_left_upper_leg_jz_act" joint="front_left_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-174.489 174.489" biastype="affine" gainprm="730.899" biasprm="0 -1395.91 -13.9591"/>
-    <general name="front_left_lower_leg_jx_act" joint="front_left_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-174.489 174.489" biastype="affine" gainprm="365.449" biasprm="0 -1395.91 -13.9591"/>
-    <general name="front_left_lower_leg_jy_act" joint="front_left_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-174.489 174.489" biastype="affine" gainprm="1827.25" biasprm="0 -1395.91 -13.9591"/>
-    <general name="front_left_lower_leg_jz_act" joint="front_left_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-174.489 174.489" biastype="affine" gainprm="365.449" biasprm="0 -1395.91 -13.9591"/>
-    <general name="front_right_upper_leg_jx_act" joint="front_right_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-174.489 174.489" biastype="affine" gainprm="730.899" biasprm="0 -1395.91 -13.9591"/>
-    <general name="front_right_upper_leg_jy_act" joint="front_right_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-174.489 174.489" biastype="affine" gainprm="1461.8" biasprm="0 -1395.91 -13.9591"/>
-    <general name="front_right_upper_leg_jz_act" joint="front_right_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-174.489 174.489" biastype="affine" gainprm="730.899" biasprm="0 -1395.91 -13.9591"/>
-    <general name="front_right_lower_leg_jx_act" joint="front_right_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-174.489 174.489" biastype="affine" gainprm="365.449" biasprm="0 -1395.91 -13.9591"/>
-    <general name="front_right_lower_leg_jy_act" joint="front_right_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-174.489 174.489" biastype="affine" gainprm="1827.25" biasprm="0 -1395.91 -13.9591"/>
-    <general name="front_right_lower_leg_jz_act" joint="front_right_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-174.489 174.489" biastype="affine" gainprm="365.449" biasprm="0 -1395.91 -13.9591"/>
-    <general name="back_left_upper_leg_jx_act" joint="back_left_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-43.4281 43.4281" biastype="affine" gainprm="181.911" biasprm="0 -347.425 -3.47425"/>
-    <general name="back_left_upper_leg_jy_act" joint="back_left_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-43.4281 43.4281" biastype="affine" gainprm="363.823" biasprm="0 -347.425 -3.47425"/>
-    <general name="back_left_upper_leg_jz_act" joint="back_left_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-43.4281 43.4281" biastype="affine" gainprm="181.911" biasprm="0 -347.425 -3.47425"/>
-    <general name="back_left_lower_leg_jx_act" joint="back_left_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-43.4281 43.4281" biastype="affine" gainprm="90.9557" biasprm="0 -347.425 -3.47425"/>
-    <general name="back_left_lower_leg_jy_act" joint="back_left_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-43.4281 43.4281" biastype="affine" gainprm="454.778" biasprm="0 -347.425 -3.47425"/>
-    <general name="back_left_lower_leg_jz_act" joint="back_left_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-43.4281 43.4281" biastype="affine" gainprm="90.9557" biasprm="0 -347.425 -3.47425"/>
-    <general name="back_right_upper_leg_jx_act" joint="back_right_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-43.4281 43.4281" biastype="affine" gainprm="181.911" biasprm="0 -347.425 -3.47425"/>
-    <general name="back_right_upper_leg_jy_act" joint="back_right_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-43.4281 43.4281" biastype="affine" gainprm="363.823" biasprm="0 -347.425 -3.47425"/>
-    <general name="back_right_upper_leg_jz_act" joint="back_right_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-43.4281 43.4281" biastype="affine" gainprm="181.911" biasprm="0 -347.425 -3.47425"/>
-    <general name="back_right_lower_leg_jx_act" joint="back_right_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-43.4281 43.4281" biastype="affine" gainprm="90.9557" biasprm="0 -347.425 -3.47425"/>
-    <general name="back_right_lower_leg_jy_act" joint="back_right_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-43.4281 43.4281" biastype="affine" gainprm="454.778" biasprm="0 -347.425 -3.47425"/>
-    <general name="back_right_lower_leg_jz_act" joint="back_right_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-43.4281 43.4281" biastype="affine" gainprm="90.9557" biasprm="0 -347.425 -3.47425"/>
+    <general name="neck_jx_act" joint="neck_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-301.476 301.476" biastype="affine" gainprm="841.88" biasprm="0 -2411.81 -24.1181"/>
+    <general name="neck_jy_act" joint="neck_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-301.476 301.476" biastype="affine" gainprm="1894.23" biasprm="0 -2411.81 -24.1181"/>
+    <general name="neck_jz_act" joint="neck_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-301.476 301.476" biastype="affine" gainprm="1894.23" biasprm="0 -2411.81 -24.1181"/>
+    <general name="head_jx_act" joint="head_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-80.6568 80.6568" biastype="affine" gainprm="225.236" biasprm="0 -645.254 -6.45254"/>
+    <general name="head_jy_act" joint="head_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-80.6568 80.6568" biastype="affine" gainprm="337.854" biasprm="0 -645.254 -6.45254"/>
+    <general name="head_jz_act" joint="head_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-80.6568 80.6568" biastype="affine" gainprm="337.854" biasprm="0 -645.254 -6.45254"/>
+    <general name="tail_jx_act" joint="tail_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-18.9377 18.9377" biastype="affine" gainprm="79.3259" biasprm="0 -151.501 -1.51501"/>
+    <general name="tail_jy_act" joint="tail_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-18.9377 18.9377" biastype="affine" gainprm="118.989" biasprm="0 -151.501 -1.51501"/>
+    <general name="tail_jz_act" joint="tail_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-18.9377 18.9377" biastype="affine" gainprm="118.989" biasprm="0 -151.501 -1.51501"/>
+    <general name="front_left_upper_leg_jx_act" joint="front_left_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-418.976 418.976" biastype="affine" gainprm="1755" biasprm="0 -3351.8 -33.518"/>
+    <general name="front_left_upper_leg_jy_act" joint="front_left_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-418.976 418.976" biastype="affine" gainprm="3510" biasprm="0 -3351.8 -33.518"/>
+    <general name="front_left_upper_leg_jz_act" joint="front_left_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-418.976 418.976" biastype="affine" gainprm="1755" biasprm="0 -3351.8 -33.518"/>
+    <general name="front_left_lower_leg_jx_act" joint="front_left_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-418.976 418.976" biastype="affine" gainprm="877.5" biasprm="0 -3351.8 -33.518"/>
+    <general name="front_left_lower_leg_jy_act" joint="front_left_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-418.976 418.976" biastype="affine" gainprm="4387.5" biasprm="0 -3351.8 -33.518"/>
+    <general name="front_left_lower_leg_jz_act" joint="front_left_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-418.976 418.976" biastype="affine" gainprm="877.5" biasprm="0 -3351.8 -33.518"/>
+    <general name="front_right_upper_leg_jx_act" joint="front_right_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-418.976 418.976" biastype="affine" gainprm="1755" biasprm="0 -3351.8 -33.518"/>
+    <general name="front_right_upper_leg_jy_act" joint="front_right_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-418.976 418.976" biastype="affine" gainprm="3510" biasprm="0 -3351.8 -33.518"/>
+    <general name="front_right_upper_leg_jz_act" joint="front_right_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-418.976 418.976" biastype="affine" gainprm="1755" biasprm="0 -3351.8 -33.518"/>
+    <general name="front_right_lower_leg_jx_act" joint="front_right_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-418.976 418.976" biastype="affine" gainprm="877.5" biasprm="0 -3351.8 -33.518"/>
+    <general name="front_right_lower_leg_jy_act" joint="front_right_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-418.976 418.976" biastype="affine" gainprm="4387.5" biasprm="0 -3351.8 -33.518"/>
+    <general name="front_right_lower_leg_jz_act" joint="front_right_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-418.976 418.976" biastype="affine" gainprm="877.5" biasprm="0 -3351.8 -33.518"/>
+    <general name="back_left_upper_leg_jx_act" joint="back_left_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-259.876 259.876" biastype="affine" gainprm="1088.56" biasprm="0 -2079 -20.79"/>
+    <general name="back_left_upper_leg_jy_act" joint="back_left_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-259.876 259.876" biastype="affine" gainprm="2177.13" biasprm="0 -2079 -20.79"/>
+    <general name="back_left_upper_leg_jz_act" joint="back_left_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-259.876 259.876" biastype="affine" gainprm="1088.56" biasprm="0 -2079 -20.79"/>
+    <general name="back_left_lower_leg_jx_act" joint="back_left_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-259.876 259.876" biastype="affine" gainprm="544.282" biasprm="0 -2079 -20.79"/>
+    <general name="back_left_lower_leg_jy_act" joint="back_left_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-259.876 259.876" biastype="affine" gainprm="2721.41" biasprm="0 -2079 -20.79"/>
+    <general name="back_left_lower_leg_jz_act" joint="back_left_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-259.876 259.876" biastype="affine" gainprm="544.282" biasprm="0 -2079 -20.79"/>
+    <general name="back_right_upper_leg_jx_act" joint="back_right_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-259.876 259.876" biastype="affine" gainprm="1088.56" biasprm="0 -2079 -20.79"/>
+    <general name="back_right_upper_leg_jy_act" joint="back_right_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-259.876 259.876" biastype="affine" gainprm="2177.13" biasprm="0 -2079 -20.79"/>
+    <general name="back_right_upper_leg_jz_act" joint="back_right_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-259.876 259.876" biastype="affine" gainprm="1088.56" biasprm="0 -2079 -20.79"/>
+    <general name="back_right_lower_leg_jx_act" joint="back_right_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-259.876 259.876" biastype="affine" gainprm="544.282" biasprm="0 -2079 -20.79"/>
+    <general name="back_right_lower_leg_jy_act" joint="back_right_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-259.876 259.876" biastype="affine" gainprm="2721.41" biasprm="0 -2079 -20.79"/>
+    <general name="back_right_lower_leg_jz_act" joint="back_right_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-259.876 259.876" biastype="affine" gainprm="544.282" biasprm="0 -2079 -20.79"/>
   </actuator>
 
   <sensor>
