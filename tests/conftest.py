@@ -2,7 +2,9 @@
 
 Fixtures shared by every test directory:
 
-- ``run_cli``: ``gaitforge(...)``, the real CLI in a subprocess;
+- ``run_cli``: ``gaitforge(...)``, the real CLI in a process of its own (``cli_process``: forked from a server
+  that has the imports done, or ``python -m gaitforge.cli`` where a fork cannot stand in; ``GAITFORGE_TEST_SPAWN=1``
+  makes every call the latter);
 - ``one_line_error``: a ``gaitforge`` command in-process that must fail with one line and exit 2;
 - ``train_once``: a real run trained once per test session, once across pytest-xdist's workers too, shared by
   the tests that only need a finished run; ``tiny_run`` and ``tiny_run_twin`` (each with its ``..._output``) are two.
@@ -15,13 +17,12 @@ import fcntl
 import json
 import os
 import shutil
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
 
 import gaitforge  # noqa: F401
+from cli_process import run_gaitforge
 
 
 def pytest_collection_modifyitems(items):
@@ -35,19 +36,6 @@ def pytest_collection_modifyitems(items):
         items.sort(key=lambda item: item.get_closest_marker("slow") is None)
 
 
-def run_gaitforge(*args, timeout=300, check=False, display=False, env_extra=None):
-    """The real CLI in a subprocess (no DISPLAY unless asked); returns CompletedProcess (text)."""
-    env = {**os.environ, "PYTHONUNBUFFERED": "1"}
-    if not display:
-        env.pop("DISPLAY", None)
-    env.update(env_extra or {})
-    p = subprocess.run([sys.executable, "-m", "gaitforge.cli", *map(str, args)], capture_output=True, text=True,
-                       timeout=timeout, env=env)
-    if check and p.returncode != 0:
-        raise AssertionError(f"gaitforge {' '.join(map(str, args))} failed ({p.returncode}):\n{p.stdout}\n{p.stderr}")
-    return p
-
-
 @pytest.fixture(scope="session")
 def run_cli():
     return run_gaitforge
@@ -59,7 +47,7 @@ def _session_dir(tmp_path_factory) -> Path:
     return (base.parent if os.environ.get("PYTEST_XDIST_WORKER") else base) / "shared-runs"
 
 
-def _train_once(tmp_path_factory, name: str, *train_args, timeout=600) -> tuple[Path, dict]:
+def _train_once(tmp_path_factory, name: str, *train_args, timeout=600, fresh=False) -> tuple[Path, dict]:
     """The run `name` of ``gaitforge train *train_args --out DIR --no-progress``, trained once per test session
     (the first worker to ask trains it, under a file lock; the others wait and read it).
     Returns (DIR, {"stdout", "stderr"} of that training)."""
@@ -70,7 +58,8 @@ def _train_once(tmp_path_factory, name: str, *train_args, timeout=600) -> tuple[
         fcntl.flock(lock, fcntl.LOCK_EX)
         if not done.exists():
             shutil.rmtree(out, ignore_errors=True)  # a training that failed in another worker
-            p = run_gaitforge("train", *train_args, "--out", out, "--no-progress", check=True, timeout=timeout)
+            p = run_gaitforge("train", *train_args, "--out", out, "--no-progress", check=True, timeout=timeout,
+                              fresh=fresh)
             done.write_text(json.dumps({"stdout": p.stdout, "stderr": p.stderr}))
     return out, json.loads(done.read_text())
 
@@ -80,7 +69,8 @@ def train_once(tmp_path_factory):
     """train_once(name, *train_args) -> (run directory, {"stdout", "stderr"}): ``gaitforge train *train_args``
     trained once per test session under the name `name`, for every test that asks.  Read it; a test that changes
     a run copies it first (``shutil.copytree``: a run's files name each other by relative paths)."""
-    return lambda name, *train_args, timeout=600: _train_once(tmp_path_factory, name, *train_args, timeout=timeout)
+    return lambda name, *train_args, timeout=600, fresh=False: _train_once(tmp_path_factory, name, *train_args,
+                                                                        timeout=timeout, fresh=fresh)
 
 
 @pytest.fixture(scope="session")
@@ -97,14 +87,14 @@ def tiny_run_output(train_once):
 
 @pytest.fixture(scope="session")
 def tiny_run_twin(train_once):
-    """``tiny_run`` trained again, by another process: what the same seed repeats."""
-    return train_once("tiny-twin", "--preset", "tiny")[0]
+    """``tiny_run`` trained again, by a new interpreter (its own hash seed): what the same seed repeats."""
+    return train_once("tiny-twin", "--preset", "tiny", fresh=True)[0]
 
 
 @pytest.fixture(scope="session")
 def tiny_run_twin_output(train_once):
     """{"stdout", "stderr"} of the training of ``tiny_run_twin``."""
-    return train_once("tiny-twin", "--preset", "tiny")[1]
+    return train_once("tiny-twin", "--preset", "tiny", fresh=True)[1]
 
 
 @pytest.fixture

@@ -159,7 +159,9 @@ def _train(*args, wait_rows=None):
 
     cmd = [sys.executable, "-m", "gaitforge.cli", "train", *args, "--no-progress"]
     if wait_rows is None:
-        p = subprocess.run(cmd, capture_output=True, text=True, timeout=600)
+        from cli_process import run_gaitforge
+
+        p = run_gaitforge(*cmd[3:], timeout=600)
         assert p.returncode == 0, p.stderr
         return
     out = args[args.index("--out") + 1]

@@ -9,14 +9,13 @@ script, and rendered into a RESULTS.md that the tests read back.
 import json
 import re
 import shutil
-import subprocess
-import sys
 from pathlib import Path
 
 import imageio.v3 as iio
 import numpy as np
 import pytest
 import yaml
+from cli_process import run_gaitforge
 
 
 from gaitforge import commands
@@ -68,8 +67,7 @@ def _deep_update(d, over):
 def _collect(src, dest):
     """Every run folder of ``src`` collected into ``dest`` with its population and a finished run's gait."""
     runs = sorted(src.glob("*/")) or [src]
-    return subprocess.run([sys.executable, "-m", "gaitforge.cli", "collect", "--population", "--gait", *map(str, runs),
-                           "--out", str(dest)], capture_output=True, text=True, timeout=300, cwd=ROOT, check=False)
+    return run_gaitforge("collect", "--population", "--gait", *runs, "--out", dest, cwd=ROOT)
 
 
 @pytest.fixture(scope="module")

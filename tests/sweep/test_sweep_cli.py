@@ -1,20 +1,19 @@
 """Bad input to gaitforge sweep / sweep-report: one line, exit 2, nothing written or started.
 And: Ray is imported by the sweep command only."""
 
-import os
 import subprocess
 import sys
 import time
 
 import pytest
 
+from cli_process import run_gaitforge
 from sweep_helpers import ROOT, free_port
 
 
 def _cli(*args, cwd=None):
-    env = {**os.environ, "PYTHONUNBUFFERED": "1"}
-    return subprocess.run([sys.executable, "-m", "gaitforge.cli", *args], capture_output=True, text=True,
-                          timeout=900, env=env, cwd=cwd or ROOT)  # (a CLI start takes a minute on a starved machine)
+    # (a CLI start takes a minute on a starved machine)
+    return run_gaitforge(*args, timeout=900, cwd=cwd or ROOT)
 
 
 def _one_line_2(p, needle):

@@ -1,0 +1,205 @@
+"""The tests' ``gaitforge`` processes: ``run_gaitforge``, and the fork server that makes most of them.
+
+A fresh ``python -m gaitforge.cli`` spends about 3 s of CPU importing torch, Stable-Baselines3, MuJoCo and
+gymnasium before the command starts, and the suite makes hundreds of calls.  This server, one per pytest
+worker, imports them once and forks a child per call: the child is a process of its own (its own pid, process
+group, working directory, environment, stdout and stderr files, exit status) that runs ``gaitforge.cli.main``
+from a state no command has touched, as a new interpreter would after its imports.  The server starts no
+Python thread (only the BLAS libraries' own pools, which re-form after a fork), so the fork is safe.
+
+What a fork cannot give, the client asks a real interpreter for: another environment than the server's (the
+numerics mode and GL backend are read at import), a display, or a fresh hash seed (``fresh=True``).
+
+Protocol: one JSON line per connection, ``{"argv", "env", "cwd", "stdout", "stderr", "timeout"}`` (two file
+paths for the child's output); the reply is one JSON line, ``{"rc": exit code}`` (negative: killed by that
+signal) or ``{"timeout": true}`` after the child's process group was killed.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import socket
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+#: what the commands import; a module missing here only costs its import in each child
+PRELOAD = ("gaitforge.cli", "gaitforge.commands", "numpy", "torch", "stable_baselines3", "gymnasium", "mujoco",
+           "numba", "yaml", "matplotlib", "matplotlib.pyplot", "tqdm", "cma", "ribs", "imageio", "PIL.Image")
+
+
+def _cli_env(display: bool = False, env_extra=None) -> dict:
+    env = {**os.environ, "PYTHONUNBUFFERED": "1"}
+    if not display:
+        env.pop("DISPLAY", None)
+    env.update(env_extra or {})
+    return env
+
+
+_BASE_ENV = _cli_env()  #: the environment of this worker's start, before any test changed it
+_SERVER: dict = {}  #: this worker's fork server (this module's ``serve``): its process and socket, once started
+_MAY_DIFFER = {"PYTEST_CURRENT_TEST"}  #: what a call's environment may have that the server's has not
+
+
+def _server():
+    """This worker's fork server, started on first use in the environment this worker began with; None where it
+    cannot start (calls then spawn)."""
+    if "proc" not in _SERVER:
+        env = _BASE_ENV
+        import atexit
+        import tempfile
+
+        sock = os.path.join(tempfile.mkdtemp(prefix="gaitforge-cli-"), "s")
+        proc = subprocess.Popen([sys.executable, str(Path(__file__)), sock],
+                                stdout=subprocess.PIPE, stdin=subprocess.DEVNULL, text=True, env=env)
+        ok = (proc.stdout.readline() or "").startswith("ready")
+        _SERVER.update(proc=proc if ok else None, sock=sock, env={k: v for k, v in env.items() if k not in _MAY_DIFFER})
+        atexit.register(proc.kill)
+    return _SERVER if _SERVER["proc"] is not None and _SERVER["proc"].poll() is None else None
+
+
+def _forked(server: dict, argv: list[str], env: dict, timeout: float, cwd: str) -> subprocess.CompletedProcess:
+    """``gaitforge argv`` in a child of the fork server, as ``subprocess.run(..., capture_output=True, text=True)``
+    would give it."""
+    import socket
+    import tempfile
+
+    with tempfile.TemporaryDirectory(prefix="gaitforge-call-") as d:
+        out, err = os.path.join(d, "out"), os.path.join(d, "err")
+        req = {"argv": argv, "env": env, "cwd": cwd, "stdout": out, "stderr": err, "timeout": timeout}
+        with socket.socket(socket.AF_UNIX, socket.SOCK_STREAM) as c:
+            c.connect(server["sock"])
+            c.sendall((json.dumps(req) + "\n").encode())
+            reply = json.loads(c.makefile("r").readline())
+        text = [Path(f).read_text() if os.path.exists(f) else "" for f in (out, err)]
+    cmd = [sys.executable, "-m", "gaitforge.cli", *argv]
+    if reply.get("timeout"):
+        raise subprocess.TimeoutExpired(cmd, timeout, output=text[0], stderr=text[1])
+    return subprocess.CompletedProcess(cmd, reply["rc"], text[0], text[1])
+
+
+def run_gaitforge(*args, timeout=300, check=False, display=False, env_extra=None, fresh=False, cwd=None):
+    """The real CLI in a process of its own (no DISPLAY unless asked), in ``cwd`` (default: this one); returns
+    CompletedProcess (text).
+
+    The process is forked from this worker's fork server (this module's ``serve``), which has the imports done, when
+    its environment is the server's; a display, other environment variables or ``fresh=True`` (a new
+    interpreter: its own hash seed) get ``python -m gaitforge.cli``."""
+    argv = list(map(str, args))
+    env = _cli_env(display, env_extra)
+    server = None if (display or env_extra or fresh or os.environ.get("GAITFORGE_TEST_SPAWN")) else _server()
+    if server is not None and {k: v for k, v in env.items() if k not in _MAY_DIFFER} != server["env"]:
+        server = None  # a test changed the environment (monkeypatch.setenv): the server's imports read the old one
+    if server is not None:
+        p = _forked(server, argv, env, timeout, os.path.abspath(cwd or os.getcwd()))
+    else:
+        p = subprocess.run([sys.executable, "-m", "gaitforge.cli", *argv], capture_output=True, text=True,
+                           timeout=timeout, env=env, cwd=cwd)
+    if check and p.returncode != 0:
+        raise AssertionError(f"gaitforge {' '.join(argv)} failed ({p.returncode}):\n{p.stdout}\n{p.stderr}")
+    return p
+
+
+def _child(req: dict, listener: socket.socket, conn: socket.socket) -> None:
+    """Run one command in this forked process and exit with its status; never returns."""
+    rc = 1
+    try:
+        listener.close()
+        conn.close()
+        os.setpgid(0, 0)  # the server kills the whole group on a timeout (a command's own subprocesses too)
+        for sig in (signal.SIGINT, signal.SIGTERM, signal.SIGCHLD, signal.SIGPIPE):
+            signal.signal(sig, signal.SIG_DFL if sig != signal.SIGINT else signal.default_int_handler)
+        os.chdir(req["cwd"])
+        sys.path[0] = os.getcwd()  # as ``python -m`` puts it, in place of this script's folder
+        # The client sends only calls whose environment is the server's but for _MAY_DIFFER; the server's is also
+        # what its ``import gaitforge`` set (numerics.apply), as a new interpreter's would be.
+        for key in _MAY_DIFFER:
+            if key in req["env"]:
+                os.environ[key] = req["env"][key]
+            else:
+                os.environ.pop(key, None)
+        null = os.open(os.devnull, os.O_RDONLY)
+        os.dup2(null, 0)
+        for fd, path in ((1, req["stdout"]), (2, req["stderr"])):
+            f = os.open(path, os.O_WRONLY | os.O_CREAT | os.O_TRUNC, 0o644)
+            os.dup2(f, fd)
+            os.close(f)
+        import gaitforge.cli as cli
+        sys.argv = [cli.__file__, *req["argv"]]
+        try:
+            rc = cli.main(req["argv"])
+            rc = 0 if rc is None else rc
+        except SystemExit as e:
+            rc = e.code
+            if rc is None:
+                rc = 0
+            elif not isinstance(rc, int):
+                print(rc, file=sys.stderr)
+                rc = 1
+        except BaseException:
+            import traceback
+            traceback.print_exc()
+            rc = 1
+        import atexit
+        atexit._run_exitfuncs()
+    except BaseException:
+        import traceback
+        traceback.print_exc()
+    finally:
+        try:
+            sys.stdout.flush()
+            sys.stderr.flush()
+        finally:
+            os._exit(rc & 0xFF if isinstance(rc, int) else 1)
+
+
+def _wait(pid: int, timeout: float) -> dict:
+    deadline = time.monotonic() + timeout
+    while True:
+        done, status = os.waitpid(pid, os.WNOHANG)
+        if done:
+            return {"rc": os.waitstatus_to_exitcode(status)}
+        if time.monotonic() > deadline:
+            try:
+                os.killpg(pid, signal.SIGKILL)
+            except ProcessLookupError:
+                pass
+            os.waitpid(pid, 0)
+            return {"timeout": True}
+        time.sleep(0.002)
+
+
+def serve(path: str) -> None:
+    import importlib
+
+    for name in PRELOAD:
+        try:
+            importlib.import_module(name)
+        except Exception:  # noqa: BLE001 - an optional dependency: the child imports it (or fails) itself
+            pass
+    try:  # the server dies with its pytest worker
+        import ctypes
+        ctypes.CDLL(None).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
+    except Exception:  # noqa: BLE001
+        pass
+    listener = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+    listener.bind(path)
+    listener.listen(8)
+    print("ready", os.getpid(), flush=True)
+    while True:
+        conn, _ = listener.accept()
+        with conn:
+            req = json.loads(conn.makefile("r").readline())
+            sys.stdout.flush()
+            sys.stderr.flush()
+            pid = os.fork()
+            if pid == 0:
+                _child(req, listener, conn)
+            conn.sendall((json.dumps(_wait(pid, float(req["timeout"]))) + "\n").encode())
+
+
+if __name__ == "__main__":
+    serve(sys.argv[1])
