@@ -424,6 +424,9 @@ def last_metrics_row(run_dir: Path) -> dict[str, str] | None:
     return dict(zip(header, values))
 
 
+_ARM_SEED = re.compile(r"(.+)-s(\d+)")  #: a study's run folder name: its arm, then its seed
+
+
 @dataclass
 class RunFiles:
     """A run folder's small files as the study pages read them, through ``RunDir``, without parsing the config
@@ -454,12 +457,13 @@ class RunFiles:
     @property
     def arm(self) -> str:
         """The study arm of a folder named ``ARM-sSEED`` (else the whole name)."""
-        m = re.fullmatch(r"(.+)-s(\d+)", self.name)
+        m = _ARM_SEED.fullmatch(self.name)
         return m.group(1) if m else self.name
 
     @property
     def seed_of_name(self) -> int | None:
-        m = re.fullmatch(r"(.+)-s(\d+)", self.name)
+        """The seed of a folder named ``ARM-sSEED`` (else None)."""
+        m = _ARM_SEED.fullmatch(self.name)
         return int(m.group(2)) if m else None
 
     @property

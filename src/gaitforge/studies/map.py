@@ -17,8 +17,6 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-import yaml
-
 from ..errors import UserError
 from ..run.store import RunFiles
 from ..report.map import WALKS, grid_of, map_figures
@@ -46,10 +44,7 @@ def load_map_study(src: Path) -> list[dict[str, Any]]:
     runs = []
     for p in sorted(src.iterdir()):
         if p.is_dir() and (p / "config.yaml").is_file() and (p / "metrics.csv").is_file():
-            try:
-                runs.append(_read(p))
-            except (OSError, ValueError, KeyError, StopIteration, yaml.YAMLError) as e:
-                raise UserError(f"{p}: unreadable run folder ({type(e).__name__}: {e})") from None
+            runs.append(_read(p))  # RunFiles: a folder that is not a readable run is refused in one line
     return sorted(runs, key=lambda r: (list(ARM_NAMES).index(r["search"]) if r["search"] in ARM_NAMES else 9,
                                        r["arm"], r["seed"] if r["seed"] is not None else -1, r["name"]))
 

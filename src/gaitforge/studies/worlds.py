@@ -150,7 +150,7 @@ ARM_HEAD = ["seeds", f"walk (≥ {100 * WALKS:.0f} % arrivals)", "arrivals", "fa
 
 def _run_row(run: Run) -> list[str]:
     """One trained run's row: its world, plan, task, training and evaluation."""
-    path, cfg, lessons, ev = run.path, run.cfg, run.lessons, run.ev or {}
+    path, cfg, ev = run.path, run.cfg, run.ev or {}
     last = run.rows[-1] if run.rows else {}
     med = ev.get("median_time_to_goal_s")
     steps = f"{int(float(last.get('steps', 0))):,} of {int(cfg['total_steps']):,}"
@@ -163,7 +163,7 @@ def _run_row(run: Run) -> list[str]:
     relief = "-".join(_relief(les) for les in cfg["curriculum"]["lessons"])
     relief = relief if RunConfig.from_dict(cfg).world_model().graded else "–"
     cells = [f"`{path.name}`", cfg["world"]["kind"], cfg["body"].get("plan", "quadruped"), _task(cfg), relief, steps,
-             f"{float(last.get('wall_time', 0)) / 60:.0f} min", str(max(int(x["lesson"]) for x in lessons)), best,
+             f"{float(last.get('wall_time', 0)) / 60:.0f} min", str(int(run.last_lesson["lesson"])), best,
              f"{ev.get('episodes', '–')}", pct(ev.get("arrivals")), pct(ev.get("falls")),
              "–" if med is None else f"{med:.1f} s", str(ev.get("label", "–")),
              "–" if ev.get("torso_height_rel") is None else f"{ev['torso_height_rel']:.2f}"]
@@ -181,9 +181,9 @@ def build_worlds(results: str | Path, out: str | Path, video: bool = True, log=p
     figs.mkdir(parents=True, exist_ok=True)
     worlds = world_kinds()
     blocks = [fill("worlds", "worlds", table=_worlds_table(worlds, figs, log)), _plans_section(figs, log)]
-    kept = [p for p in runs if (p / "best" / "policy.zip").exists()]
-    videos = [_video(p, figs, log) if video else _kept_video(p, figs) for p in kept]
     loaded = [Run.load(p) for p in runs]
+    kept = [r for r in loaded if (r.path / "best" / "policy.zip").exists()]
+    videos = [_video(r, figs, log) if video else _kept_video(r.path, figs) for r in kept]
     blocks += summary_blocks(loaded, worlds, figs)
     notes = results / "NOTES.md"
     if notes.is_file():
@@ -334,13 +334,13 @@ def _kept_video(path: Path, figs: Path) -> str:
     return _video_block(path.name, figs, json.loads(side.read_text()) if side.is_file() else {})
 
 
-def _video(path: Path, figs: Path, log) -> str:
+def _video(run: Run, figs: Path, log) -> str:
     from ..body.genome import Genome
     from ..learn.policy import load_policy
     from ..render import write_image as _imwrite
     from ..media.video import record_episode
 
-    cfg = RunConfig.from_dict(RunFiles.read(path).config)
+    path, cfg = run.path, RunConfig.from_dict(run.cfg)
     task = _page_task(cfg)
     act = load_policy(path / "best" / "policy.zip", path / "best" / "vecnormalize.pkl")
     genome = Genome.load(path / "best" / "genome.json")
