@@ -17,13 +17,16 @@ signal) or ``{"timeout": true}`` after the child's process group was killed.
 
 from __future__ import annotations
 
+import atexit
 import json
 import os
 import signal
 import socket
 import subprocess
 import sys
+import tempfile
 import time
+import traceback
 from pathlib import Path
 
 #: what the commands import; a module missing here only costs its import in each child
@@ -44,19 +47,19 @@ _SERVER: dict = {}  #: this worker's fork server (this module's ``serve``): its 
 _MAY_DIFFER = {"PYTEST_CURRENT_TEST"}  #: what a call's environment may have that the server's has not
 
 
+def _comparable(env: dict) -> dict:
+    return {k: v for k, v in env.items() if k not in _MAY_DIFFER}
+
+
 def _server():
     """This worker's fork server, started on first use in the environment this worker began with; None where it
     cannot start (calls then spawn)."""
     if "proc" not in _SERVER:
-        env = _BASE_ENV
-        import atexit
-        import tempfile
-
         sock = os.path.join(tempfile.mkdtemp(prefix="gaitforge-cli-"), "s")
         proc = subprocess.Popen([sys.executable, str(Path(__file__)), sock],
-                                stdout=subprocess.PIPE, stdin=subprocess.DEVNULL, text=True, env=env)
+                                stdout=subprocess.PIPE, stdin=subprocess.DEVNULL, text=True, env=_BASE_ENV)
         ok = (proc.stdout.readline() or "").startswith("ready")
-        _SERVER.update(proc=proc if ok else None, sock=sock, env={k: v for k, v in env.items() if k not in _MAY_DIFFER})
+        _SERVER.update(proc=proc if ok else None, sock=sock, env=_comparable(_BASE_ENV))
         atexit.register(proc.kill)
     return _SERVER if _SERVER["proc"] is not None and _SERVER["proc"].poll() is None else None
 
@@ -64,9 +67,6 @@ def _server():
 def _forked(server: dict, argv: list[str], env: dict, timeout: float, cwd: str) -> subprocess.CompletedProcess:
     """``gaitforge argv`` in a child of the fork server, as ``subprocess.run(..., capture_output=True, text=True)``
     would give it."""
-    import socket
-    import tempfile
-
     with tempfile.TemporaryDirectory(prefix="gaitforge-call-") as d:
         out, err = os.path.join(d, "out"), os.path.join(d, "err")
         req = {"argv": argv, "env": env, "cwd": cwd, "stdout": out, "stderr": err, "timeout": timeout}
@@ -91,7 +91,7 @@ def run_gaitforge(*args, timeout=300, check=False, display=False, env_extra=None
     argv = list(map(str, args))
     env = _cli_env(display, env_extra)
     server = None if (display or env_extra or fresh or os.environ.get("GAITFORGE_TEST_SPAWN")) else _server()
-    if server is not None and {k: v for k, v in env.items() if k not in _MAY_DIFFER} != server["env"]:
+    if server is not None and _comparable(env) != server["env"]:
         server = None  # a test changed the environment (monkeypatch.setenv): the server's imports read the old one
     if server is not None:
         p = _forked(server, argv, env, timeout, os.path.abspath(cwd or os.getcwd()))
@@ -140,13 +140,10 @@ def _child(req: dict, listener: socket.socket, conn: socket.socket) -> None:
                 print(rc, file=sys.stderr)
                 rc = 1
         except BaseException:
-            import traceback
             traceback.print_exc()
             rc = 1
-        import atexit
         atexit._run_exitfuncs()
     except BaseException:
-        import traceback
         traceback.print_exc()
     finally:
         try:
