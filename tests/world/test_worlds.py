@@ -98,7 +98,7 @@ def _ground_heights(kind: str, sets: tuple[str, ...], relief: float, seed: int =
 
 
 @pytest.mark.parametrize("kind, sets", [("rough", ()), ("slope", ("world.slope.grade=0.2",)),
-                                        ("steps", ("world.steps.height=0.1",))])
+                                        ("steps", ("world.steps.height=0.1",)), ("amphibious", ())])
 def test_a_lessons_relief_scales_a_graded_world(kind, sets):
     full = _ground_heights(kind, sets, 1.0)
     assert np.abs(full).max() > 0.05
@@ -122,11 +122,11 @@ def test_a_relief_spread_draws_each_episodes_relief_in_its_range(kind, sets):
     assert max(shares) - min(shares) > 0.15
 
 
-@pytest.mark.parametrize("kind", ["water", "amphibious"])
-def test_a_lessons_relief_leaves_the_pool_as_it_is(kind):
-    assert np.array_equal(_ground_heights(kind, (), 0.25), _ground_heights(kind, (), 1.0))
-    assert np.array_equal(_ground_heights(kind, (), 1.0, relief_spread=1.0), _ground_heights(kind, (), 1.0))
-    assert _ground_heights(kind, (), 1.0).min() < -0.2
+def test_a_lessons_relief_leaves_the_water_worlds_pool_as_it_is():
+    """The pool's depth is the water world itself; the amphibious crossing's far bank is its difficulty (graded)."""
+    assert np.array_equal(_ground_heights("water", (), 0.25), _ground_heights("water", (), 1.0))
+    assert np.array_equal(_ground_heights("water", (), 1.0, relief_spread=1.0), _ground_heights("water", (), 1.0))
+    assert _ground_heights("water", (), 1.0).min() < -0.2
 
 
 @pytest.mark.parametrize("kind, sets, rise", [("slope", ("world.slope.grade=0.2",), lambda s: 0.2 * (s - PAD_RADIUS)),

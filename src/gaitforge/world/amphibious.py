@@ -1,7 +1,8 @@
 """``amphibious``: ``water``'s pool, ``width`` m across, with land again on the far side, where the goal is.
 
 The far bank rises out of the pool over ``bank`` m (the near one falls over ``water``'s 2 m), ending at the far
-water's edge ``shore + width`` m from the start."""
+water's edge ``shore + width`` m from the start.  Unlike ``water``, the world is graded: a lesson's ``relief``
+scales the pool's depth, and so the far bank's rise (the curriculum can start with a shallow crossing)."""
 
 from __future__ import annotations
 
@@ -30,6 +31,7 @@ class Amphibious(Water):
     kind = "amphibious"
     about = "the pool, with land again on the far side where the goal is"
     Params = AmphibiousParams
+    graded = True  # the far bank is the crossing's difficulty: a lesson's relief scales the pool, its bank with it
 
     def pool(self, s: np.ndarray) -> np.ndarray:
         p = self.params
