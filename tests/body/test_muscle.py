@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 
 from gaitforge.body.builder import (MUSCLE_GEARS, BodyConfig, actuator_names, muscle_controls, muscle_lengthrange,
-                                    peak_torques)
+                                    peak_torques, reflex_drive)
 from gaitforge.body.genome import Genome, sample_mutated_default
 from gaitforge.body.plans import quadruped
 from gaitforge.run.config import RunConfig
@@ -120,6 +120,68 @@ def test_the_batch_drives_each_pair_and_the_task_sees_the_action():
     w = dict(task.rewards)["action"]
     np.testing.assert_allclose(r.terms["action"], -w * (clipped**2).sum(1) / 33, rtol=1e-12)
     b.close()
+
+
+@pytest.mark.parametrize("field", ["muscle_reflex_kp", "muscle_reflex_kv"])
+@pytest.mark.parametrize("gain", [-0.5, float("nan"), float("inf"), True, "1"])
+def test_a_muscle_reflex_gain_that_is_not_a_finite_number_at_least_0_is_refused(field, gain):
+    with pytest.raises(ValueError, match=f"body.{field}="):
+        BodyConfig(actuation="muscle", **{"muscle_reflex_kp": 1.0, field: gain})
+
+
+def test_a_reflex_damping_without_a_reflex_stiffness_is_refused():
+    with pytest.raises(ValueError, match="body.muscle_reflex_kv=0.4: needs muscle_reflex_kp > 0"):
+        BodyConfig(actuation="muscle", muscle_reflex_kv=0.4)
+
+
+def test_the_reflex_drive_is_a_clipped_pd_law_on_the_target_angle():
+    a, q, v, lim = np.array([0.5, -1.0, 0.0]), np.array([0.1, 0.0, 0.2]), np.array([1.0, -2.0, 0.0]), np.ones(3)
+    np.testing.assert_allclose(reflex_drive(a, q, v, lim, 2.0, 0.1), [0.7, -1.0, -0.4], rtol=1e-12)
+    assert reflex_drive(np.zeros(3), np.zeros(3), np.zeros(3), lim, 4.0, 0.4).tolist() == [0.0, 0.0, 0.0]
+
+
+def test_the_batch_drives_each_pair_from_the_reflex_of_its_hinge():
+    """With a reflex, the compiled step's controls are muscle_controls(reflex_drive(clipped action, hinge angle and
+    velocity before the step, hinge limit, kp, kv)); the task still sees the action."""
+    body = dataclasses.replace(RunConfig().body, actuation="muscle", muscle_reflex_kp=4.0, muscle_reflex_kv=0.4,
+                               muscle_tone=0.1)
+    g = [Genome.default(), sample_mutated_default(np.random.default_rng(0))]
+    b = GoalReachBatch(g, body, RunConfig().task_config(0), seed=0, textures=False)
+    for i in range(2):
+        b.reset_env(i)
+    rng = np.random.default_rng(2)
+    for _ in range(3):
+        act = rng.uniform(-1.2, 1.2, (2, 33))
+        q, v = b.state[:, 1 + 7:1 + b.nq].copy(), b.state[:, b._iv + 6:b._iv + b.nv].copy()
+        r = b.step(act)
+        assert not r.unstable.any()
+        clipped = np.clip(act, -1, 1)
+        drive = reflex_drive(clipped, q, v, b._jnt_hi[:, :33], 4.0, 0.4)
+        np.testing.assert_allclose(b._ctrl, muscle_controls(drive, 0.1), rtol=1e-12, atol=1e-14)
+        np.testing.assert_array_equal(b.last_action, clipped)
+    b.close()
+
+
+def test_a_reflex_holds_a_hinge_at_its_target_where_a_slack_pair_does_not():
+    """Bodies in the air, each with one hinge's target at +0.4 of its limit (the rest at 0), for 2 s.  Under the
+    reflex (kp 4, kv 0.4) each such hinge ends within 0.1 of its limit of the target and rings by less than 0.05 over
+    the last 0.8 s; with kv 0.08 some ring by more than 0.15; driven directly by the same action, a pair pulls its
+    hinge to the end of its range, past the target."""
+    hinges = {}
+    for kp, kv in ((0.0, 0.0), (4.0, 0.4), (4.0, 0.08)):
+        b = _in_the_air(33, dataclasses.replace(MUSCLE, muscle_reflex_kp=kp, muscle_reflex_kv=kv))
+        a = np.zeros((33, 33))
+        a[np.arange(33), np.arange(33)] = 0.4
+        h = []
+        for _ in range(50):
+            assert not b.step(a).unstable.any()
+            h.append(b.state[np.arange(33), 1 + 7 + np.arange(33)] / b._jnt_hi[0, :33])
+        hinges[kp, kv] = np.array(h)
+        b.close()
+    held, ringing, slack = hinges[4.0, 0.4], hinges[4.0, 0.08], hinges[0.0, 0.0]
+    assert np.abs(held[-1] - 0.4).max() < 0.1, held[-1]
+    assert held[30:].std(0).max() < 0.05 and ringing[30:].std(0).max() > 0.15
+    assert np.median(slack[-1]) > 0.9, slack[-1]
 
 
 def _in_the_air(n: int, body: BodyConfig = MUSCLE) -> GoalReachBatch:

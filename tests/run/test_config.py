@@ -265,6 +265,7 @@ _TASK_FIELDS = ("goal_distance", "max_goal_angle", "goal_radius", "relief", "rel
 
 #: keys that configs gained after the fingerprints were taken, with the value under which a run does as before
 _ADDED_SINCE = [(("curriculum", "judged_share"), 1.0), (("body", "muscle_tone"), 0.0),
+                (("body", "muscle_reflex_kp"), 0.0), (("body", "muscle_reflex_kv"), 0.0),
                 (("world", "amphibious", "bank"), 2.0)]
 
 

@@ -43,6 +43,11 @@ Actuation, 3 actions per actuated part (33 for the quadruped) in [-1, 1] in ever
   control with time constants ``MUSCLE_TIMECONST``.  Each muscle's length range is its hinge's range
   times its gear, set explicitly (``muscle_lengthrange``).  At zero action the muscles are slack
   (no force at the rest pose): only the springs (``stiffness``) hold the body up.
+  With a stretch reflex (``muscle_reflex_kp`` > 0) the action is instead a target angle, ``ctrl * (hinge
+  limit)`` as ``pd_target``'s, and the reflex drives each pair with a = clip(kp (target - angle) - kv angular
+  velocity, -1, 1) in place of the action (``reflex_drive``), once a control step, as a spinal loop reads the
+  spindles with a delay.  The muscles still only pull, lag their control and follow their force-length-velocity
+  curves.  That delay wants more damping than a servo: kp 4, kv 0.4 hold a hinge, kv 0.08 lets it ring.
 
 Peak torque of a part (N m) = T * A / ``ref_area``, with A its cross-section (m^2):
 T is the torque multiplier of the seed and ``ref_area`` (0.05 m^2 by default) makes
@@ -99,6 +104,11 @@ class BodyConfig:
     pd_kv: float = 20.0  #: pd_target only: servo damping, N m s/rad per ref_area of cross-section
     #: muscle only: each muscle's control at zero action, in [0, 1) (0: slack at rest; see the module docstring)
     muscle_tone: float = 0.0
+    #: muscle only: the stretch reflex's drive per rad of a hinge's error, >= 0 (0: no reflex, the action drives each
+    #: pair directly; > 0: the action is a target angle, as pd_target's; see the module docstring)
+    muscle_reflex_kp: float = 0.0
+    #: muscle only: the stretch reflex's drive per rad/s of a hinge's velocity, >= 0 (needs muscle_reflex_kp > 0)
+    muscle_reflex_kv: float = 0.0
     #: tapered limbs: a capsule's two ends scale apart, the same genes meaning radius r0 sx at the part's joint
     #: end and r0 sz at its far end (false: r0 sqrt(sx sz) at both; sx == sz is the same body either way); the
     #: capsule becomes the convex hull of its two end spheres, a mesh geom (docs/SYSTEM.md, "Tapered limbs")
@@ -130,6 +140,12 @@ class BodyConfig:
         t = self.muscle_tone
         if isinstance(t, bool) or not isinstance(t, (int, float)) or not 0.0 <= t < 1.0:
             raise ConfigError(f"{key}.muscle_tone={t!r}: must be a number in [0, 1)")
+        for name in ("muscle_reflex_kp", "muscle_reflex_kv"):
+            g = getattr(self, name)
+            if isinstance(g, bool) or not isinstance(g, (int, float)) or not math.isfinite(g) or g < 0:
+                raise ConfigError(f"{key}.{name}={g!r}: must be a finite number >= 0")
+        need(self.muscle_reflex_kv == 0 or self.muscle_reflex_kp > 0, f"{key}.muscle_reflex_kv", self.muscle_reflex_kv,
+             "needs muscle_reflex_kp > 0 (a reflex without a target)")
 
     def body_plan(self) -> BodyPlan:
         """The plan of ``plan``, its tapered variant if ``tapered``: the plan of this config's genomes."""
@@ -171,6 +187,14 @@ def muscle_controls(action: np.ndarray, tone: float = 0.0) -> np.ndarray:
     out[..., 0::2] = tone + (1.0 - tone) * np.maximum(a, 0.0)
     out[..., 1::2] = tone + (1.0 - tone) * np.maximum(-a, 0.0)
     return out
+
+
+def reflex_drive(action: np.ndarray, angle: np.ndarray, velocity: np.ndarray, limit: np.ndarray,
+                 kp: float, kv: float) -> np.ndarray:
+    """The stretch reflex's drive (..., nu) in [-1, 1] for target actions (..., nu) in [-1, 1]: clip(kp (action *
+    limit - angle) - kv velocity, -1, 1) (``muscle_reflex_kp``, ``muscle_reflex_kv``).  What ``muscle_controls``
+    then splits into pairs; the reference for the batch's compiled step."""
+    return np.clip(kp * (np.asarray(action) * limit - angle) - kv * np.asarray(velocity), -1.0, 1.0)
 
 
 def actuator_names(plan: BodyPlan, actuation: str) -> list[str]:

@@ -76,6 +76,21 @@ def _prepare_muscle_step(action, clipped, ctrl, state, before, tone) -> None:
 
 
 @njit(cache=True)
+def _prepare_reflex_step(action, clipped, ctrl, state, before, tone, qadr, dadr, limit, kp, kv) -> None:
+    """``_prepare_muscle_step`` for a stretch reflex: each pair takes the drive clip(kp (a limit - angle) - kv
+    velocity, -1, 1) of its hinge (qpos at state column qadr, qvel at dadr) in place of the clipped action a
+    (``body.builder.reflex_drive``)."""
+    _prepare_step(action, clipped, state, before)
+    rest = 1.0 - tone
+    for i in range(clipped.shape[0]):
+        for k in range(clipped.shape[1]):
+            u = kp * (clipped[i, k] * limit[i, k] - state[i, qadr[k]]) - kv * state[i, dadr[k]]
+            x = min(max(u, -1.0), 1.0)
+            ctrl[i, 2 * k] = tone + rest * (x if x > 0.0 else 0.0)
+            ctrl[i, 2 * k + 1] = tone + rest * (-x if x < 0.0 else 0.0)
+
+
+@njit(cache=True)
 def _check_unstable(state, before, iv: int, nv: int, min_dt: float, failed, unstable) -> bool:
     """Flag (unstable, (N,) out) and repair envs whose step went wrong; True if any did.
 
@@ -129,6 +144,7 @@ class GoalReachBatch(Backend):
         # Muscle bodies have two actuators (controls) per action: the step maps one to the other.
         self._muscle = body.actuation == "muscle"
         self._tone = float(body.muscle_tone)
+        self._reflex = (float(body.muscle_reflex_kp), float(body.muscle_reflex_kv))  # drive per rad, per rad/s
         self.world = FLAT if world is None else world
         task = get_task(DEFAULT).Config() if task is None else task
         if not task_of(task).allows(self.world):
@@ -228,6 +244,11 @@ class GoalReachBatch(Backend):
         self._action_sq = np.empty(self.n)
         self._jnt_lo = np.array([m.jnt_range[1:, 0] for m in models])
         self._jnt_hi = np.array([m.jnt_range[1:, 1] for m in models])
+        if self._muscle and self._reflex[0] > 0:  # each action's hinge (its agonist's joint): state columns, limit
+            joints = m0.actuator_trnid[0::2, 0]
+            self._reflex_q = (self._iq + m0.jnt_qposadr[joints]).astype(np.int64)
+            self._reflex_v = (self._iv + m0.jnt_dofadr[joints]).astype(np.int64)
+            self._reflex_limit = np.array([m.jnt_range[joints, 1] for m in models])
         self.goal = np.zeros((self.n, 2))
         self.dist, self.start_dist = np.zeros(self.n), np.zeros(self.n)  # m to the goal: now, and when it was set
         self.feet = np.zeros((self.n, len(plan.feet)))
@@ -405,7 +426,11 @@ class GoalReachBatch(Backend):
         Envs that end here are not reset: call ``reset_env`` for them.
         """
         n = self.n  # the same control on each of the frame_skip physics steps
-        if self._muscle:  # a: the clipped action; the muscle pairs' controls go to self._ctrl
+        if self._muscle and self._reflex[0] > 0:  # the reflex drives the pairs
+            a = self._action
+            _prepare_reflex_step(np.asarray(action).reshape(n, self.nu), a, self._ctrl, self.state, self._before,
+                                 self._tone, self._reflex_q, self._reflex_v, self._reflex_limit, *self._reflex)
+        elif self._muscle:  # a: the clipped action; the muscle pairs' controls go to self._ctrl
             a = self._action
             _prepare_muscle_step(np.asarray(action).reshape(n, self.nu), a, self._ctrl, self.state, self._before,
                                  self._tone)
