@@ -15,7 +15,6 @@ default named by its first word, with the config keys it changes read from the t
 
 from __future__ import annotations
 
-import dataclasses
 import json
 import re
 from collections import Counter
@@ -81,39 +80,32 @@ def _task(cfg: dict[str, Any]) -> str:
     return task + (", height scan" if cfg["task"].get("height_scan") else "")
 
 
-@dataclasses.dataclass
-class Run:
-    """One run folder's small files, as the page reads them."""
-    path: Path
-    cfg: dict[str, Any]  #: config.yaml as saved
-    ev: dict[str, Any] | None  #: eval-near.json; None where the run was not evaluated
-    lessons: list[dict[str, Any]]  #: lessons.json's lessons: each entered, with the step it was entered at
-    rows: list[dict[str, float]] = dataclasses.field(default_factory=list)  #: metrics.csv
+class Run(RunFiles):
+    """One run folder's small files, as the page reads them: ``RunFiles`` with its evaluation."""
+
+    ev: dict[str, Any] | None = None  #: eval-near.json; None where the run was not evaluated
 
     @classmethod
     def load(cls, path: Path) -> "Run":
-        f = RunFiles.read(path)
-        return cls(path, f.config, f.doc("eval-near.json"), f.lessons, f.metrics)
+        run = cls.read(path)
+        run.ev = run.doc("eval-near.json")
+        return run
 
     @property
-    def name(self) -> str:
-        return self.path.name
+    def cfg(self) -> dict[str, Any]:
+        return self.config
 
     @property
-    def arm(self) -> str:
+    def arm(self) -> str:  # the seed's tail kept: rough-s0-3M is arm rough-3M
         return arm_name(self.name)
 
     @property
     def world(self) -> str:
-        return self.cfg["world"]["kind"]
+        return self.config["world"]["kind"]
 
     @property
     def plan(self) -> str:
-        return self.cfg["body"].get("plan", "quadruped")
-
-    @property
-    def last_lesson(self) -> dict[str, Any]:
-        return max(self.lessons, key=lambda x: int(x["lesson"]))
+        return self.config["body"].get("plan", "quadruped")
 
 
 def changes(arm: list[Run], default: list[Run]) -> str:
@@ -132,8 +124,8 @@ def arm_cells(runs: list[Run]) -> list[str]:
     ev = [r.ev for r in runs if r.ev is not None]
     walk = f"{sum(e['arrivals'] >= WALKS for e in ev)} of {len(ev)}" if ev else "–"
     speed = spread([e.get("speed_to_goal_mps") for e in ev], lambda x: f"{x:.2f}")
-    lesson = spread([int(r.last_lesson["lesson"]) for r in runs], lambda x: f"{x:g}")
-    entered = spread([float(r.last_lesson["step"]) for r in runs if int(r.last_lesson["lesson"]) > 0],
+    lesson = spread([r.last_lesson for r in runs], lambda x: f"{x:g}")
+    entered = spread([float(r.last_lesson_step) for r in runs if r.last_lesson > 0],
                      lambda x: f"{x / 1e6:.2f}")
     labels = Counter(str(e["label"]) for e in ev if e.get("label"))
     gait = "–"
@@ -151,7 +143,7 @@ ARM_HEAD = ["seeds", f"walk (≥ {100 * WALKS:.0f} % arrivals)", "arrivals", "fa
 def _run_row(run: Run) -> list[str]:
     """One trained run's row: its world, plan, task, training and evaluation."""
     path, cfg, ev = run.path, run.cfg, run.ev or {}
-    last = run.rows[-1] if run.rows else {}
+    last = run.metrics[-1] if run.metrics else {}
     med = ev.get("median_time_to_goal_s")
     steps = f"{int(float(last.get('steps', 0))):,} of {int(cfg['total_steps']):,}"
     # best/: the champion of deterministic episodes (run/trainer.py pick_champion), or the fittest body
@@ -163,7 +155,7 @@ def _run_row(run: Run) -> list[str]:
     relief = "-".join(_relief(les) for les in cfg["curriculum"]["lessons"])
     relief = relief if RunConfig.from_dict(cfg).world_model().graded else "–"
     cells = [f"`{path.name}`", cfg["world"]["kind"], cfg["body"].get("plan", "quadruped"), _task(cfg), relief, steps,
-             f"{float(last.get('wall_time', 0)) / 60:.0f} min", str(int(run.last_lesson["lesson"])), best,
+             f"{float(last.get('wall_time', 0)) / 60:.0f} min", str(run.last_lesson), best,
              f"{ev.get('episodes', '–')}", pct(ev.get("arrivals")), pct(ev.get("falls")),
              "–" if med is None else f"{med:.1f} s", str(ev.get("label", "–")),
              "–" if ev.get("torso_height_rel") is None else f"{ev['torso_height_rel']:.2f}"]
