@@ -36,7 +36,7 @@ def _gens(path):
     return [json.loads(x)["generation"] for x in (path / "population.jsonl").read_text().splitlines() if x.strip()]
 
 
-def test_tiny_run_writes_a_complete_run_directory(tiny_run, tiny_run_output, tmp_path, cli):
+def test_tiny_run_writes_a_complete_run_directory(tiny_run, tiny_run_output, tmp_path, run_cli):
     out = _copy(tiny_run, tmp_path)  # a copy: the resume at the end takes the run's lock
     p = tiny_run_output
     assert "done: 2,000 steps, 5 generations" in p["stdout"] and "diverged" not in p["stderr"]
@@ -77,18 +77,18 @@ def test_tiny_run_writes_a_complete_run_directory(tiny_run, tiny_run_output, tmp
     assert any((out / "tb").rglob("events.out.tfevents.*"))
     # resuming a finished run says so and changes nothing
     before = (out / "population.jsonl").read_text()
-    p = cli("train", "--resume", str(out))
+    p = run_cli("train", "--resume", str(out))
     assert p.returncode == 0 and "already finished" in p.stdout
     assert (out / "population.jsonl").read_text() == before
 
 
 @pytest.mark.slow
-def test_bodies_too_strong_for_the_physics_train_and_say_so_once(tmp_path, cli):
+def test_bodies_too_strong_for_the_physics_train_and_say_so_once(tmp_path, run_cli):
     """At T = 1e9 (a YAML 1.2 float) every step of joint motors diverges: the run finishes, every episode
     lasts one step and costs what a fall does (the walking task's fall weight, 10), and one warning on stderr
     names the cause."""
     out = tmp_path / "run"
-    p = cli("train", "--preset", "tiny", "--steps", "800", "--set", "body.torque_multiplier=1e9",
+    p = run_cli("train", "--preset", "tiny", "--steps", "800", "--set", "body.torque_multiplier=1e9",
             "--set", "body.actuation=joint_motor", "--out", str(out), "--no-progress", check=True)
     assert p.stderr.count("the physics diverged in 100% of the episodes") == 1
     assert "body.torque_multiplier=1e+09" in p.stderr and "Traceback" not in p.stderr
@@ -98,31 +98,31 @@ def test_bodies_too_strong_for_the_physics_train_and_say_so_once(tmp_path, cli):
 
 
 @pytest.mark.slow
-def test_steps_between_generations_say_where_the_run_ends(tmp_path, cli):
+def test_steps_between_generations_say_where_the_run_ends(tmp_path, run_cli):
     out = tmp_path / "run"
-    p = cli("train", "--preset", "tiny", "--steps", "1000", "--out", str(out), "--no-progress", check=True)
+    p = run_cli("train", "--preset", "tiny", "--steps", "1000", "--out", str(out), "--no-progress", check=True)
     assert "1,000 steps (it runs to 1,200: whole generations of 400 steps)" in p.stdout
     assert RunDir.open(out).metrics()[-1]["steps"] == 1200 and "done: 1,200 steps" in p.stdout
-    p = cli("train", "--resume", str(out), "--steps", "1500", "--no-progress", check=True)
+    p = run_cli("train", "--resume", str(out), "--steps", "1500", "--no-progress", check=True)
     assert "towards 1,500 (it runs to 1,600" in p.stdout and RunDir.open(out).metrics()[-1]["steps"] == 1600
 
 
 @pytest.mark.slow
-def test_same_seed_same_history(tiny_run, tiny_run_twin, tmp_path, cli):
+def test_same_seed_same_history(tiny_run, tiny_run_twin, tmp_path, run_cli):
     """Two processes training the tiny preset (its seed) write the same history; another seed another."""
     a, b, c = tiny_run, tiny_run_twin, tmp_path / "c"
     seed = str(RunDir(a).config()["seed"] + 1)
-    cli("train", "--preset", "tiny", "--seed", seed, "--out", str(c), "--no-progress", check=True)
+    run_cli("train", "--preset", "tiny", "--seed", seed, "--out", str(c), "--no-progress", check=True)
     pa, pb, pc = (RunDir(d).population() for d in (a, b, c))
     assert pa == pb
     assert pa != pc
 
 
 @pytest.mark.slow
-def test_thread_counts_do_not_change_results(tiny_run, tmp_path, cli, one_line_error):
+def test_thread_counts_do_not_change_results(tiny_run, tmp_path, run_cli, one_line_error):
     """--threads 1 (one physics thread, one torch thread in the update) gives the history of the default 2."""
     a, b = tiny_run, tmp_path / "b"
-    cli("train", "--preset", "tiny", "--threads", "1", "--out", str(b), "--no-progress", check=True)
+    run_cli("train", "--preset", "tiny", "--threads", "1", "--out", str(b), "--no-progress", check=True)
     assert RunDir(a).population() == RunDir(b).population()
     keep = [k for k in RunDir(a).metrics()[0] if k not in ("steps_per_s", "wall_time")]
     assert [{k: r[k] for k in keep} for r in RunDir(a).metrics()] == [{k: r[k] for k in keep} for r in RunDir(b).metrics()]
@@ -132,7 +132,7 @@ def test_thread_counts_do_not_change_results(tiny_run, tmp_path, cli, one_line_e
 
 
 @pytest.mark.slow
-def test_sigkill_then_resume_has_no_gap_and_no_duplicate(tmp_path, cli):
+def test_sigkill_then_resume_has_no_gap_and_no_duplicate(tmp_path, run_cli):
     out = tmp_path / "run"
     env = {**os.environ, "PYTHONUNBUFFERED": "1"}
     args = [sys.executable, "-m", "gaitforge.cli", "train", "--preset", "tiny", "--steps", "6000",
@@ -157,7 +157,7 @@ def test_sigkill_then_resume_has_no_gap_and_no_duplicate(tmp_path, cli):
     proc.send_signal(signal.SIGKILL)
     proc.wait()
     assert killed_at < len(RunDir(out).metrics()) < 15
-    p = cli("train", "--resume", str(out), "--no-progress", check=True)
+    p = run_cli("train", "--resume", str(out), "--no-progress", check=True)
     assert "resuming" in p.stdout
     run = RunDir.open(out)
     assert [r["generation"] for r in run.metrics()] == list(range(15))
@@ -167,12 +167,12 @@ def test_sigkill_then_resume_has_no_gap_and_no_duplicate(tmp_path, cli):
     assert [x["generation"] for x in run.best_history()] == list(range(15))
     # What survives is exactly what an uninterrupted run writes.
     ref = tmp_path / "ref"
-    cli("train", "--preset", "tiny", "--steps", "6000", "--out", str(ref), "--no-progress", check=True)
+    run_cli("train", "--preset", "tiny", "--steps", "6000", "--out", str(ref), "--no-progress", check=True)
     assert RunDir(ref).population() == run.population()
 
 
 @pytest.mark.slow
-def test_kill_between_checkpoints_resumes_from_the_last_one(tmp_path, cli):
+def test_kill_between_checkpoints_resumes_from_the_last_one(tmp_path, run_cli):
     """With checkpoint_every = 4, a kill after generation 4 leaves rows past the checkpoint of
     generation 3: resume drops them, redoes them, and ends exactly as an uninterrupted run."""
     out = tmp_path / "run"
@@ -189,12 +189,12 @@ def test_kill_between_checkpoints_resumes_from_the_last_one(tmp_path, cli):
     run = RunDir.open(out)
     assert run.latest_checkpoint()[0] == 3
     assert len(run.metrics()) >= 5  # generation 4 (and maybe more) was written after the checkpoint
-    cli("train", "--resume", str(out), "--no-progress", check=True)
+    run_cli("train", "--resume", str(out), "--no-progress", check=True)
     run = RunDir.open(out)
     assert [r["generation"] for r in run.metrics()] == list(range(10))
     assert run.latest_checkpoint()[0] == 9
     ref = tmp_path / "ref"
-    cli("train", "--preset", "tiny", "--steps", "4000", "--set", "checkpoint_every=4", "--out", str(ref),
+    run_cli("train", "--preset", "tiny", "--steps", "4000", "--set", "checkpoint_every=4", "--out", str(ref),
         "--no-progress", check=True)
     assert RunDir(ref).population() == run.population()
 
@@ -218,8 +218,8 @@ def test_bad_train_input_exits_2_with_one_line(tmp_path, one_line_error, args, n
     (["--set", "bogus.key=3"], "bogus"),  # found by the config's checks
     (["--steps", "abc"], "invalid int value"),  # found by the parser
 ])
-def test_the_real_entry_point_exits_2_with_one_line_and_no_traceback(tmp_path, cli, args, needle):
-    p = cli("train", *args, "--out", str(tmp_path / "r"), "--no-progress")
+def test_the_real_entry_point_exits_2_with_one_line_and_no_traceback(tmp_path, run_cli, args, needle):
+    p = run_cli("train", *args, "--out", str(tmp_path / "r"), "--no-progress")
     assert p.returncode == 2, p.stderr
     assert needle in p.stderr and "Traceback" not in p.stderr and len(p.stderr.strip().splitlines()) == 1
     assert p.stdout == "" and not (tmp_path / "r").exists()
@@ -233,7 +233,7 @@ def test_out_that_is_a_file_or_under_one_is_a_one_line_error(tmp_path, one_line_
     assert f.read_text() == "keep"
 
 
-def test_a_run_being_trained_is_not_trained_again_at_once(run_800, tmp_path, cli):
+def test_a_run_being_trained_is_not_trained_again_at_once(run_800, tmp_path, run_cli):
     """While a process holds the run (here: this test, through RunDir.lock), a resume is a one-line
     error naming that process and touches nothing; once it lets go (or dies), the resume runs."""
     out = _copy(run_800, tmp_path)
@@ -241,12 +241,12 @@ def test_a_run_being_trained_is_not_trained_again_at_once(run_800, tmp_path, cli
     holder.lock()
     assert (out / "train.lock").read_text().strip() == str(os.getpid())
     before = {f: (out / f).read_bytes() for f in ("metrics.csv", "population.jsonl", "config.yaml", "checkpoint.json")}
-    p = cli("train", "--resume", str(out), "--steps", "1600", "--no-progress")
+    p = run_cli("train", "--resume", str(out), "--steps", "1600", "--no-progress")
     assert p.returncode == 2 and "Traceback" not in p.stderr
     assert f"is being trained by another process (pid {os.getpid()})" in p.stderr
     assert {f: (out / f).read_bytes() for f in before} == before
     holder.unlock()
-    p = cli("train", "--resume", str(out), "--steps", "1600", "--no-progress", check=True)
+    p = run_cli("train", "--resume", str(out), "--steps", "1600", "--no-progress", check=True)
     assert "resuming" in p.stdout and RunDir.open(out).metrics()[-1]["steps"] == 1600
 
 
@@ -305,10 +305,10 @@ def test_corrupt_checkpoint_pointer_is_a_clear_error(run_800, tmp_path, one_line
 
 
 @pytest.mark.slow
-def test_resume_after_a_write_cut_short_mid_line(tmp_path, cli):
+def test_resume_after_a_write_cut_short_mid_line(tmp_path, run_cli):
     """A kill inside an append leaves half a line; resume drops it and carries on."""
     out = tmp_path / "run"
-    cli("train", "--preset", "tiny", "--steps", "1200", "--out", str(out), "--no-progress", check=True)
+    run_cli("train", "--preset", "tiny", "--steps", "1200", "--out", str(out), "--no-progress", check=True)
     meta = json.loads((out / "run.json").read_text())
     meta["status"] = "running"
     (out / "run.json").write_text(json.dumps(meta))
@@ -318,16 +318,16 @@ def test_resume_after_a_write_cut_short_mid_line(tmp_path, cli):
         f.write("3,1600,1,15.0")
     run = RunDir.open(out)
     assert len(run.metrics()) == 3 and len(run.population()) == 12  # readers skip the cut tails
-    p = cli("train", "--resume", str(out), "--steps", "2000", "--no-progress", check=True)
+    p = run_cli("train", "--resume", str(out), "--steps", "2000", "--no-progress", check=True)
     assert "resuming" in p.stdout
     run = RunDir.open(out)
     assert [r["generation"] for r in run.metrics()] == [0, 1, 2, 3, 4]
     assert sorted(set(_gens(out))) == [0, 1, 2, 3, 4] and len(run.population()) == 20
 
 
-def test_resume_with_more_steps_extends_a_finished_run(run_800, tmp_path, cli, one_line_error):
+def test_resume_with_more_steps_extends_a_finished_run(run_800, tmp_path, run_cli, one_line_error):
     out = _copy(run_800, tmp_path)
-    p = cli("train", "--resume", str(out), "--steps", "1600", "--no-progress", check=True)
+    p = run_cli("train", "--resume", str(out), "--steps", "1600", "--no-progress", check=True)
     assert "resuming" in p.stdout
     run = RunDir.open(out)
     assert [r["steps"] for r in run.metrics()] == [400, 800, 1200, 1600]

@@ -57,14 +57,14 @@ def test_the_curriculum_advances_on_arrivals_and_the_goals_move(easy_run):
     assert rows[0]["episode_length_mean"] == 1.0 and rows[1]["episode_length_mean"] > 1.0
 
 
-def test_a_resume_across_a_lesson_change_repeats_the_whole_run(tmp_path, cli, easy_config, easy_run):
+def test_a_resume_across_a_lesson_change_repeats_the_whole_run(tmp_path, run_cli, easy_config, easy_run):
     """Stopped after the first generation (the one that passes lesson 0), then resumed: every table,
     the lessons, the best body and its history and the final policy's weights are the uninterrupted run's."""
     a, b = easy_run[0], tmp_path / "b"
-    cli("train", "--config", str(easy_config), "--steps", "400", "--out", str(b), "--no-progress", check=True)
+    run_cli("train", "--config", str(easy_config), "--steps", "400", "--out", str(b), "--no-progress", check=True)
     assert [r["lesson"] for r in RunDir.open(b).metrics()] == [0]
     assert len(RunDir.open(b).lessons()) == 2  # lesson 1 was entered at the end of its only generation
-    p = cli("train", "--resume", str(b), "--steps", "2400", "--no-progress", check=True)
+    p = run_cli("train", "--resume", str(b), "--steps", "2400", "--no-progress", check=True)
     assert "resuming" in p.stdout
     assert _table(a) == _table(b)
     for f in ("population.jsonl", "lessons.json", "best/genome.json", "best/history.jsonl", "best/body.xml"):
@@ -82,7 +82,7 @@ LEARNED_RISE = 5.0
 
 
 @pytest.mark.slow
-def test_ppo_learns_a_return_well_above_a_random_policys(tmp_path, cli):
+def test_ppo_learns_a_return_well_above_a_random_policys(tmp_path, run_cli):
     """PPO raises the return it trains on: over 80 k steps (20 generations of 4,000) on the default body, the mean
     return of the training episodes of the last 10 generations is LEARNED_RISE above that of the first 5 (the
     randomly initialised policy and its first updates: -17 to -20, most episodes ending in a fall).
@@ -97,7 +97,7 @@ def test_ppo_learns_a_return_well_above_a_random_policys(tmp_path, cli):
     -5.9 on the developers' machine), and policies never updated scored -1.4, 3.5 and 0.4: the luck of one seed and of
     the body it bred, on both sides."""
     out = tmp_path / "run"
-    cli("train", *LEARNING_RUN, "--out", str(out), "--no-progress", check=True, timeout=900)
+    run_cli("train", *LEARNING_RUN, "--out", str(out), "--no-progress", check=True, timeout=900)
     ret = [r["episode_return_mean"] for r in RunDir.open(out).metrics()]
     assert len(ret) == 20 and np.all(np.isfinite(ret)), ret
     early, late = float(np.mean(ret[:5])), float(np.mean(ret[-10:]))
@@ -139,7 +139,7 @@ FAR_WITH_EXAMS = {
 
 
 @pytest.mark.slow
-def test_exams_that_fail_change_nothing_of_training(tmp_path, cli):
+def test_exams_that_fail_change_nothing_of_training(tmp_path, run_cli):
     """Exams are taken (each generation here) and fail (the goals are 30 m away): every table is the run's without
     exams, bit for bit, so an exam touches none of training's state or random streams."""
     with_exams, without = tmp_path / "exam.yaml", tmp_path / "plain.yaml"
@@ -147,9 +147,9 @@ def test_exams_that_fail_change_nothing_of_training(tmp_path, cli):
     plain = {**FAR_WITH_EXAMS, "curriculum": {**FAR_WITH_EXAMS["curriculum"], "exam_episodes": 0}}
     without.write_text(yaml.safe_dump(plain))
     a, b = tmp_path / "a", tmp_path / "b"
-    p = cli("train", "--config", str(with_exams), "--out", str(a), "--no-progress", check=True)
+    p = run_cli("train", "--config", str(with_exams), "--out", str(a), "--no-progress", check=True)
     assert p.stdout.count("exam of lesson 0, 0% arrived (not passed)") == 3
-    cli("train", "--config", str(without), "--out", str(b), "--no-progress", check=True)
+    run_cli("train", "--config", str(without), "--out", str(b), "--no-progress", check=True)
     assert _table(a) == _table(b)
     for f in ("population.jsonl", "lessons.json", "best/history.jsonl"):
         assert (a / f).read_bytes() == (b / f).read_bytes(), f
