@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import copy
 import math
+from typing import NamedTuple
 
 import mujoco
 import numpy as np
@@ -75,16 +76,26 @@ def _prepare_muscle_step(action, clipped, ctrl, state, before, tone) -> None:
             ctrl[i, 2 * k + 1] = tone + rest * (-x if x < 0.0 else 0.0)
 
 
+class Reflex(NamedTuple):
+    """A muscle body's stretch reflex, as its compiled step reads it (``body.builder.reflex_drive``)."""
+
+    qpos: np.ndarray  #: (nu,) int64: each action's hinge angle, a column of the physics state
+    qvel: np.ndarray  #: (nu,) int64: its angular velocity's column
+    limit: np.ndarray  #: (N, nu) rad: its upper limit in each env's model (the target is action * limit)
+    kp: float  #: drive per rad of error
+    kv: float  #: drive per rad/s
+
+
 @njit(cache=True)
-def _prepare_reflex_step(action, clipped, ctrl, state, before, tone, qadr, dadr, limit, kp, kv) -> None:
+def _prepare_reflex_step(action, clipped, ctrl, state, before, tone, reflex) -> None:
     """``_prepare_muscle_step`` for a stretch reflex: each pair takes the drive clip(kp (a limit - angle) - kv
-    velocity, -1, 1) of its hinge (qpos at state column qadr, qvel at dadr) in place of the clipped action a
-    (``body.builder.reflex_drive``)."""
+    velocity, -1, 1) of its hinge in place of the clipped action a (``body.builder.reflex_drive``)."""
     _prepare_step(action, clipped, state, before)
     rest = 1.0 - tone
+    kp, kv = reflex.kp, reflex.kv
     for i in range(clipped.shape[0]):
         for k in range(clipped.shape[1]):
-            u = kp * (clipped[i, k] * limit[i, k] - state[i, qadr[k]]) - kv * state[i, dadr[k]]
+            u = kp * (clipped[i, k] * reflex.limit[i, k] - state[i, reflex.qpos[k]]) - kv * state[i, reflex.qvel[k]]
             x = min(max(u, -1.0), 1.0)
             ctrl[i, 2 * k] = tone + rest * (x if x > 0.0 else 0.0)
             ctrl[i, 2 * k + 1] = tone + rest * (-x if x < 0.0 else 0.0)
@@ -193,17 +204,9 @@ class GoalReachBatch(Backend):
         if models is None:
             models = [old[g] if g in old else build_model(g, self.body, self.textures, world=self.world)
                       for g in self.genomes]
-        if self.world.terrain:  # each env rewrites its own model's terrain: no two envs may share a model
-            models = list(models)
-            for k in range(1, len(models)):
-                if any(models[k] is m for m in models[:k]):
-                    models[k] = copy.copy(models[k])
-        self.models = models
+        self.models = models = self._own_models(models)
         self.n = len(models)
         m0 = models[0]
-        for m in models:
-            if (m.nq, m.nv, m.nu, m.nsensordata) != (m0.nq, m0.nv, m0.nu, m0.nsensordata):
-                raise ValueError("all bodies in a batch must share one topology")
         self.nq, self.nv, self.nu = m0.nq, m0.nv, m0.nu
         if self._muscle:  # the action is the plan's; the model has a muscle pair per action
             self.nu = plan.action_size
@@ -244,11 +247,7 @@ class GoalReachBatch(Backend):
         self._action_sq = np.empty(self.n)
         self._jnt_lo = np.array([m.jnt_range[1:, 0] for m in models])
         self._jnt_hi = np.array([m.jnt_range[1:, 1] for m in models])
-        if self._muscle and self._reflex[0] > 0:  # each action's hinge (its agonist's joint): state columns, limit
-            joints = m0.actuator_trnid[0::2, 0]
-            self._reflex_q = (self._iq + m0.jnt_qposadr[joints]).astype(np.int64)
-            self._reflex_v = (self._iv + m0.jnt_dofadr[joints]).astype(np.int64)
-            self._reflex_limit = np.array([m.jnt_range[joints, 1] for m in models])
+        self._reflex_arrays = self._reflex_of(models) if self._muscle and self._reflex[0] > 0 else None
         self.goal = np.zeros((self.n, 2))
         self.dist, self.start_dist = np.zeros(self.n), np.zeros(self.n)  # m to the goal: now, and when it was set
         self.feet = np.zeros((self.n, len(plan.feet)))
@@ -264,6 +263,26 @@ class GoalReachBatch(Backend):
                                    for p in plan.fall_parts], dtype=np.int64)
         self._foot_geoms = [mujoco.mj_name2id(m0, mujoco.mjtObj.mjOBJ_GEOM, geom_name(f)) for f in plan.feet]
         self._floor_geom = mujoco.mj_name2id(m0, mujoco.mjtObj.mjOBJ_GEOM, FLOOR)
+
+    def _own_models(self, models: list[mujoco.MjModel]) -> list[mujoco.MjModel]:
+        """The batch's models: one topology, and in a terrain world one model per env (each rewrites its terrain)."""
+        m0 = models[0]
+        for m in models:
+            if (m.nq, m.nv, m.nu, m.nsensordata) != (m0.nq, m0.nv, m0.nu, m0.nsensordata):
+                raise ValueError("all bodies in a batch must share one topology")
+        models = list(models)
+        if self.world.terrain:
+            for k in range(1, len(models)):
+                if any(models[k] is m for m in models[:k]):
+                    models[k] = copy.copy(models[k])
+        return models
+
+    def _reflex_of(self, models) -> Reflex:
+        """The stretch reflex of these models: each action's hinge is its agonist's joint."""
+        joints = models[0].actuator_trnid[0::2, 0]
+        return Reflex((self._iq + models[0].jnt_qposadr[joints]).astype(np.int64),
+                      (self._iv + models[0].jnt_dofadr[joints]).astype(np.int64),
+                      np.array([m.jnt_range[joints, 1] for m in models]), *self._reflex)
 
     @property
     def task(self) -> TaskConfig:
@@ -426,10 +445,10 @@ class GoalReachBatch(Backend):
         Envs that end here are not reset: call ``reset_env`` for them.
         """
         n = self.n  # the same control on each of the frame_skip physics steps
-        if self._muscle and self._reflex[0] > 0:  # the reflex drives the pairs
+        if self._reflex_arrays is not None:  # a muscle body's reflex drives its pairs
             a = self._action
             _prepare_reflex_step(np.asarray(action).reshape(n, self.nu), a, self._ctrl, self.state, self._before,
-                                 self._tone, self._reflex_q, self._reflex_v, self._reflex_limit, *self._reflex)
+                                 self._tone, self._reflex_arrays)
         elif self._muscle:  # a: the clipped action; the muscle pairs' controls go to self._ctrl
             a = self._action
             _prepare_muscle_step(np.asarray(action).reshape(n, self.nu), a, self._ctrl, self.state, self._before,
