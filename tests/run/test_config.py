@@ -383,6 +383,14 @@ def test_the_slope_preset_is_the_default_on_the_slope_with_ramped_relief_and_mor
     assert {k for k in a if a[k] != b[k]} == {"world", "curriculum"}
 
 
+def test_the_muscle_preset_is_the_default_with_reflex_driven_muscles():
+    muscle, default = resolve("muscle"), resolve("default")
+    assert (muscle.body.actuation, muscle.body.muscle_reflex_kp, muscle.body.muscle_reflex_kv) == ("muscle", 8.0, 0.8)
+    a, b = muscle.to_dict(), default.to_dict()
+    assert {k for k in a if a[k] != b[k]} == {"body"}
+    assert {k for k in a["body"] if a["body"][k] != b["body"][k]} == {"actuation", "muscle_reflex_kp", "muscle_reflex_kv"}
+
+
 def test_a_run_saved_before_config_versions_resumes_and_saves_todays_version(tmp_path, capsys):
     """The seed's system saved without config_version or the later keys (as results/seed-reproduction's runs are):
     train --resume reads it as the seed's run, trains on and writes the migrated config back."""

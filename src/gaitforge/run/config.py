@@ -318,6 +318,10 @@ PRESETS: dict[str, Preset] = {
                      "curriculum": {"lessons": [{**dataclasses.asdict(x), "relief": r, "time_limit": t}
                                                 for x, r, t in zip(WALK_LESSONS, (0.25, 0.5, 0.75, 1.0, 1.0),
                                                                    (30.0, 30.0, 36.0, 40.0, 40.0))]}}),
+    # Driven directly, a muscle body lunges and falls; through a stretch reflex its action is a target angle.
+    "muscle": Preset("muscle bodies: an antagonist pair of MuJoCo muscles per hinge, driven through a stretch reflex "
+                     "(drive 8 per rad of error, 0.8 per rad/s) towards the action's target angle",
+                     {"body": {"actuation": "muscle", "muscle_reflex_kp": 8.0, "muscle_reflex_kv": 0.8}}),
     "map": Preset("MAP-Elites: the best body of each of 10 x 10 cells of leg length / torso length x mass, 3 M steps",
                   {"total_steps": 3_000_000, "search": {"algorithm": "map_elites"},
                    "curriculum": {"judged_share": 0.3}}),
