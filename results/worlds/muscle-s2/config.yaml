@@ -18,6 +18,9 @@ body:
   stiffness: 2000.0
   pd_kp: 2000.0
   pd_kv: 20.0
+  muscle_tone: 0.0
+  muscle_reflex_kp: 8.0
+  muscle_reflex_kv: 0.8
   tapered: false
 task:
   kind: walk
@@ -84,6 +87,7 @@ curriculum:
   exam_episodes: 20
   exam_every: 5
   exam_from: 0.5
+  judged_share: 1.0
 search:
   algorithm: ga
   ga:
@@ -139,6 +143,7 @@ world:
     depth: 0.8
     shore: 2.5
     width: 6.0
+    bank: 2.0
   rough:
     amplitude: 0.08
     scale: 1.0
