@@ -32,8 +32,9 @@ class GoalReachEnv(gym.Env):
     Action: Box(plan.action_size,) in [-1, 1] (33 for the quadruped): per actuated part (head, neck,
     tail, 8 leg parts) and axis, a
     torque (``joint_motor``, ``limb_torque``: times T * area / ref_area, N m), a target angle
-    (``pd_target``) or the pull of the hinge's agonist (a > 0) or antagonist (a < 0) muscle
-    (``muscle``); see ``body.builder``.
+    (``pd_target``, and ``muscle`` with a stretch reflex, ``body.muscle_reflex_kp`` > 0) or the pull of the
+    hinge's agonist (a > 0) or antagonist (a < 0) muscle above its resting tone (``muscle``); see
+    ``body.builder``.
 
     Reward: the sum of ``info["reward_terms"]`` (the task module lists them and their weights).
 
