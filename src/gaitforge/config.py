@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import copy
 import dataclasses
+import importlib
 import math
 from typing import Any, Iterable, TypeVar
 
@@ -25,6 +26,20 @@ def need(ok: bool, key: str, value: Any, why: str) -> None:
     """Raise ConfigError('key=value: why') unless ok."""
     if not ok:
         raise ConfigError(f"{key}={value!r}: {why}")
+
+
+def load_plugin(spec: str, kind: type[T]) -> T:
+    """The ``kind`` named by ``module:attribute`` (a plug-in from outside the package: a task, a body plan).
+
+    Raises LookupError, one line: the module does not import, has no such attribute, or it is not a ``kind``."""
+    module, _, attr = spec.partition(":")
+    try:
+        obj = getattr(importlib.import_module(module), attr)
+    except Exception as e:  # a module that fails to import raises anything: one line naming it
+        raise LookupError(f"cannot load it: {type(e).__name__}: {e}") from None
+    if not isinstance(obj, kind):
+        raise LookupError(f"a {type(obj).__name__}, not a {kind.__name__}")
+    return obj
 
 
 def need_positive(obj: Any, key: str, names: Iterable[str], strict: bool = True) -> None:

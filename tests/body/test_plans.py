@@ -4,11 +4,13 @@ with exit 2, and a tiny run that trains, evaluates and renders."""
 
 from __future__ import annotations
 
+import re
 
 import numpy as np
 import pytest
 
 from gaitforge.body import genome as genome_mod
+from gaitforge.body.builder import BodyConfig
 from gaitforge.body.genome import Genome, sample_mutated_default
 from gaitforge.body.plan import get_plan, known_plans
 from gaitforge.run.config import resolve
@@ -118,3 +120,12 @@ def test_a_plan_trains_evaluates_and_refuses_a_bad_genome(run_cli, one_line_erro
     (tmp_path / "quad.json").write_text(Genome.default().to_json())
     p = run_cli("eval", out, "--body", tmp_path / "quad.json", "--episodes", "1", timeout=300)
     assert p.returncode == 2 and len(p.stderr.strip().splitlines()) == 1, p.stderr
+
+
+@pytest.mark.parametrize("name, why", [
+    ("no_such_module:PLAN", "cannot load it: ModuleNotFoundError"),
+    ("gaitforge.body.plan:JOINT_AXES", "a tuple, not a BodyPlan"),
+])
+def test_a_plan_from_outside_the_package_that_is_not_one_is_refused_in_one_line(name, why):
+    with pytest.raises(ValueError, match="^" + re.escape(f"body.plan='{name}': body plan '{name}': {why}")):
+        BodyConfig(plan=name)

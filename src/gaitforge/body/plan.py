@@ -21,6 +21,7 @@ from typing import Callable, Mapping
 
 import numpy as np
 
+from ..config import load_plugin
 from .geometry import Capsule, Placement
 
 JOINT_AXES = ("x", "y", "z")
@@ -144,13 +145,10 @@ def get_plan(name: str) -> BodyPlan:
     if name in PLANS:
         return PLANS[name]
     if ":" in name:
-        module, _, attr = name.partition(":")
         try:
-            plan = getattr(importlib.import_module(module), attr)
-        except Exception as e:  # a module that fails to import raises anything: one line naming it
-            raise KeyError(f"cannot load body plan '{name}': {type(e).__name__}: {e}") from None
-        if not isinstance(plan, BodyPlan):
-            raise KeyError(f"'{name}' is a {type(plan).__name__}, not a BodyPlan")
+            plan = load_plugin(name, BodyPlan)
+        except LookupError as e:
+            raise KeyError(f"body plan '{name}': {e}") from None
         PLANS.setdefault(plan.name, plan)
         PLANS[name] = plan
         return plan

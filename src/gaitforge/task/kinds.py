@@ -15,7 +15,7 @@ import pkgutil
 from pathlib import Path
 from typing import Any
 
-from ..config import ConfigError, need
+from ..config import ConfigError, load_plugin, need
 from .base import Task, TaskConfig
 
 DEFAULT = "walk"  #: the default run's task
@@ -58,13 +58,10 @@ def get_task(name: str) -> Task:
     if name in TASKS:
         return TASKS[name]
     if isinstance(name, str) and ":" in name:
-        module, _, attr = name.partition(":")
         try:
-            task = getattr(importlib.import_module(module), attr)
-        except Exception as e:  # a module that fails to import raises anything: one line naming it
-            raise ConfigError(f"task.kind={name!r}: cannot load it: {type(e).__name__}: {e}") from None
-        if not isinstance(task, Task):
-            raise ConfigError(f"task.kind={name!r}: a {type(task).__name__}, not a Task")
+            task = load_plugin(name, Task)
+        except LookupError as e:
+            raise ConfigError(f"task.kind={name!r}: {e}") from None
         register(task)
         TASKS[name] = task
         return task
