@@ -13,6 +13,7 @@ from gaitforge.evolve.ga import GA
 from gaitforge.evolve.search import SearchConfig
 from gaitforge.body.plan import get_plan
 from gaitforge.run.body_search import genome_problem
+from kill_resume import killed_and_resumed
 
 GENOME_PROBLEM = genome_problem(get_plan("quadruped"))
 
@@ -149,43 +150,6 @@ def test_tell_rejects_bad_fitness():
         es.tell(np.zeros(5))
 
 
-def _train(*args, wait_rows=None):
-    """``gaitforge train`` in a subprocess; with wait_rows, SIGKILL it once metrics.csv holds that many rows."""
-    import os
-    import signal
-    import subprocess
-    import sys
-    import time
-
-    cmd = [sys.executable, "-m", "gaitforge.cli", "train", *args, "--no-progress"]
-    if wait_rows is None:
-        from cli_process import run_gaitforge
-
-        p = run_gaitforge(*cmd[3:], timeout=600)
-        assert p.returncode == 0, p.stderr
-        return
-    out = args[args.index("--out") + 1]
-    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    metrics = os.path.join(out, "metrics.csv")
-    deadline = time.time() + 300
-    while time.time() < deadline and not (os.path.exists(metrics) and len(open(metrics).readlines()) >= 1 + wait_rows):
-        time.sleep(0.01)
-    proc.send_signal(signal.SIGKILL)
-    proc.wait()
-
-
 @pytest.mark.slow
 def test_a_cmaes_run_killed_and_resumed_writes_what_an_uninterrupted_one_does(tmp_path):
-    from gaitforge.run.store import RunDir
-
-    args = ["--preset", "tiny", "--steps", "2400", "--set", "search.algorithm=cmaes", "--set", "checkpoint_every=3"]
-    ref, run = tmp_path / "ref", tmp_path / "run"
-    _train(*args, "--out", str(ref))
-    _train(*args, "--out", str(run), wait_rows=4)  # generation 3 written after the checkpoint of generation 2 (the next: 5)
-    assert 4 <= len(RunDir(run).metrics()) < 6 and RunDir.open(run).latest_checkpoint()[0] == 2
-    _train("--resume", str(run))
-    strip = lambda rows: [{k: v for k, v in r.items() if k not in ("steps_per_s", "wall_time")} for r in rows]  # noqa: E731
-    assert strip(RunDir(run).metrics()) == strip(RunDir(ref).metrics())
-    assert len(RunDir(ref).metrics()) == 6
-    assert (run / "population.jsonl").read_bytes() == (ref / "population.jsonl").read_bytes()
-    assert RunDir(run).config()["search"]["algorithm"] == "cmaes"
+    killed_and_resumed(tmp_path, "cmaes")

@@ -21,6 +21,7 @@ from gaitforge.evolve.search import SearchConfig
 from gaitforge.run import body_search
 from gaitforge.run.config import resolve
 from gaitforge.run.body_search import genome_problem
+from kill_resume import killed_and_resumed, train
 
 QUAD = get_plan("quadruped")
 GENOME_PROBLEM = genome_problem(QUAD)
@@ -257,41 +258,11 @@ def test_every_plan_has_finite_descriptors_within_their_default_spans(plan):
 # ------------------------------------------------------------------ a training run killed and resumed
 
 
-def _train(*args, wait_rows=None):
-    import signal
-    import time
-
-    cmd = [sys.executable, "-m", "gaitforge.cli", "train", *args, "--no-progress", "--threads", "1"]
-    if wait_rows is None:
-        from cli_process import run_gaitforge
-
-        p = run_gaitforge(*cmd[3:], timeout=600)
-        assert p.returncode == 0, p.stderr
-        return
-    out = args[args.index("--out") + 1]
-    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    metrics = os.path.join(out, "metrics.csv")
-    deadline = time.time() + 600
-    while time.time() < deadline and not (os.path.exists(metrics) and len(open(metrics).readlines()) >= 1 + wait_rows):
-        time.sleep(0.01)
-    proc.send_signal(signal.SIGKILL)
-    proc.wait()
-
-
 @pytest.mark.slow
 def test_a_map_elites_run_killed_and_resumed_writes_what_an_uninterrupted_one_does(tmp_path):
     from gaitforge.run.store import RunDir
 
-    args = ["--preset", "tiny", "--steps", "2400", "--set", "search.algorithm=map_elites", "--set", "checkpoint_every=3"]
-    ref, run = tmp_path / "ref", tmp_path / "run"
-    _train(*args, "--out", str(ref))
-    _train(*args, "--out", str(run), wait_rows=4)  # generation 3 written after the checkpoint of generation 2 (the next: 5)
-    assert 4 <= len(RunDir(run).metrics()) < 6 and RunDir.open(run).latest_checkpoint()[0] == 2
-    _train("--resume", str(run))
-    strip = lambda rows: [{k: v for k, v in r.items() if k not in ("steps_per_s", "wall_time")} for r in rows]  # noqa: E731
-    assert strip(RunDir(run).metrics()) == strip(RunDir(ref).metrics())
-    assert len(RunDir(ref).metrics()) == 6
-    assert (run / "population.jsonl").read_bytes() == (ref / "population.jsonl").read_bytes()
+    ref, run = killed_and_resumed(tmp_path, "map_elites")
 
     def archive(d):
         gen, path = RunDir.open(d).latest_checkpoint()
@@ -305,7 +276,7 @@ def test_a_run_with_the_speed_objective_keeps_speeds_not_returns(tmp_path):
     from gaitforge.run.store import RunDir
 
     run = tmp_path / "speed"
-    _train("--preset", "tiny", "--set", "search.algorithm=map_elites", "--set", "search.map_elites.objective=speed",
+    train("--preset", "tiny", "--set", "search.algorithm=map_elites", "--set", "search.map_elites.objective=speed",
            "--out", str(run))
     _, path = RunDir.open(run).latest_checkpoint()
     cells = pickle.loads((path / "state.pkl").read_bytes())["search"]["cells"]

@@ -1,0 +1,49 @@
+"""A search's training run killed between checkpoints and resumed writes what an uninterrupted run does: the
+check the GA-free searches (CMA-ES, MAP-Elites) share, with ``train`` for their other subprocess runs."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+from cli_process import run_gaitforge
+
+
+def train(*args, wait_rows: int | None = None) -> None:
+    """``gaitforge train ARGS`` on one thread; with wait_rows, in a process SIGKILLed once metrics.csv holds that
+    many rows."""
+    cmd = [sys.executable, "-m", "gaitforge.cli", "train", *args, "--no-progress", "--threads", "1"]
+    if wait_rows is None:
+        p = run_gaitforge(*cmd[3:], timeout=600)
+        assert p.returncode == 0, p.stderr
+        return
+    metrics = os.path.join(args[args.index("--out") + 1], "metrics.csv")
+    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    deadline = time.time() + 600
+    while time.time() < deadline and not (os.path.exists(metrics) and len(open(metrics).readlines()) >= 1 + wait_rows):
+        time.sleep(0.01)
+    proc.send_signal(signal.SIGKILL)
+    proc.wait()
+
+
+def killed_and_resumed(tmp_path: Path, algorithm: str) -> tuple[Path, Path]:
+    """(an uninterrupted tiny run of ``algorithm``, the same run killed after its checkpoint of generation 2 and
+    resumed), once their metrics (less timings) and populations are checked equal; for further checks."""
+    from gaitforge.run.store import RunDir
+
+    args = ["--preset", "tiny", "--steps", "2400", "--set", f"search.algorithm={algorithm}", "--set", "checkpoint_every=3"]
+    ref, run = tmp_path / "ref", tmp_path / "run"
+    train(*args, "--out", str(ref))
+    train(*args, "--out", str(run), wait_rows=4)  # generation 3 written after the checkpoint of generation 2 (the next: 5)
+    assert 4 <= len(RunDir(run).metrics()) < 6 and RunDir.open(run).latest_checkpoint()[0] == 2
+    train("--resume", str(run))
+    strip = lambda rows: [{k: v for k, v in r.items() if k not in ("steps_per_s", "wall_time")} for r in rows]  # noqa: E731
+    assert strip(RunDir(run).metrics()) == strip(RunDir(ref).metrics())
+    assert len(RunDir(ref).metrics()) == 6
+    assert (run / "population.jsonl").read_bytes() == (ref / "population.jsonl").read_bytes()
+    assert RunDir(run).config()["search"]["algorithm"] == algorithm
+    return ref, run
