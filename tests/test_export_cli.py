@@ -56,7 +56,7 @@ def _bad(argv, out: Path, capsys, *words):
 
 def test_a_run_with_no_policy(tmp_path, capsys):
     run = _collected(tmp_path, "walking/main-command-s0")
-    assert not (run / "best" / "policy.zip").exists()
+    (run / "best" / "policy.zip").unlink()  # a run collected before runs kept their policy
     out = tmp_path / "out"
     out.mkdir()
     _bad(["export", str(run), "--gltf", str(out / "w.glb"), "--onnx", str(out / "p.onnx")], out, capsys,

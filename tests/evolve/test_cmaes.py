@@ -13,7 +13,6 @@ from gaitforge.evolve.ga import GA
 from gaitforge.evolve.search import SearchConfig
 from gaitforge.body.plan import get_plan
 from gaitforge.run.body_search import genome_problem
-from kill_resume import killed_and_resumed
 
 GENOME_PROBLEM = genome_problem(get_plan("quadruped"))
 
@@ -152,4 +151,6 @@ def test_tell_rejects_bad_fitness():
 
 @pytest.mark.slow
 def test_a_cmaes_run_killed_and_resumed_writes_what_an_uninterrupted_one_does(tmp_path):
+    from kill_resume import killed_and_resumed  # here: the bit-for-bit test's subprocess imports this module
+
     killed_and_resumed(tmp_path, "cmaes")

@@ -21,7 +21,6 @@ from gaitforge.evolve.search import SearchConfig
 from gaitforge.run import body_search
 from gaitforge.run.config import resolve
 from gaitforge.run.body_search import genome_problem
-from kill_resume import killed_and_resumed, train
 
 QUAD = get_plan("quadruped")
 GENOME_PROBLEM = genome_problem(QUAD)
@@ -261,6 +260,7 @@ def test_every_plan_has_finite_descriptors_within_their_default_spans(plan):
 @pytest.mark.slow
 def test_a_map_elites_run_killed_and_resumed_writes_what_an_uninterrupted_one_does(tmp_path):
     from gaitforge.run.store import RunDir
+    from kill_resume import killed_and_resumed  # here: the bit-for-bit test's subprocess imports this module
 
     ref, run = killed_and_resumed(tmp_path, "map_elites")
 
@@ -274,6 +274,8 @@ def test_a_map_elites_run_killed_and_resumed_writes_what_an_uninterrupted_one_do
 @pytest.mark.slow
 def test_a_run_with_the_speed_objective_keeps_speeds_not_returns(tmp_path):
     from gaitforge.run.store import RunDir
+
+    from kill_resume import train
 
     run = tmp_path / "speed"
     train("--preset", "tiny", "--set", "search.algorithm=map_elites", "--set", "search.map_elites.objective=speed",
