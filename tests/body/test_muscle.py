@@ -129,6 +129,12 @@ def test_a_muscle_reflex_gain_that_is_not_a_finite_number_at_least_0_is_refused(
         BodyConfig(actuation="muscle", **{"muscle_reflex_kp": 1.0, field: gain})
 
 
+@pytest.mark.parametrize("field, value", [("muscle_tone", 0.3), ("muscle_reflex_kp", 8.0)])
+def test_a_muscle_setting_for_a_body_without_muscles_is_refused(field, value):
+    with pytest.raises(ValueError, match=f"body.{field}={value}: muscle bodies only \\(body.actuation is 'pd_target'\\)"):
+        BodyConfig(actuation="pd_target", **{field: value})
+
+
 def test_a_reflex_damping_without_a_reflex_stiffness_is_refused():
     with pytest.raises(ValueError, match="body.muscle_reflex_kv=0.4: needs muscle_reflex_kp > 0"):
         BodyConfig(actuation="muscle", muscle_reflex_kv=0.4)

@@ -146,6 +146,9 @@ class BodyConfig:
                 raise ConfigError(f"{key}.{name}={g!r}: must be a finite number >= 0")
         need(self.muscle_reflex_kv == 0 or self.muscle_reflex_kp > 0, f"{key}.muscle_reflex_kv", self.muscle_reflex_kv,
              "needs muscle_reflex_kp > 0 (a reflex without a target)")
+        for name in ("muscle_tone", "muscle_reflex_kp"):  # set for a body without muscles: a mistake, not a no-op
+            need(getattr(self, name) == 0 or self.actuation == "muscle", f"{key}.{name}", getattr(self, name),
+                 f"muscle bodies only (body.actuation is {self.actuation!r})")
 
     def body_plan(self) -> BodyPlan:
         """The plan of ``plan``, its tapered variant if ``tapered``: the plan of this config's genomes."""
