@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 import json
+import re
 
 import mujoco
 import numpy as np
@@ -131,7 +132,8 @@ def test_a_muscle_reflex_gain_that_is_not_a_finite_number_at_least_0_is_refused(
 
 @pytest.mark.parametrize("field, value", [("muscle_tone", 0.3), ("muscle_reflex_kp", 8.0)])
 def test_a_muscle_setting_for_a_body_without_muscles_is_refused(field, value):
-    with pytest.raises(ValueError, match=f"body.{field}={value}: muscle bodies only \\(body.actuation is 'pd_target'\\)"):
+    why = f"body.{field}={value}: muscle bodies only (body.actuation is 'pd_target')"
+    with pytest.raises(ValueError, match=re.escape(why)):
         BodyConfig(actuation="pd_target", **{field: value})
 
 
