@@ -1,3 +1,4 @@
+config_version: 6
 seed: 2
 total_steps: 3000000
 population: 10
@@ -5,6 +6,7 @@ round_steps: 10000
 fitness: mean_return
 nthread: 2
 checkpoint_every: 5
+champion_episodes: 4
 body:
   plan: quadruped
   actuation: pd_target
@@ -16,15 +18,14 @@ body:
   stiffness: 2000.0
   pd_kp: 2000.0
   pd_kv: 20.0
+  muscle_tone: 0.0
+  muscle_reflex_kp: 0.0
+  muscle_reflex_kv: 0.0
   tapered: false
 task:
   kind: walk
   max_episode_steps: 1000
   frame_skip: 4
-  progress_scale: 25.0
-  goal_bonus: 100.0
-  fall_penalty: 100.0
-  torque_cost: 0.01
   reset_noise: 0.02
   max_tilt_deg: 50.0
   min_height_frac: 0.5
@@ -36,6 +37,12 @@ task:
     fall: 10.0
     healthy: 0.0
     retreat: 1.2
+  height_scan: false
+  goal_obs_max: 25.0
+  progress_scale: 25.0
+  goal_bonus: 100.0
+  fall_penalty: 100.0
+  torque_cost: 0.01
 curriculum:
   lessons:
   - distance: 15.0
@@ -70,6 +77,7 @@ curriculum:
   exam_episodes: 20
   exam_every: 5
   exam_from: 0.5
+  judged_share: 1.0
 search:
   algorithm: ga
   ga:
@@ -83,6 +91,21 @@ search:
   cmaes:
     sigma0: 0.35
     repair_penalty: 10.0
+  map_elites:
+    descriptors:
+    - leg_torso_length
+    - mass
+    ranges: []
+    cells:
+    - 10
+    - 10
+    emitter: iso_line
+    emitters: 1
+    iso_sigma: 0.1
+    line_sigma: 0.2
+    sigma: 0.1
+    init_sigma: 0.35
+    objective: fitness
 ppo:
   learning_rate: 0.0003
   n_epochs: 5
@@ -110,6 +133,7 @@ world:
     depth: 0.8
     shore: 2.5
     width: 6.0
+    bank: 2.0
   rough:
     amplitude: 0.08
     scale: 1.0
@@ -123,3 +147,9 @@ world:
     viscosity: 0.0009
     depth: 0.8
     shore: 2.5
+drawn_bodies:
+  count: 0
+  distribution: random
+  sigma: 0.35
+  curriculum: false
+start_body: {}
