@@ -63,17 +63,22 @@ def _prepare_step(action, ctrl, state, before) -> None:
 
 
 @njit(cache=True)
+def _set_pair(ctrl, i: int, k: int, x: float, tone: float) -> None:
+    """Env i's muscle pair of action k driven by x in [-1, 1], agonist then antagonist: tone + (1 - tone)
+    (max(x, 0), max(-x, 0)) (``body.builder.muscle_controls``)."""
+    rest = 1.0 - tone
+    ctrl[i, 2 * k] = tone + rest * (x if x > 0.0 else 0.0)
+    ctrl[i, 2 * k + 1] = tone + rest * (-x if x < 0.0 else 0.0)
+
+
+@njit(cache=True)
 def _prepare_muscle_step(action, clipped, ctrl, state, before, tone) -> None:
     """``_prepare_step`` for muscle bodies: clipped (N, nu) = the action clipped as there, and ctrl (N, 2 nu) = per
-    action its hinge's muscle pair, agonist then antagonist: tone + (1 - tone) (max(a, 0), max(-a, 0))
-    (``body.builder.muscle_controls``)."""
+    action its hinge's muscle pair, driven by that clipped action (``_set_pair``)."""
     _prepare_step(action, clipped, state, before)
-    rest = 1.0 - tone
     for i in range(clipped.shape[0]):
         for k in range(clipped.shape[1]):
-            x = clipped[i, k]
-            ctrl[i, 2 * k] = tone + rest * (x if x > 0.0 else 0.0)
-            ctrl[i, 2 * k + 1] = tone + rest * (-x if x < 0.0 else 0.0)
+            _set_pair(ctrl, i, k, clipped[i, k], tone)
 
 
 class Reflex(NamedTuple):
@@ -91,14 +96,11 @@ def _prepare_reflex_step(action, clipped, ctrl, state, before, tone, reflex) -> 
     """``_prepare_muscle_step`` for a stretch reflex: each pair takes the drive clip(kp (a limit - angle) - kv
     velocity, -1, 1) of its hinge in place of the clipped action a (``body.builder.reflex_drive``)."""
     _prepare_step(action, clipped, state, before)
-    rest = 1.0 - tone
     kp, kv = reflex.kp, reflex.kv
     for i in range(clipped.shape[0]):
         for k in range(clipped.shape[1]):
             u = kp * (clipped[i, k] * reflex.limit[i, k] - state[i, reflex.qpos[k]]) - kv * state[i, reflex.qvel[k]]
-            x = min(max(u, -1.0), 1.0)
-            ctrl[i, 2 * k] = tone + rest * (x if x > 0.0 else 0.0)
-            ctrl[i, 2 * k + 1] = tone + rest * (-x if x < 0.0 else 0.0)
+            _set_pair(ctrl, i, k, min(max(u, -1.0), 1.0), tone)
 
 
 @njit(cache=True)
