@@ -47,7 +47,7 @@ Actuation, 3 actions per actuated part (33 for the quadruped) in [-1, 1] in ever
   limit)`` as ``pd_target``'s, and the reflex drives each pair with a = clip(kp (target - angle) - kv angular
   velocity, -1, 1) in place of the action (``reflex_drive``), once a control step, as a spinal loop reads the
   spindles with a delay.  The muscles still only pull, lag their control and follow their force-length-velocity
-  curves.  That delay wants more damping than a servo: kp 4, kv 0.4 hold a hinge, kv 0.08 lets it ring.
+  curves.  That delay wants more damping than a servo does (docs/DECISIONS.md, D18; preset ``muscle``).
 
 Peak torque of a part (N m) = T * A / ``ref_area``, with A its cross-section (m^2):
 T is the torque multiplier of the seed and ``ref_area`` (0.05 m^2 by default) makes
