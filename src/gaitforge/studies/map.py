@@ -17,6 +17,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+
 from ..errors import UserError
 from ..run.store import RunFiles
 from ..report.map import WALKS, grid_of, map_figures

@@ -92,10 +92,6 @@ class Run(RunFiles):
         return run
 
     @property
-    def cfg(self) -> dict[str, Any]:
-        return self.config
-
-    @property
     def arm(self) -> str:  # the seed's tail kept: rough-s0-3M is arm rough-3M
         return arm_name(self.name)
 
@@ -110,12 +106,12 @@ class Run(RunFiles):
 
 def changes(arm: list[Run], default: list[Run]) -> str:
     """What an experiment's arm changes from its default, read from their runs' configs (``config_changes``)."""
-    return config_changes([r.cfg for r in arm], [r.cfg for r in default])
+    return config_changes([r.config for r in arm], [r.config for r in default])
 
 
 def counted(runs: list[Run]) -> tuple[list[Run], list[Run]]:
     """(the runs an arm's medians count, those left out: trained under an older task)."""
-    return [r for r in runs if _task(r.cfg) != OLDER_TASK], [r for r in runs if _task(r.cfg) == OLDER_TASK]
+    return [r for r in runs if _task(r.config) != OLDER_TASK], [r for r in runs if _task(r.config) == OLDER_TASK]
 
 
 def arm_cells(runs: list[Run]) -> list[str]:
@@ -142,7 +138,7 @@ ARM_HEAD = ["seeds", f"walk (≥ {100 * WALKS:.0f} % arrivals)", "arrivals", "fa
 
 def _run_row(run: Run) -> list[str]:
     """One trained run's row: its world, plan, task, training and evaluation."""
-    path, cfg, ev = run.path, run.cfg, run.ev or {}
+    path, cfg, ev = run.path, run.config, run.ev or {}
     last = run.metrics[-1] if run.metrics else {}
     med = ev.get("median_time_to_goal_s")
     steps = f"{int(float(last.get('steps', 0))):,} of {int(cfg['total_steps']):,}"
@@ -332,7 +328,7 @@ def _video(run: Run, figs: Path, log) -> str:
     from ..render import write_image as _imwrite
     from ..media.video import record_episode
 
-    path, cfg = run.path, RunConfig.from_dict(run.cfg)
+    path, cfg = run.path, RunConfig.from_dict(run.config)
     task = _page_task(cfg)
     act = load_policy(path / "best" / "policy.zip", path / "best" / "vecnormalize.pkl")
     genome = Genome.load(path / "best" / "genome.json")
