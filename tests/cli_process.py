@@ -30,12 +30,12 @@ import traceback
 from pathlib import Path
 
 #: what the commands import; a module missing here only costs its import in each child
-PRELOAD = ("gaitforge.cli", "gaitforge.commands", "numpy", "torch", "stable_baselines3", "gymnasium", "mujoco",
-           "numba", "yaml", "matplotlib", "matplotlib.pyplot", "tqdm", "cma", "ribs", "imageio", "PIL.Image")
+PRELOAD = ("gaitforge.cli", "gaitforge.commands", "numpy", "torch", "torch._dynamo", "stable_baselines3",
+           "gymnasium", "mujoco", "numba", "yaml", "matplotlib", "matplotlib.pyplot", "tqdm", "cma", "ribs", "imageio", "PIL.Image")
 
 
 def _cli_env(display: bool = False, env_extra=None) -> dict:
-    env = {**os.environ, "PYTHONUNBUFFERED": "1"}
+    env = {"GAITFORGE_THREADS": "1", **os.environ, "PYTHONUNBUFFERED": "1"}  # one thread a training: conftest.py
     if not display:
         env.pop("DISPLAY", None)
     env.update(env_extra or {})

@@ -7,7 +7,8 @@ Fixtures shared by every test directory:
   makes every call the latter);
 - ``one_line_error``: a ``gaitforge`` command in-process that must fail with one line and exit 2;
 - ``train_once``: a real run trained once per test session, once across pytest-xdist's workers too, shared by
-  the tests that only need a finished run; ``tiny_run`` and ``tiny_run_twin`` (each with its ``..._output``) are two.
+  the tests that only need a finished run; ``tiny_run`` and ``tiny_run_twin`` (each with its ``..._output``) are two;
+  ``build_once``: the same for anything else slow that tests only read (a report of a run, its map).
 
 The ``slow`` marker (pyproject.toml) marks the tests that train or run long, and every test that reads a run of
 ``train_once`` (``pytest_collection_modifyitems``); ``pytest -m "not slow"`` is the quick loop.
@@ -21,16 +22,21 @@ from pathlib import Path
 
 import pytest
 
-import gaitforge  # noqa: F401
-from cli_process import run_gaitforge
+# One thread a training, in this process and in the CLI's (unless a test names its own): the two pytest-xdist
+# workers fill the two cores, and a second thread of each would only wait for its turn (results do not depend on
+# thread counts: tested).
+os.environ.setdefault("GAITFORGE_THREADS", "1")
+
+import gaitforge  # noqa: E402,F401
+from cli_process import run_gaitforge  # noqa: E402
 
 
 def pytest_collection_modifyitems(items):
-    """A test that reads a run trained for the session (``train_once``, under any fixture) is slow, as one that
-    trains its own.  Under pytest-xdist the slow tests go first (in their order), so that the workers' last tests
+    """A test that reads a run trained for the session (``train_once`` or ``build_once``, under any fixture) is
+    slow, as one that trains its own.  Under pytest-xdist the slow tests go first (in their order), so that the workers' last tests
     are short ones and they end together."""
     for item in items:
-        if "train_once" in getattr(item, "fixturenames", ()):
+        if {"train_once", "build_once"} & set(getattr(item, "fixturenames", ())):
             item.add_marker(pytest.mark.slow)
     if os.environ.get("PYTEST_XDIST_WORKER"):
         items.sort(key=lambda item: item.get_closest_marker("slow") is None)
@@ -47,21 +53,29 @@ def _session_dir(tmp_path_factory) -> Path:
     return (base.parent if os.environ.get("PYTEST_XDIST_WORKER") else base) / "shared-runs"
 
 
-def _train_once(tmp_path_factory, name: str, *train_args, timeout=600, fresh=False) -> tuple[Path, dict]:
-    """The run `name` of ``gaitforge train *train_args --out DIR --no-progress``, trained once per test session
-    (the first worker to ask trains it, under a file lock; the others wait and read it).
-    Returns (DIR, {"stdout", "stderr"} of that training)."""
+def _build_once(tmp_path_factory, name: str, build) -> tuple[Path, dict]:
+    """``build(DIR)`` -> a JSON-able dict, done once per test session into DIR = the session's folder `name` (the
+    first worker to ask builds it, under a file lock; the others wait and read it).  Returns (DIR, that dict)."""
     root = _session_dir(tmp_path_factory)
     root.mkdir(parents=True, exist_ok=True)
     out, done = root / name, root / f"{name}.json"
     with open(root / f"{name}.lock", "w") as lock:
         fcntl.flock(lock, fcntl.LOCK_EX)
         if not done.exists():
-            shutil.rmtree(out, ignore_errors=True)  # a training that failed in another worker
-            p = run_gaitforge("train", *train_args, "--out", out, "--no-progress", check=True, timeout=timeout,
-                              fresh=fresh)
-            done.write_text(json.dumps({"stdout": p.stdout, "stderr": p.stderr}))
+            shutil.rmtree(out, ignore_errors=True)  # a build that failed in another worker
+            done.write_text(json.dumps(build(out)))
     return out, json.loads(done.read_text())
+
+
+def _train_once(tmp_path_factory, name: str, *train_args, timeout=600, fresh=False) -> tuple[Path, dict]:
+    """The run `name` of ``gaitforge train *train_args --out DIR --no-progress``, trained once per test session.
+    Returns (DIR, {"stdout", "stderr"} of that training)."""
+    def train(out: Path) -> dict:
+        p = run_gaitforge("train", *train_args, "--out", out, "--no-progress", check=True, timeout=timeout,
+                          fresh=fresh)
+        return {"stdout": p.stdout, "stderr": p.stderr}
+
+    return _build_once(tmp_path_factory, name, train)
 
 
 @pytest.fixture(scope="session")
@@ -71,6 +85,13 @@ def train_once(tmp_path_factory):
     a run copies it first (``shutil.copytree``: a run's files name each other by relative paths)."""
     return lambda name, *train_args, timeout=600, fresh=False: _train_once(tmp_path_factory, name, *train_args,
                                                                         timeout=timeout, fresh=fresh)
+
+
+@pytest.fixture(scope="session")
+def build_once(tmp_path_factory):
+    """build_once(name, build) -> (DIR, build(DIR)'s dict): anything slow that tests only read (a report, a map),
+    built once per test session, once across pytest-xdist's workers too."""
+    return lambda name, build: _build_once(tmp_path_factory, name, build)
 
 
 @pytest.fixture(scope="session")

@@ -70,13 +70,10 @@ def test_time_limit_scales_with_the_distance_beyond_the_lessons(tiny_run):
 
 
 @pytest.fixture(scope="module")
-def near_run(tmp_path_factory, run_cli):
+def near_run(train_once):
     """A tiny run whose only lesson's goal lies inside its radius: every goal is reached at the first step."""
-    out = tmp_path_factory.mktemp("near") / "run"
-    run_cli("train", "--preset", "tiny", "--set",
-            "curriculum.lessons=[{distance: 2, angle: 0, radius: 6, threshold: 0.8, time_limit: 0}]",
-            "--out", out, "--no-progress", check=True)
-    return out
+    return train_once("tiny-near", "--preset", "tiny", "--set",
+                      "curriculum.lessons=[{distance: 2, angle: 0, radius: 6, threshold: 0.8, time_limit: 0}]")[0]
 
 
 @pytest.mark.slow

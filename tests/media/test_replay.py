@@ -7,16 +7,20 @@ import subprocess
 import numpy as np
 import pytest
 
-pytestmark = pytest.mark.slow  # a report with its replay, shot in headless Chromium
+#: a report with its replay, shot in headless Chromium; its tests on one worker (the group), which builds it once
+pytestmark = [pytest.mark.slow, pytest.mark.xdist_group("replay")]
 
 
 @pytest.fixture(scope="module")
-def report(walk_run, tmp_path_factory):
+def report(walk_run, build_once):
+    """A report of the walking run with its replay, built once per test session."""
     from gaitforge.report.build import build_report
 
-    out = tmp_path_factory.mktemp("report")
-    build_report([walk_run], out, video_steps=150, milestones=1, progress=False, log=lambda *_: None)
-    return out
+    def build(out):
+        build_report([walk_run], out, video_steps=150, milestones=1, progress=False, log=lambda *_: None)
+        return {}
+
+    return build_once("walk-report", build)[0]
 
 
 def shoot(index, png, t):

@@ -7,6 +7,7 @@ import re
 import shutil
 import subprocess
 from pathlib import Path
+from types import SimpleNamespace
 
 import imageio.v3 as iio
 import numpy as np
@@ -14,21 +15,28 @@ import pytest
 
 from gaitforge.body.genome import Genome
 
-pytestmark = pytest.mark.slow  # every test reads a MAP-Elites run trained for the module (map_run)
+#: every test reads a MAP-Elites run trained for the session (map_run), on one worker (the group): the other one
+#: meanwhile runs other tests rather than wait for it
+pytestmark = [pytest.mark.slow, pytest.mark.xdist_group("map")]
 
 CHROMIUM = shutil.which("chromium") or ("/usr/bin/chromium" if Path("/usr/bin/chromium").exists() else None)
 
 
 @pytest.fixture(scope="module")
-def map_run(run_cli, tmp_path_factory):
-    """A tiny MAP-Elites run (2,000 steps, 5 generations of 4 bodies) and its map (1 episode a cell, 1 video)."""
-    out = tmp_path_factory.mktemp("map_run") / "tiny-map"
-    t = run_cli("train", "--preset", "tiny", "--set", "search.algorithm=map_elites", "--out", out, "--no-progress",
-                "--threads", "1", check=True, timeout=600)
-    assert f"wrote {out / 'map' / 'index.html'}" in t.stdout and "cells of leg_torso_length x mass hold a body" in t.stdout
-    assert json.loads((out / "map" / "map.json").read_text())["episodes"] == 5  # the end of training draws the map
-    p = run_cli("map", out, "--episodes", "1", "--videos", "1", "--no-progress", check=True, timeout=600)
-    return out, p
+def map_run(run_cli, build_once):
+    """A tiny MAP-Elites run (2,000 steps, 5 generations of 4 bodies) and its map (1 episode a cell, 1 video), made
+    once per test session: (run directory, the map command's stdout and stderr)."""
+    def build(out):
+        t = run_cli("train", "--preset", "tiny", "--set", "search.algorithm=map_elites", "--out", out,
+                    "--no-progress", check=True, timeout=600)
+        assert f"wrote {out / 'map' / 'index.html'}" in t.stdout
+        assert "cells of leg_torso_length x mass hold a body" in t.stdout
+        assert json.loads((out / "map" / "map.json").read_text())["episodes"] == 5  # the end of training draws it
+        p = run_cli("map", out, "--episodes", "1", "--videos", "1", "--no-progress", check=True, timeout=600)
+        return {"stdout": p.stdout, "stderr": p.stderr}
+
+    out, p = build_once("tiny-map", build)
+    return out, SimpleNamespace(**p)
 
 
 def _cells(run: Path):

@@ -14,6 +14,9 @@ import pytest
 
 from gaitforge.body.genome import Genome
 
+#: the tests read the session's report of the tiny run (``report``), on one worker (the group)
+pytestmark = pytest.mark.xdist_group("report")
+
 SCREENSHOT_COPY = "/tmp/gaitforge_report_screenshot.png"  # a known place to look at it
 CHROMIUM = shutil.which("chromium") or ("/usr/bin/chromium" if Path("/usr/bin/chromium").exists() else None)
 

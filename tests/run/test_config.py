@@ -383,6 +383,17 @@ def test_the_slope_preset_is_the_default_on_the_slope_with_ramped_relief_and_mor
     assert {k for k in a if a[k] != b[k]} == {"world", "curriculum"}
 
 
+def test_the_amphibious_preset_is_the_slope_presets_ramp_through_a_wading_pool():
+    """The crossing of results/worlds' amphibious runs: a pool 0.4 m deep (its far bank over 4 m), its depth ramped
+    as the slope's grade, with the slope's times."""
+    amph, slope = resolve("amphibious"), resolve("slope")
+    assert (amph.world.kind, amph.world.amphibious.depth, amph.world.amphibious.bank) == ("amphibious", 0.4, 4.0)
+    assert amph.lesson_list() == slope.lesson_list() and [x.relief for x in amph.lesson_list()][0] == 0.25
+    assert amph.world_model().graded  # so the ramp makes lesson 0 a pool of 0.1 m
+    a, b = amph.to_dict(), slope.to_dict()
+    assert {k for k in a if a[k] != b[k]} == {"world"}
+
+
 def test_the_muscle_preset_is_the_default_with_reflex_driven_muscles():
     muscle, default = resolve("muscle"), resolve("default")
     assert (muscle.body.actuation, muscle.body.muscle_reflex_kp, muscle.body.muscle_reflex_kv) == ("muscle", 8.0, 0.8)

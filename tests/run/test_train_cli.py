@@ -119,73 +119,80 @@ def test_same_seed_same_history(tiny_run, tiny_run_twin, tmp_path, run_cli):
 
 
 @pytest.mark.slow
-def test_thread_counts_do_not_change_results(tiny_run, tmp_path, run_cli, one_line_error):
-    """--threads 1 (one physics thread, one torch thread in the update) gives the history of the default 2."""
+def test_thread_counts_do_not_change_results(tiny_run, tmp_path, run_cli, one_line_error, monkeypatch):
+    """--threads 2 (physics threads, torch threads in the update) gives the history of the tests' 1
+    (GAITFORGE_THREADS), and the environment's count is checked as the flag's."""
     a, b = tiny_run, tmp_path / "b"
-    run_cli("train", "--preset", "tiny", "--threads", "1", "--out", str(b), "--no-progress", check=True)
+    run_cli("train", "--preset", "tiny", "--threads", "2", "--out", str(b), "--no-progress", check=True)
     assert RunDir(a).population() == RunDir(b).population()
     keep = [k for k in RunDir(a).metrics()[0] if k not in ("steps_per_s", "wall_time")]
     assert [{k: r[k] for k in keep} for r in RunDir(a).metrics()] == [{k: r[k] for k in keep} for r in RunDir(b).metrics()]
     assert RunDir(a).config() == RunDir(b).config()  # runtime only: not saved
     line = one_line_error(["train", "--preset", "tiny", "--threads", "0", "--out", tmp_path / "c", "--no-progress"])
     assert "--threads 0: must be >= 1" in line and not (tmp_path / "c").exists()
+    for bad in ("0", "two", "-1"):
+        monkeypatch.setenv("GAITFORGE_THREADS", bad)
+        line = one_line_error(["train", "--preset", "tiny", "--out", tmp_path / "c", "--no-progress"])
+        assert f"GAITFORGE_THREADS={bad!r}: must be a whole number >= 1" in line and not (tmp_path / "c").exists()
 
 
-@pytest.mark.slow
-def test_sigkill_then_resume_has_no_gap_and_no_duplicate(tmp_path, run_cli):
-    out = tmp_path / "run"
-    env = {**os.environ, "PYTHONUNBUFFERED": "1"}
-    args = [sys.executable, "-m", "gaitforge.cli", "train", "--preset", "tiny", "--steps", "6000",
-            "--out", str(out), "--no-progress"]
-    proc = subprocess.Popen(args, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    deadline = time.time() + 120
-    while time.time() < deadline:
-        if (out / "metrics.csv").exists() and len((out / "metrics.csv").read_text().splitlines()) >= 5:
-            break
-        time.sleep(0.05)
-    proc.send_signal(signal.SIGKILL)
-    proc.wait()
-    killed_at = len(RunDir(out).metrics())
-    assert 0 < killed_at < 15
-    # Kill the resumed run too, at another moment, then let it finish.
-    proc = subprocess.Popen([sys.executable, "-m", "gaitforge.cli", "train", "--resume", str(out), "--no-progress"],
+@pytest.fixture(scope="session")
+def run_4000(train_once):
+    """An uninterrupted tiny run of 4,000 steps (10 generations): what a killed and resumed one must end as."""
+    return train_once("tiny-4000", "--preset", "tiny", "--steps", "4000")[0]
+
+
+def _train_process(*args):
+    """``gaitforge train *args`` in a process of its own, to be killed (one thread, as the tests' other runs)."""
+    env = {**os.environ, "PYTHONUNBUFFERED": "1", "GAITFORGE_THREADS": "1"}
+    return subprocess.Popen([sys.executable, "-m", "gaitforge.cli", "train", *map(str, args), "--no-progress"],
                             env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    # Wait for two more rows (not a fixed time: a fast machine finishes all 15 rows in seconds).
+
+
+def _rows(out):
+    path = out / "metrics.csv"
+    return len(path.read_text().splitlines()) - 1 if path.exists() else 0
+
+
+def _kill_at(proc, out, rows):
+    """SIGKILL `proc` once metrics.csv has `rows` rows (not at a fixed time: a fast machine writes them all in
+    seconds)."""
     deadline = time.time() + 120
-    while time.time() < deadline and len((out / "metrics.csv").read_text().splitlines()) < 1 + killed_at + 2:
+    while time.time() < deadline and _rows(out) < rows and proc.poll() is None:
         time.sleep(0.01)
     proc.send_signal(signal.SIGKILL)
     proc.wait()
-    assert killed_at < len(RunDir(out).metrics()) < 15
+
+
+@pytest.mark.slow
+def test_sigkill_then_resume_has_no_gap_and_no_duplicate(tmp_path, run_cli, run_4000):
+    out = tmp_path / "run"
+    _kill_at(_train_process("--preset", "tiny", "--steps", "4000", "--out", out), out, 4)
+    killed_at = len(RunDir(out).metrics())
+    assert 0 < killed_at < 8
+    # Kill the resumed run too, at another moment, then let it finish.
+    _kill_at(_train_process("--resume", out), out, killed_at + 2)
+    assert killed_at < len(RunDir(out).metrics()) < 10
     p = run_cli("train", "--resume", str(out), "--no-progress", check=True)
     assert "resuming" in p.stdout
     run = RunDir.open(out)
-    assert [r["generation"] for r in run.metrics()] == list(range(15))
-    assert [r["steps"] for r in run.metrics()] == [400 * (g + 1) for g in range(15)]
+    assert [r["generation"] for r in run.metrics()] == list(range(10))
+    assert [r["steps"] for r in run.metrics()] == [400 * (g + 1) for g in range(10)]
     gens = _gens(out)
-    assert gens == sorted(gens) and all(gens.count(g) == 4 for g in range(15)) and len(gens) == 60
-    assert [x["generation"] for x in run.best_history()] == list(range(15))
+    assert gens == sorted(gens) and all(gens.count(g) == 4 for g in range(10)) and len(gens) == 40
+    assert [x["generation"] for x in run.best_history()] == list(range(10))
     # What survives is exactly what an uninterrupted run writes.
-    ref = tmp_path / "ref"
-    run_cli("train", "--preset", "tiny", "--steps", "6000", "--out", str(ref), "--no-progress", check=True)
-    assert RunDir(ref).population() == run.population()
+    assert RunDir(run_4000).population() == run.population()
 
 
 @pytest.mark.slow
-def test_kill_between_checkpoints_resumes_from_the_last_one(tmp_path, run_cli):
+def test_kill_between_checkpoints_resumes_from_the_last_one(tmp_path, run_cli, run_4000):
     """With checkpoint_every = 4, a kill after generation 4 leaves rows past the checkpoint of
-    generation 3: resume drops them, redoes them, and ends exactly as an uninterrupted run."""
+    generation 3: resume drops them, redoes them, and ends exactly as an uninterrupted run (one that
+    checkpoints every generation: how often a run checkpoints changes nothing it trains)."""
     out = tmp_path / "run"
-    args = [sys.executable, "-m", "gaitforge.cli", "train", "--preset", "tiny", "--steps", "4000",
-            "--set", "checkpoint_every=4", "--out", str(out), "--no-progress"]
-    proc = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    deadline = time.time() + 120
-    while time.time() < deadline:
-        if (out / "metrics.csv").exists() and len((out / "metrics.csv").read_text().splitlines()) >= 1 + 5:
-            break
-        time.sleep(0.01)
-    proc.send_signal(signal.SIGKILL)
-    proc.wait()
+    _kill_at(_train_process("--preset", "tiny", "--steps", "4000", "--set", "checkpoint_every=4", "--out", out),
+             out, 5)
     run = RunDir.open(out)
     assert run.latest_checkpoint()[0] == 3
     assert len(run.metrics()) >= 5  # generation 4 (and maybe more) was written after the checkpoint
@@ -193,10 +200,7 @@ def test_kill_between_checkpoints_resumes_from_the_last_one(tmp_path, run_cli):
     run = RunDir.open(out)
     assert [r["generation"] for r in run.metrics()] == list(range(10))
     assert run.latest_checkpoint()[0] == 9
-    ref = tmp_path / "ref"
-    run_cli("train", "--preset", "tiny", "--steps", "4000", "--set", "checkpoint_every=4", "--out", str(ref),
-        "--no-progress", check=True)
-    assert RunDir(ref).population() == run.population()
+    assert RunDir(run_4000).population() == run.population()
 
 
 @pytest.mark.parametrize("args, needle", [

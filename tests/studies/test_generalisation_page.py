@@ -34,7 +34,7 @@ def test_the_page_gives_each_arm_its_medians_and_each_run_its_row(tiny_run, tmp_
     res = tmp_path / "results"
     res.mkdir()
     a = _judged(tiny_run, res, "armA-s0")
-    _judged(tiny_run, res, "armA-s1")
+    shutil.copytree(res / "armA-s0", res / "armA-s1")  # a second seed: the same run, judged alike
     # a ceiling: the first of the random bodies trained alone, judged on the goals it has in bodies.json
     body = a["bodies"]["bodies"][0]["genome"]
     ceil = res / "ceiling-s0"

@@ -27,7 +27,8 @@ from gaitforge.studies import seed_reproduction
 from gaitforge.report.runs import SEED_TABLE2
 from gaitforge.run.store import RunDir
 
-pytestmark = pytest.mark.slow  # every test reads a seed run trained for the module (seed_tiny_run)
+#: every test reads a seed run trained for the module (seed_tiny_run), made once on one worker (the group)
+pytestmark = [pytest.mark.slow, pytest.mark.xdist_group("seed_reproduction")]
 
 ROOT = Path(__file__).resolve().parents[2]
 SMALL = {"run.json", "config.yaml", "metrics.csv", "lessons.json", "population.jsonl", "best/genome.json",

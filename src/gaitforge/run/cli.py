@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 import time
 from pathlib import Path
@@ -12,6 +13,27 @@ from .. import numerics
 from ..errors import seed_arg
 from .config import PRESETS, ConfigError, RunConfig, resolve
 from .store import RunDir, RunDirError, champion_body
+
+
+#: The default of ``--threads`` where the flag is not given (as OMP_NUM_THREADS is torch's): several runs side by side
+THREADS_ENV = "GAITFORGE_THREADS"
+
+
+def _threads(args: argparse.Namespace) -> int | None:
+    """This process's physics and PPO-update threads: ``--threads``, else $GAITFORGE_THREADS, else None (the
+    config's).  Either must be a whole number >= 1."""
+    from ..errors import UserError
+
+    if args.threads is not None:
+        if args.threads < 1:
+            raise UserError(f"--threads {args.threads}: must be >= 1")
+        return args.threads
+    value = os.environ.get(THREADS_ENV, "").strip()
+    if not value:
+        return None
+    if not value.isdigit() or int(value) < 1:
+        raise UserError(f"{THREADS_ENV}={value!r}: must be a whole number >= 1")
+    return int(value)
 
 
 #: What other rooms add to the end of a finished training, each called with (run directory, config, progress bar
@@ -37,8 +59,7 @@ def _open_run(args: argparse.Namespace, held: list[RunDir]):
 
     extended = None
     try:
-        if args.threads is not None and args.threads < 1:
-            raise UserError(f"--threads {args.threads}: must be >= 1")
+        _threads(args)  # a bad thread count is named before anything is created
         if not args.resume:
             over: dict = {}
             if args.steps is not None:
@@ -100,10 +121,11 @@ def _train_held(args: argparse.Namespace, held: list[RunDir]) -> int:
     run, cfg, extended = _open_run(args, held)
     if run is None:
         return 0
-    if args.threads is not None:
+    threads = _threads(args)
+    if threads is not None:
         # Runtime only (config.yaml keeps its values): results do not depend on thread counts (tested).
-        cfg.nthread = args.threads
-        cfg.ppo.train_threads = args.threads
+        cfg.nthread = threads
+        cfg.ppo.train_threads = threads
 
     try:
         trainer = Trainer(cfg, run)
@@ -151,9 +173,9 @@ def add_train_commands(sub) -> None:
     t.add_argument("--out", help="run directory to create (default runs/<preset>-<time>)")
     t.add_argument("--resume", metavar="RUN_DIR", help="continue a run from its last checkpoint")
     t.add_argument("--threads", type=int, metavar="N",
-                   help="physics threads and PPO-update threads of this process (default: the config's nthread "
-                        "and ppo.train_threads, 2). Results do not depend on it and it is not saved; on a "
-                        "2-core machine two runs of --threads 1 side by side train more steps in all than one "
-                        "of 2 threads (docs/PERFORMANCE.md)")
+                   help="physics threads and PPO-update threads of this process (default: $GAITFORGE_THREADS, "
+                        "else the config's nthread and ppo.train_threads, 2). Results do not depend on it and it "
+                        "is not saved; on a 2-core machine two runs of --threads 1 side by side train more steps "
+                        "in all than one of 2 threads (docs/PERFORMANCE.md)")
     t.add_argument("--no-progress", action="store_true", help="no progress bar")
     t.set_defaults(func=_train)
