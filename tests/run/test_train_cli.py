@@ -108,11 +108,11 @@ def test_steps_between_generations_say_where_the_run_ends(tmp_path, run_cli):
 
 
 @pytest.mark.slow
-def test_same_seed_same_history(tiny_run, tiny_run_twin, tmp_path, run_cli):
+def test_same_seed_same_history(tiny_run, tiny_run_twin, train_once):
     """Two processes training the tiny preset (its seed) write the same history; another seed another."""
-    a, b, c = tiny_run, tiny_run_twin, tmp_path / "c"
-    seed = str(RunDir(a).config()["seed"] + 1)
-    run_cli("train", "--preset", "tiny", "--seed", seed, "--out", str(c), "--no-progress", check=True)
+    a, b = tiny_run, tiny_run_twin
+    assert RunDir(a).config()["seed"] == 0
+    c, _ = train_once("tiny-seed1", "--preset", "tiny", "--seed", "1")
     pa, pb, pc = (RunDir(d).population() for d in (a, b, c))
     assert pa == pb
     assert pa != pc

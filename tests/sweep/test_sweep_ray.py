@@ -109,7 +109,7 @@ def _live_train_pid(run_dir):
     return pid if _alive(pid) and "train" in cmd and str(run_dir) in cmd else None
 
 
-def test_sigkill_of_the_driver_and_a_dead_worker_lose_nothing_and_run_nothing_twice(tmp_path, procs):
+def test_sigkill_of_the_driver_and_a_dead_worker_lose_nothing_and_run_nothing_twice(tmp_path, procs, train_once):
     sweep_file = tmp_path / "kill.yaml"
     sweep_file.write_text("preset: tiny\nseeds: [0, 1]\nsettings:\n  - name: a\n")
     out = tmp_path / "sw"
@@ -158,8 +158,7 @@ def test_sigkill_of_the_driver_and_a_dead_worker_lose_nothing_and_run_nothing_tw
     assert int(rows[name]["attempts"]) >= 2  # (the first sweep's,) the second sweep's, the retry's
     attempts = [x for x in (out / ".logs" / f"{name}.log").read_text().splitlines() if x.startswith("=== attempt")]
     assert len(attempts) == int(rows[name]["attempts"]) and "--resume" in attempts[-1]  # the retry resumed
-    # What survived is what one uninterrupted run writes.
-    ref = tmp_path / "ref"
-    subprocess.run([sys.executable, "-m", "gaitforge.cli", "train", "--preset", "tiny", "--seed", name[-1],
-                    "--out", str(ref), "--no-progress"], check=True, capture_output=True, timeout=600, cwd=ROOT)
+    # What survived is what one uninterrupted run writes (the session's tiny run of that seed).
+    ref, _ = train_once("tiny", "--preset", "tiny") if name == "a-s0" else \
+        train_once("tiny-seed1", "--preset", "tiny", "--seed", "1")
     assert numbers(ref) == numbers(out / name)
