@@ -161,6 +161,15 @@ def test_a_run_under_an_older_task_is_left_out_of_the_medians(tmp_path):
     assert "older task" in left and "`rough-s1`" in left and "`water-s0`" in left and "`rough-s0`" not in left
 
 
+def test_only_a_default_arms_first_run_without_a_video_is_filmed():
+    from gaitforge.studies.worlds import to_film
+
+    runs = ["amphibious-deep-s0", "amphibious-s1", "amphibious-s0", "rough-s0", "rough-s1", "slope-ramp-s0", "tiny"]
+    assert to_film(runs, set()) == {"amphibious-s0", "rough-s0", "tiny"}  # not experiments, not a second seed
+    assert to_film(runs, {"rough-s1", "amphibious-deep-s0"}) == {"amphibious-s0", "tiny"}  # rough has its video
+    assert to_film(runs, set(runs)) == set()  # nothing filmed again
+
+
 def test_without_filming_the_videos_beside_the_page_stay_with_their_outcomes(tmp_path):
     from gaitforge.studies.worlds import _kept_video
 

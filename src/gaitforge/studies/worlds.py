@@ -159,8 +159,8 @@ def _run_row(run: Run) -> list[str]:
 
 
 def build_worlds(results: str | Path, out: str | Path, video: bool = True, log=print) -> Path:
-    """Write the page `out` and its figures (a folder beside it) from the run folders in `results`.  Without
-    `video` no episode is filmed: the videos already beside the page (and their outcomes) stay on it."""
+    """Write the page `out` and its figures (a folder beside it) from the run folders in `results`.  The videos
+    already beside the page (and their outcomes) stay on it; with `video`, ``to_film``'s runs are filmed too."""
     results, out = Path(results), Path(out)
     runs = sorted(p for p in results.iterdir() if (p / "run.json").exists()) if results.is_dir() else []
     if results.exists() and not results.is_dir():
@@ -171,7 +171,8 @@ def build_worlds(results: str | Path, out: str | Path, video: bool = True, log=p
     blocks = [fill("worlds", "worlds", table=_worlds_table(worlds, figs, log)), _plans_section(figs, log)]
     loaded = [Run.load(p) for p in runs]
     kept = [r for r in loaded if (r.path / "best" / "policy.zip").exists()]
-    videos = [_video(r, figs, log) if video else _kept_video(r.path, figs) for r in kept]
+    film = to_film([r.name for r in kept], {r.name for r in kept if _kept_video(r.path, figs)}) if video else set()
+    videos = [_video(r, figs, log) if r.name in film else _kept_video(r.path, figs) for r in kept]
     blocks += summary_blocks(loaded, worlds, figs)
     notes = results / "NOTES.md"
     if notes.is_file():
@@ -306,6 +307,16 @@ def _plans_section(figs: Path, log) -> list[str]:
                                                     "parts", "genome", "actions", "mass", "root height"], rows))
 
 
+def to_film(runs: list[str], filmed: set[str]) -> set[str]:
+    """The runs to film: the first (by name) of each default arm (world, plan or body) none of whose runs has a
+    video yet.  A video beside the page stays as it is: filming it again would only re-encode the same episode."""
+    arms_filmed = {arm_name(r) for r in filmed}
+    first: dict[str, str] = {}
+    for r in sorted(runs):
+        first.setdefault(arm_name(r), r)
+    return {r for arm, r in first.items() if "-" not in arm and arm not in arms_filmed}
+
+
 def _video_block(run: str, figs: Path, film: dict[str, Any]) -> str:
     """A filmed run's block: its episode (from the film's sidecar, ``<run>.json`` beside the video) and the still
     linked to the video."""
@@ -350,6 +361,7 @@ def add_worlds_commands(sub) -> None:
         help="rebuild docs/WORLDS.md: a render of every world and body plan, and their trained runs",
         description="Render every world kind and body plan and read the run folders in DIR (gaitforge collect --eval "
                     "--dest results/worlds copies their small files and evaluation) into the worlds page: a row of "
-                    "medians over seeds per world or plan, the experiments beside their defaults, every run, and a "
-                    "video where the policy is kept.",
+                    "medians over seeds per world or plan, the experiments beside their defaults, every run, and its "
+                    "videos: those already beside the page, and one of the first run of each world or plan that has "
+                    "none.",
         video="film no episode: keep the videos already beside the page, with their outcomes")
