@@ -297,6 +297,10 @@ def _seed_preset(torque: float, mutate: bool, what: str) -> Preset:
                                                   "ppo": {"n_epochs": 5, "net_arch": [256, 256]}}))
 
 
+#: Relief (a graded world's difficulty) ramped over the first three lessons, with more time for each.
+_RAMPED = {"lessons": [{**dataclasses.asdict(x), "relief": r, "time_limit": t}
+                       for x, r, t in zip(WALK_LESSONS, (0.25, 0.5, 0.75, 1.0, 1.0), (30.0, 30.0, 36.0, 40.0, 40.0))]}
+
 PRESETS: dict[str, Preset] = {
     "default": Preset("the walking task: 1.5 M steps, T = 250, PD servos with springs, mutation on"),
     # Kept bit for bit, as Gymnasium keeps Ant-v4 beside Ant-v5.
@@ -314,10 +318,12 @@ PRESETS: dict[str, Preset] = {
     # Uphill the bodies walk slower and learn later: relief grows over the first lessons, with more time for them.
     "slope": Preset("the slope world (grade 0.1): the grade ramped over the first three lessons (0.25, 0.5, 0.75 of "
                     "it) and 30-30-36-40-40 s to reach the goals",
-                    {"world": {"kind": "slope"},
-                     "curriculum": {"lessons": [{**dataclasses.asdict(x), "relief": r, "time_limit": t}
-                                                for x, r, t in zip(WALK_LESSONS, (0.25, 0.5, 0.75, 1.0, 1.0),
-                                                                   (30.0, 30.0, 36.0, 40.0, 40.0))]}}),
+                    {"world": {"kind": "slope"}, "curriculum": _RAMPED}),
+    # Through the water the bodies wade slowly: the slope's ramp (a lesson's relief scales the pool's depth).
+    "amphibious": Preset("the amphibious crossing: a pool 0.4 m deep and 6 m across, its far bank rising over 4 m, "
+                         "the depth ramped as the slope's grade is, with its times",
+                         {"world": {"kind": "amphibious", "amphibious": {"depth": 0.4, "bank": 4.0}},
+                          "curriculum": _RAMPED}),
     # Driven directly, a muscle body lunges and falls; through a stretch reflex its action is a target angle.
     "muscle": Preset("muscle bodies: an antagonist pair of MuJoCo muscles per hinge, driven through a stretch reflex "
                      "(drive 8 per rad of error, 0.8 per rad/s) towards the action's target angle",
