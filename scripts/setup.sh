@@ -49,4 +49,9 @@ if command -v npm >/dev/null; then
 else
   echo "setup: npm is missing: the report will have no 3-D replay and the glTF validator tests fail" >&2
 fi
-echo "setup: ready (.venv, web/node_modules)" >&2
+# numba compiles the physics and task kernels on first use (about 10 s) and caches them beside their sources: a
+# tiny training here does it once, rather than the first run (or every test process that starts before the cache).
+warm=$(mktemp -d)
+GAITFORGE_THREADS=1 .venv/bin/gaitforge train --preset tiny --out "$warm/run" --no-progress >/dev/null
+rm -rf "$warm"
+echo "setup: ready (.venv, web/node_modules, compiled kernels)" >&2

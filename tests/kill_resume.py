@@ -14,9 +14,9 @@ from cli_process import run_gaitforge
 
 
 def train(*args, wait_rows: int | None = None) -> None:
-    """``gaitforge train ARGS`` on one thread; with wait_rows, in a process SIGKILLed once metrics.csv holds that
-    many rows."""
-    cmd = [sys.executable, "-m", "gaitforge.cli", "train", *args, "--no-progress", "--threads", "1"]
+    """``gaitforge train ARGS`` on one thread, without a MAP-Elites run's map (``--no-map``: no check here reads
+    it); with wait_rows, in a process SIGKILLed once metrics.csv holds that many rows."""
+    cmd = [sys.executable, "-m", "gaitforge.cli", "train", *args, "--no-progress", "--no-map", "--threads", "1"]
     if wait_rows is None:
         p = run_gaitforge(*cmd[3:], timeout=600)
         assert p.returncode == 0, p.stderr

@@ -280,6 +280,7 @@ def test_a_run_with_the_speed_objective_keeps_speeds_not_returns(tmp_path):
     run = tmp_path / "speed"
     train("--preset", "tiny", "--set", "search.algorithm=map_elites", "--set", "search.map_elites.objective=speed",
            "--out", str(run))
+    assert not (run / "map").exists()  # train --no-map (kill_resume.train): the map is left for gaitforge map
     _, path = RunDir.open(run).latest_checkpoint()
     cells = pickle.loads((path / "state.pkl").read_bytes())["search"]["cells"]
     fitness = {json.loads(line)["id"]: json.loads(line)["fitness"] for line in (run / "population.jsonl").open()}

@@ -154,7 +154,7 @@ def _train_held(args: argparse.Namespace, held: list[RunDir]) -> int:
     finally:
         trainer.close()
     _print_summary(run, s)
-    for hook in AFTER_TRAINING:
+    for hook in AFTER_TRAINING if not args.no_map else ():
         hook(run.path, cfg, not args.no_progress)
     return 0
 
@@ -178,4 +178,6 @@ def add_train_commands(sub) -> None:
                         "is not saved; on a 2-core machine two runs of --threads 1 side by side train more steps "
                         "in all than one of 2 threads (docs/PERFORMANCE.md)")
     t.add_argument("--no-progress", action="store_true", help="no progress bar")
+    t.add_argument("--no-map", action="store_true",
+                   help="a MAP-Elites run: do not draw its map at the end (gaitforge map RUN draws it later)")
     t.set_defaults(func=_train)
