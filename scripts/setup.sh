@@ -42,6 +42,13 @@ else
 fi
 .venv/bin/python -m compileall -q -j 0 .venv/lib/python3.11/site-packages src >/dev/null \
   || true  # as pip does, a file that does not compile (torch ships one for Python 3.12) is left for its importer
+# numba compiles the physics and task kernels on first use (about 10 s of CPU) and caches them beside their
+# sources: a one-generation training does it once here (beside npm's work), rather than the first run or every
+# test process that starts before the cache.
+warm=$(mktemp -d)
+GAITFORGE_THREADS=1 .venv/bin/gaitforge train --preset tiny --steps 400 --out "$warm/run" --no-progress \
+  >"$warm/log" 2>&1 &
+warm_pid=$!
 # web/package-lock.json pins three, esbuild and gltf-validator; the build bundles web/replay.js and three.js into
 # the report's one offline player script, src/gaitforge/media/assets/replay.bundle.js (git-ignored).
 if command -v npm >/dev/null; then
@@ -49,9 +56,6 @@ if command -v npm >/dev/null; then
 else
   echo "setup: npm is missing: the report will have no 3-D replay and the glTF validator tests fail" >&2
 fi
-# numba compiles the physics and task kernels on first use (about 10 s) and caches them beside their sources: a
-# tiny training here does it once, rather than the first run (or every test process that starts before the cache).
-warm=$(mktemp -d)
-GAITFORGE_THREADS=1 .venv/bin/gaitforge train --preset tiny --out "$warm/run" --no-progress >/dev/null
+wait "$warm_pid" || { cat "$warm/log" >&2; echo "setup: the package does not train (above)" >&2; exit 1; }
 rm -rf "$warm"
 echo "setup: ready (.venv, web/node_modules, compiled kernels)" >&2

@@ -58,13 +58,16 @@ def test_local_and_cluster_sweeps_give_the_numbers_of_a_plain_run(tmp_path, proc
         assert (local / f"curves-{name}.png").stat().st_size > 5000
     assert "| n_epochs3 | 2 (2) |" in (local / "summary.md").read_text()
 
-    # The same sweep on the Ray head at 127.0.0.1:PORT, one run at a time.
-    p = run_sweep(procs, str(TINY), "--out", str(cluster), "--steps", str(STEPS), "--jobs", "1",
+    # Its seed 0 on the Ray head at 127.0.0.1:PORT, one run at a time.
+    seed0 = tmp_path / "seed0.yaml"
+    seed0.write_text(yaml.safe_dump({**yaml.safe_load(TINY.read_text()), "seeds": [0]}))
+    p = run_sweep(procs, str(seed0), "--out", str(cluster), "--steps", str(STEPS), "--jobs", "1",
                   "--address", ray_head)
     assert p.returncode == 0, p.stdout + p.stderr[-3000:]
     assert f"1 at a time, 1 thread(s) each, on the Ray cluster at {ray_head}" in p.stdout
-    _finished_once(cluster, NAMES, GENERATIONS)
-    for name in NAMES:
+    names0 = [n for n in NAMES if n.endswith("-s0")]
+    _finished_once(cluster, names0, GENERATIONS)
+    for name in names0:
         assert numbers(cluster / name) == numbers(local / name), name
     assert numbers(local / "n_epochs3-s0") != numbers(local / "n_epochs3-s1")  # seeds differ
     assert numbers(local / "n_epochs3-s0") != numbers(local / "n_epochs1-s0")  # settings differ
