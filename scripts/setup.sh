@@ -42,7 +42,7 @@ else
 fi
 .venv/bin/python -m compileall -q -j 0 .venv/lib/python3.11/site-packages src >/dev/null \
   || true  # as pip does, a file that does not compile (torch ships one for Python 3.12) is left for its importer
-# numba compiles the physics and task kernels on first use (about 10 s of CPU) and caches them beside their
+# numba compiles the physics and task kernels on first use (seconds of CPU) and caches them beside their
 # sources: a one-generation training does it once here (beside npm's work), rather than the first run or every
 # test process that starts before the cache.
 warm=$(mktemp -d)
