@@ -171,8 +171,9 @@ def build_worlds(results: str | Path, out: str | Path, video: bool = True, log=p
     blocks = [fill("worlds", "worlds", table=_worlds_table(worlds, figs, log)), _plans_section(figs, log)]
     loaded = [Run.load(p) for p in runs]
     kept = [r for r in loaded if (r.path / "best" / "policy.zip").exists()]
-    film = to_film([r.name for r in kept], {r.name for r in kept if _kept_video(r.path, figs)}) if video else set()
-    videos = [_video(r, figs, log) if r.name in film else _kept_video(r.path, figs) for r in kept]
+    before = {r.name: _kept_video(r.path, figs) for r in kept}
+    film = to_film(list(before), {name for name, block in before.items() if block}) if video else set()
+    videos = [_video(r, figs, log) if r.name in film else before[r.name] for r in kept]
     blocks += summary_blocks(loaded, worlds, figs)
     notes = results / "NOTES.md"
     if notes.is_file():
