@@ -5,7 +5,8 @@ on a body (``--body best``, ``default`` or a genome JSON file), with goals at ``
 m within +-``--goal-angle`` deg of the body's forward axis, drawn per episode from
 ``SeedSequence(seed, spawn_key=(i,))`` (``sim.episodes.episode_rng_state``).  The time limit is that of the
 run's first lesson at least as far as the goal, or ``--time-limit`` s; beyond every lesson, the farthest
-lesson's time per metre walked to the goal's radius, times the metres to walk.
+lesson's time per metre walked to the goal's radius, times the metres to walk.  The arena's walls stand
+beyond the farthest goal (``world.arena.enclosing``): 75 m out for goals up to 65 m away, as in training.
 
 Figures (``evaluate``; JSON with ``--json FILE``):
 
@@ -175,13 +176,15 @@ def run_courses(run, genome, act, which: str, task, waypoints: int, courses: int
     from dataclasses import replace
 
     from ..sim.backend import make_backend
+    from ..world.arena import enclosing
 
     cfg = run.cfg
     dists = [les.distance for les in cfg.lesson_list()]
     lo, hi = min(dists), max(dists)
     task = replace(task, max_episode_steps=max(task.max_episode_steps, _time_limit_steps(cfg, hi, None)))
+    # walls beyond the farthest a course can lead: its first goal, then every other at the lessons' farthest
     sim = make_backend([genome], cfg.body_config(), task, nthread=0, seed=seed, textures=False,
-                       world=cfg.world_model())
+                       world=cfg.world_model(), arena=enclosing(goal_distance + (waypoints - 1) * hi))
     try:
         per = [_course(sim, act, seed, c, waypoints, lo, hi) for c in range(courses)]
     finally:

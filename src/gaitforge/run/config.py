@@ -37,7 +37,7 @@ from ..task import kinds as task_kinds
 from ..task.base import Task, TaskConfig
 from ..task.curriculum import SEED_LESSONS, WALK_LESSONS, CurriculumConfig, Lesson
 from ..task.seed_goal import SeedGoalConfig
-from ..world.arena import ArenaConfig
+from ..world.arena import ArenaConfig, enclosing
 from ..world.base import World
 from ..world.kinds import WorldSection, make_world, validate_section
 from .body_search import DrawnBodiesConfig, start_genome
@@ -104,6 +104,10 @@ class RunConfig:
 
     def lesson_list(self) -> list[Lesson]:
         return self.curriculum.lesson_list()
+
+    def arena(self) -> ArenaConfig:
+        """The arena that every lesson's goals fit in (``world.arena.enclosing`` the farthest)."""
+        return enclosing(max(les.distance for les in self.lesson_list()))
 
     def episode_steps(self, lesson: int) -> int:
         """Control steps of lesson `lesson`'s episode limit: its time_limit, else task.max_episode_steps."""

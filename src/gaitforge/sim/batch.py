@@ -38,7 +38,7 @@ from ..task.base import TaskConfig
 from ..task.common import EnvArrays, StepOut, sample_goal
 from ..task.kinds import DEFAULT, get_task, task_of
 from ..task.walk import scan_heights
-from ..world.arena import FLOOR, GOAL_BODY, GOAL_DISC
+from ..world.arena import FLOOR, GOAL_BODY, GOAL_DISC, WALL_MARGIN, ArenaConfig, enclosing
 from ..world.base import FOOT_TOL, World, foot_clearance
 from ..world.scene import FLAT, build_model
 from .base import Backend, StepResult
@@ -148,11 +148,14 @@ class GoalReachBatch(Backend):
             with the same physics.
         world: the world the bodies are in (``world.kinds``; None: flat).  Its hooks run at each reset
             (new terrain, the body set on it) and after each step (the terrain height under each torso).
+        arena: the arena's size and physics (None: ``enclosing`` the task's goal distance, so that no goal lies
+            behind a wall); a later task or goal beyond its walls is refused.
     """
 
     def __init__(self, genomes: list[Genome], body: BodyConfig = BodyConfig(),
                  task: TaskConfig | None = None,
-                 nthread: int = 0, seed: int | None = None, textures: bool = True, world: World | None = None):
+                 nthread: int = 0, seed: int | None = None, textures: bool = True, world: World | None = None,
+                 arena: ArenaConfig | None = None):
         self.body = body
         # Muscle bodies have two actuators (controls) per action: the step maps one to the other.
         self._muscle = body.actuation == "muscle"
@@ -160,6 +163,7 @@ class GoalReachBatch(Backend):
         self._reflex = (float(body.muscle_reflex_kp), float(body.muscle_reflex_kv))  # drive per rad, per rad/s
         self.world = FLAT if world is None else world
         task = get_task(DEFAULT).Config() if task is None else task
+        self.arena = enclosing(task.goal_distance) if arena is None else arena
         if not task_of(task).allows(self.world):
             raise ValueError(f"world {self.world.kind!r} cannot hold task {task.kind!r}")
         self.textures = textures
@@ -204,7 +208,7 @@ class GoalReachBatch(Backend):
         self.plan = plan
         self.genomes = list(genomes)
         if models is None:
-            models = [old[g] if g in old else build_model(g, self.body, self.textures, world=self.world)
+            models = [old[g] if g in old else build_model(g, self.body, self.textures, self.arena, self.world)
                       for g in self.genomes]
         self.models = models = self._own_models(models)
         self.n = len(models)
@@ -314,6 +318,9 @@ class GoalReachBatch(Backend):
             raise ValueError("the task's kind cannot change on a live batch")
         if self._task_kind.observation_size(self.plan, task) != self.obs_size:
             raise ValueError("the observation's size cannot change on a live batch (e.g. the height scan)")
+        if task.goal_distance + WALL_MARGIN > self.arena.half_size:
+            raise ValueError(f"goals {task.goal_distance:g} m away lie behind the arena's walls at "
+                             f"{self.arena.half_size:g} m: build the batch with arena=enclosing(the farthest goal)")
         self.task = task
 
     # ------------------------------------------------------------------ episodes
@@ -359,7 +366,10 @@ class GoalReachBatch(Backend):
         return self.observe(slice(i, i + 1))[0]
 
     def set_goal(self, i: int, xy: np.ndarray) -> np.ndarray:
-        self.goal[i] = np.asarray(xy, dtype=np.float64)
+        xy = np.asarray(xy, dtype=np.float64)
+        if float(np.abs(xy).max()) + WALL_MARGIN > self.arena.half_size:
+            raise ValueError(f"a goal at {xy.tolist()} lies behind the arena's walls at {self.arena.half_size:g} m")
+        self.goal[i] = xy
         self.dist[i] = self.start_dist[i] = float(np.linalg.norm(self.goal[i] - self.state[i, self._iq:self._iq + 2]))
         self.steps[i] = 0
         return self.observe(slice(i, i + 1))[0]

@@ -7,7 +7,7 @@ walls enclosing a square of half-size ``half_size`` m, lights, and a mocap body
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import mujoco
 
@@ -15,6 +15,8 @@ FLOOR = "floor"
 GOAL_BODY = "goal"
 GOAL_DISC = "goal_disc"
 GOAL_POLE = "goal_pole"
+#: m from the farthest point a goal may lie (from the start) to the walls: the goal's radius and a body beyond it
+WALL_MARGIN = 10.0
 
 
 @dataclass(frozen=True)
@@ -24,6 +26,13 @@ class ArenaConfig:
     half_size: float = 75.0  #: walls at +-half_size m in x and y; the farthest seed goal is 55 m
     timestep: float = 0.01  #: physics step (s); the env repeats it `frame_skip` times per action
     friction: float = 1.0  #: sliding friction of the floor
+
+
+def enclosing(reach: float, cfg: ArenaConfig = ArenaConfig()) -> ArenaConfig:
+    """``cfg`` with its walls moved out (never in) to stand ``WALL_MARGIN`` beyond every point ``reach`` m from the
+    start, so that no goal lies behind a wall: ``cfg`` itself for a reach up to 65 m (every lesson of the presets)."""
+    need = float(reach) + WALL_MARGIN
+    return cfg if need <= cfg.half_size else replace(cfg, half_size=need)
 
 
 def make_arena(cfg: ArenaConfig = ArenaConfig(), textures: bool = True) -> mujoco.MjSpec:
