@@ -13,6 +13,7 @@ from gaitforge.sim.batch import GoalReachBatch
 from gaitforge.task import walk
 from gaitforge.task.common import EnvArrays, StepOut
 from gaitforge.body.plan import get_plan
+from gaitforge.world.arena import enclosing
 
 QUADRUPED = get_plan("quadruped")
 
@@ -21,8 +22,8 @@ BODY = CFG.body_config()
 LESSON0 = CFG.task_config(0)
 
 
-def _batch(genomes, task=LESSON0, seed=0):
-    return GoalReachBatch(genomes, BODY, task, nthread=0, seed=seed)
+def _batch(genomes, task=LESSON0, seed=0, arena=None):
+    return GoalReachBatch(genomes, BODY, task, nthread=0, seed=seed, arena=arena)
 
 
 def test_observation_structure_tiles_the_vector():
@@ -279,7 +280,7 @@ def test_a_goal_200_m_away_reads_as_a_training_goal_and_keeps_its_bearing(bearin
     for lesson in range(len(CFG.lesson_list())):
         b = _batch([Genome.default()] * 4, CFG.task_config(lesson), seed=lesson)
         seen += [b.reset_env(i)[S["goal_distance"]][0] for i in range(b.n)]
-    b = _batch([Genome.default()], CFG.task_config(4), seed=1)
+    b = _batch([Genome.default()], CFG.task_config(4), seed=1, arena=enclosing(200.0))  # walls beyond the goal
     b.reset_env(0)
     a = math.radians(bearing_deg)
     obs = b.set_goal(0, b.state[0, 1:3] + 200.0 * np.array([math.cos(a), math.sin(a)]))
@@ -288,7 +289,7 @@ def test_a_goal_200_m_away_reads_as_a_training_goal_and_keeps_its_bearing(bearin
     np.testing.assert_allclose(obs[S["goal_bearing"]], [math.sin(a), math.cos(a)], atol=1e-5)
     # walk-v1 (no bound) shows the raw 200 m: the policy never saw such a number
     from dataclasses import replace
-    v1 = _batch([Genome.default()], replace(CFG.task_config(4), goal_obs_max=0.0), seed=1)
+    v1 = _batch([Genome.default()], replace(CFG.task_config(4), goal_obs_max=0.0), seed=1, arena=enclosing(200.0))
     v1.reset_env(0)
     assert v1.set_goal(0, v1.state[0, 1:3] + [200.0, 0.0])[S["goal_distance"]][0] == pytest.approx(200.0)
 
