@@ -71,3 +71,24 @@ def test_the_verdict_follows_the_lesson_steps(study, tmp_path):
     verdict = _verdict(_page(study, tmp_path))
     assert "**Evolution did not help here: the default body learned faster.**" in verdict
     assert "Evolution helped" not in verdict
+
+
+def _beyond(page: str) -> str:
+    return page.split("## Beyond the lessons", 1)[1].split("\n##", 1)[0]
+
+
+def test_judgements_beyond_the_lessons_have_a_row_per_run_that_has_them_and_no_table_without(study, tmp_path):
+    runs = [r for r in load_study(study) if "far100" in r.evals]
+    assert runs, "results/walking holds no eval-far100.json"
+    section = _beyond(_page(study, tmp_path))
+    for r in runs:
+        row = next(line for line in section.splitlines() if line.startswith(f"| `{r.name}` |"))
+        far, course = r.evals["far100"], r.evals.get("course10")
+        assert f"{100 * far['arrivals']:.0f} % / {100 * far['falls']:.0f} %" in row.split("|")[3]
+        if course:
+            assert f"{100 * course['courses_completed']:.0f} % ({course['waypoints_reached_mean']:.1f} goals)" in row
+    assert "--goal-distance 100 --goal-angle 180" in section
+    for name in ("eval-far100.json", "eval-course10.json", "eval-default.json"):
+        for f in study.glob(f"*/{name}"):
+            f.unlink()
+    assert "## Beyond the lessons" not in _page(study, tmp_path)
