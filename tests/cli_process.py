@@ -11,8 +11,9 @@ What a fork cannot give, the client asks a real interpreter for: another environ
 numerics mode and GL backend are read at import), a display, or a fresh hash seed (``fresh=True``).
 
 Protocol: one JSON line per connection, ``{"argv", "env", "cwd", "stdout", "stderr", "timeout"}`` (two file
-paths for the child's output); the reply is one JSON line, ``{"rc": exit code}`` (negative: killed by that
-signal) or ``{"timeout": true}`` after the child's process group was killed.
+paths for the child's output); the server answers ``{"pid": the child's}`` once it has forked (its process group:
+``start_gaitforge`` kills it there), then ``{"rc": exit code}`` (negative: killed by that signal) or
+``{"timeout": true}`` after the child's process group was killed.  It serves one call at a time.
 """
 
 from __future__ import annotations
@@ -20,6 +21,8 @@ from __future__ import annotations
 import atexit
 import json
 import os
+import select
+import shutil
 import signal
 import socket
 import subprocess
@@ -31,7 +34,29 @@ from pathlib import Path
 
 #: what the commands import; a module missing here only costs its import in each child
 PRELOAD = ("gaitforge.cli", "gaitforge.commands", "numpy", "torch", "torch._dynamo", "stable_baselines3",
-           "gymnasium", "mujoco", "numba", "yaml", "matplotlib", "matplotlib.pyplot", "tqdm", "cma", "ribs", "imageio", "PIL.Image")
+           "gymnasium", "mujoco", "mujoco.batch", "numba", "yaml", "matplotlib", "matplotlib.pyplot", "tqdm", "cma",
+           "ribs", "imageio", "PIL.Image", "gaitforge.run.trainer", "gaitforge.sim.vec_env",
+           "gaitforge.analysis.evaluate", "gaitforge.analysis.gait", "gaitforge.report.map", "gaitforge.media.video")
+
+
+def _warm() -> None:
+    """What nearly every command does before its own work, done once in the server for all its forks: the parser
+    imports the commands' modules, and a step of one default body loads numba's cached kernels (about 1 s of CPU a
+    child otherwise).  It starts no thread (one physics thread: the caller's), and a child's results are a fresh
+    interpreter's (``tests/test_cli_process.py``)."""
+    import numpy as np
+
+    from gaitforge.body.genome import Genome
+    from gaitforge.cli import build_parser
+    from gaitforge.sim.batch import GoalReachBatch
+
+    build_parser()
+    batch = GoalReachBatch([Genome.default()], nthread=0, seed=0, textures=False)
+    try:
+        batch.reset_env(0)
+        batch.step(np.zeros((1, batch.nu)))
+    finally:
+        batch.close()
 
 
 def _cli_env(display: bool = False, env_extra=None) -> dict:
@@ -73,7 +98,9 @@ def _forked(server: dict, argv: list[str], env: dict, timeout: float, cwd: str) 
         with socket.socket(socket.AF_UNIX, socket.SOCK_STREAM) as c:
             c.connect(server["sock"])
             c.sendall((json.dumps(req) + "\n").encode())
-            reply = json.loads(c.makefile("r").readline())
+            lines = c.makefile("r")
+            json.loads(lines.readline())  # the child's pid
+            reply = json.loads(lines.readline())
         text = [Path(f).read_text() if os.path.exists(f) else "" for f in (out, err)]
     cmd = [sys.executable, "-m", "gaitforge.cli", *argv]
     if reply.get("timeout"):
@@ -101,6 +128,80 @@ def run_gaitforge(*args, timeout=300, check=False, display=False, env_extra=None
     if check and p.returncode != 0:
         raise AssertionError(f"gaitforge {' '.join(argv)} failed ({p.returncode}):\n{p.stdout}\n{p.stderr}")
     return p
+
+
+class Started:
+    """A ``gaitforge`` command running in a process group of its own (``start_gaitforge``), to be waited for or
+    killed: ``pid``, ``poll()`` (None while it runs, else its exit status), ``kill()`` (SIGKILL, then its status)."""
+
+    def __init__(self, conn: socket.socket | None = None, popen: subprocess.Popen | None = None,
+                 tmp: str | None = None):
+        self._conn, self._popen, self._tmp, self._rc, self._buf = conn, popen, tmp, None, b""
+        self.pid = popen.pid if popen is not None else self._reply(block=True)["pid"]
+
+    def _reply(self, block: bool) -> dict | None:
+        """The server's next JSON line; None if none has come yet and not ``block``."""
+        while b"\n" not in self._buf:
+            if not block and not select.select([self._conn], [], [], 0)[0]:
+                return None
+            chunk = self._conn.recv(4096)
+            if not chunk:
+                return {"rc": -signal.SIGKILL}  # the server went away
+            self._buf += chunk
+        line, self._buf = self._buf.split(b"\n", 1)
+        return json.loads(line)
+
+    def _end(self, reply: dict) -> int:
+        self._rc = reply.get("rc", -signal.SIGKILL)
+        self._conn.close()
+        shutil.rmtree(self._tmp, ignore_errors=True)
+        return self._rc
+
+    def poll(self) -> int | None:
+        if self._popen is not None:
+            return self._popen.poll()
+        if self._rc is None:
+            reply = self._reply(block=False)
+            if reply is not None:
+                self._end(reply)
+        return self._rc
+
+    def kill(self) -> int:
+        try:
+            os.killpg(self.pid, signal.SIGKILL)
+        except ProcessLookupError:  # it has ended (and been reaped) already
+            pass
+        if self._popen is not None:
+            return self._popen.wait()
+        return self._rc if self._rc is not None else self._end(self._reply(block=True))
+
+
+def start_gaitforge(*args, timeout=600) -> Started:
+    """``gaitforge ARGS`` started in a process group of its own, output discarded, as ``run_gaitforge`` would run it
+    (forked from this worker's fork server, which serves nothing else until it ends); returns at once."""
+    argv, env = list(map(str, args)), _cli_env()
+    server = None if os.environ.get("GAITFORGE_TEST_SPAWN") else _server()
+    if server is None or _comparable(env) != server["env"]:
+        return Started(popen=subprocess.Popen([sys.executable, "-m", "gaitforge.cli", *argv], env=env,
+                                              start_new_session=True, stdout=subprocess.DEVNULL,
+                                              stderr=subprocess.DEVNULL))
+    tmp = tempfile.mkdtemp(prefix="gaitforge-call-")
+    req = {"argv": argv, "env": env, "cwd": os.getcwd(), "stdout": os.path.join(tmp, "out"),
+           "stderr": os.path.join(tmp, "err"), "timeout": timeout}
+    conn = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+    conn.connect(server["sock"])
+    conn.sendall((json.dumps(req) + "\n").encode())
+    return Started(conn=conn, tmp=tmp)
+
+
+def kill_at_rows(started: Started, metrics: Path, rows: int, timeout: float = 600) -> None:
+    """SIGKILL ``started`` once ``metrics`` (a run's metrics.csv) holds ``rows`` rows below its header (not at a
+    fixed time: a fast machine writes them all in seconds), or once it has ended."""
+    deadline = time.time() + timeout
+    while time.time() < deadline and started.poll() is None and not (
+            metrics.exists() and len(metrics.read_text().splitlines()) >= 1 + rows):
+        time.sleep(0.01)
+    started.kill()
 
 
 def _child(req: dict, listener: socket.socket, conn: socket.socket) -> None:
@@ -177,6 +278,10 @@ def serve(path: str) -> None:
             importlib.import_module(name)
         except Exception:  # noqa: BLE001 - an optional dependency: the child imports it (or fails) itself
             pass
+    try:
+        _warm()
+    except Exception:  # noqa: BLE001 - what failed here, each child does (and reports) itself
+        pass
     try:  # the server dies with its pytest worker
         import ctypes
         ctypes.CDLL(None).prctl(1, signal.SIGTERM)  # PR_SET_PDEATHSIG
@@ -195,7 +300,14 @@ def serve(path: str) -> None:
             pid = os.fork()
             if pid == 0:
                 _child(req, listener, conn)
-            conn.sendall((json.dumps(_wait(pid, float(req["timeout"]))) + "\n").encode())
+            try:
+                conn.sendall((json.dumps({"pid": pid}) + "\n").encode())
+            except OSError:  # the client is gone: the child runs on, and is waited for
+                pass
+            try:
+                conn.sendall((json.dumps(_wait(pid, float(req["timeout"]))) + "\n").encode())
+            except OSError:
+                pass
 
 
 if __name__ == "__main__":

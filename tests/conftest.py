@@ -118,6 +118,26 @@ def tiny_run_twin_output(train_once):
     return train_once("tiny-twin", "--preset", "tiny", fresh=True)[1]
 
 
+@pytest.fixture(scope="session")
+def tiny_map_run(build_once):
+    """A tiny MAP-Elites run (2,000 steps, 5 generations of 4 bodies) with the map its training drew, then drawn again
+    by ``gaitforge map`` (1 episode a cell, 1 video), made once per test session: (run directory, a namespace of the
+    map command's stdout and stderr).  Read it; copy it to change it."""
+    from types import SimpleNamespace
+
+    def build(out):
+        t = run_gaitforge("train", "--preset", "tiny", "--set", "search.algorithm=map_elites", "--out", out,
+                          "--no-progress", check=True, timeout=600)
+        assert f"wrote {out / 'map' / 'index.html'}" in t.stdout
+        assert "cells of leg_torso_length x mass hold a body" in t.stdout
+        assert json.loads((out / "map" / "map.json").read_text())["episodes"] == 5  # the end of training draws it
+        p = run_gaitforge("map", out, "--episodes", "1", "--videos", "1", "--no-progress", check=True, timeout=600)
+        return {"stdout": p.stdout, "stderr": p.stderr}
+
+    out, p = build_once("tiny-map", build)
+    return out, SimpleNamespace(**p)
+
+
 @pytest.fixture
 def one_line_error(capsys):
     """check(argv) runs ``gaitforge argv`` in-process, asserts exit 2 (returned, or argparse's SystemExit) with one

@@ -3,31 +3,20 @@ check the GA-free searches (CMA-ES, MAP-Elites) share, with ``train`` for their 
 
 from __future__ import annotations
 
-import os
-import signal
-import subprocess
-import sys
-import time
 from pathlib import Path
 
-from cli_process import run_gaitforge
+from cli_process import kill_at_rows, run_gaitforge, start_gaitforge
 
 
 def train(*args, wait_rows: int | None = None) -> None:
     """``gaitforge train ARGS`` on one thread, without a MAP-Elites run's map (``--no-map``: no check here reads
     it); with wait_rows, in a process SIGKILLed once metrics.csv holds that many rows."""
-    cmd = [sys.executable, "-m", "gaitforge.cli", "train", *args, "--no-progress", "--no-map", "--threads", "1"]
+    argv = ["train", *args, "--no-progress", "--no-map", "--threads", "1"]
     if wait_rows is None:
-        p = run_gaitforge(*cmd[3:], timeout=600)
+        p = run_gaitforge(*argv, timeout=600)
         assert p.returncode == 0, p.stderr
         return
-    metrics = os.path.join(args[args.index("--out") + 1], "metrics.csv")
-    proc = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    deadline = time.time() + 600
-    while time.time() < deadline and not (os.path.exists(metrics) and len(open(metrics).readlines()) >= 1 + wait_rows):
-        time.sleep(0.01)
-    proc.send_signal(signal.SIGKILL)
-    proc.wait()
+    kill_at_rows(start_gaitforge(*argv), Path(args[args.index("--out") + 1]) / "metrics.csv", wait_rows)
 
 
 def killed_and_resumed(tmp_path: Path, algorithm: str) -> tuple[Path, Path]:

@@ -7,7 +7,6 @@ import re
 import shutil
 import subprocess
 from pathlib import Path
-from types import SimpleNamespace
 
 import imageio.v3 as iio
 import numpy as np
@@ -23,20 +22,9 @@ CHROMIUM = shutil.which("chromium") or ("/usr/bin/chromium" if Path("/usr/bin/ch
 
 
 @pytest.fixture(scope="module")
-def map_run(run_cli, build_once):
-    """A tiny MAP-Elites run (2,000 steps, 5 generations of 4 bodies) and its map (1 episode a cell, 1 video), made
-    once per test session: (run directory, the map command's stdout and stderr)."""
-    def build(out):
-        t = run_cli("train", "--preset", "tiny", "--set", "search.algorithm=map_elites", "--out", out,
-                    "--no-progress", check=True, timeout=600)
-        assert f"wrote {out / 'map' / 'index.html'}" in t.stdout
-        assert "cells of leg_torso_length x mass hold a body" in t.stdout
-        assert json.loads((out / "map" / "map.json").read_text())["episodes"] == 5  # the end of training draws it
-        p = run_cli("map", out, "--episodes", "1", "--videos", "1", "--no-progress", check=True, timeout=600)
-        return {"stdout": p.stdout, "stderr": p.stderr}
-
-    out, p = build_once("tiny-map", build)
-    return out, SimpleNamespace(**p)
+def map_run(tiny_map_run):
+    """The session's tiny MAP-Elites run and its map (conftest.py ``tiny_map_run``)."""
+    return tiny_map_run
 
 
 def _cells(run: Path):

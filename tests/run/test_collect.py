@@ -133,14 +133,12 @@ def test_collect_eval_far_and_gait_write_what_the_study_pages_read(tiny_run, tmp
 
 
 @pytest.mark.slow
-def test_a_map_elites_runs_map_is_collected_without_its_stills_and_eval_reads_a_cell_of_the_copy(tmp_path, capsys):
-    from gaitforge.cli import main
-
-    run = tmp_path / "m"
-    assert main(["train", "--preset", "tiny", "--set", "search.algorithm=map_elites", "--out", str(run),
-                 "--threads", "1", "--no-progress"]) == 0
+def test_a_map_elites_runs_map_is_collected_without_its_stills_and_eval_reads_a_cell_of_the_copy(tiny_map_run,
+                                                                                                  tmp_path, capsys):
+    run = tiny_map_run[0]
+    assert (run / "map" / "cells").is_dir() and (run / "map" / "videos").is_dir()  # what the copy leaves out
     collect([run], tmp_path / "study")
-    copy = tmp_path / "study" / "m"
+    copy = tmp_path / "study" / run.name
     assert {f for f in _files(copy) if f.startswith("map/")} == {"map/map.json", "map/archive.jsonl",
                                                                  "map/arrivals.png", "map/speed.png"}
     assert (copy / "map" / "archive.jsonl").read_bytes() == (run / "map" / "archive.jsonl").read_bytes()

@@ -1,14 +1,11 @@
 """drawn_bodies: bodies drawn afresh each generation train beside the population (the generalist mode)."""
 
 import json
-import signal
-import subprocess
-import sys
-import time
 
 import numpy as np
 import pytest
 
+from cli_process import kill_at_rows, start_gaitforge
 from gaitforge.body.genome import Genome, is_valid
 from gaitforge.body.plan import get_plan
 from gaitforge.config import ConfigError
@@ -85,16 +82,8 @@ def test_the_generalist_preset_is_saved_and_a_run_without_the_key_reads_no_drawn
 @pytest.mark.slow
 def test_a_generalist_run_killed_between_checkpoints_resumes_bit_for_bit(tmp_path, run_cli):
     out = tmp_path / "run"
-    args = [sys.executable, "-m", "gaitforge.cli", "train", *TINY_DRAWN, "--steps", "4000", "--set",
-            "checkpoint_every=2", "--out", str(out), "--no-progress"]
-    proc = subprocess.Popen(args, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    deadline = time.time() + 180
-    while time.time() < deadline:
-        if (out / "metrics.csv").exists() and len((out / "metrics.csv").read_text().splitlines()) >= 1 + 3:
-            break
-        time.sleep(0.01)
-    proc.send_signal(signal.SIGKILL)
-    proc.wait()
+    kill_at_rows(start_gaitforge("train", *TINY_DRAWN, "--steps", "4000", "--set", "checkpoint_every=2", "--out", out,
+                                 "--no-progress"), out / "metrics.csv", 3, timeout=180)
     assert RunDir.open(out).latest_checkpoint()[0] in (1, 3)
     run_cli("train", "--resume", out, "--no-progress", check=True)
     ref = tmp_path / "ref"

@@ -8,15 +8,12 @@ import csv
 import json
 import os
 import shutil
-import signal
-import subprocess
-import sys
-import time
 from pathlib import Path
 
 import mujoco
 import pytest
 
+from cli_process import kill_at_rows, start_gaitforge
 from gaitforge.body.genome import Genome, is_valid
 from gaitforge.run.store import METRIC_COLUMNS, RunDir
 
@@ -144,24 +141,12 @@ def run_4000(train_once):
 
 def _train_process(*args):
     """``gaitforge train *args`` in a process of its own, to be killed (one thread, as the tests' other runs)."""
-    env = {**os.environ, "PYTHONUNBUFFERED": "1", "GAITFORGE_THREADS": "1"}
-    return subprocess.Popen([sys.executable, "-m", "gaitforge.cli", "train", *map(str, args), "--no-progress"],
-                            env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-
-
-def _rows(out):
-    path = out / "metrics.csv"
-    return len(path.read_text().splitlines()) - 1 if path.exists() else 0
+    return start_gaitforge("train", *args, "--no-progress")
 
 
 def _kill_at(proc, out, rows):
-    """SIGKILL `proc` once metrics.csv has `rows` rows (not at a fixed time: a fast machine writes them all in
-    seconds)."""
-    deadline = time.time() + 120
-    while time.time() < deadline and _rows(out) < rows and proc.poll() is None:
-        time.sleep(0.01)
-    proc.send_signal(signal.SIGKILL)
-    proc.wait()
+    """SIGKILL `proc` once metrics.csv has `rows` rows."""
+    kill_at_rows(proc, out / "metrics.csv", rows, timeout=120)
 
 
 @pytest.mark.slow
