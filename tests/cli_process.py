@@ -70,10 +70,14 @@ def _cli_env(display: bool = False, env_extra=None) -> dict:
 _BASE_ENV = _cli_env()  #: the environment of this worker's start, before any test changed it
 _SERVER: dict = {}  #: this worker's fork server (this module's ``serve``): its process and socket, once started
 _MAY_DIFFER = {"PYTEST_CURRENT_TEST"}  #: what a call's environment may have that the server's has not
+#: what the imports the server has done set in a worker that does them in-process too (torch._dynamo: the inductor's
+#: cache; sklearn, through ribs: the OpenMP runtime's); the server's own values stand.  Else one in-process command
+#: of a test makes every later call of its worker spawn
+_SET_BY_IMPORTS = {"TORCHINDUCTOR_CACHE_DIR", "KMP_DUPLICATE_LIB_OK", "KMP_INIT_AT_FORK"}
 
 
 def _comparable(env: dict) -> dict:
-    return {k: v for k, v in env.items() if k not in _MAY_DIFFER}
+    return {k: v for k, v in env.items() if k not in _MAY_DIFFER | _SET_BY_IMPORTS}
 
 
 def _server():
