@@ -31,6 +31,7 @@ import numpy as np
 
 from ..errors import UserError
 from ..run.store import RunFiles
+from ..learn.config import PPOConfig
 from . import add_study_command, fill, md_table, num, pct, spread
 
 EVALS = ("best", "default", "far100", "course10", "morph", "bodies", "bodies-blind", "own")
@@ -57,8 +58,9 @@ def _setting(cfg: dict[str, Any]) -> str:
     obs = cfg["task"].get("goal_obs_max", 0)
     bodies = (f"{cfg['population']} bred + {d['count']} drawn ({d.get('distribution')}, σ {d.get('sigma')})"
               if d.get("count") else f"{cfg['population']} bred")
+    net = " x ".join(str(w) for w in cfg["ppo"].get("net_arch", PPOConfig().net_arch))
     return (f"{bodies}; goal distance observed {'up to %g m' % obs if obs else 'unbounded'}; "
-            f"{cfg['ppo'].get('minibatches')} minibatches")
+            f"{cfg['ppo'].get('minibatches')} minibatches; {net} networks")
 
 
 def build_generalisation(results: str | Path, out: str | Path, log=print) -> Path:
