@@ -93,19 +93,33 @@ def _server():
     return _SERVER if _SERVER["proc"] is not None and _SERVER["proc"].poll() is None else None
 
 
+def _fork_server(env: dict, spawn: bool) -> dict | None:
+    """This worker's fork server for a call in environment ``env``; None where the call gets a new interpreter:
+    asked for (``spawn``, or ``GAITFORGE_TEST_SPAWN``), no server, or an environment the server did not start in."""
+    if spawn or os.environ.get("GAITFORGE_TEST_SPAWN"):
+        return None
+    server = _server()
+    if server is not None and _comparable(env) != server["env"]:
+        return None  # a test changed the environment (monkeypatch.setenv): the server's imports read the old one
+    return server
+
+
+def _call(server: dict, argv: list[str], env: dict, timeout: float, cwd: str, tmp: str) -> socket.socket:
+    """Send the fork server one call, its output into files in folder ``tmp``; the connection its replies come on."""
+    req = {"argv": argv, "env": env, "cwd": cwd, "stdout": os.path.join(tmp, "out"),
+           "stderr": os.path.join(tmp, "err"), "timeout": timeout}
+    conn = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
+    conn.connect(server["sock"])
+    conn.sendall((json.dumps(req) + "\n").encode())
+    return conn
+
+
 def _forked(server: dict, argv: list[str], env: dict, timeout: float, cwd: str) -> subprocess.CompletedProcess:
     """``gaitforge argv`` in a child of the fork server, as ``subprocess.run(..., capture_output=True, text=True)``
     would give it."""
     with tempfile.TemporaryDirectory(prefix="gaitforge-call-") as d:
-        out, err = os.path.join(d, "out"), os.path.join(d, "err")
-        req = {"argv": argv, "env": env, "cwd": cwd, "stdout": out, "stderr": err, "timeout": timeout}
-        with socket.socket(socket.AF_UNIX, socket.SOCK_STREAM) as c:
-            c.connect(server["sock"])
-            c.sendall((json.dumps(req) + "\n").encode())
-            lines = c.makefile("r")
-            json.loads(lines.readline())  # the child's pid
-            reply = json.loads(lines.readline())
-        text = [Path(f).read_text() if os.path.exists(f) else "" for f in (out, err)]
+        reply = Started(conn=_call(server, argv, env, timeout, cwd, d)).wait()
+        text = [Path(d, f).read_text() if Path(d, f).exists() else "" for f in ("out", "err")]
     cmd = [sys.executable, "-m", "gaitforge.cli", *argv]
     if reply.get("timeout"):
         raise subprocess.TimeoutExpired(cmd, timeout, output=text[0], stderr=text[1])
@@ -121,9 +135,7 @@ def run_gaitforge(*args, timeout=300, check=False, display=False, env_extra=None
     interpreter: its own hash seed) get ``python -m gaitforge.cli``."""
     argv = list(map(str, args))
     env = _cli_env(display, env_extra)
-    server = None if (display or env_extra or fresh or os.environ.get("GAITFORGE_TEST_SPAWN")) else _server()
-    if server is not None and _comparable(env) != server["env"]:
-        server = None  # a test changed the environment (monkeypatch.setenv): the server's imports read the old one
+    server = _fork_server(env, spawn=bool(display or env_extra or fresh))
     if server is not None:
         p = _forked(server, argv, env, timeout, os.path.abspath(cwd or os.getcwd()))
     else:
@@ -136,14 +148,15 @@ def run_gaitforge(*args, timeout=300, check=False, display=False, env_extra=None
 
 class Started:
     """A ``gaitforge`` command running in a process group of its own (``start_gaitforge``), to be waited for or
-    killed: ``pid``, ``poll()`` (None while it runs, else its exit status), ``kill()`` (SIGKILL, then its status)."""
+    killed: ``pid``, ``poll()`` (None while it runs, else its exit status), ``wait()`` (the fork server's last reply),
+    ``kill()`` (SIGKILL, then its exit status)."""
 
     def __init__(self, conn: socket.socket | None = None, popen: subprocess.Popen | None = None,
                  tmp: str | None = None):
-        self._conn, self._popen, self._tmp, self._rc, self._buf = conn, popen, tmp, None, b""
-        self.pid = popen.pid if popen is not None else self._reply(block=True)["pid"]
+        self._conn, self._popen, self._tmp, self._buf, self.reply = conn, popen, tmp, b"", None
+        self.pid = popen.pid if popen is not None else self._next(block=True)["pid"]
 
-    def _reply(self, block: bool) -> dict | None:
+    def _next(self, block: bool) -> dict | None:
         """The server's next JSON line; None if none has come yet and not ``block``."""
         while b"\n" not in self._buf:
             if not block and not select.select([self._conn], [], [], 0)[0]:
@@ -155,20 +168,25 @@ class Started:
         line, self._buf = self._buf.split(b"\n", 1)
         return json.loads(line)
 
-    def _end(self, reply: dict) -> int:
-        self._rc = reply.get("rc", -signal.SIGKILL)
+    def _end(self, reply: dict) -> dict:
+        self.reply = reply
         self._conn.close()
-        shutil.rmtree(self._tmp, ignore_errors=True)
-        return self._rc
+        if self._tmp is not None:
+            shutil.rmtree(self._tmp, ignore_errors=True)
+        return reply
+
+    def wait(self) -> dict:
+        """The fork server's last reply: ``{"rc": status}`` or ``{"timeout": true}`` (not for a spawned command)."""
+        return self.reply if self.reply is not None else self._end(self._next(block=True))
 
     def poll(self) -> int | None:
         if self._popen is not None:
             return self._popen.poll()
-        if self._rc is None:
-            reply = self._reply(block=False)
+        if self.reply is None:
+            reply = self._next(block=False)
             if reply is not None:
                 self._end(reply)
-        return self._rc
+        return None if self.reply is None else self.reply.get("rc", -signal.SIGKILL)
 
     def kill(self) -> int:
         try:
@@ -177,25 +195,20 @@ class Started:
             pass
         if self._popen is not None:
             return self._popen.wait()
-        return self._rc if self._rc is not None else self._end(self._reply(block=True))
+        return self.wait().get("rc", -signal.SIGKILL)
 
 
 def start_gaitforge(*args, timeout=600) -> Started:
     """``gaitforge ARGS`` started in a process group of its own, output discarded, as ``run_gaitforge`` would run it
     (forked from this worker's fork server, which serves nothing else until it ends); returns at once."""
     argv, env = list(map(str, args)), _cli_env()
-    server = None if os.environ.get("GAITFORGE_TEST_SPAWN") else _server()
-    if server is None or _comparable(env) != server["env"]:
+    server = _fork_server(env, spawn=False)
+    if server is None:
         return Started(popen=subprocess.Popen([sys.executable, "-m", "gaitforge.cli", *argv], env=env,
                                               start_new_session=True, stdout=subprocess.DEVNULL,
                                               stderr=subprocess.DEVNULL))
     tmp = tempfile.mkdtemp(prefix="gaitforge-call-")
-    req = {"argv": argv, "env": env, "cwd": os.getcwd(), "stdout": os.path.join(tmp, "out"),
-           "stderr": os.path.join(tmp, "err"), "timeout": timeout}
-    conn = socket.socket(socket.AF_UNIX, socket.SOCK_STREAM)
-    conn.connect(server["sock"])
-    conn.sendall((json.dumps(req) + "\n").encode())
-    return Started(conn=conn, tmp=tmp)
+    return Started(conn=_call(server, argv, env, timeout, os.getcwd(), tmp), tmp=tmp)
 
 
 def kill_at_rows(started: Started, metrics: Path, rows: int, timeout: float = 600) -> None:
