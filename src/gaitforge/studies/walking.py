@@ -6,7 +6,7 @@ metrics.csv, lessons.json, best/genome.json, best/history.jsonl, and two ``gaitf
 documents on goals the policy was not trained on, ``eval-near.json`` (15 m within +-30 deg, the
 default run's target) and ``eval-far.json`` (the last lesson's distance, at any bearing).  A run
 that also keeps ``best/policy.zip`` and ``best/vecnormalize.pkl`` gets a video.  ``eval-far100.json``,
-``eval-course10.json`` and ``eval-default.json``, where a run has them (``BEYOND_COMMANDS``), fill a table of its
+``eval-course10.json`` and ``eval-default.json``, where a run has them (``BEYOND``), fill a table of its
 judgements beyond the lessons: goals 100 m away, 10-goal courses, the default body.
 
 Runs are grouped into arms by ``ga.mutate``: *co-evolution* (mutation on: bodies evolve) and
@@ -33,13 +33,11 @@ ARMS = ("co-evolution", "default body", "co-evolution, no exams", "default body,
 ARM_COLORS = {"co-evolution": "#2ca02c", "default body": "#d62728", "co-evolution, no exams": "#1f77b4",
               "default body, no exams": "#ff7f0e"}
 EVALS = {"eval-near.json": "near", "eval-far.json": "far"}
-#: Optional judgements beyond the lessons (made by the commands ``BEYOND_COMMANDS`` lists), a table of their own.
-BEYOND = {"eval-far100.json": "far100", "eval-course10.json": "course10", "eval-default.json": "default"}
-BEYOND_COMMANDS = {
-    "far100": "--goal-distance 100 --goal-angle 180 --episodes 10 --seed 103",
-    "course10": "--course 10 --episodes 10 --seed 104",
-    "default": "--body default --episodes 20 --seed 102",
-}
+#: Optional judgements beyond the lessons, a table of their own: file -> (tag, the ``gaitforge eval RUN`` arguments
+#: that write it)
+BEYOND = {"eval-far100.json": ("far100", "--goal-distance 100 --goal-angle 180 --episodes 10 --seed 103"),
+          "eval-course10.json": ("course10", "--course 10 --episodes 10 --seed 104"),
+          "eval-default.json": ("default", "--body default --episodes 20 --seed 102")}
 #: Generations at a run's end over which its training arrival rate is averaged.
 LAST_GENERATIONS = 10
 #: The episode seed of the best walker's video.
@@ -112,7 +110,8 @@ def load_study(src: str | Path) -> list[StudyRun]:
     runs = []
     for d in sorted(p for p in src.iterdir() if (p / "run.json").is_file()):
         f = RunFiles.read(d)
-        evals = {tag: f.doc(name) for name, tag in {**EVALS, **BEYOND}.items() if (d / name).is_file()}
+        tags = {**EVALS, **{name: tag for name, (tag, _) in BEYOND.items()}}
+        evals = {tag: f.doc(name) for name, tag in tags.items() if (d / name).is_file()}
         runs.append(StudyRun(d, f.config, f.meta, f.metrics, f.lessons, evals))
     if not runs:
         raise UserError(f"{src} holds no run folders (each needs run.json and metrics.csv)")
@@ -265,11 +264,11 @@ def build_walking(src: str | Path, out: str | Path = "docs/WALKING.md", *, video
                        medians=_median_table(study, max(r.n_lessons for r in runs)), verdict=_verdict(study),
                        figs=figs.name, curves=curves.name, walkers=_walkers(study, cfg0, figs, log),
                        **_seed_scale()))
-    beyond = [r for r in runs if any(tag in r.evals for tag in BEYOND.values())]
+    beyond = [r for r in runs if any(tag in r.evals for tag, _ in BEYOND.values())]
     if beyond:
         blocks.append(fill("walking", "beyond", table=_beyond_table(beyond), commands=md_table(
-            ["file", "`gaitforge eval RUN ...`"], [[f"`{n}`", f"`{BEYOND_COMMANDS[t]} --json RUN/{n}`"]
-                                                  for n, t in BEYOND.items()])))
+            ["file", "`gaitforge eval RUN ...`"], [[f"`{n}`", f"`{args} --json RUN/{n}`"]
+                                                  for n, (_, args) in BEYOND.items()])))
     best = best_walker(runs)
     if best is not None and video:
         blocks.append(_video(best, figs, log))
