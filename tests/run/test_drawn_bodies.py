@@ -55,8 +55,21 @@ def test_draws_depend_on_seed_and_generation_only_and_around_stays_near_the_popu
     assert draw_bodies(DrawnBodiesConfig(count=0), plan, pop, 0, 0) == []
 
 
+def test_sigma_widens_from_sigma_start_over_the_widen_share_and_stays_fixed_without_it():
+    plan = get_plan("quadruped")
+    cfg = DrawnBodiesConfig(count=200, sigma=0.5, sigma_start=0.1, widen_share=0.5)
+    assert [cfg.sigma_at(g, 100) for g in (0, 25, 50, 99)] == pytest.approx([0.1, 0.3, 0.5, 0.5])
+    spread = [np.log(np.array([b.scales for b in draw_bodies(cfg, plan, [], 0, g, 100)])).std() for g in (0, 80)]
+    assert spread[0] < 0.15 and spread[1] > 0.35  # near the default first, the whole width later
+    fixed = DrawnBodiesConfig(count=3)
+    assert {fixed.sigma_at(g, 100) for g in range(100)} == {0.35}
+    assert draw_bodies(fixed, plan, [], 5, 60, 100) == draw_bodies(fixed, plan, [], 5, 60)
+
+
 @pytest.mark.parametrize("sets, needle", [
     (["drawn_bodies.count=-1"], "drawn_bodies.count=-1"),
+    (["drawn_bodies.sigma_start=-0.1"], "drawn_bodies.sigma_start=-0.1"),
+    (["drawn_bodies.widen_share=0"], "drawn_bodies.widen_share=0"),
     (["drawn_bodies.distribution=everywhere"], "drawn_bodies.distribution='everywhere'"),
     (["drawn_bodies.sigma=0"], "drawn_bodies.sigma=0"),
     (["drawn_bodies.count=3"], "must be a multiple of population + drawn_bodies.count (13)"),

@@ -231,6 +231,10 @@ class DrawnBodiesConfig:
     #: exp(sigma N(0, 1)), repaired); 'around': each a mutation (every scale, sigma) of a population member, in turn
     distribution: str = "random"
     sigma: float = 0.35  #: the log-normal step of every scale
+    #: > 0: sigma widens linearly from this value to ``sigma`` over the first ``widen_share`` of the run's
+    #: generations (of ``total_steps``), so the first lessons meet bodies near the default; 0: always ``sigma``
+    sigma_start: float = 0.0
+    widen_share: float = 0.5  #: the share of the run's generations over which sigma widens
     #: the lessons' pass mark counts the drawn bodies' episodes too; off: the population's alone (drawn bodies
     #: learn under exploration noise that topples them long after the policy walks them deterministically)
     curriculum: bool = False
@@ -244,19 +248,31 @@ class DrawnBodiesConfig:
              f"must be one of {list(DISTRIBUTIONS)}")
         need(isinstance(self.sigma, (int, float)) and 0 < self.sigma <= 2, f"{key}.sigma", self.sigma,
              "must be in (0, 2]")
+        need(isinstance(self.sigma_start, (int, float)) and 0 <= self.sigma_start <= 2, f"{key}.sigma_start",
+             self.sigma_start, "must be in [0, 2] (0: no widening)")
+        need(isinstance(self.widen_share, (int, float)) and 0 < self.widen_share <= 1, f"{key}.widen_share",
+             self.widen_share, "must be in (0, 1]")
         need(isinstance(self.curriculum, bool), f"{key}.curriculum", self.curriculum, "must be true or false")
+
+    def sigma_at(self, generation: int, generations: int) -> float:
+        """The log-normal step of generation ``generation`` of a run of ``generations``."""
+        if self.sigma_start <= 0:
+            return float(self.sigma)
+        t = min(1.0, generation / max(1.0, self.widen_share * generations))
+        return float(self.sigma_start + t * (self.sigma - self.sigma_start))
 
 
 def draw_bodies(cfg: DrawnBodiesConfig, plan: BodyPlan, population: list[Genome], seed: int,
-                generation: int) -> list[Genome]:
-    """Generation ``generation``'s drawn bodies: ``cfg.count`` valid genomes of ``plan``, from a generator of
-    (seed, generation) alone, so a resumed run draws the same ones."""
+                generation: int, generations: int = 1) -> list[Genome]:
+    """Generation ``generation``'s drawn bodies (of a run of ``generations``): ``cfg.count`` valid genomes of
+    ``plan``, from a generator of (seed, generation) alone, so a resumed run draws the same ones."""
     from ..body.genome import mutate
 
     if cfg.count == 0:
         return []
     rng = np.random.default_rng(np.random.SeedSequence([seed, generation, 0x64726177]))  # 'draw'
+    sigma = cfg.sigma_at(generation, generations)
     if cfg.distribution == "random":
-        return [sample_mutated_default(rng, 1.0, cfg.sigma, plan) for _ in range(cfg.count)]
-    return [repair(Genome(mutate(population[k % len(population)].scales, rng, 1.0, cfg.sigma, plan), plan))
+        return [sample_mutated_default(rng, 1.0, sigma, plan) for _ in range(cfg.count)]
+    return [repair(Genome(mutate(population[k % len(population)].scales, rng, 1.0, sigma, plan), plan))
             for k in range(cfg.count)]
