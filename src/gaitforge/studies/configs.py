@@ -28,6 +28,15 @@ def config_settings(cfg: dict[str, Any]) -> dict[str, Any]:
     return flat
 
 
+def bodies_of(cfg: dict[str, Any]) -> str:
+    """The bodies a saved config trains on each generation: '10 bred', or '10 bred + 2 drawn (random, σ 0.2)'."""
+    d = cfg.get("drawn_bodies") or {}
+    if not d.get("count"):
+        return f"{cfg['population']} bred"
+    widen = f" widening from σ {d['sigma_start']:g}" if d.get("sigma_start") else ""
+    return f"{cfg['population']} bred + {d['count']} drawn ({d.get('distribution')}, σ {d.get('sigma'):g}{widen})"
+
+
 def _flatten(d: dict[str, Any], prefix: str = "") -> dict[str, Any]:
     out: dict[str, Any] = {}
     for k, v in d.items():

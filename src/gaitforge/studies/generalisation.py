@@ -33,6 +33,7 @@ from ..errors import UserError
 from ..run.store import RunFiles
 from ..learn.config import PPOConfig
 from . import add_study_command, fill, md_table, num, pct, spread
+from .configs import bodies_of
 
 EVALS = ("best", "default", "far100", "course10", "morph", "bodies", "bodies-blind", "own")
 
@@ -54,10 +55,8 @@ def _get(run: dict[str, Any], ev: str, key: str) -> float | None:
 
 
 def _setting(cfg: dict[str, Any]) -> str:
-    d = cfg.get("drawn_bodies") or {}
     obs = cfg["task"].get("goal_obs_max", 0)
-    bodies = (f"{cfg['population']} bred + {d['count']} drawn ({d.get('distribution')}, σ {d.get('sigma')})"
-              if d.get("count") else f"{cfg['population']} bred")
+    bodies = bodies_of(cfg)
     net = " x ".join(str(w) for w in cfg["ppo"].get("net_arch", PPOConfig().net_arch))
     return (f"{bodies}; goal distance observed {'up to %g m' % obs if obs else 'unbounded'}; "
             f"{cfg['ppo'].get('minibatches')} minibatches; {net} networks")

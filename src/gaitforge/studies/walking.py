@@ -28,6 +28,7 @@ import numpy as np
 from ..errors import UserError
 from ..run.store import RunFiles
 from . import add_study_command, fill, md_table, num, pct, spread
+from .configs import bodies_of
 
 ARMS = ("co-evolution", "default body", "co-evolution, no exams", "default body, no exams")
 ARM_COLORS = {"co-evolution": "#2ca02c", "default body": "#d62728", "co-evolution, no exams": "#1f77b4",
@@ -315,10 +316,10 @@ def _seed_scale() -> dict[str, str]:
 
 
 def _default_run_table(default_runs: list[StudyRun]) -> str:
-    rows = [[f"`{r.name}`", f"{r.steps:,}", _min(r.rows[-1]["wall_time"]), str(int(r.rows[-1]["lesson"])),
-             *_eval_cells(r.evals.get("near"))] for r in default_runs]
-    return md_table(["run", "steps", "training time", "last lesson", "near: arrive / fall", "time to goal",
-                     "height", "gait"], rows)
+    rows = [[f"`{r.name}`", bodies_of(r.config), f"{r.steps:,}", _min(r.rows[-1]["wall_time"]),
+             str(int(r.rows[-1]["lesson"])), *_eval_cells(r.evals.get("near"))] for r in default_runs]
+    return md_table(["run", "bodies a generation", "steps", "training time", "last lesson", "near: arrive / fall",
+                     "time to goal", "height", "gait"], rows)
 
 
 def _per_run_table(study: list[StudyRun], n_lessons: int) -> str:
