@@ -133,9 +133,10 @@ def stage_train(p: int, steps: int, torque: float) -> dict:
     from .run.trainer import Trainer
 
     base = resolve(None)
-    per_body = base.round_steps // base.population  # a default run's steps per body and generation
+    per_body = base.steps_per_individual  # a default run's steps per body and generation
     rounds = max(2, steps // (p * per_body))
-    cfg = resolve(None, overrides={"population": p, "round_steps": p * per_body,
+    # p bred bodies and none drawn: the same bodies as SB3's side of the benchmark
+    cfg = resolve(None, overrides={"population": p, "round_steps": p * per_body, "drawn_bodies": {"count": 0},
                                    "total_steps": p * per_body * (rounds + 1), "body": {"torque_multiplier": torque}})
     with tempfile.TemporaryDirectory() as d:
         tr = Trainer(cfg, RunDir.create(os.path.join(d, "run"), cfg.to_dict(), "bench"))

@@ -74,7 +74,7 @@ def test_every_field_of_every_section_is_settable_with_set():
     assert {"body.stiffness", "body.density", "search.algorithm", "search.cmaes.sigma0", "ppo.train_threads",
             "search.ga.elitism", "task.max_tilt_deg"} <= set(keys)
     for key, value in keys.items():
-        c = resolve(None, None, [f"{key}={yaml.safe_dump(value, default_flow_style=True).strip().removesuffix('...').strip()}"])
+        c = resolve("walk-v2", None, [f"{key}={yaml.safe_dump(value, default_flow_style=True).strip().removesuffix('...').strip()}"])
         assert dict(_leaves(c.to_dict()))[key] == value, key
     c = resolve(None, None, ["body.stiffness=2.5", "body.density=500", "search.algorithm=cmaes",
                              "search.cmaes.repair_penalty=0"])
@@ -266,7 +266,8 @@ _TASK_FIELDS = ("goal_distance", "max_goal_angle", "goal_radius", "relief", "rel
 #: keys that configs gained after the fingerprints were taken, with the value under which a run does as before
 _ADDED_SINCE = [(("curriculum", "judged_share"), 1.0), (("body", "muscle_tone"), 0.0),
                 (("body", "muscle_reflex_kp"), 0.0), (("body", "muscle_reflex_kv"), 0.0),
-                (("world", "amphibious", "bank"), 2.0)]
+                (("world", "amphibious", "bank"), 2.0), (("drawn_bodies", "sigma_start"), 0.0),
+                (("drawn_bodies", "widen_share"), 0.5)]
 
 
 def _reading(cfg: RunConfig) -> str:
@@ -371,8 +372,8 @@ def test_presets_are_named_typed_override_sets_with_their_help():
         Preset("typo", {"task": {"speed": 1.0}})
 
 
-def test_the_slope_preset_is_the_default_on_the_slope_with_ramped_relief_and_more_time():
-    slope, default = resolve("slope"), resolve("default")
+def test_the_slope_preset_is_walk_v2_on_the_slope_with_ramped_relief_and_more_time():
+    slope, default = resolve("slope"), resolve("walk-v2")
     assert slope.world.kind == "slope" and slope.total_steps == default.total_steps
     lessons = [(x.distance, x.angle, x.radius, x.threshold) for x in slope.lesson_list()]
     assert lessons == [(x.distance, x.angle, x.radius, x.threshold) for x in default.lesson_list()]
@@ -394,8 +395,8 @@ def test_the_amphibious_preset_is_the_slope_presets_ramp_through_a_wading_pool()
     assert {k for k in a if a[k] != b[k]} == {"world"}
 
 
-def test_the_muscle_preset_is_the_default_with_reflex_driven_muscles():
-    muscle, default = resolve("muscle"), resolve("default")
+def test_the_muscle_preset_is_walk_v2_with_reflex_driven_muscles():
+    muscle, default = resolve("muscle"), resolve("walk-v2")
     assert (muscle.body.actuation, muscle.body.muscle_reflex_kp, muscle.body.muscle_reflex_kv) == ("muscle", 8.0, 0.8)
     a, b = muscle.to_dict(), default.to_dict()
     assert {k for k in a if a[k] != b[k]} == {"body"}
@@ -424,3 +425,16 @@ def test_a_run_saved_before_config_versions_resumes_and_saves_todays_version(tmp
     again = yaml.safe_load((out / "config.yaml").read_text())
     assert again["config_version"] == CONFIG_VERSION and again["total_steps"] == 1500
     assert RunConfig.from_dict(again) == RunConfig.from_dict({**saved, "total_steps": 1500})
+
+
+def test_the_default_adds_two_drawn_bodies_and_a_longer_run_to_walk_v2_which_keeps_the_old_default():
+    """walk-v2 is the default before drawn bodies (RunConfig's own values, which the world presets build on); the
+    default draws 2 bodies near the default body a generation beside the 10 bred, for 2.5 M steps."""
+    new, old = resolve("default").to_dict(), resolve("walk-v2").to_dict()
+    assert old == RunConfig().to_dict()
+    assert {k for k in new if new[k] != old[k]} == {"total_steps", "round_steps", "drawn_bodies"}
+    cfg = resolve("default")
+    assert (cfg.population, cfg.drawn_bodies.count, cfg.drawn_bodies.sigma, cfg.drawn_bodies.distribution) == \
+        (10, 2, 0.2, "random")
+    assert cfg.steps_per_individual == resolve("walk-v2").steps_per_individual == 1000  # the same rounds per body
+    assert not cfg.drawn_bodies.curriculum  # the bred bodies alone pass the lessons, as in walk-v2

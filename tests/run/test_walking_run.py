@@ -111,7 +111,7 @@ def test_reward_config_errors_are_one_line_and_touch_nothing(tmp_path, one_line_
                          (["task.kind=swim"], "task.kind='swim': must be one of"),
                          (["curriculum.metric=fun"], "curriculum.metric='fun'"),
                          (["fitness=best"], "fitness='best'"),
-                         (["round_steps=5000"], "do not fit in a round's 500 steps per body")):
+                         (["round_steps=6000"], "do not fit in a round's 500 steps per body")):
         out = tmp_path / "x"
         assert needle in one_line_error(["train", *[a for s in sets for a in ("--set", s)], "--out", out,
                                          "--no-progress"]), sets

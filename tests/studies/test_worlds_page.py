@@ -87,7 +87,7 @@ def _synthetic_run(root: Path, name: str, arrivals: float, sets: tuple[str, ...]
 
     run = root / name
     run.mkdir(parents=True)
-    (run / "config.yaml").write_text(yaml.safe_dump(resolve(sets=["world.kind=rough", *sets]).to_dict()))
+    (run / "config.yaml").write_text(yaml.safe_dump(resolve("walk-v2", sets=["world.kind=rough", *sets]).to_dict()))
     (run / "run.json").write_text(json.dumps({"format": "gaitforge.run", "version": 1, "status": "finished"}))
     row = {**dict.fromkeys(METRIC_COLUMNS, 0), "steps": 1_500_000, "lesson": lesson, "wall_time": 600}
     (run / "metrics.csv").write_text(",".join(METRIC_COLUMNS) + "\n" + ",".join(str(row[c]) for c in METRIC_COLUMNS) + "\n")

@@ -298,8 +298,8 @@ def test_the_walk_v1_preset_is_the_first_walking_task_and_default_bounds_the_goa
     v1 = resolve("walk-v1")
     assert v1.task.goal_obs_max == 0.0 and v1.drawn_bodies.count == 0
     assert CFG.task.goal_obs_max == max(les.distance for les in CFG.lesson_list())
-    # everything else of walk-v1 is the default's
-    a, b = v1.to_dict(), CFG.to_dict()
+    # everything else of walk-v1 is walk-v2's, the default before drawn bodies
+    a, b = v1.to_dict(), resolve("walk-v2").to_dict()
     for d in (a, b):
         d["task"].pop("goal_obs_max")
         d.pop("drawn_bodies")

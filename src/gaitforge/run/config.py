@@ -306,8 +306,13 @@ _RAMPED = {"lessons": [{**dataclasses.asdict(x), "relief": r, "time_limit": t}
                        for x, r, t in zip(WALK_LESSONS, (0.25, 0.5, 0.75, 1.0, 1.0), (30.0, 30.0, 36.0, 40.0, 40.0))]}
 
 PRESETS: dict[str, Preset] = {
-    "default": Preset("the walking task: 1.5 M steps, T = 250, PD servos with springs, mutation on"),
+    # Two bodies drawn near the default body each generation keep the bred population's policy walking it.
+    "default": Preset("the walking task: 2.5 M steps, T = 250, PD servos with springs, mutation on; 10 bred and 2 "
+                      "drawn bodies (near the default body) a generation",
+                      {"total_steps": 2_500_000, "round_steps": 12_000, "drawn_bodies": {"count": 2, "sigma": 0.2}}),
     # Kept bit for bit, as Gymnasium keeps Ant-v4 beside Ant-v5.
+    "walk-v2": Preset("the walking task's second version, the default before drawn bodies: 1.5 M steps, 10 bred "
+                      "bodies a generation"),
     "walk-v1": Preset("the walking task's first version (unbounded goal distance in the observation, no drawn bodies)",
                       {"task": {"goal_obs_max": 0.0}, "drawn_bodies": {"count": 0}}),
     "generalist": Preset("one policy for any body: 10 bred and 10 freshly drawn bodies a generation, 3 M steps",

@@ -110,12 +110,13 @@ def _runs_table(runs: list[dict[str, Any]]) -> str:
 
 
 def _changes(runs: list[dict[str, Any]]) -> str:
-    """What an arm's configs set otherwise than its search's preset (``map`` for MAP-Elites, else the default)."""
+    """What an arm's configs set otherwise than its search's preset (``map`` for MAP-Elites, else ``walk-v2``, the
+    default when the GA's runs were trained)."""
     from ..run.config import resolve
 
-    base = resolve("map" if runs[0]["search"] == "map_elites" else None).to_dict()
+    base = resolve("map" if runs[0]["search"] == "map_elites" else "walk-v2").to_dict()
     found = config_changes([r["cfg"] for r in runs], [base])
-    return found if found != "–" else "the preset" if runs[0]["search"] == "map_elites" else "the default"
+    return found if found != "–" else "the preset" if runs[0]["search"] == "map_elites" else "`walk-v2`"
 
 
 def _m(x: float) -> str:
