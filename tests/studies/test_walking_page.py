@@ -84,7 +84,9 @@ def test_judgements_beyond_the_lessons_have_a_row_per_run_that_has_them_and_no_t
     for r in runs:
         row = next(line for line in section.splitlines() if line.startswith(f"| `{r.name}` |"))
         far, course = r.evals["far100"], r.evals.get("course10")
-        assert f"{100 * far['arrivals']:.0f} % / {100 * far['falls']:.0f} %" in row.split("|")[3]
+        drawn = r.config.get("drawn_bodies", {}).get("count", 0)
+        assert row.split("|")[3].strip().startswith(f"{r.config['population']} bred" + (f" + {drawn} drawn" if drawn else ""))
+        assert f"{100 * far['arrivals']:.0f} % / {100 * far['falls']:.0f} %" in row.split("|")[4]
         if course:
             assert f"{100 * course['courses_completed']:.0f} % ({course['waypoints_reached_mean']:.1f} goals)" in row
     assert "--goal-distance 100 --goal-angle 180" in section

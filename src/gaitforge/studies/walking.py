@@ -343,11 +343,12 @@ def _beyond_table(runs: list[StudyRun]) -> str:
     rows = []
     for r in runs:
         course = r.evals.get("course10")
-        rows.append([f"`{r.name}`", r.arm, _eval_cells(r.evals.get("far100"))[0],
+        rows.append([f"`{r.name}`", r.arm, bodies_of(r.config), _eval_cells(r.evals.get("far100"))[0],
                      "–" if not course else f"{pct(course['courses_completed'])} "
                                             f"({course['waypoints_reached_mean']:.1f} goals)",
                      _eval_cells(r.evals.get("default"))[0]])
-    return md_table(["run", "arm", "100 m at any bearing: arrive / fall", "10-goal courses completed (goals a course)",
+    return md_table(["run", "arm", "bodies a generation", "100 m at any bearing: arrive / fall",
+                     "10-goal courses completed (goals a course)",
                      "the default body: arrive / fall"], rows)
 
 
