@@ -10,7 +10,7 @@ from gaitforge.run.store import RunDir
 
 #: Lesson 0's goal starts inside its radius (every episode arrives on its first step), lesson 1's is far.
 EASY_THEN_FAR = {
-    "total_steps": 2400, "population": 4, "round_steps": 400, "checkpoint_every": 1,
+    "total_steps": 2400, "population": 4, "round_steps": 400, "checkpoint_every": 1, "drawn_bodies": {"count": 0},
     "curriculum": {"lessons": [{"distance": 5.0, "angle": 0.0, "radius": 6.0, "threshold": 0.8, "time_limit": 0.0},
                                {"distance": 30.0, "angle": 90.0, "radius": 6.0, "threshold": 0.8, "time_limit": 0.0}],
                    "min_lesson_length": 4, "window": 4},
@@ -74,9 +74,9 @@ def test_a_resume_across_a_lesson_change_repeats_the_whole_run(tmp_path, run_cli
 
 
 #: What the learning test trains: 80 k steps of the default task (lesson 0: 15 m straight ahead) on 4 bodies, all the
-#: default one (the GA breeds no other), so that PPO alone changes what the episodes earn.
+#: default one (the GA breeds no other, and none is drawn), so that PPO alone changes what the episodes earn.
 LEARNING_RUN = ["--steps", "80000", "--set", "population=4", "--set", "round_steps=4000",
-                "--set", "search.ga.mutate=false", "--seed", "1"]
+                "--set", "drawn_bodies.count=0", "--set", "search.ga.mutate=false", "--seed", "1"]
 #: The rise it asserts, in mean episode return, from the first 5 generations to the last 10 (see the test).
 LEARNED_RISE = 5.0
 
@@ -130,7 +130,7 @@ def test_lessons_json_and_config_record_the_walking_defaults(tiny_run):
 
 #: Two far lessons that training cannot pass in a few rounds; an exam after every generation.
 FAR_WITH_EXAMS = {
-    "total_steps": 1200, "population": 4, "round_steps": 400, "checkpoint_every": 1,
+    "total_steps": 1200, "population": 4, "round_steps": 400, "checkpoint_every": 1, "drawn_bodies": {"count": 0},
     "curriculum": {"lessons": [{"distance": 30.0, "angle": 0.0, "radius": 6.0, "threshold": 0.8, "time_limit": 0.0},
                                {"distance": 30.0, "angle": 90.0, "radius": 6.0, "threshold": 0.8, "time_limit": 0.0}],
                    "min_lesson_length": 4, "window": 4, "exam_episodes": 4, "exam_every": 1, "exam_from": 0.0},
