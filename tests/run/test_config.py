@@ -437,4 +437,5 @@ def test_the_default_adds_two_drawn_bodies_and_a_longer_run_to_walk_v2_which_kee
     assert (cfg.population, cfg.drawn_bodies.count, cfg.drawn_bodies.sigma, cfg.drawn_bodies.distribution) == \
         (10, 2, 0.2, "random")
     assert cfg.steps_per_individual == resolve("walk-v2").steps_per_individual == 1000  # the same rounds per body
+    assert (cfg.generations, resolve("walk-v2").generations) == (209, 150)  # 2.5 M steps end in a whole round
     assert not cfg.drawn_bodies.curriculum  # the bred bodies alone pass the lessons, as in walk-v2

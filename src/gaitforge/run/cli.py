@@ -135,7 +135,7 @@ def _train_held(args: argparse.Namespace, held: list[RunDir]) -> int:
         gen = trainer.restore()
         if extended is not None:  # (not before: a run that fails to load keeps its config as it was)
             run.write_config(extended)
-        whole = -(-cfg.total_steps // cfg.round_steps) * cfg.round_steps
+        whole = cfg.generations * cfg.round_steps
         ends = (f" (it runs to {whole:,}: whole generations of {cfg.round_steps:,} steps)"
                 if whole != cfg.total_steps else "")
         if gen >= 0:

@@ -88,6 +88,11 @@ class RunConfig:
         return self.population + self.drawn_bodies.count
 
     @property
+    def generations(self) -> int:
+        """Generations a run of ``total_steps`` plays: whole rounds, the last one past total_steps if need be."""
+        return -(-self.total_steps // self.round_steps)
+
+    @property
     def steps_per_individual(self) -> int:
         return self.round_steps // self.n_bodies
 

@@ -203,7 +203,7 @@ class Trainer:
         """The genomes of a generation's round: the population's, then the generation's drawn bodies."""
         genomes = [i.genome for i in pop]
         return genomes + draw_bodies(self.cfg.drawn_bodies, self.plan, genomes, self.cfg.seed, self.search.generation,
-                                     self.cfg.total_steps // self.cfg.round_steps)
+                                     self.cfg.generations)
 
     def _play_round(self, pop: list[Individual]) -> RoundStats:
         """The round's bodies in the sim at the current lesson; PPO collects a round and updates once."""
