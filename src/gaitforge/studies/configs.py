@@ -33,7 +33,7 @@ def bodies_of(cfg: dict[str, Any]) -> str:
     d = cfg.get("drawn_bodies") or {}
     if not d.get("count"):
         return f"{cfg['population']} bred"
-    sigma = (f"σ {d['sigma_start']:g} → {d['sigma']:g} over the first {100 * d.get('widen_share', 0.5):g} % of the run"
+    sigma = (f"σ {d['sigma_start']:g} → {d['sigma']:g} over the first {100 * d['widen_share']:g} % of the run"
              if d.get("sigma_start") else f"σ {d.get('sigma'):g}")
     return f"{cfg['population']} bred + {d['count']} drawn ({d.get('distribution')}, {sigma})"
 
