@@ -140,13 +140,16 @@ def test_zero_action_stands():
 
 # --------------------------------------------------------------------------- exploits
 
-def _path_terms(path, task=LESSON0, goal=(15.0, 0.0), yaw=0.0):
-    """The walk and retreat terms (weighted, per control step) of an upright torso moved along ``path``
-    ((T + 1, 2) m, one point per control step), through the task's compiled kernel."""
+def _kernel_values(path, task=LESSON0, goal=(15.0, 0.0), yaw=0.0, roll=None):
+    """The compiled kernel's values (T, 1 + terms) of a torso moved along ``path`` ((T + 1, 2) m, one point per
+    control step), upright, or rolled about its forward axis by ``roll`` (T,) rad."""
     n = len(path) - 1
     qpos = np.zeros((n, 7))
     qpos[:, :2], qpos[:, 2] = path[1:], 0.5
-    qpos[:, 3], qpos[:, 6] = math.cos(yaw / 2), math.sin(yaw / 2)
+    if roll is None:
+        qpos[:, 3], qpos[:, 6] = math.cos(yaw / 2), math.sin(yaw / 2)
+    else:
+        qpos[:, 3], qpos[:, 4] = np.cos(roll / 2), np.sin(roll / 2)
     values, flags = np.zeros((n, 1 + len(walk.REWARD_TERMS))), np.zeros((n, 4), bool)
     none = np.zeros(0, dtype=np.int64)
     env = EnvArrays(qpos, np.zeros((n, 6)), np.ascontiguousarray(path[:-1]), np.zeros((n, 1)), none, none,
@@ -155,8 +158,33 @@ def _path_terms(path, task=LESSON0, goal=(15.0, 0.0), yaw=0.0):
                     np.zeros((n, 0)), np.zeros((n, 0)))
     walk.step_outcome(env, walk.make_params(task, task.frame_skip * 0.01),
                       StepOut(np.zeros((n, 13), np.float32), values, flags))
-    col = {t: 1 + k for k, t in enumerate(walk.REWARD_TERMS)}
-    return values[:, col["walk"]], values[:, col["retreat"]]
+    return values
+
+
+_COL = {t: 1 + k for k, t in enumerate(walk.REWARD_TERMS)}
+
+
+def _path_terms(path, task=LESSON0, goal=(15.0, 0.0), yaw=0.0):
+    """The walk and retreat terms (weighted, per control step) of an upright torso moved along ``path``."""
+    values = _kernel_values(path, task, goal, yaw)
+    return values[:, _COL["walk"]], values[:, _COL["retreat"]]
+
+
+def test_the_upright_term_costs_the_tilt_and_nothing_at_weight_0():
+    """upright = -w sin^2(tilt): 0 level, -w/2 at 45 degrees; at its default weight 0 it adds nothing."""
+    from dataclasses import replace
+
+    tilt = np.radians([0.0, 20.0, 45.0, 49.0])
+    path = np.stack([np.linspace(0, 0.1, 5), np.zeros(5)], axis=1)
+    weighted = replace(LESSON0, rewards=LESSON0.rewards + (("upright", 2.0),))
+    v = _kernel_values(path, weighted, roll=tilt)
+    np.testing.assert_allclose(v[:, _COL["upright"]], -2.0 * np.sin(tilt) ** 2, atol=1e-12)
+    assert v[2, _COL["upright"]] == pytest.approx(-1.0)
+    off = _kernel_values(path, roll=tilt)
+    assert (off[:, _COL["upright"]] == 0).all()
+    others = [_COL[t] for t in walk.REWARD_TERMS if t != "upright"]
+    np.testing.assert_allclose(off[:, 0], off[:, others].sum(axis=1), rtol=0, atol=1e-12)
+    np.testing.assert_allclose(v[:, 0] - off[:, 0], v[:, _COL["upright"]], atol=1e-12)
 
 
 def test_rocking_on_the_spot_does_not_pay():

@@ -48,11 +48,14 @@ in ``task.rewards`` (``WEIGHTS`` gives the defaults):
   32/27 (1.185) v . g / v* for approach, so with weight >= 1.185 (the default 1.2) no motion pays more than
   the net distance walked: a torso rocking to and fro on the spot (the biped's exploit, docs/WALKING.md)
   earns nothing.  A run saved before this term existed reads it as weight 0.
+- ``upright`` = -sin^2(tilt), the torso's tilt from upright (Playground's orientation cost, the squared
+  horizontal part of gravity in the torso frame): 0 standing level, -0.59 at the 50 degrees that end an episode.
+  Weight 0 by default; with it a gait keeps a margin from the tilt that counts as a fall.
 
-These six are computed in the compiled kernel (``step_outcome``), their weights in ``WalkConfig.rewards``.  A term added with
+These seven are computed in the compiled kernel (``step_outcome``), their weights in ``WalkConfig.rewards``.  A term added with
 ``@reward_term(name, weight)`` is a numpy function of the step (``StepContext`` -> (N,) raw values)
 evaluated after it, with its weight under ``task.rewards.<name>``; its weighted value goes into
-``info["reward_terms"]`` and the reward, after the six.
+``info["reward_terms"]`` and the reward, after the seven.
 """
 
 from __future__ import annotations
@@ -71,10 +74,10 @@ from .base import Task, TaskConfig, finite_weight
 from .common import EnvArrays, StepOut, end_step, floor_contacts, heading, torso_rotation
 
 #: The compiled terms, in the kernel's column order.
-REWARD_TERMS = ("walk", "arrival", "action", "fall", "healthy", "retreat")
+REWARD_TERMS = ("walk", "arrival", "action", "fall", "healthy", "retreat", "upright")
 #: Default weight of every reward term, plug-in ones included (``task.rewards`` overrides any of them).
 WEIGHTS: dict[str, float] = {"walk": 1.0, "arrival": 10.0, "action": 0.01, "fall": 10.0, "healthy": 0.0,
-                             "retreat": 1.2}
+                             "retreat": 1.2, "upright": 0.0}
 
 _J0 = 13
 
@@ -243,6 +246,7 @@ class WalkParams(NamedTuple):
     w_fall: float
     w_healthy: float
     w_retreat: float
+    w_upright: float
     goal_obs_max: float  #: m; 0: no bound
 
 
@@ -361,6 +365,7 @@ def step_outcome(env, p, out) -> None:
         t_fall = -p.w_fall if (fell or not ok) else 0.0  # a diverged simulation costs what a fall does
         t_healthy = p.w_healthy if (ok and not fell) else 0.0
         t_retreat = -p.w_retreat * retreat
+        t_upright = -p.w_upright * (1.0 - r22 * r22) if ok else 0.0
         v = out.values
         v[i, 1] = t_walk
         v[i, 2] = t_arr
@@ -368,7 +373,9 @@ def step_outcome(env, p, out) -> None:
         v[i, 4] = t_fall
         v[i, 5] = t_healthy
         v[i, 6] = t_retreat
-        v[i, 0] = t_walk + t_arr + t_act + t_fall + t_healthy + t_retreat
+        v[i, 7] = t_upright
+        # upright last: at weight 0 it adds -0.0, so runs without it sum to the same bits
+        v[i, 0] = t_walk + t_arr + t_act + t_fall + t_healthy + t_retreat + t_upright
         end_step(env, out, i, reached, fell, ok, p.max_steps)
         for k in range(nu):
             env.last_action[i, k] = env.ctrl[i, k]
