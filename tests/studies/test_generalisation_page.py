@@ -64,3 +64,21 @@ def test_the_page_gives_each_arm_its_medians_and_each_run_its_row(tiny_run, tmp_
 def test_an_empty_results_folder_gives_a_page_that_says_so(tmp_path):
     out = build_generalisation(tmp_path / "none", tmp_path / "G.md", log=lambda *_: None)
     assert "No run in" in out.read_text()
+
+
+def test_an_arm_row_names_its_action_noise_and_the_reward_weights_it_changes(tiny_run, tmp_path):
+    import yaml
+
+    res = tmp_path / "results"
+    res.mkdir()
+    _judged(tiny_run, res, "armA-s0")
+    shutil.copytree(res / "armA-s0", res / "armB-s0")
+    cfg = yaml.safe_load((res / "armB-s0" / "config.yaml").read_text())
+    cfg["ppo"]["log_std_init"] = -1.6
+    cfg["task"]["rewards"]["upright"] = 1.0
+    (res / "armB-s0" / "config.yaml").write_text(yaml.safe_dump(cfg))
+    text = build_generalisation(res, tmp_path / "G.md", log=lambda *_: None).read_text()
+    row_a = next(line for line in text.splitlines() if line.startswith("| `armA` |"))
+    row_b = next(line for line in text.splitlines() if line.startswith("| `armB` |"))
+    assert "action noise std 0.37 at the start" in row_a and "reward weights" not in row_a
+    assert "action noise std 0.20 at the start; reward weights: upright 1 |" in row_b

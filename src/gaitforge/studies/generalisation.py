@@ -24,6 +24,7 @@ A hand-written ``NOTES.md`` in DIR (what was tried, what did not work) is printe
 
 from __future__ import annotations
 
+import math
 from pathlib import Path
 from typing import Any
 
@@ -58,8 +59,21 @@ def _setting(cfg: dict[str, Any]) -> str:
     obs = cfg["task"].get("goal_obs_max", 0)
     bodies = bodies_of(cfg)
     net = " x ".join(str(w) for w in cfg["ppo"].get("net_arch", PPOConfig().net_arch))
+    noise = math.exp(cfg["ppo"].get("log_std_init", PPOConfig().log_std_init))
     return (f"{bodies}; goal distance observed {'up to %g m' % obs if obs else 'unbounded'}; "
-            f"{cfg['ppo'].get('minibatches')} minibatches; {net} networks")
+            f"{cfg['ppo'].get('minibatches')} minibatches; {net} networks; action noise std {noise:.2f} at the "
+            f"start{_reward_changes(cfg)}")
+
+
+def _reward_changes(cfg: dict[str, Any]) -> str:
+    """'; reward weights: upright 1' for the task's reward weights a config sets otherwise than the defaults
+    (a config saved before a term existed has it at its default); '' for none."""
+    from ..run.config import RunConfig
+
+    default = RunConfig().to_dict()["task"].get("rewards", {})
+    ours = cfg["task"].get("rewards", {})
+    changed = [f"{k} {ours[k]:g}" for k in default if k in ours and ours[k] != default[k]]
+    return f"; reward weights: {', '.join(changed)}" if changed else ""
 
 
 def build_generalisation(results: str | Path, out: str | Path, log=print) -> Path:
