@@ -250,7 +250,7 @@ def test_a_lessons_relief_reaches_its_task_and_a_saved_lesson_without_one_has_fu
 SAVED_SHAPES = {
     "generalisation/ceiling-body000-s0": "1e1914dea518",
     "generalisation/generalist-count-all-s0": "1419166c99dd",
-    "generalisation/generalist-s0": "556eebcadc09",
+    "generalisation/generalist-v1-s0": "556eebcadc09",
     "seed-reproduction/seed-model1-joint_motor-s0": "5643ef9795fe",
     "walking/coevo-s0": "ae79c607da6b",
     "saved-configs/amphibious-s0-before-retreat": "80f1b4694599",  # results/worlds/amphibious-s0 before 86450b8

@@ -92,6 +92,19 @@ def test_the_generalist_preset_is_saved_and_a_run_without_the_key_reads_no_drawn
     assert old.drawn_bodies.count == 0 and old.task.goal_obs_max == 0.0
 
 
+def test_the_generalist_preset_starts_with_less_action_noise_and_generalist_v1_keeps_the_first_version():
+    """generalist-v1 is the generalist as first released (the runs of results/generalisation/generalist-v1-s*);
+    the generalist changes its initial action noise only, from std 0.37 to 0.2."""
+    new, old = resolve("generalist").to_dict(), resolve("generalist-v1").to_dict()
+    base = resolve("walk-v2").to_dict()
+    assert {k for k in old if old[k] != base[k]} == {"total_steps", "round_steps", "drawn_bodies"}
+    assert (old["total_steps"], old["round_steps"], old["drawn_bodies"]["count"]) == (3_000_000, 20_000, 10)
+    assert old["ppo"]["log_std_init"] == -1.0
+    assert {k for k in new if new[k] != old[k]} == {"ppo"}
+    assert {k for k in new["ppo"] if new["ppo"][k] != old["ppo"][k]} == {"log_std_init"}
+    assert new["ppo"]["log_std_init"] == -1.6
+
+
 @pytest.mark.slow
 def test_a_generalist_run_killed_between_checkpoints_resumes_bit_for_bit(tmp_path, run_cli):
     out = tmp_path / "run"

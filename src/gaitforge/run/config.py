@@ -310,6 +310,9 @@ def _seed_preset(torque: float, mutate: bool, what: str) -> Preset:
 _RAMPED = {"lessons": [{**dataclasses.asdict(x), "relief": r, "time_limit": t}
                        for x, r, t in zip(WALK_LESSONS, (0.25, 0.5, 0.75, 1.0, 1.0), (30.0, 30.0, 36.0, 40.0, 40.0))]}
 
+#: The generalist's bodies and budget: 10 drawn beside 10 bred, rounds of 1,000 steps a body, 3 M steps.
+_GENERALIST = {"total_steps": 3_000_000, "round_steps": 20_000, "drawn_bodies": {"count": 10}}
+
 PRESETS: dict[str, Preset] = {
     # Two bodies drawn near the default body each generation keep the bred population's policy walking it.
     "default": Preset("the walking task: 2.5 M steps, T = 250, PD servos with springs, mutation on; 10 bred and 2 "
@@ -320,8 +323,11 @@ PRESETS: dict[str, Preset] = {
                       "bodies a generation"),
     "walk-v1": Preset("the walking task's first version (unbounded goal distance in the observation, no drawn bodies)",
                       {"task": {"goal_obs_max": 0.0}, "drawn_bodies": {"count": 0}}),
-    "generalist": Preset("one policy for any body: 10 bred and 10 freshly drawn bodies a generation, 3 M steps",
-                         {"total_steps": 3_000_000, "round_steps": 20_000, "drawn_bodies": {"count": 10}}),
+    # Less action noise at the start: under std 0.37 the drawn bodies fell in most training episodes.
+    "generalist": Preset("one policy for any body: 10 bred and 10 freshly drawn bodies a generation, 3 M steps, "
+                         "action noise std 0.2 at the start", deep_merge(_GENERALIST, {"ppo": {"log_std_init": -1.6}})),
+    "generalist-v1": Preset("the generalist preset's first version: action noise std 0.37 at the start, kept bit for "
+                            "bit", _GENERALIST),
     "seed": Preset("the seed's task and curriculum at 1 M steps (the default before the walking task)", _SEED_SYSTEM),
     "seed-model1": _seed_preset(125.0, True, "seed model 1: T = 125, mutation, 3 M steps"),
     "seed-model2": _seed_preset(250.0, True, "seed model 2: T = 250, mutation, 3 M steps"),
