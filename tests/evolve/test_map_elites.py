@@ -77,6 +77,17 @@ def test_the_defaults_and_the_preset():
     assert got.search.map_elites.cells == [5, 7] and got.search.map_elites.ranges == [[-4, 1], [0.5, 3.5]]
 
 
+def test_the_map_preset_starts_with_less_action_noise_and_map_v1_keeps_the_first_version():
+    """map-v1 is the map preset as first released (results/map/map-v1-s*); map changes its initial action noise
+    only, from std 0.37 to 0.2, as the generalist does."""
+    new, old = resolve("map").to_dict(), resolve("map-v1").to_dict()
+    assert old == resolve("walk-v2", sets=["total_steps=3000000", "search.algorithm=map_elites",
+                                           "curriculum.judged_share=0.3"]).to_dict()
+    assert {k for k in new if new[k] != old[k]} == {"ppo"}
+    assert {k for k in new["ppo"] if new["ppo"][k] != old["ppo"][k]} == {"log_std_init"}
+    assert (old["ppo"]["log_std_init"], new["ppo"]["log_std_init"]) == (-1.0, -1.6)
+
+
 # ------------------------------------------------------------------ the search
 
 

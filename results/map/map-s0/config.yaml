@@ -18,6 +18,9 @@ body:
   stiffness: 2000.0
   pd_kp: 2000.0
   pd_kv: 20.0
+  muscle_tone: 0.0
+  muscle_reflex_kp: 0.0
+  muscle_reflex_kv: 0.0
   tapered: false
 task:
   kind: walk
@@ -34,6 +37,7 @@ task:
     fall: 10.0
     healthy: 0.0
     retreat: 1.2
+    upright: 0.0
   height_scan: false
   goal_obs_max: 25.0
   progress_scale: 25.0
@@ -126,7 +130,7 @@ ppo:
   net_arch:
   - 128
   - 128
-  log_std_init: -1.0
+  log_std_init: -1.6
   normalize_obs: true
   normalize_reward: true
   torch_threads: 1
@@ -140,6 +144,7 @@ world:
     depth: 0.8
     shore: 2.5
     width: 6.0
+    bank: 2.0
   rough:
     amplitude: 0.08
     scale: 1.0
@@ -157,5 +162,7 @@ drawn_bodies:
   count: 0
   distribution: random
   sigma: 0.35
+  sigma_start: 0.0
+  widen_share: 0.5
   curriculum: false
 start_body: {}

@@ -313,6 +313,9 @@ _RAMPED = {"lessons": [{**dataclasses.asdict(x), "relief": r, "time_limit": t}
 #: The generalist's bodies and budget: 10 drawn beside 10 bred, rounds of 1,000 steps a body, 3 M steps.
 _GENERALIST = {"total_steps": 3_000_000, "round_steps": 20_000, "drawn_bodies": {"count": 10}}
 
+#: MAP-Elites over the default grid at the generalist's budget; the best 30 % of bodies pass the lessons.
+_MAP = {"total_steps": 3_000_000, "search": {"algorithm": "map_elites"}, "curriculum": {"judged_share": 0.3}}
+
 PRESETS: dict[str, Preset] = {
     # Two bodies drawn near the default body each generation keep the bred population's policy walking it.
     "default": Preset("the walking task: 2.5 M steps, T = 250, PD servos with springs, mutation on; 10 bred and 2 "
@@ -323,7 +326,7 @@ PRESETS: dict[str, Preset] = {
                       "bodies a generation"),
     "walk-v1": Preset("the walking task's first version (unbounded goal distance in the observation, no drawn bodies)",
                       {"task": {"goal_obs_max": 0.0}, "drawn_bodies": {"count": 0}}),
-    # Less action noise at the start: under std 0.37 the drawn bodies fell in most training episodes.
+    # Less action noise at the start (generalist, map): under std 0.37 most training episodes ended in a fall.
     "generalist": Preset("one policy for any body: 10 bred and 10 freshly drawn bodies a generation, 3 M steps, "
                          "action noise std 0.2 at the start", deep_merge(_GENERALIST, {"ppo": {"log_std_init": -1.6}})),
     "generalist-v1": Preset("the generalist preset's first version: action noise std 0.37 at the start, kept bit for "
@@ -348,9 +351,9 @@ PRESETS: dict[str, Preset] = {
     "muscle": Preset("muscle bodies: an antagonist pair of MuJoCo muscles per hinge, driven through a stretch reflex "
                      "(drive 8 per rad of error, 0.8 per rad/s) towards the action's target angle",
                      {"body": {"actuation": "muscle", "muscle_reflex_kp": 8.0, "muscle_reflex_kv": 0.8}}),
-    "map": Preset("MAP-Elites: the best body of each of 10 x 10 cells of leg length / torso length x mass, 3 M steps",
-                  {"total_steps": 3_000_000, "search": {"algorithm": "map_elites"},
-                   "curriculum": {"judged_share": 0.3}}),
+    "map": Preset("MAP-Elites: the best body of each of 10 x 10 cells of leg length / torso length x mass, 3 M steps, "
+                  "action noise std 0.2 at the start", deep_merge(_MAP, {"ppo": {"log_std_init": -1.6}})),
+    "map-v1": Preset("the map preset's first version: action noise std 0.37 at the start, kept bit for bit", _MAP),
     "tiny": Preset("2,000 steps, 4 bodies of the walking task: a smoke test",
                    {"total_steps": 2000, "population": 4, "round_steps": 400, "checkpoint_every": 1,
                     "task": {"max_episode_steps": 100},

@@ -27,126 +27,126 @@
       <geom name="goal_disc" size="6 0.005" pos="0 0 0.005" type="cylinder" contype="0" conaffinity="0" rgba="0.2 0.8 0.3 0.25"/>
       <geom name="goal_pole" size="0.08 1" pos="0 0 1" type="cylinder" contype="0" conaffinity="0" rgba="0.95 0.75 0.1 1"/>
     </body>
-    <body name="torso" pos="0 0 0.715435">
+    <body name="torso" pos="0 0 0.69373">
       <joint name="root" type="free"/>
-      <geom name="torso_geom" size="0.165208 0.435214" quat="0.707107 0 -0.707107 0" type="capsule" rgba="0.85 0.45 0.25 1"/>
+      <geom name="torso_geom" size="0.118958 0.328669" quat="0.707107 0 -0.707107 0" type="capsule" rgba="0.85 0.45 0.25 1"/>
       <site name="torso_site"/>
       <camera name="track" quat="0.798105 0.584758 -0.0858242 -0.117137" pos="-1.5 -5 1.8" mode="trackcom"/>
       <camera name="side" quat="0.741453 0.671005 0 0" pos="0.3 -4.2 0.4" mode="trackcom"/>
-      <body name="neck" pos="0.607215 0 0.172001">
-        <joint name="neck_jx" stiffness="765.289" range="-0.349066 0.349066" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
-        <joint name="neck_jy" stiffness="765.289" range="-0.785398 0.785398" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
-        <joint name="neck_jz" stiffness="765.289" range="-0.785398 0.785398" armature="0.1" damping="1" limited="true"/>
-        <geom name="neck_geom" size="0.0780383 0.231666" pos="0.163813 0 0.163813" quat="0.382683 0 -0.92388 0" type="capsule" rgba="0.9 0.6 0.3 1"/>
-        <site name="neck_site" pos="0.163813 0 0.163813"/>
-        <body name="head" pos="0.421762 0 0.421762">
-          <joint name="head_jx" stiffness="381.39" range="-0.349066 0.349066" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
-          <joint name="head_jy" stiffness="381.39" range="-0.523599 0.523599" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
-          <joint name="head_jz" stiffness="381.39" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
-          <geom name="head_geom" size="0.0550909 0.3" pos="0.3 0 0" quat="0.707107 0 -0.707107 0" type="capsule" rgba="0.95 0.7 0.35 1"/>
-          <site name="head_site" pos="0.3 0 0"/>
+      <body name="neck" pos="0.469326 0 0.140657">
+        <joint name="neck_jx" stiffness="803.476" range="-0.349066 0.349066" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
+        <joint name="neck_jy" stiffness="803.476" range="-0.785398 0.785398" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
+        <joint name="neck_jz" stiffness="803.476" range="-0.785398 0.785398" armature="0.1" damping="1" limited="true"/>
+        <geom name="neck_geom" size="0.0799616 0.0680177" pos="0.0480958 0 0.0480958" quat="0.382683 0 -0.92388 0" type="capsule" rgba="0.9 0.6 0.3 1"/>
+        <site name="neck_site" pos="0.0480958 0 0.0480958"/>
+        <body name="head" pos="0.198998 0 0.198998">
+          <joint name="head_jx" stiffness="537.953" range="-0.349066 0.349066" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
+          <joint name="head_jy" stiffness="537.953" range="-0.523599 0.523599" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
+          <joint name="head_jz" stiffness="537.953" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
+          <geom name="head_geom" size="0.0654286 0.0244864" pos="0.0244864 0 0" quat="0.707107 0 -0.707107 0" type="capsule" rgba="0.95 0.7 0.35 1"/>
+          <site name="head_site" pos="0.0244864 0 0"/>
         </body>
       </body>
-      <body name="tail" pos="-0.626576 0 0.0696499">
-        <joint name="tail_jx" stiffness="185.637" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
-        <joint name="tail_jy" stiffness="185.637" range="-0.785398 0.785398" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
-        <joint name="tail_jz" stiffness="185.637" range="-0.785398 0.785398" armature="0.1" damping="1" limited="true"/>
-        <geom name="tail_geom" size="0.0384351 0.140651" pos="-0.132169 0 0.0481054" quat="0.573576 0 0.819152 0" type="capsule" rgba="0.7 0.4 0.3 1"/>
-        <site name="tail_site" pos="-0.132169 0 0.0481054"/>
+      <body name="tail" pos="-0.472985 0 0.0525269">
+        <joint name="tail_jx" stiffness="150.617" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
+        <joint name="tail_jy" stiffness="150.617" range="-0.785398 0.785398" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
+        <joint name="tail_jz" stiffness="150.617" range="-0.785398 0.785398" armature="0.1" damping="1" limited="true"/>
+        <geom name="tail_geom" size="0.0346204 0.525773" pos="-0.494065 0 0.179825" quat="0.573576 0 0.819152 0" type="capsule" rgba="0.7 0.4 0.3 1"/>
+        <site name="tail_site" pos="-0.494065 0 0.179825"/>
       </body>
-      <body name="front_left_upper_leg" pos="0.435214 0.165208 -0.172182">
-        <joint name="front_left_upper_leg_jx" stiffness="677.277" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
-        <joint name="front_left_upper_leg_jy" stiffness="677.277" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
-        <joint name="front_left_upper_leg_jz" stiffness="677.277" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
-        <geom name="front_left_upper_leg_geom" size="0.0734139 0.0659453" pos="0 0 -0.0659453" type="capsule" rgba="0.35 0.55 0.8 1"/>
-        <site name="front_left_upper_leg_site" pos="0 0 -0.0659453"/>
-        <body name="front_left_lower_leg" pos="0 0 -0.131891">
-          <joint name="front_left_lower_leg_jx" stiffness="677.277" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
-          <joint name="front_left_lower_leg_jy" stiffness="677.277" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
-          <joint name="front_left_lower_leg_jz" stiffness="677.277" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
-          <geom name="front_left_lower_leg_geom" size="0.0734139 0.168974" pos="0 0 -0.168974" type="capsule" rgba="0.25 0.4 0.65 1"/>
-          <site name="front_left_lower_leg_site" pos="0 0 -0.168974"/>
+      <body name="front_left_upper_leg" pos="0.328669 0.118958 -0.0997186">
+        <joint name="front_left_upper_leg_jx" stiffness="165.285" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
+        <joint name="front_left_upper_leg_jy" stiffness="165.285" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
+        <joint name="front_left_upper_leg_jz" stiffness="165.285" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
+        <geom name="front_left_upper_leg_geom" size="0.036267 0.0659177" pos="0 0 -0.0659177" type="capsule" rgba="0.35 0.55 0.8 1"/>
+        <site name="front_left_upper_leg_site" pos="0 0 -0.0659177"/>
+        <body name="front_left_lower_leg" pos="0 0 -0.131835">
+          <joint name="front_left_lower_leg_jx" stiffness="165.285" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
+          <joint name="front_left_lower_leg_jy" stiffness="165.285" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
+          <joint name="front_left_lower_leg_jz" stiffness="165.285" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
+          <geom name="front_left_lower_leg_geom" size="0.036267 0.212955" pos="0 0 -0.212955" type="capsule" rgba="0.25 0.4 0.65 1"/>
+          <site name="front_left_lower_leg_site" pos="0 0 -0.212955"/>
         </body>
       </body>
-      <body name="front_right_upper_leg" pos="0.435214 -0.165208 -0.172182">
-        <joint name="front_right_upper_leg_jx" stiffness="677.277" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
-        <joint name="front_right_upper_leg_jy" stiffness="677.277" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
-        <joint name="front_right_upper_leg_jz" stiffness="677.277" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
-        <geom name="front_right_upper_leg_geom" size="0.0734139 0.0659453" pos="0 0 -0.0659453" type="capsule" rgba="0.35 0.55 0.8 1"/>
-        <site name="front_right_upper_leg_site" pos="0 0 -0.0659453"/>
-        <body name="front_right_lower_leg" pos="0 0 -0.131891">
-          <joint name="front_right_lower_leg_jx" stiffness="677.277" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
-          <joint name="front_right_lower_leg_jy" stiffness="677.277" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
-          <joint name="front_right_lower_leg_jz" stiffness="677.277" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
-          <geom name="front_right_lower_leg_geom" size="0.0734139 0.168974" pos="0 0 -0.168974" type="capsule" rgba="0.25 0.4 0.65 1"/>
-          <site name="front_right_lower_leg_site" pos="0 0 -0.168974"/>
+      <body name="front_right_upper_leg" pos="0.328669 -0.118958 -0.0997186">
+        <joint name="front_right_upper_leg_jx" stiffness="165.285" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
+        <joint name="front_right_upper_leg_jy" stiffness="165.285" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
+        <joint name="front_right_upper_leg_jz" stiffness="165.285" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
+        <geom name="front_right_upper_leg_geom" size="0.036267 0.0659177" pos="0 0 -0.0659177" type="capsule" rgba="0.35 0.55 0.8 1"/>
+        <site name="front_right_upper_leg_site" pos="0 0 -0.0659177"/>
+        <body name="front_right_lower_leg" pos="0 0 -0.131835">
+          <joint name="front_right_lower_leg_jx" stiffness="165.285" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
+          <joint name="front_right_lower_leg_jy" stiffness="165.285" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
+          <joint name="front_right_lower_leg_jz" stiffness="165.285" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
+          <geom name="front_right_lower_leg_geom" size="0.036267 0.212955" pos="0 0 -0.212955" type="capsule" rgba="0.25 0.4 0.65 1"/>
+          <site name="front_right_lower_leg_site" pos="0 0 -0.212955"/>
         </body>
       </body>
-      <body name="back_left_upper_leg" pos="-0.435214 0.165208 -0.169013">
-        <joint name="back_left_upper_leg_jx" stiffness="635.928" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
-        <joint name="back_left_upper_leg_jy" stiffness="635.928" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
-        <joint name="back_left_upper_leg_jz" stiffness="635.928" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
-        <geom name="back_left_upper_leg_geom" size="0.0711376 0.158157" pos="0 0 -0.158157" type="capsule" rgba="0.35 0.55 0.8 1"/>
-        <site name="back_left_upper_leg_site" pos="0 0 -0.158157"/>
-        <body name="back_left_lower_leg" pos="0 0 -0.316314">
-          <joint name="back_left_lower_leg_jx" stiffness="635.928" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
-          <joint name="back_left_lower_leg_jy" stiffness="635.928" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
-          <joint name="back_left_lower_leg_jz" stiffness="635.928" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
-          <geom name="back_left_lower_leg_geom" size="0.0711376 0.0794851" pos="0 0 -0.0794851" type="capsule" rgba="0.25 0.4 0.65 1"/>
-          <site name="back_left_lower_leg_site" pos="0 0 -0.0794851"/>
+      <body name="back_left_upper_leg" pos="-0.328669 0.118958 -0.117727">
+        <joint name="back_left_upper_leg_jx" stiffness="294.442" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
+        <joint name="back_left_upper_leg_jy" stiffness="294.442" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
+        <joint name="back_left_upper_leg_jz" stiffness="294.442" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
+        <geom name="back_left_upper_leg_geom" size="0.0484055 0.10424" pos="0 0 -0.10424" type="capsule" rgba="0.35 0.55 0.8 1"/>
+        <site name="back_left_upper_leg_site" pos="0 0 -0.10424"/>
+        <body name="back_left_lower_leg" pos="0 0 -0.20848">
+          <joint name="back_left_lower_leg_jx" stiffness="294.442" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
+          <joint name="back_left_lower_leg_jy" stiffness="294.442" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
+          <joint name="back_left_lower_leg_jz" stiffness="294.442" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
+          <geom name="back_left_lower_leg_geom" size="0.0484055 0.159559" pos="0 0 -0.159559" type="capsule" rgba="0.25 0.4 0.65 1"/>
+          <site name="back_left_lower_leg_site" pos="0 0 -0.159559"/>
         </body>
       </body>
-      <body name="back_right_upper_leg" pos="-0.435214 -0.165208 -0.169013">
-        <joint name="back_right_upper_leg_jx" stiffness="635.928" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
-        <joint name="back_right_upper_leg_jy" stiffness="635.928" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
-        <joint name="back_right_upper_leg_jz" stiffness="635.928" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
-        <geom name="back_right_upper_leg_geom" size="0.0711376 0.158157" pos="0 0 -0.158157" type="capsule" rgba="0.35 0.55 0.8 1"/>
-        <site name="back_right_upper_leg_site" pos="0 0 -0.158157"/>
-        <body name="back_right_lower_leg" pos="0 0 -0.316314">
-          <joint name="back_right_lower_leg_jx" stiffness="635.928" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
-          <joint name="back_right_lower_leg_jy" stiffness="635.928" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
-          <joint name="back_right_lower_leg_jz" stiffness="635.928" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
-          <geom name="back_right_lower_leg_geom" size="0.0711376 0.0794851" pos="0 0 -0.0794851" type="capsule" rgba="0.25 0.4 0.65 1"/>
-          <site name="back_right_lower_leg_site" pos="0 0 -0.0794851"/>
+      <body name="back_right_upper_leg" pos="-0.328669 -0.118958 -0.117727">
+        <joint name="back_right_upper_leg_jx" stiffness="294.442" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
+        <joint name="back_right_upper_leg_jy" stiffness="294.442" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
+        <joint name="back_right_upper_leg_jz" stiffness="294.442" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
+        <geom name="back_right_upper_leg_geom" size="0.0484055 0.10424" pos="0 0 -0.10424" type="capsule" rgba="0.35 0.55 0.8 1"/>
+        <site name="back_right_upper_leg_site" pos="0 0 -0.10424"/>
+        <body name="back_right_lower_leg" pos="0 0 -0.20848">
+          <joint name="back_right_lower_leg_jx" stiffness="294.442" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
+          <joint name="back_right_lower_leg_jy" stiffness="294.442" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
+          <joint name="back_right_lower_leg_jz" stiffness="294.442" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
+          <geom name="back_right_lower_leg_geom" size="0.0484055 0.159559" pos="0 0 -0.159559" type="capsule" rgba="0.25 0.4 0.65 1"/>
+          <site name="back_right_lower_leg_site" pos="0 0 -0.159559"/>
         </body>
       </body>
     </body>
   </worldbody>
 
   <actuator>
-    <general name="neck_jx_act" joint="neck_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-95.6612 95.6612" biastype="affine" gainprm="267.136" biasprm="0 -765.289 -7.65289"/>
-    <general name="neck_jy_act" joint="neck_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-95.6612 95.6612" biastype="affine" gainprm="601.057" biasprm="0 -765.289 -7.65289"/>
-    <general name="neck_jz_act" joint="neck_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-95.6612 95.6612" biastype="affine" gainprm="601.057" biasprm="0 -765.289 -7.65289"/>
-    <general name="head_jx_act" joint="head_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-47.6738 47.6738" biastype="affine" gainprm="133.13" biasprm="0 -381.39 -3.8139"/>
-    <general name="head_jy_act" joint="head_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-47.6738 47.6738" biastype="affine" gainprm="199.696" biasprm="0 -381.39 -3.8139"/>
-    <general name="head_jz_act" joint="head_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-47.6738 47.6738" biastype="affine" gainprm="199.696" biasprm="0 -381.39 -3.8139"/>
-    <general name="tail_jx_act" joint="tail_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-23.2046 23.2046" biastype="affine" gainprm="97.1994" biasprm="0 -185.637 -1.85637"/>
-    <general name="tail_jy_act" joint="tail_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-23.2046 23.2046" biastype="affine" gainprm="145.799" biasprm="0 -185.637 -1.85637"/>
-    <general name="tail_jz_act" joint="tail_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-23.2046 23.2046" biastype="affine" gainprm="145.799" biasprm="0 -185.637 -1.85637"/>
-    <general name="front_left_upper_leg_jx_act" joint="front_left_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-84.6596 84.6596" biastype="affine" gainprm="354.621" biasprm="0 -677.277 -6.77277"/>
-    <general name="front_left_upper_leg_jy_act" joint="front_left_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-84.6596 84.6596" biastype="affine" gainprm="709.242" biasprm="0 -677.277 -6.77277"/>
-    <general name="front_left_upper_leg_jz_act" joint="front_left_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-84.6596 84.6596" biastype="affine" gainprm="354.621" biasprm="0 -677.277 -6.77277"/>
-    <general name="front_left_lower_leg_jx_act" joint="front_left_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-84.6596 84.6596" biastype="affine" gainprm="177.311" biasprm="0 -677.277 -6.77277"/>
-    <general name="front_left_lower_leg_jy_act" joint="front_left_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-84.6596 84.6596" biastype="affine" gainprm="886.553" biasprm="0 -677.277 -6.77277"/>
-    <general name="front_left_lower_leg_jz_act" joint="front_left_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-84.6596 84.6596" biastype="affine" gainprm="177.311" biasprm="0 -677.277 -6.77277"/>
-    <general name="front_right_upper_leg_jx_act" joint="front_right_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-84.6596 84.6596" biastype="affine" gainprm="354.621" biasprm="0 -677.277 -6.77277"/>
-    <general name="front_right_upper_leg_jy_act" joint="front_right_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-84.6596 84.6596" biastype="affine" gainprm="709.242" biasprm="0 -677.277 -6.77277"/>
-    <general name="front_right_upper_leg_jz_act" joint="front_right_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-84.6596 84.6596" biastype="affine" gainprm="354.621" biasprm="0 -677.277 -6.77277"/>
-    <general name="front_right_lower_leg_jx_act" joint="front_right_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-84.6596 84.6596" biastype="affine" gainprm="177.311" biasprm="0 -677.277 -6.77277"/>
-    <general name="front_right_lower_leg_jy_act" joint="front_right_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-84.6596 84.6596" biastype="affine" gainprm="886.553" biasprm="0 -677.277 -6.77277"/>
-    <general name="front_right_lower_leg_jz_act" joint="front_right_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-84.6596 84.6596" biastype="affine" gainprm="177.311" biasprm="0 -677.277 -6.77277"/>
-    <general name="back_left_upper_leg_jx_act" joint="back_left_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-79.4911 79.4911" biastype="affine" gainprm="332.971" biasprm="0 -635.928 -6.35928"/>
-    <general name="back_left_upper_leg_jy_act" joint="back_left_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-79.4911 79.4911" biastype="affine" gainprm="665.943" biasprm="0 -635.928 -6.35928"/>
-    <general name="back_left_upper_leg_jz_act" joint="back_left_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-79.4911 79.4911" biastype="affine" gainprm="332.971" biasprm="0 -635.928 -6.35928"/>
-    <general name="back_left_lower_leg_jx_act" joint="back_left_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-79.4911 79.4911" biastype="affine" gainprm="166.486" biasprm="0 -635.928 -6.35928"/>
-    <general name="back_left_lower_leg_jy_act" joint="back_left_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-79.4911 79.4911" biastype="affine" gainprm="832.428" biasprm="0 -635.928 -6.35928"/>
-    <general name="back_left_lower_leg_jz_act" joint="back_left_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-79.4911 79.4911" biastype="affine" gainprm="166.486" biasprm="0 -635.928 -6.35928"/>
-    <general name="back_right_upper_leg_jx_act" joint="back_right_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-79.4911 79.4911" biastype="affine" gainprm="332.971" biasprm="0 -635.928 -6.35928"/>
-    <general name="back_right_upper_leg_jy_act" joint="back_right_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-79.4911 79.4911" biastype="affine" gainprm="665.943" biasprm="0 -635.928 -6.35928"/>
-    <general name="back_right_upper_leg_jz_act" joint="back_right_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-79.4911 79.4911" biastype="affine" gainprm="332.971" biasprm="0 -635.928 -6.35928"/>
-    <general name="back_right_lower_leg_jx_act" joint="back_right_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-79.4911 79.4911" biastype="affine" gainprm="166.486" biasprm="0 -635.928 -6.35928"/>
-    <general name="back_right_lower_leg_jy_act" joint="back_right_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-79.4911 79.4911" biastype="affine" gainprm="832.428" biasprm="0 -635.928 -6.35928"/>
-    <general name="back_right_lower_leg_jz_act" joint="back_right_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-79.4911 79.4911" biastype="affine" gainprm="166.486" biasprm="0 -635.928 -6.35928"/>
+    <general name="neck_jx_act" joint="neck_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-100.434 100.434" biastype="affine" gainprm="280.466" biasprm="0 -803.476 -8.03476"/>
+    <general name="neck_jy_act" joint="neck_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-100.434 100.434" biastype="affine" gainprm="631.048" biasprm="0 -803.476 -8.03476"/>
+    <general name="neck_jz_act" joint="neck_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-100.434 100.434" biastype="affine" gainprm="631.048" biasprm="0 -803.476 -8.03476"/>
+    <general name="head_jx_act" joint="head_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-67.2442 67.2442" biastype="affine" gainprm="187.781" biasprm="0 -537.953 -5.37953"/>
+    <general name="head_jy_act" joint="head_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-67.2442 67.2442" biastype="affine" gainprm="281.672" biasprm="0 -537.953 -5.37953"/>
+    <general name="head_jz_act" joint="head_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-67.2442 67.2442" biastype="affine" gainprm="281.672" biasprm="0 -537.953 -5.37953"/>
+    <general name="tail_jx_act" joint="tail_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-18.8271 18.8271" biastype="affine" gainprm="78.8629" biasprm="0 -150.617 -1.50617"/>
+    <general name="tail_jy_act" joint="tail_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-18.8271 18.8271" biastype="affine" gainprm="118.294" biasprm="0 -150.617 -1.50617"/>
+    <general name="tail_jz_act" joint="tail_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-18.8271 18.8271" biastype="affine" gainprm="118.294" biasprm="0 -150.617 -1.50617"/>
+    <general name="front_left_upper_leg_jx_act" joint="front_left_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-20.6606 20.6606" biastype="affine" gainprm="86.5431" biasprm="0 -165.285 -1.65285"/>
+    <general name="front_left_upper_leg_jy_act" joint="front_left_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-20.6606 20.6606" biastype="affine" gainprm="173.086" biasprm="0 -165.285 -1.65285"/>
+    <general name="front_left_upper_leg_jz_act" joint="front_left_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-20.6606 20.6606" biastype="affine" gainprm="86.5431" biasprm="0 -165.285 -1.65285"/>
+    <general name="front_left_lower_leg_jx_act" joint="front_left_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-20.6606 20.6606" biastype="affine" gainprm="43.2715" biasprm="0 -165.285 -1.65285"/>
+    <general name="front_left_lower_leg_jy_act" joint="front_left_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-20.6606 20.6606" biastype="affine" gainprm="216.358" biasprm="0 -165.285 -1.65285"/>
+    <general name="front_left_lower_leg_jz_act" joint="front_left_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-20.6606 20.6606" biastype="affine" gainprm="43.2715" biasprm="0 -165.285 -1.65285"/>
+    <general name="front_right_upper_leg_jx_act" joint="front_right_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-20.6606 20.6606" biastype="affine" gainprm="86.5431" biasprm="0 -165.285 -1.65285"/>
+    <general name="front_right_upper_leg_jy_act" joint="front_right_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-20.6606 20.6606" biastype="affine" gainprm="173.086" biasprm="0 -165.285 -1.65285"/>
+    <general name="front_right_upper_leg_jz_act" joint="front_right_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-20.6606 20.6606" biastype="affine" gainprm="86.5431" biasprm="0 -165.285 -1.65285"/>
+    <general name="front_right_lower_leg_jx_act" joint="front_right_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-20.6606 20.6606" biastype="affine" gainprm="43.2715" biasprm="0 -165.285 -1.65285"/>
+    <general name="front_right_lower_leg_jy_act" joint="front_right_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-20.6606 20.6606" biastype="affine" gainprm="216.358" biasprm="0 -165.285 -1.65285"/>
+    <general name="front_right_lower_leg_jz_act" joint="front_right_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-20.6606 20.6606" biastype="affine" gainprm="43.2715" biasprm="0 -165.285 -1.65285"/>
+    <general name="back_left_upper_leg_jx_act" joint="back_left_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-36.8052 36.8052" biastype="affine" gainprm="154.169" biasprm="0 -294.442 -2.94442"/>
+    <general name="back_left_upper_leg_jy_act" joint="back_left_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-36.8052 36.8052" biastype="affine" gainprm="308.339" biasprm="0 -294.442 -2.94442"/>
+    <general name="back_left_upper_leg_jz_act" joint="back_left_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-36.8052 36.8052" biastype="affine" gainprm="154.169" biasprm="0 -294.442 -2.94442"/>
+    <general name="back_left_lower_leg_jx_act" joint="back_left_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-36.8052 36.8052" biastype="affine" gainprm="77.0847" biasprm="0 -294.442 -2.94442"/>
+    <general name="back_left_lower_leg_jy_act" joint="back_left_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-36.8052 36.8052" biastype="affine" gainprm="385.423" biasprm="0 -294.442 -2.94442"/>
+    <general name="back_left_lower_leg_jz_act" joint="back_left_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-36.8052 36.8052" biastype="affine" gainprm="77.0847" biasprm="0 -294.442 -2.94442"/>
+    <general name="back_right_upper_leg_jx_act" joint="back_right_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-36.8052 36.8052" biastype="affine" gainprm="154.169" biasprm="0 -294.442 -2.94442"/>
+    <general name="back_right_upper_leg_jy_act" joint="back_right_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-36.8052 36.8052" biastype="affine" gainprm="308.339" biasprm="0 -294.442 -2.94442"/>
+    <general name="back_right_upper_leg_jz_act" joint="back_right_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-36.8052 36.8052" biastype="affine" gainprm="154.169" biasprm="0 -294.442 -2.94442"/>
+    <general name="back_right_lower_leg_jx_act" joint="back_right_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-36.8052 36.8052" biastype="affine" gainprm="77.0847" biasprm="0 -294.442 -2.94442"/>
+    <general name="back_right_lower_leg_jy_act" joint="back_right_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-36.8052 36.8052" biastype="affine" gainprm="385.423" biasprm="0 -294.442 -2.94442"/>
+    <general name="back_right_lower_leg_jz_act" joint="back_right_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-36.8052 36.8052" biastype="affine" gainprm="77.0847" biasprm="0 -294.442 -2.94442"/>
   </actuator>
 
   <sensor>

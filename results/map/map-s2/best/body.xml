@@ -27,126 +27,126 @@
       <geom name="goal_disc" size="6 0.005" pos="0 0 0.005" type="cylinder" contype="0" conaffinity="0" rgba="0.2 0.8 0.3 0.25"/>
       <geom name="goal_pole" size="0.08 1" pos="0 0 1" type="cylinder" contype="0" conaffinity="0" rgba="0.95 0.75 0.1 1"/>
     </body>
-    <body name="torso" pos="0 0 0.639046">
+    <body name="torso" pos="0 0 0.630188">
       <joint name="root" type="free"/>
-      <geom name="torso_geom" size="0.164091 0.92282" quat="0.707107 0 -0.707107 0" type="capsule" rgba="0.85 0.45 0.25 1"/>
+      <geom name="torso_geom" size="0.0998566 0.84471" quat="0.707107 0 -0.707107 0" type="capsule" rgba="0.85 0.45 0.25 1"/>
       <site name="torso_site"/>
       <camera name="track" quat="0.798105 0.584758 -0.0858242 -0.117137" pos="-1.5 -5 1.8" mode="trackcom"/>
       <camera name="side" quat="0.741453 0.671005 0 0" pos="0.3 -4.2 0.4" mode="trackcom"/>
-      <body name="neck" pos="1.12598 0 0.203158">
-        <joint name="neck_jx" stiffness="1907.92" range="-0.349066 0.349066" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
-        <joint name="neck_jy" stiffness="1907.92" range="-0.785398 0.785398" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
-        <joint name="neck_jz" stiffness="1907.92" range="-0.785398 0.785398" armature="0.1" damping="1" limited="true"/>
-        <geom name="neck_geom" size="0.123218 0.0292474" pos="0.020681 0 0.020681" quat="0.382683 0 -0.92388 0" type="capsule" rgba="0.9 0.6 0.3 1"/>
-        <site name="neck_site" pos="0.020681 0 0.020681"/>
-        <body name="head" pos="0.176787 0 0.176787">
-          <joint name="head_jx" stiffness="586.23" range="-0.349066 0.349066" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
-          <joint name="head_jy" stiffness="586.23" range="-0.523599 0.523599" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
-          <joint name="head_jz" stiffness="586.23" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
-          <geom name="head_geom" size="0.0683013 0.105647" pos="0.105647 0 0" quat="0.707107 0 -0.707107 0" type="capsule" rgba="0.95 0.7 0.35 1"/>
-          <site name="head_site" pos="0.105647 0 0"/>
+      <body name="neck" pos="0.957084 0 0.112374">
+        <joint name="neck_jx" stiffness="438.378" range="-0.349066 0.349066" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
+        <joint name="neck_jy" stiffness="438.378" range="-0.785398 0.785398" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
+        <joint name="neck_jz" stiffness="438.378" range="-0.785398 0.785398" armature="0.1" damping="1" limited="true"/>
+        <geom name="neck_geom" size="0.0590635 0.0592248" pos="0.0418782 0 0.0418782" quat="0.382683 0 -0.92388 0" type="capsule" rgba="0.9 0.6 0.3 1"/>
+        <site name="neck_site" pos="0.0418782 0 0.0418782"/>
+        <body name="head" pos="0.161541 0 0.161541">
+          <joint name="head_jx" stiffness="326.082" range="-0.349066 0.349066" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
+          <joint name="head_jy" stiffness="326.082" range="-0.523599 0.523599" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
+          <joint name="head_jz" stiffness="326.082" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
+          <geom name="head_geom" size="0.0509399 0.1314" pos="0.1314 0 0" quat="0.707107 0 -0.707107 0" type="capsule" rgba="0.95 0.7 0.35 1"/>
+          <site name="head_site" pos="0.1314 0 0"/>
         </body>
       </body>
-      <body name="tail" pos="-1.14016 0 0.0791035">
-        <joint name="tail_jx" stiffness="567.352" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
-        <joint name="tail_jy" stiffness="567.352" range="-0.785398 0.785398" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
-        <joint name="tail_jz" stiffness="567.352" range="-0.785398 0.785398" armature="0.1" damping="1" limited="true"/>
-        <geom name="tail_geom" size="0.0671926 0.107716" pos="-0.10122 0 0.0368412" quat="0.573576 0 0.819152 0" type="capsule" rgba="0.7 0.4 0.3 1"/>
-        <site name="tail_site" pos="-0.10122 0 0.0368412"/>
+      <body name="tail" pos="-0.969515 0 0.0454253">
+        <joint name="tail_jx" stiffness="136.5" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
+        <joint name="tail_jy" stiffness="136.5" range="-0.785398 0.785398" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
+        <joint name="tail_jz" stiffness="136.5" range="-0.785398 0.785398" armature="0.1" damping="1" limited="true"/>
+        <geom name="tail_geom" size="0.0329581 0.0755056" pos="-0.0709521 0 0.0258244" quat="0.573576 0 0.819152 0" type="capsule" rgba="0.7 0.4 0.3 1"/>
+        <site name="tail_site" pos="-0.0709521 0 0.0258244"/>
       </body>
-      <body name="front_left_upper_leg" pos="0.92282 0.164091 -0.150461">
-        <joint name="front_left_upper_leg_jx" stiffness="430.638" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
-        <joint name="front_left_upper_leg_jy" stiffness="430.638" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
-        <joint name="front_left_upper_leg_jz" stiffness="430.638" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
-        <geom name="front_left_upper_leg_geom" size="0.0585398 0.121363" pos="0 0 -0.121363" type="capsule" rgba="0.35 0.55 0.8 1"/>
-        <site name="front_left_upper_leg_site" pos="0 0 -0.121363"/>
-        <body name="front_left_lower_leg" pos="0 0 -0.242727">
-          <joint name="front_left_lower_leg_jx" stiffness="430.638" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
-          <joint name="front_left_lower_leg_jy" stiffness="430.638" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
-          <joint name="front_left_lower_leg_jz" stiffness="430.638" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
-          <geom name="front_left_lower_leg_geom" size="0.0585398 0.0936593" pos="0 0 -0.0936593" type="capsule" rgba="0.25 0.4 0.65 1"/>
-          <site name="front_left_lower_leg_site" pos="0 0 -0.0936593"/>
+      <body name="front_left_upper_leg" pos="0.84471 0.0998566 -0.105233">
+        <joint name="front_left_upper_leg_jx" stiffness="256.893" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
+        <joint name="front_left_upper_leg_jy" stiffness="256.893" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
+        <joint name="front_left_upper_leg_jz" stiffness="256.893" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
+        <geom name="front_left_upper_leg_geom" size="0.0452138 0.0795042" pos="0 0 -0.0795042" type="capsule" rgba="0.35 0.55 0.8 1"/>
+        <site name="front_left_upper_leg_site" pos="0 0 -0.0795042"/>
+        <body name="front_left_lower_leg" pos="0 0 -0.159008">
+          <joint name="front_left_lower_leg_jx" stiffness="256.893" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
+          <joint name="front_left_lower_leg_jy" stiffness="256.893" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
+          <joint name="front_left_lower_leg_jz" stiffness="256.893" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
+          <geom name="front_left_lower_leg_geom" size="0.0452138 0.160366" pos="0 0 -0.160366" type="capsule" rgba="0.25 0.4 0.65 1"/>
+          <site name="front_left_lower_leg_site" pos="0 0 -0.160366"/>
         </body>
       </body>
-      <body name="front_right_upper_leg" pos="0.92282 -0.164091 -0.150461">
-        <joint name="front_right_upper_leg_jx" stiffness="430.638" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
-        <joint name="front_right_upper_leg_jy" stiffness="430.638" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
-        <joint name="front_right_upper_leg_jz" stiffness="430.638" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
-        <geom name="front_right_upper_leg_geom" size="0.0585398 0.121363" pos="0 0 -0.121363" type="capsule" rgba="0.35 0.55 0.8 1"/>
-        <site name="front_right_upper_leg_site" pos="0 0 -0.121363"/>
-        <body name="front_right_lower_leg" pos="0 0 -0.242727">
-          <joint name="front_right_lower_leg_jx" stiffness="430.638" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
-          <joint name="front_right_lower_leg_jy" stiffness="430.638" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
-          <joint name="front_right_lower_leg_jz" stiffness="430.638" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
-          <geom name="front_right_lower_leg_geom" size="0.0585398 0.0936593" pos="0 0 -0.0936593" type="capsule" rgba="0.25 0.4 0.65 1"/>
-          <site name="front_right_lower_leg_site" pos="0 0 -0.0936593"/>
+      <body name="front_right_upper_leg" pos="0.84471 -0.0998566 -0.105233">
+        <joint name="front_right_upper_leg_jx" stiffness="256.893" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
+        <joint name="front_right_upper_leg_jy" stiffness="256.893" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
+        <joint name="front_right_upper_leg_jz" stiffness="256.893" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
+        <geom name="front_right_upper_leg_geom" size="0.0452138 0.0795042" pos="0 0 -0.0795042" type="capsule" rgba="0.35 0.55 0.8 1"/>
+        <site name="front_right_upper_leg_site" pos="0 0 -0.0795042"/>
+        <body name="front_right_lower_leg" pos="0 0 -0.159008">
+          <joint name="front_right_lower_leg_jx" stiffness="256.893" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
+          <joint name="front_right_lower_leg_jy" stiffness="256.893" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
+          <joint name="front_right_lower_leg_jz" stiffness="256.893" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
+          <geom name="front_right_lower_leg_geom" size="0.0452138 0.160366" pos="0 0 -0.160366" type="capsule" rgba="0.25 0.4 0.65 1"/>
+          <site name="front_right_lower_leg_site" pos="0 0 -0.160366"/>
         </body>
       </body>
-      <body name="back_left_upper_leg" pos="-0.92282 0.164091 -0.163545">
-        <joint name="back_left_upper_leg_jx" stiffness="573.961" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
-        <joint name="back_left_upper_leg_jy" stiffness="573.961" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
-        <joint name="back_left_upper_leg_jz" stiffness="573.961" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
-        <geom name="back_left_upper_leg_geom" size="0.0675828 0.11554" pos="0 0 -0.11554" type="capsule" rgba="0.35 0.55 0.8 1"/>
-        <site name="back_left_upper_leg_site" pos="0 0 -0.11554"/>
-        <body name="back_left_lower_leg" pos="0 0 -0.231081">
-          <joint name="back_left_lower_leg_jx" stiffness="573.961" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
-          <joint name="back_left_lower_leg_jy" stiffness="573.961" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
-          <joint name="back_left_lower_leg_jz" stiffness="573.961" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
-          <geom name="back_left_lower_leg_geom" size="0.0675828 0.0884192" pos="0 0 -0.0884192" type="capsule" rgba="0.25 0.4 0.65 1"/>
-          <site name="back_left_lower_leg_site" pos="0 0 -0.0884192"/>
+      <body name="back_left_upper_leg" pos="-0.84471 0.0998566 -0.103901">
+        <joint name="back_left_upper_leg_jx" stiffness="246.057" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
+        <joint name="back_left_upper_leg_jy" stiffness="246.057" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
+        <joint name="back_left_upper_leg_jz" stiffness="246.057" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
+        <geom name="back_left_upper_leg_geom" size="0.04425 0.197027" pos="0 0 -0.197027" type="capsule" rgba="0.35 0.55 0.8 1"/>
+        <site name="back_left_upper_leg_site" pos="0 0 -0.197027"/>
+        <body name="back_left_lower_leg" pos="0 0 -0.394054">
+          <joint name="back_left_lower_leg_jx" stiffness="246.057" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
+          <joint name="back_left_lower_leg_jy" stiffness="246.057" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
+          <joint name="back_left_lower_leg_jz" stiffness="246.057" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
+          <geom name="back_left_lower_leg_geom" size="0.04425 0.0439914" pos="0 0 -0.0439914" type="capsule" rgba="0.25 0.4 0.65 1"/>
+          <site name="back_left_lower_leg_site" pos="0 0 -0.0439914"/>
         </body>
       </body>
-      <body name="back_right_upper_leg" pos="-0.92282 -0.164091 -0.163545">
-        <joint name="back_right_upper_leg_jx" stiffness="573.961" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
-        <joint name="back_right_upper_leg_jy" stiffness="573.961" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
-        <joint name="back_right_upper_leg_jz" stiffness="573.961" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
-        <geom name="back_right_upper_leg_geom" size="0.0675828 0.11554" pos="0 0 -0.11554" type="capsule" rgba="0.35 0.55 0.8 1"/>
-        <site name="back_right_upper_leg_site" pos="0 0 -0.11554"/>
-        <body name="back_right_lower_leg" pos="0 0 -0.231081">
-          <joint name="back_right_lower_leg_jx" stiffness="573.961" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
-          <joint name="back_right_lower_leg_jy" stiffness="573.961" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
-          <joint name="back_right_lower_leg_jz" stiffness="573.961" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
-          <geom name="back_right_lower_leg_geom" size="0.0675828 0.0884192" pos="0 0 -0.0884192" type="capsule" rgba="0.25 0.4 0.65 1"/>
-          <site name="back_right_lower_leg_site" pos="0 0 -0.0884192"/>
+      <body name="back_right_upper_leg" pos="-0.84471 -0.0998566 -0.103901">
+        <joint name="back_right_upper_leg_jx" stiffness="246.057" range="-0.523599 0.523599" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
+        <joint name="back_right_upper_leg_jy" stiffness="246.057" range="-1.0472 1.0472" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
+        <joint name="back_right_upper_leg_jz" stiffness="246.057" range="-0.523599 0.523599" armature="0.1" damping="1" limited="true"/>
+        <geom name="back_right_upper_leg_geom" size="0.04425 0.197027" pos="0 0 -0.197027" type="capsule" rgba="0.35 0.55 0.8 1"/>
+        <site name="back_right_upper_leg_site" pos="0 0 -0.197027"/>
+        <body name="back_right_lower_leg" pos="0 0 -0.394054">
+          <joint name="back_right_lower_leg_jx" stiffness="246.057" range="-0.261799 0.261799" armature="0.1" damping="1" axis="1 0 0" limited="true"/>
+          <joint name="back_right_lower_leg_jy" stiffness="246.057" range="-1.309 1.309" armature="0.1" damping="1" axis="0 1 0" limited="true"/>
+          <joint name="back_right_lower_leg_jz" stiffness="246.057" range="-0.261799 0.261799" armature="0.1" damping="1" limited="true"/>
+          <geom name="back_right_lower_leg_geom" size="0.04425 0.0439914" pos="0 0 -0.0439914" type="capsule" rgba="0.25 0.4 0.65 1"/>
+          <site name="back_right_lower_leg_site" pos="0 0 -0.0439914"/>
         </body>
       </body>
     </body>
   </worldbody>
 
   <actuator>
-    <general name="neck_jx_act" joint="neck_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-238.49 238.49" biastype="affine" gainprm="665.989" biasprm="0 -1907.92 -19.0792"/>
-    <general name="neck_jy_act" joint="neck_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-238.49 238.49" biastype="affine" gainprm="1498.48" biasprm="0 -1907.92 -19.0792"/>
-    <general name="neck_jz_act" joint="neck_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-238.49 238.49" biastype="affine" gainprm="1498.48" biasprm="0 -1907.92 -19.0792"/>
-    <general name="head_jx_act" joint="head_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-73.2787 73.2787" biastype="affine" gainprm="204.633" biasprm="0 -586.23 -5.8623"/>
-    <general name="head_jy_act" joint="head_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-73.2787 73.2787" biastype="affine" gainprm="306.949" biasprm="0 -586.23 -5.8623"/>
-    <general name="head_jz_act" joint="head_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-73.2787 73.2787" biastype="affine" gainprm="306.949" biasprm="0 -586.23 -5.8623"/>
-    <general name="tail_jx_act" joint="tail_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-70.919 70.919" biastype="affine" gainprm="297.065" biasprm="0 -567.352 -5.67352"/>
-    <general name="tail_jy_act" joint="tail_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-70.919 70.919" biastype="affine" gainprm="445.597" biasprm="0 -567.352 -5.67352"/>
-    <general name="tail_jz_act" joint="tail_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-70.919 70.919" biastype="affine" gainprm="445.597" biasprm="0 -567.352 -5.67352"/>
-    <general name="front_left_upper_leg_jx_act" joint="front_left_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-53.8297 53.8297" biastype="affine" gainprm="225.481" biasprm="0 -430.638 -4.30638"/>
-    <general name="front_left_upper_leg_jy_act" joint="front_left_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-53.8297 53.8297" biastype="affine" gainprm="450.963" biasprm="0 -430.638 -4.30638"/>
-    <general name="front_left_upper_leg_jz_act" joint="front_left_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-53.8297 53.8297" biastype="affine" gainprm="225.481" biasprm="0 -430.638 -4.30638"/>
-    <general name="front_left_lower_leg_jx_act" joint="front_left_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-53.8297 53.8297" biastype="affine" gainprm="112.741" biasprm="0 -430.638 -4.30638"/>
-    <general name="front_left_lower_leg_jy_act" joint="front_left_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-53.8297 53.8297" biastype="affine" gainprm="563.703" biasprm="0 -430.638 -4.30638"/>
-    <general name="front_left_lower_leg_jz_act" joint="front_left_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-53.8297 53.8297" biastype="affine" gainprm="112.741" biasprm="0 -430.638 -4.30638"/>
-    <general name="front_right_upper_leg_jx_act" joint="front_right_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-53.8297 53.8297" biastype="affine" gainprm="225.481" biasprm="0 -430.638 -4.30638"/>
-    <general name="front_right_upper_leg_jy_act" joint="front_right_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-53.8297 53.8297" biastype="affine" gainprm="450.963" biasprm="0 -430.638 -4.30638"/>
-    <general name="front_right_upper_leg_jz_act" joint="front_right_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-53.8297 53.8297" biastype="affine" gainprm="225.481" biasprm="0 -430.638 -4.30638"/>
-    <general name="front_right_lower_leg_jx_act" joint="front_right_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-53.8297 53.8297" biastype="affine" gainprm="112.741" biasprm="0 -430.638 -4.30638"/>
-    <general name="front_right_lower_leg_jy_act" joint="front_right_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-53.8297 53.8297" biastype="affine" gainprm="563.703" biasprm="0 -430.638 -4.30638"/>
-    <general name="front_right_lower_leg_jz_act" joint="front_right_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-53.8297 53.8297" biastype="affine" gainprm="112.741" biasprm="0 -430.638 -4.30638"/>
-    <general name="back_left_upper_leg_jx_act" joint="back_left_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-71.7451 71.7451" biastype="affine" gainprm="300.525" biasprm="0 -573.961 -5.73961"/>
-    <general name="back_left_upper_leg_jy_act" joint="back_left_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-71.7451 71.7451" biastype="affine" gainprm="601.05" biasprm="0 -573.961 -5.73961"/>
-    <general name="back_left_upper_leg_jz_act" joint="back_left_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-71.7451 71.7451" biastype="affine" gainprm="300.525" biasprm="0 -573.961 -5.73961"/>
-    <general name="back_left_lower_leg_jx_act" joint="back_left_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-71.7451 71.7451" biastype="affine" gainprm="150.263" biasprm="0 -573.961 -5.73961"/>
-    <general name="back_left_lower_leg_jy_act" joint="back_left_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-71.7451 71.7451" biastype="affine" gainprm="751.313" biasprm="0 -573.961 -5.73961"/>
-    <general name="back_left_lower_leg_jz_act" joint="back_left_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-71.7451 71.7451" biastype="affine" gainprm="150.263" biasprm="0 -573.961 -5.73961"/>
-    <general name="back_right_upper_leg_jx_act" joint="back_right_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-71.7451 71.7451" biastype="affine" gainprm="300.525" biasprm="0 -573.961 -5.73961"/>
-    <general name="back_right_upper_leg_jy_act" joint="back_right_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-71.7451 71.7451" biastype="affine" gainprm="601.05" biasprm="0 -573.961 -5.73961"/>
-    <general name="back_right_upper_leg_jz_act" joint="back_right_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-71.7451 71.7451" biastype="affine" gainprm="300.525" biasprm="0 -573.961 -5.73961"/>
-    <general name="back_right_lower_leg_jx_act" joint="back_right_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-71.7451 71.7451" biastype="affine" gainprm="150.263" biasprm="0 -573.961 -5.73961"/>
-    <general name="back_right_lower_leg_jy_act" joint="back_right_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-71.7451 71.7451" biastype="affine" gainprm="751.313" biasprm="0 -573.961 -5.73961"/>
-    <general name="back_right_lower_leg_jz_act" joint="back_right_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-71.7451 71.7451" biastype="affine" gainprm="150.263" biasprm="0 -573.961 -5.73961"/>
+    <general name="neck_jx_act" joint="neck_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-54.7973 54.7973" biastype="affine" gainprm="153.023" biasprm="0 -438.378 -4.38378"/>
+    <general name="neck_jy_act" joint="neck_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-54.7973 54.7973" biastype="affine" gainprm="344.301" biasprm="0 -438.378 -4.38378"/>
+    <general name="neck_jz_act" joint="neck_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-54.7973 54.7973" biastype="affine" gainprm="344.301" biasprm="0 -438.378 -4.38378"/>
+    <general name="head_jx_act" joint="head_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-40.7602 40.7602" biastype="affine" gainprm="113.824" biasprm="0 -326.082 -3.26082"/>
+    <general name="head_jy_act" joint="head_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-40.7602 40.7602" biastype="affine" gainprm="170.736" biasprm="0 -326.082 -3.26082"/>
+    <general name="head_jz_act" joint="head_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-40.7602 40.7602" biastype="affine" gainprm="170.736" biasprm="0 -326.082 -3.26082"/>
+    <general name="tail_jx_act" joint="tail_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-17.0625 17.0625" biastype="affine" gainprm="71.4714" biasprm="0 -136.5 -1.365"/>
+    <general name="tail_jy_act" joint="tail_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-17.0625 17.0625" biastype="affine" gainprm="107.207" biasprm="0 -136.5 -1.365"/>
+    <general name="tail_jz_act" joint="tail_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-17.0625 17.0625" biastype="affine" gainprm="107.207" biasprm="0 -136.5 -1.365"/>
+    <general name="front_left_upper_leg_jx_act" joint="front_left_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-32.1116 32.1116" biastype="affine" gainprm="134.509" biasprm="0 -256.893 -2.56893"/>
+    <general name="front_left_upper_leg_jy_act" joint="front_left_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-32.1116 32.1116" biastype="affine" gainprm="269.017" biasprm="0 -256.893 -2.56893"/>
+    <general name="front_left_upper_leg_jz_act" joint="front_left_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-32.1116 32.1116" biastype="affine" gainprm="134.509" biasprm="0 -256.893 -2.56893"/>
+    <general name="front_left_lower_leg_jx_act" joint="front_left_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-32.1116 32.1116" biastype="affine" gainprm="67.2543" biasprm="0 -256.893 -2.56893"/>
+    <general name="front_left_lower_leg_jy_act" joint="front_left_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-32.1116 32.1116" biastype="affine" gainprm="336.272" biasprm="0 -256.893 -2.56893"/>
+    <general name="front_left_lower_leg_jz_act" joint="front_left_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-32.1116 32.1116" biastype="affine" gainprm="67.2543" biasprm="0 -256.893 -2.56893"/>
+    <general name="front_right_upper_leg_jx_act" joint="front_right_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-32.1116 32.1116" biastype="affine" gainprm="134.509" biasprm="0 -256.893 -2.56893"/>
+    <general name="front_right_upper_leg_jy_act" joint="front_right_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-32.1116 32.1116" biastype="affine" gainprm="269.017" biasprm="0 -256.893 -2.56893"/>
+    <general name="front_right_upper_leg_jz_act" joint="front_right_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-32.1116 32.1116" biastype="affine" gainprm="134.509" biasprm="0 -256.893 -2.56893"/>
+    <general name="front_right_lower_leg_jx_act" joint="front_right_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-32.1116 32.1116" biastype="affine" gainprm="67.2543" biasprm="0 -256.893 -2.56893"/>
+    <general name="front_right_lower_leg_jy_act" joint="front_right_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-32.1116 32.1116" biastype="affine" gainprm="336.272" biasprm="0 -256.893 -2.56893"/>
+    <general name="front_right_lower_leg_jz_act" joint="front_right_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-32.1116 32.1116" biastype="affine" gainprm="67.2543" biasprm="0 -256.893 -2.56893"/>
+    <general name="back_left_upper_leg_jx_act" joint="back_left_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-30.7572 30.7572" biastype="affine" gainprm="128.835" biasprm="0 -246.057 -2.46057"/>
+    <general name="back_left_upper_leg_jy_act" joint="back_left_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-30.7572 30.7572" biastype="affine" gainprm="257.671" biasprm="0 -246.057 -2.46057"/>
+    <general name="back_left_upper_leg_jz_act" joint="back_left_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-30.7572 30.7572" biastype="affine" gainprm="128.835" biasprm="0 -246.057 -2.46057"/>
+    <general name="back_left_lower_leg_jx_act" joint="back_left_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-30.7572 30.7572" biastype="affine" gainprm="64.4177" biasprm="0 -246.057 -2.46057"/>
+    <general name="back_left_lower_leg_jy_act" joint="back_left_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-30.7572 30.7572" biastype="affine" gainprm="322.088" biasprm="0 -246.057 -2.46057"/>
+    <general name="back_left_lower_leg_jz_act" joint="back_left_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-30.7572 30.7572" biastype="affine" gainprm="64.4177" biasprm="0 -246.057 -2.46057"/>
+    <general name="back_right_upper_leg_jx_act" joint="back_right_upper_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-30.7572 30.7572" biastype="affine" gainprm="128.835" biasprm="0 -246.057 -2.46057"/>
+    <general name="back_right_upper_leg_jy_act" joint="back_right_upper_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-30.7572 30.7572" biastype="affine" gainprm="257.671" biasprm="0 -246.057 -2.46057"/>
+    <general name="back_right_upper_leg_jz_act" joint="back_right_upper_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-30.7572 30.7572" biastype="affine" gainprm="128.835" biasprm="0 -246.057 -2.46057"/>
+    <general name="back_right_lower_leg_jx_act" joint="back_right_lower_leg_jx" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-30.7572 30.7572" biastype="affine" gainprm="64.4177" biasprm="0 -246.057 -2.46057"/>
+    <general name="back_right_lower_leg_jy_act" joint="back_right_lower_leg_jy" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-30.7572 30.7572" biastype="affine" gainprm="322.088" biasprm="0 -246.057 -2.46057"/>
+    <general name="back_right_lower_leg_jz_act" joint="back_right_lower_leg_jz" ctrlrange="-1 1" ctrllimited="true" forcelimited="true" forcerange="-30.7572 30.7572" biastype="affine" gainprm="64.4177" biasprm="0 -246.057 -2.46057"/>
   </actuator>
 
   <sensor>
