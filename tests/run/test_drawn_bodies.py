@@ -92,17 +92,18 @@ def test_the_generalist_preset_is_saved_and_a_run_without_the_key_reads_no_drawn
     assert old.drawn_bodies.count == 0 and old.task.goal_obs_max == 0.0
 
 
-def test_the_generalist_preset_starts_with_less_action_noise_and_generalist_v1_keeps_the_first_version():
+def test_the_generalist_preset_starts_with_less_action_noise_and_a_slower_gait_and_generalist_v1_keeps_the_first():
     """generalist-v1 is the generalist as first released (the runs of results/generalisation/generalist-v1-s*);
-    the generalist changes its initial action noise only, from std 0.37 to 0.2."""
+    the generalist changes its initial action noise, from std 0.37 to 0.2, and its target speed, 1 to 0.7 m/s."""
     new, old = resolve("generalist").to_dict(), resolve("generalist-v1").to_dict()
     base = resolve("walk-v2").to_dict()
     assert {k for k in old if old[k] != base[k]} == {"total_steps", "round_steps", "drawn_bodies"}
     assert (old["total_steps"], old["round_steps"], old["drawn_bodies"]["count"]) == (3_000_000, 20_000, 10)
-    assert old["ppo"]["log_std_init"] == -1.0
-    assert {k for k in new if new[k] != old[k]} == {"ppo"}
+    assert (old["ppo"]["log_std_init"], old["task"]["target_speed"]) == (-1.0, 1.0)
+    assert {k for k in new if new[k] != old[k]} == {"ppo", "task"}
     assert {k for k in new["ppo"] if new["ppo"][k] != old["ppo"][k]} == {"log_std_init"}
-    assert new["ppo"]["log_std_init"] == -1.6
+    assert {k for k in new["task"] if new["task"][k] != old["task"][k]} == {"target_speed"}
+    assert (new["ppo"]["log_std_init"], new["task"]["target_speed"]) == (-1.6, 0.7)
 
 
 @pytest.mark.slow

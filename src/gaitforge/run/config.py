@@ -327,10 +327,12 @@ PRESETS: dict[str, Preset] = {
     "walk-v1": Preset("the walking task's first version (unbounded goal distance in the observation, no drawn bodies)",
                       {"task": {"goal_obs_max": 0.0}, "drawn_bodies": {"count": 0}}),
     # Less action noise at the start (generalist, map): under std 0.37 most training episodes ended in a fall.
+    # A slower target gait (0.7 m/s) walked more of the bodies the generalist never met.
     "generalist": Preset("one policy for any body: 10 bred and 10 freshly drawn bodies a generation, 3 M steps, "
-                         "action noise std 0.2 at the start", deep_merge(_GENERALIST, {"ppo": {"log_std_init": -1.6}})),
-    "generalist-v1": Preset("the generalist preset's first version: action noise std 0.37 at the start, kept bit for "
-                            "bit", _GENERALIST),
+                         "action noise std 0.2 at the start, a target speed of 0.7 m/s",
+                         deep_merge(_GENERALIST, {"ppo": {"log_std_init": -1.6}, "task": {"target_speed": 0.7}})),
+    "generalist-v1": Preset("the generalist preset's first version: action noise std 0.37 at the start, a target "
+                            "speed of 1 m/s, kept bit for bit", _GENERALIST),
     "seed": Preset("the seed's task and curriculum at 1 M steps (the default before the walking task)", _SEED_SYSTEM),
     "seed-model1": _seed_preset(125.0, True, "seed model 1: T = 125, mutation, 3 M steps"),
     "seed-model2": _seed_preset(250.0, True, "seed model 2: T = 250, mutation, 3 M steps"),

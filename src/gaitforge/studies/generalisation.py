@@ -66,14 +66,16 @@ def _setting(cfg: dict[str, Any]) -> str:
 
 
 def _reward_changes(cfg: dict[str, Any]) -> str:
-    """'; reward weights: upright 1' for the task's reward weights a config sets otherwise than the defaults
-    (a config saved before a term existed has it at its default); '' for none."""
+    """'; target speed 0.7 m/s; reward weights: upright 1' for the target speed and reward weights a config sets
+    otherwise than the defaults (a config saved before a term existed has it at its default); '' for none."""
     from ..run.config import RunConfig
 
-    default = RunConfig().to_dict()["task"].get("rewards", {})
-    ours = cfg["task"].get("rewards", {})
+    task = RunConfig().to_dict()["task"]
+    speed = cfg["task"].get("target_speed", task["target_speed"])
+    default, ours = task.get("rewards", {}), cfg["task"].get("rewards", {})
     changed = [f"{k} {ours[k]:g}" for k in default if k in ours and ours[k] != default[k]]
-    return f"; reward weights: {', '.join(changed)}" if changed else ""
+    return ((f"; target speed {speed:g} m/s" if speed != task["target_speed"] else "")
+            + (f"; reward weights: {', '.join(changed)}" if changed else ""))
 
 
 def build_generalisation(results: str | Path, out: str | Path, log=print) -> Path:
