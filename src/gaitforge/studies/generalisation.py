@@ -31,6 +31,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import UserError
+from ..run.config import RunConfig
 from ..run.store import RunFiles
 from ..learn.config import PPOConfig
 from . import add_study_command, fill, md_table, num, pct, spread
@@ -62,14 +63,12 @@ def _setting(cfg: dict[str, Any]) -> str:
     noise = math.exp(cfg["ppo"].get("log_std_init", PPOConfig().log_std_init))
     return (f"{bodies}; goal distance observed {'up to %g m' % obs if obs else 'unbounded'}; "
             f"{cfg['ppo'].get('minibatches')} minibatches; {net} networks; action noise std {noise:.2f} at the "
-            f"start{_reward_changes(cfg)}")
+            f"start{_task_changes(cfg)}")
 
 
-def _reward_changes(cfg: dict[str, Any]) -> str:
+def _task_changes(cfg: dict[str, Any]) -> str:
     """'; target speed 0.7 m/s; reward weights: upright 1' for the target speed and reward weights a config sets
     otherwise than the defaults (a config saved before a term existed has it at its default); '' for none."""
-    from ..run.config import RunConfig
-
     task = RunConfig().to_dict()["task"]
     speed = cfg["task"].get("target_speed", task["target_speed"])
     default, ours = task.get("rewards", {}), cfg["task"].get("rewards", {})
