@@ -131,8 +131,11 @@ def test_bad_bodies_course_and_morph_input_is_one_line_and_runs_nothing(tiny_run
         (["--bodies", mixed], "zz: invalid genome, violates: equal_leg_length"),
         (["--course", "0"], "--course must be a whole number of goals >= 1"),
         (["--course", "3", "--bodies", "random:2"], "go one at a time"),
+        (["--morph", f"{ok}:{tmp_path / 'missing.json'}"], "--morph"),
+        (["--morph", f"{tmp_path / 'missing.json'}:{ok}"], "--morph"),  # either end is named by its flag
         (["--morph", f"{ok}:{tmp_path / 'missing.json'}"], "cannot read"),
         (["--morph", f"{ok}:{hexa}"], "a genome of body plan 'hexapod'"),
+        (["--morph", f"{hexa}:{ok}"], "--morph"),
         (["--morph", f"{ok}:{bad}"], "violates: equal_leg_length"),
         (["--morph", f"{ok}"], "expected A.json:B.json"),
         (["--morph", f"{ok}:{ok}", "--morph-seconds", "0"], "--morph-seconds must be"),

@@ -48,9 +48,9 @@ def _time_limit_steps(cfg, distance: float, time_limit: float | None) -> int:
     return int(math.ceil(s_far * max(distance - radius, 0.0) / walk))
 
 
-def load_body(run, body):
-    """The genome named by ``--body``: 'best', 'default', 'map:I,J' (a MAP-Elites cell), a genome JSON file, or a
-    Genome; UserError if unusable."""
+def load_body(run, body, flag: str = "--body"):
+    """The genome named by ``flag`` (``--body``, or ``--morph`` for either end of a morph): 'best', 'default',
+    'map:I,J' (a MAP-Elites cell), a genome JSON file, or a Genome; UserError naming ``flag`` if unusable."""
     from ..body.genome import Genome, GenomeError, as_plan, violations
 
     if isinstance(body, Genome):
@@ -65,14 +65,14 @@ def load_body(run, body):
     if body.startswith("map:"):  # a cell of a MAP-Elites run's archive
         from .archive import cell_genome
 
-        return check_genome(run, cell_genome(run, body), f"--body {body}")
+        return check_genome(run, cell_genome(run, body), f"{flag} {body}")
     try:
         g = Genome.load(body)
     except GenomeError as e:
-        raise UserError(f"--body {body}: {e}") from None
+        raise UserError(f"{flag} {body}: {e}") from None
     except OSError as e:
-        raise UserError(f"--body {body}: cannot read it: {e.strerror or e}") from None
-    return check_genome(run, g, f"--body {body}", repair_hint=body)
+        raise UserError(f"{flag} {body}: cannot read it: {e.strerror or e}") from None
+    return check_genome(run, g, f"{flag} {body}", repair_hint=body)
 
 
 def check_genome(run, g, what: str, repair_hint: str | None = None):
@@ -132,8 +132,8 @@ def evaluate(run, *, body="best", goal_distance: float = 15.0, goal_angle: float
         raise UserError("--course and --morph go one at a time")
     if not isinstance(run, RunData):
         run = RunData(run)
-    genome = load_body(run, body)
-    target = None if morph is None else load_body(run, morph)
+    genome = load_body(run, body, "--body" if morph is None else "--morph")
+    target = None if morph is None else load_body(run, morph, "--morph")
     act, which = policy if policy is not None else run.load_policy()
     cfg = run.cfg
     task = eval_task(cfg, goal_distance, goal_angle, time_limit)
