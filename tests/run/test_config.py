@@ -427,15 +427,24 @@ def test_a_run_saved_before_config_versions_resumes_and_saves_todays_version(tmp
     assert RunConfig.from_dict(again) == RunConfig.from_dict({**saved, "total_steps": 1500})
 
 
-def test_the_default_adds_two_drawn_bodies_and_a_longer_run_to_walk_v2_which_keeps_the_old_default():
-    """walk-v2 is the default before drawn bodies (RunConfig's own values, which the world presets build on); the
-    default draws 2 bodies near the default body a generation beside the 10 bred, for 2.5 M steps."""
-    new, old = resolve("default").to_dict(), resolve("walk-v2").to_dict()
+def test_walk_v3_adds_two_drawn_bodies_and_a_longer_run_to_walk_v2_which_keeps_the_old_default():
+    """walk-v2 is the default before drawn bodies (RunConfig's own values, which the world presets build on);
+    walk-v3 draws 2 bodies near the default body a generation beside the 10 bred, for 2.5 M steps."""
+    new, old = resolve("walk-v3").to_dict(), resolve("walk-v2").to_dict()
     assert old == RunConfig().to_dict()
     assert {k for k in new if new[k] != old[k]} == {"total_steps", "round_steps", "drawn_bodies"}
-    cfg = resolve("default")
+    cfg = resolve("walk-v3")
     assert (cfg.population, cfg.drawn_bodies.count, cfg.drawn_bodies.sigma, cfg.drawn_bodies.distribution) == \
         (10, 2, 0.2, "random")
     assert cfg.steps_per_individual == resolve("walk-v2").steps_per_individual == 1000  # the same rounds per body
     assert (cfg.generations, resolve("walk-v2").generations) == (209, 150)  # 2.5 M steps end in a whole round
     assert not cfg.drawn_bodies.curriculum  # the bred bodies alone pass the lessons, as in walk-v2
+
+
+def test_the_default_is_walk_v3_with_the_generalists_target_speed_and_walk_v3_keeps_the_old_default():
+    """The default differs from walk-v3 only in task.target_speed (0.7 m/s, the generalist's; walk-v3 keeps 1 m/s)."""
+    new, old = resolve("default").to_dict(), resolve("walk-v3").to_dict()
+    assert {k for k in new if new[k] != old[k]} == {"task"}
+    assert {k for k in new["task"] if new["task"][k] != old["task"][k]} == {"target_speed"}
+    assert (new["task"]["target_speed"], old["task"]["target_speed"]) == (0.7, 1.0)
+    assert old["task"] == RunConfig().to_dict()["task"]

@@ -313,15 +313,21 @@ _RAMPED = {"lessons": [{**dataclasses.asdict(x), "relief": r, "time_limit": t}
 #: The generalist's bodies and budget: 10 drawn beside 10 bred, rounds of 1,000 steps a body, 3 M steps.
 _GENERALIST = {"total_steps": 3_000_000, "round_steps": 20_000, "drawn_bodies": {"count": 10}}
 
+#: Two bodies drawn near the default body a generation beside the 10 bred, for 2.5 M steps (walk-v3, the default).
+_DRAWN_NEAR = {"total_steps": 2_500_000, "round_steps": 12_000, "drawn_bodies": {"count": 2, "sigma": 0.2}}
+
 #: MAP-Elites over the default grid at the generalist's budget; the best 30 % of bodies pass the lessons.
 _MAP = {"total_steps": 3_000_000, "search": {"algorithm": "map_elites"}, "curriculum": {"judged_share": 0.3}}
 
 PRESETS: dict[str, Preset] = {
-    # Two bodies drawn near the default body each generation keep the bred population's policy walking it.
+    # Two bodies drawn near the default body each generation keep the bred population's policy walking it, and
+    # the generalist's slower target gait (0.7 m/s) keeps the default body from toppling (docs/DECISIONS.md D25).
     "default": Preset("the walking task: 2.5 M steps, T = 250, PD servos with springs, mutation on; 10 bred and 2 "
-                      "drawn bodies (near the default body) a generation",
-                      {"total_steps": 2_500_000, "round_steps": 12_000, "drawn_bodies": {"count": 2, "sigma": 0.2}}),
+                      "drawn bodies (near the default body) a generation; a target speed of 0.7 m/s",
+                      deep_merge(_DRAWN_NEAR, {"task": {"target_speed": 0.7}})),
     # Kept bit for bit, as Gymnasium keeps Ant-v4 beside Ant-v5.
+    "walk-v3": Preset("the walking task's third version, the default before the 0.7 m/s target: 2.5 M steps, 10 bred "
+                      "and 2 drawn bodies a generation, a target speed of 1 m/s", _DRAWN_NEAR),
     "walk-v2": Preset("the walking task's second version, the default before drawn bodies: 1.5 M steps, 10 bred "
                       "bodies a generation"),
     "walk-v1": Preset("the walking task's first version (unbounded goal distance in the observation, no drawn bodies)",
