@@ -94,3 +94,49 @@ def test_judgements_beyond_the_lessons_have_a_row_per_run_that_has_them_and_no_t
         for f in study.glob(f"*/{name}"):
             f.unlink()
     assert "## Beyond the lessons" not in _page(study, tmp_path)
+
+
+def test_the_default_runs_table_names_each_runs_bodies_and_what_it_sets_otherwise_than_walk_v3(study, tmp_path):
+    def row_of(name: str) -> list[str]:
+        section = _page(study, tmp_path).split("## The default run", 1)[1].split("\n##", 1)[0]
+        return next(line for line in section.splitlines() if line.startswith(f"| `{name}` |")).split("|")
+
+    every = load_study(study)
+    runs = [r for r in every if r.config["total_steps"] != max(x.config["total_steps"] for x in every)]
+    v3 = [r for r in runs if r.config["total_steps"] == 2_500_000 and r.config["task"]["target_speed"] == 1.0]
+    assert v3
+    for r in runs:
+        assert row_of(r.name)[4].strip() == f"{r.steps:,}"
+    config = study / v3[0].name / "config.yaml"
+    assert row_of(v3[0].name)[3].strip() == "–"
+    config.write_text(config.read_text().replace("target_speed: 1.0", "target_speed: 0.7"))
+    assert row_of(v3[0].name)[3].strip() == "`task.target_speed` 1 → 0.7"
+
+
+def test_the_default_runs_arms_table_gives_each_arms_median_and_range_over_its_seeds(study, tmp_path):
+    from gaitforge.studies import spread
+
+    section = _page(study, tmp_path).split("Per arm, median", 1)[1].split("\n##", 1)[0]
+    runs = [r for r in load_study(study) if r.name.startswith("main-command-drawn-s")]
+    assert len(runs) >= 2
+    row = next(line for line in section.splitlines() if line.startswith("| `main-command-drawn` |")).split("|")
+    assert row[2].strip() == str(len(runs))
+    assert row[6].strip() == spread([r.evals["default"]["arrivals"] for r in runs])
+    walked = sum(r.evals["default"]["arrivals"] >= 0.8 for r in runs)
+    assert row[7].strip() == f"{walked} of {len(runs)}"
+
+    def meets(e) -> bool:
+        near = e["near"]
+        beyond = (e["far100"]["arrivals"], e["course10"]["courses_completed"], e["default"]["arrivals"])
+        return near["arrivals"] >= 0.8 and near["falls"] <= 0.1 and near["label"] == "steps" and min(beyond) >= 0.8
+    assert row[8].strip() == f"{sum(meets(r.evals) for r in runs)} of {len(runs)}"
+    # a seed's default body made to walk moves the count
+    low = min(runs, key=lambda r: r.evals["default"]["arrivals"])
+    f = low.path / "eval-default.json"
+    doc = json.loads(f.read_text())
+    f.write_text(json.dumps({**doc, "arrivals": 1.0}))
+    section = _page(study, tmp_path).split("Per arm, median", 1)[1].split("\n##", 1)[0]
+    row = next(line for line in section.splitlines() if line.startswith("| `main-command-drawn` |")).split("|")
+    assert row[7].strip() == f"{walked + (doc['arrivals'] < 0.8)} of {len(runs)}"
+    low.evals["default"]["arrivals"] = 1.0
+    assert row[8].strip() == f"{sum(meets(r.evals) for r in runs)} of {len(runs)}"

@@ -28,7 +28,7 @@ import numpy as np
 from ..errors import UserError
 from ..run.store import RunFiles
 from . import add_study_command, fill, md_table, num, pct, spread
-from .configs import bodies_of
+from .configs import bodies_of, config_changes
 
 ARMS = ("co-evolution", "default body", "co-evolution, no exams", "default body, no exams")
 ARM_COLORS = {"co-evolution": "#2ca02c", "default body": "#d62728", "co-evolution, no exams": "#1f77b4",
@@ -39,6 +39,9 @@ EVALS = {"eval-near.json": "near", "eval-far.json": "far"}
 BEYOND = {"eval-far100.json": ("far100", "--goal-distance 100 --goal-angle 180 --episodes 10 --seed 103"),
           "eval-course10.json": ("course10", "--course 10 --episodes 10 --seed 104"),
           "eval-default.json": ("default", "--body default --episodes 20 --seed 102")}
+#: The main command's marks (issue 32): near goals, 100 m goals, courses and the default body each arrive at
+#: least MARK, and the near goals fall at most MAX_FALLS, stepping.
+MARK, MAX_FALLS = 0.8, 0.1
 #: Generations at a run's end over which its training arrival rate is averaged.
 LAST_GENERATIONS = 10
 #: The episode seed of the best walker's video.
@@ -258,7 +261,8 @@ def build_walking(src: str | Path, out: str | Path = "docs/WALKING.md", *, video
     cfg0 = study[0].config if study else runs[0].config
     blocks = _task_blocks(Path(src), out, cfg0, study)
     if default_runs:
-        blocks.append(fill("walking", "default_run", table=_default_run_table(default_runs)))
+        blocks.append(fill("walking", "default_run", table=_default_run_table(default_runs),
+                           arms=_default_arms_table(default_runs)))
     curves = figs / "curves.png"
     curves_figure(study, curves)
     blocks.append(fill("walking", "study", per_run=_per_run_table(study, max(r.n_lessons for r in runs)),
@@ -316,10 +320,42 @@ def _seed_scale() -> dict[str, str]:
 
 
 def _default_run_table(default_runs: list[StudyRun]) -> str:
-    rows = [[f"`{r.name}`", bodies_of(r.config), f"{r.steps:,}", _min(r.rows[-1]["wall_time"]),
-             str(int(r.rows[-1]["lesson"])), *_eval_cells(r.evals.get("near"))] for r in default_runs]
-    return md_table(["run", "bodies a generation", "steps", "training time", "last lesson", "near: arrive / fall",
-                     "time to goal", "height", "gait"], rows)
+    from ..run.config import resolve
+
+    base = [resolve("walk-v3").to_dict()]  # a preset kept bit for bit: one yardstick for every row
+    rows = [[f"`{r.name}`", bodies_of(r.config), config_changes([r.config], base), f"{r.steps:,}",
+             _min(r.rows[-1]["wall_time"]), str(int(r.rows[-1]["lesson"])), *_eval_cells(r.evals.get("near"))]
+            for r in default_runs]
+    return md_table(["run", "bodies a generation", "set otherwise than `walk-v3`", "steps", "training time",
+                     "last lesson", "near: arrive / fall", "time to goal", "height", "gait"], rows)
+
+
+def _default_arms_table(default_runs: list[StudyRun]) -> str:
+    """Per arm of default runs (a run's name without its ``-sN``): median (min–max) over its seeds of what the
+    main command must show: near arrivals, goals 100 m away, courses and the default body."""
+    import re
+
+    arms: dict[str, list[StudyRun]] = {}
+    for r in default_runs:
+        arms.setdefault(re.sub(r"-s\d+$", "", r.name), []).append(r)
+
+    def med(rs: list[StudyRun], tag: str, key: str) -> str:
+        return spread([r.evals[tag][key] for r in rs if tag in r.evals])
+
+    def marks(r: StudyRun) -> bool:
+        e = r.evals
+        return all(t in e for t in ("near", "far100", "course10", "default")) and e["near"]["arrivals"] >= MARK \
+            and e["near"]["falls"] <= MAX_FALLS and e["near"].get("label") == "steps" \
+            and min(e["far100"]["arrivals"], e["course10"]["courses_completed"], e["default"]["arrivals"]) >= MARK
+
+    rows = [[f"`{arm}`", str(len(rs)), med(rs, "near", "arrivals"), med(rs, "far100", "arrivals"),
+             med(rs, "course10", "courses_completed"), med(rs, "default", "arrivals"),
+             f"{sum(r.evals['default']['arrivals'] >= MARK for r in rs if 'default' in r.evals)} of "
+             f"{sum('default' in r.evals for r in rs)}", f"{sum(map(marks, rs))} of {len(rs)}"]
+            for arm, rs in sorted(arms.items())]
+    return md_table(["arm", "seeds", "near: arrivals", "100 m at any bearing", "10-goal courses completed",
+                     "the default body: arrivals", f"seeds whose default body arrives >= {pct(MARK)}",
+                     "seeds that meet every mark"], rows)
 
 
 def _per_run_table(study: list[StudyRun], n_lessons: int) -> str:
