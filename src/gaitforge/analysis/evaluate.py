@@ -51,7 +51,7 @@ def _time_limit_steps(cfg, distance: float, time_limit: float | None) -> int:
 def load_body(run, body, flag: str = "--body"):
     """The genome named by ``flag`` (``--body``, or ``--morph`` for either end of a morph): 'best', 'default',
     'map:I,J' (a MAP-Elites cell), a genome JSON file, or a Genome; UserError naming ``flag`` if unusable."""
-    from ..body.genome import Genome, GenomeError, as_plan, violations
+    from ..body.genome import Genome, GenomeError
 
     if isinstance(body, Genome):
         return check_genome(run, body, "body")
