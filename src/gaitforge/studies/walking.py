@@ -19,6 +19,7 @@ by this module.
 from __future__ import annotations
 
 import math
+import re
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -333,8 +334,6 @@ def _default_run_table(default_runs: list[StudyRun]) -> str:
 def _default_arms_table(default_runs: list[StudyRun]) -> str:
     """Per arm of default runs (a run's name without its ``-sN``): median (min–max) over its seeds of what the
     main command must show: near arrivals, goals 100 m away, courses and the default body."""
-    import re
-
     arms: dict[str, list[StudyRun]] = {}
     for r in default_runs:
         arms.setdefault(re.sub(r"-s\d+$", "", r.name), []).append(r)
