@@ -427,6 +427,12 @@ def last_metrics_row(run_dir: Path) -> dict[str, str] | None:
 _ARM_SEED = re.compile(r"(.+)-s(\d+)")  #: a study's run folder name: its arm, then its seed
 
 
+def study_arm(name: str) -> str:
+    """The study arm of a run folder named ``ARM-sSEED`` (else the whole name)."""
+    m = _ARM_SEED.fullmatch(name)
+    return m.group(1) if m else name
+
+
 @dataclass
 class RunFiles:
     """A run folder's small files as the study pages read them, through ``RunDir``, without parsing the config
@@ -457,8 +463,7 @@ class RunFiles:
     @property
     def arm(self) -> str:
         """The study arm of a folder named ``ARM-sSEED`` (else the whole name)."""
-        m = _ARM_SEED.fullmatch(self.name)
-        return m.group(1) if m else self.name
+        return study_arm(self.name)
 
     @property
     def seed_of_name(self) -> int | None:

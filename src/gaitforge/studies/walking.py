@@ -19,7 +19,6 @@ by this module.
 from __future__ import annotations
 
 import math
-import re
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -27,7 +26,7 @@ from typing import Any
 import numpy as np
 
 from ..errors import UserError
-from ..run.store import RunFiles
+from ..run.store import RunFiles, study_arm
 from . import add_study_command, fill, md_table, num, pct, spread
 from .configs import bodies_of, config_changes
 
@@ -336,7 +335,7 @@ def _default_arms_table(default_runs: list[StudyRun]) -> str:
     main command must show: near arrivals, goals 100 m away, courses and the default body."""
     arms: dict[str, list[StudyRun]] = {}
     for r in default_runs:
-        arms.setdefault(re.sub(r"-s\d+$", "", r.name), []).append(r)
+        arms.setdefault(study_arm(r.name), []).append(r)
 
     def med(rs: list[StudyRun], tag: str, key: str) -> str:
         return spread([r.evals[tag][key] for r in rs if tag in r.evals])
