@@ -95,6 +95,27 @@ def test_a_learner_without_tb_dir_leaves_nothing_in_the_temp_dir(make_learner, t
     assert list(tmp_path.iterdir()) == []  # SB3's configure(None, ...) made an SB3-<time> folder here
 
 
+def test_anneal_lr_lowers_the_step_size_round_by_round_and_the_policy_still_saves(make_learner, tmp_path):
+    """Under ppo.anneal_lr each round's update runs at learning_rate x the share of the run left when its rollout
+    began (3 rounds of 3 envs x 8 steps: 1, 2/3, 1/3); off, every update runs at learning_rate.  The schedule
+    saves and loads with the policy."""
+    from gaitforge.learn.policy import load_policy
+
+    rates = {}
+    for anneal in (False, True):
+        lr, venv = make_learner(n_steps=8, total_steps=72, anneal_lr=anneal, learning_rate=3e-4)
+        rates[anneal] = []
+        for _ in range(3):
+            lr.learn_round()
+            rates[anneal].append(lr.model.policy.optimizer.param_groups[0]["lr"])
+    np.testing.assert_allclose(rates[False], [3e-4] * 3)
+    np.testing.assert_allclose(rates[True], [3e-4, 2e-4, 1e-4], rtol=1e-9)
+    lr.save(tmp_path / "policy.zip", tmp_path / "vecnormalize.pkl")
+    assert load_policy(tmp_path / "policy.zip", tmp_path / "vecnormalize.pkl") is not None
+    with pytest.raises(ValueError, match="total_steps"):
+        make_learner(n_steps=8, anneal_lr=True)
+
+
 def test_a_diverged_update_is_a_one_line_error(make_learner):
     """A NaN in the policy (e.g. from a far too high learning rate) stops the round with a UserError, not a
     traceback from torch.distributions and not silent training on NaNs."""

@@ -29,7 +29,7 @@ def test_every_field_has_a_line_of_doc():
 
 @pytest.mark.parametrize("bad, key", [({"n_epochs": 0}, "ppo.n_epochs"), ({"minibatches": 3}, "ppo.minibatches"),
                                       ({"gamma": 1.5}, "ppo.gamma"), ({"net_arch": [128, 0]}, "ppo.net_arch"),
-                                      ({"train_threads": 0}, "ppo.train_threads")])
+                                      ({"train_threads": 0}, "ppo.train_threads"), ({"anneal_lr": 1}, "ppo.anneal_lr")])
 def test_validate_names_the_key(bad, key):
     with pytest.raises(ConfigError, match=f"^{key}="):
         PPOConfig(**bad).validate("ppo", 10_000)

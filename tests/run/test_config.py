@@ -267,7 +267,8 @@ _TASK_FIELDS = ("goal_distance", "max_goal_angle", "goal_radius", "relief", "rel
 _ADDED_SINCE = [(("curriculum", "judged_share"), 1.0), (("body", "muscle_tone"), 0.0),
                 (("body", "muscle_reflex_kp"), 0.0), (("body", "muscle_reflex_kv"), 0.0),
                 (("world", "amphibious", "bank"), 2.0), (("drawn_bodies", "sigma_start"), 0.0),
-                (("drawn_bodies", "widen_share"), 0.5), (("task", "rewards", "upright"), 0.0)]
+                (("drawn_bodies", "widen_share"), 0.5), (("task", "rewards", "upright"), 0.0),
+                (("ppo", "anneal_lr"), False)]
 
 
 def _reading(cfg: RunConfig) -> str:

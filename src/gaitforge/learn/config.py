@@ -14,6 +14,9 @@ class PPOConfig:
 
     learning_rate: float = 3e-4
     """Adam's step size"""
+    anneal_lr: bool = False
+    """the step size falls linearly from learning_rate towards 0 over the run's total_steps, as CleanRL's
+    anneal_lr (each round's update at the share of the run still to come); off: constant"""
     n_epochs: int = 5
     """passes over each round's rollout"""
     minibatches: int = 8
@@ -46,6 +49,7 @@ class PPOConfig:
     def validate(self, key: str, round_steps: int) -> None:
         """ConfigError naming ``key.field``; ``round_steps``: the rollout the minibatches split."""
         need(self.learning_rate > 0, f"{key}.learning_rate", self.learning_rate, "must be > 0")
+        need(isinstance(self.anneal_lr, bool), f"{key}.anneal_lr", self.anneal_lr, "must be true or false")
         need(self.n_epochs >= 1, f"{key}.n_epochs", self.n_epochs, "must be >= 1")
         need(self.minibatches >= 1 and round_steps % self.minibatches == 0, f"{key}.minibatches", self.minibatches,
              f"must be >= 1 and divide round_steps ({round_steps})")

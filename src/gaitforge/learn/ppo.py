@@ -25,8 +25,12 @@ class Learner:
     """A PPO policy shared by all envs of a FastVecNormalize-wrapped population VecEnv."""
 
     def __init__(self, env: FastVecNormalize, cfg: PPOConfig, steps_per_env: int, seed: int,
-                 tb_dir: str | Path | None = None):
+                 tb_dir: str | Path | None = None, total_steps: int | None = None):
+        """``total_steps``: the run's, over which ``cfg.anneal_lr`` lowers the learning rate (required with it)."""
+        if cfg.anneal_lr and not total_steps:
+            raise ValueError("ppo.anneal_lr needs the run's total_steps")
         self.cfg = cfg
+        self.total_steps = total_steps if cfg.anneal_lr else None
         self.train_threads = max(cfg.torch_threads, cfg.train_threads)
         _warm_up_matmul(self.train_threads)
         # torch.distributions re-checks every Normal's parameters and samples on each minibatch; the numbers do
@@ -49,7 +53,7 @@ class Learner:
         self.collect()
         torch.set_num_threads(self.train_threads)  # the physics threads are idle during the update
         try:
-            scalars = sb3_adapter.train(m)
+            scalars = sb3_adapter.train(m, self.total_steps)
         finally:
             torch.set_num_threads(self.cfg.torch_threads)
         if not all(bool(torch.isfinite(p).all()) for p in m.policy.parameters()):

@@ -17,6 +17,7 @@ import numpy as np
 import torch
 from stable_baselines3 import PPO
 from stable_baselines3.common.logger import Logger, configure
+from stable_baselines3.common.utils import LinearSchedule
 from stable_baselines3.common.vec_env import VecEnv
 
 from .config import PPOConfig
@@ -27,7 +28,8 @@ def new_ppo(env: VecEnv, cfg: PPOConfig, steps_per_env: int, seed: int, tb_dir: 
     logging to TensorBoard in ``tb_dir``, or nowhere."""
     n = env.num_envs * steps_per_env
     model = PPO(
-        "MlpPolicy", env, learning_rate=cfg.learning_rate, n_steps=steps_per_env,
+        "MlpPolicy", env, n_steps=steps_per_env,
+        learning_rate=LinearSchedule(cfg.learning_rate, 0.0, 1.0) if cfg.anneal_lr else cfg.learning_rate,
         batch_size=n // cfg.minibatches, n_epochs=cfg.n_epochs, gamma=cfg.gamma, gae_lambda=cfg.gae_lambda,
         clip_range=cfg.clip_range, ent_coef=cfg.ent_coef, vf_coef=cfg.vf_coef,
         max_grad_norm=cfg.max_grad_norm, seed=seed, verbose=0, device="cpu",
@@ -86,9 +88,15 @@ def finish_rollout(model: PPO) -> None:
     buf.pos, buf.full = model.n_steps, True
 
 
-def train(model: PPO) -> dict[str, float]:
-    """SB3's PPO update on the full buffer, at a constant learning rate; returns SB3's train/ scalars."""
-    model._update_current_progress_remaining(model.num_timesteps, max(model.num_timesteps, 1))
+def train(model: PPO, total_steps: int | None = None) -> dict[str, float]:
+    """SB3's PPO update on the full buffer; returns SB3's train/ scalars.  ``total_steps``: the run's, for a
+    learning-rate schedule (the update takes the share of the run left when this round's rollout began); None:
+    the schedule's end value (a constant rate's only one)."""
+    if total_steps is None:
+        model._update_current_progress_remaining(model.num_timesteps, max(model.num_timesteps, 1))
+    else:
+        started = model.num_timesteps - model.n_steps * model.n_envs
+        model._update_current_progress_remaining(max(started, 0), max(total_steps, 1))
     model.train()
     return {k: float(v) for k, v in model.logger.name_to_value.items() if k.startswith("train/")}
 
