@@ -66,7 +66,8 @@ def test_an_empty_results_folder_gives_a_page_that_says_so(tmp_path):
     assert "No run in" in out.read_text()
 
 
-def test_an_arm_row_names_its_action_noise_and_the_target_speed_and_reward_weights_it_changes(tiny_run, tmp_path):
+def test_an_arm_row_names_its_action_noise_and_the_target_speed_reward_weights_and_training_it_changes(tiny_run,
+                                                                                                      tmp_path):
     import yaml
 
     res = tmp_path / "results"
@@ -77,9 +78,14 @@ def test_an_arm_row_names_its_action_noise_and_the_target_speed_and_reward_weigh
     cfg["ppo"]["log_std_init"] = -1.6
     cfg["task"]["rewards"]["upright"] = 1.0
     cfg["task"]["target_speed"] = 0.7
+    cfg["ppo"]["anneal_lr"] = True
+    for lesson, clock in zip(cfg["curriculum"]["lessons"], (28, 28, 40, 40, 40)):
+        lesson["time_limit"] = clock
     (res / "armB-s0" / "config.yaml").write_text(yaml.safe_dump(cfg))
     text = build_generalisation(res, tmp_path / "G.md", log=lambda *_: None).read_text()
     row_a = next(line for line in text.splitlines() if line.startswith("| `armA` |"))
     row_b = next(line for line in text.splitlines() if line.startswith("| `armB` |"))
-    assert "action noise std 0.37 at the start |" in row_a
-    assert "action noise std 0.20 at the start; target speed 0.7 m/s; reward weights: upright 1 |" in row_b
+    # the tiny preset's lessons run to its 100-step episode limit: 4 s
+    assert "action noise std 0.37 at the start; lesson clocks 4-4-4-4-4 s |" in row_a
+    assert ("action noise std 0.20 at the start; target speed 0.7 m/s; reward weights: upright 1; learning rate "
+            "annealed to 0; lesson clocks 28-28-40-40-40 s |") in row_b

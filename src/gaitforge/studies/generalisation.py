@@ -63,7 +63,20 @@ def _setting(cfg: dict[str, Any]) -> str:
     noise = math.exp(cfg["ppo"].get("log_std_init", PPOConfig().log_std_init))
     return (f"{bodies}; goal distance observed {'up to %g m' % obs if obs else 'unbounded'}; "
             f"{cfg['ppo'].get('minibatches')} minibatches; {net} networks; action noise std {noise:.2f} at the "
-            f"start{_task_changes(cfg)}")
+            f"start{_task_changes(cfg)}{_training_changes(cfg)}")
+
+
+def _training_changes(cfg: dict[str, Any]) -> str:
+    """'; learning rate annealed to 0; lesson clocks 28-28-40-40-40 s' for an annealed learning rate and lesson
+    time limits other than the defaults; '' for neither."""
+    def clocks(c: dict[str, Any]) -> list[float] | None:  # a time_limit of 0 is the task's episode limit
+        task, lessons = c.get("task", {}), c.get("curriculum", {}).get("lessons")
+        whole = task.get("max_episode_steps", 1000) * task.get("frame_skip", 4) * 0.01
+        return [x.get("time_limit", 0) or whole for x in lessons] if lessons else None
+
+    ours, default = clocks(cfg), clocks(RunConfig().to_dict())
+    return (("; learning rate annealed to 0" if cfg["ppo"].get("anneal_lr") else "")
+            + (f"; lesson clocks {'-'.join(f'{t:g}' for t in ours)} s" if ours and ours != default else ""))
 
 
 def _task_changes(cfg: dict[str, Any]) -> str:
