@@ -112,6 +112,12 @@ def test_anneal_lr_lowers_the_step_size_round_by_round_and_the_policy_still_save
     np.testing.assert_allclose(rates[True], [3e-4, 2e-4, 1e-4], rtol=1e-9)
     lr.save(tmp_path / "policy.zip", tmp_path / "vecnormalize.pkl")
     assert load_policy(tmp_path / "policy.zip", tmp_path / "vecnormalize.pkl") is not None
+    # resumed after the third round into a run of twice the steps: the rate follows the restored step counter
+    resumed, _ = make_learner(n_steps=8, total_steps=144, anneal_lr=True, learning_rate=3e-4)
+    resumed.load(tmp_path / "policy.zip", tmp_path / "vecnormalize.pkl")
+    resumed.learn_round()
+    assert resumed.num_timesteps == 96
+    np.testing.assert_allclose(resumed.model.policy.optimizer.param_groups[0]["lr"], 1.5e-4, rtol=1e-9)
     with pytest.raises(ValueError, match="total_steps"):
         make_learner(n_steps=8, anneal_lr=True)
 
