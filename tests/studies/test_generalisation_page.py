@@ -79,7 +79,7 @@ def test_an_arm_row_names_its_action_noise_and_the_target_speed_reward_weights_a
     cfg["task"]["rewards"]["upright"] = 1.0
     cfg["task"]["target_speed"] = 0.7
     cfg["ppo"]["anneal_lr"] = True
-    for lesson, clock in zip(cfg["curriculum"]["lessons"], (28, 28, 40, 40, 40)):
+    for lesson, clock in zip(cfg["curriculum"]["lessons"], (2, 2, 3, 3, 4)):  # within the tiny run's 4 s episodes
         lesson["time_limit"] = clock
     (res / "armB-s0" / "config.yaml").write_text(yaml.safe_dump(cfg))
     text = build_generalisation(res, tmp_path / "G.md", log=lambda *_: None).read_text()
@@ -88,4 +88,4 @@ def test_an_arm_row_names_its_action_noise_and_the_target_speed_reward_weights_a
     # the tiny preset's lessons run to its 100-step episode limit: 4 s
     assert "action noise std 0.37 at the start; lesson clocks 4-4-4-4-4 s |" in row_a
     assert ("action noise std 0.20 at the start; target speed 0.7 m/s; reward weights: upright 1; learning rate "
-            "annealed to 0; lesson clocks 28-28-40-40-40 s |") in row_b
+            "annealed to 0; lesson clocks 2-2-3-3-4 s |") in row_b

@@ -35,7 +35,7 @@ from ..run.config import RunConfig
 from ..run.store import RunFiles
 from ..learn.config import PPOConfig
 from . import add_study_command, fill, md_table, num, pct, spread
-from .configs import bodies_of
+from .configs import bodies_of, config_settings
 
 EVALS = ("best", "default", "far100", "course10", "morph", "bodies", "bodies-blind", "own")
 
@@ -69,14 +69,14 @@ def _setting(cfg: dict[str, Any]) -> str:
 def _training_changes(cfg: dict[str, Any]) -> str:
     """'; learning rate annealed to 0; lesson clocks 28-28-40-40-40 s' for an annealed learning rate and lesson
     time limits other than the defaults; '' for neither."""
-    def clocks(c: dict[str, Any]) -> list[float] | None:  # a time_limit of 0 is the task's episode limit
-        task, lessons = c.get("task", {}), c.get("curriculum", {}).get("lessons")
-        whole = task.get("max_episode_steps", 1000) * task.get("frame_skip", 4) * 0.01
-        return [x.get("time_limit", 0) or whole for x in lessons] if lessons else None
+    def clocks(c: dict[str, Any]) -> list[float]:  # a time_limit of 0 is the task's episode limit
+        s = config_settings(c)
+        whole = s["task.max_episode_steps"] * s["task.frame_skip"] * 0.01
+        return [t or whole for t in s["curriculum.lessons[].time_limit"]]
 
     ours, default = clocks(cfg), clocks(RunConfig().to_dict())
     return (("; learning rate annealed to 0" if cfg["ppo"].get("anneal_lr") else "")
-            + (f"; lesson clocks {'-'.join(f'{t:g}' for t in ours)} s" if ours and ours != default else ""))
+            + (f"; lesson clocks {'-'.join(f'{t:g}' for t in ours)} s" if ours != default else ""))
 
 
 def _task_changes(cfg: dict[str, Any]) -> str:
