@@ -35,7 +35,7 @@ from ..run.config import RunConfig
 from ..run.store import RunFiles
 from ..learn.config import PPOConfig
 from . import add_study_command, fill, md_table, num, pct, spread
-from .configs import bodies_of, config_settings
+from .configs import bodies_of
 
 EVALS = ("best", "default", "far100", "course10", "morph", "bodies", "bodies-blind", "own")
 
@@ -69,10 +69,10 @@ def _setting(cfg: dict[str, Any]) -> str:
 def _training_changes(cfg: dict[str, Any]) -> str:
     """'; learning rate annealed to 0; lesson clocks 28-28-40-40-40 s' for an annealed learning rate and lesson
     time limits other than the defaults; '' for neither."""
-    def clocks(c: dict[str, Any]) -> list[float]:  # a time_limit of 0 is the task's episode limit
-        s = config_settings(c)
-        whole = s["task.max_episode_steps"] * s["task.frame_skip"] * 0.01
-        return [t or whole for t in s["curriculum.lessons[].time_limit"]]
+    def clocks(c: dict[str, Any]) -> list[float]:  # each lesson's episode limit in s, as training applied it
+        rc = RunConfig.from_dict(c)
+        dt = rc.task.frame_skip * rc.arena().timestep
+        return [rc.episode_steps(i) * dt for i in range(len(rc.lesson_list()))]
 
     ours, default = clocks(cfg), clocks(RunConfig().to_dict())
     return (("; learning rate annealed to 0" if cfg["ppo"].get("anneal_lr") else "")
