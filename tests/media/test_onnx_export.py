@@ -89,3 +89,33 @@ def test_sidecar_names_the_observation(walk_run, tmp_path, run_cli):
     assert doc["input"]["name"] == "observation" and doc["output"]["name"] == "action"
     assert len(set(doc["actions"])) == 33 and all(isinstance(a, str) and a for a in doc["actions"])
     assert "onnxruntime agrees with the policy within" in p.stdout
+
+
+def test_a_film_policy_exports_and_its_genome_still_moves_the_action(tmp_path):
+    """ppo.genome_film: the graph reads the genome columns through the films as the saved policy does."""
+    import torch
+
+    from gaitforge.body.genome import Genome
+    from gaitforge.learn import sb3_adapter
+    from gaitforge.learn.config import PPOConfig
+    from gaitforge.learn.policy import load_policy
+    from gaitforge.media.onnx_export import export_onnx, onnx_actions
+    from gaitforge.sim.vec_env import PopulationVecEnv
+
+    venv = PopulationVecEnv([Genome.default()] * 2, nthread=0, seed=0)
+    try:
+        model = sb3_adapter.new_ppo(venv, PPOConfig(minibatches=2, genome_film=True), 8, 0, None, genome=(116, 140))
+    finally:
+        venv.close()
+    torch.manual_seed(0)
+    with torch.no_grad():  # films away from their zero start, as after training
+        for film in model.policy.mlp_extractor.policy_net.films:
+            film.weight.normal_(0.0, 0.3)
+    model.save(tmp_path / "policy.zip")
+    assert export_onnx(tmp_path / "policy.zip", None, tmp_path / "film.onnx") == {"obs_size": 140, "nu": 33}
+    saved, ours = load_policy(tmp_path / "policy.zip", None), onnx_actions(tmp_path / "film.onnx")
+    obs = np.random.default_rng(0).standard_normal((200, 140)).astype(np.float32)
+    assert np.abs(ours(obs) - saved(obs)).max() < 1e-5
+    other = obs.copy()
+    other[:, 116:140] += 1.0  # the same state, another body
+    assert np.abs(ours(other) - ours(obs)).max() > 1e-3

@@ -268,7 +268,7 @@ _ADDED_SINCE = [(("curriculum", "judged_share"), 1.0), (("body", "muscle_tone"),
                 (("body", "muscle_reflex_kp"), 0.0), (("body", "muscle_reflex_kv"), 0.0),
                 (("world", "amphibious", "bank"), 2.0), (("drawn_bodies", "sigma_start"), 0.0),
                 (("drawn_bodies", "widen_share"), 0.5), (("task", "rewards", "upright"), 0.0),
-                (("ppo", "anneal_lr"), False)]
+                (("ppo", "anneal_lr"), False), (("ppo", "genome_film"), False)]
 
 
 def _reading(cfg: RunConfig) -> str:

@@ -35,6 +35,9 @@ class PPOConfig:
     """gradient norm clip"""
     net_arch: list[int] = field(default_factory=lambda: [128, 128])
     """hidden layer widths of the policy net and of the value net (tanh)"""
+    genome_film: bool = False
+    """the observed genome also scales and shifts every hidden unit of both nets (``learn.film``: FiLM from a
+    code of the genome, zero at the start); off: a plain MLP, the genome only among its inputs"""
     log_std_init: float = -1.0
     """initial log std of the action noise (std 0.37)"""
     normalize_obs: bool = True
@@ -63,5 +66,6 @@ class PPOConfig:
         need(isinstance(self.net_arch, list) and len(self.net_arch) >= 1
              and all(isinstance(x, int) and not isinstance(x, bool) and x >= 1 for x in self.net_arch),
              f"{key}.net_arch", self.net_arch, "must be a list of positive layer widths")
+        need(isinstance(self.genome_film, bool), f"{key}.genome_film", self.genome_film, "must be true or false")
         need(self.torch_threads >= 1, f"{key}.torch_threads", self.torch_threads, "must be >= 1")
         need(self.train_threads >= 1, f"{key}.train_threads", self.train_threads, "must be >= 1")

@@ -19,14 +19,21 @@ from .normalise import ObsNormaliser
 
 
 class NumpyPolicy:
-    """A frozen float32 numpy copy of an SB3 MlpPolicy (tanh layers, separate pi and vf nets).
+    """A frozen float32 numpy copy of an SB3 MlpPolicy (tanh layers, separate pi and vf nets) or of a
+    ``film.FiLMPolicy``.
 
     ``__call__(obs (N, d)) -> (action mean (N, nu), value (N,))``; ``std`` (nu,) float32 and ``lp_const``, the
     Gaussian's log-density at its mean, for sampling and log-probs.
     """
 
     def __init__(self, policy) -> None:
-        self.pi, self.vf, log_std = sb3_adapter.mlp_layers(policy)
+        film = sb3_adapter.numpy_nets(policy)
+        if film is None:
+            self.pi, self.vf, log_std = sb3_adapter.mlp_layers(policy)
+            self._pi = lambda x: self._mlp(x, self.pi)
+            self._vf = lambda x: self._mlp(x, self.vf)
+        else:
+            self._pi, self._vf, log_std = film
         log_std = log_std.astype(np.float64)
         self.std = np.exp(log_std).astype(np.float32)
         self.lp_const = float(-(log_std.sum() + 0.5 * math.log(2 * math.pi) * log_std.size))
@@ -44,11 +51,11 @@ class NumpyPolicy:
 
     def mean(self, obs: np.ndarray) -> np.ndarray:
         """Action means (N, nu) of observations (N, d)."""
-        return self._mlp(obs, self.pi)
+        return self._pi(obs)
 
     def value(self, obs: np.ndarray) -> np.ndarray:
         """Values (N,) of observations (N, d)."""
-        return self._mlp(obs, self.vf)[:, 0]
+        return self._vf(obs)[:, 0]
 
     def __call__(self, obs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         return self.mean(obs), self.value(obs)

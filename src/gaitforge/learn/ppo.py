@@ -25,8 +25,10 @@ class Learner:
     """A PPO policy shared by all envs of a FastVecNormalize-wrapped population VecEnv."""
 
     def __init__(self, env: FastVecNormalize, cfg: PPOConfig, steps_per_env: int, seed: int,
-                 tb_dir: str | Path | None = None, total_steps: int | None = None):
-        """``total_steps``: the run's, over which ``cfg.anneal_lr`` lowers the learning rate (required with it)."""
+                 tb_dir: str | Path | None = None, total_steps: int | None = None,
+                 genome: tuple[int, int] | None = None):
+        """``total_steps``: the run's, over which ``cfg.anneal_lr`` lowers the learning rate (required with it);
+        ``genome``: the observation's genome columns (start, stop), which ``cfg.genome_film`` reads."""
         if cfg.anneal_lr and not total_steps:
             raise ValueError("ppo.anneal_lr needs the run's total_steps")
         self.cfg = cfg
@@ -38,7 +40,7 @@ class Learner:
         torch.distributions.Distribution.set_default_validate_args(False)
         torch.set_num_threads(cfg.torch_threads)
         self.env = env
-        self.model = sb3_adapter.new_ppo(env, cfg, steps_per_env, seed, tb_dir)
+        self.model = sb3_adapter.new_ppo(env, cfg, steps_per_env, seed, tb_dir, genome)
         self.logger: Logger = self.model.logger
 
     def restart_episodes(self, obs: np.ndarray) -> None:

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from collections import deque
 from pathlib import Path
-from typing import NamedTuple
+from typing import Callable, NamedTuple
 
 import numpy as np
 import torch
@@ -21,20 +21,28 @@ from stable_baselines3.common.utils import LinearSchedule
 from stable_baselines3.common.vec_env import VecEnv
 
 from .config import PPOConfig
+from .film import FiLMExtractor, FiLMPolicy, numpy_forward
 
 
-def new_ppo(env: VecEnv, cfg: PPOConfig, steps_per_env: int, seed: int, tb_dir: str | Path | None) -> PPO:
-    """SB3's PPO with ``cfg``'s settings (a tanh MLP), rollouts of ``steps_per_env`` per env, ready for rounds;
-    logging to TensorBoard in ``tb_dir``, or nowhere."""
+def new_ppo(env: VecEnv, cfg: PPOConfig, steps_per_env: int, seed: int, tb_dir: str | Path | None,
+            genome: tuple[int, int] | None = None) -> PPO:
+    """SB3's PPO with ``cfg``'s settings (a tanh MLP, or with ``cfg.genome_film`` the FiLM policy of the
+    observation's genome columns ``genome`` (start, stop)), rollouts of ``steps_per_env`` per env, ready for
+    rounds; logging to TensorBoard in ``tb_dir``, or nowhere."""
     n = env.num_envs * steps_per_env
+    kwargs = {"net_arch": list(cfg.net_arch), "log_std_init": cfg.log_std_init, "activation_fn": torch.nn.Tanh}
+    policy = "MlpPolicy"
+    if cfg.genome_film:
+        if genome is None:
+            raise ValueError("ppo.genome_film needs the observation's genome columns")
+        policy, kwargs["genome"] = FiLMPolicy, (int(genome[0]), int(genome[1]))
     model = PPO(
-        "MlpPolicy", env, n_steps=steps_per_env,
+        policy, env, n_steps=steps_per_env,
         learning_rate=LinearSchedule(cfg.learning_rate, 0.0, 1.0) if cfg.anneal_lr else cfg.learning_rate,
         batch_size=n // cfg.minibatches, n_epochs=cfg.n_epochs, gamma=cfg.gamma, gae_lambda=cfg.gae_lambda,
         clip_range=cfg.clip_range, ent_coef=cfg.ent_coef, vf_coef=cfg.vf_coef,
         max_grad_norm=cfg.max_grad_norm, seed=seed, verbose=0, device="cpu",
-        policy_kwargs={"net_arch": list(cfg.net_arch), "log_std_init": cfg.log_std_init,
-                       "activation_fn": torch.nn.Tanh},
+        policy_kwargs=kwargs,
     )
     # No tb_dir: a Logger with no outputs (SB3's configure(None, []) would make an empty SB3-<time> folder in the
     # system temp directory on every call).
@@ -134,6 +142,19 @@ def mlp_layers(policy) -> tuple[Layers, Layers, np.ndarray]:
 
     ext = policy.mlp_extractor
     return (layers(ext.policy_net) + layers([policy.action_net]), layers(ext.value_net) + layers([policy.value_net]),
+            policy.log_std.detach().numpy())
+
+
+NumpyNet = Callable[[np.ndarray], np.ndarray]
+
+
+def numpy_nets(policy) -> tuple[NumpyNet, NumpyNet, np.ndarray] | None:
+    """(action mean, value, log std) of a FiLMPolicy as float32 numpy: ``mean(x (N, d)) -> (N, nu)``,
+    ``value(x) -> (N, 1)``; None for any other policy (``mlp_layers`` reads those)."""
+    ext = policy.mlp_extractor
+    if not isinstance(ext, FiLMExtractor):
+        return None
+    return (numpy_forward(ext.policy_net, policy.action_net), numpy_forward(ext.value_net, policy.value_net),
             policy.log_std.detach().numpy())
 
 

@@ -128,6 +128,12 @@ class RunConfig:
                                       goal_distance=les.distance, max_goal_angle=les.angle, goal_radius=les.radius,
                                       relief=les.relief, relief_spread=les.relief_spread)
 
+    def genome_columns(self) -> tuple[int, int] | None:
+        """(start, stop) of the genome in the task's observation (what ``ppo.genome_film`` reads); None: the
+        task does not observe the genome."""
+        cols = self.task_model().observation_structure(self.body.body_plan(), self.task_config(0)).get("genome")
+        return None if cols is None else (cols.start, cols.stop)
+
     def to_dict(self) -> dict[str, Any]:
         return dataclasses.asdict(self)
 
@@ -173,6 +179,8 @@ class RunConfig:
              f"cannot hold task.kind {self.task.kind!r} (the seed's task measures height from a dry flat floor)")
         self.search.validate("search", self.population)
         self.ppo.validate("ppo", self.round_steps)
+        need(not self.ppo.genome_film or self.genome_columns() is not None, "ppo.genome_film", True,
+             f"needs a task that observes the genome (task.kind {self.task.kind!r} does not)")
 
 
 FITNESS = ("mean_return", "last_return")

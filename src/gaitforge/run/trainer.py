@@ -88,7 +88,7 @@ class Trainer:
                                      nthread=cfg.nthread, seed=cfg.seed, world=cfg.world_model(), arena=cfg.arena())
         self.env = make_vec_normalize(self.venv, cfg.ppo, cfg.ppo.gamma)
         self.learner = Learner(self.env, cfg.ppo, cfg.steps_per_individual, cfg.seed, tb_dir=run.path / "tb",
-                               total_steps=cfg.total_steps)
+                               total_steps=cfg.total_steps, genome=cfg.genome_columns())
         self.lessons = run.lessons()
         if not self.lessons:
             self.lessons = [{"lesson": self.curriculum.lesson, "step": 0, "generation": 0, "goal_rate": None}]

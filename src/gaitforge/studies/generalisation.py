@@ -67,15 +67,16 @@ def _setting(cfg: dict[str, Any]) -> str:
 
 
 def _training_changes(cfg: dict[str, Any]) -> str:
-    """'; learning rate annealed to 0; lesson clocks 28-28-40-40-40 s' for an annealed learning rate and lesson
-    time limits other than the defaults; '' for neither."""
+    """'; genome FiLM; learning rate annealed to 0; lesson clocks 28-28-40-40-40 s' for a genome-conditioned
+    policy, an annealed learning rate and lesson time limits other than the defaults; '' for none."""
     def clocks(c: dict[str, Any]) -> list[float]:  # each lesson's episode limit in s, as training applied it
         rc = RunConfig.from_dict(c)
         dt = rc.task.frame_skip * rc.arena().timestep
         return [rc.episode_steps(i) * dt for i in range(len(rc.lesson_list()))]
 
     ours, default = clocks(cfg), clocks(RunConfig().to_dict())
-    return (("; learning rate annealed to 0" if cfg["ppo"].get("anneal_lr") else "")
+    return (("; genome FiLM" if cfg["ppo"].get("genome_film") else "")
+            + ("; learning rate annealed to 0" if cfg["ppo"].get("anneal_lr") else "")
             + (f"; lesson clocks {'-'.join(f'{t:g}' for t in ours)} s" if ours != default else ""))
 
 
