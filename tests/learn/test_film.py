@@ -39,23 +39,20 @@ def test_a_new_film_policy_is_the_plain_mlp_of_its_own_layers(film_learner):
     lr, cols = film_learner
     pol = lr.model.policy
     assert isinstance(pol, FiLMPolicy) and pol.genome == (cols.start, cols.stop) == (116, 140)
+
+    def plain(x):  # the plain MLP of the FiLM net's own layers
+        for lin in pol.mlp_extractor.policy_net.layers:
+            x = torch.tanh(lin(x))
+        return pol.action_net(x)
+
     x = torch.from_numpy(_obs(50, 140))
+    x2 = x.clone()
+    x2[:, cols] = 0.0  # another genome: still the plain MLP while the films are zero
     with torch.no_grad():
-        h = x
-        for lin in pol.mlp_extractor.policy_net.layers:
-            h = torch.tanh(lin(h))
-        plain = pol.action_net(h)
-        film = pol.action_net(pol.mlp_extractor.forward_actor(x))
-        x2 = x.clone()
-        x2[:, cols] = 0.0  # another genome: the same actions while the films are zero
-        film2 = pol.action_net(pol.mlp_extractor.forward_actor(x2[:, :]))
-    assert torch.equal(film, plain)
-    assert not torch.equal(film2, plain)  # the genome columns are inputs of the first layer too
-    h2 = x2
-    with torch.no_grad():
-        for lin in pol.mlp_extractor.policy_net.layers:
-            h2 = torch.tanh(lin(h2))
-    assert torch.equal(film2, pol.action_net(h2))
+        film, film2 = (pol.action_net(pol.mlp_extractor.forward_actor(o)) for o in (x, x2))
+        assert torch.equal(film, plain(x))
+        assert not torch.equal(film2, film)  # the genome columns are inputs of the first layer too
+        assert torch.equal(film2, plain(x2))
 
 
 def test_after_updates_the_genome_scales_the_hidden_units_and_the_numpy_copy_agrees(film_learner):

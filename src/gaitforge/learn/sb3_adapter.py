@@ -35,7 +35,7 @@ def new_ppo(env: VecEnv, cfg: PPOConfig, steps_per_env: int, seed: int, tb_dir: 
     if cfg.genome_film:
         if genome is None:
             raise ValueError("ppo.genome_film needs the observation's genome columns")
-        policy, kwargs["genome"] = FiLMPolicy, (int(genome[0]), int(genome[1]))
+        policy, kwargs["genome"] = FiLMPolicy, genome
     model = PPO(
         policy, env, n_steps=steps_per_env,
         learning_rate=LinearSchedule(cfg.learning_rate, 0.0, 1.0) if cfg.anneal_lr else cfg.learning_rate,
