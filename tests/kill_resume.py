@@ -19,12 +19,14 @@ def train(*args, wait_rows: int | None = None) -> None:
     kill_at_rows(start_gaitforge(*argv), Path(args[args.index("--out") + 1]) / "metrics.csv", wait_rows)
 
 
-def killed_and_resumed(tmp_path: Path, algorithm: str) -> tuple[Path, Path]:
+def killed_and_resumed(tmp_path: Path, algorithm: str, *extra: str) -> tuple[Path, Path]:
     """(an uninterrupted tiny run of ``algorithm``, the same run killed after its checkpoint of generation 2 and
-    resumed), once their metrics (less timings) and populations are checked equal; for further checks."""
+    resumed), once their metrics (less timings) and populations are checked equal; for further checks.  extra:
+    more ``train`` arguments of both."""
     from gaitforge.run.store import RunDir
 
-    args = ["--preset", "tiny", "--steps", "2400", "--set", f"search.algorithm={algorithm}", "--set", "checkpoint_every=3"]
+    args = ["--preset", "tiny", "--steps", "2400", "--set", f"search.algorithm={algorithm}", "--set", "checkpoint_every=3",
+            *extra]
     ref, run = tmp_path / "ref", tmp_path / "run"
     train(*args, "--out", str(ref))
     train(*args, "--out", str(run), wait_rows=4)  # generation 3 written after the checkpoint of generation 2 (the next: 5)

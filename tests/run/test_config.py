@@ -268,7 +268,8 @@ _ADDED_SINCE = [(("curriculum", "judged_share"), 1.0), (("body", "muscle_tone"),
                 (("body", "muscle_reflex_kp"), 0.0), (("body", "muscle_reflex_kv"), 0.0),
                 (("world", "amphibious", "bank"), 2.0), (("drawn_bodies", "sigma_start"), 0.0),
                 (("drawn_bodies", "widen_share"), 0.5), (("task", "rewards", "upright"), 0.0),
-                (("ppo", "anneal_lr"), False), (("ppo", "genome_film"), False)]
+                (("ppo", "anneal_lr"), False), (("ppo", "genome_film"), False), (("push", "speed"), 0.0),
+                (("push", "interval"), 5.0)]
 
 
 def _reading(cfg: RunConfig) -> str:
@@ -284,6 +285,8 @@ def _reading(cfg: RunConfig) -> str:
             node = node[part]
         if node.get(path[-1]) == neutral:
             del node[path[-1]]
+    if d.get("push") == {}:  # a section added since, every key at its neutral value
+        del d["push"]
     tasks = []
     for i in range(len(cfg.lesson_list())):
         t = cfg.task_config(i)

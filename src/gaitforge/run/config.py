@@ -33,6 +33,7 @@ from ..config import ConfigError, build, need
 from ..errors import SEED_MAX
 from ..evolve.search import SearchConfig
 from ..learn.config import PPOConfig
+from ..sim.push import PushConfig
 from ..task import kinds as task_kinds
 from ..task.base import Task, TaskConfig
 from ..task.curriculum import SEED_LESSONS, WALK_LESSONS, CurriculumConfig, Lesson
@@ -77,6 +78,8 @@ class RunConfig:
     world: WorldSection = field(default_factory=WorldSection)
     #: bodies drawn afresh each generation and trained beside the population (run/body_search.py)
     drawn_bodies: DrawnBodiesConfig = field(default_factory=DrawnBodiesConfig)
+    #: random shoves of the training bodies' torsos (sim/push.py; off by default; eval and play never push)
+    push: PushConfig = field(default_factory=PushConfig)
     #: a genome (its JSON mapping, e.g. ``--set "start_body=$(cat G.json)"``) the search starts around instead of
     #: the plan's default body; with ``search.ga.mutate: false`` every body is it (one body's own policy)
     start_body: dict[str, Any] = field(default_factory=dict)
@@ -179,6 +182,7 @@ class RunConfig:
              f"cannot hold task.kind {self.task.kind!r} (the seed's task measures height from a dry flat floor)")
         self.search.validate("search", self.population)
         self.ppo.validate("ppo", self.round_steps)
+        self.push.validate("push")
         need(not self.ppo.genome_film or self.genome_columns() is not None, "ppo.genome_film", True,
              f"needs a task that observes the genome (task.kind {self.task.kind!r} does not)")
 

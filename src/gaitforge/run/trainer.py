@@ -85,7 +85,8 @@ class Trainer:
         self._warned_unstable = False
         genomes = self._bodies(individuals(self.search, self.plan))
         self.venv = PopulationVecEnv(genomes, cfg.body_config(), cfg.task_config(self.curriculum.lesson),
-                                     nthread=cfg.nthread, seed=cfg.seed, world=cfg.world_model(), arena=cfg.arena())
+                                     nthread=cfg.nthread, seed=cfg.seed, world=cfg.world_model(), arena=cfg.arena(),
+                                     push=cfg.push)
         self.env = make_vec_normalize(self.venv, cfg.ppo, cfg.ppo.gamma)
         self.learner = Learner(self.env, cfg.ppo, cfg.steps_per_individual, cfg.seed, tb_dir=run.path / "tb",
                                total_steps=cfg.total_steps, genome=cfg.genome_columns())

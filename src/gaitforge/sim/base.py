@@ -87,6 +87,11 @@ class Backend(abc.ABC):
     def set_rng_states(self, states: list[dict]) -> None:
         """Restore ``rng_states``."""
 
+    def set_push(self, push) -> None:
+        """Shove the torsos at random while stepping (``sim.push.PushConfig``; training only); None: never."""
+        if push is not None and push.on:
+            raise NotImplementedError(f"{type(self).__name__} cannot push its bodies")
+
     # ------------------------------------------------------------------ episodes
     @abc.abstractmethod
     def reset_env(self, i: int) -> np.ndarray:

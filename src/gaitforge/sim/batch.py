@@ -42,6 +42,7 @@ from ..world.arena import FLOOR, GOAL_BODY, GOAL_DISC, WALL_MARGIN, ArenaConfig,
 from ..world.base import FOOT_TOL, World, foot_clearance
 from ..world.scene import FLAT, build_model
 from .base import Backend, StepResult
+from .push import PushConfig, push
 
 #: A foot sunk deeper than this (m) into the ground at reset lifts the body out (legs that hang straight never
 #: sink: their hinge noise raises the feet; a horizontal foot at the end of a chain of noisy hinges can).
@@ -170,6 +171,7 @@ class GoalReachBatch(Backend):
         self.task = task
         self.nthread = int(nthread)
         self._sim: Batch | None = None
+        self._push: PushConfig | None = None  # random shoves of the torsos (training only): set_push
         self.seed(seed)
         self.set_bodies(genomes)
 
@@ -323,6 +325,9 @@ class GoalReachBatch(Backend):
                              f"{self.arena.half_size:g} m: build the batch with arena=enclosing(the farthest goal)")
         self.task = task
 
+    def set_push(self, push: PushConfig | None) -> None:
+        self._push = push if push is not None and push.on else None
+
     # ------------------------------------------------------------------ episodes
     def reset_env(self, i: int) -> np.ndarray:
         """Start a new episode for env i; returns its observation (obs_size,)."""
@@ -457,6 +462,9 @@ class GoalReachBatch(Backend):
         Envs that end here are not reset: call ``reset_env`` for them.
         """
         n = self.n  # the same control on each of the frame_skip physics steps
+        if self._push is not None:  # before the step's starting state is kept (the unstable check's fallback)
+            push(self.state[:, self._iv:self._iv + 2], self.steps, self._push.every(self.control_dt),
+                 self._push.speed, self._rng)
         if self._reflex_arrays is not None:  # a muscle body's reflex drives its pairs
             a = self._action
             _prepare_reflex_step(np.asarray(action).reshape(n, self.nu), a, self._ctrl, self.state, self._before,

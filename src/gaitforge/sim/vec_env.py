@@ -85,11 +85,12 @@ class PopulationVecEnv(VecEnv):
     """P bodies, one SB3 env each, stepped as one batch over ``nthread`` physics threads."""
 
     def __init__(self, genomes: list[Genome], body: BodyConfig = BodyConfig(), task: TaskConfig | None = None,
-                 nthread: int = 2, seed: int | None = None, world=None, arena=None):
+                 nthread: int = 2, seed: int | None = None, world=None, arena=None, push=None):
         # Never drawn (training only), so its models skip the arena's textures: bodies build 2-3x faster.
         # arena: one that every lesson's goals fit in (None: the first task's, ``sim.batch.GoalReachBatch``).
         self.backend = make_backend(genomes, body, task, nthread=nthread, seed=seed, textures=False, world=world,
                                     arena=arena)
+        self.backend.set_push(push)  # random shoves of the torsos (sim.push.PushConfig; None: none)
         self.render_mode = None
         obs_space = gym.spaces.Box(-np.inf, np.inf, (self.backend.obs_size,), np.float32)
         act_space = gym.spaces.Box(-1.0, 1.0, (self.backend.nu,), np.float32)
