@@ -73,7 +73,7 @@ def test_toy_plan_builds_three_parts_with_its_sizes_and_stands_on_its_feet(plugi
                                                             abs=1e-9)
             np.testing.assert_array_equal(obs[walk.observation_structure(plan)["foot_contact"]], [1.0, 1.0])
         r = sim.step(np.zeros((2, 6)))
-        assert r.obs.shape == (2, 39) and set(r.terms) == set(walk.REWARD_TERMS)
+        assert r.obs.shape == (2, 39) and set(r.terms) == set(walk.reward_terms())
     finally:
         sim.close()
 
@@ -120,7 +120,7 @@ def test_toy_term_is_a_weighted_named_term_of_the_step(toy_term):
         for _ in range(5):
             _, reward, _, _, info = env.step(np.zeros(33))
             terms = info["reward_terms"]
-            assert list(terms) == list(walk.REWARD_TERMS) + [toy_term]
+            assert list(terms) == list(walk.REWARD_TERMS) + ["ang_vel_xy", "lin_vel_z", toy_term]
             z = float(env.data.qpos[2])
             assert terms[toy_term] == 2.0 * z and z > 0.5  # the torso's height, weighted, positive
             assert reward == pytest.approx(sum(terms.values()), abs=1e-12)

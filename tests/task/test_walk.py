@@ -73,7 +73,7 @@ def test_reward_is_the_sum_of_its_weighted_terms_and_the_walk_term_is_crawlers()
         a = rng.uniform(-1, 1, (3, 33))
         r = b.step(a)
         np.testing.assert_allclose(r.reward, sum(r.terms.values()), rtol=1e-12, atol=1e-12)
-        assert set(r.terms) == set(walk.REWARD_TERMS)
+        assert set(r.terms) == set(walk.reward_terms())
         for i in range(3):
             if r.unstable[i]:
                 continue
@@ -332,3 +332,32 @@ def test_the_walk_v1_preset_is_the_first_walking_task_and_default_bounds_the_goa
         d["task"].pop("goal_obs_max")
         d.pop("drawn_bodies")
     assert a == b
+
+
+def test_the_sway_and_bob_terms_cost_the_torso_rates_and_nothing_at_weight_0():
+    """ang_vel_xy = -w (w_x^2 + w_y^2) and lin_vel_z = -w v_z^2 of the torso after each step; at their default
+    weight 0 the reward is the plain task's, bit for bit."""
+    from dataclasses import replace
+
+    rng = np.random.default_rng(3)
+    actions = rng.uniform(-1, 1, (40, 3, 33))
+    weighted = replace(LESSON0, rewards=LESSON0.rewards + (("ang_vel_xy", 0.5), ("lin_vel_z", 2.0)))
+    plain, costed = _batch([Genome.default()] * 3), _batch([Genome.default()] * 3, task=weighted)
+    for b in (plain, costed):
+        for i in range(3):
+            b.reset_env(i)
+    swayed = 0
+    for a in actions:
+        p, c = plain.step(a), costed.step(a)
+        np.testing.assert_array_equal(c.obs, p.obs)  # the same physics: only the reward differs
+        assert (p.terms["ang_vel_xy"] == 0).all() and (p.terms["lin_vel_z"] == 0).all()
+        np.testing.assert_array_equal(p.reward, sum(v for k, v in p.terms.items() if k in walk.REWARD_TERMS))
+        w = costed.state[:, costed._iv:costed._iv + 6]
+        ok = ~c.unstable
+        np.testing.assert_allclose(c.terms["ang_vel_xy"][ok], -0.5 * (w[ok, 3] ** 2 + w[ok, 4] ** 2), rtol=1e-12)
+        np.testing.assert_allclose(c.terms["lin_vel_z"][ok], -2.0 * w[ok, 2] ** 2, rtol=1e-12)
+        np.testing.assert_allclose(c.reward - p.reward, c.terms["ang_vel_xy"] + c.terms["lin_vel_z"], atol=1e-12)
+        swayed += int((c.terms["ang_vel_xy"] < -1e-3).sum())
+        if (p.terminated | p.truncated).any():
+            break
+    assert swayed > 10  # random actions rock the torso: the term is not idle

@@ -52,7 +52,13 @@ in ``task.rewards`` (``WEIGHTS`` gives the defaults):
   horizontal part of gravity in the torso frame): 0 standing level, -0.59 at the 50 degrees that end an episode.
   Weight 0 by default; with it a gait keeps a margin from the tilt that counts as a fall.
 
-These seven are computed in the compiled kernel (``step_outcome``), their weights in ``WalkConfig.rewards``.  A term added with
+Two more are plug-in terms of this module (below), weight 0 by default, as MuJoCo Playground's locomotion costs:
+
+- ``ang_vel_xy`` = -(w_x^2 + w_y^2), the torso's roll and pitch rates squared (rad^2/s^2, torso frame): a swaying
+  torso costs, a turning one does not.
+- ``lin_vel_z`` = -v_z^2, the torso's vertical velocity squared (m^2/s^2): bobbing costs.
+
+The seven above are computed in the compiled kernel (``step_outcome``), their weights in ``WalkConfig.rewards``.  A term added with
 ``@reward_term(name, weight)`` is a numpy function of the step (``StepContext`` -> (N,) raw values)
 evaluated after it, with its weight under ``task.rewards.<name>``; its weighted value goes into
 ``info["reward_terms"]`` and the reward, after the seven.
@@ -168,6 +174,18 @@ def reward_terms() -> tuple[str, ...]:
     return REWARD_TERMS + tuple(PLUGIN_TERMS)
 
 
+@reward_term("ang_vel_xy", 0.0)
+def ang_vel_xy(step: StepContext) -> np.ndarray:
+    """-(w_x^2 + w_y^2): the torso's roll and pitch rates (its free joint's angular velocity, torso frame)."""
+    return -(step.qvel[:, 3] ** 2 + step.qvel[:, 4] ** 2)
+
+
+@reward_term("lin_vel_z", 0.0)
+def lin_vel_z(step: StepContext) -> np.ndarray:
+    """-v_z^2: the torso's vertical velocity (world frame)."""
+    return -step.qvel[:, 2] ** 2
+
+
 def plugin_weights(task) -> np.ndarray:
     """The weight of every plug-in term (``PLUGIN_TERMS`` order) under a ``WalkConfig``'s ``rewards``."""
     w = {**WEIGHTS, **dict(task.rewards)}
@@ -179,6 +197,9 @@ def add_plugin_terms(ctx: StepContext, weights: np.ndarray, values: np.ndarray) 
     ones and add it to the reward (column 0); 0 for unstable envs."""
     base = 1 + len(REWARD_TERMS)
     for k, fn in enumerate(PLUGIN_TERMS.values()):
+        if weights[k] == 0.0:  # an unweighted term adds nothing: not evaluated
+            values[:, base + k] = 0.0
+            continue
         v = weights[k] * np.asarray(fn(ctx), dtype=np.float64)
         v = np.where(ctx.unstable, 0.0, v)
         values[:, base + k] = v
