@@ -10,7 +10,7 @@ from gaitforge.body.genome import Genome, is_valid
 from gaitforge.body.plan import get_plan
 from gaitforge.config import ConfigError
 from gaitforge.run.config import resolve
-from gaitforge.run.body_search import DrawnBodiesConfig, draw_bodies
+from gaitforge.run.body_search import DrawnBodiesConfig, draw_bodies, replayed
 from gaitforge.run.store import RunDir
 
 TINY_DRAWN = ["--preset", "tiny", "--set", "drawn_bodies.count=4", "--set", "round_steps=800"]
@@ -74,6 +74,9 @@ def test_sigma_widens_from_sigma_start_over_the_widen_share_and_stays_fixed_with
     (["drawn_bodies.sigma=0"], "drawn_bodies.sigma=0"),
     (["drawn_bodies.count=3"], "must be a multiple of population + drawn_bodies.count (13)"),
     (["task.goal_obs_max=-5"], "task.goal_obs_max=-5"),
+    (["drawn_bodies.count=2", "drawn_bodies.replay=-1", "round_steps=12000"], "drawn_bodies.replay=-1"),
+    (["drawn_bodies.count=2", "drawn_bodies.replay=2", "round_steps=12000"], r"drawn_bodies.replay=2: must be a whole"),
+    (["drawn_bodies.replay=true"], "drawn_bodies.replay=True"),
 ])
 def test_bad_drawn_bodies_and_goal_bound_settings_are_named(sets, needle):
     with pytest.raises(ConfigError, match=needle.replace("(", r"\(").replace(")", r"\)").replace("+", r"\+")):
@@ -106,15 +109,17 @@ def test_the_generalist_preset_starts_with_less_action_noise_and_a_slower_gait_a
     assert (new["ppo"]["log_std_init"], new["task"]["target_speed"]) == (-1.6, 0.7)
 
 
+@pytest.mark.parametrize("replay", [0, 1])
 @pytest.mark.slow
-def test_a_generalist_run_killed_between_checkpoints_resumes_bit_for_bit(tmp_path, run_cli):
-    out = tmp_path / "run"
-    kill_at_rows(start_gaitforge("train", *TINY_DRAWN, "--steps", "4000", "--set", "checkpoint_every=2", "--out", out,
+def test_a_generalist_run_killed_between_checkpoints_resumes_bit_for_bit(tmp_path, run_cli, replay):
+    """Also with a replayed body a generation: the replays are in the checkpoint."""
+    out, args = tmp_path / "run", [*TINY_DRAWN, "--set", f"drawn_bodies.replay={replay}"]
+    kill_at_rows(start_gaitforge("train", *args, "--steps", "4000", "--set", "checkpoint_every=2", "--out", out,
                                  "--no-progress"), out / "metrics.csv", 3, timeout=180)
     assert RunDir.open(out).latest_checkpoint()[0] in (1, 3)
     run_cli("train", "--resume", out, "--no-progress", check=True)
     ref = tmp_path / "ref"
-    run_cli("train", *TINY_DRAWN, "--steps", "4000", "--set", "checkpoint_every=2", "--out", ref, "--no-progress",
+    run_cli("train", *args, "--steps", "4000", "--set", "checkpoint_every=2", "--out", ref, "--no-progress",
             check=True)
     for name in ("population.jsonl", "drawn.jsonl"):
         assert (ref / name).read_text() == (out / name).read_text()
@@ -136,3 +141,30 @@ def test_the_lessons_pass_mark_counts_the_drawn_bodies_only_when_asked(tmp_path,
     pop, drawn = _jsonl(out / "population.jsonl"), _jsonl(out / "drawn.jsonl")
     expected = sum(r["episodes"] for r in pop) + (sum(r["episodes"] for r in drawn) if counted else 0)
     assert len(window) == expected and sum(r["episodes"] for r in drawn) > 0
+
+
+def test_replays_are_the_worst_fresh_draws_fewest_arrivals_then_lowest_return():
+    from types import SimpleNamespace as E
+
+    fresh = [Genome.default()] + draw_bodies(DrawnBodiesConfig(count=4), get_plan("quadruped"), [], 0, 0)
+    episodes = [[E(reached=True, ret=5.0)], [E(reached=False, ret=3.0), E(reached=True, ret=9.0)],
+                [E(reached=False, ret=-2.0)], [], [E(reached=False, ret=1.0)]]
+    pick = lambda n: replayed(DrawnBodiesConfig(count=10, replay=n), fresh, episodes)  # noqa: E731
+    assert pick(0) == [] and pick(1) == [fresh[3]]  # no episode completed: none arrived, the lowest return
+    assert pick(3) == [fresh[3], fresh[2], fresh[4]] and pick(4)[3] is fresh[1]  # then 1 of 2 arrived, then all
+
+
+@pytest.mark.slow
+def test_a_replayed_body_is_last_generations_worst_fresh_draw_once(tmp_path, run_cli):
+    out = tmp_path / "run"
+    run_cli("train", *TINY_DRAWN, "--set", "drawn_bodies.replay=1", "--out", out, "--no-progress", check=True)
+    drawn = _jsonl(out / "drawn.jsonl")
+    gens = [[r for r in drawn if r["generation"] == g] for g in range(3)]
+    assert [len(g) for g in gens] == [4, 4, 4]
+    for g in (1, 2):
+        fresh = gens[g - 1][1:] if g > 1 else gens[0]  # a replay is not replayed again
+        worst = min(fresh, key=lambda r: (r["reached_goal"] / max(r["episodes"], 1), r["mean_return"]))
+        assert gens[g][0]["genome"] == worst["genome"]
+        assert all(r["genome"] != x["genome"] for r in gens[g][1:] for x in gens[g - 1])  # the others: fresh draws
+    assert draw_bodies(DrawnBodiesConfig(count=4), get_plan("quadruped"), [], 0, 1)[0] == \
+        Genome.from_dict(gens[1][1]["genome"])  # the fresh draws are the generation's own, less the last

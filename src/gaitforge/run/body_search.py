@@ -238,6 +238,9 @@ class DrawnBodiesConfig:
     #: the lessons' pass mark counts the drawn bodies' episodes too; off: the population's alone (drawn bodies
     #: learn under exploration noise that topples them long after the policy walks them deterministically)
     curriculum: bool = False
+    #: the round's fresh drawn bodies that walked worst (fewest arrivals, then the lowest mean return) drawn again in
+    #: the next generation, in place of as many fresh draws, once each (PLR's replay of hard levels); 0: all fresh
+    replay: int = 0
 
     def validate(self, key: str) -> None:
         from ..config import need
@@ -253,6 +256,9 @@ class DrawnBodiesConfig:
         need(isinstance(self.widen_share, (int, float)) and 0 < self.widen_share <= 1, f"{key}.widen_share",
              self.widen_share, "must be in (0, 1]")
         need(isinstance(self.curriculum, bool), f"{key}.curriculum", self.curriculum, "must be true or false")
+        need(isinstance(self.replay, int) and not isinstance(self.replay, bool)
+             and 0 <= self.replay <= self.count // 2, f"{key}.replay", self.replay,
+             f"must be a whole number in [0, count / 2] ({self.count // 2}: as many fresh bodies as replayed)")
 
     def sigma_at(self, generation: int, generations: int) -> float:
         """The log-normal step of generation ``generation`` of a run of ``generations``."""
@@ -260,6 +266,19 @@ class DrawnBodiesConfig:
             return float(self.sigma)
         t = min(1.0, generation / max(1.0, self.widen_share * generations))
         return float(self.sigma_start + t * (self.sigma - self.sigma_start))
+
+
+def replayed(cfg: DrawnBodiesConfig, fresh: list[Genome], episodes: list[list]) -> list[Genome]:
+    """The ``cfg.replay`` bodies of ``fresh`` (a round's freshly drawn bodies, with each one's completed episodes:
+    objects with ``reached`` and ``ret``) that walked worst: the fewest arrivals per episode (none completed counts
+    as none arrived), then the lowest mean return, then the first drawn."""
+    def key(k: int) -> tuple[float, float, int]:
+        eps = episodes[k]
+        if not eps:
+            return 0.0, -math.inf, k
+        return sum(e.reached for e in eps) / len(eps), float(np.mean([e.ret for e in eps])), k
+
+    return [fresh[k] for k in sorted(range(len(fresh)), key=key)[:cfg.replay]]
 
 
 def draw_bodies(cfg: DrawnBodiesConfig, plan: BodyPlan, population: list[Genome], seed: int,

@@ -29,6 +29,7 @@ from typing import Any
 import numpy as np
 import torch
 
+from ..body.genome import Genome
 from ..evolve import search
 from ..learn.normalise import make_vec_normalize
 from ..learn.ppo import Learner
@@ -37,7 +38,8 @@ from ..sim.vec_env import EpisodeRecord, PopulationVecEnv, RoundStats
 from ..task.curriculum import Curriculum
 from ..world.scene import export_mjcf
 from .config import RunConfig
-from .body_search import Individual, draw_bodies, individuals, restore_search, start_genome, start_search
+from .body_search import (Individual, draw_bodies, individuals, replayed, restore_search, start_genome,
+                          start_search)
 from .store import RunDir, RunDirError, atomic_write
 
 STATE_VERSION = 1
@@ -83,6 +85,7 @@ class Trainer:
         self.wall_time = 0.0
         self._best_exported = None  # the genome whose MJCF best/body.xml holds
         self._warned_unstable = False
+        self._replay: list = []  # last round's worst fresh drawn bodies, drawn again this round (drawn_bodies.replay)
         genomes = self._bodies(individuals(self.search, self.plan))
         self.venv = PopulationVecEnv(genomes, cfg.body_config(), cfg.task_config(self.curriculum.lesson),
                                      nthread=cfg.nthread, seed=cfg.seed, world=cfg.world_model(), arena=cfg.arena(),
@@ -123,6 +126,7 @@ class Trainer:
         np.random.set_state(st["random"]["numpy"])
         torch.set_rng_state(st["random"]["torch"])
         self.venv.set_rng_states(st["random"]["envs"])
+        self._replay = [Genome.from_dict(d) for d in st.get("replay", [])]  # none saved before replays
         self.run.truncate_to(gen)
         self.lessons = self.run.lessons()
         return gen
@@ -138,6 +142,7 @@ class Trainer:
             "random": {"python": random.getstate(), "numpy": np.random.get_state(),
                        "torch": torch.get_rng_state(),
                        "envs": self.venv.rng_states()},
+            "replay": [g.to_dict() for g in self._replay],
         }
         tmp = d / "state.pkl.tmp"
         with open(tmp, "wb") as f:
@@ -204,8 +209,9 @@ class Trainer:
     def _bodies(self, pop: list[Individual]) -> list:
         """The genomes of a generation's round: the population's, then the generation's drawn bodies."""
         genomes = [i.genome for i in pop]
-        return genomes + draw_bodies(self.cfg.drawn_bodies, self.plan, genomes, self.cfg.seed, self.search.generation,
-                                     self.cfg.generations)
+        fresh = draw_bodies(self.cfg.drawn_bodies, self.plan, genomes, self.cfg.seed, self.search.generation,
+                            self.cfg.generations)
+        return genomes + self._replay + fresh[:len(fresh) - len(self._replay)]
 
     def _play_round(self, pop: list[Individual]) -> RoundStats:
         """The round's bodies in the sim at the current lesson; PPO collects a round and updates once."""
@@ -232,6 +238,9 @@ class Trainer:
         be = self.venv.backend
         speed = stats.speed(be.control_dt, be.task.max_episode_steps,
                             np.array([be.goal_progress(i) for i in range(len(stats.completed))]))[:len(pop)]
+        if self.cfg.drawn_bodies.replay:  # the next round's replays: this round's worst fresh draws
+            first = len(pop) + len(self._replay)
+            self._replay = replayed(self.cfg.drawn_bodies, self.venv.backend.genomes[first:], stats.completed[first:])
         self.search.tell(fitness, speed=speed)
         self.steps += self.cfg.round_steps
         return RoundResult(gen, pop, stats, episodes, fitness, lesson, advanced, exam=exam)

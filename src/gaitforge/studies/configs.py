@@ -29,13 +29,15 @@ def config_settings(cfg: dict[str, Any]) -> dict[str, Any]:
 
 
 def bodies_of(cfg: dict[str, Any]) -> str:
-    """The bodies a saved config trains on each generation: '10 bred', or '10 bred + 2 drawn (random, σ 0.2)'."""
+    """The bodies a saved config trains on each generation: '10 bred', '10 bred + 2 drawn (random, σ 0.2)', or with
+    replays '10 bred + 10 drawn (random, σ 0.35; the 3 worst drawn again)'."""
     d = cfg.get("drawn_bodies") or {}
     if not d.get("count"):
         return f"{cfg['population']} bred"
     sigma = (f"σ {d['sigma_start']:g} → {d['sigma']:g} over the first {100 * d['widen_share']:g} % of the run"
              if d.get("sigma_start") else f"σ {d.get('sigma'):g}")
-    return f"{cfg['population']} bred + {d['count']} drawn ({d.get('distribution')}, {sigma})"
+    replay = f"; the {d['replay']} worst drawn again" if d.get("replay") else ""
+    return f"{cfg['population']} bred + {d['count']} drawn ({d.get('distribution')}, {sigma}{replay})"
 
 
 def _flatten(d: dict[str, Any], prefix: str = "") -> dict[str, Any]:
