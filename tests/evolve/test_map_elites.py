@@ -237,6 +237,8 @@ def test_descriptors_of_the_default_quadruped():
     assert body_search.front_back_cross_section(QUAD, x) == 0.0
     # the torso axis 0.95 m up; nose to tail 2.4 m (docs/SYSTEM.md)
     assert body_search.height_length(QUAD, x) == pytest.approx(math.log2(0.95 / 2.4), abs=0.02)
+    # the centre of mass below the torso's axis: the legs hang under it
+    assert body_search.com_height(QUAD, x) == pytest.approx(math.log2(0.774), abs=0.01)
 
 
 def test_descriptors_follow_the_genes():
@@ -246,6 +248,10 @@ def test_descriptors_follow_the_genes():
     longer[s["front_upper_leg"], 1] = longer[s["back_upper_leg"], 1] = 1.5
     assert body_search.leg_torso_length(QUAD, longer) > body_search.leg_torso_length(QUAD, x)
     assert body_search.mass(QUAD, longer) > body_search.mass(QUAD, x)
+    assert body_search.com_height(QUAD, longer) > body_search.com_height(QUAD, x)  # longer legs stand taller
+    heavy_head = x.copy()
+    heavy_head[s["head"], 0] = 2.0  # a longer head, ahead of and above the torso
+    assert body_search.com_height(QUAD, heavy_head) > body_search.com_height(QUAD, x)
     thick = x.copy()
     thick[s["front_upper_leg"], [0, 2]] = thick[s["front_lower_leg"], [0, 2]] = 1.4
     assert body_search.front_back_cross_section(QUAD, thick) == pytest.approx(math.log2(1.4 ** 2), abs=1e-9)

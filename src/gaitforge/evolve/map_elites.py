@@ -51,6 +51,7 @@ DESCRIPTORS: dict[str, str] = {
     "front_back_cross_section": "log2 of the front legs' mean cross-section area over the back legs' (0 when "
                                 "front and back are the same legs)",
     "height_length": "log2 of the torso's standing height over the body's length nose to tail, at rest",
+    "com_height": "log2 of the height (m) of the body's centre of mass at rest, standing on the floor",
 }
 EMITTERS = ("iso_line", "gaussian")
 OBJECTIVES = ("fitness", "speed")

@@ -17,6 +17,9 @@ on its rest pose (``BodyPlan.placement``; parts a genome folds away do not count
 - ``front_back_cross_section``: log2(front legs' mean cross-section area / back legs'), the legs whose top is
   furthest forward and furthest back (area pi r r_far per part: its peak torque); 0 when those are the same legs.
 - ``height_length``: log2(the root's height at rest / the body's length along x, nose to tail).
+- ``com_height``: log2(the height in m of the creature's centre of mass at rest, standing on the floor), from the
+  built MjModel.  Default quadruped: log2(0.774) = -0.37.  Of these five it predicts best which random bodies the
+  generalist walks (tall ones roll over; docs/GENERALISATION.md).
 
 A descriptor's default range (``Descriptor.span``) is its span over 256 genomes drawn log-uniformly within the
 plan's scale bounds and repaired, and the default body, padded by 5 % of the span on each side (computed once
@@ -104,15 +107,30 @@ def leg_torso_length(plan: BodyPlan, scales: np.ndarray) -> float:
     return math.log2(float(np.mean([sum(_length(pl, q) for q in leg) for leg in legs])) / _length(pl, plan.root))
 
 
-def mass(plan: BodyPlan, scales: np.ndarray) -> float:
+def _built(plan: BodyPlan, scales: np.ndarray):
+    """(the MjModel of these scales at the plan's density, its root body's id)."""
     import mujoco
 
     from ..body.builder import BodyConfig
     from ..world.scene import build_model
 
     m = build_model(Genome(scales, plan), BodyConfig(density=plan.density, tapered=plan.tapered), textures=False)
-    root = mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, plan.root)
+    return m, mujoco.mj_name2id(m, mujoco.mjtObj.mjOBJ_BODY, plan.root)
+
+
+def mass(plan: BodyPlan, scales: np.ndarray) -> float:
+    m, root = _built(plan, scales)
     return math.log10(float(m.body_mass[m.body_rootid == m.body_rootid[root]].sum()))
+
+
+def com_height(plan: BodyPlan, scales: np.ndarray) -> float:
+    import mujoco
+
+    m, root = _built(plan, scales)
+    d = mujoco.MjData(m)
+    mujoco.mj_kinematics(m, d)
+    mujoco.mj_comPos(m, d)
+    return math.log2(float(d.subtree_com[root][2]))
 
 
 def front_back_cross_section(plan: BodyPlan, scales: np.ndarray) -> float:
@@ -142,6 +160,7 @@ DESCRIPTORS = {
     "mass": (mass, "log10 mass (kg)"),
     "front_back_cross_section": (front_back_cross_section, "log2 front / back leg cross-section"),
     "height_length": (height_length, "log2 standing height / body length"),
+    "com_height": (com_height, "log2 centre of mass height (m)"),
 }
 _SPANS: dict[tuple[str, bool, str], tuple[float, float]] = {}
 SPAN_SAMPLES = 256
