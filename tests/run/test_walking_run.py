@@ -123,7 +123,8 @@ def test_lessons_json_and_config_record_the_walking_defaults(tiny_run):
     cfg = RunDir.open(out).config()
     assert cfg["task"]["kind"] == "walk" and cfg["body"]["actuation"] == "pd_target"
     assert cfg["curriculum"]["metric"] == "arrivals" and cfg["fitness"] == "mean_return"
-    assert set(cfg["task"]["rewards"]) == {"walk", "arrival", "action", "fall", "healthy", "retreat", "upright"}
+    assert set(cfg["task"]["rewards"]) == {"walk", "arrival", "action", "fall", "healthy", "retreat", "upright",
+                                           "ang_vel_xy", "lin_vel_z"}
     assert cfg["curriculum"]["exam_episodes"] == 20
     assert RunDir.open(out).lessons()[0]["lesson"] == 0
 
