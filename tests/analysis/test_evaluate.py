@@ -95,7 +95,8 @@ def test_gym_make_takes_a_run_a_genome_and_a_lesson_and_sb3_loads_the_policy(wal
     action, _ = model.predict(obs, deterministic=True)
     assert action.shape == (1, 33)
     obs, reward, done, info = venv.step(action)
-    assert set(info[0]["reward_terms"]) == {"walk", "arrival", "action", "fall", "healthy", "retreat", "upright"}
+    assert set(info[0]["reward_terms"]) == {"walk", "arrival", "action", "fall", "healthy", "retreat", "upright",
+                                            "ang_vel_xy", "lin_vel_z"}
     # the same body from its file, a dict and a lesson of the default preset
     g = walk_run / "best" / "genome.json"
     for spec in (str(g), json.loads(g.read_text())):
