@@ -494,10 +494,8 @@ class GoalReachBatch(Backend):
         self._task_kind.outcome(env, self._params, StepOut(obs, values, flags[:, :4]))
         if self._scan_at is not None:
             self._scan(slice(None), obs)
-        if self._plugin_weights.any():
+        if self._plugin_weights.size:
             self._task_kind.add_plugin_terms(env, flags, self.control_dt, self._plugin_weights, values)
-        elif self._plugin_weights.size:  # every plug-in term unweighted: each adds 0
-            values[:, values.shape[1] - self._plugin_weights.size:] = 0.0
         return StepResult(obs, values, flags, self.reward_terms)
 
     # ------------------------------------------------------------------ views

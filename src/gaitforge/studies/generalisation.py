@@ -70,18 +70,18 @@ def _training_changes(cfg: dict[str, Any]) -> str:
     """'; genome FiLM; learning rate annealed to 0; discount 0.97; control step 0.06 s; pushes up to 0.5 m/s every
     5 s; lesson clocks 28-28-40-40-40 s' for a genome-conditioned policy, an annealed learning rate, a discount, a
     control step, pushes and lesson time limits other than the defaults; '' for none."""
-    def clocks(c: dict[str, Any]) -> list[float]:  # each lesson's episode limit in s, as training applied it
-        rc = RunConfig.from_dict(c)
-        dt = rc.task.frame_skip * rc.arena().timestep
-        return [rc.episode_steps(i) * dt for i in range(len(rc.lesson_list()))]
+    def step(c: RunConfig) -> float:  # s per control step
+        return c.task.frame_skip * c.arena().timestep
 
-    ours, default = clocks(cfg), clocks(RunConfig().to_dict())
+    def clocks(c: RunConfig) -> list[float]:  # each lesson's episode limit in s, as training applied it
+        return [c.episode_steps(i) * step(c) for i in range(len(c.lesson_list()))]
+
     rc, base = RunConfig.from_dict(cfg), RunConfig()
-    step = rc.task.frame_skip * rc.arena().timestep
+    ours, default = clocks(rc), clocks(base)
     return (("; genome FiLM" if cfg["ppo"].get("genome_film") else "")
             + ("; learning rate annealed to 0" if cfg["ppo"].get("anneal_lr") else "")
             + (f"; discount {rc.ppo.gamma:g}" if rc.ppo.gamma != base.ppo.gamma else "")
-            + (f"; control step {step:g} s" if rc.task.frame_skip != base.task.frame_skip else "")
+            + (f"; control step {step(rc):g} s" if rc.task.frame_skip != base.task.frame_skip else "")
             + (f"; pushes up to {rc.push.speed:g} m/s every {rc.push.interval:g} s" if rc.push.on else "")
             + (f"; lesson clocks {'-'.join(f'{t:g}' for t in ours)} s" if ours != default else ""))
 
