@@ -12,12 +12,13 @@ from gaitforge.task.seed_goal import SeedGoalConfig
 
 @pytest.fixture
 def make_learner():
-    """``make_learner(n_steps=40, total_steps=None, **ppo) -> (Learner, its PopulationVecEnv)``; closed at the test's
-    end."""
+    """``make_learner(n_steps=40, total_steps=None, n_bodies=3, **ppo) -> (Learner, its PopulationVecEnv)``; closed
+    at the test's end."""
     envs = []
 
-    def make(n_steps=40, total_steps=None, **ppo):
-        venv = PopulationVecEnv([Genome.default()] * 3, task=SeedGoalConfig(max_episode_steps=30), nthread=0, seed=0)
+    def make(n_steps=40, total_steps=None, n_bodies=3, **ppo):
+        venv = PopulationVecEnv([Genome.default()] * n_bodies, task=SeedGoalConfig(max_episode_steps=30), nthread=0,
+                                seed=0)
         envs.append(venv)
         cfg = PPOConfig(minibatches=2, n_epochs=2, **ppo)
         return Learner(make_vec_normalize(venv, cfg, 0.99), cfg, n_steps, seed=0, total_steps=total_steps), venv

@@ -85,3 +85,20 @@ def test_the_next_rollout_starts_where_this_one_ended(make_learner):
     assert np.array_equal(lr.model.rollout_buffer.observations[0], obs)
     assert not np.array_equal(lr.model.rollout_buffer.observations[0], first[0])
     assert lr.num_timesteps == 2 * 10 * 3
+
+
+def test_the_rollout_does_not_depend_on_how_many_threads_numpys_blas_may_use(make_learner):
+    """24 bodies and 256-wide layers, where a product on several BLAS threads can sum in another order: the
+    rollout pins BLAS to one thread, so the buffer is the same whatever the process allows."""
+    from threadpoolctl import threadpool_limits
+
+    bufs = []
+    for threads in (1, 4):
+        lr, _ = make_learner(n_steps=20, n_bodies=24, net_arch=[256, 256])
+        lr.restart_episodes(lr.env.reset())
+        np.random.seed(3)
+        with threadpool_limits(threads, user_api="blas"):
+            collect(lr.model, lr.env)
+        bufs.append(lr.model.rollout_buffer)
+    for name in ("observations", "actions", "values", "log_probs", "advantages"):
+        assert np.array_equal(getattr(bufs[0], name), getattr(bufs[1], name)), name

@@ -14,6 +14,7 @@ from __future__ import annotations
 import numpy as np
 from numba import njit
 from stable_baselines3 import PPO
+from threadpoolctl import threadpool_limits
 
 from . import sb3_adapter
 from .normalise import FastVecNormalize
@@ -22,7 +23,15 @@ from .policy import NumpyPolicy
 
 def collect(model: PPO, env: FastVecNormalize) -> None:
     """Fill ``model``'s rollout buffer with ``model.n_steps`` steps of each env of ``env``, from where the last
-    rollout (or ``sb3_adapter.set_rollout_start``) left them, and leave where this one ends."""
+    rollout (or ``sb3_adapter.set_rollout_start``) left them, and leave where this one ends.
+
+    numpy's BLAS runs on one thread here, whatever the machine: on more threads some products of a wide layer sum
+    in another order (so the run would depend on the core count), and beside another run they crawl."""
+    with threadpool_limits(1, user_api="blas"):
+        _collect(model, env)
+
+
+def _collect(model: PPO, env: FastVecNormalize) -> None:
     model.policy.set_training_mode(False)
     buf = sb3_adapter.empty_rollout(model)
     net = NumpyPolicy(model.policy)
