@@ -270,7 +270,8 @@ _ADDED_SINCE = [(("curriculum", "judged_share"), 1.0), (("body", "muscle_tone"),
                 (("drawn_bodies", "widen_share"), 0.5), (("task", "rewards", "upright"), 0.0),
                 (("ppo", "anneal_lr"), False), (("ppo", "genome_film"), False), (("push", "speed"), 0.0),
                 (("push", "interval"), 5.0), (("task", "rewards", "ang_vel_xy"), 0.0),
-                (("task", "rewards", "lin_vel_z"), 0.0), (("drawn_bodies", "replay"), 0)]
+                (("task", "rewards", "lin_vel_z"), 0.0), (("drawn_bodies", "replay"), 0),
+                (("task", "history"), 0)]
 
 
 def _reading(cfg: RunConfig) -> str:

@@ -256,3 +256,50 @@ def test_set_goal_moves_the_goal_mid_episode_and_restarts_the_step_count():
     assert int(sim.steps[0]) == 0 and sim.goal_distance(0) == pytest.approx(np.hypot(-4 - st[1], 3 - st[2]))
     np.testing.assert_array_equal(sim.state[0], st)
     np.testing.assert_allclose(obs, sim.observe()[0])
+
+
+def _walk_batches(history: int):
+    from gaitforge.run.config import RunConfig
+    cfgs = [RunConfig.from_dict({"task": {"kind": "walk", "history": h}}) for h in (0, history)]
+    return [GoalReachBatch(GENOMES[:3], c.body_config(), c.task_config(0), seed=3) for c in cfgs]
+
+
+def test_the_history_repeats_the_body_columns_of_the_previous_steps_and_changes_nothing_else():
+    """task.history 3: the plain observation, then each of the 3 previous steps' body columns (the latest first,
+    the reset's own at an episode's start); the physics and the plain columns are bit for bit the plain batch's."""
+    from gaitforge.task.walk import history_columns, observation_size
+    plain, hist = _walk_batches(3)
+    base, cols = observation_size(QUADRUPED), history_columns(QUADRUPED)
+    assert len(cols) == 113 and hist.obs_size == base + 3 * 113 and plain.obs_size == base
+    assert not set(cols.tolist()) & {10, 11, 12} and max(cols) < 116  # neither the goal nor the genome
+    frames = [np.stack([plain.reset_env(i) for i in range(plain.n)])]
+    first = np.stack([hist.reset_env(i) for i in range(hist.n)])
+    np.testing.assert_array_equal(first[:, :base], frames[0])
+    for k in range(3):
+        np.testing.assert_array_equal(first[:, base + 113 * k:base + 113 * (k + 1)], frames[0][:, cols])
+    rng = np.random.default_rng(0)
+    for t in range(12):
+        a = rng.uniform(-1, 1, (plain.n, plain.nu))
+        p, h = plain.step(a), hist.step(a)
+        np.testing.assert_array_equal(h.obs[:, :base], p.obs)
+        np.testing.assert_array_equal(h.values, p.values)
+        for k in range(3):  # k + 1 steps back, no further than the reset
+            np.testing.assert_array_equal(h.obs[:, base + 113 * k:base + 113 * (k + 1)],
+                                          frames[max(0, len(frames) - 1 - k)][:, cols])
+        frames.append(p.obs)
+        np.testing.assert_array_equal(hist.observe(), h.obs)  # observing again does not move the history
+    again = hist.reset_env(1)  # a new episode forgets the old one
+    for k in range(3):
+        np.testing.assert_array_equal(again[base + 113 * k:base + 113 * (k + 1)], again[cols])
+    assert not np.array_equal(again[base:base + 113], h.obs[1, base:base + 113])
+
+
+def test_a_reshaped_body_keeps_its_history():
+    _, hist = _walk_batches(2)
+    for i in range(hist.n):
+        hist.reset_env(i)
+    for _ in range(5):
+        before = hist.step(np.full((hist.n, hist.nu), 0.3)).obs
+    hist.reshape([sample_mutated_default(np.random.default_rng(s + 10)) for s in range(hist.n)])
+    at = hist.obs_size - 2 * 113
+    np.testing.assert_array_equal(hist.observe()[:, at:], before[:, at:])

@@ -65,3 +65,12 @@ def test_the_seed_task_holds_only_a_dry_flat_world():
     for kind in ("flat", "rough", "water"):
         world = make_world(WorldSection(kind=kind))
         assert seed.allows(world) == (kind == "flat") and walk.allows(world)
+
+
+def test_the_history_is_the_walking_tasks_and_whole_steps_only():
+    assert WalkConfig(history=4).history == 4
+    for bad in (-1, 9, 1.5, True):
+        with pytest.raises(ConfigError, match="task.history"):
+            WalkConfig(history=bad)
+    with pytest.raises(ConfigError, match="task.history=2: needs a task that observes its body's past steps"):
+        kinds.validate_section(kinds.section_class()(kind="seed", history=2))

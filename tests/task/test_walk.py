@@ -361,3 +361,20 @@ def test_the_sway_and_bob_terms_cost_the_torso_rates_and_nothing_at_weight_0():
         if (p.terminated | p.truncated).any():
             break
     assert swayed > 10  # random actions rock the torso: the term is not idle
+
+
+def test_a_run_with_a_history_resumes_bit_for_bit_and_its_policy_is_judged_and_exported_with_it(tmp_path, run_cli):
+    """task.history 2: a killed run resumes bit for bit; eval and the ONNX export read the longer observation."""
+    import json
+
+    from kill_resume import killed_and_resumed
+
+    from gaitforge.run.store import RunDir
+
+    _, run = killed_and_resumed(tmp_path, "ga", "--set", "task.history=2")
+    assert RunDir(run).config()["task"]["history"] == 2
+    p = run_cli("eval", run, "--episodes", "2", "--json", tmp_path / "e.json", check=True, timeout=300)
+    assert json.loads((tmp_path / "e.json").read_text())["episodes"] == 2, p.stdout
+    run_cli("export", run, "--onnx", tmp_path / "p.onnx", check=True, timeout=300)
+    table = {e["name"]: (e["start"], e["stop"]) for e in json.loads((tmp_path / "p.json").read_text())["observation"]}
+    assert table["history"] == (140, 140 + 2 * 113)

@@ -265,6 +265,9 @@ class GoalReachBatch(Backend):
         self.ground = np.zeros(self.n)  # m, the terrain height under each torso (0 on the flat floor)
         self.last_action = np.zeros((self.n, self.nu))  # walk: the previous control, observed
         self.features = self._task_kind.genome_features(self.genomes)  # (N, k): what the task observes of each body
+        # task.history: each env's frames (the history's columns) of its current step, then of the H steps before
+        self._hist = (np.zeros((self.n, self._history[2] + 1, len(self._history[1])), dtype=np.float32)
+                      if self._history is not None else None)
         sid = [mujoco.mj_name2id(m0, mujoco.mjtObj.mjOBJ_SENSOR, f"{f}_floor") for f in plan.feet]
         self._feet_idx = np.array([m0.sensor_adr[i] for i in sid], dtype=np.int64)
         self._fall_idx = np.array([m0.sensor_adr[mujoco.mj_name2id(m0, mujoco.mjtObj.mjOBJ_SENSOR, f"{p}_floor")]
@@ -301,10 +304,11 @@ class GoalReachBatch(Backend):
         self._task = task
         self._task_kind = kind = task_of(task)
         plan = getattr(self, "plan", None)  # None until set_bodies: it sets the task again
-        self._scan_at = None
+        self._scan_at = self._history = None
         if plan is not None:
             self.obs_size = kind.observation_size(plan, task)
             self._scan_at = kind.scan_at(plan, task)  # the height scan's first column
+            self._history = kind.history(plan, task)  # (first column, a frame's columns, steps back) or None
             # What the kernels take from the task, once per task (the control period needs the model's timestep).
             self._params = kind.params(task, task.frame_skip * self._dt, self.nu)
         self.reward_terms = kind.reward_terms()
@@ -368,6 +372,8 @@ class GoalReachBatch(Backend):
         self.feet[i] = [c <= FOOT_TOL for c in clear]
         self.steps[i] = 0
         self.last_action[i] = 0.0
+        if self._hist is not None:  # a new episode has no past: every step back reads as its first
+            self._hist[i] = self._frame(self.observe(slice(i, i + 1)))[0]
         return self.observe(slice(i, i + 1))[0]
 
     def set_goal(self, i: int, xy: np.ndarray) -> np.ndarray:
@@ -386,7 +392,8 @@ class GoalReachBatch(Backend):
         if len(genomes) != self.n:
             raise ValueError(f"expected {self.n} genomes, got {len(genomes)}")
         keep = {k: getattr(self, k).copy() for k in ("goal", "dist", "start_dist", "feet", "steps", "start_z",
-                                                     "ground", "last_action")}
+                                                     "ground", "last_action")
+                + (("_hist",) if self._hist is not None else ())}
         state, rest_z = self.state.copy(), self._rest[:, self._iq + 2].copy()
         self.set_bodies(genomes)
         for k, v in keep.items():
@@ -436,7 +443,18 @@ class GoalReachBatch(Backend):
         self._task_kind.observe(env, self._params, out)
         if self._scan_at is not None:
             self._scan(envs, out)
+        if self._hist is not None:
+            self._write_history(self._hist[envs], out)
         return out
+
+    def _frame(self, obs: np.ndarray) -> np.ndarray:
+        """The history's columns of observations obs (n, obs_size): (n, frame size)."""
+        return obs[:, self._history[1]]
+
+    def _write_history(self, hist: np.ndarray, obs: np.ndarray) -> None:
+        """The H steps before each env's current one (``hist`` rows, (n, H + 1, frame)) into obs's history."""
+        at = self._history[0]
+        obs[:, at:] = hist[:, 1:].reshape(len(obs), -1)
 
     def _scan(self, envs: slice, obs: np.ndarray) -> None:
         """The height scans of the envs in ``envs`` into obs (n, obs_size), after the kernel's columns."""
@@ -494,6 +512,10 @@ class GoalReachBatch(Backend):
         self._task_kind.outcome(env, self._params, StepOut(obs, values, flags[:, :4]))
         if self._scan_at is not None:
             self._scan(slice(None), obs)
+        if self._hist is not None:  # this step's frame becomes the latest; the oldest drops out
+            self._hist[:, 1:] = self._hist[:, :-1]
+            self._hist[:, 0] = self._frame(obs)
+            self._write_history(self._hist, obs)
         if self._plugin_weights.size:
             self._task_kind.add_plugin_terms(env, flags, self.control_dt, self._plugin_weights, values)
         return StepResult(obs, values, flags, self.reward_terms)

@@ -26,7 +26,8 @@ class GoalReachEnv(gym.Env):
     Observation: the task's (``task.kind``, ``task.kinds``).  'walk': Box(140,) float32 for the quadruped, egocentric,
     laid out in ``gaitforge.task.walk`` (``observation_structure(plan)``): height, body-frame velocities,
     gravity, goal distance and bearing, hinge angles and velocities, the previous action, foot contacts
-    and the body's genome, then with ``task.height_scan`` 12 terrain heights around the torso (152 in all).
+    and the body's genome, then with ``task.height_scan`` 12 terrain heights around the torso (152 in all), then
+    with ``task.history`` H the body's columns of the H previous control steps (113 each).
     'seed': Box(92,) float32 in world frame (``gaitforge.task.seed_goal``).
 
     Action: Box(plan.action_size,) in [-1, 1] (33 for the quadruped): per actuated part (head, neck,

@@ -147,6 +147,11 @@ class Task:
         """The first observation column of a terrain height scan (``walk.scan_heights``), None: no scan."""
         return None
 
+    def history(self, plan, cfg: TaskConfig) -> tuple[int, np.ndarray, int] | None:
+        """The observation's history of earlier control steps: (its first column, the columns of a frame that it
+        repeats, how many steps back); None: no history (the default)."""
+        return None
+
     def plugin_weights(self, cfg: TaskConfig) -> np.ndarray:
         """The weights of the plug-in reward terms evaluated after the kernel (none by default)."""
         return np.zeros(0)

@@ -121,6 +121,8 @@ def validate_section(section: Any, key: str = "task") -> None:
     task = get_task(section.kind)
     need(not section.height_scan or "height_scan" in task.Config.settings(), f"{key}.height_scan",
          section.height_scan, f"needs a task that observes the terrain (task.kind {section.kind!r} has no scan)")
+    need(not section.history or "history" in task.Config.settings(), f"{key}.history", section.history,
+         f"needs a task that observes its body's past steps (task.kind {section.kind!r} has no history)")
     task_config(section)  # its checks, on a lesson's defaults
 
 

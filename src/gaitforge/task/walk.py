@@ -25,6 +25,9 @@ body plan; the indices below are the quadruped's, 140 in all):
 | 140-151 | only with ``task.height_scan``: terrain height at ``SCAN_POINTS``   | m      |
 |         | (heading frame: x forward, y left, about the torso), less that      |        |
 |         | under the torso                                                     |        |
+| then    | only with ``task.history`` H > 0: columns 0-9 and 13-115 (the body  | as     |
+|         | less the goal and the genome) of each of the H previous control     | above  |
+|         | steps, the latest first; at reset every step back is the reset's    |        |
 
 Reward per step = the sum of ``info["reward_terms"]``, each a raw term times its weight
 in ``task.rewards`` (``WEIGHTS`` gives the defaults):
@@ -92,10 +95,19 @@ _J0 = 13
 SCAN_POINTS = np.array([(x, y) for x in (-0.5, 0.0, 0.5, 1.0) for y in (-0.5, 0.0, 0.5)])
 
 
-def observation_structure(plan: BodyPlan, height_scan: bool = False) -> dict[str, slice]:
+def history_columns(plan: BodyPlan) -> np.ndarray:
+    """The columns of the observation that ``task.history`` repeats for earlier steps: the body's own state and
+    the previous action (height to gravity, hinges to foot contacts), not the goal or the genome."""
+    nj, nf = plan.n_joints, len(plan.feet)
+    return np.r_[0:10, _J0:_J0 + 3 * nj + nf].astype(np.int64)
+
+
+def observation_structure(plan: BodyPlan, height_scan: bool = False, history: int = 0) -> dict[str, slice]:
     """name -> slice of the observation of a body of ``plan`` (the Gymnasium ``observation_structure`` idea)."""
     nj, nf = plan.n_joints, len(plan.feet)
     scan = {"height_scan": slice(observation_size(plan), observation_size(plan, True))} if height_scan else {}
+    if history:
+        scan["history"] = slice(observation_size(plan, height_scan), observation_size(plan, height_scan, history))
     return {
         "height": slice(0, 1),
         "velocity": slice(1, 4),
@@ -112,9 +124,11 @@ def observation_structure(plan: BodyPlan, height_scan: bool = False) -> dict[str
     }
 
 
-def observation_size(plan: BodyPlan, height_scan: bool = False) -> int:
-    """Length of the observation of a body of ``plan`` (140 for the quadruped; 152 with the height scan)."""
-    return _J0 + 3 * plan.n_joints + len(plan.feet) + plan.genome_size + (len(SCAN_POINTS) if height_scan else 0)
+def observation_size(plan: BodyPlan, height_scan: bool = False, history: int = 0) -> int:
+    """Length of the observation of a body of ``plan`` (140 for the quadruped; 152 with the height scan; 113 more
+    for each step of ``task.history``)."""
+    return (_J0 + 3 * plan.n_joints + len(plan.feet) + plan.genome_size + (len(SCAN_POINTS) if height_scan else 0)
+            + history * (10 + 3 * plan.n_joints + len(plan.feet)))
 
 
 def scan_heights(world, data, qpos: np.ndarray, ground: np.ndarray, out: np.ndarray) -> None:
@@ -224,9 +238,14 @@ class WalkConfig(TaskConfig):
     #: m, the largest goal distance the observation shows (0: no bound); a farther goal reads as this far
     #: (the last lesson's distance), so a goal 200 m away looks like the goals the policy trained on
     goal_obs_max: float = 25.0
+    #: control steps back that the observation repeats the body's state and action for (``history_columns``, the
+    #: latest first; 0: none), so the policy can tell how this body answers its actions (GenLoco's history)
+    history: int = 0
 
     def check(self, key: str) -> None:
         super().check(key)
+        need(isinstance(self.history, int) and not isinstance(self.history, bool) and 0 <= self.history <= 8,
+             f"{key}.history", self.history, "must be a whole number of control steps in [0, 8]")
         need(self.target_speed > 0 and math.isfinite(self.target_speed), f"{key}.target_speed", self.target_speed,
              "must be > 0")
         need(isinstance(self.goal_obs_max, (int, float)) and not isinstance(self.goal_obs_max, bool)
@@ -415,10 +434,10 @@ class Walk(Task):
         return reward_terms()
 
     def observation_size(self, plan, cfg: WalkConfig) -> int:
-        return observation_size(plan, cfg.height_scan)
+        return observation_size(plan, cfg.height_scan, cfg.history)
 
     def observation_structure(self, plan, cfg: WalkConfig) -> dict[str, slice]:
-        return observation_structure(plan, cfg.height_scan)
+        return observation_structure(plan, cfg.height_scan, cfg.history)
 
     def params(self, cfg: WalkConfig, control_dt: float, nu: int) -> WalkParams:
         return make_params(cfg, control_dt)
@@ -434,6 +453,9 @@ class Walk(Task):
 
     def scan_at(self, plan, cfg: WalkConfig) -> int | None:
         return observation_size(plan) if cfg.height_scan else None
+
+    def history(self, plan, cfg: WalkConfig) -> tuple[int, np.ndarray, int] | None:
+        return (observation_size(plan, cfg.height_scan), history_columns(plan), cfg.history) if cfg.history else None
 
     def plugin_weights(self, cfg: WalkConfig) -> np.ndarray:
         return plugin_weights(cfg)
