@@ -26,9 +26,11 @@ def test_bodies_agree_number_for_number_with_single_body_evals(tiny_run, tmp_pat
     assert doc["n_bodies"] == 3 and [r["name"] for r in doc["bodies"]] == ["b0", "b1", "b2"]
     for row, f in zip(doc["bodies"], sorted(folder.glob("*.json"))):
         one = evaluate(tiny_run, body=str(f), seed=5, episodes=3, goal_distance=4.0)
-        for k in ("arrivals", "falls", "median_time_to_goal_s", "speed_to_goal_mps", "torso_height_rel", "tilt_deg",
-                  "label"):
+        for k in ("arrivals", "falls", "fall_kinds", "median_time_to_goal_s", "speed_to_goal_mps", "torso_height_rel",
+                  "tilt_deg", "label"):
             assert row[k] == one[k], k
+        assert sum(one["fall_kinds"].values()) == round(one["falls"] * 3)  # each fall is of one kind
+    assert doc["fall_kinds"] == {k: sum(r["fall_kinds"][k] for r in doc["bodies"]) for k in doc["fall_kinds"]}
     assert evaluate_bodies(tiny_run, str(folder), seed=5, episodes=3, goal_distance=4.0, progress=False,
                            jobs=2) == doc  # worker processes give the same figures
     arr = np.array([r["arrivals"] for r in doc["bodies"]])

@@ -364,3 +364,32 @@ def test_committed_gait_labels_agree_with_the_classifier():
         max_steps = yaml.safe_load((f.parent / "config.yaml").read_text())["task"]["max_episode_steps"]
         for e in json.loads(f.read_text())["per_episode"]:
             assert gait.classify({**e, "max_steps": max_steps}) == e["label"], (f.parent.name, e["label"])
+
+
+def _fallen(up, z_end=REST_Z, yaw=0.0, outcome="fell"):
+    """A 10-step episode whose last sample has the torso's up axis `up` (world frame), heading yaw."""
+    ups = np.tile([0.0, 0.0, 1.0], (11, 1))
+    ups[-1] = np.asarray(up, float) / np.linalg.norm(up)
+    z = np.full(11, REST_Z)
+    z[-1] = z_end
+    t = _traj(10, up=ups, z=z, yaw=np.full(11, yaw), outcome=outcome)
+    c, s = math.cos(yaw), math.sin(yaw)  # the forward axis, kept at right angles to up
+    f = np.array([c, s, 0.0]) - np.dot([c, s, 0.0], ups[-1]) * ups[-1]
+    t.forward[-1] = f / np.linalg.norm(f)
+    return t
+
+
+@pytest.mark.parametrize("yaw", [0.0, 2.0])
+def test_a_fall_is_named_by_how_the_torso_went_down(yaw):
+    """Past the tilt limit to the side is a roll, to the front or back a pitch; below the height limit while upright
+    it sank; neither, it touched the floor; an episode that did not fall has no kind."""
+    c, s = math.cos(yaw), math.sin(yaw)
+    lean = math.tan(math.radians(60))  # 60 degrees from upright, past the 50 degree limit
+    side, front = np.array([-s, c, 0.0]), np.array([c, s, 0.0])
+    assert gait.fall_kind(_fallen(side * lean + [0, 0, 1], yaw=yaw), 50.0, 0.5) == "roll"
+    assert gait.fall_kind(_fallen(-front * lean + [0, 0, 1], yaw=yaw), 50.0, 0.5) == "pitch"
+    assert gait.fall_kind(_fallen(side * 0.2 + [0, 0, 1], z_end=0.4 * REST_Z, yaw=yaw), 50.0, 0.5) == "sank"
+    assert gait.fall_kind(_fallen(side * 0.2 + [0, 0, 1], z_end=0.9 * REST_Z, yaw=yaw), 50.0, 0.5) == "touch"
+    assert gait.fall_kind(_fallen(side * lean + [0, 0, 1], yaw=yaw), 70.0, 0.5) == "touch"  # within a wider limit
+    assert gait.fall_kind(_fallen(side * lean + [0, 0, 1], yaw=yaw, outcome="time out"), 50.0, 0.5) is None
+    assert gait.FALL_KINDS == ("roll", "pitch", "sank", "touch")

@@ -11,7 +11,8 @@ so the figures agree number for number.  Beside them:
   ``population.jsonl`` and ``drawn.jsonl``), the Euclidean norm of the difference of the natural logs of the
   scales; None where the run keeps no population
 - ``walked``: the share of bodies with arrivals >= ``WALKED`` (the top-level key of the JSON)
-- the medians of arrivals and falls over the bodies
+- the medians of arrivals and falls over the bodies, and ``fall_kinds``: how the falls of all bodies fell
+  (``gait.fall_kind``), each body's own in its row
 
 The zero-shot curve (``plot_zero_shot``) draws each body's arrivals against its ``train_distance``.
 """
@@ -120,7 +121,8 @@ def genome_blind(run, policy):
     return blind, f"{which}, genome observed as the trained bodies' mean"
 
 
-_ROW_KEYS = ("arrivals", "falls", "median_time_to_goal_s", "speed_to_goal_mps", "torso_height_rel", "tilt_deg", "label")
+_ROW_KEYS = ("arrivals", "falls", "fall_kinds", "median_time_to_goal_s", "speed_to_goal_mps", "torso_height_rel",
+             "tilt_deg", "label")
 
 
 def _figures(doc: dict[str, Any]) -> dict[str, Any]:
@@ -149,6 +151,7 @@ def evaluate_bodies(run, spec: str, *, seed: int = 0, goal_distance: float = 15.
     if jobs < 1:
         raise UserError(f"--jobs must be >= 1, got {jobs}")
     from .evaluate import check_episode_args, check_genome, eval_task, evaluate, check_policy_fits
+    from .gait import FALL_KINDS
     from ..run.store import RunData
 
     check_episode_args(goal_distance=goal_distance, goal_angle=goal_angle, episodes=episodes, time_limit=time_limit)
@@ -195,6 +198,7 @@ def evaluate_bodies(run, spec: str, *, seed: int = 0, goal_distance: float = 15.
         "walked": round(float(np.mean(arr >= WALKED)), 6), "walked_threshold": WALKED, "n_bodies": len(rows),
         "median_arrivals": round(float(np.median(arr)), 6),
         "median_falls": round(float(np.median([r["falls"] for r in rows])), 6),
+        "fall_kinds": {k: sum(r["fall_kinds"][k] for r in rows) for k in FALL_KINDS},
         "episodes": episodes, "seed": int(seed), "goal_distance_m": float(goal_distance),
         "goal_angle_deg": float(goal_angle), "train_distance": "log-scale Euclidean, to the nearest trained body",
         "bodies": rows,
@@ -202,15 +206,18 @@ def evaluate_bodies(run, spec: str, *, seed: int = 0, goal_distance: float = 15.
 
 
 def describe_bodies(doc: dict[str, Any]) -> str:
-    lines = [f"{'body':<12} {'arrivals':>8} {'falls':>6} {'speed':>6} {'distance':>8}  gait"]
+    from .evaluate import fell_by
+
+    lines = [f"{'body':<12} {'arrivals':>8} {'falls':>6} {'speed':>6} {'distance':>8}  gait (falls by kind)"]
     for r in doc["bodies"]:
         d = "-" if r["train_distance"] is None else f"{r['train_distance']:.2f}"
         lines.append(f"{r['name']:<12} {100 * r['arrivals']:>7.0f}% {100 * r['falls']:>5.0f}% "
-                     f"{r['speed_to_goal_mps']:>6.2f} {d:>8}  {r['label']}")
+                     f"{r['speed_to_goal_mps']:>6.2f} {d:>8}  {r['label']}{fell_by(r)}")
     lines.append(f"{doc['run']}: {doc['n_bodies']} bodies from {doc['bodies_from']}, {doc['episodes']} episodes each "
                  f"(goals {doc['goal_distance_m']:g} m within +-{doc['goal_angle_deg']:g} deg, seed {doc['seed']}): "
                  f"walked (>= {100 * WALKED:.0f} % arrivals) {100 * doc['walked']:.0f} %, median arrivals "
-                 f"{100 * doc['median_arrivals']:.0f} %, median falls {100 * doc['median_falls']:.0f} %")
+                 f"{100 * doc['median_arrivals']:.0f} %, median falls {100 * doc['median_falls']:.0f} %"
+                 + (f"; episodes fallen by {fell_by(doc)[2:-1]}" if fell_by(doc) else ""))
     return "\n".join(lines)
 
 

@@ -17,6 +17,8 @@ Figures (``evaluate``; JSON with ``--json FILE``):
   (about 0.5 for a walk that lasts, near 0 for a lunge)
 - ``torso_height_rel``, ``tilt_deg``: the torso's mean height over its height at reset, and its tilt
 - ``label``: the gait label of most episodes (``gait.classify``), with ``labels`` counting each
+- ``fall_kinds``: how many episodes fell each way (``gait.fall_kind``: roll, pitch, sank, touch); each episode's
+  ``fell_by`` (null when it did not fall)
 """
 
 from __future__ import annotations
@@ -124,7 +126,7 @@ def evaluate(run, *, body="best", goal_distance: float = 15.0, goal_angle: float
     course > 0: each episode is a course of that many goals (``run_courses``).  morph: a genome file or Genome
     the body turns into, from ``body``, over ``morph_seconds``.  policy: (act, which) already loaded."""
     from ..run.store import RunData
-    from .gait import classify, episode_metrics, replay, run_label
+    from .gait import FALL_KINDS, classify, episode_metrics, fall_kind, replay, run_label
 
     check_episode_args(goal_distance=goal_distance, goal_angle=goal_angle, episodes=episodes,
                        time_limit=time_limit, course=course, morph_seconds=morph_seconds)
@@ -144,6 +146,7 @@ def evaluate(run, *, body="best", goal_distance: float = 15.0, goal_angle: float
                    morph=None if target is None else (target, float(morph_seconds)))
     per = [episode_metrics(t) for t in trajs]
     labels = [classify(m) for m in per]
+    fell_by = [fall_kind(t, task.max_tilt_deg, task.min_height_frac) for t in trajs]
     arrived = [m for m in per if m["outcome"] == "reached goal"]
     r = lambda x: None if x is None else round(float(x), 6)  # noqa: E731
     return {
@@ -159,10 +162,11 @@ def evaluate(run, *, body="best", goal_distance: float = 15.0, goal_angle: float
         "torso_height_rel": r(np.mean([m["torso_height_rel"] for m in per])),
         "tilt_deg": r(np.mean([m["tilt_deg"] for m in per])),
         "label": run_label(labels), "labels": {k: labels.count(k) for k in sorted(set(labels))},
-        "per_episode": [{"outcome": m["outcome"], "label": lab, "duration_s": r(m["duration_s"]),
+        "fall_kinds": {k: fell_by.count(k) for k in FALL_KINDS},
+        "per_episode": [{"outcome": m["outcome"], "label": lab, "fell_by": how, "duration_s": r(m["duration_s"]),
                          "progress_m": r(m["progress_m"]), "late_progress_share": r(m["late_progress_share"]),
                          "torso_height_rel": r(m["torso_height_rel"]), "tilt_deg": r(m["tilt_deg"])}
-                        for m, lab in zip(per, labels)],
+                        for m, lab, how in zip(per, labels, fell_by)],
     }
 
 
@@ -255,6 +259,13 @@ def check_policy_fits(run, genome, task, act) -> None:
         sim.close()
 
 
+def fell_by(doc: dict[str, Any]) -> str:
+    """' (roll 3, sank 1)': how the falls of an evaluation document fell; '' without falls (or a document written
+    before ``fall_kinds``)."""
+    kinds = {k: v for k, v in doc.get("fall_kinds", {}).items() if v}
+    return f" ({', '.join(f'{k} {v}' for k, v in kinds.items())})" if kinds else ""
+
+
 def describe(doc: dict[str, Any]) -> str:
     """A few lines for a person."""
     t = doc["median_time_to_goal_s"]
@@ -263,7 +274,7 @@ def describe(doc: dict[str, Any]) -> str:
     return (f"{doc['run']}: {body}, {doc['episodes']} deterministic episodes, goals "
             f"{doc['goal_distance_m']:g} m away within +-{doc['goal_angle_deg']:g} deg (radius "
             f"{doc['goal_radius_m']:g} m, limit {doc['time_limit_s']:g} s), seed {doc['seed']}:\n"
-            f"  arrivals {100 * doc['arrivals']:.0f} %, falls {100 * doc['falls']:.0f} %, median time to goal "
+            f"  arrivals {100 * doc['arrivals']:.0f} %, falls {100 * doc['falls']:.0f} %{fell_by(doc)}, median time to goal "
             f"{'-' if t is None else f'{t:.1f} s'}, speed towards the goal {doc['speed_to_goal_mps']:.2f} m/s\n"
             f"  progress in the second half {100 * doc['late_progress_share']:.0f} %, torso at "
             f"{doc['torso_height_rel']:.2f} of its height, tilted {doc['tilt_deg']:.0f} deg; gait: {doc['label']} "

@@ -37,6 +37,11 @@ Metrics of one episode (``episode_metrics``; pure numpy over a ``Trajectory``):
   ``touchdown_hz_feet`` the lists
 - ``fall_rate`` / ``reach_rate``: 1.0 if the episode ended in a fall / at the goal, else 0.0
 
+How a fall fell (``fall_kind``, from the last sample and the task's health rules), first match wins: ``roll`` or
+``pitch``, the torso tilted past ``max_tilt_deg``, to the side or to the front or back (whichever of its left and
+forward axes leans further from level); ``sank``, the torso lower than ``min_height_frac`` of its height at reset;
+``touch``, neither, so the head or torso touched the floor.
+
 Labels (``classify``), first match wins, in ``LABELS`` order:
 
 - ``unstable``: the simulation diverged (the episode ended as 'unstable simulation'); its motion
@@ -75,6 +80,7 @@ give byte-identical files)::
 from __future__ import annotations
 
 import json
+import math
 from collections import Counter
 from dataclasses import dataclass
 from pathlib import Path
@@ -146,6 +152,24 @@ class Trajectory:
 
 
 # --------------------------------------------------------------------------- pure numpy: metrics and labels
+
+#: How an episode that fell fell (``fall_kind``; module docstring).
+FALL_KINDS = ("roll", "pitch", "sank", "touch")
+
+
+def fall_kind(t: Trajectory, max_tilt_deg: float, min_height_frac: float) -> str | None:
+    """How the episode fell (one of ``FALL_KINDS``), from its last sample and the task's health rules; None when it
+    did not fall."""
+    if t.outcome != "fell":
+        return None
+    fwd, up = np.asarray(t.forward[-1], dtype=np.float64), np.asarray(t.up[-1], dtype=np.float64)
+    if max_tilt_deg < 180.0 and up[2] < math.cos(math.radians(max_tilt_deg)):
+        left = np.cross(up, fwd)  # world z in the torso frame is (fwd_z, left_z, up_z): the larger lean wins
+        return "roll" if abs(left[2]) > abs(fwd[2]) else "pitch"
+    if min_height_frac > 0.0 and t.pos[-1][2] < min_height_frac * t.pos[0][2]:
+        return "sank"
+    return "touch"
+
 
 def episode_metrics(t: Trajectory) -> dict[str, Any]:
     """The gait descriptors of one episode (see the module docstring), floats unless named otherwise."""
