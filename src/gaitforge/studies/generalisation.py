@@ -68,8 +68,9 @@ def _setting(cfg: dict[str, Any]) -> str:
 
 def _training_changes(cfg: dict[str, Any]) -> str:
     """'; genome FiLM; learning rate annealed to 0; discount 0.97; control step 0.06 s; pushes up to 0.5 m/s every
-    5 s; lesson clocks 28-28-40-40-40 s' for a genome-conditioned policy, an annealed learning rate, a discount, a
-    control step, pushes and lesson time limits other than the defaults; '' for none."""
+    5 s; the last 3 control steps observed; lesson clocks 28-28-40-40-40 s' for a genome-conditioned policy, an
+    annealed learning rate, a discount, a control step, pushes, an observed history and lesson time limits other
+    than the defaults; '' for none."""
     def step(c: RunConfig) -> float:  # s per control step
         return c.task.frame_skip * c.arena().timestep
 
@@ -83,6 +84,7 @@ def _training_changes(cfg: dict[str, Any]) -> str:
             + (f"; discount {rc.ppo.gamma:g}" if rc.ppo.gamma != base.ppo.gamma else "")
             + (f"; control step {step(rc):g} s" if rc.task.frame_skip != base.task.frame_skip else "")
             + (f"; pushes up to {rc.push.speed:g} m/s every {rc.push.interval:g} s" if rc.push.on else "")
+            + (f"; the last {rc.task.history} control steps observed" if rc.task.history else "")
             + (f"; lesson clocks {'-'.join(f'{t:g}' for t in ours)} s" if ours != default else ""))
 
 
