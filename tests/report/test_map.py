@@ -48,7 +48,8 @@ def test_archive_jsonl_has_a_row_per_cell_of_the_archive(map_run):
     assert [r["index"] for r in rows] == [c["index"] for c in cells] and len(rows) >= 3
     assert len({tuple(r["index"]) for r in rows}) == len(rows)
     for r, c in zip(rows, cells):
-        assert set(r) >= {"index", "descriptors", "genome", "id", "fitness", "arrivals", "speed", "label", "falls"}
+        assert set(r) >= {"index", "descriptors", "genome", "id", "fitness", "arrivals", "speed", "label", "falls",
+                          "fall_kinds"}
         assert all(0 <= i < 10 for i in r["index"]) and r["descriptors"] == c["descriptors"]
         assert np.array_equal(Genome.from_dict(r["genome"]).scales, np.array(c["design"]))
         assert r["fitness"] == c["objective"] and r["arrivals"] in (0.0, 1.0) and np.isfinite(r["speed"])
@@ -65,7 +66,8 @@ def test_the_re_judged_figures_are_evaluate_s(map_run):
     r = json.loads((run / "map" / "archive.jsonl").read_text().splitlines()[-1])
     i, j = r["index"]
     doc = evaluate(run, body=f"map:{i},{j}", episodes=1, seed=0)
-    assert (doc["arrivals"], doc["speed_to_goal_mps"], doc["label"]) == (r["arrivals"], r["speed"], r["label"])
+    assert (doc["arrivals"], doc["speed_to_goal_mps"], doc["label"], doc["fall_kinds"]) == (r["arrivals"], r["speed"],
+                                                                                r["label"], r["fall_kinds"])
     assert doc["genome"] == r["genome"]
 
 

@@ -243,8 +243,8 @@ def judge_archive(run, arch: dict[str, Any], *, episodes: int, seed: int,
             doc = evaluate(run, body=g, episodes=episodes, seed=seed, policy=policy)
             rows.append({"index": [int(v) for v in c["index"]], "descriptors": [float(v) for v in c["descriptors"]],
                          "genome": g.to_dict(), "id": int(c["id"]), "fitness": float(c["objective"]),
-                         "arrivals": doc["arrivals"], "falls": doc["falls"], "speed": doc["speed_to_goal_mps"],
-                         "label": doc["label"]})
+                         "arrivals": doc["arrivals"], "falls": doc["falls"], "fall_kinds": doc["fall_kinds"],
+                         "speed": doc["speed_to_goal_mps"], "label": doc["label"]})
             if bar:
                 bar.update(1)
     finally:

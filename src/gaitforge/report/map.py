@@ -11,7 +11,8 @@ episode i seeded by (seed, i)), and ``RUN/map/`` gets:
 
 - ``archive.jsonl``: a row per occupied cell, by grid index: ``index`` [I, J] (I along the first descriptor),
   ``descriptors``, ``genome``, ``id`` (its individual in population.jsonl), ``fitness`` (the archive's objective),
-  ``arrivals``, ``falls``, ``speed`` (m/s towards the goal), ``label`` (the gait label);
+  ``arrivals``, ``falls``, ``fall_kinds`` (how its falls fell: ``gait.fall_kind``), ``speed`` (m/s towards the
+  goal), ``label`` (the gait label);
 - ``map.json``: the grid (descriptor names, labels, ranges, cells), the checkpoint's generation, episodes, seed,
   ``source`` (``archive`` or ``population``) and ``map_figures``: ``coverage``, ``walking_cells`` (arrivals >=
   ``WALKS``), ``qd_score_arrivals`` and ``qd_score_speed``;
