@@ -42,7 +42,8 @@ def _add_eval(sub) -> None:
         "eval", help="deterministic episodes of a run's final policy on goals it may never have seen: arrivals, "
                      "falls, time to goal, gait",
         description="Replay N deterministic episodes of a run's final policy on a body, with goals at a distance "
-                    "and within an angle you choose, and report arrivals, falls, median time to goal, speed "
+                    "and within an angle you choose, and report arrivals, falls (each named: roll, pitch, sank "
+                    "or touch), median time to goal, speed "
                     "towards the goal, the share of progress made in the second half (a lunge shows near 0), "
                     "torso height and tilt, and the gait label.")
     e.add_argument("run", metavar="RUN", help="run directory")
