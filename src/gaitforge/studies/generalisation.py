@@ -67,19 +67,23 @@ def _setting(cfg: dict[str, Any]) -> str:
 
 
 def _training_changes(cfg: dict[str, Any]) -> str:
-    """'; genome FiLM; learning rate annealed to 0; discount 0.97; control step 0.06 s; pushes up to 0.5 m/s every
-    5 s; the last 3 control steps observed; lesson clocks 28-28-40-40-40 s' for a genome-conditioned policy, an
-    annealed learning rate, a discount, a control step, pushes, an observed history and lesson time limits other
-    than the defaults; '' for none."""
+    """'; genome FiLM; 2,000 steps a body a round; learning rate annealed to 0; discount 0.97; control step 0.06 s;
+    pushes up to 0.5 m/s every 5 s; the last 3 control steps observed; lesson clocks 28-28-40-40-40 s' for a
+    genome-conditioned policy, a round's steps per body, an annealed learning rate, a discount, a control step,
+    pushes, an observed history and lesson time limits other than the defaults; '' for none."""
     def step(c: RunConfig) -> float:  # s per control step
         return c.task.frame_skip * c.arena().timestep
 
     def clocks(c: RunConfig) -> list[float]:  # each lesson's episode limit in s, as training applied it
         return [c.episode_steps(i) * step(c) for i in range(len(c.lesson_list()))]
 
+    def per_body(c: RunConfig) -> float:  # steps each body plays a round
+        return c.round_steps / (c.population + c.drawn_bodies.count)
+
     rc, base = RunConfig.from_dict(cfg), RunConfig()
     ours, default = clocks(rc), clocks(base)
     return (("; genome FiLM" if cfg["ppo"].get("genome_film") else "")
+            + (f"; {per_body(rc):,.0f} steps a body a round" if per_body(rc) != per_body(base) else "")
             + ("; learning rate annealed to 0" if cfg["ppo"].get("anneal_lr") else "")
             + (f"; discount {rc.ppo.gamma:g}" if rc.ppo.gamma != base.ppo.gamma else "")
             + (f"; control step {step(rc):g} s" if rc.task.frame_skip != base.task.frame_skip else "")
