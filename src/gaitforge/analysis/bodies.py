@@ -206,18 +206,20 @@ def evaluate_bodies(run, spec: str, *, seed: int = 0, goal_distance: float = 15.
 
 
 def describe_bodies(doc: dict[str, Any]) -> str:
-    from .evaluate import fell_by
+    from .evaluate import fall_counts
 
     lines = [f"{'body':<12} {'arrivals':>8} {'falls':>6} {'speed':>6} {'distance':>8}  gait (falls by kind)"]
     for r in doc["bodies"]:
         d = "-" if r["train_distance"] is None else f"{r['train_distance']:.2f}"
+        kinds = fall_counts(r)
         lines.append(f"{r['name']:<12} {100 * r['arrivals']:>7.0f}% {100 * r['falls']:>5.0f}% "
-                     f"{r['speed_to_goal_mps']:>6.2f} {d:>8}  {r['label']}{fell_by(r)}")
+                     f"{r['speed_to_goal_mps']:>6.2f} {d:>8}  {r['label']}" + (f" ({kinds})" if kinds else ""))
+    kinds = fall_counts(doc)
     lines.append(f"{doc['run']}: {doc['n_bodies']} bodies from {doc['bodies_from']}, {doc['episodes']} episodes each "
                  f"(goals {doc['goal_distance_m']:g} m within +-{doc['goal_angle_deg']:g} deg, seed {doc['seed']}): "
                  f"walked (>= {100 * WALKED:.0f} % arrivals) {100 * doc['walked']:.0f} %, median arrivals "
                  f"{100 * doc['median_arrivals']:.0f} %, median falls {100 * doc['median_falls']:.0f} %"
-                 + (f"; episodes fallen by {fell_by(doc)[2:-1]}" if fell_by(doc) else ""))
+                 + (f"; episodes fallen by {kinds}" if kinds else ""))
     return "\n".join(lines)
 
 

@@ -259,22 +259,23 @@ def check_policy_fits(run, genome, task, act) -> None:
         sim.close()
 
 
-def fell_by(doc: dict[str, Any]) -> str:
-    """' (roll 3, sank 1)': how the falls of an evaluation document fell; '' without falls (or a document written
+def fall_counts(doc: dict[str, Any]) -> str:
+    """'roll 3, sank 1': how the falls of an evaluation document fell; '' without falls (or a document written
     before ``fall_kinds``)."""
-    kinds = {k: v for k, v in doc.get("fall_kinds", {}).items() if v}
-    return f" ({', '.join(f'{k} {v}' for k, v in kinds.items())})" if kinds else ""
+    return ", ".join(f"{k} {v}" for k, v in doc.get("fall_kinds", {}).items() if v)
 
 
 def describe(doc: dict[str, Any]) -> str:
     """A few lines for a person."""
     t = doc["median_time_to_goal_s"]
+    kinds = fall_counts(doc)
+    falls = f"{100 * doc['falls']:.0f} %" + (f" ({kinds})" if kinds else "")
     body = f"{doc['body']} body" + (f" changing into another over {doc['morph_seconds']:g} s" if "morph_to" in doc
                                       else "")
     return (f"{doc['run']}: {body}, {doc['episodes']} deterministic episodes, goals "
             f"{doc['goal_distance_m']:g} m away within +-{doc['goal_angle_deg']:g} deg (radius "
             f"{doc['goal_radius_m']:g} m, limit {doc['time_limit_s']:g} s), seed {doc['seed']}:\n"
-            f"  arrivals {100 * doc['arrivals']:.0f} %, falls {100 * doc['falls']:.0f} %{fell_by(doc)}, median time to goal "
+            f"  arrivals {100 * doc['arrivals']:.0f} %, falls {falls}, median time to goal "
             f"{'-' if t is None else f'{t:.1f} s'}, speed towards the goal {doc['speed_to_goal_mps']:.2f} m/s\n"
             f"  progress in the second half {100 * doc['late_progress_share']:.0f} %, torso at "
             f"{doc['torso_height_rel']:.2f} of its height, tilted {doc['tilt_deg']:.0f} deg; gait: {doc['label']} "

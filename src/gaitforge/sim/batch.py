@@ -266,7 +266,7 @@ class GoalReachBatch(Backend):
         self.last_action = np.zeros((self.n, self.nu))  # walk: the previous control, observed
         self.features = self._task_kind.genome_features(self.genomes)  # (N, k): what the task observes of each body
         # task.history: each env's frames (the history's columns) of its current step, then of the H steps before
-        self._hist = (np.zeros((self.n, self._history[2] + 1, len(self._history[1])), dtype=np.float32)
+        self._hist = (np.zeros((self.n, self._history.steps + 1, len(self._history.columns)), dtype=np.float32)
                       if self._history is not None else None)
         sid = [mujoco.mj_name2id(m0, mujoco.mjtObj.mjOBJ_SENSOR, f"{f}_floor") for f in plan.feet]
         self._feet_idx = np.array([m0.sensor_adr[i] for i in sid], dtype=np.int64)
@@ -308,7 +308,7 @@ class GoalReachBatch(Backend):
         if plan is not None:
             self.obs_size = kind.observation_size(plan, task)
             self._scan_at = kind.scan_at(plan, task)  # the height scan's first column
-            self._history = kind.history(plan, task)  # (first column, a frame's columns, steps back) or None
+            self._history = kind.history(plan, task)  # where the observation repeats earlier steps, or None
             # What the kernels take from the task, once per task (the control period needs the model's timestep).
             self._params = kind.params(task, task.frame_skip * self._dt, self.nu)
         self.reward_terms = kind.reward_terms()
@@ -372,9 +372,11 @@ class GoalReachBatch(Backend):
         self.feet[i] = [c <= FOOT_TOL for c in clear]
         self.steps[i] = 0
         self.last_action[i] = 0.0
+        obs = self.observe(slice(i, i + 1))
         if self._hist is not None:  # a new episode has no past: every step back reads as its first
-            self._hist[i] = self._frame(self.observe(slice(i, i + 1)))[0]
-        return self.observe(slice(i, i + 1))[0]
+            self._hist[i] = self._frame(obs)[0]
+            self._write_history(self._hist[i:i + 1], obs)
+        return obs[0]
 
     def set_goal(self, i: int, xy: np.ndarray) -> np.ndarray:
         xy = np.asarray(xy, dtype=np.float64)
@@ -449,12 +451,11 @@ class GoalReachBatch(Backend):
 
     def _frame(self, obs: np.ndarray) -> np.ndarray:
         """The history's columns of observations obs (n, obs_size): (n, frame size)."""
-        return obs[:, self._history[1]]
+        return obs[:, self._history.columns]
 
     def _write_history(self, hist: np.ndarray, obs: np.ndarray) -> None:
         """The H steps before each env's current one (``hist`` rows, (n, H + 1, frame)) into obs's history."""
-        at = self._history[0]
-        obs[:, at:] = hist[:, 1:].reshape(len(obs), -1)
+        obs[:, self._history.at:] = hist[:, 1:].reshape(len(obs), -1)
 
     def _scan(self, envs: slice, obs: np.ndarray) -> None:
         """The height scans of the envs in ``envs`` into obs (n, obs_size), after the kernel's columns."""

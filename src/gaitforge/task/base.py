@@ -92,6 +92,14 @@ class TaskConfig:
         return cls(**values, **lesson)
 
 
+class History(NamedTuple):
+    """Where an observation repeats earlier control steps (``Task.history``)."""
+
+    at: int  #: its first column
+    columns: np.ndarray  #: the columns of the observation each step back repeats, in order
+    steps: int  #: how many steps back
+
+
 def finite_weight(key: str, w: Any) -> None:
     """ConfigError unless w is a finite number >= 0 (a reward weight; each term carries its own sign)."""
     need(isinstance(w, (int, float)) and not isinstance(w, bool) and math.isfinite(w) and w >= 0, key, w,
@@ -147,9 +155,8 @@ class Task:
         """The first observation column of a terrain height scan (``walk.scan_heights``), None: no scan."""
         return None
 
-    def history(self, plan, cfg: TaskConfig) -> tuple[int, np.ndarray, int] | None:
-        """The observation's history of earlier control steps: (its first column, the columns of a frame that it
-        repeats, how many steps back); None: no history (the default)."""
+    def history(self, plan, cfg: TaskConfig) -> History | None:
+        """Where the observation repeats earlier control steps; None: it does not (the default)."""
         return None
 
     def plugin_weights(self, cfg: TaskConfig) -> np.ndarray:

@@ -61,9 +61,9 @@ Two more are plug-in terms of this module (below), weight 0 by default, as MuJoC
   torso costs, a turning one does not.
 - ``lin_vel_z`` = -v_z^2, the torso's vertical velocity squared (m^2/s^2): bobbing costs.
 
-The seven above are computed in the compiled kernel (``step_outcome``), their weights in ``WalkConfig.rewards``.  A term added with
-``@reward_term(name, weight)`` is a numpy function of the step (``StepContext`` -> (N,) raw values)
-evaluated after it, with its weight under ``task.rewards.<name>``; its weighted value goes into
+The seven above are computed in the compiled kernel (``step_outcome``), their weights in ``WalkConfig.rewards``.
+A term added with ``@reward_term(name, weight)`` is a numpy function of the step (``StepContext`` -> (N,) raw
+values) evaluated after it, with its weight under ``task.rewards.<name>``; its weighted value goes into
 ``info["reward_terms"]`` and the reward, after the seven.
 """
 
@@ -79,7 +79,7 @@ from numba import njit
 from ..body.genome import Genome
 from ..body.plan import BodyPlan
 from ..config import ConfigError, need
-from .base import Task, TaskConfig, finite_weight
+from .base import History, Task, TaskConfig, finite_weight
 from .common import EnvArrays, StepOut, end_step, floor_contacts, heading, torso_rotation
 
 #: The compiled terms, in the kernel's column order.
@@ -105,9 +105,9 @@ def history_columns(plan: BodyPlan) -> np.ndarray:
 def observation_structure(plan: BodyPlan, height_scan: bool = False, history: int = 0) -> dict[str, slice]:
     """name -> slice of the observation of a body of ``plan`` (the Gymnasium ``observation_structure`` idea)."""
     nj, nf = plan.n_joints, len(plan.feet)
-    scan = {"height_scan": slice(observation_size(plan), observation_size(plan, True))} if height_scan else {}
+    extra = {"height_scan": slice(observation_size(plan), observation_size(plan, True))} if height_scan else {}
     if history:
-        scan["history"] = slice(observation_size(plan, height_scan), observation_size(plan, height_scan, history))
+        extra["history"] = slice(observation_size(plan, height_scan), observation_size(plan, height_scan, history))
     return {
         "height": slice(0, 1),
         "velocity": slice(1, 4),
@@ -120,7 +120,7 @@ def observation_structure(plan: BodyPlan, height_scan: bool = False, history: in
         "last_action": slice(_J0 + 2 * nj, _J0 + 3 * nj),
         "foot_contact": slice(_J0 + 3 * nj, _J0 + 3 * nj + nf),
         "genome": slice(_J0 + 3 * nj + nf, observation_size(plan)),
-        **scan,
+        **extra,
     }
 
 
@@ -128,7 +128,7 @@ def observation_size(plan: BodyPlan, height_scan: bool = False, history: int = 0
     """Length of the observation of a body of ``plan`` (140 for the quadruped; 152 with the height scan; 113 more
     for each step of ``task.history``)."""
     return (_J0 + 3 * plan.n_joints + len(plan.feet) + plan.genome_size + (len(SCAN_POINTS) if height_scan else 0)
-            + history * (10 + 3 * plan.n_joints + len(plan.feet)))
+            + history * len(history_columns(plan)))
 
 
 def scan_heights(world, data, qpos: np.ndarray, ground: np.ndarray, out: np.ndarray) -> None:
@@ -454,8 +454,9 @@ class Walk(Task):
     def scan_at(self, plan, cfg: WalkConfig) -> int | None:
         return observation_size(plan) if cfg.height_scan else None
 
-    def history(self, plan, cfg: WalkConfig) -> tuple[int, np.ndarray, int] | None:
-        return (observation_size(plan, cfg.height_scan), history_columns(plan), cfg.history) if cfg.history else None
+    def history(self, plan, cfg: WalkConfig) -> History | None:
+        return (History(observation_size(plan, cfg.height_scan), history_columns(plan), cfg.history) if cfg.history
+                else None)
 
     def plugin_weights(self, cfg: WalkConfig) -> np.ndarray:
         return plugin_weights(cfg)
