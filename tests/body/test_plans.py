@@ -129,3 +129,26 @@ def test_a_plan_trains_evaluates_and_refuses_a_bad_genome(run_cli, one_line_erro
 def test_a_plan_from_outside_the_package_that_is_not_one_is_refused_in_one_line(name, why):
     with pytest.raises(ValueError, match="^" + re.escape(f"body.plan='{name}': body plan '{name}': {why}")):
         BodyConfig(plan=name)
+
+
+@pytest.mark.parametrize("name", PLANS)
+def test_the_left_right_mirror_pairs_sides_and_is_its_own_inverse(name):
+    """Hinges and feet swap with their other side's, midline parts keep theirs; a roll or a yaw changes sign,
+    a pitch does not; mirroring twice is the identity."""
+    from dataclasses import replace
+
+    plan = get_plan(name)
+    perm, sign = plan.joint_mirror()
+    assert sorted(perm) == list(range(plan.n_joints))
+    np.testing.assert_array_equal(perm[perm], np.arange(plan.n_joints))
+    np.testing.assert_array_equal(sign * sign[perm], np.ones(plan.n_joints))
+    assert list(sign[:3]) == [-1.0, 1.0, -1.0]
+    for p in plan.actuated_parts:
+        other = plan.mirror_part(p)
+        assert (other == p) is ("left" not in p and "right" not in p)
+        assert other.replace("right", "left") == p.replace("right", "left")
+    feet = plan.feet_mirror()
+    assert [plan.feet[k] for k in feet] == [plan.mirror_part(f) for f in plan.feet]
+    one_sided = replace(plan, sections=(*plan.sections[:-1], "left_" + plan.sections[-1]))
+    with pytest.raises(ValueError, match="no left-right mirror"):
+        one_sided.joint_mirror()

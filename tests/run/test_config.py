@@ -271,7 +271,7 @@ _ADDED_SINCE = [(("curriculum", "judged_share"), 1.0), (("body", "muscle_tone"),
                 (("ppo", "anneal_lr"), False), (("ppo", "genome_film"), False), (("push", "speed"), 0.0),
                 (("push", "interval"), 5.0), (("task", "rewards", "ang_vel_xy"), 0.0),
                 (("task", "rewards", "lin_vel_z"), 0.0), (("drawn_bodies", "replay"), 0),
-                (("task", "history"), 0)]
+                (("task", "history"), 0), (("ppo", "mirror_coef"), 0.0)]
 
 
 def _reading(cfg: RunConfig) -> str:

@@ -378,3 +378,75 @@ def test_a_run_with_a_history_resumes_bit_for_bit_and_its_policy_is_judged_and_e
     run_cli("export", run, "--onnx", tmp_path / "p.onnx", check=True, timeout=300)
     table = {e["name"]: (e["start"], e["stop"]) for e in json.loads((tmp_path / "p.json").read_text())["observation"]}
     assert table["history"] == (140, 140 + 2 * 113)
+
+
+def _mirror_env(b: GoalReachBatch, src: int, dst: int) -> None:
+    """Env dst becomes env src's left-right mirror image (world y -> -y): the pose, velocities, goal, previous
+    action and foot contacts mirrored, everything else copied."""
+    jperm, jsign = b.plan.joint_mirror()
+    iq, iv = b._iq, b._iv
+    st = b.state[src].copy()
+    q, v = st[iq:iq + b.nq], st[iv:iv + b.nv]
+    q[[1, 4, 6]] *= -1.0  # y; the quaternion's x and z (w, x, y, z): the mirrored rotation
+    q[7:] = jsign * b.state[src, iq + 7:iq + b.nq][jperm]
+    v[[1, 3, 5]] *= -1.0  # v_y; the angular velocity's x and z (body frame)
+    v[6:] = jsign * b.state[src, iv + 6:iv + b.nv][jperm]
+    b.state[dst] = st
+    b.goal[dst] = b.goal[src] * [1.0, -1.0]
+    for k in ("dist", "start_dist", "start_z", "steps", "ground"):
+        getattr(b, k)[dst] = getattr(b, k)[src]
+    b.last_action[dst] = jsign * b.last_action[src][jperm]
+    b.feet[dst] = b.feet[src][b.plan.feet_mirror()]
+    if b._hist is not None:
+        b._hist[dst] = b._hist[src][:, _frame_mirror(b)[0]] * _frame_mirror(b)[1]
+
+
+def _frame_mirror(b: GoalReachBatch):
+    perm, sign = walk.observation_mirror(b.plan)
+    cols = walk.history_columns(b.plan)
+    where = {int(c): k for k, c in enumerate(cols)}
+    return np.array([where[int(perm[c])] for c in cols]), sign[cols]
+
+
+@pytest.mark.parametrize("plan, history", [("quadruped", 0), ("quadruped", 2), ("hexapod", 0), ("biped", 0)])
+def test_a_mirrored_body_observes_the_mirrored_observation_and_stays_mirrored(plan, history):
+    """``observation_mirror`` is the physics' own: a random body walked 30 random steps, a second env set to its
+    mirror image observes ``sign * obs[perm]``, and after 20 more steps, the second under the mirrored actions, it
+    still does (to float rounding), while the unmirrored action moves it apart."""
+    from dataclasses import replace
+
+    from gaitforge.body.genome import sample_mutated_default
+
+    p = get_plan(plan)
+    cfg = resolve("biped" if plan == "biped" else "default", sets=[f"body.plan={plan}"])
+    g = sample_mutated_default(np.random.default_rng(7), plan=p)
+    task = replace(cfg.task_config(2), history=history)
+    b = GoalReachBatch([g, g, g], cfg.body_config(), task, nthread=0, seed=4)
+    for i in range(3):
+        b.reset_env(i)
+    perm, sign = walk.observation_mirror(p, history=history)
+    jperm, jsign = p.joint_mirror()
+    assert len(perm) == b.obs_size
+    rng = np.random.default_rng(1)
+    for _ in range(30):
+        b.step(np.stack([rng.uniform(-1, 1, b.nu), np.zeros(b.nu), np.zeros(b.nu)]))
+    _mirror_env(b, 0, 1)
+    _mirror_env(b, 0, 2)
+    o = b.observe()
+    np.testing.assert_allclose(o[1], sign * o[0][perm], atol=1e-6)
+    for _ in range(20):
+        a = rng.uniform(-1, 1, b.nu)
+        b.step(np.stack([a, jsign * a[jperm], a]))
+    o = b.observe()
+    np.testing.assert_allclose(o[1], sign * o[0][perm], atol=1e-4)
+    assert np.abs(o[2] - sign * o[0][perm]).max() > 0.1
+    assert np.abs(o[1] - o[0]).max() > 0.1  # an image, not a copy
+    b.close()
+
+
+def test_the_height_scans_mirror_swaps_its_points_at_y_and_minus_y():
+    perm, sign = walk.observation_mirror(QUADRUPED, height_scan=True)
+    at = walk.observation_size(QUADRUPED)
+    pts = walk.SCAN_POINTS
+    np.testing.assert_array_equal(pts[perm[at:] - at], pts * [1.0, -1.0])
+    assert (sign[at:] == 1.0).all() and len(perm) == walk.observation_size(QUADRUPED, True)

@@ -25,6 +25,9 @@ from ..config import load_plugin
 from .geometry import Capsule, Placement
 
 JOINT_AXES = ("x", "y", "z")
+#: A hinge's sign in the body's left-right mirror image (world y -> -y): a roll (x) or a yaw (z) turns the other
+#: way, a pitch (y) the same way.
+MIRROR_SIGN = (-1.0, 1.0, -1.0)
 
 
 @dataclass(frozen=True, eq=False)
@@ -120,6 +123,27 @@ class BodyPlan:
     def joint_names(self, part: str) -> tuple[str, str, str]:
         """The three hinge names of a part, about its x, y and z axes."""
         return tuple(f"{part}_j{a}" for a in JOINT_AXES)  # type: ignore[return-value]
+
+    def mirror_part(self, part: str) -> str:
+        """The part's image in the left-right mirror: 'left' and 'right' swapped in its name (a part on the
+        midline is its own).  ValueError if the plan has no such part or a genome section names a side (then the
+        genome is not its own mirror image)."""
+        swap = {"left": "right", "right": "left"}
+        other = "_".join(swap.get(w, w) for w in part.split("_"))
+        if other not in self.parts or any(w in swap for s in self.sections for w in s.split("_")):
+            raise ValueError(f"body plan '{self.name}' has no left-right mirror of part '{part}'")
+        return other
+
+    def joint_mirror(self) -> tuple[np.ndarray, np.ndarray]:
+        """(perm, sign), each (n_joints,): the hinge values (angles, velocities or targets, in action order) of a
+        body's mirror image are ``sign * values[perm]``."""
+        index = {p: i for i, p in enumerate(self.actuated_parts)}
+        perm = np.array([3 * index[self.mirror_part(p)] + k for p in self.actuated_parts for k in range(3)])
+        return perm, np.tile(MIRROR_SIGN, len(self.actuated_parts))
+
+    def feet_mirror(self) -> np.ndarray:
+        """perm (len(feet),): the mirror image's foot contacts are ``contacts[perm]``."""
+        return np.array([self.feet.index(self.mirror_part(f)) for f in self.feet])
 
 
 PLANS: dict[str, BodyPlan] = {}

@@ -38,6 +38,9 @@ class PPOConfig:
     genome_film: bool = False
     """the observed genome also scales and shifts every hidden unit of both nets (``learn.film``: FiLM from a
     code of the genome, zero at the start); off: a plain MLP, the genome only among its inputs"""
+    mirror_coef: float = 0.0
+    """weight of the left-right mirror loss (``learn.mirror``, Yu, Turk & Liu 2018): the policy's action for a body's
+    mirror image should be the mirror image of its action; 0: off (SB3's update as it is)"""
     log_std_init: float = -1.0
     """initial log std of the action noise (std 0.37)"""
     normalize_obs: bool = True
@@ -53,6 +56,8 @@ class PPOConfig:
         """ConfigError naming ``key.field``; ``round_steps``: the rollout the minibatches split."""
         need(self.learning_rate > 0, f"{key}.learning_rate", self.learning_rate, "must be > 0")
         need(isinstance(self.anneal_lr, bool), f"{key}.anneal_lr", self.anneal_lr, "must be true or false")
+        need(isinstance(self.mirror_coef, (int, float)) and not isinstance(self.mirror_coef, bool)
+             and 0 <= self.mirror_coef < float("inf"), f"{key}.mirror_coef", self.mirror_coef, "must be a number >= 0 (0: off)")
         need(self.n_epochs >= 1, f"{key}.n_epochs", self.n_epochs, "must be >= 1")
         need(self.minibatches >= 1 and round_steps % self.minibatches == 0, f"{key}.minibatches", self.minibatches,
              f"must be >= 1 and divide round_steps ({round_steps})")

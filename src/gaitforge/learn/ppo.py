@@ -26,9 +26,10 @@ class Learner:
 
     def __init__(self, env: FastVecNormalize, cfg: PPOConfig, steps_per_env: int, seed: int,
                  tb_dir: str | Path | None = None, total_steps: int | None = None,
-                 genome: tuple[int, int] | None = None):
+                 genome: tuple[int, int] | None = None, mirror: tuple[np.ndarray, ...] | None = None):
         """``total_steps``: the run's, over which ``cfg.anneal_lr`` lowers the learning rate (required with it);
-        ``genome``: the observation's genome columns (start, stop), which ``cfg.genome_film`` reads."""
+        ``genome``: the observation's genome columns (start, stop), which ``cfg.genome_film`` reads; ``mirror``:
+        (observation perm, sign, action perm, sign), the body's left-right mirror, which ``cfg.mirror_coef`` needs."""
         if cfg.anneal_lr and not total_steps:
             raise ValueError("ppo.anneal_lr needs the run's total_steps")
         self.cfg = cfg
@@ -40,7 +41,7 @@ class Learner:
         torch.distributions.Distribution.set_default_validate_args(False)
         torch.set_num_threads(cfg.torch_threads)
         self.env = env
-        self.model = sb3_adapter.new_ppo(env, cfg, steps_per_env, seed, tb_dir, genome)
+        self.model = sb3_adapter.new_ppo(env, cfg, steps_per_env, seed, tb_dir, genome, mirror)
         self.logger: Logger = self.model.logger
 
     def restart_episodes(self, obs: np.ndarray) -> None:

@@ -22,13 +22,17 @@ from stable_baselines3.common.vec_env import VecEnv
 
 from .config import PPOConfig
 from .film import FiLMExtractor, FiLMPolicy, numpy_forward
+from .mirror import ActionMirror, MirrorPPO, ObservationMirror
 
 
 def new_ppo(env: VecEnv, cfg: PPOConfig, steps_per_env: int, seed: int, tb_dir: str | Path | None,
-            genome: tuple[int, int] | None = None) -> PPO:
+            genome: tuple[int, int] | None = None, mirror: tuple[np.ndarray, ...] | None = None) -> PPO:
     """SB3's PPO with ``cfg``'s settings (a tanh MLP, or with ``cfg.genome_film`` the FiLM policy of the
     observation's genome columns ``genome`` (start, stop)), rollouts of ``steps_per_env`` per env, ready for
-    rounds; logging to TensorBoard in ``tb_dir``, or nowhere."""
+    rounds; logging to TensorBoard in ``tb_dir``, or nowhere.  With ``cfg.mirror_coef`` > 0 it is
+    ``mirror.MirrorPPO``, ``mirror`` its maps: (observation perm, sign, action perm, sign)."""
+    if cfg.mirror_coef > 0 and mirror is None:
+        raise ValueError("ppo.mirror_coef needs the observation's and the action's mirror maps")
     n = env.num_envs * steps_per_env
     kwargs = {"net_arch": list(cfg.net_arch), "log_std_init": cfg.log_std_init, "activation_fn": torch.nn.Tanh}
     policy = "MlpPolicy"
@@ -36,7 +40,7 @@ def new_ppo(env: VecEnv, cfg: PPOConfig, steps_per_env: int, seed: int, tb_dir: 
         if genome is None:
             raise ValueError("ppo.genome_film needs the observation's genome columns")
         policy, kwargs["genome"] = FiLMPolicy, genome
-    model = PPO(
+    model = (MirrorPPO if cfg.mirror_coef > 0 else PPO)(
         policy, env, n_steps=steps_per_env,
         learning_rate=LinearSchedule(cfg.learning_rate, 0.0, 1.0) if cfg.anneal_lr else cfg.learning_rate,
         batch_size=n // cfg.minibatches, n_epochs=cfg.n_epochs, gamma=cfg.gamma, gae_lambda=cfg.gae_lambda,
@@ -44,6 +48,9 @@ def new_ppo(env: VecEnv, cfg: PPOConfig, steps_per_env: int, seed: int, tb_dir: 
         max_grad_norm=cfg.max_grad_norm, seed=seed, verbose=0, device="cpu",
         policy_kwargs=kwargs,
     )
+    if cfg.mirror_coef > 0:
+        model.mirror_coef = float(cfg.mirror_coef)
+        model.mirror = (ObservationMirror(mirror[0], mirror[1], env), ActionMirror(mirror[2], mirror[3]))
     # No tb_dir: a Logger with no outputs (SB3's configure(None, []) would make an empty SB3-<time> folder in the
     # system temp directory on every call).
     model.set_logger(configure(str(tb_dir), ["tensorboard"]) if tb_dir else Logger(None, []))

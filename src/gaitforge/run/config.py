@@ -26,6 +26,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
 
+import numpy as np
 import yaml
 
 from ..body.builder import BodyConfig
@@ -137,6 +138,18 @@ class RunConfig:
         cols = self.task_model().observation_structure(self.body.body_plan(), self.task_config(0)).get("genome")
         return None if cols is None else (cols.start, cols.stop)
 
+    def mirror(self) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray] | None:
+        """The body's left-right mirror that ``ppo.mirror_coef`` trains towards: (observation perm, sign, action
+        perm, sign), the image's observation ``sign * obs[perm]`` and action ``sign * a[perm]``; None: the task or
+        the plan has none."""
+        plan = self.body.body_plan()
+        obs = self.task_model().observation_mirror(plan, self.task_config(0))
+        try:
+            act = plan.joint_mirror()
+        except ValueError:
+            return None
+        return None if obs is None else (*obs, *act)
+
     def to_dict(self) -> dict[str, Any]:
         return dataclasses.asdict(self)
 
@@ -185,6 +198,9 @@ class RunConfig:
         self.push.validate("push")
         need(not self.ppo.genome_film or self.genome_columns() is not None, "ppo.genome_film", True,
              f"needs a task that observes the genome (task.kind {self.task.kind!r} does not)")
+        need(not self.ppo.mirror_coef or self.mirror() is not None, "ppo.mirror_coef", self.ppo.mirror_coef,
+             f"needs a task and a body plan with a left-right mirror (task.kind {self.task.kind!r} on body.plan "
+             f"{self.body.plan!r} has none)")
 
 
 FITNESS = ("mean_return", "last_return")

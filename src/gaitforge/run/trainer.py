@@ -92,7 +92,8 @@ class Trainer:
                                      push=cfg.push)
         self.env = make_vec_normalize(self.venv, cfg.ppo, cfg.ppo.gamma)
         self.learner = Learner(self.env, cfg.ppo, cfg.steps_per_individual, cfg.seed, tb_dir=run.path / "tb",
-                               total_steps=cfg.total_steps, genome=cfg.genome_columns())
+                               total_steps=cfg.total_steps, genome=cfg.genome_columns(),
+                               mirror=cfg.mirror() if cfg.ppo.mirror_coef else None)
         self.lessons = run.lessons()
         if not self.lessons:
             self.lessons = [{"lesson": self.curriculum.lesson, "step": 0, "generation": 0, "goal_rate": None}]

@@ -159,6 +159,11 @@ class Task:
         """Where the observation repeats earlier control steps; None: it does not (the default)."""
         return None
 
+    def observation_mirror(self, plan, cfg: TaskConfig) -> tuple[np.ndarray, np.ndarray] | None:
+        """(perm, sign): the observation of a body's left-right mirror image is ``sign * obs[perm]``; None: this task
+        does not say (the default), so ``ppo.mirror_coef`` refuses it."""
+        return None
+
     def plugin_weights(self, cfg: TaskConfig) -> np.ndarray:
         """The weights of the plug-in reward terms evaluated after the kernel (none by default)."""
         return np.zeros(0)

@@ -124,6 +124,36 @@ def observation_structure(plan: BodyPlan, height_scan: bool = False, history: in
     }
 
 
+def observation_mirror(plan: BodyPlan, height_scan: bool = False, history: int = 0) -> tuple[np.ndarray, np.ndarray]:
+    """(perm, sign), each (observation_size,): the observation of a body's left-right mirror image (world y -> -y,
+    the goal's too) is ``sign * obs[perm]`` (what ``ppo.mirror_coef`` trains towards).  Velocities and gravity flip
+    their y, angular velocities their x and z (an axial vector), the bearing's sine flips, hinges and feet swap
+    sides (``BodyPlan.joint_mirror``), the genome is its own image (left and right share a section), the height scan
+    swaps its points at y and -y, and each step of the history is mirrored as the current one."""
+    nj = plan.n_joints
+    jperm, jsign = plan.joint_mirror()
+    perm = np.arange(observation_size(plan, height_scan, history))
+    sign = np.ones(len(perm))
+    sign[[2, 4, 6, 8, 11]] = -1.0  # v_y, w_x, w_z, g_y, sin(bearing)
+    for start in (_J0, _J0 + nj, _J0 + 2 * nj):  # hinge angles, velocities, the previous action
+        perm[start:start + nj], sign[start:start + nj] = start + jperm, jsign
+    f0 = _J0 + 3 * nj
+    perm[f0:f0 + len(plan.feet)] = f0 + plan.feet_mirror()
+    if height_scan:
+        at = observation_size(plan)
+        points = {tuple(p): k for k, p in enumerate(SCAN_POINTS.tolist())}
+        perm[at:at + len(SCAN_POINTS)] = [at + points[(x, -y if y else y)] for x, y in SCAN_POINTS.tolist()]
+    if history:
+        cols = history_columns(plan)
+        where = {int(c): k for k, c in enumerate(cols)}  # an observation column -> its place in a frame
+        frame = np.array([where[int(perm[c])] for c in cols])
+        at = observation_size(plan, height_scan)
+        for h in range(history):
+            base = at + h * len(cols)
+            perm[base:base + len(cols)], sign[base:base + len(cols)] = base + frame, sign[cols]
+    return perm, sign
+
+
 def observation_size(plan: BodyPlan, height_scan: bool = False, history: int = 0) -> int:
     """Length of the observation of a body of ``plan`` (140 for the quadruped; 152 with the height scan; 113 more
     for each step of ``task.history``)."""
@@ -453,6 +483,9 @@ class Walk(Task):
 
     def scan_at(self, plan, cfg: WalkConfig) -> int | None:
         return observation_size(plan) if cfg.height_scan else None
+
+    def observation_mirror(self, plan, cfg: WalkConfig) -> tuple[np.ndarray, np.ndarray]:
+        return observation_mirror(plan, cfg.height_scan, cfg.history)
 
     def history(self, plan, cfg: WalkConfig) -> History | None:
         return (History(observation_size(plan, cfg.height_scan), history_columns(plan), cfg.history) if cfg.history
