@@ -67,10 +67,11 @@ def _setting(cfg: dict[str, Any]) -> str:
 
 
 def _training_changes(cfg: dict[str, Any]) -> str:
-    """'; genome FiLM; 2,000 steps a body a round; learning rate annealed to 0; discount 0.97; control step 0.06 s;
-    pushes up to 0.5 m/s every 5 s; the last 3 control steps observed; lesson clocks 28-28-40-40-40 s' for a
-    genome-conditioned policy, a round's steps per body, an annealed learning rate, a discount, a control step,
-    pushes, an observed history and lesson time limits other than the defaults; '' for none."""
+    """'; genome FiLM; mirror loss 10; 2,000 steps a body a round; learning rate 0.0001; learning rate annealed to 0;
+    discount 0.97; control step 0.06 s; reset noise 0.1; pushes up to 0.5 m/s every 5 s; the last 3 control steps
+    observed; lesson clocks 28-28-40-40-40 s' for a genome-conditioned policy, a mirror loss, a round's steps per
+    body, a learning rate, an annealed one, a discount, a control step, the reset's noise, pushes, an observed
+    history and lesson time limits other than the defaults; '' for none."""
     def step(c: RunConfig) -> float:  # s per control step
         return c.task.frame_skip * c.arena().timestep
 
@@ -83,10 +84,13 @@ def _training_changes(cfg: dict[str, Any]) -> str:
     rc, base = RunConfig.from_dict(cfg), RunConfig()
     ours, default = clocks(rc), clocks(base)
     return (("; genome FiLM" if cfg["ppo"].get("genome_film") else "")
+            + (f"; mirror loss {rc.ppo.mirror_coef:g}" if rc.ppo.mirror_coef else "")
             + (f"; {per_body(rc):,.0f} steps a body a round" if per_body(rc) != per_body(base) else "")
+            + (f"; learning rate {rc.ppo.learning_rate:g}" if rc.ppo.learning_rate != base.ppo.learning_rate else "")
             + ("; learning rate annealed to 0" if cfg["ppo"].get("anneal_lr") else "")
             + (f"; discount {rc.ppo.gamma:g}" if rc.ppo.gamma != base.ppo.gamma else "")
             + (f"; control step {step(rc):g} s" if rc.task.frame_skip != base.task.frame_skip else "")
+            + (f"; reset noise {rc.task.reset_noise:g}" if rc.task.reset_noise != base.task.reset_noise else "")
             + (f"; pushes up to {rc.push.speed:g} m/s every {rc.push.interval:g} s" if rc.push.on else "")
             + (f"; the last {rc.task.history} control steps observed" if rc.task.history else "")
             + (f"; lesson clocks {'-'.join(f'{t:g}' for t in ours)} s" if ours != default else ""))
