@@ -87,6 +87,8 @@ def test_an_arm_row_names_its_action_noise_and_the_target_speed_reward_weights_a
     cfg["ppo"]["mirror_coef"] = 10.0
     cfg["ppo"]["learning_rate"] = 1e-4
     cfg["task"]["reset_noise"] = 0.1
+    cfg["ppo"]["clip_range"] = 0.1
+    cfg["task"]["max_tilt_deg"] = 40.0
     for lesson, clock in zip(cfg["curriculum"]["lessons"], (2, 2, 3, 3, 4)):  # within the tiny run's 4 s episodes
         lesson["time_limit"] = clock
     (res / "armB-s0" / "config.yaml").write_text(yaml.safe_dump(cfg))
@@ -96,7 +98,7 @@ def test_an_arm_row_names_its_action_noise_and_the_target_speed_reward_weights_a
     # the tiny preset's lessons run to its 100-step episode limit: 4 s
     # and its 400-step rounds of 4 bodies give each 100 steps, against the default's 1,000
     assert "action noise std 0.37 at the start; 100 steps a body a round; lesson clocks 4-4-4-4-4 s |" in row_a
-    assert ("action noise std 0.20 at the start; target speed 0.7 m/s; reward weights: upright 1; genome FiLM; "
-            "mirror loss 10; 100 steps a body a round; learning rate 0.0001; learning rate annealed to 0; discount "
-            "0.97; control step 0.05 s; reset noise 0.1; pushes up to 0.5 m/s every 5 s; the last 2 control steps "
+    assert ("action noise std 0.20 at the start; target speed 0.7 m/s; a fall past 40 deg of tilt; reward weights: "
+            "upright 1; genome FiLM; mirror loss 10; 100 steps a body a round; learning rate 0.0001; learning rate "
+            "annealed to 0; clip range 0.1; discount 0.97; control step 0.05 s; reset noise 0.1; pushes up to 0.5 m/s every 5 s; the last 2 control steps "
             "observed; lesson clocks 2-2-3-3-4 s |") in row_b

@@ -68,10 +68,10 @@ def _setting(cfg: dict[str, Any]) -> str:
 
 def _training_changes(cfg: dict[str, Any]) -> str:
     """'; genome FiLM; mirror loss 10; 2,000 steps a body a round; learning rate 0.0001; learning rate annealed to 0;
-    discount 0.97; control step 0.06 s; reset noise 0.1; pushes up to 0.5 m/s every 5 s; the last 3 control steps
-    observed; lesson clocks 28-28-40-40-40 s' for a genome-conditioned policy, a mirror loss, a round's steps per
-    body, a learning rate, an annealed one, a discount, a control step, the reset's noise, pushes, an observed
-    history and lesson time limits other than the defaults; '' for none."""
+    clip range 0.1; discount 0.97; control step 0.06 s; reset noise 0.1; pushes up to 0.5 m/s every 5 s; the last 3
+    control steps observed; lesson clocks 28-28-40-40-40 s' for a genome-conditioned policy, a mirror loss, a round's
+    steps per body, a learning rate, an annealed one, PPO's clip range, a discount, a control step, the reset's
+    noise, pushes, an observed history and lesson time limits other than the defaults; '' for none."""
     def step(c: RunConfig) -> float:  # s per control step
         return c.task.frame_skip * c.arena().timestep
 
@@ -88,6 +88,7 @@ def _training_changes(cfg: dict[str, Any]) -> str:
             + (f"; {per_body(rc):,.0f} steps a body a round" if per_body(rc) != per_body(base) else "")
             + (f"; learning rate {rc.ppo.learning_rate:g}" if rc.ppo.learning_rate != base.ppo.learning_rate else "")
             + ("; learning rate annealed to 0" if cfg["ppo"].get("anneal_lr") else "")
+            + (f"; clip range {rc.ppo.clip_range:g}" if rc.ppo.clip_range != base.ppo.clip_range else "")
             + (f"; discount {rc.ppo.gamma:g}" if rc.ppo.gamma != base.ppo.gamma else "")
             + (f"; control step {step(rc):g} s" if rc.task.frame_skip != base.task.frame_skip else "")
             + (f"; reset noise {rc.task.reset_noise:g}" if rc.task.reset_noise != base.task.reset_noise else "")
@@ -97,13 +98,16 @@ def _training_changes(cfg: dict[str, Any]) -> str:
 
 
 def _task_changes(cfg: dict[str, Any]) -> str:
-    """'; target speed 0.7 m/s; reward weights: upright 1' for the target speed and reward weights a config sets
-    otherwise than the defaults (a config saved before a term existed has it at its default); '' for none."""
+    """'; target speed 0.7 m/s; a fall past 40 deg of tilt; reward weights: upright 1' for the target speed, the tilt
+    that ends an episode and reward weights a config sets otherwise than the defaults (a config saved before a term
+    existed has it at its default); '' for none."""
     task = RunConfig().to_dict()["task"]
     speed = cfg["task"].get("target_speed", task["target_speed"])
+    tilt = cfg["task"].get("max_tilt_deg", task["max_tilt_deg"])
     default, ours = task.get("rewards", {}), cfg["task"].get("rewards", {})
     changed = [f"{k} {ours[k]:g}" for k in default if k in ours and ours[k] != default[k]]
     return ((f"; target speed {speed:g} m/s" if speed != task["target_speed"] else "")
+            + (f"; a fall past {tilt:g} deg of tilt" if tilt != task["max_tilt_deg"] else "")
             + (f"; reward weights: {', '.join(changed)}" if changed else ""))
 
 
