@@ -100,5 +100,5 @@ def test_an_arm_row_names_its_action_noise_and_the_target_speed_reward_weights_a
     assert "action noise std 0.37 at the start; 100 steps a body a round; lesson clocks 4-4-4-4-4 s |" in row_a
     assert ("action noise std 0.20 at the start; target speed 0.7 m/s; a fall past 40 deg of tilt; reward weights: "
             "upright 1; genome FiLM; mirror loss 10; 100 steps a body a round; learning rate 0.0001; learning rate "
-            "annealed to 0; clip range 0.1; discount 0.97; control step 0.05 s; reset noise 0.1; pushes up to 0.5 m/s every 5 s; the last 2 control steps "
-            "observed; lesson clocks 2-2-3-3-4 s |") in row_b
+            "annealed to 0; clip range 0.1; discount 0.97; control step 0.05 s; reset noise 0.1; pushes up to 0.5 m/s "
+            "every 5 s; the last 2 control steps observed; lesson clocks 2-2-3-3-4 s |") in row_b

@@ -57,7 +57,8 @@ class PPOConfig:
         need(self.learning_rate > 0, f"{key}.learning_rate", self.learning_rate, "must be > 0")
         need(isinstance(self.anneal_lr, bool), f"{key}.anneal_lr", self.anneal_lr, "must be true or false")
         need(isinstance(self.mirror_coef, (int, float)) and not isinstance(self.mirror_coef, bool)
-             and 0 <= self.mirror_coef < float("inf"), f"{key}.mirror_coef", self.mirror_coef, "must be a number >= 0 (0: off)")
+             and 0 <= self.mirror_coef < float("inf"), f"{key}.mirror_coef", self.mirror_coef,
+             "must be a number >= 0 (0: off)")
         need(self.n_epochs >= 1, f"{key}.n_epochs", self.n_epochs, "must be >= 1")
         need(self.minibatches >= 1 and round_steps % self.minibatches == 0, f"{key}.minibatches", self.minibatches,
              f"must be >= 1 and divide round_steps ({round_steps})")
