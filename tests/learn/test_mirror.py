@@ -9,7 +9,7 @@ from stable_baselines3 import PPO
 from gaitforge.body.genome import Genome
 from gaitforge.config import ConfigError
 from gaitforge.learn.config import PPOConfig
-from gaitforge.learn.mirror import ActionMirror, MirrorPPO, ObservationMirror, mirror_loss
+from gaitforge.learn.mirror import Mirror, MirrorPPO, mirror_loss, mirror_maps
 from gaitforge.learn.normalise import make_vec_normalize
 from gaitforge.learn.policy import load_policy
 from gaitforge.learn.ppo import Learner
@@ -17,20 +17,21 @@ from gaitforge.run.config import RunConfig
 from gaitforge.sim.vec_env import PopulationVecEnv
 from gaitforge.task.walk import WalkConfig
 
+MAPS = RunConfig.from_dict({}).mirror()  #: the quadruped's (observation perm, sign, action perm, sign)
+
 
 @pytest.fixture
 def make_walker():
     """``make(**ppo) -> Learner`` over 3 bodies of different proportions on the walking task (30-step episodes),
     with the quadruped's mirror maps."""
     envs = []
-    mirror = RunConfig.from_dict({}).mirror()
 
     def make(**ppo):
         genomes = [Genome(np.full(Genome.default().scales.shape, s)) for s in (1.0, 0.7, 1.4)]
         venv = PopulationVecEnv(genomes, task=WalkConfig(max_episode_steps=30), nthread=0, seed=0)
         envs.append(venv)
         cfg = PPOConfig(minibatches=2, n_epochs=2, **ppo)
-        return Learner(make_vec_normalize(venv, cfg, 0.99), cfg, 40, seed=0, mirror=mirror)
+        return Learner(make_vec_normalize(venv, cfg, 0.99), cfg, 40, seed=0, mirror=MAPS)
 
     yield make
     for venv in envs:
@@ -49,8 +50,7 @@ def test_at_weight_zero_the_update_is_sb3s_bit_for_bit(make_walker):
         s_plain = plain.learn_round()
     mirrored = make_walker()
     mirrored.model.__class__ = MirrorPPO  # the same model, updated by the copy of SB3's train
-    mirrored.model.mirror = (ObservationMirror(*RunConfig.from_dict({}).mirror()[:2], mirrored.env),
-                             ActionMirror(*RunConfig.from_dict({}).mirror()[2:]))
+    mirrored.model.mirror = mirror_maps(MAPS, mirrored.env)
     for _ in range(3):
         s_mirror = mirrored.learn_round()
     for a, b in zip(_params(plain), _params(mirrored)):
@@ -68,8 +68,7 @@ def test_the_mirror_term_makes_the_policy_symmetric(make_walker):
         assert isinstance(lr.model, MirrorPPO) is (coef > 0)
         for _ in range(8):
             scalars = lr.learn_round()
-        obs_m, act_m = (ObservationMirror(*RunConfig.from_dict({}).mirror()[:2], lr.env),
-                        ActionMirror(*RunConfig.from_dict({}).mirror()[2:]))
+        obs_m, act_m = mirror_maps(MAPS, lr.env)
         obs = torch.from_numpy(lr.model.rollout_buffer.observations.reshape(-1, 140))
         with torch.no_grad():
             loss[coef] = float(mirror_loss(lr.model.policy, obs, obs_m, act_m))
@@ -82,9 +81,9 @@ def test_the_mirror_term_makes_the_policy_symmetric(make_walker):
 def test_the_normalised_mirror_is_the_normalised_raw_mirror_and_its_own_inverse(make_walker):
     lr = make_walker()
     lr.learn_round()
-    perm, sign = RunConfig.from_dict({}).mirror()[:2]
+    perm, sign = MAPS[:2]
     raw = np.asarray(lr.env.get_original_obs(), dtype=np.float32)
-    m = ObservationMirror(perm, sign, lr.env)
+    m = Mirror(perm, sign, lr.env)
     normalised = torch.from_numpy(lr.env.normalize_obs(raw))
     expected = lr.env.normalize_obs((sign * raw[:, perm]).astype(np.float32))
     np.testing.assert_allclose(m(normalised).numpy(), expected, atol=1e-4)

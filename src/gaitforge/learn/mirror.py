@@ -8,10 +8,10 @@ and M_a the mirror of an action (``BodyPlan.joint_mirror``).  A body mirrored le
 genome, so a policy for every body should do the mirror image of what it does: the loss asks for that on every
 sampled state, both halves learned, as in Yu et al.
 
-The policy sees normalised observations, so ``ObservationMirror`` maps a normalised observation to the normalised
-observation of its mirror image under the normaliser's statistics of the moment.  The update is SB3's ``PPO.train``
-with that term added (``MirrorPPO.train``: the only change is marked); the saved policy is a plain SB3 policy, so
-eval, export and every reader load it as any other.
+The policy sees normalised observations, so the observation's ``Mirror`` maps a normalised observation to the
+normalised observation of its mirror image under the normaliser's statistics of the moment.  The update is SB3's
+``PPO.train`` with that term added (``MirrorPPO.train``: the only change is marked); the saved policy is a plain SB3
+policy, so eval, export and every reader load it as any other.
 """
 
 from __future__ import annotations
@@ -23,39 +23,34 @@ from stable_baselines3 import PPO
 from stable_baselines3.common.utils import explained_variance
 
 
-class ObservationMirror:
-    """``m(obs (B, d) normalised) -> the normalised observations of the mirror images``; ``perm``, ``sign``: the raw
-    observation's mirror (``sign * raw[perm]``); ``env``: the FastVecNormalize whose statistics normalised them,
-    read at each call (None, or without observation normalisation: the raw mirror)."""
+class Mirror:
+    """``m(x (B, d)) -> sign * x[:, perm]``, the mirror images of observations or actions; ``perm``, ``sign``: the
+    raw values' mirror.  With ``env``, the FastVecNormalize whose statistics normalised the observations x (read at
+    each call), x and the result are normalised: the raw image of the raw observation, normalised again."""
 
     def __init__(self, perm: np.ndarray, sign: np.ndarray, env=None):
         self.perm = torch.as_tensor(np.asarray(perm, dtype=np.int64))
         self.sign = torch.as_tensor(np.asarray(sign, dtype=np.float32))
         self.env = env
 
-    def __call__(self, obs: torch.Tensor) -> torch.Tensor:
+    def __call__(self, x: torch.Tensor) -> torch.Tensor:
         env = self.env
         if env is None or not env.norm_obs:
-            return self.sign * obs[:, self.perm]
+            return self.sign * x[:, self.perm]
         r = env.obs_rms
         mean = torch.as_tensor(r.mean, dtype=torch.float32)
         scale = torch.as_tensor(np.sqrt(r.var + env.epsilon), dtype=torch.float32)
-        raw = obs[:, self.perm] * scale[self.perm] + mean[self.perm]  # the raw observation, mirrored and signed below
+        raw = x[:, self.perm] * scale[self.perm] + mean[self.perm]  # the raw observation, mirrored and signed below
         return torch.clamp((self.sign * raw - mean) / scale, -env.clip_obs, env.clip_obs)
 
 
-class ActionMirror:
-    """``m(actions (B, nu)) -> the mirror images' actions``: ``sign * a[perm]`` (``BodyPlan.joint_mirror``)."""
-
-    def __init__(self, perm: np.ndarray, sign: np.ndarray):
-        self.perm = torch.as_tensor(np.asarray(perm, dtype=np.int64))
-        self.sign = torch.as_tensor(np.asarray(sign, dtype=np.float32))
-
-    def __call__(self, a: torch.Tensor) -> torch.Tensor:
-        return self.sign * a[:, self.perm]
+def mirror_maps(maps: tuple[np.ndarray, ...], env=None) -> tuple[Mirror, Mirror]:
+    """(the observation's Mirror under ``env``'s statistics, the action's) of ``maps``: (observation perm, sign,
+    action perm, sign), as ``RunConfig.mirror`` gives them."""
+    return Mirror(maps[0], maps[1], env), Mirror(maps[2], maps[3])
 
 
-def mirror_loss(policy, obs: torch.Tensor, obs_mirror: ObservationMirror, act_mirror: ActionMirror) -> torch.Tensor:
+def mirror_loss(policy, obs: torch.Tensor, obs_mirror: Mirror, act_mirror: Mirror) -> torch.Tensor:
     """mean((mu(s) - M_a mu(M_s s))^2) of an SB3 ActorCriticPolicy over observations ``obs`` (B, d)."""
     both = torch.cat([obs, obs_mirror(obs)])
     mu = policy.get_distribution(both).distribution.mean
@@ -64,11 +59,12 @@ def mirror_loss(policy, obs: torch.Tensor, obs_mirror: ObservationMirror, act_mi
 
 
 class MirrorPPO(PPO):
-    """SB3's PPO whose update also pays ``mirror_coef * mirror_loss``; ``mirror``: (ObservationMirror, ActionMirror),
-    set after construction.  Saves as SB3's PPO (the maps are not saved: the learner sets them again)."""
+    """SB3's PPO whose update also pays ``mirror_coef * mirror_loss``; ``mirror``: the observation's and the action's
+    Mirror (``mirror_maps``), set after construction.  Saves as SB3's PPO (the maps are not saved: the learner sets
+    them again)."""
 
     mirror_coef: float = 0.0
-    mirror: tuple[ObservationMirror, ActionMirror] | None = None
+    mirror: tuple[Mirror, Mirror] | None = None
 
     def _excluded_save_params(self) -> list[str]:
         return [*super()._excluded_save_params(), "mirror", "mirror_coef"]

@@ -22,7 +22,7 @@ from stable_baselines3.common.vec_env import VecEnv
 
 from .config import PPOConfig
 from .film import FiLMExtractor, FiLMPolicy, numpy_forward
-from .mirror import ActionMirror, MirrorPPO, ObservationMirror
+from .mirror import MirrorPPO, mirror_maps
 
 
 def new_ppo(env: VecEnv, cfg: PPOConfig, steps_per_env: int, seed: int, tb_dir: str | Path | None,
@@ -50,7 +50,7 @@ def new_ppo(env: VecEnv, cfg: PPOConfig, steps_per_env: int, seed: int, tb_dir: 
     )
     if cfg.mirror_coef > 0:
         model.mirror_coef = float(cfg.mirror_coef)
-        model.mirror = (ObservationMirror(mirror[0], mirror[1], env), ActionMirror(mirror[2], mirror[3]))
+        model.mirror = mirror_maps(mirror, env)
     # No tb_dir: a Logger with no outputs (SB3's configure(None, []) would make an empty SB3-<time> folder in the
     # system temp directory on every call).
     model.set_logger(configure(str(tb_dir), ["tensorboard"]) if tb_dir else Logger(None, []))
