@@ -398,7 +398,8 @@ def _mirror_env(b: GoalReachBatch, src: int, dst: int) -> None:
     b.last_action[dst] = jsign * b.last_action[src][jperm]
     b.feet[dst] = b.feet[src][b.plan.feet_mirror()]
     if b._hist is not None:
-        b._hist[dst] = b._hist[src][:, _frame_mirror(b)[0]] * _frame_mirror(b)[1]
+        frame, frame_sign = _frame_mirror(b)
+        b._hist[dst] = b._hist[src][:, frame] * frame_sign
 
 
 def _frame_mirror(b: GoalReachBatch):
